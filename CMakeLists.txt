@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.25)
+project(kaiten VERSION 0.1.0 DESCRIPTION "CPU software rasterizer for quaternion tutorials" LANGUAGES CXX)
+
+include(CTest)  # defines BUILD_TESTING (ON by default)
+
+option(KAITEN_WERROR "Treat compiler warnings as errors" OFF)
+option(KAITEN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR OR CMAKE_BINARY_DIR MATCHES "/out(/|$)")
+  message(FATAL_ERROR "Build in build/ (cmake --preset release), not in the source tree or out/")
+endif()
+
+# Flags every kaiten target shares. Images must be reproducible to the byte: no
+# -ffast-math, no -march=native, and no contraction of a*b+c into an FMA, which would
+# round differently on machines with and without FMA.
+add_library(kaiten_flags INTERFACE)
+add_library(kaiten::flags ALIAS kaiten_flags)
+target_compile_features(kaiten_flags INTERFACE cxx_std_20)
+target_compile_options(kaiten_flags INTERFACE -ffp-contract=off -Wall -Wextra -Wpedantic
+                       $<$<BOOL:${KAITEN_WERROR}>:-Werror>)
+if(KAITEN_SANITIZE)
+  target_compile_options(kaiten_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                         -fno-sanitize-recover=all)
+  target_link_options(kaiten_flags INTERFACE -fsanitize=address,undefined)
+endif()
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+find_package(CLI11 CONFIG REQUIRED)
+
+add_subdirectory(math)
+add_subdirectory(cli)
+
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,46 @@
+// A small ordered JSON value for the command line's --json output. Keys keep the order
+// they were set in, numbers print in their shortest round-trip form, so output is stable.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace kaiten::cli {
+
+class Json {
+ public:
+  using Array = std::vector<Json>;
+  using Object = std::vector<std::pair<std::string, Json>>;
+
+  Json() = default;  // null
+  Json(bool b) : value_(b) {}
+  Json(double d) : value_(d) {}
+  Json(int i) : value_(static_cast<double>(i)) {}
+  Json(std::size_t i) : value_(static_cast<double>(i)) {}
+  Json(const char* s) : value_(std::string(s)) {}
+  Json(std::string s) : value_(std::move(s)) {}
+
+  static Json object() { Json j; j.value_ = Object{}; return j; }
+  static Json array() { Json j; j.value_ = Array{}; return j; }
+  template <class Range> static Json numbers(const Range& values) {
+    Json j = array();
+    for (double v : values) j.push(v);
+    return j;
+  }
+
+  // Set a key of an object (replacing an earlier value) and return *this.
+  Json& set(const std::string& key, Json v);
+  // Append to an array and return *this.
+  Json& push(Json v);
+
+  // Two-space indented text, no trailing newline. Non-finite numbers print as null.
+  std::string dump() const;
+
+ private:
+  void dump_to(std::string& out, int depth) const;
+  std::variant<std::nullptr_t, bool, double, std::string, Array, Object> value_ = nullptr;
+};
+
+}  // namespace kaiten::cli

@@ -1,0 +1,21 @@
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+add_executable(kaiten_tests
+  main.cpp
+  math/vec_test.cpp
+  math/mat_test.cpp
+  math/quat_test.cpp
+  math/euler_test.cpp
+  math/interpolate_test.cpp
+  math/metrics_test.cpp
+  cli/rotation_spec_test.cpp
+  cli/quat_command_test.cpp
+)
+target_link_libraries(kaiten_tests PRIVATE kaiten::math kaiten::cli Catch2::Catch2)
+target_include_directories(kaiten_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(kaiten_tests PRIVATE KAITEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+catch_discover_tests(kaiten_tests)
+
+# The command as a user runs it: exit codes and one-line errors.
+include(cli/cli_tests.cmake)

@@ -1,0 +1,47 @@
+#include "cli/rotation_spec.h"
+
+#include "test_support.h"
+
+using namespace kaiten;
+using namespace kaiten::cli;
+
+TEST_CASE("rotation spec: every form", "[cli][spec]") {
+  CHECK(parse_rotation("identity").q == Quatd{});
+  const auto z = parse_rotation("z:90");
+  CHECK(z.kind == RotationSpec::Kind::AxisAngle);
+  CHECK(angle_between(z.q, Quatd::from_axis_angle({0, 0, 1}, pi<double> / 2)) <= 1e-15);
+  const auto a = parse_rotation("axis:1,1,1:120");
+  CHECK(test::max_abs_difference(a.q, Quatd{0.5, 0.5, 0.5, 0.5}) <= 1e-15);
+  const auto e = parse_rotation("euler:intrinsic-ZYX:90,0,0");
+  CHECK(e.convention.name() == "intrinsic-ZYX");
+  CHECK(angle_between(e.q, z.q) <= 1e-15);
+  const auto q = parse_rotation("q:2,0,0,0");
+  CHECK(q.q == Quatd{2, 0, 0, 0});  // kept as given
+  CHECK(parse_rotation("x:+45").angle_deg == 45);
+  CHECK(parse_rotation("y:-1e1").angle_deg == -10);
+}
+
+TEST_CASE("rotation spec: bad input names the token and the problem", "[cli][spec][errors]") {
+  const auto message = [](const char* text) {
+    try {
+      parse_rotation(text);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  CHECK_THAT(message("z:abc"), Catch::Contains("'z:abc'") && Catch::Contains("not a number"));
+  CHECK_THAT(message("z:nan"), Catch::Contains("not a finite number"));
+  CHECK_THAT(message("z:inf"), Catch::Contains("not a finite number"));
+  CHECK_THAT(message("z:90:1"), Catch::Contains("expected the form"));
+  CHECK_THAT(message("axis:0,0,0:90"), Catch::Contains("axis is zero"));
+  CHECK_THAT(message("axis:1,2:90"), Catch::Contains("expected 3 comma-separated numbers"));
+  CHECK_THAT(message("axis:1e308,1e308,0:90"), Catch::Contains("too long"));
+  CHECK_THAT(message("euler:XYZ:1,2,3"), Catch::Contains("Euler convention 'XYZ'"));
+  CHECK_THAT(message("euler:intrinsic-XXZ:1,2,3"), Catch::Contains("no axis twice"));
+  CHECK_THAT(message("q:0,0,0,0"), Catch::Contains("zero quaternion"));
+  CHECK_THAT(message("q:1e200,0,0,0"), Catch::Contains("too large"));
+  CHECK_THAT(message("w:10"), Catch::Contains("unknown form"));
+  CHECK_THAT(message(""), Catch::Contains("unknown form"));
+  CHECK_THAT(message("z:"), Catch::Contains("not a number"));
+}
