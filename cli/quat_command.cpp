@@ -115,8 +115,12 @@ void print_matrix_steps(const Quatd& q, std::ostream& out) {
       << ",  m22 = w² - x² - y² + z² = " << num(w * w - x * x - y * y + z * z) << "\n";
 }
 
+// The calculator calls a rotation locked within 1e-9 rad (2e-7°) of lock: what a user types
+// in degrees lands that close, not exactly, once it has been through sin and cos.
+constexpr double kLockTolerance = 1e-9;
+
 Json json_euler(const Quatd& q, const EulerConvention& c) {
-  const auto e = to_euler(q, c);
+  const auto e = to_euler(q, c, kLockTolerance);
   return Json::object()
       .set("convention", c.name())
       .set("angles_deg", Json::numbers(std::array{degrees(e.angles.x), degrees(e.angles.y), degrees(e.angles.z)}))
@@ -125,7 +129,7 @@ Json json_euler(const Quatd& q, const EulerConvention& c) {
 }
 
 void print_euler(const Quatd& q, const EulerConvention& c, std::ostream& out) {
-  const auto e = to_euler(q, c);
+  const auto e = to_euler(q, c, kLockTolerance);
   out << label("euler") << c.name() << "  (a1, a2, a3) = (" << deg(e.angles.x) << ", " << deg(e.angles.y) << ", "
       << deg(e.angles.z) << ")";
   if (e.lock == GimbalLock::Sum) out << "  gimbal lock: only a1 + a3 is determined (a3 set to 0)";

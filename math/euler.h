@@ -160,10 +160,11 @@ template <class T> GimbalLock nearest_lock(T middle, const EulerConvention& c) {
 // up to lock. Within `lock_tolerance` radians of lock the outer angles are no longer
 // separately meaningful: a2 is set to its locking value, a3 to 0, and a1 carries the
 // determined sum or difference.
-// The default tolerance, 4 epsilon, bounds that change of the rotation to a few ulps.
+// The default tolerance, 2 epsilon of T, bounds that change of the rotation to a few ulps.
+// Float input is worked in double and each angle rounded once.
+namespace detail {
 template <class T>
-EulerDecomposition<T> to_euler(const Quat<T>& rotation, const EulerConvention& c,
-                               T lock_tolerance = T(4) * std::numeric_limits<T>::epsilon()) {
+EulerDecomposition<T> to_euler_in(const Quat<T>& rotation, const EulerConvention& c, T lock_tolerance) {
   // Reduce to an intrinsic sequence i, j, k: extrinsic-ABC (a1, a2, a3) = intrinsic-CBA
   // (a3, a2, a1).
   const bool extrinsic = c.frame == EulerFrame::Extrinsic;
@@ -223,10 +224,24 @@ EulerDecomposition<T> to_euler(const Quat<T>& rotation, const EulerConvention& c
   out.lock = lock;
   return out;
 }
+}  // namespace detail
+
+template <class T>
+EulerDecomposition<T> to_euler(const Quat<T>& rotation, const EulerConvention& c,
+                               T lock_tolerance = T(2) * std::numeric_limits<T>::epsilon()) {
+  using W = wide_t<T>;
+  if constexpr (std::is_same_v<W, T>) {
+    return detail::to_euler_in(rotation, c, lock_tolerance);
+  } else {
+    // Float input is decomposed in double and each angle rounded once.
+    const auto e = detail::to_euler_in(static_cast<Quat<W>>(rotation), c, W(lock_tolerance));
+    return {{T(e.angles.x), T(e.angles.y), T(e.angles.z)}, e.lock, T(e.lock_distance)};
+  }
+}
 
 template <class T>
 EulerDecomposition<T> to_euler(const Mat3<T>& m, const EulerConvention& c,
-                               T lock_tolerance = T(4) * std::numeric_limits<T>::epsilon()) {
+                               T lock_tolerance = T(2) * std::numeric_limits<T>::epsilon()) {
   return to_euler(from_matrix(m), c, lock_tolerance);
 }
 

@@ -122,7 +122,7 @@ template <class T> Vec3<T> rotate_rodrigues(const Vec3<T>& n, T radians, const V
 // double and each entry rounded once: the matrix is then orthonormal to within an ulp
 // (measured: max|R^T R - I| <= 4e-7), where float arithmetic throughout gives 7e-7.
 template <class T> Mat3<T> to_mat3(const Quat<T>& q_in) {
-  using W = std::conditional_t<std::is_same_v<T, float>, double, T>;
+  using W = wide_t<T>;
   const Quat<W> q = static_cast<Quat<W>>(q_in);
   const W n2 = norm_squared(q);
   if (n2 == W(0)) return {};

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <type_traits>
 
 namespace kaiten {
 
@@ -31,6 +32,10 @@ template <class T> T wrap_angle(T a) {
   a = std::remainder(a, T(2) * pi<T>);  // exact, result in [-pi, pi]
   return a <= -pi<T> ? a + T(2) * pi<T> : a;
 }
+
+// The type a computation on T is carried out in when one rounding at the end is wanted:
+// float widens to double (cheap for per-object work such as building a rotation matrix).
+template <class T> using wide_t = std::conditional_t<std::is_same_v<T, float>, double, T>;
 
 template <class T> constexpr T clamp(T v, T lo, T hi) { return v < lo ? lo : (v > hi ? hi : v); }
 
