@@ -225,9 +225,12 @@ void quat_compose(const std::vector<RotationSpec>& rotations, const QuatOutput& 
       steps.push(Json::object().set("rotation", rotations[i].text).set("quaternion", json_quat(q)).set("total", json_quat(total)));
     } else if (how.steps) {
       out << "  q" << i + 1 << " = " << show_sv(q) << "   (" << rotations[i].text << ")\n";
-      if (i > 0)
-        out << "  q" << i + 1 << " (q" << i << "...q1) = " << show_sv(q) << " " << show_sv(before) << " = " << show_sv(total)
-            << "\n";
+      if (i > 0) {
+        std::string earlier;  // "q1", "q2 q1", "q3 q2 q1", ...
+        for (std::size_t k = i; k > 0; --k) earlier += "q" + std::to_string(k) + (k > 1 ? " " : "");
+        out << "  q" << i + 1 << " (" << earlier << ") = " << show_sv(q) << " " << show_sv(before) << " = "
+            << show_sv(total) << "\n";
+      }
     }
   }
   const auto aa = to_axis_angle(total);
@@ -293,15 +296,35 @@ void quat_slerp(const RotationSpec& from, const RotationSpec& to, const std::vec
       out << "    sin((1-t)Ω)/sin Ω = " << num(c1) << ",  sin(tΩ)/sin Ω = " << num(c2) << "\n";
     }
   }
-  if (how.json)
-    out << Json::object()
-               .set("from", json_quat(q1))
-               .set("to", json_quat(q2_given))
-               .set("arc", arc == Arc::Shortest ? "shortest" : "longest")
-               .set("half_angle_deg", degrees(half))
-               .set("samples", samples)
-               .dump()
-        << "\n";
+  // Keys given as Euler angles in one convention: what interpolating the angles would do.
+  const bool euler_keys = from.kind == RotationSpec::Kind::Euler && to.kind == RotationSpec::Kind::Euler &&
+                          from.convention == to.convention;
+  double euler_arc = 0, slerp_arc = 0;
+  if (euler_keys) {
+    std::vector<Quatd> euler_path, slerp_path;
+    const Vec3d e0 = euler_radians(from.euler_deg), e1 = euler_radians(to.euler_deg);
+    for (int i = 0; i <= 1000; ++i) {
+      const double t = i / 1000.0;
+      euler_path.push_back(from_euler(lerp_euler(e0, e1, t), from.convention));
+      slerp_path.push_back(slerp(q1, q2_given, t, arc));
+    }
+    euler_arc = path_metrics<double>(euler_path).arc_length;
+    slerp_arc = path_metrics<double>(slerp_path).arc_length;
+  }
+  if (how.json) {
+    Json j = Json::object()
+                 .set("from", json_quat(q1))
+                 .set("to", json_quat(q2_given))
+                 .set("arc", arc == Arc::Shortest ? "shortest" : "longest")
+                 .set("half_angle_deg", degrees(half))
+                 .set("samples", samples);
+    if (euler_keys) j.set("slerp_travel_deg", degrees(slerp_arc)).set("euler_lerp_travel_deg", degrees(euler_arc));
+    out << j.dump() << "\n";
+    return;
+  }
+  if (euler_keys)
+    out << "  interpolating the Euler angles instead (" << from.convention.name() << ") turns " << deg(euler_arc)
+        << " in all; slerp turns " << deg(slerp_arc) << "\n";
 }
 
 namespace {

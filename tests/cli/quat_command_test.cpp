@@ -53,3 +53,10 @@ TEST_CASE("quat slerp: halfway, and the long way", "[cli][quat][slerp]") {
   CHECK_THAT(longest.str(), Catch::Contains("turned 150° from the start"));
   CHECK_THAT(longest.str(), Catch::Contains("the long way"));
 }
+
+TEST_CASE("quat slerp: Euler keys are compared with Euler-angle interpolation", "[cli][quat][slerp][euler]") {
+  std::ostringstream out;
+  quat_slerp(parse_rotation("euler:intrinsic-ZYX:170,10,0"), parse_rotation("euler:intrinsic-ZYX:-170,10,0"), {0.5},
+             Arc::Shortest, {}, out);
+  CHECK_THAT(out.str(), Catch::Contains("(intrinsic-ZYX) turns 340° in all; slerp turns 20°"));
+}
