@@ -195,16 +195,14 @@ template <class T> std::optional<Mat4<T>> inverse(const Mat4<T>& a) {
 }
 
 // Largest absolute entry of a - b: the distance the tests use between matrices.
-template <class T> T max_abs_difference(const Mat3<T>& a, const Mat3<T>& b) {
+template <class M>
+  requires requires(M m) { m.cols[0][0]; }
+auto max_abs_difference(const M& a, const M& b) {
+  using T = std::remove_cvref_t<decltype(a.cols[0][0])>;
+  constexpr std::size_t n = std::tuple_size_v<decltype(a.cols)>;
   T d = 0;
-  for (std::size_t c = 0; c < 3; ++c)
-    for (std::size_t r = 0; r < 3; ++r) d = std::max(d, std::abs(a(r, c) - b(r, c)));
-  return d;
-}
-template <class T> T max_abs_difference(const Mat4<T>& a, const Mat4<T>& b) {
-  T d = 0;
-  for (std::size_t c = 0; c < 4; ++c)
-    for (std::size_t r = 0; r < 4; ++r) d = std::max(d, std::abs(a(r, c) - b(r, c)));
+  for (std::size_t c = 0; c < n; ++c)
+    for (std::size_t r = 0; r < n; ++r) d = std::max(d, std::abs(a(r, c) - b(r, c)));
   return d;
 }
 
