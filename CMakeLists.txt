@@ -26,8 +26,14 @@ endif()
 set(CMAKE_CXX_EXTENSIONS OFF)
 
 find_package(CLI11 CONFIG REQUIRED)
+find_package(tinyobjloader CONFIG REQUIRED)
+# OpenImageIO through pkg-config: its CMake package config on Debian 12 names
+# /usr/include/opencv4, which is absent unless OpenCV is installed.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
 add_subdirectory(math)
+add_subdirectory(renderer)
 add_subdirectory(cli)
 
 if(BUILD_TESTING)

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "bench_command.h"
 #include "quat_command.h"
 
 #ifndef KAITEN_VERSION
@@ -13,6 +14,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "kaiten " KAITEN_VERSION);
   app.require_subcommand(1);
   kaiten::cli::add_quat_command(app);
+  kaiten::cli::add_bench_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,133 @@
+#include "bench_command.h"
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <thread>
+
+#include "json.h"
+#include "math/interpolate.h"
+#include "renderer/raster.h"
+#include "rotation_spec.h"
+
+namespace kaiten::cli {
+
+namespace {
+
+struct BenchOptions {
+  std::string mesh, size = "1280x720", output;
+  int samples = 1, frames = 60, threads = 0;
+};
+
+std::pair<int, int> parse_size(const std::string& text) {
+  const auto x = text.find('x');
+  if (x == std::string::npos) throw InputError("--size: '" + text + "' is not WIDTHxHEIGHT, e.g. 1280x720");
+  const double w = parse_number(text.substr(0, x), "--size width"), h = parse_number(text.substr(x + 1), "--size height");
+  if (w != std::floor(w) || h != std::floor(h) || w < 1 || h < 1 || w > 1e6 || h > 1e6)
+    throw InputError("--size: '" + text + "' is not two positive whole numbers");
+  return {int(w), int(h)};
+}
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void run_bench(const BenchOptions& o) {
+  const auto [width, height] = parse_size(o.size);
+  FrameSettings settings;
+  settings.width = width, settings.height = height, settings.samples = o.samples, settings.threads = o.threads;
+  settings.background = {0.1f, 0.1f, 0.12f};
+  settings.encoding = Encoding::Raw;  // as OpenGL writes without GL_FRAMEBUFFER_SRGB
+  try {
+    settings.validate();
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
+  if (o.frames < 1) throw InputError("--frames " + std::to_string(o.frames) + ": must be at least 1");
+  const Mesh mesh = load_obj(o.mesh);
+
+  // The workload: eye (0, 0, 4) looking at the origin, 45° vertical field of view.
+  const Camera camera = Camera::perspective({0, 0, 4}, {0, 0, 0}, {0, 1, 0}, radians(45.0f),
+                                            float(width) / float(height), 0.1f, 100.0f);
+  const Light light{Light::Kind::Directional, normalize(Vec3f{0.4f, 0.8f, 0.6f}), {1, 1, 1}};
+  DrawItem item;
+  item.mesh = &mesh;
+  Material& m = item.material;  // colour = base (0.15 + 0.85 N·L) + 0.4 (N·H)^32
+  m.base_color = {0.9f, 0.55f, 0.2f}, m.shading = Shading::Phong;
+  m.ambient = 0.15f, m.diffuse = 0.85f, m.specular = 0.4f, m.shininess = 32;
+  item.cull = Cull::Back;
+  const Quatf q0 = Quatf::from_axis_angle({1, 0, 0}, radians(20.0f));
+  const Quatf q1 = Quatf::from_axis_angle(normalize(Vec3f{0.3f, 1, 0.2f}), radians(160.0f));
+
+  Renderer renderer(settings);
+  Image image;
+  const auto frame = [&](int i) {
+    const float t = o.frames > 1 ? float(i) / float(o.frames - 1) : 0.0f;
+    item.world_from_model = model_matrix(slerp(q0, q1, t));  // the rotation matrix of the slerped quaternion
+    renderer.render(camera, std::span(&light, 1), std::span(&item, 1), image);
+  };
+  frame(0);  // warm-up
+  double render_ms = 0, encode_ms = 0;
+  std::size_t png_bytes = 0;
+  for (int i = 0; i < o.frames; ++i) {
+    auto t0 = std::chrono::steady_clock::now();
+    frame(i);
+    render_ms += ms_since(t0);
+    t0 = std::chrono::steady_clock::now();
+    png_bytes = encode_png(image).size();
+    encode_ms += ms_since(t0);
+  }
+  if (!o.output.empty()) write_png(o.output, image);
+
+  const double per_frame = render_ms / o.frames;
+  const double tris = double(mesh.triangle_count());
+  const double mtri = tris / (per_frame * 1e-3) / 1e6;
+  const double msamples = double(width) * height * o.samples / (per_frame * 1e-3) / 1e6;
+  const int threads = o.threads > 0 ? o.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "kaiten %s %dx%d samples=%d frames=%d triangles=%zu threads=%d render_ms_per_frame=%.3f "
+                "encode_ms_per_frame=%.3f mtri_per_s=%.2f msamples_per_s=%.1f",
+                o.mesh.c_str(), width, height, o.samples, o.frames, mesh.triangle_count(), threads, per_frame,
+                encode_ms / o.frames, mtri, msamples);
+  std::cout << line << "\n";
+  Json j = Json::object()
+               .set("mesh", o.mesh)
+               .set("width", width)
+               .set("height", height)
+               .set("samples", o.samples)
+               .set("frames", o.frames)
+               .set("threads", threads)
+               .set("triangles", mesh.triangle_count())
+               .set("render_ms_per_frame", per_frame)
+               .set("encode_ms_per_frame", encode_ms / o.frames)
+               .set("png_bytes", png_bytes)
+               .set("mtri_per_s", mtri)
+               .set("msamples_per_s", msamples);
+  std::string compact = j.dump();
+  std::string flat;  // one line: machines read it with a JSON parser, people with grep
+  for (char c : compact)
+    if (c != '\n') flat += c;
+  std::string squeezed;
+  for (std::size_t i = 0; i < flat.size(); ++i)
+    if (!(flat[i] == ' ' && i > 0 && (flat[i - 1] == ' ' || flat[i - 1] == '{' || flat[i - 1] == ',')))
+      squeezed += flat[i];
+  std::cout << squeezed << "\n";
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app) {
+  auto o = std::make_shared<BenchOptions>();
+  auto* bench = app.add_subcommand("bench", "Render the standard benchmark workload and report timings");
+  bench->add_option("--mesh", o->mesh, "The OBJ mesh (make it with shared/bench/make_mesh.py)")->required();
+  bench->add_option("--size", o->size, "WIDTHxHEIGHT")->capture_default_str();
+  bench->add_option("--samples", o->samples, "1, 4 or 8")->capture_default_str();
+  bench->add_option("--frames", o->frames, "Frames timed after one warm-up frame")->capture_default_str();
+  bench->add_option("--threads", o->threads, "Threads; 0 = one per core")->capture_default_str();
+  bench->add_option("--output", o->output, "Write the last frame to this PNG");
+  bench->callback([o] { run_bench(*o); });
+}
+
+}  // namespace kaiten::cli

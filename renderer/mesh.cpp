@@ -1,0 +1,252 @@
+#include "mesh.h"
+
+#include <tiny_obj_loader.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "math/scalar.h"
+
+namespace kaiten {
+
+void Mesh::validate() const {
+  const std::size_t n = positions.size();
+  if (normals.size() != n)
+    throw MeshError("mesh has " + std::to_string(n) + " positions but " + std::to_string(normals.size()) + " normals");
+  if (!uvs.empty() && uvs.size() != n) throw MeshError("mesh has " + std::to_string(uvs.size()) + " UVs for " + std::to_string(n) + " vertices");
+  if (!colors.empty() && colors.size() != n)
+    throw MeshError("mesh has " + std::to_string(colors.size()) + " colours for " + std::to_string(n) + " vertices");
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    for (std::uint32_t i : triangles[t])
+      if (i >= n)
+        throw MeshError("triangle " + std::to_string(t) + " uses vertex " + std::to_string(i) + " of " + std::to_string(n));
+}
+
+void compute_normals(Mesh& mesh) {
+  mesh.normals.assign(mesh.positions.size(), Vec3f{});
+  for (const auto& t : mesh.triangles) {
+    const Vec3f a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
+    const Vec3f n = cross(b - a, c - a);  // length = twice the area: area weighting for free
+    for (std::uint32_t i : t) mesh.normals[i] += n;
+  }
+  for (auto& n : mesh.normals) n = normalize(n);
+}
+
+namespace {
+
+// Appends a grid of (cols + 1) x (rows + 1) vertices from f(u, v) -> (position, normal)
+// and its quads as two counter-clockwise triangles each.
+template <class F> void add_surface(Mesh& m, int cols, int rows, F&& f) {
+  const auto base = std::uint32_t(m.positions.size());
+  for (int r = 0; r <= rows; ++r)
+    for (int c = 0; c <= cols; ++c) {
+      const float u = float(c) / float(cols), v = float(r) / float(rows);
+      const auto [p, n] = f(u, v);
+      m.positions.push_back(p);
+      m.normals.push_back(n);
+      m.uvs.push_back({u, v});
+    }
+  const auto at = [&](int c, int r) { return base + std::uint32_t(r * (cols + 1) + c); };
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) {
+      m.triangles.push_back({at(c, r), at(c + 1, r), at(c + 1, r + 1)});
+      m.triangles.push_back({at(c, r), at(c + 1, r + 1), at(c, r + 1)});
+    }
+}
+
+// A disc at height y facing up (+1) or down (-1).
+void add_disc(Mesh& m, float radius, float y, float facing, int segments) {
+  const auto centre = std::uint32_t(m.positions.size());
+  m.positions.push_back({0, y, 0});
+  m.normals.push_back({0, facing, 0});
+  m.uvs.push_back({0.5f, 0.5f});
+  for (int i = 0; i <= segments; ++i) {
+    const float a = 2 * pi<float> * float(i) / float(segments);
+    m.positions.push_back({radius * std::cos(a), y, -radius * std::sin(a)});
+    m.normals.push_back({0, facing, 0});
+    m.uvs.push_back({0.5f + 0.5f * std::cos(a), 0.5f + 0.5f * std::sin(a)});
+  }
+  for (int i = 0; i < segments; ++i) {
+    const std::uint32_t a = centre + 1 + std::uint32_t(i), b = a + 1;
+    if (facing > 0) m.triangles.push_back({centre, a, b}); else m.triangles.push_back({centre, b, a});
+  }
+}
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw MeshError(what);
+}
+
+}  // namespace
+
+Mesh make_cube(float h) {
+  Mesh m;
+  struct Face { Vec3f n, u, v, color; };
+  // Each face: normal, and two in-plane axes with u x v = n (counter-clockwise from outside).
+  const Face faces[] = {
+      {{1, 0, 0}, {0, 0, -1}, {0, 1, 0}, {0.85f, 0.12f, 0.10f}},   // +X red
+      {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}, {0.10f, 0.75f, 0.80f}},   // -X cyan
+      {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}, {0.15f, 0.70f, 0.20f}},   // +Y green
+      {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}, {0.75f, 0.20f, 0.75f}},   // -Y magenta
+      {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {0.15f, 0.30f, 0.90f}},    // +Z blue
+      {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}, {0.90f, 0.80f, 0.15f}},  // -Z yellow
+  };
+  for (const Face& f : faces) {
+    const auto base = std::uint32_t(m.positions.size());
+    const float corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    for (const auto& c : corners) {
+      m.positions.push_back((f.n + f.u * c[0] + f.v * c[1]) * h);
+      m.normals.push_back(f.n);
+      m.uvs.push_back({0.5f * (c[0] + 1), 0.5f * (c[1] + 1)});
+      m.colors.push_back(f.color);
+    }
+    m.triangles.push_back({base, base + 1, base + 2});
+    m.triangles.push_back({base, base + 2, base + 3});
+  }
+  return m;
+}
+
+Mesh make_uv_sphere(float radius, int segments, int rings) {
+  require(radius > 0 && segments >= 3 && rings >= 2, "sphere needs radius > 0, segments >= 3, rings >= 2");
+  Mesh m;
+  add_surface(m, segments, rings, [&](float u, float v) {
+    const float theta = 2 * pi<float> * u, phi = pi<float> * (1 - v);  // v = 0 at the south pole
+    const Vec3f n{std::sin(phi) * std::cos(theta), std::cos(phi), -std::sin(phi) * std::sin(theta)};
+    return std::pair{n * radius, n};
+  });
+  return m;
+}
+
+Mesh make_torus(float R, float r, int major_segments, int minor_segments) {
+  require(R > 0 && r > 0 && major_segments >= 3 && minor_segments >= 3,
+          "torus needs radii > 0 and at least 3 segments each way");
+  Mesh m;
+  add_surface(m, major_segments, minor_segments, [&](float u, float v) {
+    const float a = 2 * pi<float> * u, b = 2 * pi<float> * v;
+    const Vec3f ring{std::cos(a), 0, -std::sin(a)};  // counter-clockwise about +Y
+    const Vec3f n = ring * std::cos(b) + Vec3f{0, std::sin(b), 0};
+    return std::pair{ring * R + n * r, n};
+  });
+  return m;
+}
+
+Mesh make_cylinder(float radius, float height, int segments) {
+  require(radius > 0 && height > 0 && segments >= 3, "cylinder needs radius > 0, height > 0, segments >= 3");
+  Mesh m;
+  add_surface(m, segments, 1, [&](float u, float v) {
+    const float a = 2 * pi<float> * u;
+    const Vec3f n{std::cos(a), 0, -std::sin(a)};
+    return std::pair{n * radius + Vec3f{0, (v - 0.5f) * height, 0}, n};
+  });
+  add_disc(m, radius, height / 2, 1, segments);
+  add_disc(m, radius, -height / 2, -1, segments);
+  return m;
+}
+
+Mesh make_cone(float radius, float height, int segments) {
+  require(radius > 0 && height > 0 && segments >= 3, "cone needs radius > 0, height > 0, segments >= 3");
+  Mesh m;
+  const float slope = radius / height;  // the side normal tilts up by atan(r / h)
+  add_surface(m, segments, 1, [&](float u, float v) {
+    const float a = 2 * pi<float> * u;
+    const Vec3f dir{std::cos(a), 0, -std::sin(a)};
+    const Vec3f n = normalize(dir + Vec3f{0, slope, 0});
+    return std::pair{dir * (radius * (1 - v)) + Vec3f{0, v * height, 0}, n};
+  });
+  add_disc(m, radius, 0, -1, segments);
+  return m;
+}
+
+Mesh make_arrow(float length, float shaft_radius, float head_radius, float head_length, int segments) {
+  require(length > head_length && head_length > 0 && shaft_radius > 0 && head_radius > shaft_radius,
+          "arrow needs length > head length > 0 and head radius > shaft radius > 0");
+  Mesh shaft = make_cylinder(shaft_radius, length - head_length, segments);
+  for (auto& p : shaft.positions) p.y += (length - head_length) / 2;
+  Mesh head = make_cone(head_radius, head_length, segments);
+  const auto base = std::uint32_t(shaft.positions.size());
+  for (std::size_t i = 0; i < head.positions.size(); ++i) {
+    shaft.positions.push_back(head.positions[i] + Vec3f{0, length - head_length, 0});
+    shaft.normals.push_back(head.normals[i]);
+    shaft.uvs.push_back(head.uvs[i]);
+  }
+  for (const auto& t : head.triangles) shaft.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  return shaft;
+}
+
+Mesh make_grid(float size, int cells) {
+  require(size > 0 && cells >= 1, "grid needs size > 0 and at least one cell");
+  Mesh m;
+  add_surface(m, cells, cells, [&](float u, float v) {
+    return std::pair{Vec3f{(u - 0.5f) * size, 0, (0.5f - v) * size}, Vec3f{0, 1, 0}};
+  });
+  return m;
+}
+
+Mesh load_obj(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  std::ifstream file(path);
+  if (!file) throw MeshError(name + ": cannot open the mesh file");
+  tinyobj::ObjReaderConfig config;
+  config.triangulate = true;
+  config.vertex_color = false;
+  tinyobj::ObjReader reader;
+  std::stringstream text;
+  text << file.rdbuf();
+  if (!reader.ParseFromString(text.str(), "", config)) {
+    std::string why = reader.Error();
+    while (!why.empty() && (why.back() == '\n' || why.back() == '\r')) why.pop_back();
+    throw MeshError(name + ": " + (why.empty() ? "not a valid OBJ file" : why));
+  }
+  const auto& attrib = reader.GetAttrib();
+  const bool has_normals = !attrib.normals.empty();
+  Mesh mesh;
+  // One output vertex per distinct (position, normal, uv) index triple, in first-use order.
+  std::vector<std::pair<std::array<int, 3>, std::uint32_t>> seen;
+  std::vector<std::vector<std::size_t>> by_position(attrib.vertices.size() / 3);
+  bool any_uv = false;
+  for (const auto& shape : reader.GetShapes()) {
+    const auto& idx = shape.mesh.indices;
+    for (std::size_t f = 0; f + 2 < idx.size(); f += 3) {
+      std::array<std::uint32_t, 3> tri{};
+      for (int k = 0; k < 3; ++k) {
+        const tinyobj::index_t& i = idx[f + std::size_t(k)];
+        if (i.vertex_index < 0 || std::size_t(i.vertex_index) >= by_position.size())
+          throw MeshError(name + ": face " + std::to_string(f / 3 + 1) + " uses a vertex that does not exist");
+        if (has_normals && (i.normal_index < 0 || std::size_t(i.normal_index) * 3 >= attrib.normals.size()))
+          throw MeshError(name + ": face " + std::to_string(f / 3 + 1) + " has no valid normal index");
+        const std::array<int, 3> key{i.vertex_index, has_normals ? i.normal_index : -1, i.texcoord_index};
+        std::uint32_t out = UINT32_MAX;
+        for (std::size_t s : by_position[std::size_t(i.vertex_index)])
+          if (seen[s].first == key) out = seen[s].second;
+        if (out == UINT32_MAX) {
+          out = std::uint32_t(mesh.positions.size());
+          const float* p = &attrib.vertices[std::size_t(i.vertex_index) * 3];
+          mesh.positions.push_back({p[0], p[1], p[2]});
+          if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+            throw MeshError(name + ": vertex " + std::to_string(i.vertex_index + 1) + " is not finite");
+          if (has_normals) {
+            const float* n = &attrib.normals[std::size_t(i.normal_index) * 3];
+            mesh.normals.push_back(normalize(Vec3f{n[0], n[1], n[2]}));
+          }
+          Vec2f uv{};
+          if (i.texcoord_index >= 0 && std::size_t(i.texcoord_index) * 2 + 1 < attrib.texcoords.size()) {
+            uv = {attrib.texcoords[std::size_t(i.texcoord_index) * 2], attrib.texcoords[std::size_t(i.texcoord_index) * 2 + 1]};
+            any_uv = true;
+          }
+          mesh.uvs.push_back(uv);
+          by_position[std::size_t(i.vertex_index)].push_back(seen.size());
+          seen.push_back({key, out});
+        }
+        tri[std::size_t(k)] = out;
+      }
+      mesh.triangles.push_back(tri);
+    }
+  }
+  if (mesh.triangles.empty()) throw MeshError(name + ": the file has no faces");
+  if (!any_uv) mesh.uvs.clear();
+  if (!has_normals) compute_normals(mesh);
+  mesh.validate();
+  return mesh;
+}
+
+}  // namespace kaiten

@@ -1,0 +1,53 @@
+// kaiten renderer: indexed triangle meshes, procedural primitives and OBJ loading.
+//
+// Counter-clockwise triangles (seen from outside) are front faces, in a right-handed
+// model space. Every vertex has a position and a normal; UVs and colours are optional
+// (empty vectors) and default to (0, 0) and white.
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "math/vec.h"
+
+namespace kaiten {
+
+struct MeshError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Mesh {
+  std::vector<Vec3f> positions;
+  std::vector<Vec3f> normals;                       // one per position
+  std::vector<Vec2f> uvs;                           // empty, or one per position
+  std::vector<Vec3f> colors;                        // empty, or one per position (linear RGB)
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+
+  std::size_t vertex_count() const { return positions.size(); }
+  std::size_t triangle_count() const { return triangles.size(); }
+  // Throws MeshError when an index is out of range or an attribute array has the wrong length.
+  void validate() const;
+};
+
+// Area-weighted vertex normals from the triangles (replacing any there are).
+void compute_normals(Mesh& mesh);
+
+// Primitives, centred on the origin unless said otherwise.
+Mesh make_cube(float half_size = 1.0f);  // 24 vertices; faces coloured +X red, -X cyan, +Y green,
+                                         // -Y magenta, +Z blue, -Z yellow, so orientation reads
+Mesh make_uv_sphere(float radius, int segments, int rings);
+Mesh make_torus(float major_radius, float minor_radius, int major_segments, int minor_segments);
+Mesh make_cylinder(float radius, float height, int segments);  // along +Y, capped
+Mesh make_cone(float radius, float height, int segments);      // base at y = 0, tip at +Y
+Mesh make_arrow(float length, float shaft_radius, float head_radius, float head_length, int segments);  // along +Y from the origin
+Mesh make_grid(float size, int cells);  // in the XZ plane facing +Y, UVs 0..1
+
+// Load an OBJ file through tinyobjloader: polygons are triangulated, normals computed when
+// the file has none. A missing or malformed file throws MeshError naming the file and,
+// where the parser says, the line.
+Mesh load_obj(const std::filesystem::path& path);
+
+}  // namespace kaiten

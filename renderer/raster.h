@@ -1,0 +1,123 @@
+// kaiten renderer: the pipeline, from meshes and orientations to pixels.
+//
+//   vertices -> world (model matrix from a quaternion) -> clip space (camera) -> clip
+//   against near, far and a guard band in homogeneous space -> snap to fixed point
+//   (8 sub-pixel bits) -> bin to 64x64 tiles -> per tile, in submission order: integer
+//   edge functions with the top-left rule, depth test, shade once per pixel, write the
+//   covered samples -> resolve the tile (box filter) -> Image.
+//
+// Conventions: right-handed world, Y up, the camera looks down -Z, OpenGL clip space;
+// counter-clockwise triangles (as seen) are front faces; pixel centres are at +0.5; image
+// row 0 is the top. Determinism: each tile is owned by one thread and its triangles are
+// processed in submission order, so any thread count gives the same bytes.
+#pragma once
+
+#include <memory>
+#include <span>
+#include <stdexcept>
+#include <vector>
+
+#include "color.h"
+#include "image.h"
+#include "math/quat.h"
+#include "mesh.h"
+#include "texture.h"
+
+namespace kaiten {
+
+struct Camera {
+  Mat4f view_from_world;
+  Mat4f clip_from_view;
+  Vec3f eye;
+
+  // fovy in radians, aspect = width / height.
+  static Camera perspective(const Vec3f& eye, const Vec3f& target, const Vec3f& up, float fovy, float aspect,
+                            float near, float far);
+  // half_height: half the visible height in world units at any distance.
+  static Camera orthographic(const Vec3f& eye, const Vec3f& target, const Vec3f& up, float half_height,
+                             float aspect, float near, float far);
+  Mat4f clip_from_world() const { return clip_from_view * view_from_world; }
+};
+
+// world_from_model = translate * rotate(orientation) * scale: the rotation matrix is built
+// from the quaternion (Fig. 11d).
+Mat4f model_matrix(const Quatf& orientation, const Vec3f& translation = {}, const Vec3f& scale = {1, 1, 1});
+
+enum class Shading : std::uint8_t { Unlit, Flat, Gouraud, Phong };
+enum class Cull : std::uint8_t { None, Back, Front };
+
+struct Checker {
+  float scale = 0;               // checks per UV unit; 0 = no checker
+  Vec3f color{0.1f, 0.1f, 0.1f}; // the second colour (the first is the base colour)
+};
+
+struct Material {
+  Vec3f base_color{0.8f, 0.8f, 0.8f};  // linear RGB
+  Shading shading = Shading::Phong;
+  float ambient = 0.15f, diffuse = 0.85f, specular = 0.4f, shininess = 32;
+  bool vertex_colors = false;          // multiply by the mesh's per-vertex colours
+  const Texture* texture = nullptr;    // multiply by the texture at the vertex UVs
+  Filter filter = Filter::Bilinear;
+  Checker checker;
+};
+
+struct Light {
+  enum class Kind : std::uint8_t { Directional, Point };
+  Kind kind = Kind::Directional;
+  Vec3f vector{0.4f, 0.8f, 0.6f};  // Directional: towards the light; Point: its position
+  Vec3f color{1, 1, 1};
+};
+
+struct DrawItem {
+  const Mesh* mesh = nullptr;
+  Mat4f world_from_model;
+  Material material;
+  Cull cull = Cull::Back;
+};
+
+struct FrameSettings {
+  int width = 640, height = 480;
+  int samples = 1;                        // 1, 4 or 8 (MSAA at the standard D3D positions)
+  int threads = 0;                        // 0: one per core
+  Vec3f background{0.1f, 0.1f, 0.12f};    // linear RGB
+  Encoding encoding = Encoding::Srgb;
+
+  static constexpr int kMaxSize = 16384;
+  // Throws std::invalid_argument naming the bad setting.
+  void validate() const;
+};
+
+struct RenderStats {
+  std::size_t triangles = 0;  // submitted
+  std::size_t culled = 0;     // back/front faces and zero-area triangles
+  std::size_t rejected = 0;   // outside the frustum, or not finite
+  std::size_t clipped = 0;    // crossed the near, far or guard-band planes
+  std::size_t rasterized = 0; // set up and binned (after clipping: may exceed submitted)
+  RenderStats& operator+=(const RenderStats& o);
+};
+
+// The sample positions in 1/16 pixel, relative to the pixel centre (D3D standard patterns).
+std::span<const std::array<int, 2>> sample_pattern(int samples);
+
+class Renderer {
+ public:
+  explicit Renderer(const FrameSettings& settings);  // validates
+  ~Renderer();
+  Renderer(Renderer&&) noexcept;
+  Renderer& operator=(Renderer&&) noexcept;
+
+  const FrameSettings& settings() const;
+  void render(const Camera& camera, std::span<const Light> lights, std::span<const DrawItem> items, Image& out);
+  const RenderStats& stats() const;  // of the last frame
+
+  // For tests of the rasterizer itself: how many triangles cover each sample, with no
+  // depth test and no culling of what the items ask to keep. Index (y * width + x) *
+  // samples + s.
+  std::vector<std::uint16_t> coverage_counts(const Camera& camera, std::span<const DrawItem> items);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace kaiten
