@@ -18,6 +18,7 @@ namespace {
 struct BenchOptions {
   std::string mesh, size = "1280x720", output;
   int samples = 1, frames = 60, threads = 0;
+  bool no_encode = false;
 };
 
 std::pair<int, int> parse_size(const std::string& text) {
@@ -74,6 +75,7 @@ void run_bench(const BenchOptions& o) {
     auto t0 = std::chrono::steady_clock::now();
     frame(i);
     render_ms += ms_since(t0);
+    if (o.no_encode) continue;
     t0 = std::chrono::steady_clock::now();
     png_bytes = encode_png(image).size();
     encode_ms += ms_since(t0);
@@ -127,6 +129,7 @@ void add_bench_command(CLI::App& app) {
   bench->add_option("--frames", o->frames, "Frames timed after one warm-up frame")->capture_default_str();
   bench->add_option("--threads", o->threads, "Threads; 0 = one per core")->capture_default_str();
   bench->add_option("--output", o->output, "Write the last frame to this PNG");
+  bench->add_flag("--no-encode", o->no_encode, "Skip timing the PNG encoder (for profiling the renderer)");
   bench->callback([o] { run_bench(*o); });
 }
 

@@ -92,10 +92,12 @@ template <FixedVector V> constexpr auto length_squared(const V& v) { return dot(
 // Vectors whose squared length overflows are scaled down first.
 template <FixedVector V> V normalize(const V& v) {
   const auto len = length(v);
-  if (std::isinf(len)) {
+  if (std::isinf(len)) [[unlikely]] {
     auto largest = std::abs(v[0]);
     for (std::size_t i = 1; i < dimension<V>; ++i) largest = std::max(largest, std::abs(v[i]));
-    if (std::isfinite(largest)) return normalize(v / largest);
+    if (!std::isfinite(largest)) return v / len;
+    const V scaled = v / largest;
+    return scaled / length(scaled);
   }
   return len > 0 ? v / len : v;
 }

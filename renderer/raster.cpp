@@ -4,6 +4,7 @@
 #include <OpenImageIO/thread.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <deque>
@@ -133,18 +134,31 @@ float power(float x, float n) {
   return std::pow(x, n);
 }
 
-Vec3f light_at(const Material& m, const Vec3f& base, const Vec3f& n, const Vec3f& p, const Vec3f& eye,
-               std::span<const FrameLight> lights) {
-  Vec3f c = base * m.ambient;
-  const Vec3f v = normalize(eye - p);
-  for (const FrameLight& l : lights) {
-    const Vec3f dir = l.point ? normalize(l.vector - p) : l.vector;
-    const float ndl = std::max(dot(n, dir), 0.0f);
-    const Vec3f h = normalize(dir + v);
-    const float spec = power(std::max(dot(n, h), 0.0f), m.shininess);
-    c += hadamard(l.color, base * (m.diffuse * ndl) + Vec3f{1, 1, 1} * (m.specular * spec));
+// x[i]^e for a whole array: by squaring for integer exponents, in loops that vectorize.
+void power_in_place(float* x, int n, float e) {
+  if (e == std::floor(e) && e >= 0 && e <= 1024) {
+    constexpr int N = 256;
+    alignas(32) float result[N], base[N];
+    for (int start = 0; start < n; start += N) {
+      const int m = std::min(N, n - start);
+      float* v = x + start;
+      std::fill_n(result, m, 1.0f);
+      std::copy_n(v, m, base);
+      for (auto k = unsigned(e); k; k >>= 1) {
+        if (k & 1)
+          for (int i = 0; i < m; ++i) result[i] *= base[i];
+        for (int i = 0; i < m; ++i) base[i] *= base[i];
+      }
+      std::copy_n(result, m, v);
+    }
+    return;
   }
-  return c;
+  for (int i = 0; i < n; ++i) x[i] = std::pow(x[i], e);
+}
+
+// One channel, linear value written as is: what OpenGL's float-to-unorm conversion does.
+inline std::uint8_t encode_raw(float c) {
+  return c > 0.0f ? (c < 1.0f ? std::uint8_t(c * 255.0f + 0.5f) : std::uint8_t(255)) : std::uint8_t(0);
 }
 
 // The order of two clip vertices used to make clipping symmetric: an edge shared by two
@@ -404,12 +418,14 @@ struct Renderer::Impl {
   // ---- fragment stage -----------------------------------------------------------------
   // Walk the pixels of a triangle inside a tile; call sink(x, y, mask, e1, e2) for each
   // pixel with at least one covered sample, e1, e2 the unbiased edge values at the centre.
-  template <class Sink>
+  // NS, the sample count, is a template argument so that the one-sample loop has no
+  // sample loop at all.
+  template <int NS, class Sink>
   void raster(const SetupTriangle& t, int tx0, int ty0, int tx1, int ty1, Sink&& sink) const {
     const int xa = std::max(t.x0, tx0), xb = std::min(t.x1, tx1);
     const int ya = std::max(t.y0, ty0), yb = std::min(t.y1, ty1);
     if (xa > xb || ya > yb) return;
-    const int ns = int(samples.size());
+    constexpr int ns = NS;
     std::array<std::array<std::int64_t, kMaxSamples>, 3> off{};
     for (int i = 0; i < 3; ++i)
       for (int sidx = 0; sidx < ns; ++sidx)
@@ -424,7 +440,7 @@ struct Renderer::Impl {
       std::int64_t e2 = t.a[2] * px0 + t.b[2] * py + t.c[2];
       for (int x = xa; x <= xb; ++x, e0 += step0, e1 += step1, e2 += step2) {
         unsigned mask;
-        if (ns == 1) {
+        if constexpr (ns == 1) {
           mask = (e0 | e1 | e2) >= 0 ? 1u : 0u;  // all three non-negative: covered
         } else {
           mask = 0;
@@ -436,74 +452,166 @@ struct Renderer::Impl {
     }
   }
 
-  struct Fragment {
-    std::uint16_t x, y;  // in the tile
-    std::uint8_t mask;
-    float l1, l2;        // screen-space barycentrics of vertices 1 and 2 at the centre
+  // Fragments of one triangle in one tile, shaded together as structure-of-arrays so the
+  // loops below compile to SIMD (exact IEEE operations only: the bytes do not depend on
+  // the vector width).
+  struct Batch {
+    static constexpr int kSize = 256;
+    int n = 0;
+    alignas(32) float l1[kSize], l2[kSize];  // screen-space barycentrics of vertices 1, 2
+    std::uint16_t x[kSize], y[kSize];        // in the tile
+    std::uint8_t mask[kSize];                // samples that passed the depth test
   };
 
-  void shade_fragments(const SetupTriangle& t, std::span<const Fragment> frags, std::uint32_t* color) const {
-    const DrawItem& item = items[t.item];
-    const Material& m = item.material;
-    const int ns = int(samples.size());
+  void shade_batch(const SetupTriangle& t, Batch& batch, std::uint32_t* color) const {
+    constexpr int N = Batch::kSize;
+    const int n = batch.n;
+    batch.n = 0;
+    const Material& m = items[t.item].material;
     const ShadeVertex& v0 = *t.v[0];
     const ShadeVertex& v1 = *t.v[1];
     const ShadeVertex& v2 = *t.v[2];
-    for (const Fragment& f : frags) {
-      // Perspective-correct weights: screen barycentrics over w, renormalized.
-      const float l1 = f.l1, l2 = f.l2, l0 = 1.0f - l1 - l2;
+    alignas(32) float b0[N], b1[N], b2[N];
+    for (int i = 0; i < n; ++i) {  // perspective-correct weights: barycentrics over w, renormalized
+      const float l1 = batch.l1[i], l2 = batch.l2[i], l0 = 1.0f - l1 - l2;
       const float p0 = l0 * t.inv_w[0], p1 = l1 * t.inv_w[1], p2 = l2 * t.inv_w[2];
       const float inv = 1.0f / (p0 + p1 + p2);
-      const float b0 = p0 * inv, b1 = p1 * inv, b2 = p2 * inv;
-      const auto interp = [&](auto ShadeVertex::*field) { return v0.*field * b0 + v1.*field * b1 + v2.*field * b2; };
-      Vec3f base = m.base_color;
-      if (m.vertex_colors) base = hadamard(base, interp(&ShadeVertex::color));
-      if (m.texture || m.checker.scale > 0) {
-        const Vec2f uv = interp(&ShadeVertex::uv);
-        if (m.texture) base = hadamard(base, m.texture->sample(uv, m.filter));
+      b0[i] = p0 * inv, b1[i] = p1 * inv, b2[i] = p2 * inv;
+    }
+    // Interpolate a Vec3 attribute into three arrays.
+    const auto interp3 = [&](Vec3f ShadeVertex::*f, float* ox, float* oy, float* oz) {
+      const Vec3f a = v0.*f, b = v1.*f, c = v2.*f;
+      for (int i = 0; i < n; ++i) {
+        ox[i] = a.x * b0[i] + b.x * b1[i] + c.x * b2[i];
+        oy[i] = a.y * b0[i] + b.y * b1[i] + c.y * b2[i];
+        oz[i] = a.z * b0[i] + b.z * b1[i] + c.z * b2[i];
+      }
+    };
+    alignas(32) float r[N], g[N], bl[N];  // the surface colour, then the shaded colour
+    if (m.vertex_colors) {
+      interp3(&ShadeVertex::color, r, g, bl);
+      for (int i = 0; i < n; ++i) r[i] *= m.base_color.x, g[i] *= m.base_color.y, bl[i] *= m.base_color.z;
+    } else {
+      std::fill_n(r, n, m.base_color.x), std::fill_n(g, n, m.base_color.y), std::fill_n(bl, n, m.base_color.z);
+    }
+    if (m.texture || m.checker.scale > 0) {
+      for (int i = 0; i < n; ++i) {
+        const Vec2f uv = v0.uv * b0[i] + v1.uv * b1[i] + v2.uv * b2[i];
+        Vec3f c{r[i], g[i], bl[i]};
+        if (m.texture) c = hadamard(c, m.texture->sample(uv, m.filter));
         if (m.checker.scale > 0) {
-          const auto cx = std::int64_t(std::floor(uv.x * m.checker.scale)), cy = std::int64_t(std::floor(uv.y * m.checker.scale));
-          if ((cx + cy) & 1) base = m.checker.color;
+          const auto cx = std::int64_t(std::floor(uv.x * m.checker.scale));
+          const auto cy = std::int64_t(std::floor(uv.y * m.checker.scale));
+          if ((cx + cy) & 1) c = m.checker.color;
+        }
+        r[i] = c.x, g[i] = c.y, bl[i] = c.z;
+      }
+    }
+    if (m.shading == Shading::Gouraud) {
+      alignas(32) float dx[N], dy[N], dz[N], sx[N], sy[N], sz[N];
+      interp3(&ShadeVertex::lit_diffuse, dx, dy, dz);
+      interp3(&ShadeVertex::lit_specular, sx, sy, sz);
+      for (int i = 0; i < n; ++i) r[i] = r[i] * dx[i] + sx[i], g[i] = g[i] * dy[i] + sy[i], bl[i] = bl[i] * dz[i] + sz[i];
+    } else if (m.shading == Shading::Flat || m.shading == Shading::Phong) {
+      alignas(32) float nx[N], ny[N], nz[N], px[N], py[N], pz[N], vx[N], vy[N], vz[N];
+      if (m.shading == Shading::Phong) {
+        interp3(&ShadeVertex::normal, nx, ny, nz);
+        const float flip = t.back_facing ? -1.0f : 1.0f;  // two-sided: a back face is lit from its side
+        for (int i = 0; i < n; ++i) {
+          const float k = flip / std::sqrt(nx[i] * nx[i] + ny[i] * ny[i] + nz[i] * nz[i]);
+          nx[i] *= k, ny[i] *= k, nz[i] *= k;
+        }
+      } else {
+        std::fill_n(nx, n, t.face_normal.x), std::fill_n(ny, n, t.face_normal.y), std::fill_n(nz, n, t.face_normal.z);
+      }
+      interp3(&ShadeVertex::world, px, py, pz);
+      for (int i = 0; i < n; ++i) {  // V: towards the eye
+        vx[i] = eye.x - px[i], vy[i] = eye.y - py[i], vz[i] = eye.z - pz[i];
+        const float k = 1.0f / std::sqrt(vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]);
+        vx[i] *= k, vy[i] *= k, vz[i] *= k;
+      }
+      alignas(32) float ar[N], ag[N], ab[N], diff[N], spec[N];
+      for (int i = 0; i < n; ++i) ar[i] = r[i] * m.ambient, ag[i] = g[i] * m.ambient, ab[i] = bl[i] * m.ambient;
+      for (const FrameLight& l : lights) {
+        alignas(32) float lx[N], ly[N], lz[N];
+        if (l.point) {
+          for (int i = 0; i < n; ++i) {
+            lx[i] = l.vector.x - px[i], ly[i] = l.vector.y - py[i], lz[i] = l.vector.z - pz[i];
+            const float k = 1.0f / std::sqrt(lx[i] * lx[i] + ly[i] * ly[i] + lz[i] * lz[i]);
+            lx[i] *= k, ly[i] *= k, lz[i] *= k;
+          }
+        } else {
+          std::fill_n(lx, n, l.vector.x), std::fill_n(ly, n, l.vector.y), std::fill_n(lz, n, l.vector.z);
+        }
+        for (int i = 0; i < n; ++i) {
+          const float ndl = nx[i] * lx[i] + ny[i] * ly[i] + nz[i] * lz[i];
+          diff[i] = ndl > 0.0f ? ndl : 0.0f;                                    // Lambert
+          float hx = lx[i] + vx[i], hy = ly[i] + vy[i], hz = lz[i] + vz[i];    // Blinn's half vector
+          const float k = 1.0f / std::sqrt(hx * hx + hy * hy + hz * hz);
+          hx *= k, hy *= k, hz *= k;
+          const float ndh = nx[i] * hx + ny[i] * hy + nz[i] * hz;
+          spec[i] = ndh > 0.0f ? ndh : 0.0f;
+        }
+        power_in_place(spec, n, m.shininess);
+        for (int i = 0; i < n; ++i) {
+          const float d = m.diffuse * diff[i], s = m.specular * spec[i];
+          ar[i] += l.color.x * (r[i] * d + s);
+          ag[i] += l.color.y * (g[i] * d + s);
+          ab[i] += l.color.z * (bl[i] * d + s);
         }
       }
-      Vec3f c;
-      switch (m.shading) {
-        case Shading::Unlit: c = base; break;
-        case Shading::Flat: c = light_at(m, base, t.face_normal, interp(&ShadeVertex::world), eye, lights); break;
-        case Shading::Gouraud:
-          c = hadamard(base, interp(&ShadeVertex::lit_diffuse)) + interp(&ShadeVertex::lit_specular);
-          break;
-        case Shading::Phong: {
-          Vec3f n = normalize(interp(&ShadeVertex::normal));
-          if (t.back_facing) n = -n;  // two-sided: a back face seen is lit from its side
-          c = light_at(m, base, n, interp(&ShadeVertex::world), eye, lights);
-          break;
-        }
+      std::copy_n(ar, n, r), std::copy_n(ag, n, g), std::copy_n(ab, n, bl);
+    }
+    const int ns = int(samples.size());
+    for (int i = 0; i < n; ++i) {  // encode and write the samples that passed
+      const std::uint32_t rgba = settings.encoding == Encoding::Raw
+                                     ? pack_rgba(encode_raw(r[i]), encode_raw(g[i]), encode_raw(bl[i]))
+                                     : encode_rgb({r[i], g[i], bl[i]}, Encoding::Srgb);
+      std::uint32_t* px = color + (std::size_t(batch.y[i]) * kTile + batch.x[i]) * std::size_t(ns);
+      if (ns == 1) {
+        px[0] = rgba;
+        continue;
       }
-      const std::uint32_t rgba = encode_rgb(c, settings.encoding);
-      std::uint32_t* px = color + (std::size_t(f.y) * kTile + f.x) * std::size_t(ns);
       for (int sidx = 0; sidx < ns; ++sidx)
-        if (f.mask & (1u << sidx)) px[sidx] = rgba;
+        if (batch.mask[i] & (1u << sidx)) px[sidx] = rgba;
+    }
+  }
+
+  // Call f with the sample count as a compile-time constant.
+  template <class F> void with_sample_count(F&& f) const {
+    switch (samples.size()) {
+      case 1: return f(std::integral_constant<int, 1>{});
+      case 4: return f(std::integral_constant<int, 4>{});
+      default: return f(std::integral_constant<int, 8>{});
     }
   }
 
   void render_tile(int tile, Image& out) const {
-    const int ns = int(samples.size());
-    thread_local std::vector<std::uint32_t> color;
-    thread_local std::vector<float> depth;
-    thread_local std::vector<Fragment> frags;
-    color.resize(std::size_t(kTile) * kTile * std::size_t(ns));
-    depth.resize(color.size());
-    const std::uint32_t clear = encode_rgb(settings.background, settings.encoding);
-    std::fill(color.begin(), color.end(), clear);
-    std::fill(depth.begin(), depth.end(), 1.0f);
+    with_sample_count([&](auto ns) { render_tile_n<decltype(ns)::value>(tile, out); });
+  }
+
+  template <int NS> void render_tile_n(int tile, Image& out) const {
+    constexpr int ns = NS;
     const int tx0 = (tile % tiles_x) * kTile, ty0 = (tile / tiles_x) * kTile;
     const int tx1 = std::min(tx0 + kTile, settings.width) - 1, ty1 = std::min(ty0 + kTile, settings.height) - 1;
+    const std::uint32_t clear = encode_rgb(settings.background, settings.encoding);
+    bool empty = true;
+    for (const Chunk& chunk : chunks) empty = empty && chunk.bins[std::size_t(tile)].empty();
+    if (empty) {  // nothing here: the background, with no buffers to clear or resolve
+      for (int y = ty0; y <= ty1; ++y) std::fill_n(reinterpret_cast<std::uint32_t*>(out.pixel(tx0, y)), tx1 - tx0 + 1, clear);
+      return;
+    }
+    thread_local std::vector<std::uint32_t> color;
+    thread_local std::vector<float> depth;
+    thread_local Batch batch;
+    color.resize(std::size_t(kTile) * kTile * std::size_t(ns));
+    depth.resize(color.size());
+    std::fill(color.begin(), color.end(), clear);
+    std::fill(depth.begin(), depth.end(), 1.0f);
     for (const Chunk& chunk : chunks) {
       for (std::uint32_t index : chunk.bins[std::size_t(tile)]) {
         const SetupTriangle& t = chunk.triangles[index];
-        frags.clear();
-        raster(t, tx0, ty0, tx1, ty1, [&](int x, int y, unsigned mask, std::int64_t e1, std::int64_t e2) {
+        raster<NS>(t, tx0, ty0, tx1, ty1, [&](int x, int y, unsigned mask, std::int64_t e1, std::int64_t e2) {
           const int lx = x - tx0, ly = y - ty0;
           float* d = depth.data() + (std::size_t(ly) * kTile + std::size_t(lx)) * std::size_t(ns);
           const float dxc = float(std::int64_t(x) * kOne + kOne / 2 - t.X0);
@@ -515,14 +623,19 @@ struct Renderer::Impl {
             const float zs = ns == 1 ? zc : zc + t.dzdx * float(samples[sidx][0]) + t.dzdy * float(samples[sidx][1]);
             if (zs < d[sidx]) d[sidx] = zs, pass |= 1u << sidx;  // keep the nearer fragment
           }
-          if (pass) frags.push_back({std::uint16_t(lx), std::uint16_t(ly), std::uint8_t(pass), float(e1) * t.inv_area,
-                                     float(e2) * t.inv_area});
+          if (!pass) return;
+          const int i = batch.n++;
+          batch.x[i] = std::uint16_t(lx), batch.y[i] = std::uint16_t(ly), batch.mask[i] = std::uint8_t(pass);
+          batch.l1[i] = float(e1) * t.inv_area, batch.l2[i] = float(e2) * t.inv_area;
+          if (batch.n == Batch::kSize) shade_batch(t, batch, color.data());
         });
-        if (!frags.empty()) shade_fragments(t, frags, color.data());
+        if (batch.n) shade_batch(t, batch, color.data());
       }
     }
     resolve(color.data(), tx0, ty0, tx1, ty1, out);
   }
+
+  static_assert(std::endian::native == std::endian::little, "pixels are packed as little-endian RGBA words");
 
   // Box-filter the samples of each pixel. Raw values average as stored; sRGB ones are
   // decoded, averaged in linear light and encoded again.
@@ -532,9 +645,9 @@ struct Renderer::Impl {
       std::uint8_t* dst = out.pixel(tx0, y);
       for (int x = tx0; x <= tx1; ++x, dst += 4) {
         const std::uint32_t* px = color + (std::size_t(y - ty0) * kTile + std::size_t(x - tx0)) * std::size_t(ns);
-        if (ns == 1) {
-          std::memcpy(dst, px, 4);
-          continue;
+        if (ns == 1) {  // one sample: the row is already the answer
+          std::memcpy(dst, px, std::size_t(tx1 - tx0 + 1) * 4);
+          break;
         }
         if (settings.encoding == Encoding::Raw) {
           for (int ch = 0; ch < 3; ++ch) {
@@ -592,13 +705,16 @@ std::vector<std::uint16_t> Renderer::coverage_counts(const Camera& camera, std::
   r.parallel(std::int64_t(r.tiles_x) * r.tiles_y, [&](std::int64_t tile) {
     const int tx0 = int(tile % r.tiles_x) * kTile, ty0 = int(tile / r.tiles_x) * kTile;
     const int tx1 = std::min(tx0 + kTile, w) - 1, ty1 = std::min(ty0 + kTile, r.settings.height) - 1;
-    for (const Chunk& chunk : r.chunks)
-      for (std::uint32_t index : chunk.bins[std::size_t(tile)])
-        r.raster(chunk.triangles[index], tx0, ty0, tx1, ty1, [&](int x, int y, unsigned mask, std::int64_t, std::int64_t) {
-          std::uint16_t* c = counts.data() + (std::size_t(y) * std::size_t(w) + std::size_t(x)) * std::size_t(ns);
-          for (int s = 0; s < ns; ++s)
-            if (mask & (1u << s)) c[s]++;
-        });
+    r.with_sample_count([&](auto count) {
+      for (const Chunk& chunk : r.chunks)
+        for (std::uint32_t index : chunk.bins[std::size_t(tile)])
+          r.raster<decltype(count)::value>(chunk.triangles[index], tx0, ty0, tx1, ty1,
+                                           [&](int x, int y, unsigned mask, std::int64_t, std::int64_t) {
+            std::uint16_t* c = counts.data() + (std::size_t(y) * std::size_t(w) + std::size_t(x)) * std::size_t(ns);
+            for (int s = 0; s < ns; ++s)
+              if (mask & (1u << s)) c[s]++;
+          });
+    });
   });
   return counts;
 }
