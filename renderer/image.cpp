@@ -17,6 +17,7 @@ OIIO::ImageSpec png_spec(const Image& image, const PngOptions& options) {
     throw ImageError("PNG compression level " + std::to_string(options.compression) + " is not in 0..9");
   OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::UINT8);
   spec.attribute("png:compressionLevel", options.compression);
+  spec.attribute("oiio:UnassociatedAlpha", 1);  // our alpha is straight: write it untouched
   return spec;
 }
 
@@ -65,7 +66,9 @@ Image read_image(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw ImageError(name + ": no such file");
-  auto in = OIIO::ImageInput::open(name);
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);  // keep straight alpha as stored, no premultiply
+  auto in = OIIO::ImageInput::open(name, &config);
   if (!in) throw ImageError(name + ": cannot read image: " + OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)

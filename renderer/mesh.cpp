@@ -3,6 +3,7 @@
 #include <tiny_obj_loader.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -70,6 +71,68 @@ void add_disc(Mesh& m, float radius, float y, float facing, int segments) {
   for (int i = 0; i < segments; ++i) {
     const std::uint32_t a = centre + 1 + std::uint32_t(i), b = a + 1;
     if (facing > 0) m.triangles.push_back({centre, a, b}); else m.triangles.push_back({centre, b, a});
+  }
+}
+
+// tinyobjloader reads leniently: "nan", "1.2.3" or "f x y z" become zeros. kaiten reads
+// strictly, so a first pass checks every statement it uses and names the line of the first
+// problem: vertex data must be finite numbers, face indices whole numbers that exist.
+void check_obj_text(const std::string& name, const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  std::size_t counts[3] = {0, 0, 0};  // v, vt, vn
+  std::vector<std::pair<std::size_t, std::string>> faces;
+  const auto fail = [&](std::size_t n, const std::string& why) {
+    throw MeshError(name + ":" + std::to_string(n) + ": " + why);
+  };
+  for (std::size_t n = 1; std::getline(in, line); ++n) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::string key;
+    if (!(words >> key) || key[0] == '#') continue;
+    if (key == "v" || key == "vt" || key == "vn") {
+      std::string w;
+      int numbers = 0;
+      while (words >> w) {
+        char* end = nullptr;
+        const double x = std::strtod(w.c_str(), &end);
+        if (end == w.c_str() || *end) fail(n, "'" + w + "' is not a number");
+        if (!std::isfinite(x)) fail(n, "'" + w + "' is not a finite number");
+        ++numbers;
+      }
+      const int need = key == "vt" ? 1 : 3;
+      if (numbers < need) fail(n, "'" + key + "' needs at least " + std::to_string(need) + " numbers");
+      ++counts[key == "v" ? 0 : (key == "vt" ? 1 : 2)];
+    } else if (key == "f") {
+      faces.emplace_back(n, line);
+    } else if (key != "o" && key != "g" && key != "s" && key != "usemtl" && key != "mtllib" && key != "l" && key != "p") {
+      fail(n, "unsupported statement '" + key + "'");
+    }
+  }
+  for (const auto& [n, text_line] : faces) {
+    std::istringstream words(text_line);
+    std::string w;
+    words >> w;  // "f"
+    int corners = 0;
+    while (words >> w) {
+      ++corners;
+      std::size_t part = 0, start = 0;
+      for (;;) {  // i, i/j, i//k, i/j/k
+        const std::size_t slash = w.find('/', start);
+        const std::string field = w.substr(start, slash == std::string::npos ? std::string::npos : slash - start);
+        if (!(part > 0 && field.empty())) {
+          char* end = nullptr;
+          const long i = std::strtol(field.c_str(), &end, 10);
+          const std::size_t count = counts[part == 0 ? 0 : (part == 1 ? 1 : 2)];
+          if (field.empty() || *end) fail(n, "'" + w + "' is not a face corner (i, i/j, i//k or i/j/k)");
+          if (i == 0 || (i > 0 && std::size_t(i) > count) || (i < 0 && std::size_t(-i) > count))
+            fail(n, "face index " + field + " refers to a vertex that does not exist (there are " + std::to_string(count) + ")");
+        }
+        if (slash == std::string::npos || ++part > 2) break;
+        start = slash + 1;
+      }
+    }
+    if (corners < 3) fail(n, "a face needs at least 3 corners");
   }
 }
 
@@ -192,6 +255,7 @@ Mesh load_obj(const std::filesystem::path& path) {
   tinyobj::ObjReader reader;
   std::stringstream text;
   text << file.rdbuf();
+  check_obj_text(name, text.str());
   if (!reader.ParseFromString(text.str(), "", config)) {
     std::string why = reader.Error();
     while (!why.empty() && (why.back() == '\n' || why.back() == '\r')) why.pop_back();

@@ -9,10 +9,14 @@ add_executable(kaiten_tests
   math/euler_test.cpp
   math/interpolate_test.cpp
   math/metrics_test.cpp
+  renderer/raster_test.cpp
+  renderer/mesh_test.cpp
+  renderer/image_test.cpp
+  renderer/golden_test.cpp
   cli/rotation_spec_test.cpp
   cli/quat_command_test.cpp
 )
-target_link_libraries(kaiten_tests PRIVATE kaiten::math kaiten::cli Catch2::Catch2)
+target_link_libraries(kaiten_tests PRIVATE kaiten::math kaiten::renderer kaiten::cli Catch2::Catch2)
 target_include_directories(kaiten_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(kaiten_tests PRIVATE KAITEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 catch_discover_tests(kaiten_tests)

@@ -1,0 +1,92 @@
+#include <cstring>
+#include <fstream>
+
+#include "render_support.h"
+
+using namespace kaiten;
+
+namespace {
+Image pattern(int w, int h) {
+  Image img(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      std::uint8_t* p = img.pixel(x, y);
+      p[0] = std::uint8_t(x * 7), p[1] = std::uint8_t(y * 13), p[2] = std::uint8_t(x ^ y), p[3] = std::uint8_t(255 - x);
+    }
+  return img;
+}
+std::filesystem::path temp_dir() {
+  auto d = std::filesystem::temp_directory_path() / "kaiten-image-test";
+  std::filesystem::create_directories(d);
+  return d;
+}
+}  // namespace
+
+TEST_CASE("image: PNG round trip at every compression level", "[renderer][image]") {
+  const Image img = pattern(37, 23);
+  for (int level : {0, 6, 9}) {
+    CAPTURE(level);
+    const auto path = temp_dir() / ("round-" + std::to_string(level) + ".png");
+    write_png(path, img, {.compression = level});
+    CHECK(read_image(path) == img);
+  }
+  CHECK(encode_png(img, {.compression = 9}).size() < encode_png(img, {.compression = 0}).size());
+}
+
+TEST_CASE("image: writing is atomic and leaves nothing behind on failure", "[renderer][image][errors]") {
+  const auto dir = temp_dir() / "atomic";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto path = dir / "out.png";
+  write_png(path, pattern(8, 8));
+  std::size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) files += e.is_regular_file();
+  CHECK(files == 1);  // no temporary left over
+  CHECK_THROWS_AS(write_png(dir / "missing-folder" / "x.png", pattern(8, 8)), ImageError);
+  CHECK_THROWS_WITH(write_png(path, Image{}), Catch::Contains("0x0"));
+  CHECK_THROWS_WITH(write_png(path, pattern(4, 4), {.compression = 12}), Catch::Contains("compression level 12"));
+  CHECK(read_image(path) == pattern(8, 8));  // the failures did not touch the old file
+}
+
+TEST_CASE("image: unreadable files are clear errors", "[renderer][image][errors]") {
+  CHECK_THROWS_WITH(read_image("/nonexistent/a.png"), Catch::Contains("/nonexistent/a.png") && Catch::Contains("no such file"));
+  const auto garbage = temp_dir() / "garbage.png";
+  std::ofstream(garbage) << "this is not a PNG";
+  CHECK_THROWS_WITH(read_image(garbage), Catch::Contains("garbage.png"));
+  // A truncated PNG: the header without the rest.
+  const auto full = encode_png(pattern(64, 64));
+  const auto truncated = temp_dir() / "truncated.png";
+  std::ofstream(truncated, std::ios::binary).write(reinterpret_cast<const char*>(full.data()), std::streamsize(full.size() / 3));
+  CHECK_THROWS_AS(read_image(truncated), ImageError);
+}
+
+TEST_CASE("color: sRGB encoding is correctly rounded", "[renderer][color]") {
+  // Against the double-precision transfer function, at every code's neighbourhood.
+  for (int code = 0; code < 256; ++code) {
+    const double lin = code / 255.0 <= 0.04045 ? code / 255.0 / 12.92 : std::pow((code / 255.0 + 0.055) / 1.055, 2.4);
+    CAPTURE(code);
+    CHECK(encode_channel(float(lin), Encoding::Srgb) == code);
+    CHECK(decode_channel(std::uint8_t(code), Encoding::Srgb) == Approx(lin).epsilon(1e-6).margin(1e-9));
+  }
+  CHECK(encode_channel(-1.0f, Encoding::Srgb) == 0);
+  CHECK(encode_channel(2.0f, Encoding::Srgb) == 255);
+  CHECK(encode_channel(std::numeric_limits<float>::quiet_NaN(), Encoding::Srgb) == 0);
+  CHECK(encode_channel(0.5f, Encoding::Raw) == 128);
+  CHECK(encode_channel(0.5f, Encoding::Srgb) == 188);
+  CHECK(linear_to_srgb(srgb_to_linear(0.3f)) == Approx(0.3f));
+}
+
+TEST_CASE("texture: nearest and bilinear sampling, wrapping, rows upside down", "[renderer][texture]") {
+  Image img(2, 2);  // top row red, green; bottom row blue, white
+  const std::uint8_t px[4][4] = {{255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 255}, {255, 255, 255, 255}};
+  std::memcpy(img.rgba.data(), px, sizeof px);
+  const Texture tex(img, Encoding::Raw);
+  CHECK(tex.sample({0.25f, 0.75f}, Filter::Nearest) == Vec3f{1, 0, 0});  // v up: the top row
+  CHECK(tex.sample({0.25f, 0.25f}, Filter::Nearest) == Vec3f{0, 0, 1});
+  CHECK(tex.sample({1.25f, -0.25f}, Filter::Nearest) == Vec3f{1, 0, 0});  // repeats: v = -0.25 is 0.75
+  const Vec3f mid = tex.sample({0.5f, 0.5f}, Filter::Bilinear);  // all four equally
+  CHECK(mid.x == Approx(0.5f));
+  CHECK(mid.y == Approx(0.5f));
+  CHECK(mid.z == Approx(0.5f));
+  CHECK(tex.sample({0.25f, 0.75f}, Filter::Bilinear) == Vec3f{1, 0, 0});  // at a texel centre
+}

@@ -1,0 +1,107 @@
+#include <fstream>
+
+#include "render_support.h"
+
+using namespace kaiten;
+
+namespace {
+// Signed volume by the divergence theorem: positive when every face winds
+// counter-clockwise seen from outside.
+double signed_volume(const Mesh& m) {
+  double v = 0;
+  for (const auto& t : m.triangles) {
+    const Vec3d a{m.positions[t[0]].x, m.positions[t[0]].y, m.positions[t[0]].z};
+    const Vec3d b{m.positions[t[1]].x, m.positions[t[1]].y, m.positions[t[1]].z};
+    const Vec3d c{m.positions[t[2]].x, m.positions[t[2]].y, m.positions[t[2]].z};
+    v += dot(a, cross(b, c)) / 6;
+  }
+  return v;
+}
+// Every vertex normal points the same way as the faces around it.
+void check_normals_agree(const Mesh& m) {
+  for (std::size_t i = 0; i < m.triangles.size(); ++i) {
+    const auto& t = m.triangles[i];
+    const Vec3f fn = cross(m.positions[t[1]] - m.positions[t[0]], m.positions[t[2]] - m.positions[t[0]]);
+    if (length(fn) < 1e-9f) continue;  // the tip of a cone, the pole of a sphere
+    for (auto k : t) {
+      CAPTURE(i, k);
+      REQUIRE(dot(fn, m.normals[k]) > 0);
+    }
+  }
+}
+std::filesystem::path temp_file(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / ("kaiten-test-" + name);
+  std::ofstream(path) << text;
+  return path;
+}
+}  // namespace
+
+TEST_CASE("mesh: primitives are closed, outward-facing and of the right volume", "[renderer][mesh]") {
+  const double p = pi<double>;
+  struct Case { const char* name; Mesh mesh; double volume, tolerance; };
+  const Case cases[] = {
+      {"cube", make_cube(0.5f), 1.0, 1e-6},
+      {"sphere", make_uv_sphere(1.0f, 64, 32), 4.0 / 3 * p, 0.01},
+      {"torus", make_torus(1.0f, 0.4f, 96, 48), 2 * p * p * 1.0 * 0.16, 0.01},
+      {"cylinder", make_cylinder(0.5f, 2.0f, 64), p * 0.25 * 2, 0.01},
+      {"cone", make_cone(0.5f, 1.0f, 64), p * 0.25 / 3, 0.01},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.name);
+    c.mesh.validate();
+    CHECK(signed_volume(c.mesh) == Approx(c.volume).epsilon(c.tolerance));
+    check_normals_agree(c.mesh);
+  }
+  const Mesh arrow = make_arrow(1.0f, 0.03f, 0.08f, 0.2f, 24);
+  arrow.validate();
+  check_normals_agree(arrow);
+  CHECK(signed_volume(arrow) > 0);
+  const Mesh grid = make_grid(2.0f, 4);
+  CHECK(grid.triangle_count() == 32);
+  check_normals_agree(grid);
+  CHECK(make_cube().colors.size() == 24);
+  CHECK_THROWS_AS(make_torus(1, 0.4f, 2, 8), MeshError);
+}
+
+TEST_CASE("mesh: OBJ loading, with and without normals", "[renderer][mesh][obj]") {
+  const auto with_normals = temp_file("normals.obj",
+                                      "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 2\nf 1//1 2//1 3//1\n");
+  Mesh m = load_obj(with_normals);
+  CHECK(m.triangle_count() == 1);
+  CHECK(m.normals[0] == Vec3f{0, 0, 1});  // normalized on load
+  // A quad without normals: triangulated, normals computed facing +Z.
+  const auto quad = temp_file("quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3 4/4\n");
+  m = load_obj(quad);
+  CHECK(m.triangle_count() == 2);
+  CHECK(m.uvs.size() == m.vertex_count());
+  for (const auto& n : m.normals) CHECK(n.z == Approx(1));
+  // The benchmark's own format.
+  const auto bench = temp_file("bench.obj", "v 1 0 0\nv 0 1 0\nv 0 0 1\nvn 1 1 1\nvn 1 1 1\nvn 1 1 1\nf 1//1 2//2 3//3\n");
+  CHECK(load_obj(bench).vertex_count() == 3);
+}
+
+TEST_CASE("mesh: missing and malformed OBJ files name the file", "[renderer][mesh][obj][errors]") {
+  const auto message = [](const std::filesystem::path& p) {
+    try {
+      load_obj(p);
+    } catch (const MeshError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(loaded)");
+  };
+  CHECK_THAT(message("/nonexistent/kaiten.obj"), Catch::Contains("/nonexistent/kaiten.obj") && Catch::Contains("cannot open"));
+  const auto bad_index = temp_file("bad-index.obj", "v 0 0 0\nv 1 0 0\nf 1 2 7\n");
+  CHECK_THAT(message(bad_index), Catch::Contains("bad-index.obj:3: face index 7"));
+  const auto no_faces = temp_file("no-faces.obj", "v 0 0 0\nv 1 0 0\n");
+  CHECK_THAT(message(no_faces), Catch::Contains("no faces"));
+  const auto nan_vertex = temp_file("nan.obj", "v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  CHECK_THAT(message(nan_vertex), Catch::Contains("nan.obj:1: 'nan' is not a finite number"));
+  const auto garbage = temp_file("garbage.obj", std::string("# fine\n\x01\x02 this is not an obj\n"));
+  CHECK_THAT(message(garbage), Catch::Contains("garbage.obj:2: unsupported statement"));
+  const auto bad_corner = temp_file("corner.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n");
+  CHECK_THAT(message(bad_corner), Catch::Contains("corner.obj:4: 'x' is not a face corner"));
+  const auto bad_number = temp_file("number.obj", "v 0 0 0\nv 1 0.5.5 0\n");
+  CHECK_THAT(message(bad_number), Catch::Contains("number.obj:2: '0.5.5' is not a number"));
+  const auto two = temp_file("two.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n");
+  CHECK_THAT(message(two), Catch::Contains("two.obj:4: a face needs at least 3 corners"));
+}
