@@ -12,11 +12,13 @@ endif()
 
 # Flags every kaiten target shares. Images must be reproducible to the byte: no
 # -ffast-math, no -march=native, and no contraction of a*b+c into an FMA, which would
-# round differently on machines with and without FMA.
+# round differently on machines with and without FMA. -fno-math-errno changes no result
+# (sqrt stays correctly rounded); it only drops the errno branch that keeps loops with
+# sqrt from vectorizing.
 add_library(kaiten_flags INTERFACE)
 add_library(kaiten::flags ALIAS kaiten_flags)
 target_compile_features(kaiten_flags INTERFACE cxx_std_20)
-target_compile_options(kaiten_flags INTERFACE -ffp-contract=off -Wall -Wextra -Wpedantic
+target_compile_options(kaiten_flags INTERFACE -ffp-contract=off -fno-math-errno -Wall -Wextra -Wpedantic
                        $<$<BOOL:${KAITEN_WERROR}>:-Werror>)
 if(KAITEN_SANITIZE)
   target_compile_options(kaiten_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
