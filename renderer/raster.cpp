@@ -420,8 +420,9 @@ struct Renderer::Impl {
   // pixel with at least one covered sample, e1, e2 the unbiased edge values at the centre.
   // NS, the sample count, is a template argument so that the one-sample loop has no
   // sample loop at all.
+  // Kept out of line (as resolve below) so a profile names the pipeline's stages.
   template <int NS, class Sink>
-  void raster(const SetupTriangle& t, int tx0, int ty0, int tx1, int ty1, Sink&& sink) const {
+  [[gnu::noinline]] void raster(const SetupTriangle& t, int tx0, int ty0, int tx1, int ty1, Sink&& sink) const {
     const int xa = std::max(t.x0, tx0), xb = std::min(t.x1, tx1);
     const int ya = std::max(t.y0, ty0), yb = std::min(t.y1, ty1);
     if (xa > xb || ya > yb) return;
@@ -639,7 +640,7 @@ struct Renderer::Impl {
 
   // Box-filter the samples of each pixel. Raw values average as stored; sRGB ones are
   // decoded, averaged in linear light and encoded again.
-  void resolve(const std::uint32_t* color, int tx0, int ty0, int tx1, int ty1, Image& out) const {
+  [[gnu::noinline]] void resolve(const std::uint32_t* color, int tx0, int ty0, int tx1, int ty1, Image& out) const {
     const int ns = int(samples.size());
     for (int y = ty0; y <= ty1; ++y) {
       std::uint8_t* dst = out.pixel(tx0, y);
