@@ -13,6 +13,7 @@ add_executable(kaiten_tests
   renderer/mesh_test.cpp
   renderer/image_test.cpp
   renderer/golden_test.cpp
+  renderer/shading_test.cpp
   cli/rotation_spec_test.cpp
   cli/quat_command_test.cpp
 )
