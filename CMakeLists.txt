@@ -18,8 +18,9 @@ endif()
 add_library(kaiten_flags INTERFACE)
 add_library(kaiten::flags ALIAS kaiten_flags)
 target_compile_features(kaiten_flags INTERFACE cxx_std_20)
+# -Wno-restrict: GCC 12 reports std::string concatenations falsely (GCC bug 105329).
 target_compile_options(kaiten_flags INTERFACE -ffp-contract=off -fno-math-errno -Wall -Wextra -Wpedantic
-                       $<$<BOOL:${KAITEN_WERROR}>:-Werror>)
+                       -Wno-restrict $<$<BOOL:${KAITEN_WERROR}>:-Werror>)
 if(KAITEN_SANITIZE)
   target_compile_options(kaiten_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                          -fno-sanitize-recover=all)

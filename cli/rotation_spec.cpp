@@ -7,12 +7,7 @@ namespace kaiten::cli {
 
 namespace {
 
-std::string quoted(std::string_view s) {
-  std::string out;  // built with append: GCC 12 warns falsely on "'" + std::string (PR 105329)
-  out.reserve(s.size() + 2);
-  out.append(1, '\'').append(s).append(1, '\'');
-  return out;
-}
+std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
 
 std::vector<std::string_view> split(std::string_view s, char sep) {
   std::vector<std::string_view> parts;

@@ -2,7 +2,10 @@
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
+#include <fcntl.h>
 #include <unistd.h>
+
+#include <cstdio>
 
 namespace kaiten {
 
@@ -21,24 +24,24 @@ OIIO::ImageSpec png_spec(const Image& image, const PngOptions& options) {
   return spec;
 }
 
-void write_with(OIIO::ImageOutput& out, const std::string& name, const Image& image, const OIIO::ImageSpec& spec,
-                OIIO::Filesystem::IOProxy* proxy) {
+// Write to `file`; errors name `shown` (the path the user asked for, not a temporary).
+void write_with(OIIO::ImageOutput& out, const std::string& file, const std::string& shown, const Image& image,
+                const OIIO::ImageSpec& spec, OIIO::Filesystem::IOProxy* proxy) {
   if (proxy) out.set_ioproxy(proxy);
-  if (!out.open(name, spec) || !out.write_image(OIIO::TypeDesc::UINT8, image.rgba.data()) || !out.close())
-    throw ImageError(name + ": cannot write PNG: " + out.geterror());
+  if (!out.open(file, spec) || !out.write_image(OIIO::TypeDesc::UINT8, image.rgba.data()) || !out.close())
+    throw ImageError(shown + ": cannot write PNG: " + first_line(out.geterror()));
 }
 
 }  // namespace
 
-void write_png(const std::filesystem::path& path, const Image& image, const PngOptions& options) {
-  const OIIO::ImageSpec spec = png_spec(image, options);
-  auto out = OIIO::ImageOutput::create("png");
-  if (!out) throw ImageError(path.string() + ": OpenImageIO has no PNG writer: " + OIIO::geterror());
-  // The temporary name is unique per process, so concurrent writers never share one.
+void write_atomically(const std::filesystem::path& path, const std::function<void(const std::filesystem::path&)>& write) {
+  // The temporary name is unique per process and keeps the extension (OpenImageIO picks
+  // the format by it), so concurrent writers never share one.
   std::filesystem::path tmp = path;
-  tmp += ".tmp-" + std::to_string(::getpid());
+  tmp.replace_filename("." + path.filename().stem().string() + ".tmp-" + std::to_string(::getpid()) +
+                       path.extension().string());
   try {
-    write_with(*out, tmp.string(), image, spec, nullptr);
+    write(tmp);
   } catch (...) {
     std::error_code ignored;
     std::filesystem::remove(tmp, ignored);
@@ -48,18 +51,45 @@ void write_png(const std::filesystem::path& path, const Image& image, const PngO
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
     std::filesystem::remove(tmp, ec);
-    throw ImageError(path.string() + ": cannot move the finished PNG into place: " + ec.message());
+    throw ImageError(path.string() + ": cannot move the finished file into place: " + ec.message());
   }
+}
+
+void write_png(const std::filesystem::path& path, const Image& image, const PngOptions& options) {
+  const OIIO::ImageSpec spec = png_spec(image, options);
+  auto out = OIIO::ImageOutput::create("png");
+  if (!out) throw ImageError(path.string() + ": OpenImageIO has no PNG writer: " + first_line(OIIO::geterror()));
+  write_atomically(path, [&](const std::filesystem::path& tmp) { write_with(*out, tmp.string(), path.string(), image, spec, nullptr); });
 }
 
 std::vector<std::uint8_t> encode_png(const Image& image, const PngOptions& options) {
   const OIIO::ImageSpec spec = png_spec(image, options);
   auto out = OIIO::ImageOutput::create("png");
-  if (!out) throw ImageError("OpenImageIO has no PNG writer: " + OIIO::geterror());
+  if (!out) throw ImageError("OpenImageIO has no PNG writer: " + first_line(OIIO::geterror()));
   std::vector<unsigned char> bytes;
   OIIO::Filesystem::IOVecOutput proxy(bytes);
-  write_with(*out, "memory.png", image, spec, &proxy);
+  write_with(*out, "memory.png", "PNG in memory", image, spec, &proxy);
   return {bytes.begin(), bytes.end()};
+}
+
+std::string first_line(const std::string& text) {
+  const auto end = text.find('\n');
+  return end == std::string::npos ? text : text.substr(0, end);
+}
+
+QuietStderr::QuietStderr() {
+  std::fflush(stderr);
+  saved_ = ::dup(2);
+  const int null = ::open("/dev/null", O_WRONLY);
+  if (saved_ >= 0 && null >= 0) ::dup2(null, 2);
+  if (null >= 0) ::close(null);
+}
+
+QuietStderr::~QuietStderr() {
+  if (saved_ < 0) return;
+  std::fflush(stderr);
+  ::dup2(saved_, 2);
+  ::close(saved_);
 }
 
 Image read_image(const std::filesystem::path& path) {
@@ -68,8 +98,9 @@ Image read_image(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path, ec)) throw ImageError(name + ": no such file");
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);  // keep straight alpha as stored, no premultiply
+  const QuietStderr quiet;
   auto in = OIIO::ImageInput::open(name, &config);
-  if (!in) throw ImageError(name + ": cannot read image: " + OIIO::geterror());
+  if (!in) throw ImageError(name + ": cannot read image: " + first_line(OIIO::geterror()));
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
     throw ImageError(name + ": the image has no pixels");
@@ -79,7 +110,7 @@ Image read_image(const std::filesystem::path& path) {
   const int nc = spec.nchannels;
   std::vector<std::uint8_t> raw(std::size_t(spec.width) * spec.height * nc);
   if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::UINT8, raw.data()))
-    throw ImageError(name + ": cannot read image: " + in->geterror());
+    throw ImageError(name + ": cannot read image: " + first_line(in->geterror()));
   in->close();
   Image image(spec.width, spec.height);
   for (std::size_t i = 0, n = std::size_t(spec.width) * spec.height; i < n; ++i) {

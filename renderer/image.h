@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -36,10 +37,30 @@ struct PngOptions {
   int compression = 6;  // zlib level 0 (fastest) to 9 (smallest)
 };
 
+// Run write(temporary) for a temporary path beside `path`, then rename it over `path`; on
+// any failure the temporary is removed and `path` is untouched. Throws ImageError.
+void write_atomically(const std::filesystem::path& path, const std::function<void(const std::filesystem::path&)>& write);
+
 // Write atomically (temporary file, then rename). Throws ImageError.
 void write_png(const std::filesystem::path& path, const Image& image, const PngOptions& options = {});
 // Encode to PNG bytes in memory (for timing the encoder without the disk).
 std::vector<std::uint8_t> encode_png(const Image& image, const PngOptions& options = {});
+// The first line of a library's error text (OpenImageIO stacks several lines per failure).
+std::string first_line(const std::string& text);
+
+// While alive, the process's stderr goes nowhere: libpng prints its own lines for a
+// corrupt file before OpenImageIO reports the error, which kaiten words once itself.
+class QuietStderr {
+ public:
+  QuietStderr();
+  ~QuietStderr();
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
+
+ private:
+  int saved_ = -1;
+};
+
 // Read any format OpenImageIO reads, converted to 8-bit RGBA (grey and RGB gain alpha
 // 255). Throws ImageError.
 Image read_image(const std::filesystem::path& path);

@@ -1,7 +1,6 @@
-// A rendered torus against the committed golden image, pixel for pixel. The golden was
-// made on this machine by this code; KAITEN_UPDATE_GOLDEN=1 rewrites it (see README).
-#include <cstdlib>
-
+// A rendered torus against the committed golden image, through kaiten's comparison and
+// its tolerance policy (golden_matcher.h); KAITEN_UPDATE_GOLDEN=1 rewrites it.
+#include "golden_matcher.h"
 #include "render_support.h"
 
 using namespace kaiten;
@@ -28,22 +27,5 @@ Image render_torus() {
 }  // namespace
 
 TEST_CASE("golden: torus, 4x MSAA, sRGB", "[renderer][golden]") {
-  const auto path = std::filesystem::path(KAITEN_TEST_DATA_DIR) / "golden" / "torus.png";
-  const Image img = render_torus();
-  if (const char* update = std::getenv("KAITEN_UPDATE_GOLDEN"); update && std::string(update) == "1") {
-    write_png(path, img, {.compression = 9});
-    WARN("rewrote " << path);
-  }
-  const Image golden = read_image(path);
-  REQUIRE(golden.width == img.width);
-  REQUIRE(golden.height == img.height);
-  std::size_t differing = 0;
-  int worst = 0;
-  for (std::size_t i = 0; i < img.rgba.size(); ++i) {
-    const int d = std::abs(int(img.rgba[i]) - int(golden.rgba[i]));
-    differing += d != 0;
-    worst = std::max(worst, d);
-  }
-  INFO(differing << " channel values differ, the largest by " << worst);
-  CHECK(differing == 0);
+  CHECK_THAT(render_torus(), test::MatchesGolden("torus.png"));
 }

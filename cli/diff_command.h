@@ -1,0 +1,41 @@
+// `kaiten diff A B`: compare two images in idiff's language (see renderer/compare.h for
+// the rules), and `kaiten verify`: a folder of renders against a folder of goldens.
+//
+// Exit codes, as idiff's: 0 pass, 1 warning, 2 failure, 3 sizes or channel counts differ,
+// 4 a file cannot be read. A bad command line exits 64.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "renderer/compare.h"
+
+namespace CLI {
+class App;
+}
+
+namespace kaiten::cli {
+
+enum ExitCode : int { kPass = 0, kWarn = 1, kFail = 2, kSizeMismatch = 3, kUnreadable = 4, kUsage = 64 };
+
+// The threshold and tolerance flags diff and verify share.
+struct CompareFlags {
+  Thresholds thresholds;
+  bool antialias = false;
+  int shift = 0;
+  std::vector<std::string> ignore;  // X,Y,W,H
+  std::string mask;
+  int threads = 0;
+  // Parsed and checked; throws InputError naming the flag.
+  CompareOptions options() const;
+};
+void add_compare_flags(CLI::App& cmd, CompareFlags& flags);
+
+// idiff spells its long options with one dash (-fail 0.01); CLI11 takes two. Rewrites the
+// arguments of `kaiten diff` and `kaiten verify` so both spellings work.
+void accept_idiff_spelling(std::vector<std::string>& args);
+
+void add_diff_command(CLI::App& app, int& exit_code);
+void add_verify_command(CLI::App& app, int& exit_code);
+
+}  // namespace kaiten::cli

@@ -1,0 +1,360 @@
+#include "compare.h"
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/parallel.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <queue>
+
+namespace kaiten {
+
+const char* to_string(Verdict v) {
+  switch (v) {
+    case Verdict::Pass: return "PASS";
+    case Verdict::Warn: return "WARNING";
+    case Verdict::Fail: return "FAILURE";
+  }
+  return "?";
+}
+
+void Thresholds::validate() const {
+  const auto check = [](double v, const char* name, bool allow_inf) {
+    if (std::isnan(v) || v < 0 || (!allow_inf && std::isinf(v)))
+      throw std::invalid_argument(std::string(name) + " must be a non-negative number, not " + std::to_string(v));
+  };
+  check(fail, "--fail", false), check(warn, "--warn", false);
+  check(fail_percent, "--failpercent", false), check(warn_percent, "--warnpercent", false);
+  check(hard_fail, "--hardfail", true), check(hard_warn, "--hardwarn", true);
+  check(fail_relative, "--failrelative", false), check(warn_relative, "--warnrelative", false);
+  if (fail_percent > 100 || warn_percent > 100) throw std::invalid_argument("a percentage must be at most 100");
+}
+
+FloatImage load_float_image(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw ImageError(name + ": no such file");
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);  // compare what is stored, not premultiplied
+  const QuietStderr quiet;
+  OIIO::ImageBuf buf(name, 0, 0, nullptr, &config);
+  if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT))
+    throw ImageError(name + ": cannot read image: " + first_line(buf.geterror()));
+  const OIIO::ImageSpec& spec = buf.spec();
+  if (std::int64_t(spec.width) * spec.height * spec.nchannels > (std::int64_t(1) << 30))
+    throw ImageError(name + ": " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " is too large to compare");
+  FloatImage img;
+  img.width = spec.width, img.height = spec.height, img.channels = spec.nchannels;
+  img.channel_names.assign(spec.channelnames.begin(), spec.channelnames.end());
+  img.data.resize(std::size_t(img.width) * std::size_t(img.height) * std::size_t(img.channels));
+  if (!buf.get_pixels(buf.roi(), OIIO::TypeDesc::FLOAT, img.data.data()))
+    throw ImageError(name + ": cannot read image: " + first_line(buf.geterror()));
+  return img;
+}
+
+FloatImage to_float_image(const Image& rgba8) {
+  FloatImage img;
+  img.width = rgba8.width, img.height = rgba8.height, img.channels = 4;
+  img.channel_names = {"R", "G", "B", "A"};
+  img.data.resize(rgba8.rgba.size());
+  // As OpenImageIO converts 8-bit values, so both paths give identical floats.
+  for (std::size_t i = 0; i < rgba8.rgba.size(); ++i) img.data[i] = float(rgba8.rgba[i]) * (1.0f / 255.0f);
+  return img;
+}
+
+namespace {
+
+std::string shape(const FloatImage& i) {
+  return std::to_string(i.width) + "x" + std::to_string(i.height) + "x" + std::to_string(i.channels);
+}
+
+bool exceeds(float a, float b, double threshold, double relative) {
+  const double f = std::abs(double(a) - double(b));
+  return f > threshold && f > relative * (std::abs(double(a)) + std::abs(double(b))) / 2;
+}
+
+// Brightness as pixelmatch measures it: YIQ's Y of the colour blended over white.
+double brightness(const FloatImage& img, int x, int y) {
+  const int nc = img.channels;
+  if (nc < 3) return img.at(x, y, 0);
+  const double alpha = nc >= 4 ? img.at(x, y, 3) : 1.0;
+  const auto over_white = [&](int c) { return 1.0 + (double(img.at(x, y, c)) - 1.0) * alpha; };
+  return over_white(0) * 0.29889531 + over_white(1) * 0.58662247 + over_white(2) * 0.11448223;
+}
+
+bool same_pixel(const FloatImage& img, int x0, int y0, int x1, int y1) {
+  for (int c = 0; c < img.channels; ++c)
+    if (img.at(x0, y0, c) != img.at(x1, y1, c)) return false;
+  return true;
+}
+
+// At least three neighbours (the image border counting as one) of exactly the same colour.
+bool has_many_siblings(const FloatImage& img, int x1, int y1) {
+  const int x0 = std::max(x1 - 1, 0), y0 = std::max(y1 - 1, 0);
+  const int x2 = std::min(x1 + 1, img.width - 1), y2 = std::min(y1 + 1, img.height - 1);
+  int zeroes = (x1 == x0 || x1 == x2 || y1 == y0 || y1 == y2) ? 1 : 0;
+  for (int x = x0; x <= x2; ++x)
+    for (int y = y0; y <= y2; ++y) {
+      if (x == x1 && y == y1) continue;
+      if (same_pixel(img, x1, y1, x, y) && ++zeroes > 2) return true;
+    }
+  return false;
+}
+
+// pixelmatch's anti-aliasing detector (after V. Vyšniauskas, "Anti-aliased pixel and
+// intensity slope detector", 2009): the pixel lies on a brightness slope between a darkest
+// and a brightest neighbour, one of which is part of a flat region in both images.
+bool antialiased(const FloatImage& img, int x1, int y1, const FloatImage& other) {
+  const int x0 = std::max(x1 - 1, 0), y0 = std::max(y1 - 1, 0);
+  const int x2 = std::min(x1 + 1, img.width - 1), y2 = std::min(y1 + 1, img.height - 1);
+  int zeroes = (x1 == x0 || x1 == x2 || y1 == y0 || y1 == y2) ? 1 : 0;
+  double min = 0, max = 0;
+  int min_x = 0, min_y = 0, max_x = 0, max_y = 0;
+  const double centre = brightness(img, x1, y1);
+  for (int x = x0; x <= x2; ++x)
+    for (int y = y0; y <= y2; ++y) {
+      if (x == x1 && y == y1) continue;
+      const double delta = centre - brightness(img, x, y);
+      if (delta == 0) {
+        if (++zeroes > 2) return false;  // part of a flat area: not an edge
+      } else if (delta < min) {
+        min = delta, min_x = x, min_y = y;
+      } else if (delta > max) {
+        max = delta, max_x = x, max_y = y;
+      }
+    }
+  if (min == 0 || max == 0) return false;  // no slope through the pixel
+  return (has_many_siblings(img, min_x, min_y) && has_many_siblings(other, min_x, min_y)) ||
+         (has_many_siblings(img, max_x, max_y) && has_many_siblings(other, max_x, max_y));
+}
+
+bool pixel_warns(const FloatImage& a, int ax, int ay, const FloatImage& b, int bx, int by, const Thresholds& t) {
+  for (int c = 0; c < a.channels; ++c)
+    if (exceeds(a.at(ax, ay, c), b.at(bx, by, c), t.warn, t.warn_relative)) return true;
+  return false;
+}
+
+// --shift: a's pixel has a match in b within the radius, and b's pixel one in a.
+bool shift_matches(const FloatImage& a, const FloatImage& b, int x, int y, int radius, const Thresholds& t) {
+  const auto found = [&](const FloatImage& p, const FloatImage& q) {
+    for (int dy = -radius; dy <= radius; ++dy)
+      for (int dx = -radius; dx <= radius; ++dx) {
+        const int qx = x + dx, qy = y + dy;
+        if (qx < 0 || qy < 0 || qx >= q.width || qy >= q.height) continue;
+        if (!pixel_warns(p, x, y, q, qx, qy, t)) return true;
+      }
+    return false;
+  };
+  return found(a, b) && found(b, a);
+}
+
+enum class PixelClass : std::uint8_t { Same, Differs, Ignored, Antialiased, Shifted };
+
+// What one band of rows found; bands merge in order, so sums do not depend on threads.
+struct Band {
+  double sum = 0, sum_sq = 0, max_error = -1;
+  int max_x = 0, max_y = 0, max_c = 0;
+  std::size_t pixels = 0, warn = 0, fail = 0, aa = 0, shifted = 0, ignored = 0;
+  std::vector<double> largest;  // min-heap of the largest counted pixel errors
+};
+
+std::vector<PixelClass> classify(const FloatImage& a, const FloatImage& b, const CompareOptions& o,
+                                 std::vector<Band>& bands, int threads, std::size_t keep) {
+  constexpr int kRows = 16;
+  const int nbands = (a.height + kRows - 1) / kRows;
+  bands.assign(std::size_t(nbands), Band{});
+  std::vector<PixelClass> classes(std::size_t(a.width) * std::size_t(a.height), PixelClass::Same);
+  const Thresholds& t = o.thresholds;
+  OIIO::parallel_for(0, nbands, [&](int band) {
+    Band& r = bands[std::size_t(band)];
+    const auto push_error = [&](double e) {
+      if (keep == 0) return;
+      if (r.largest.size() < keep) {
+        r.largest.push_back(e);
+        std::push_heap(r.largest.begin(), r.largest.end(), std::greater<>{});
+      } else if (e > r.largest.front()) {
+        std::pop_heap(r.largest.begin(), r.largest.end(), std::greater<>{});
+        r.largest.back() = e;
+        std::push_heap(r.largest.begin(), r.largest.end(), std::greater<>{});
+      }
+    };
+    for (int y = band * kRows; y < std::min(a.height, (band + 1) * kRows); ++y)
+      for (int x = 0; x < a.width; ++x) {
+        PixelClass& cls = classes[std::size_t(y) * std::size_t(a.width) + std::size_t(x)];
+        bool ignored = o.mask && o.mask->at(x, y, 0) >= 0.5f;
+        for (const Rect& rect : o.ignore) ignored = ignored || rect.contains(x, y);
+        if (ignored) {
+          cls = PixelClass::Ignored, ++r.ignored;
+          continue;
+        }
+        ++r.pixels;
+        double e = 0;
+        bool warn = false, fail = false;
+        for (int c = 0; c < a.channels; ++c) {
+          const float va = a.at(x, y, c), vb = b.at(x, y, c);
+          const double f = std::abs(double(va) - double(vb));
+          r.sum += f, r.sum_sq += f * f;
+          if (f > r.max_error) r.max_error = f, r.max_x = x, r.max_y = y, r.max_c = c;
+          e = std::max(e, f);
+          warn = warn || exceeds(va, vb, t.warn, t.warn_relative);
+          fail = fail || exceeds(va, vb, t.fail, t.fail_relative);
+        }
+        if (e == 0) continue;
+        cls = PixelClass::Differs;
+        if (warn || fail) {
+          if (o.antialias && (antialiased(a, x, y, b) || antialiased(b, x, y, a))) {
+            cls = PixelClass::Antialiased, ++r.aa;
+            continue;
+          }
+          if (o.shift > 0 && shift_matches(a, b, x, y, o.shift, t)) {
+            cls = PixelClass::Shifted, ++r.shifted;
+            continue;
+          }
+        }
+        r.warn += warn, r.fail += fail;
+        push_error(e);
+      }
+  }, OIIO::paropt(threads));
+  return classes;
+}
+
+}  // namespace
+
+CompareStats compare_images(const FloatImage& a, const FloatImage& b, const CompareOptions& o, int threads) {
+  if (a.width != b.width || a.height != b.height || a.channels != b.channels)
+    throw SizeMismatch("images differ in size or channels: " + shape(a) + " versus " + shape(b));
+  o.thresholds.validate();
+  if (o.mask && (o.mask->width != a.width || o.mask->height != a.height))
+    throw SizeMismatch("the mask is " + shape(*o.mask) + ", the images " + shape(a));
+  if (o.shift < 0 || o.shift > 16) throw std::invalid_argument("--shift must be 0 to 16 pixels");
+  const Thresholds& t = o.thresholds;
+
+  CompareStats s;
+  s.width = a.width, s.height = a.height, s.channels = a.channels;
+  std::vector<Band> bands;
+  classify(a, b, o, bands, threads, t.allow_failures + 1);
+  Band total;
+  std::vector<double> largest;
+  for (const Band& r : bands) {
+    total.sum += r.sum, total.sum_sq += r.sum_sq;
+    if (r.max_error > total.max_error) total.max_error = r.max_error, total.max_x = r.max_x, total.max_y = r.max_y, total.max_c = r.max_c;
+    total.pixels += r.pixels, total.warn += r.warn, total.fail += r.fail, total.aa += r.aa, total.shifted += r.shifted,
+        total.ignored += r.ignored;
+    largest.insert(largest.end(), r.largest.begin(), r.largest.end());
+  }
+  std::sort(largest.begin(), largest.end(), std::greater<>{});
+  s.pixels = total.pixels, s.warn_pixels = total.warn, s.fail_pixels = total.fail;
+  s.antialiased = total.aa, s.shifted = total.shifted, s.ignored = total.ignored;
+  // The hard limits judge the largest counted error once --allowfailures N pixels are
+  // excused: the (N+1)-th largest.
+  s.hard_error = largest.size() > t.allow_failures ? largest[t.allow_failures] : 0.0;
+
+  if (total.ignored == 0) {
+    // The statistics as OpenImageIO computes them (idiff's numbers), over views of our data.
+    OIIO::ImageSpec spec(a.width, a.height, a.channels, OIIO::TypeDesc::FLOAT);
+    OIIO::ImageBuf A(spec, const_cast<float*>(a.data.data())), B(spec, const_cast<float*>(b.data.data()));
+    const auto r = OIIO::ImageBufAlgo::compare(A, B, float(t.fail), float(t.warn), float(t.fail_relative),
+                                              float(t.warn_relative), {}, threads);
+    // CompareResults::error is not an error flag in OpenImageIO 2.4.7: it is set whenever
+    // a pixel exceeds the fail threshold. Errors show on the buffers instead.
+    if (A.has_error() || B.has_error())
+      throw std::runtime_error("OpenImageIO could not compare the images: " + first_line(A.geterror()) + first_line(B.geterror()));
+    s.mean_error = r.meanerror, s.rms_error = r.rms_error, s.psnr = r.PSNR, s.max_error = r.maxerror;
+    s.max_x = r.maxx, s.max_y = r.maxy, s.max_c = r.maxc;
+    s.statistics_source = "OpenImageIO";
+  } else {
+    const double values = double(total.pixels) * a.channels;
+    s.mean_error = values > 0 ? total.sum / values : 0;
+    s.rms_error = values > 0 ? std::sqrt(total.sum_sq / values) : 0;
+    s.psnr = s.rms_error > 0 ? 20 * std::log10(1 / s.rms_error) : std::numeric_limits<double>::infinity();
+    s.max_error = std::max(0.0, total.max_error);
+    s.max_x = total.max_x, s.max_y = total.max_y, s.max_c = total.max_c;
+    s.statistics_source = "kaiten (ignored pixels left out)";
+  }
+  for (int c = 0; c < a.channels; ++c) {
+    s.max_a.push_back(a.at(s.max_x, s.max_y, c));
+    s.max_b.push_back(b.at(s.max_x, s.max_y, c));
+  }
+
+  // Every rule, evaluated and recorded.
+  const auto fmt = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return std::string(buf);
+  };
+  const double allowed_fail = std::max(double(t.allow_failures), t.fail_percent / 100.0 * double(s.pixels));
+  const double allowed_warn = t.warn_percent / 100.0 * double(s.pixels);
+  s.rules = {
+      {"fail threshold", double(s.fail_pixels) > allowed_fail, Verdict::Fail,
+       std::to_string(s.fail_pixels) + " pixels over " + fmt(t.fail) + ", " + fmt(std::floor(allowed_fail)) + " allowed"},
+      {"hard fail", s.hard_error > t.hard_fail, Verdict::Fail,
+       "largest counted error " + fmt(s.hard_error) + ", limit " + fmt(t.hard_fail)},
+      {"warn threshold", double(s.warn_pixels) > allowed_warn, Verdict::Warn,
+       std::to_string(s.warn_pixels) + " pixels over " + fmt(t.warn) + ", " + fmt(std::floor(allowed_warn)) + " allowed"},
+      {"hard warn", s.hard_error > t.hard_warn, Verdict::Warn,
+       "largest counted error " + fmt(s.hard_error) + ", limit " + fmt(t.hard_warn)},
+  };
+  for (const RuleOutcome& r : s.rules)
+    if (r.triggered && int(r.level) > int(s.verdict)) s.verdict = r.level;
+  return s;
+}
+
+FloatImage difference_image(const FloatImage& a, const FloatImage& b, bool absolute, float scale) {
+  if (a.width != b.width || a.height != b.height || a.channels != b.channels)
+    throw SizeMismatch("images differ in size or channels: " + shape(a) + " versus " + shape(b));
+  FloatImage d = a;
+  for (std::size_t i = 0; i < d.data.size(); ++i) {
+    const float v = a.data[i] - b.data[i];
+    d.data[i] = (absolute ? std::abs(v) : v) * scale;
+  }
+  return d;
+}
+
+void write_float_image(const std::filesystem::path& path, const FloatImage& image) {
+  auto out = OIIO::ImageOutput::create(path.string());
+  if (!out) throw ImageError(path.string() + ": no image format for this file name: " + first_line(OIIO::geterror()));
+  const std::string ext = path.extension().string();
+  const bool eight_bit = ext == ".png" || ext == ".PNG" || ext == ".jpg" || ext == ".jpeg";
+  OIIO::ImageSpec spec(image.width, image.height, image.channels, eight_bit ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
+  spec.attribute("oiio:UnassociatedAlpha", 1);
+  write_atomically(path, [&](const std::filesystem::path& tmp) {
+    if (!out->open(tmp.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, image.data.data()) || !out->close())
+      throw ImageError(path.string() + ": cannot write image: " + first_line(out->geterror()));
+  });
+}
+
+Image heatmap(const FloatImage& expected, const FloatImage& actual, const CompareOptions& options) {
+  if (expected.width != actual.width || expected.height != actual.height || expected.channels != actual.channels)
+    throw SizeMismatch("images differ in size or channels: " + shape(expected) + " versus " + shape(actual));
+  std::vector<Band> bands;
+  const auto classes = classify(expected, actual, options, bands, 0, 0);
+  Image out(expected.width, expected.height);
+  for (int y = 0; y < expected.height; ++y)
+    for (int x = 0; x < expected.width; ++x) {
+      const double grey = 0.7 + 0.3 * std::clamp(brightness(expected, x, y), 0.0, 1.0);  // faded reference
+      double r = grey, g = grey, b = grey;
+      double e = 0;
+      for (int c = 0; c < expected.channels; ++c) e = std::max(e, double(std::abs(expected.at(x, y, c) - actual.at(x, y, c))));
+      switch (classes[std::size_t(y) * std::size_t(expected.width) + std::size_t(x)]) {
+        case PixelClass::Same: break;
+        case PixelClass::Differs: {
+          // log scale: one 8-bit step is yellow, the full range red
+          const double k = std::clamp(std::log(std::max(e * 255, 1.0)) / std::log(255.0), 0.0, 1.0);
+          r = 1.0, g = 0.85 * (1 - k), b = 0.0;
+          break;
+        }
+        case PixelClass::Antialiased: r = 0.1, g = 0.8, b = 0.9; break;
+        case PixelClass::Shifted: r = 0.2, g = 0.35, b = 1.0; break;
+        case PixelClass::Ignored: r = 0.55 * grey + 0.25, g = 0.45 * grey + 0.1, b = 0.6 * grey + 0.35; break;
+      }
+      std::uint8_t* p = out.pixel(x, y);
+      p[0] = std::uint8_t(std::lround(r * 255)), p[1] = std::uint8_t(std::lround(g * 255)),
+      p[2] = std::uint8_t(std::lround(b * 255)), p[3] = 255;
+    }
+  return out;
+}
+
+}  // namespace kaiten

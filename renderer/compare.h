@@ -1,0 +1,116 @@
+// kaiten renderer: image comparison, the engine behind `kaiten diff`, `kaiten verify` and
+// the test suite's golden checks.
+//
+// It speaks idiff's language: values are compared per channel on [0, 1] (one 8-bit step is
+// 1/255); a pixel "exceeds" a threshold when any of its channels does. Unlike idiff 2.4,
+// every rule is evaluated, and the verdict is the worst rule that triggered:
+//
+//   rule                                   verdict
+//   failing pixels > allowed failures      FAIL   allowed = max(--allowfailures, --failpercent of the pixels)
+//   (N+1)-th largest error > --hardfail    FAIL   N = --allowfailures: those N may fail by any amount
+//   warning pixels > --warnpercent         WARN
+//   largest error > --hardwarn             WARN
+//
+// A value fails when |a - b| > --fail and, if --failrelative R > 0, also
+// |a - b| / ((|a| + |b|) / 2) > R (as ImageBufAlgo::compare defines it); warnings alike.
+// Pixels under an ignore rectangle or mask are left out of everything; with --aa, pixels
+// that are anti-aliased edge pixels in either image (pixelmatch's detector, after
+// Vyšniauskas 2009) are counted apart and do not warn or fail; with --shift R, a pixel
+// matches if the other image has a pixel within R that would not warn.
+#pragma once
+
+#include <filesystem>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "image.h"
+
+namespace kaiten {
+
+// Pixels as floats on [0, 1], channels interleaved, rows top to bottom.
+struct FloatImage {
+  int width = 0, height = 0, channels = 0;
+  std::vector<float> data;
+  std::vector<std::string> channel_names;
+  float at(int x, int y, int c) const {
+    return data[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * std::size_t(channels) + std::size_t(c)];
+  }
+};
+
+// Read any image OpenImageIO reads (straight alpha kept as stored). Throws ImageError
+// naming the file.
+FloatImage load_float_image(const std::filesystem::path& path);
+FloatImage to_float_image(const Image& rgba8);
+
+struct Thresholds {
+  double fail = 1e-6, warn = 1e-6;
+  double fail_percent = 0, warn_percent = 0;
+  double hard_fail = std::numeric_limits<double>::infinity();
+  double hard_warn = std::numeric_limits<double>::infinity();
+  double fail_relative = 0, warn_relative = 0;
+  std::size_t allow_failures = 0;
+  // Throws std::invalid_argument naming a negative or non-finite threshold.
+  void validate() const;
+};
+
+struct Rect {
+  int x = 0, y = 0, width = 0, height = 0;
+  bool contains(int px, int py) const { return px >= x && py >= y && px < x + width && py < y + height; }
+};
+
+struct CompareOptions {
+  Thresholds thresholds;
+  bool antialias = false;          // pixelmatch-style anti-aliasing tolerance
+  int shift = 0;                   // positional tolerance in pixels
+  std::vector<Rect> ignore;        // rectangles left out
+  std::optional<FloatImage> mask;  // pixels with first channel >= 0.5 are left out
+};
+
+enum class Verdict : int { Pass = 0, Warn = 1, Fail = 2 };
+const char* to_string(Verdict v);
+
+struct RuleOutcome {
+  std::string rule;       // e.g. "fail threshold"
+  bool triggered = false;
+  Verdict level = Verdict::Pass;  // what it gives when triggered
+  std::string detail;     // "3 pixels over 0.05, 0 allowed"
+};
+
+struct CompareStats {
+  int width = 0, height = 0, channels = 0;
+  double mean_error = 0, rms_error = 0, psnr = std::numeric_limits<double>::infinity(), max_error = 0;
+  int max_x = 0, max_y = 0, max_c = 0;
+  std::vector<float> max_a, max_b;   // the two pixels where the largest error is
+  std::size_t pixels = 0;            // compared (not ignored)
+  std::size_t warn_pixels = 0, fail_pixels = 0;
+  std::size_t antialiased = 0;       // differing pixels excused as anti-aliasing (--aa)
+  std::size_t shifted = 0;           // differing pixels excused by --shift
+  std::size_t ignored = 0;           // pixels under a mask
+  double hard_error = 0;             // the error the hard limits judge (see allow_failures)
+  Verdict verdict = Verdict::Pass;
+  std::vector<RuleOutcome> rules;
+  std::string statistics_source;     // "OpenImageIO" or "kaiten" (with masks)
+};
+
+// Images of different sizes or channel counts are not compared: this throws
+// SizeMismatch with both shapes in the message.
+struct SizeMismatch : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+CompareStats compare_images(const FloatImage& a, const FloatImage& b, const CompareOptions& options, int threads = 0);
+
+// idiff's difference image: a - b (or |a - b|) times scale, as floats.
+FloatImage difference_image(const FloatImage& a, const FloatImage& b, bool absolute, float scale);
+// Write a FloatImage in the format its extension names (8-bit for PNG). Throws ImageError.
+void write_float_image(const std::filesystem::path& path, const FloatImage& image);
+
+// A heat map a person reads at a glance: a faded grey copy of the reference, differing
+// pixels from yellow (small) to red (large) on a log scale, anti-aliasing excuses in
+// cyan, shift excuses in blue, ignored regions in a violet tint.
+Image heatmap(const FloatImage& expected, const FloatImage& actual, const CompareOptions& options);
+
+}  // namespace kaiten
