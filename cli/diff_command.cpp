@@ -1,6 +1,7 @@
 #include "diff_command.h"
 
 #include <CLI/CLI.hpp>
+#include <OpenImageIO/parallel.h>
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
@@ -37,6 +38,23 @@ Rect parse_rect(const std::string& text) {
   if (v.size() != 4 || v[2] <= 0 || v[3] <= 0 || std::any_of(v.begin(), v.end(), [](double d) { return d != std::floor(d) || std::abs(d) > 1e6; }))
     throw InputError("--ignore '" + text + "': expected X,Y,WIDTH,HEIGHT in whole pixels, with a positive size");
   return {int(v[0]), int(v[1]), int(v[2]), int(v[3])};
+}
+
+// Decode both files at once: PNG decoding is one thread's work per file.
+std::pair<FloatImage, FloatImage> load_pair(const std::filesystem::path& a, const std::filesystem::path& b) {
+  FloatImage images[2];
+  std::exception_ptr errors[2];
+  const std::filesystem::path* paths[2] = {&a, &b};
+  OIIO::parallel_for(0, 2, [&](int i) {
+    try {
+      images[i] = load_float_image(*paths[i]);
+    } catch (...) {
+      errors[i] = std::current_exception();
+    }
+  }, OIIO::paropt(0, OIIO::paropt::SplitDir::Y, 1));  // minitems 1, or two items would run in turn
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  return {std::move(images[0]), std::move(images[1])};
 }
 
 Json stats_json(const CompareStats& s) {
@@ -160,8 +178,7 @@ void add_diff_command(CLI::App& app, int& exit_code) {
     FloatImage a, b;
     try {
       options = st->flags.options();  // reads the mask, if any
-      a = load_float_image(st->a);
-      b = load_float_image(st->b);
+      std::tie(a, b) = load_pair(st->a, st->b);
     } catch (const ImageError& e) {
       std::cerr << "kaiten diff: " << e.what() << "\n";
       exit_code = kUnreadable;
@@ -285,7 +302,7 @@ void add_verify_command(CLI::App& app, int& exit_code) {
         }
       } else {
         try {
-          const FloatImage expected = load_float_image(golden), actual = load_float_image(in.path);
+          const auto [expected, actual] = load_pair(golden, in.path);
           try {
             c.stats = compare_images(expected, actual, options, st->flags.threads);
             c.status = c.stats->verdict == Verdict::Pass ? "pass" : (c.stats->verdict == Verdict::Warn ? "warn" : "fail");

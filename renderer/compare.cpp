@@ -2,6 +2,7 @@
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
 #include <OpenImageIO/parallel.h>
 
 #include <algorithm>
@@ -40,18 +41,19 @@ FloatImage load_float_image(const std::filesystem::path& path) {
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);  // compare what is stored, not premultiplied
   const QuietStderr quiet;
-  OIIO::ImageBuf buf(name, 0, 0, nullptr, &config);
-  if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT))
-    throw ImageError(name + ": cannot read image: " + first_line(buf.geterror()));
-  const OIIO::ImageSpec& spec = buf.spec();
+  // Straight from the file into our floats: one conversion, no intermediate buffer.
+  auto in = OIIO::ImageInput::open(name, &config);
+  if (!in) throw ImageError(name + ": cannot read image: " + first_line(OIIO::geterror()));
+  const OIIO::ImageSpec& spec = in->spec();
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) throw ImageError(name + ": the image has no pixels");
   if (std::int64_t(spec.width) * spec.height * spec.nchannels > (std::int64_t(1) << 30))
     throw ImageError(name + ": " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " is too large to compare");
   FloatImage img;
   img.width = spec.width, img.height = spec.height, img.channels = spec.nchannels;
   img.channel_names.assign(spec.channelnames.begin(), spec.channelnames.end());
   img.data.resize(std::size_t(img.width) * std::size_t(img.height) * std::size_t(img.channels));
-  if (!buf.get_pixels(buf.roi(), OIIO::TypeDesc::FLOAT, img.data.data()))
-    throw ImageError(name + ": cannot read image: " + first_line(buf.geterror()));
+  if (!in->read_image(0, 0, 0, img.channels, OIIO::TypeDesc::FLOAT, img.data.data()))
+    throw ImageError(name + ": cannot read image: " + first_line(in->geterror()));
   return img;
 }
 
@@ -217,7 +219,7 @@ std::vector<PixelClass> classify(const FloatImage& a, const FloatImage& b, const
         r.warn += warn, r.fail += fail;
         push_error(e);
       }
-  }, OIIO::paropt(threads));
+  }, OIIO::paropt(threads, OIIO::paropt::SplitDir::Y, 1));  // minitems 1: a band is a task
   return classes;
 }
 

@@ -213,7 +213,7 @@ struct Renderer::Impl {
     if (pool->size() < threads - 1) pool->resize(threads - 1);
     OIIO::parallel_for_chunked(0, n, 1, [&](std::int64_t b, std::int64_t e) {
       for (std::int64_t i = b; i < e; ++i) f(i);
-    }, OIIO::paropt(threads));
+    }, OIIO::paropt(threads, OIIO::paropt::SplitDir::Y, 1));  // minitems 1: every index may be its own task
   }
 
   // ---- vertex stage -------------------------------------------------------------------
