@@ -9,6 +9,7 @@
 #include "bench_command.h"
 #include "diff_command.h"
 #include "quat_command.h"
+#include "sheets.h"
 #include "renderer/image.h"
 #include "renderer/mesh.h"
 
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   add_bench_command(app);
   add_diff_command(app, exit_code);
   add_verify_command(app, exit_code);
+  add_sheet_command(app);
 
   std::vector<std::string> args(argv, argv + argc);
   accept_idiff_spelling(args);

@@ -1,6 +1,7 @@
 # renderer/: framebuffer, rasterizer, shading, meshes, textures, image I/O.
-add_library(kaiten_renderer STATIC color.cpp image.cpp mesh.cpp texture.cpp raster.cpp compare.cpp)
+add_library(kaiten_renderer STATIC color.cpp image.cpp mesh.cpp texture.cpp raster.cpp compare.cpp canvas.cpp
+            text.cpp marks.cpp figure.cpp)
 add_library(kaiten::renderer ALIAS kaiten_renderer)
 target_link_libraries(kaiten_renderer
   PUBLIC kaiten::math
-  PRIVATE PkgConfig::OIIO tinyobjloader::tinyobjloader)
+  PRIVATE PkgConfig::OIIO PkgConfig::STB tinyobjloader::tinyobjloader)

@@ -185,6 +185,7 @@ struct Renderer::Impl {
   std::vector<std::size_t> item_vertex_base, item_triangle_base;
   std::vector<Chunk> chunks;
   std::vector<FrameLight> lights;
+  mutable std::vector<float> pixel_depth;  // resolved: the nearest sample of each pixel (each tile writes its own)
   Vec3f eye;
   std::span<const DrawItem> items;
 
@@ -595,11 +596,14 @@ struct Renderer::Impl {
     constexpr int ns = NS;
     const int tx0 = (tile % tiles_x) * kTile, ty0 = (tile / tiles_x) * kTile;
     const int tx1 = std::min(tx0 + kTile, settings.width) - 1, ty1 = std::min(ty0 + kTile, settings.height) - 1;
-    const std::uint32_t clear = encode_rgb(settings.background, settings.encoding);
+    const std::uint32_t clear = encode_rgb(settings.background, settings.encoding) & (settings.transparent ? 0x00ffffffu : ~0u);
     bool empty = true;
     for (const Chunk& chunk : chunks) empty = empty && chunk.bins[std::size_t(tile)].empty();
     if (empty) {  // nothing here: the background, with no buffers to clear or resolve
-      for (int y = ty0; y <= ty1; ++y) std::fill_n(reinterpret_cast<std::uint32_t*>(out.pixel(tx0, y)), tx1 - tx0 + 1, clear);
+      for (int y = ty0; y <= ty1; ++y) {
+        std::fill_n(reinterpret_cast<std::uint32_t*>(out.pixel(tx0, y)), tx1 - tx0 + 1, clear);
+        std::fill_n(pixel_depth.data() + std::size_t(y) * std::size_t(settings.width) + std::size_t(tx0), tx1 - tx0 + 1, 1.0f);
+      }
       return;
     }
     thread_local std::vector<std::uint32_t> color;
@@ -634,12 +638,20 @@ struct Renderer::Impl {
       }
     }
     resolve(color.data(), tx0, ty0, tx1, ty1, out);
+    for (int y = ty0; y <= ty1; ++y)  // the nearest sample of each pixel, for depth-tested marks
+      for (int x = tx0; x <= tx1; ++x) {
+        const float* d = depth.data() + (std::size_t(y - ty0) * kTile + std::size_t(x - tx0)) * std::size_t(ns);
+        float m = d[0];
+        for (int s = 1; s < ns; ++s) m = std::min(m, d[s]);
+        pixel_depth[std::size_t(y) * std::size_t(settings.width) + std::size_t(x)] = m;
+      }
   }
 
   static_assert(std::endian::native == std::endian::little, "pixels are packed as little-endian RGBA words");
 
   // Box-filter the samples of each pixel. Raw values average as stored; sRGB ones are
-  // decoded, averaged in linear light and encoded again.
+  // decoded, averaged in linear light and encoded again. With a transparent background
+  // the colour averages the covered samples only (straight alpha) and alpha counts them.
   [[gnu::noinline]] void resolve(const std::uint32_t* color, int tx0, int ty0, int tx1, int ty1, Image& out) const {
     const int ns = int(samples.size());
     for (int y = ty0; y <= ty1; ++y) {
@@ -650,20 +662,30 @@ struct Renderer::Impl {
           std::memcpy(dst, px, std::size_t(tx1 - tx0 + 1) * 4);
           break;
         }
+        unsigned alpha = 0, n = 0;
+        for (int sidx = 0; sidx < ns; ++sidx) alpha += px[sidx] >> 24, n += (px[sidx] >> 24) != 0;
+        dst[3] = std::uint8_t((alpha + unsigned(ns) / 2) / unsigned(ns));
+        const auto counts = [&](int sidx) { return !settings.transparent || (px[sidx] >> 24) != 0; };
+        if (n == 0) {  // transparent and uncovered
+          std::memcpy(dst, px, 4);
+          continue;
+        }
         if (settings.encoding == Encoding::Raw) {
           for (int ch = 0; ch < 3; ++ch) {
-            unsigned sum = 0;
-            for (int sidx = 0; sidx < ns; ++sidx) sum += (px[sidx] >> (8 * ch)) & 0xff;
-            dst[ch] = std::uint8_t((sum + unsigned(ns) / 2) / unsigned(ns));
+            unsigned sum = 0, k = 0;
+            for (int sidx = 0; sidx < ns; ++sidx)
+              if (counts(sidx)) sum += (px[sidx] >> (8 * ch)) & 0xff, ++k;
+            dst[ch] = std::uint8_t((sum + k / 2) / k);
           }
         } else {
           for (int ch = 0; ch < 3; ++ch) {
             float sum = 0;
-            for (int sidx = 0; sidx < ns; ++sidx) sum += decode_channel(std::uint8_t(px[sidx] >> (8 * ch)), Encoding::Srgb);
-            dst[ch] = encode_channel(sum / float(ns), Encoding::Srgb);
+            int k = 0;
+            for (int sidx = 0; sidx < ns; ++sidx)
+              if (counts(sidx)) sum += decode_channel(std::uint8_t(px[sidx] >> (8 * ch)), Encoding::Srgb), ++k;
+            dst[ch] = encode_channel(sum / float(k), Encoding::Srgb);
           }
         }
-        dst[3] = 255;
       }
     }
   }
@@ -685,10 +707,12 @@ Renderer::Renderer(Renderer&&) noexcept = default;
 Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 const FrameSettings& Renderer::settings() const { return impl_->settings; }
 const RenderStats& Renderer::stats() const { return impl_->stats; }
+const std::vector<float>& Renderer::depth() const { return impl_->pixel_depth; }
 
 void Renderer::render(const Camera& camera, std::span<const Light> lights, std::span<const DrawItem> items, Image& out) {
   Impl& r = *impl_;
   if (out.width != r.settings.width || out.height != r.settings.height) out = Image(r.settings.width, r.settings.height);
+  r.pixel_depth.resize(std::size_t(r.settings.width) * std::size_t(r.settings.height));
   r.set_lights(lights);
   r.transform(camera, items);                 // vertices to world and clip space
   r.setup_all(true);                          // clip, snap, cull, bin

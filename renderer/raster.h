@@ -81,6 +81,7 @@ struct FrameSettings {
   int threads = 0;                        // 0: one per core
   Vec3f background{0.1f, 0.1f, 0.12f};    // linear RGB
   Encoding encoding = Encoding::Srgb;
+  bool transparent = false;               // background alpha 0, coverage in alpha (for ghosts)
 
   static constexpr int kMaxSize = 16384;
   // Throws std::invalid_argument naming the bad setting.
@@ -109,6 +110,9 @@ class Renderer {
   const FrameSettings& settings() const;
   void render(const Camera& camera, std::span<const Light> lights, std::span<const DrawItem> items, Image& out);
   const RenderStats& stats() const;  // of the last frame
+  // The window depth ([0, 1], 1 = nothing) nearest the eye in each pixel of the last
+  // frame, row-major: what 3D marks are depth-tested against.
+  const std::vector<float>& depth() const;
 
   // For tests of the rasterizer itself: how many triangles cover each sample, with no
   // depth test and no culling of what the items ask to keep. Index (y * width + x) *

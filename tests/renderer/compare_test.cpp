@@ -252,7 +252,11 @@ TEST_CASE("compare: the same verdict for any thread count", "[compare][determini
   CHECK(one.hard_error == many.hard_error);
 }
 
-TEST_CASE("golden matcher: fails with statistics and a report on a changed image", "[compare][golden]") {
+TEST_CASE("golden matcher: fails with statistics and a report on a changed image", "[compare][matcher]") {
+  if (test::updating_goldens()) {  // it would write the changed image as the golden
+    WARN("not run while goldens are being updated");
+    return;
+  }
   Image img = read_image(test::golden_dir() / "torus.png");
   CHECK_THAT(img, test::MatchesGolden("torus.png"));
   img.pixel(100, 100)[0] ^= 0x40;

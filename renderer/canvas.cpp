@@ -1,0 +1,321 @@
+#include "canvas.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "math/scalar.h"
+
+namespace kaiten {
+
+Coverage::Coverage(int x0, int y0, int width, int height)
+    : x0_(x0), y0_(y0), w_(std::max(0, width)), h_(std::max(0, height)), cov_(std::size_t(w_) * std::size_t(h_), 0.0f) {}
+
+double Coverage::total() const {
+  double s = 0;
+  for (float c : cov_) s += c;
+  return s;
+}
+
+void Coverage::combine(const Coverage& o, Combine how) {
+  const int xa = std::max(x0_, o.x0_), ya = std::max(y0_, o.y0_);
+  const int xb = std::min(x0_ + w_, o.x0_ + o.w_), yb = std::min(y0_ + h_, o.y0_ + o.h_);
+  for (int y = ya; y < yb; ++y)
+    for (int x = xa; x < xb; ++x) {
+      float& d = at(x, y);
+      const float c = o.at(x, y);
+      d = how == Combine::Max ? std::max(d, c) : std::min(1.0f, d + c);
+    }
+}
+
+void StrokePieces::add_to(Coverage& coverage, float weight) const {
+  for (const auto& b : bodies) coverage.add_polygon(b, weight, Coverage::Combine::Add);
+  for (const auto& e : extras) coverage.add_polygon(e, weight, Coverage::Combine::Max);
+}
+
+void Coverage::add_polygon(std::span<const Vec2f> points, float weight, Combine combine) {
+  if (points.size() < 3 || empty() || !(weight > 0)) return;
+  float minx = points[0].x, maxx = minx, miny = points[0].y, maxy = miny;
+  for (const Vec2f& p : points) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) return;  // nothing sensible to cover
+    minx = std::min(minx, p.x), maxx = std::max(maxx, p.x), miny = std::min(miny, p.y), maxy = std::max(maxy, p.y);
+  }
+  // The polygon's own box inside this coverage: accumulate only there.
+  const int bx = std::max(x0_, int(std::floor(minx))), by = std::max(y0_, int(std::floor(miny)));
+  const int bx1 = std::min(x0_ + w_, int(std::ceil(maxx))), by1 = std::min(y0_ + h_, int(std::ceil(maxy)));
+  if (bx >= bx1 || by >= by1) return;
+  const int W = bx1 - bx, H = by1 - by, stride = W + 2;
+  acc_.assign(std::size_t(stride) * std::size_t(H), 0.0f);
+
+  // One edge's signed area into the accumulation rows (after font-rs, R. Levien 2016):
+  // each cell receives the area the edge sweeps to its right within the row, so a prefix
+  // sum along the row gives the exact covered area of every pixel.
+  const auto line = [&](float xa, float ya, float xb, float yb) {
+    if (ya == yb) return;
+    float dir = 1;
+    if (ya > yb) std::swap(xa, xb), std::swap(ya, yb), dir = -1;
+    const float dxdy = (xb - xa) / (yb - ya);
+    const int ystart = std::max(0, int(std::floor(ya))), yend = std::min(H, int(std::ceil(yb)));
+    for (int y = ystart; y < yend; ++y) {
+      const float top = std::max(float(y), ya), bottom = std::min(float(y + 1), yb);
+      const float d = (bottom - top) * dir;
+      const float x0 = xa + (top - ya) * dxdy, x1 = xa + (bottom - ya) * dxdy;
+      const float lo = std::clamp(std::min(x0, x1), 0.0f, float(W)), hi = std::clamp(std::max(x0, x1), 0.0f, float(W));
+      float* row = acc_.data() + std::size_t(y) * std::size_t(stride);
+      const int c0 = int(std::floor(lo)), c1 = int(std::ceil(hi));
+      if (c1 <= c0 + 1) {  // the edge stays in one column of the row
+        const float xm = 0.5f * (lo + hi) - float(c0);
+        row[c0] += d * (1 - xm);
+        row[c0 + 1] += d * xm;
+      } else {
+        const float s = 1.0f / (hi - lo);
+        const float f0 = lo - float(c0), a0 = 0.5f * s * (1 - f0) * (1 - f0);
+        const float f1 = hi - float(c1) + 1, am = 0.5f * s * f1 * f1;
+        row[c0] += d * a0;
+        if (c1 == c0 + 2) {
+          row[c0 + 1] += d * (1 - a0 - am);
+        } else {
+          const float a1 = s * (1.5f - f0);
+          row[c0 + 1] += d * (a1 - a0);
+          for (int c = c0 + 2; c < c1 - 1; ++c) row[c] += d * s;
+          const float a2 = a1 + float(c1 - c0 - 3) * s;
+          row[c1 - 1] += d * (1 - a2 - am);
+        }
+        row[c1] += d * am;
+      }
+    }
+  };
+  // Edges crossing the box's left or right side are split there; the outer parts then lie
+  // on the side (x clamped), which keeps every pixel's winding, and so its area, exact.
+  const auto edge = [&](Vec2f p, Vec2f q) {
+    p = p - Vec2f{float(bx), float(by)}, q = q - Vec2f{float(bx), float(by)};
+    float cuts[4] = {0, 1, 1, 1};
+    int n = 1;
+    for (float wall : {0.0f, float(W)})
+      if ((p.x - wall) * (q.x - wall) < 0) cuts[n++] = (wall - p.x) / (q.x - p.x);
+    if (n == 3 && cuts[1] > cuts[2]) std::swap(cuts[1], cuts[2]);  // both walls crossed: in order
+    cuts[n] = 1;
+    for (int i = 0; i < n; ++i) {
+      const Vec2f a = lerp(p, q, cuts[i]), b = lerp(p, q, cuts[i + 1]);
+      line(a.x, a.y, b.x, b.y);
+    }
+  };
+  for (std::size_t i = 0; i < points.size(); ++i) edge(points[i], points[(i + 1) % points.size()]);
+  for (int y = 0; y < H; ++y) {
+    const float* row = acc_.data() + std::size_t(y) * std::size_t(stride);
+    float* out = &at(bx, by + y);
+    float sum = 0;
+    for (int x = 0; x < W; ++x) {
+      sum += row[x];
+      const float c = std::min(1.0f, std::abs(sum)) * weight;
+      out[x] = combine == Combine::Max ? std::max(out[x], c) : std::min(1.0f, out[x] + c);
+    }
+  }
+}
+
+std::vector<Vec2f> circle_polygon(Vec2f centre, float radius) {
+  // n sides keep the outline within 0.02 px of the circle; the radius is scaled so the
+  // polygon's area is exactly pi r^2.
+  const int n = std::max(12, int(std::ceil(5 * pi<float> * std::sqrt(std::max(radius, 0.0f)))));
+  const double k = std::sqrt(2 * pi<double> / (n * std::sin(2 * pi<double> / n)));
+  std::vector<Vec2f> pts;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * pi<double> * i / n;
+    pts.push_back({centre.x + float(radius * k * std::cos(a)), centre.y + float(radius * k * std::sin(a))});
+  }
+  return pts;
+}
+
+namespace {
+
+// Split a polyline into its dashes: on, off, on, off... by arc length.
+std::vector<std::vector<Vec2f>> dashes(std::span<const Vec2f> line, const std::vector<float>& pattern, float offset) {
+  float period = 0;
+  for (float d : pattern) period += std::max(d, 0.0f);
+  if (pattern.empty() || !(period > 0)) return {std::vector<Vec2f>(line.begin(), line.end())};
+  std::vector<std::vector<Vec2f>> out;
+  std::size_t k = 0;
+  float left = std::max(pattern[0], 0.0f);
+  float shift = std::fmod(std::max(offset, 0.0f), period);
+  while (shift > 0) {  // start partway into the pattern
+    const float step = std::min(shift, left);
+    left -= step, shift -= step;
+    if (left <= 0) k = (k + 1) % pattern.size(), left = std::max(pattern[k], 0.0f);
+  }
+  bool on = k % 2 == 0;
+  if (on) out.push_back({line[0]});
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    Vec2f a = line[i];
+    const Vec2f b = line[i + 1];
+    float seg = length(b - a);
+    while (seg > 0) {
+      const float step = std::min(seg, left);
+      const Vec2f p = a + (b - a) * (step / seg);
+      if (on) out.back().push_back(p);
+      a = p, seg -= step, left -= step;
+      if (left <= 0) {
+        k = (k + 1) % pattern.size();
+        left = std::max(pattern[k], 0.0f);
+        on = k % 2 == 0;
+        if (on) out.push_back({a});
+      }
+    }
+  }
+  std::erase_if(out, [](const std::vector<Vec2f>& d) { return d.size() < 2; });
+  return out;
+}
+
+}  // namespace
+
+StrokePieces stroke_pieces(std::span<const Vec2f> polyline, const Stroke& s, bool closed) {
+  StrokePieces pieces;
+  const float h = s.width / 2;
+  if (polyline.empty() || !(h > 0)) return pieces;
+  if (!s.dash.empty()) {
+    std::vector<Vec2f> path(polyline.begin(), polyline.end());
+    if (closed) path.push_back(polyline.front());
+    Stroke solid = s;
+    solid.dash.clear();
+    for (const auto& d : dashes(path, s.dash, s.dash_offset)) {
+      auto p = stroke_pieces(d, solid, false);
+      pieces.bodies.insert(pieces.bodies.end(), p.bodies.begin(), p.bodies.end());
+      pieces.extras.insert(pieces.extras.end(), p.extras.begin(), p.extras.end());
+    }
+    return pieces;
+  }
+  // Drop repeated points: a zero-length segment has no direction.
+  std::vector<Vec2f> pts;
+  for (const Vec2f& p : polyline)
+    if (pts.empty() || length(p - pts.back()) > 1e-6f) pts.push_back(p);
+  if (closed && pts.size() > 2 && length(pts.front() - pts.back()) <= 1e-6f) pts.pop_back();
+  if (pts.size() == 1) {  // a dot
+    if (s.cap == Cap::Round) pieces.extras.push_back(circle_polygon(pts[0], h));
+    if (s.cap == Cap::Square) pieces.extras.push_back({pts[0] + Vec2f{-h, -h}, pts[0] + Vec2f{h, -h}, pts[0] + Vec2f{h, h}, pts[0] + Vec2f{-h, h}});
+    return pieces;
+  }
+  const std::size_t n = pts.size(), segments = closed ? n : n - 1;
+  const auto dir = [&](std::size_t i) { return normalize(pts[(i + 1) % n] - pts[i]); };
+  for (std::size_t i = 0; i < segments; ++i) {  // the rectangle of each segment
+    const Vec2f a = pts[i], b = pts[(i + 1) % n], d = dir(i), nrm{-d.y * h, d.x * h};
+    pieces.bodies.push_back({a + nrm, b + nrm, b - nrm, a - nrm});
+  }
+  // Joins at the inner vertices (all of them when closed).
+  for (std::size_t v = closed ? 0 : 1; v < (closed ? n : n - 1); ++v) {
+    const Vec2f p = pts[v], d0 = dir((v + n - 1) % n), d1 = dir(v);
+    const float turn = cross(d0, d1);
+    if (std::abs(turn) < 1e-6f && dot(d0, d1) > 0) continue;  // straight on: the rectangles meet exactly
+    if (s.join == Join::Round) {
+      pieces.extras.push_back(circle_polygon(p, h));
+      continue;
+    }
+    // The outer side is opposite the turn.
+    const float side = turn > 0 ? -1.0f : 1.0f;
+    const Vec2f o0 = p + Vec2f{-d0.y, d0.x} * (h * side), o1 = p + Vec2f{-d1.y, d1.x} * (h * side);
+    const Vec2f bisector = normalize(normalize(o0 - p) + normalize(o1 - p));
+    const float cos_half = dot(bisector, normalize(o0 - p));
+    if (s.join == Join::Miter && cos_half > 0.25f) {  // miter limit 4 (as SVG's default)
+      pieces.extras.push_back({p, o0, p + bisector * (h / cos_half), o1});
+    } else {
+      pieces.extras.push_back({p, o0, o1});
+    }
+  }
+  if (!closed && s.cap != Cap::Butt) {  // caps at both ends
+    for (int end = 0; end < 2; ++end) {
+      const Vec2f p = end ? pts[n - 1] : pts[0];
+      const Vec2f out = end ? dir(n - 2) : -dir(0);
+      if (s.cap == Cap::Round) {
+        pieces.extras.push_back(circle_polygon(p, h));
+      } else {
+        const Vec2f nrm{-out.y * h, out.x * h}, far = p + out * h;
+        pieces.extras.push_back({p + nrm, far + nrm, far - nrm, p - nrm});
+      }
+    }
+  }
+  return pieces;
+}
+
+Canvas::Canvas(int width, int height, Vec3f background)
+    : w_(width), h_(height), rgb_(std::size_t(std::max(0, width)) * std::size_t(std::max(0, height)), background) {
+  if (width < 1 || height < 1 || width > 16384 || height > 16384)
+    throw std::invalid_argument("canvas size " + std::to_string(width) + "x" + std::to_string(height) +
+                                " must be 1 to 16384 on each side");
+}
+
+Canvas Canvas::from_image(const Image& image, Encoding encoding) {
+  Canvas c(image.width, image.height);
+  c.blit(image, 0, 0, encoding);
+  return c;
+}
+
+void Canvas::blend_pixel(int x, int y, const Vec3f& color, float alpha) {
+  if (x < 0 || y < 0 || x >= w_ || y >= h_ || !(alpha > 0)) return;
+  Vec3f& p = rgb_[std::size_t(y) * std::size_t(w_) + std::size_t(x)];
+  const float a = std::min(alpha, 1.0f);
+  p = p * (1 - a) + color * a;  // "over", in linear light
+}
+
+void Canvas::paint(const Coverage& cov, const Paint& paint) {
+  const int xa = std::max(0, cov.x0()), ya = std::max(0, cov.y0());
+  const int xb = std::min(w_, cov.x0() + cov.width()), yb = std::min(h_, cov.y0() + cov.height());
+  for (int y = ya; y < yb; ++y)
+    for (int x = xa; x < xb; ++x) {
+      const float c = cov.at(x, y);
+      if (c > 0) blend_pixel(x, y, paint.color, c * paint.opacity);
+    }
+}
+
+Coverage coverage_for(std::span<const Vec2f> points, float pad, int canvas_width, int canvas_height) {
+  if (points.empty()) return {};
+  float minx = points[0].x, maxx = minx, miny = points[0].y, maxy = miny;
+  for (const Vec2f& p : points) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
+    minx = std::min(minx, p.x), maxx = std::max(maxx, p.x), miny = std::min(miny, p.y), maxy = std::max(maxy, p.y);
+  }
+  const int x0 = std::clamp(int(std::floor(minx - pad)), 0, canvas_width), y0 = std::clamp(int(std::floor(miny - pad)), 0, canvas_height);
+  const int x1 = std::clamp(int(std::ceil(maxx + pad)), 0, canvas_width), y1 = std::clamp(int(std::ceil(maxy + pad)), 0, canvas_height);
+  return Coverage(x0, y0, x1 - x0, y1 - y0);
+}
+
+void Canvas::fill_polygon(std::span<const Vec2f> points, const Paint& paint) {
+  Coverage cov = coverage_for(points, 1, w_, h_);
+  cov.add_polygon(points);
+  this->paint(cov, paint);
+}
+
+void Canvas::fill_rect(float x, float y, float width, float height, const Paint& paint) {
+  const Vec2f pts[4] = {{x, y}, {x + width, y}, {x + width, y + height}, {x, y + height}};
+  fill_polygon(pts, paint);
+}
+
+void Canvas::fill_circle(Vec2f centre, float radius, const Paint& paint) {
+  const auto pts = circle_polygon(centre, radius);
+  fill_polygon(pts, paint);
+}
+
+void Canvas::stroke(std::span<const Vec2f> polyline, const Stroke& s, bool closed) {
+  const auto pieces = stroke_pieces(polyline, s, closed);
+  if (pieces.empty()) return;
+  Coverage cov = coverage_for(polyline, s.width * 2 + 2, w_, h_);  // room for caps and miters
+  pieces.add_to(cov);
+  paint(cov, s.paint);
+}
+
+void Canvas::blit(const Image& image, int x0, int y0, Encoding encoding) {
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint8_t* p = image.pixel(x, y);
+      const Vec3f c{decode_channel(p[0], encoding), decode_channel(p[1], encoding), decode_channel(p[2], encoding)};
+      blend_pixel(x0 + x, y0 + y, c, p[3] / 255.0f);
+    }
+}
+
+Image Canvas::to_image(Encoding encoding) const {
+  Image out(w_, h_);
+  for (std::size_t i = 0; i < rgb_.size(); ++i) {
+    std::uint8_t* p = out.rgba.data() + i * 4;
+    p[0] = encode_channel(rgb_[i].x, encoding), p[1] = encode_channel(rgb_[i].y, encoding),
+    p[2] = encode_channel(rgb_[i].z, encoding), p[3] = 255;
+  }
+  return out;
+}
+
+}  // namespace kaiten

@@ -1,0 +1,122 @@
+// kaiten renderer: the 2D canvas that figures are drawn on, in linear light.
+//
+// Coordinates are pixels, x right, y down, pixel (i, j) the square [i, i+1) x [j, j+1).
+// Shapes are anti-aliased by exact coverage: the area of the shape inside each pixel,
+// computed by signed-area accumulation (the method of font-rs and stb_truetype's second
+// rasterizer), which is exact for any simple polygon. A wide line is its rectangle, as the
+// OpenGL specification defines a wide anti-aliased line; caps and joins are discs and
+// wedges added to it. The segments' rectangles of one mark add up (clamped at full), so
+// segments that abut share a pixel exactly; joins and caps combine by the larger coverage,
+// so where they overlap the rectangles nothing darkens twice.
+//
+// Colours are linear RGB with an opacity; compositing is "over" in linear light. The
+// canvas becomes an 8-bit image only at the end, in the encoding asked for.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "color.h"
+#include "image.h"
+#include "math/vec.h"
+
+namespace kaiten {
+
+struct Paint {
+  Vec3f color{0, 0, 0};  // linear RGB
+  float opacity = 1;
+};
+
+enum class Cap : std::uint8_t { Butt, Round, Square };
+enum class Join : std::uint8_t { Round, Miter, Bevel };
+
+struct Stroke {
+  float width = 2;  // pixels
+  Paint paint;
+  Cap cap = Cap::Round;
+  Join join = Join::Round;
+  std::vector<float> dash;  // on, off, on, off... lengths in pixels; empty = solid
+  float dash_offset = 0;
+};
+
+inline Stroke solid_stroke(float width, Vec3f color, float opacity = 1, Cap cap = Cap::Round) {
+  Stroke s;
+  s.width = width, s.paint = {color, opacity}, s.cap = cap;
+  return s;
+}
+
+// A coverage mask over a rectangle of the canvas: what a mark covers, before it is painted.
+class Coverage {
+ public:
+  Coverage() = default;
+  Coverage(int x0, int y0, int width, int height);
+  int x0() const { return x0_; }
+  int y0() const { return y0_; }
+  int width() const { return w_; }
+  int height() const { return h_; }
+  bool empty() const { return w_ <= 0 || h_ <= 0; }
+  float at(int x, int y) const { return cov_[std::size_t(y - y0_) * std::size_t(w_) + std::size_t(x - x0_)]; }
+  float& at(int x, int y) { return cov_[std::size_t(y - y0_) * std::size_t(w_) + std::size_t(x - x0_)]; }
+  double total() const;  // the covered area in square pixels
+
+  // How a polygon's coverage joins what is already there.
+  enum class Combine : std::uint8_t {
+    Max,  // the larger: for pieces that overlap (joins, caps, discs)
+    Add,  // the sum, clamped at 1: for pieces that abut (the segments of one line)
+  };
+  // Add a polygon (any orientation) with exact coverage; `weight` scales it (a fading
+  // trail, a hidden part of a 3D mark).
+  void add_polygon(std::span<const Vec2f> points, float weight = 1, Combine combine = Combine::Max);
+  // Combine another coverage (inside this one's rectangle) pixel by pixel.
+  void combine(const Coverage& other, Combine how);
+
+ private:
+  int x0_ = 0, y0_ = 0, w_ = 0, h_ = 0;
+  std::vector<float> cov_;
+  std::vector<float> acc_;  // scratch for the accumulation
+};
+
+// The pieces of a stroked polyline, convex polygons: the segments' rectangles (which abut)
+// and the joins and caps (which overlap them). Dashes split the polyline first.
+struct StrokePieces {
+  std::vector<std::vector<Vec2f>> bodies, extras;
+  bool empty() const { return bodies.empty() && extras.empty(); }
+  void add_to(Coverage& coverage, float weight = 1) const;
+};
+StrokePieces stroke_pieces(std::span<const Vec2f> polyline, const Stroke& stroke, bool closed);
+// A circle as a polygon fine enough that its area is within 1e-4 of the true one.
+std::vector<Vec2f> circle_polygon(Vec2f centre, float radius);
+
+class Canvas {
+ public:
+  Canvas(int width, int height, Vec3f background = {1, 1, 1});
+  // The decoded pixels of an 8-bit image (e.g. a rendered scene) as a canvas.
+  static Canvas from_image(const Image& image, Encoding encoding);
+
+  int width() const { return w_; }
+  int height() const { return h_; }
+  Vec3f pixel(int x, int y) const { return rgb_[std::size_t(y) * std::size_t(w_) + std::size_t(x)]; }
+
+  // Paint a coverage mask: each pixel moves towards the colour by coverage x opacity.
+  void paint(const Coverage& coverage, const Paint& paint);
+
+  void fill_polygon(std::span<const Vec2f> points, const Paint& paint);
+  void fill_rect(float x, float y, float width, float height, const Paint& paint);
+  void fill_circle(Vec2f centre, float radius, const Paint& paint);
+  void stroke(std::span<const Vec2f> polyline, const Stroke& stroke, bool closed = false);
+  // Paste an 8-bit image (a rendered panel), decoded from `encoding`; alpha blends.
+  void blit(const Image& image, int x, int y, Encoding encoding);
+  // Composite a linear RGB image with a coverage in [0, 1] per pixel (glyphs, ghosts).
+  void blend_pixel(int x, int y, const Vec3f& color, float alpha);
+
+  Image to_image(Encoding encoding) const;
+
+ private:
+  int w_, h_;
+  std::vector<Vec3f> rgb_;
+};
+
+// The bounding box of points, grown by `pad` and cut to the canvas: the coverage a mark needs.
+Coverage coverage_for(std::span<const Vec2f> points, float pad, int canvas_width, int canvas_height);
+
+}  // namespace kaiten

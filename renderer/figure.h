@@ -1,0 +1,87 @@
+// kaiten renderer: figures — panels and captions, 2D diagrams in a panel's own coordinate
+// system (arrows, arcs, grids, the complex plane of the article's Figs 2 and 3), and line
+// plots with axes, ticks, legend and title, all drawn by kaiten itself.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "canvas.h"
+#include "text.h"
+
+namespace kaiten {
+
+// A rectangle on the canvas, in pixels.
+struct Box {
+  float x = 0, y = 0, w = 0, h = 0;
+  Vec2f centre() const { return {x + w / 2, y + h / 2}; }
+};
+
+struct PanelStyle {
+  Vec3f background{1, 1, 1};
+  Vec3f border{0.55f, 0.55f, 0.58f};
+  float border_width = 1.5f;
+  float title_size = 18;
+  Vec3f title_color{0.1f, 0.1f, 0.12f};
+};
+
+// A canvas split into rows x cols panels, each with a title strip above its content, and
+// a caption strip along the bottom (height 0 for none).
+struct Layout {
+  std::vector<Box> content;  // row by row
+  std::vector<Box> title;
+  Box caption;
+  static Layout grid(int width, int height, int rows, int cols, float margin = 16, float gap = 16,
+                     float title_height = 30, float caption_height = 0);
+};
+
+// Background, border and title of a panel.
+void draw_panel(Canvas& canvas, const Typesetter& text, const Box& content, const Box& title_box, std::string_view title,
+                const PanelStyle& style = {});
+// A caption, centred in its strip, in a size that fits.
+void draw_caption(Canvas& canvas, const Typesetter& text, const Box& box, std::string_view caption, float size = 17);
+
+// A panel's 2D coordinate system: data (x right, y up) mapped into a box, with equal
+// scales on both axes when asked (circles stay round).
+struct Frame2D {
+  Box box;
+  double x0 = -1, x1 = 1, y0 = -1, y1 = 1;
+  bool equal_aspect = true;
+  Vec2f to_canvas(double x, double y) const;
+  float scale() const;  // canvas pixels per data unit (x)
+};
+
+// An arrow in canvas pixels: shaft and a filled head ending at `to`.
+void arrow_2d(Canvas& canvas, Vec2f from, Vec2f to, const Stroke& stroke, float head = 12);
+// An arc around `centre` of `radius` pixels from angle a0 to a1 (radians, counter-clockwise
+// as seen), with an arrow head at the end when `head` > 0.
+void arc_2d(Canvas& canvas, Vec2f centre, float radius, float a0, float a1, const Stroke& stroke, float head = 0);
+// Grid lines of a frame every `step` data units.
+void grid_2d(Canvas& canvas, const Frame2D& frame, double step, const Stroke& stroke);
+
+// The complex plane (Figs 2 and 3): real and imaginary axes labelled Re and Im, the unit
+// circle, and, with powers_of_i, the points 1, i, -1, -i with the quarter turns that
+// multiplying by i makes (counter-clockwise: the article's "反時計回り").
+void draw_complex_plane(Canvas& canvas, const Typesetter& text, const Box& box, bool powers_of_i = true);
+
+struct Series {
+  std::string label;
+  std::vector<std::array<double, 2>> points;
+  Stroke stroke = solid_stroke(2.5f, {0.1f, 0.3f, 0.8f});
+};
+
+struct Plot {
+  std::string title, x_label, y_label;
+  std::vector<Series> series;
+  std::optional<std::array<double, 2>> x_range, y_range;  // default: the data's, padded
+  bool legend = true, grid = true;
+  float font_size = 15;
+};
+
+// Tick positions 1-2-5 apart, about `target` of them over [lo, hi].
+std::vector<double> nice_ticks(double lo, double hi, int target = 6);
+void draw_plot(Canvas& canvas, const Typesetter& text, const Box& box, const Plot& plot);
+
+}  // namespace kaiten

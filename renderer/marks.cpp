@@ -1,0 +1,334 @@
+#include "marks.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <set>
+
+#include "math/interpolate.h"
+
+namespace kaiten {
+
+std::optional<View::Projected> View::project(const Vec3f& world) const {
+  const Vec4f clip = camera.clip_from_world() * Vec4f{world.x, world.y, world.z, 1};
+  if (!(clip.w > 1e-7f) || clip.z < -clip.w) return std::nullopt;  // behind the eye or the near plane
+  const Vec3f ndc{clip.x / clip.w, clip.y / clip.w, clip.z / clip.w};
+  const Vec3f v = transform_point(camera.view_from_world, world);
+  return Projected{{float(x) + (ndc.x + 1) * 0.5f * float(width), float(y) + (1 - ndc.y) * 0.5f * float(height)},
+                   ndc.z * 0.5f + 0.5f, -v.z};
+}
+
+bool View::visible(int cx, int cy, float d) const {
+  if (!depth) return true;
+  const int lx = cx - x, ly = cy - y;
+  if (lx < 0 || ly < 0 || lx >= width || ly >= height) return true;
+  const float scene = (*depth)[std::size_t(ly) * std::size_t(width) + std::size_t(lx)];
+  if (scene >= 1.0f) return true;  // nothing rendered there
+  // Compare distances from the eye, not window depths (which crowd near 1): a mark on a
+  // surface must survive its own depth rounding, so allow 0.2% + a millimetre of slack.
+  const Mat4f& p = camera.clip_from_view;
+  const auto distance = [&](float window) {
+    const float ndc = 2 * window - 1;
+    return -(p(2, 3) - ndc * p(3, 3)) / (ndc * p(3, 2) - p(2, 2));
+  };
+  const float dm = distance(d), ds = distance(scene);
+  return dm <= ds * 1.002f + 1e-3f;
+}
+
+namespace {
+
+// The coverage a mark needs, cut to the view's panel: marks never spill into a neighbour.
+Coverage coverage_in(const View& view, std::span<const Vec2f> pts, float pad, const Canvas& canvas) {
+  Coverage c = coverage_for(pts, pad, canvas.width(), canvas.height());
+  if (view.width <= 0 || c.empty()) return c;
+  const int x0 = std::max(c.x0(), view.x), y0 = std::max(c.y0(), view.y);
+  const int x1 = std::min(c.x0() + c.width(), view.x + view.width), y1 = std::min(c.y0() + c.height(), view.y + view.height);
+  return Coverage(x0, y0, x1 - x0, y1 - y0);
+}
+
+// A run of a line in front of the eye: canvas points with window depths and weights.
+struct Run {
+  std::vector<Vec2f> pts;
+  std::vector<float> depth, weight;
+};
+
+// Cut a 3D polyline where it leaves the region in front of the near plane.
+std::vector<Run> project_runs(const View& view, std::span<const Vec3f> points, std::span<const float> weights, bool closed) {
+  std::vector<Run> runs;
+  const std::size_t n = points.size();
+  if (n == 0) return runs;
+  const Mat4f clip_from_world = view.camera.clip_from_world();
+  const auto clip = [&](const Vec3f& p) { return clip_from_world * Vec4f{p.x, p.y, p.z, 1}; };
+  const auto inside = [&](const Vec4f& c) { return c.w > 1e-7f && c.z + c.w >= 0; };
+  const auto push = [&](Run& r, const Vec3f& p, float w) {
+    if (const auto q = view.project(p)) r.pts.push_back(q->canvas), r.depth.push_back(q->depth), r.weight.push_back(w);
+  };
+  Run current;
+  const std::size_t segments = closed ? n : n - 1;
+  if (inside(clip(points[0]))) push(current, points[0], weights.empty() ? 1 : weights[0]);
+  for (std::size_t i = 0; i < segments; ++i) {
+    const Vec3f a = points[i], b = points[(i + 1) % n];
+    const float wa = weights.empty() ? 1 : weights[i], wb = weights.empty() ? 1 : weights[(i + 1) % n];
+    const Vec4f ca = clip(a), cb = clip(b);
+    const bool ia = inside(ca), ib = inside(cb);
+    // Where the segment crosses the near plane (z = -w), slightly inside it.
+    const auto cut = [&] {
+      const float da = ca.z + ca.w, db = cb.z + cb.w;
+      return std::clamp(da / (da - db), 0.0f, 1.0f);
+    };
+    if (ia && ib) {
+      push(current, b, wb);
+    } else if (ia && !ib) {
+      const float t = cut() * 0.9999f;
+      push(current, lerp(a, b, t), wa + (wb - wa) * t);
+      if (current.pts.size() >= 2) runs.push_back(std::move(current));
+      current = {};
+    } else if (!ia && ib) {
+      const float t = 1 - (1 - cut()) * 0.9999f;
+      push(current, lerp(a, b, t), wa + (wb - wa) * t);
+      push(current, b, wb);
+    }
+  }
+  if (current.pts.size() >= 1) runs.push_back(std::move(current));
+  return runs;
+}
+
+// Stroke one run: each segment's rectangle (and the joins and caps) weighted by its own
+// weight and, when depth-tested, by visibility at each pixel; pieces combine by maximum.
+void stroke_run(Canvas& canvas, const View& view, const Run& run, const Mark3D& mark, bool closed) {
+  if (run.pts.empty()) return;
+  const Stroke& s = mark.stroke;
+  Coverage cov = coverage_in(view, run.pts, s.width * 2 + 2, canvas);
+  if (cov.empty()) return;
+  const bool tested = mark.depth == DepthMode::Tested && view.depth;
+  const std::size_t n = run.pts.size();
+  const auto vis = [&](int px, int py, float d) { return view.visible(px, py, d) ? 1.0f : mark.hidden_opacity; };
+  // One piece into the mark's coverage: weighted, and when depth-tested, each pixel by
+  // its visibility at the depth `depth_at(x, y)` gives.
+  const auto add = [&](std::span<const Vec2f> piece, float w, Coverage::Combine how, auto&& depth_at) {
+    if (!tested) return cov.add_polygon(piece, w, how);
+    Coverage one = coverage_in(view, piece, 1, canvas);
+    one.add_polygon(piece, w);
+    for (int y = one.y0(); y < one.y0() + one.height(); ++y)
+      for (int x = one.x0(); x < one.x0() + one.width(); ++x)
+        if (const float c = one.at(x, y); c > 0) one.at(x, y) = c * vis(x, y, depth_at(x, y));
+    cov.combine(one, how);
+  };
+  // Dashes and single points go through the 2D stroker at the run's mean depth: fine for
+  // the short marks they are used on.
+  if (!s.dash.empty() || n == 1) {
+    float d = 0, w = 0;
+    for (std::size_t i = 0; i < n; ++i) d += run.depth[i], w += run.weight[i];
+    d /= float(n), w /= float(n);
+    const auto pieces = stroke_pieces(run.pts, s, closed);
+    const auto flat = [d](int, int) { return d; };
+    for (const auto& b : pieces.bodies) add(b, w, Coverage::Combine::Add, flat);
+    for (const auto& e : pieces.extras) add(e, w, Coverage::Combine::Max, flat);
+    canvas.paint(cov, s.paint);
+    return;
+  }
+  const float h = s.width / 2;
+  const std::size_t segments = closed ? n : n - 1;
+  // Two passes: every segment's rectangle first (segments abut: their coverage adds), then
+  // the ends, each the line's cap where the polyline really ends or else a disc
+  // (overlapping: the larger coverage wins). Lines in 3D join round, whatever the turn.
+  for (int pass = 0; pass < 2; ++pass)
+    for (std::size_t i = 0; i < segments; ++i) {
+      const std::size_t j = (i + 1) % n;
+      const Vec2f a = run.pts[i], b = run.pts[j];
+      const Vec2f ab = b - a;
+      const float len2 = dot(ab, ab);
+      const Vec2f d = len2 > 1e-12f ? normalize(ab) : Vec2f{1, 0};
+      // Depth along the segment at a pixel: window depth is affine along a projected line.
+      const auto depth_at = [&](int x, int y) {
+        const Vec2f p{float(x) + 0.5f, float(y) + 0.5f};
+        const float t = len2 > 0 ? std::clamp(dot(p - a, ab) / len2, 0.0f, 1.0f) : 0.0f;
+        return run.depth[i] + (run.depth[j] - run.depth[i]) * t;
+      };
+      const float w = std::max(run.weight[i], run.weight[j]);
+      const Vec2f nrm{-d.y * h, d.x * h};
+      if (pass == 0) {
+        if (len2 > 1e-12f) {
+          const Vec2f body[4] = {a + nrm, b + nrm, b - nrm, a - nrm};
+          add(body, w, Coverage::Combine::Add, depth_at);
+        }
+        continue;
+      }
+      for (int end = 0; end < 2; ++end) {
+        const bool line_end = !closed && (end == 0 ? i == 0 : j == n - 1);
+        const Vec2f p = end ? b : a, out = end ? d : -d;
+        const Cap cap = line_end ? s.cap : Cap::Round;
+        if (cap == Cap::Round) {
+          add(circle_polygon(p, h), w, Coverage::Combine::Max, depth_at);
+        } else if (cap == Cap::Square) {
+          const Vec2f far = p + out * h, side{-out.y * h, out.x * h};
+          const Vec2f sq[4] = {p + side, far + side, far - side, p - side};
+          add(sq, w, Coverage::Combine::Max, depth_at);
+        }
+      }
+    }
+  canvas.paint(cov, s.paint);
+}
+
+void draw_line(Canvas& canvas, const View& view, std::span<const Vec3f> points, std::span<const float> weights,
+               const Mark3D& mark, bool closed) {
+  const auto runs = project_runs(view, points, weights, closed);
+  const bool whole = runs.size() == 1 && closed;
+  for (const Run& r : runs) stroke_run(canvas, view, r, mark, whole);
+}
+
+Vec3f unit_of(Axis a) { return unit_axis<float>(a); }
+
+}  // namespace
+
+void line_3d(Canvas& canvas, const View& view, std::span<const Vec3f> points, const Mark3D& mark, bool closed) {
+  draw_line(canvas, view, points, {}, mark, closed);
+}
+
+void arrow_3d(Canvas& canvas, const View& view, const Vec3f& from, const Vec3f& to, const Mark3D& mark, float head) {
+  const auto a = view.project(from), b = view.project(to);
+  if (!b) {  // the tip is behind the eye: the shaft alone
+    const Vec3f pts[2] = {from, to};
+    line_3d(canvas, view, pts, mark);
+    return;
+  }
+  Vec2f tip = b->canvas, base = a ? a->canvas : tip;
+  Vec2f dir = tip - base;
+  const float len = length(dir);
+  if (len < 1e-3f) return point_3d(canvas, view, to, mark.stroke.width, mark.stroke.paint, mark.depth);
+  dir = dir / len;
+  const float h = std::min(head, len * 0.6f);  // the head never longer than the arrow
+  // The shaft stops inside the head so its round end does not poke through the tip.
+  const float stop = std::clamp(1 - (h * 0.7f) / len, 0.0f, 1.0f);
+  const Vec3f pts[2] = {from, lerp(from, to, stop)};
+  Mark3D shaft = mark;
+  shaft.stroke.cap = Cap::Butt;
+  line_3d(canvas, view, pts, shaft);
+  const Vec2f side{-dir.y, dir.x};
+  const Vec2f tri[3] = {tip, tip - dir * h + side * (h * 0.42f), tip - dir * h - side * (h * 0.42f)};
+  Coverage cov = coverage_in(view, tri, 1, canvas);
+  cov.add_polygon(tri);
+  if (mark.depth == DepthMode::Tested && view.depth)
+    for (int y = cov.y0(); y < cov.y0() + cov.height(); ++y)
+      for (int x = cov.x0(); x < cov.x0() + cov.width(); ++x)
+        if (!view.visible(x, y, b->depth)) cov.at(x, y) *= mark.hidden_opacity;
+  canvas.paint(cov, mark.stroke.paint);
+}
+
+void point_3d(Canvas& canvas, const View& view, const Vec3f& at, float radius, const Paint& paint, DepthMode depth) {
+  const auto p = view.project(at);
+  if (!p) return;
+  const auto disc = circle_polygon(p->canvas, radius);
+  Coverage cov = coverage_in(view, disc, 1, canvas);
+  cov.add_polygon(disc);
+  if (depth == DepthMode::Tested && !view.visible(int(p->canvas.x), int(p->canvas.y), p->depth)) return;
+  canvas.paint(cov, paint);
+}
+
+void circle_3d(Canvas& canvas, const View& view, const Vec3f& centre, const Vec3f& normal, float radius, const Mark3D& mark) {
+  const Vec3f n = normalize(normal);
+  const Vec3f u = any_perpendicular(n), v = cross(n, u);
+  std::vector<Vec3f> pts;
+  constexpr int kSteps = 160;
+  for (int i = 0; i < kSteps; ++i) {
+    const float a = 2 * pi<float> * float(i) / kSteps;
+    pts.push_back(centre + (u * std::cos(a) + v * std::sin(a)) * radius);
+  }
+  line_3d(canvas, view, pts, mark, true);
+}
+
+Vec3f arc_3d(Canvas& canvas, const View& view, const Vec3f& centre, const Vec3f& from, const Vec3f& to, float radius,
+             const Mark3D& mark, float head) {
+  const Vec3f a = normalize(from), b = normalize(to);
+  std::vector<Vec3f> pts;
+  constexpr int kSteps = 64;
+  for (int i = 0; i <= kSteps; ++i) pts.push_back(centre + slerp(a, b, float(i) / kSteps) * radius);
+  if (head > 0 && pts.size() >= 3) {
+    line_3d(canvas, view, std::span(pts).first(pts.size() - 2), mark);
+    arrow_3d(canvas, view, pts[pts.size() - 3], pts.back(), mark, head);
+  } else {
+    line_3d(canvas, view, pts, mark);
+  }
+  return centre + slerp(a, b, 0.5f) * radius;
+}
+
+void axes_3d(Canvas& canvas, const View& view, const Typesetter& text, const Vec3f& origin, float length, int ticks,
+             float width, DepthMode depth) {
+  const Vec3f colors[3] = {{0.80f, 0.08f, 0.06f}, {0.06f, 0.55f, 0.10f}, {0.08f, 0.22f, 0.85f}};
+  const char* names[3] = {"X", "Y", "Z"};
+  for (int k = 0; k < 3; ++k) {
+    const Mark3D m = mark_3d(solid_stroke(width, colors[k]), depth, 0.25f);
+    const Vec3f axis = unit_of(Axis(k));
+    arrow_3d(canvas, view, origin, origin + axis * length, m, 4 * width + 6);
+    const auto o = view.project(origin), tip = view.project(origin + axis * length);
+    if (!o || !tip) continue;
+    const Vec2f d = normalize(tip->canvas - o->canvas), side{-d.y, d.x};
+    const Stroke tick = solid_stroke(std::max(1.0f, width * 0.6f), colors[k], 1, Cap::Butt);
+    for (int i = 1; i < ticks; ++i) {  // ticks across the axis, in screen space
+      const auto p = view.project(origin + axis * (length * float(i) / float(ticks)));
+      if (!p) continue;
+      const Vec2f seg[2] = {p->canvas - side * (width + 2), p->canvas + side * (width + 2)};
+      canvas.stroke(seg, tick);
+    }
+    TextStyle s;
+    s.size = 10 + 3 * width;
+    s.paint = {colors[k], 1};
+    s.halign = HAlign::Center, s.valign = VAlign::Middle;
+    text.draw(canvas, tip->canvas + d * (s.size * 0.9f), names[k], s);
+  }
+}
+
+void wireframe_3d(Canvas& canvas, const View& view, const Mesh& mesh, const Mat4f& world_from_model, const Mark3D& mark) {
+  mesh.validate();
+  std::set<std::pair<std::uint32_t, std::uint32_t>> edges;  // each edge once, in a fixed order
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) edges.insert(std::minmax(t[std::size_t(k)], t[std::size_t((k + 1) % 3)]));
+  for (const auto& [i, j] : edges) {
+    const Vec3f pts[2] = {transform_point(world_from_model, mesh.positions[i]), transform_point(world_from_model, mesh.positions[j])};
+    line_3d(canvas, view, pts, mark);
+  }
+}
+
+void gimbal_rings(Canvas& canvas, const View& view, const Vec3f& centre, const Quatf& outer, const Quatf& middle,
+                  const Quatf& inner, Axis outer_axis, Axis middle_axis, Axis inner_axis, float radius, float width) {
+  const Vec3f colors[3] = {{0.85f, 0.20f, 0.15f}, {0.15f, 0.65f, 0.20f}, {0.15f, 0.35f, 0.90f}};
+  const Quatf frames[3] = {outer, outer * middle, outer * middle * inner};
+  const Axis axes[3] = {outer_axis, middle_axis, inner_axis};
+  for (int k = 0; k < 3; ++k) {
+    // A ring turns about its own axis, so it lies in the plane perpendicular to that axis.
+    const Vec3f normal = rotate(frames[k], unit_of(axes[k]));
+    circle_3d(canvas, view, centre, normal, radius * (1.0f - 0.14f * float(k)),
+              mark_3d(solid_stroke(width, colors[k]), DepthMode::Tested, 0.3f));
+  }
+}
+
+void label_3d(Canvas& canvas, const View& view, const Typesetter& text, const Vec3f& at, std::string_view utf8,
+              TextStyle style, Vec2f offset) {
+  if (const auto p = view.project(at)) text.draw(canvas, p->canvas + offset, utf8, style);
+}
+
+void Trail::add(const Vec3f& p) {
+  if (!is_finite(p)) return;
+  points_.push_back(p);
+  if (points_.size() > max_) points_.pop_front();
+}
+
+void Trail::draw(Canvas& canvas, const View& view, const Mark3D& mark, float tail_opacity) const {
+  const std::vector<Vec3f> pts(points_.begin(), points_.end());
+  std::vector<float> weights(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    weights[i] = pts.size() > 1 ? tail_opacity + (1 - tail_opacity) * float(i) / float(pts.size() - 1) : 1.0f;
+  draw_line(canvas, view, pts, weights, mark, false);
+}
+
+void composite_ghost(Canvas& canvas, const Image& image, int x0, int y0, Encoding encoding, float opacity) {
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint8_t* p = image.pixel(x, y);
+      if (!p[3]) continue;
+      const Vec3f c{decode_channel(p[0], encoding), decode_channel(p[1], encoding), decode_channel(p[2], encoding)};
+      canvas.blend_pixel(x0 + x, y0 + y, c, opacity * p[3] / 255.0f);
+    }
+}
+
+}  // namespace kaiten

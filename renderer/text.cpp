@@ -1,0 +1,275 @@
+#include "text.h"
+
+#include <stb_truetype.h>
+
+#include <cmath>
+#include <fstream>
+#include <iterator>
+
+#include "math/scalar.h"
+
+namespace kaiten {
+
+struct Font::Impl {
+  std::vector<unsigned char> bytes;
+  stbtt_fontinfo info{};
+  float units_per_em = 0;
+  int ascent = 0, descent = 0;
+  struct Glyph {
+    int x0 = 0, y0 = 0, w = 0, h = 0;  // bitmap box relative to the pen, y down
+    std::vector<std::uint8_t> alpha;
+  };
+  mutable std::mutex mutex;
+  mutable std::map<std::tuple<int, int, int>, Glyph> cache;  // (glyph, size in 1/64 px, x phase in 1/4 px)
+
+  float scale(float size) const { return size / units_per_em; }
+  const Glyph& glyph(int index, float size, int phase) const {
+    const auto key = std::tuple{index, int(std::lround(size * 64)), phase};
+    std::lock_guard lock(mutex);
+    auto it = cache.find(key);
+    if (it != cache.end()) return it->second;
+    Glyph g;
+    const float s = scale(size), shift = float(phase) / 4;
+    int x1, y1;
+    stbtt_GetGlyphBitmapBoxSubpixel(&info, index, s, s, shift, 0, &g.x0, &g.y0, &x1, &y1);
+    g.w = std::max(0, x1 - g.x0), g.h = std::max(0, y1 - g.y0);
+    g.alpha.resize(std::size_t(g.w) * std::size_t(g.h));
+    if (g.w > 0 && g.h > 0) stbtt_MakeGlyphBitmapSubpixel(&info, g.alpha.data(), g.w, g.h, g.w, s, s, shift, 0, index);
+    return cache.emplace(key, std::move(g)).first->second;
+  }
+};
+
+Font::Font(const std::filesystem::path& path) : path_(path), impl_(std::make_unique<Impl>()) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw FontError(path.string() + ": cannot open the font file");
+  impl_->bytes.assign(std::istreambuf_iterator<char>(in), {});
+  const int offset = stbtt_GetFontOffsetForIndex(impl_->bytes.data(), 0);
+  if (impl_->bytes.size() < 12 || offset < 0 || !stbtt_InitFont(&impl_->info, impl_->bytes.data(), offset))
+    throw FontError(path.string() + ": not a TrueType font stb_truetype can read");
+  int line_gap;
+  stbtt_GetFontVMetrics(&impl_->info, &impl_->ascent, &impl_->descent, &line_gap);
+  impl_->units_per_em = 1.0f / stbtt_ScaleForMappingEmToPixels(&impl_->info, 1.0f);
+}
+
+Font::~Font() = default;
+
+bool Font::has_glyph(char32_t c) const { return stbtt_FindGlyphIndex(&impl_->info, int(c)) != 0; }
+
+std::filesystem::path default_font_path() { return "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"; }
+
+std::filesystem::path japanese_font_path() {
+  for (const char* p : {"/usr/share/fonts/opentype/ipafont-gothic/ipag.ttf", "/usr/share/fonts/truetype/fonts-japanese-gothic.ttf"}) {
+    std::error_code ec;
+    if (std::filesystem::exists(p, ec)) return p;
+  }
+  return {};
+}
+
+std::u32string decode_utf8(std::string_view s) {
+  std::u32string out;
+  for (std::size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    int extra = c < 0x80 ? 0 : (c >> 5) == 6 ? 1 : (c >> 4) == 14 ? 2 : (c >> 3) == 30 ? 3 : -1;
+    if (extra < 0 || i + std::size_t(extra) >= s.size() + (extra == 0 ? 1 : 0))
+      throw FontError("text is not valid UTF-8 at byte " + std::to_string(i));
+    char32_t cp = extra == 0 ? c : (c & (0x3F >> extra));
+    for (int k = 1; k <= extra; ++k) {
+      const auto cc = static_cast<unsigned char>(s[i + std::size_t(k)]);
+      if ((cc >> 6) != 2) throw FontError("text is not valid UTF-8 at byte " + std::to_string(i));
+      cp = (cp << 6) | (cc & 0x3F);
+    }
+    out.push_back(cp);
+    i += std::size_t(extra) + 1;
+  }
+  return out;
+}
+
+struct Typesetter::Run {
+  std::u32string text;
+  float size;
+  float rise;  // baseline offset, positive up
+};
+
+namespace {
+
+const std::map<std::string, char32_t>& symbols() {
+  static const std::map<std::string, char32_t> m = {
+      {"alpha", U'α'}, {"beta", U'β'}, {"gamma", U'γ'}, {"delta", U'δ'}, {"epsilon", U'ε'}, {"zeta", U'ζ'},
+      {"eta", U'η'}, {"theta", U'θ'}, {"iota", U'ι'}, {"kappa", U'κ'}, {"lambda", U'λ'}, {"mu", U'μ'},
+      {"nu", U'ν'}, {"xi", U'ξ'}, {"pi", U'π'}, {"rho", U'ρ'}, {"sigma", U'σ'}, {"tau", U'τ'},
+      {"upsilon", U'υ'}, {"phi", U'φ'}, {"chi", U'χ'}, {"psi", U'ψ'}, {"omega", U'ω'},
+      {"Gamma", U'Γ'}, {"Delta", U'Δ'}, {"Theta", U'Θ'}, {"Lambda", U'Λ'}, {"Pi", U'Π'}, {"Sigma", U'Σ'},
+      {"Phi", U'Φ'}, {"Psi", U'Ψ'}, {"Omega", U'Ω'},
+      {"parallel", U'∥'}, {"perp", U'⊥'}, {"times", U'×'}, {"cdot", U'·'}, {"circ", U'°'}, {"to", U'→'},
+      {"pm", U'±'}, {"approx", U'≈'}, {"le", U'≤'}, {"ge", U'≥'}, {"infty", U'∞'}, {"sqrt", U'√'},
+  };
+  return m;
+}
+
+}  // namespace
+
+Typesetter::Typesetter(std::shared_ptr<const Font> primary, std::shared_ptr<const Font> fallback)
+    : primary_(std::move(primary)), fallback_(std::move(fallback)) {
+  if (!primary_) throw FontError("a typesetter needs a font");
+}
+
+Typesetter Typesetter::standard() {
+  static const std::shared_ptr<const Font> sans = [] {
+    const auto p = default_font_path();
+    std::error_code ec;
+    if (!std::filesystem::exists(p, ec))
+      throw FontError(p.string() + " is missing: install DejaVu Sans (apt-get install fonts-dejavu-core)");
+    return std::make_shared<const Font>(p);
+  }();
+  static const std::shared_ptr<const Font> japanese = [] {
+    const auto p = japanese_font_path();
+    return p.empty() ? nullptr : std::make_shared<const Font>(p);
+  }();
+  return Typesetter(sans, japanese);
+}
+
+std::vector<Typesetter::Run> Typesetter::layout(std::string_view utf8, const TextStyle& style) const {
+  const std::u32string text = decode_utf8(utf8);
+  std::vector<Run> runs{{{}, style.size, 0}};
+  if (!style.markup) {
+    runs[0].text = text;
+    return runs;
+  }
+  const float small = style.size * 0.7f;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char32_t c = text[i];
+    const auto symbol_at = [&](std::size_t& j) -> char32_t {  // after a backslash at j
+      std::string name;
+      std::size_t k = j + 1;
+      while (k < text.size() && ((text[k] >= 'a' && text[k] <= 'z') || (text[k] >= 'A' && text[k] <= 'Z'))) name += char(text[k++]);
+      if (name.empty() && k < text.size()) return j = k, text[k];  // \_ \^ \\ and the like
+      const auto it = symbols().find(name);
+      if (it == symbols().end()) throw FontError("unknown symbol \\" + name + " in text");
+      j = k - 1;
+      return it->second;
+    };
+    if (c == '\\') {
+      runs.back().text += symbol_at(i);
+    } else if ((c == '_' || c == '^') && i + 1 < text.size()) {
+      Run r{{}, small, c == '_' ? -0.22f * style.size : 0.38f * style.size};
+      std::size_t j = i + 1;
+      if (text[j] == '{') {
+        for (++j; j < text.size() && text[j] != '}'; ++j) r.text += text[j] == '\\' ? symbol_at(j) : text[j];
+        if (j >= text.size()) throw FontError("unclosed { in text markup");
+      } else {
+        r.text += text[j] == '\\' ? symbol_at(j) : text[j];
+      }
+      i = j;
+      runs.push_back(std::move(r));
+      runs.push_back({{}, style.size, 0});
+    } else {
+      runs.back().text += c;
+    }
+  }
+  return runs;
+}
+
+TextExtent Typesetter::measure(std::string_view utf8, const TextStyle& style) const {
+  TextExtent e;
+  for (const Run& r : layout(utf8, style)) {
+    int prev = -1;
+    const Font* prev_font = nullptr;
+    for (char32_t c : r.text) {
+      const Font* f = primary_->has_glyph(c) || !fallback_ || !fallback_->has_glyph(c) ? primary_.get() : fallback_.get();
+      const auto& fi = *f->impl_;
+      const int g = stbtt_FindGlyphIndex(&fi.info, int(c));
+      int advance, lsb;
+      stbtt_GetGlyphHMetrics(&fi.info, g, &advance, &lsb);
+      if (prev >= 0 && prev_font == f) e.width += float(stbtt_GetGlyphKernAdvance(&fi.info, prev, g)) * fi.scale(r.size);
+      e.width += float(advance) * fi.scale(r.size);
+      prev = g, prev_font = f;
+    }
+    const auto& pi = *primary_->impl_;
+    e.ascent = std::max(e.ascent, float(pi.ascent) * pi.scale(r.size) + r.rise);
+    e.descent = std::max(e.descent, -float(pi.descent) * pi.scale(r.size) - r.rise);
+  }
+  return e;
+}
+
+void Typesetter::draw(Canvas& canvas, Vec2f at, std::string_view utf8, const TextStyle& style) const {
+  const TextExtent e = measure(utf8, style);
+  // The anchor's offset from the start of the baseline, in the text's own frame.
+  const float ax = style.halign == HAlign::Left ? 0 : (style.halign == HAlign::Center ? e.width / 2 : e.width);
+  const float ay = style.valign == VAlign::Baseline ? 0
+                   : style.valign == VAlign::Top    ? -e.ascent
+                   : style.valign == VAlign::Bottom ? e.descent
+                                                    : (e.descent - e.ascent) / 2;
+  // Lay the glyphs out in an upright coverage buffer, then place it (rotated if asked).
+  const int pad = 2;
+  const int bw = int(std::ceil(e.width)) + 2 * pad, bh = int(std::ceil(e.ascent + e.descent)) + 2 * pad;
+  if (bw <= 2 * pad || bh <= 2 * pad) return;
+  std::vector<float> cov(std::size_t(bw) * std::size_t(bh), 0.0f);
+  const float baseline = float(pad) + std::ceil(e.ascent);
+  float pen = float(pad);
+  for (const Run& r : layout(utf8, style)) {
+    int prev = -1;
+    const Font* prev_font = nullptr;
+    for (char32_t c : r.text) {
+      const Font* f = primary_.get();
+      if (!primary_->has_glyph(c)) {
+        if (fallback_ && fallback_->has_glyph(c)) {
+          f = fallback_.get();
+        } else if (c >= 0x3000 && !fallback_) {
+          throw FontError("Japanese text needs a CJK font: install fonts-ipafont-gothic (apt-get install fonts-ipafont-gothic)");
+        } else if (c > ' ') {
+          char buf[16];
+          std::snprintf(buf, sizeof buf, "U+%04X", unsigned(c));
+          throw FontError(std::string("no font has the character ") + buf);
+        }
+      }
+      const auto& fi = *f->impl_;
+      const int g = stbtt_FindGlyphIndex(&fi.info, int(c));
+      if (prev >= 0 && prev_font == f) pen += float(stbtt_GetGlyphKernAdvance(&fi.info, prev, g)) * fi.scale(r.size);
+      const float origin = std::floor(pen);
+      const int phase = std::clamp(int(std::lround((pen - origin) * 4)), 0, 3);  // quarter-pixel positions
+      const auto& glyph = fi.glyph(g, r.size, phase);
+      const int gx = int(origin) + glyph.x0, gy = int(std::lround(baseline - r.rise)) + glyph.y0;
+      for (int y = 0; y < glyph.h; ++y)
+        for (int x = 0; x < glyph.w; ++x) {
+          const int px = gx + x, py = gy + y;
+          if (px < 0 || py < 0 || px >= bw || py >= bh) continue;
+          float& dst = cov[std::size_t(py) * std::size_t(bw) + std::size_t(px)];
+          dst = std::min(1.0f, dst + glyph.alpha[std::size_t(y) * std::size_t(glyph.w) + std::size_t(x)] / 255.0f);
+        }
+      int advance, lsb;
+      stbtt_GetGlyphHMetrics(&fi.info, g, &advance, &lsb);
+      pen += float(advance) * fi.scale(r.size);
+      prev = g, prev_font = f;
+    }
+  }
+  // The buffer point that sits on the anchor.
+  const float bx = float(pad) + ax, by = baseline + ay;
+  const float ca = std::cos(style.angle), sa = std::sin(style.angle);
+  if (style.angle == 0) {  // upright: place whole pixels, no resampling
+    const int ox = int(std::lround(at.x - bx)), oy = int(std::lround(at.y - by));
+    for (int y = 0; y < bh; ++y)
+      for (int x = 0; x < bw; ++x)
+        canvas.blend_pixel(ox + x, oy + y, style.paint.color, cov[std::size_t(y) * std::size_t(bw) + std::size_t(x)] * style.paint.opacity);
+    return;
+  }
+  // Rotated: each canvas pixel samples the upright buffer (bilinear), a quarter turn exactly.
+  const float reach = std::hypot(float(bw), float(bh));
+  for (int y = int(std::floor(at.y - reach)); y <= int(std::ceil(at.y + reach)); ++y)
+    for (int x = int(std::floor(at.x - reach)); x <= int(std::ceil(at.x + reach)); ++x) {
+      if (x < 0 || y < 0 || x >= canvas.width() || y >= canvas.height()) continue;
+      const float dx = float(x) + 0.5f - at.x, dy = float(y) + 0.5f - at.y;
+      // Screen y points down, so counter-clockwise on screen is (cos, -sin).
+      const float u = ca * dx - sa * dy + bx - 0.5f, v = sa * dx + ca * dy + by - 0.5f;
+      const int u0 = int(std::floor(u)), v0 = int(std::floor(v));
+      if (u0 < -1 || v0 < -1 || u0 >= bw || v0 >= bh) continue;
+      const float fu = u - float(u0), fv = v - float(v0);
+      const auto tap = [&](int i, int j) {
+        return (i < 0 || j < 0 || i >= bw || j >= bh) ? 0.0f : cov[std::size_t(j) * std::size_t(bw) + std::size_t(i)];
+      };
+      const float c = (tap(u0, v0) * (1 - fu) + tap(u0 + 1, v0) * fu) * (1 - fv) +
+                      (tap(u0, v0 + 1) * (1 - fu) + tap(u0 + 1, v0 + 1) * fu) * fv;
+      canvas.blend_pixel(x, y, style.paint.color, c * style.paint.opacity);
+    }
+}
+
+}  // namespace kaiten
