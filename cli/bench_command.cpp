@@ -4,10 +4,12 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include "json.h"
 #include "math/interpolate.h"
+#include "renderer/marks.h"
 #include "renderer/raster.h"
 #include "rotation_spec.h"
 
@@ -19,6 +21,7 @@ struct BenchOptions {
   std::string mesh, size = "1280x720", output;
   int samples = 1, frames = 60, threads = 0;
   bool no_encode = false;
+  bool overlay = false;
 };
 
 std::pair<int, int> parse_size(const std::string& text) {
@@ -68,13 +71,35 @@ void run_bench(const BenchOptions& o) {
     item.world_from_model = model_matrix(slerp(q0, q1, t));  // the rotation matrix of the slerped quaternion
     renderer.render(camera, std::span(&light, 1), std::span(&item, 1), image);
   };
+  // --overlay: the marks of a figure on every frame, a trail of 1,000 points (a point on
+  // the torus, over the slerp path) and 20 labels, composited in linear light.
+  Trail trail;
+  for (int i = 0; i < 1000; ++i) trail.add(rotate(slerp(q0, q1, float(i) / 999.0f), Vec3f{1.4f, 0, 0}));
+  const std::optional<Typesetter> typesetter = o.overlay ? std::optional(Typesetter::standard()) : std::nullopt;
+  const auto draw_overlay = [&] {
+    Canvas canvas = Canvas::from_image(std::move(image), Encoding::Raw);
+    View view;
+    view.camera = camera, view.width = width, view.height = height, view.depth = &renderer.depth();
+    trail.draw(canvas, view, mark_3d(solid_stroke(3, {0.2f, 0.75f, 1.0f}), DepthMode::Tested, 0.3f));
+    TextStyle style;
+    style.size = 16, style.paint = {{1, 1, 1}, 1};
+    for (int k = 0; k < 20; ++k)
+      label_3d(canvas, view, *typesetter, trail.points()[std::size_t(k) * 50], "q_{" + std::to_string(k) + "} = slerp(q_0, q_1, t)", style);
+    image = canvas.release_image(Encoding::Raw);
+  };
   frame(0);  // warm-up
-  double render_ms = 0, encode_ms = 0;
+  if (o.overlay) draw_overlay();
+  double render_ms = 0, encode_ms = 0, overlay_ms = 0;
   std::size_t png_bytes = 0;
   for (int i = 0; i < o.frames; ++i) {
     auto t0 = std::chrono::steady_clock::now();
     frame(i);
     render_ms += ms_since(t0);
+    if (o.overlay) {
+      t0 = std::chrono::steady_clock::now();
+      draw_overlay();
+      overlay_ms += ms_since(t0);
+    }
     if (o.no_encode) continue;
     t0 = std::chrono::steady_clock::now();
     png_bytes = encode_png(image).size();
@@ -90,9 +115,9 @@ void run_bench(const BenchOptions& o) {
   char line[512];
   std::snprintf(line, sizeof line,
                 "kaiten %s %dx%d samples=%d frames=%d triangles=%zu threads=%d render_ms_per_frame=%.3f "
-                "encode_ms_per_frame=%.3f mtri_per_s=%.2f msamples_per_s=%.1f",
+                "encode_ms_per_frame=%.3f overlay_ms_per_frame=%.3f mtri_per_s=%.2f msamples_per_s=%.1f",
                 o.mesh.c_str(), width, height, o.samples, o.frames, mesh.triangle_count(), threads, per_frame,
-                encode_ms / o.frames, mtri, msamples);
+                encode_ms / o.frames, overlay_ms / o.frames, mtri, msamples);
   std::cout << line << "\n";
   Json j = Json::object()
                .set("mesh", o.mesh)
@@ -104,6 +129,7 @@ void run_bench(const BenchOptions& o) {
                .set("triangles", mesh.triangle_count())
                .set("render_ms_per_frame", per_frame)
                .set("encode_ms_per_frame", encode_ms / o.frames)
+               .set("overlay_ms_per_frame", overlay_ms / o.frames)
                .set("png_bytes", png_bytes)
                .set("mtri_per_s", mtri)
                .set("msamples_per_s", msamples);
@@ -130,6 +156,7 @@ void add_bench_command(CLI::App& app) {
   bench->add_option("--threads", o->threads, "Threads; 0 = one per core")->capture_default_str();
   bench->add_option("--output", o->output, "Write the last frame to this PNG");
   bench->add_flag("--no-encode", o->no_encode, "Skip timing the PNG encoder (for profiling the renderer)");
+  bench->add_flag("--overlay", o->overlay, "Also draw and time a figure's marks: a 1,000-point trail and 20 labels");
   bench->callback([o] { run_bench(*o); });
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "math/scalar.h"
 
@@ -116,12 +117,18 @@ std::vector<Vec2f> circle_polygon(Vec2f centre, float radius) {
   // n sides keep the outline within 0.02 px of the circle; the radius is scaled so the
   // polygon's area is exactly pi r^2.
   const int n = std::max(12, int(std::ceil(5 * pi<float> * std::sqrt(std::max(radius, 0.0f)))));
-  const double k = std::sqrt(2 * pi<double> / (n * std::sin(2 * pi<double> / n)));
-  std::vector<Vec2f> pts;
-  for (int i = 0; i < n; ++i) {
-    const double a = 2 * pi<double> * i / n;
-    pts.push_back({centre.x + float(radius * k * std::cos(a)), centre.y + float(radius * k * std::sin(a))});
+  // The unit polygon for each n is computed once per thread (trails draw thousands of discs).
+  thread_local std::map<int, std::vector<Vec2f>> unit;
+  auto& u = unit[n];
+  if (u.empty()) {
+    const double k = std::sqrt(2 * pi<double> / (n * std::sin(2 * pi<double> / n)));
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * pi<double> * i / n;
+      u.push_back({float(k * std::cos(a)), float(k * std::sin(a))});
+    }
   }
+  std::vector<Vec2f> pts(u.size());
+  for (std::size_t i = 0; i < u.size(); ++i) pts[i] = centre + u[i] * radius;
   return pts;
 }
 
@@ -233,22 +240,53 @@ StrokePieces stroke_pieces(std::span<const Vec2f> polyline, const Stroke& s, boo
   return pieces;
 }
 
-Canvas::Canvas(int width, int height, Vec3f background)
-    : w_(width), h_(height), rgb_(std::size_t(std::max(0, width)) * std::size_t(std::max(0, height)), background) {
+Canvas::Canvas(int width, int height, Vec3f background) : w_(width), h_(height) {
   if (width < 1 || height < 1 || width > 16384 || height > 16384)
     throw std::invalid_argument("canvas size " + std::to_string(width) + "x" + std::to_string(height) +
                                 " must be 1 to 16384 on each side");
+  blocks_x_ = (w_ + kBlock - 1) / kBlock;
+  blocks_.assign(std::size_t(blocks_x_) * std::size_t((h_ + kBlock - 1) / kBlock),
+                 std::vector<Vec3f>(std::size_t(kBlock) * kBlock, background));
 }
 
-Canvas Canvas::from_image(const Image& image, Encoding encoding) {
-  Canvas c(image.width, image.height);
-  c.blit(image, 0, 0, encoding);
+Canvas Canvas::from_image(Image image, Encoding encoding) {
+  Canvas c(1, 1);
+  c.w_ = image.width, c.h_ = image.height;
+  if (c.w_ < 1 || c.h_ < 1) throw std::invalid_argument("a canvas needs an image with pixels");
+  c.blocks_x_ = (c.w_ + kBlock - 1) / kBlock;
+  c.blocks_.assign(std::size_t(c.blocks_x_) * std::size_t((c.h_ + kBlock - 1) / kBlock), {});  // decoded on first touch
+  for (std::size_t i = 3; i < image.rgba.size() && c.source_opaque_; i += 4) c.source_opaque_ = image.rgba[i] == 255;
+  c.source_ = std::move(image);
+  c.source_encoding_ = encoding;
   return c;
+}
+
+std::vector<Vec3f>& Canvas::block(int bx, int by) const {
+  std::vector<Vec3f>& b = blocks_[std::size_t(by) * std::size_t(blocks_x_) + std::size_t(bx)];
+  if (!b.empty()) return b;
+  b.resize(std::size_t(kBlock) * kBlock);
+  const float* lut = decode_table(source_encoding_);
+  for (int y = by * kBlock; y < std::min(h_, (by + 1) * kBlock); ++y)
+    for (int x = bx * kBlock; x < std::min(w_, (bx + 1) * kBlock); ++x) {
+      const std::uint8_t* p = source_.pixel(x, y);
+      const Vec3f v{lut[p[0]], lut[p[1]], lut[p[2]]};
+      const float a = p[3] / 255.0f;  // an image with alpha lies over white
+      b[std::size_t(y - by * kBlock) * kBlock + std::size_t(x - bx * kBlock)] = p[3] == 255 ? v : Vec3f{1, 1, 1} * (1 - a) + v * a;
+    }
+  return b;
+}
+
+Vec3f& Canvas::at(int x, int y) {
+  return block(x / kBlock, y / kBlock)[std::size_t(y % kBlock) * kBlock + std::size_t(x % kBlock)];
+}
+
+Vec3f Canvas::pixel(int x, int y) const {
+  return block(x / kBlock, y / kBlock)[std::size_t(y % kBlock) * kBlock + std::size_t(x % kBlock)];
 }
 
 void Canvas::blend_pixel(int x, int y, const Vec3f& color, float alpha) {
   if (x < 0 || y < 0 || x >= w_ || y >= h_ || !(alpha > 0)) return;
-  Vec3f& p = rgb_[std::size_t(y) * std::size_t(w_) + std::size_t(x)];
+  Vec3f& p = at(x, y);
   const float a = std::min(alpha, 1.0f);
   p = p * (1 - a) + color * a;  // "over", in linear light
 }
@@ -300,21 +338,41 @@ void Canvas::stroke(std::span<const Vec2f> polyline, const Stroke& s, bool close
 }
 
 void Canvas::blit(const Image& image, int x0, int y0, Encoding encoding) {
+  const float* lut = decode_table(encoding);
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x) {
       const std::uint8_t* p = image.pixel(x, y);
-      const Vec3f c{decode_channel(p[0], encoding), decode_channel(p[1], encoding), decode_channel(p[2], encoding)};
-      blend_pixel(x0 + x, y0 + y, c, p[3] / 255.0f);
+      blend_pixel(x0 + x, y0 + y, {lut[p[0]], lut[p[1]], lut[p[2]]}, p[3] / 255.0f);
+    }
+}
+
+void Canvas::encode_into(Image& out, Encoding encoding, bool keep_untouched) const {
+  for (int by = 0; by * kBlock < h_; ++by)
+    for (int bx = 0; bx < blocks_x_; ++bx) {
+      // Untouched blocks of an opaque source keep its bytes, when the encoding is the same.
+      if (keep_untouched && blocks_[std::size_t(by) * std::size_t(blocks_x_) + std::size_t(bx)].empty()) continue;
+      const std::vector<Vec3f>& b = block(bx, by);
+      for (int y = by * kBlock; y < std::min(h_, (by + 1) * kBlock); ++y)
+        for (int x = bx * kBlock; x < std::min(w_, (bx + 1) * kBlock); ++x) {
+          const Vec3f& c = b[std::size_t(y - by * kBlock) * kBlock + std::size_t(x - bx * kBlock)];
+          std::uint8_t* p = out.pixel(x, y);
+          p[0] = encode_channel(c.x, encoding), p[1] = encode_channel(c.y, encoding), p[2] = encode_channel(c.z, encoding), p[3] = 255;
+        }
     }
 }
 
 Image Canvas::to_image(Encoding encoding) const {
-  Image out(w_, h_);
-  for (std::size_t i = 0; i < rgb_.size(); ++i) {
-    std::uint8_t* p = out.rgba.data() + i * 4;
-    p[0] = encode_channel(rgb_[i].x, encoding), p[1] = encode_channel(rgb_[i].y, encoding),
-    p[2] = encode_channel(rgb_[i].z, encoding), p[3] = 255;
-  }
+  const bool keep = source_.width > 0 && source_opaque_ && encoding == source_encoding_;
+  Image out = keep ? source_ : Image(w_, h_);
+  encode_into(out, encoding, keep);
+  return out;
+}
+
+Image Canvas::release_image(Encoding encoding) {
+  const bool keep = source_.width > 0 && source_opaque_ && encoding == source_encoding_;
+  Image out = keep ? std::move(source_) : Image(w_, h_);
+  encode_into(out, encoding, keep);
+  source_ = {};
   return out;
 }
 

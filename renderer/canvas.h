@@ -91,11 +91,11 @@ class Canvas {
  public:
   Canvas(int width, int height, Vec3f background = {1, 1, 1});
   // The decoded pixels of an 8-bit image (e.g. a rendered scene) as a canvas.
-  static Canvas from_image(const Image& image, Encoding encoding);
+  static Canvas from_image(Image image, Encoding encoding);
 
   int width() const { return w_; }
   int height() const { return h_; }
-  Vec3f pixel(int x, int y) const { return rgb_[std::size_t(y) * std::size_t(w_) + std::size_t(x)]; }
+  Vec3f pixel(int x, int y) const;
 
   // Paint a coverage mask: each pixel moves towards the colour by coverage x opacity.
   void paint(const Coverage& coverage, const Paint& paint);
@@ -109,11 +109,23 @@ class Canvas {
   // Composite a linear RGB image with a coverage in [0, 1] per pixel (glyphs, ghosts).
   void blend_pixel(int x, int y, const Vec3f& color, float alpha);
 
+  // The 8-bit image. A canvas made from an image decodes it lazily, block by block, where
+  // marks are drawn; untouched blocks are copied back as they were (in the same encoding),
+  // so marks cost in proportion to what they cover, not to the frame.
   Image to_image(Encoding encoding) const;
+  // The same, reusing the source image's memory (the canvas is left without it).
+  Image release_image(Encoding encoding);
 
  private:
-  int w_, h_;
-  std::vector<Vec3f> rgb_;
+  static constexpr int kBlock = 32;
+  Vec3f& at(int x, int y);  // decodes the pixel's block first if need be
+  std::vector<Vec3f>& block(int bx, int by) const;
+  void encode_into(Image& out, Encoding encoding, bool keep_untouched) const;
+  int w_, h_, blocks_x_ = 0;
+  mutable std::vector<std::vector<Vec3f>> blocks_;  // kBlock x kBlock each; empty until decoded
+  Image source_;                                    // the image a canvas was made from, if any
+  Encoding source_encoding_ = Encoding::Srgb;
+  bool source_opaque_ = true;
 };
 
 // The bounding box of points, grown by `pad` and cut to the canvas: the coverage a mark needs.

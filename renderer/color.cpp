@@ -17,9 +17,12 @@ namespace {
 // thresholds[k] is the linear value where the nearest sRGB code changes from k to k + 1:
 // the decoded midpoint (k + 0.5) / 255, computed in double once.
 struct SrgbTables {
-  std::array<float, 255> thresholds;
-  std::array<float, 256> decoded;
+  std::array<float, 256> thresholds;  // the 255 decision points, then +inf
+  std::array<float, 256> decoded, raw;
+  std::array<std::uint8_t, 4097> start;  // the code at the bottom of each 1/4096 of [0, 1]
   SrgbTables() {
+    thresholds[255] = INFINITY;
+    for (int k = 0; k < 256; ++k) raw[k] = float(k) / 255.0f;
     for (int k = 0; k < 255; ++k) {
       const double mid = (k + 0.5) / 255.0;
       thresholds[k] = float(mid <= 0.04045 ? mid / 12.92 : std::pow((mid + 0.055) / 1.055, 2.4));
@@ -27,6 +30,12 @@ struct SrgbTables {
     for (int k = 0; k < 256; ++k) {
       const double c = k / 255.0;
       decoded[k] = float(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+    }
+    for (int i = 0; i <= 4096; ++i) {
+      const float c = float(i) / 4096.0f;
+      int code = 0;
+      while (code < 255 && thresholds[std::size_t(code)] <= c) ++code;
+      start[std::size_t(i)] = std::uint8_t(code);
     }
   }
 };
@@ -41,17 +50,18 @@ std::uint8_t encode_channel(float c, Encoding e) {
   if (!(c > 0.0f)) return 0;  // also NaN
   if (c >= 1.0f) return 255;
   if (e == Encoding::Raw) return std::uint8_t(c * 255.0f + 0.5f);  // as OpenGL's unorm conversion
-  const auto& t = tables().thresholds;
-  int lo = 0, hi = 255;  // the answer is the number of thresholds below c
-  while (lo < hi) {
-    const int mid = (lo + hi) / 2;
-    if (t[mid] <= c) lo = mid + 1; else hi = mid;
-  }
-  return std::uint8_t(lo);
+  // The answer is the number of thresholds at or below c: start from the code at the
+  // bottom of c's 1/4096 bucket (a bucket holds at most a few thresholds) and step up.
+  const SrgbTables& t = tables();
+  int code = t.start[std::size_t(c * 4096.0f)];
+  while (t.thresholds[std::size_t(code)] <= c) ++code;
+  return std::uint8_t(code);
 }
 
 float decode_channel(std::uint8_t code, Encoding e) {
-  return e == Encoding::Raw ? code / 255.0f : tables().decoded[code];
+  return e == Encoding::Raw ? tables().raw[code] : tables().decoded[code];
 }
+
+const float* decode_table(Encoding e) { return e == Encoding::Raw ? tables().raw.data() : tables().decoded.data(); }
 
 }  // namespace kaiten

@@ -25,6 +25,8 @@ float linear_to_srgb(float linear);
 std::uint8_t encode_channel(float linear, Encoding e);
 // The inverse for resolve and texture loads: 8-bit code to linear value.
 float decode_channel(std::uint8_t code, Encoding e);
+// The 256 values decode_channel gives, as a table.
+const float* decode_table(Encoding e);
 
 // RGBA8 packed little-endian (R in the low byte), alpha 255.
 inline std::uint32_t pack_rgba(std::uint8_t r, std::uint8_t g, std::uint8_t b, std::uint8_t a = 255) {

@@ -158,6 +158,14 @@ void stroke_run(Canvas& canvas, const View& view, const Run& run, const Mark3D& 
         const bool line_end = !closed && (end == 0 ? i == 0 : j == n - 1);
         const Vec2f p = end ? b : a, out = end ? d : -d;
         const Cap cap = line_end ? s.cap : Cap::Round;
+        if (!line_end && end == 1) continue;  // each inner joint once: at the start of the next segment
+        if (!line_end) {
+          // Where the line runs on almost straight the rectangles already meet: the wedge a
+          // disc would fill is under 0.002 px^2 per pixel of half-width squared.
+          const std::size_t prev = (i + n - 1) % n;
+          const Vec2f e = run.pts[i] - run.pts[prev];
+          if (dot(e, e) > 1e-12f && std::abs(cross(normalize(e), d)) < 0.004f && dot(e, ab) > 0) continue;
+        }
         if (cap == Cap::Round) {
           add(circle_polygon(p, h), w, Coverage::Combine::Max, depth_at);
         } else if (cap == Cap::Square) {
