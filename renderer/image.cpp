@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <mutex>
 
 namespace kaiten {
 
@@ -77,19 +78,30 @@ std::string first_line(const std::string& text) {
   return end == std::string::npos ? text : text.substr(0, end);
 }
 
+namespace {
+// stderr is one per process: nested and concurrent quiet spans share one redirection,
+// made by the first and undone by the last.
+std::mutex quiet_mutex;
+int quiet_depth = 0, quiet_saved = -1;
+}  // namespace
+
 QuietStderr::QuietStderr() {
+  std::lock_guard lock(quiet_mutex);
+  if (quiet_depth++ > 0) return;
   std::fflush(stderr);
-  saved_ = ::dup(2);
+  quiet_saved = ::dup(2);
   const int null = ::open("/dev/null", O_WRONLY);
-  if (saved_ >= 0 && null >= 0) ::dup2(null, 2);
+  if (quiet_saved >= 0 && null >= 0) ::dup2(null, 2);
   if (null >= 0) ::close(null);
 }
 
 QuietStderr::~QuietStderr() {
-  if (saved_ < 0) return;
+  std::lock_guard lock(quiet_mutex);
+  if (--quiet_depth > 0 || quiet_saved < 0) return;
   std::fflush(stderr);
-  ::dup2(saved_, 2);
-  ::close(saved_);
+  ::dup2(quiet_saved, 2);
+  ::close(quiet_saved);
+  quiet_saved = -1;
 }
 
 Image read_image(const std::filesystem::path& path) {

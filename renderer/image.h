@@ -57,8 +57,6 @@ class QuietStderr {
   QuietStderr(const QuietStderr&) = delete;
   QuietStderr& operator=(const QuietStderr&) = delete;
 
- private:
-  int saved_ = -1;
 };
 
 // Read any format OpenImageIO reads, converted to 8-bit RGBA (grey and RGB gain alpha
