@@ -43,6 +43,7 @@ void run_bench(const BenchOptions& o) {
   settings.width = width, settings.height = height, settings.samples = o.samples, settings.threads = o.threads;
   settings.background = {0.1f, 0.1f, 0.12f};
   settings.encoding = Encoding::Raw;  // as OpenGL writes without GL_FRAMEBUFFER_SRGB
+  settings.keep_depth = o.overlay;    // the overlay's trail is depth-tested
   try {
     settings.validate();
   } catch (const std::invalid_argument& e) {

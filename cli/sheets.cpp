@@ -38,6 +38,7 @@ FrameSettings panel_settings(const Box& box) {
   s.width = int(std::lround(box.w)), s.height = int(std::lround(box.h));
   s.samples = 8, s.threads = 0, s.encoding = Encoding::Srgb;
   s.background = {0.93f, 0.94f, 0.96f};
+  s.keep_depth = true;  // the marks are depth-tested against the scene
   return s;
 }
 

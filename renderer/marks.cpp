@@ -19,7 +19,7 @@ std::optional<View::Projected> View::project(const Vec3f& world) const {
 }
 
 bool View::visible(int cx, int cy, float d) const {
-  if (!depth) return true;
+  if (!depth || depth->size() != std::size_t(width) * std::size_t(height)) return true;  // no depth kept: all visible
   const int lx = cx - x, ly = cy - y;
   if (lx < 0 || ly < 0 || lx >= width || ly >= height) return true;
   const float scene = (*depth)[std::size_t(ly) * std::size_t(width) + std::size_t(lx)];
@@ -100,7 +100,7 @@ void stroke_run(Canvas& canvas, const View& view, const Run& run, const Mark3D& 
   const Stroke& s = mark.stroke;
   Coverage cov = coverage_in(view, run.pts, s.width * 2 + 2, canvas);
   if (cov.empty()) return;
-  const bool tested = mark.depth == DepthMode::Tested && view.depth;
+  const bool tested = mark.depth == DepthMode::Tested && view.depth && !view.depth->empty();
   const std::size_t n = run.pts.size();
   const auto vis = [&](int px, int py, float d) { return view.visible(px, py, d) ? 1.0f : mark.hidden_opacity; };
   // One piece into the mark's coverage: weighted, and when depth-tested, each pixel by

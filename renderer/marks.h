@@ -22,7 +22,8 @@ namespace kaiten {
 struct View {
   Camera camera;
   int x = 0, y = 0, width = 0, height = 0;  // the panel, in canvas pixels
-  const std::vector<float>* depth = nullptr;  // the panel's rendered depth (Renderer::depth()), if any
+  const std::vector<float>* depth = nullptr;  // the panel's rendered depth (Renderer::depth(), with
+                                              // FrameSettings::keep_depth), if any
 
   struct Projected {
     Vec2f canvas;   // pixel coordinates on the canvas

@@ -602,7 +602,8 @@ struct Renderer::Impl {
     if (empty) {  // nothing here: the background, with no buffers to clear or resolve
       for (int y = ty0; y <= ty1; ++y) {
         std::fill_n(reinterpret_cast<std::uint32_t*>(out.pixel(tx0, y)), tx1 - tx0 + 1, clear);
-        std::fill_n(pixel_depth.data() + std::size_t(y) * std::size_t(settings.width) + std::size_t(tx0), tx1 - tx0 + 1, 1.0f);
+        if (settings.keep_depth)
+          std::fill_n(pixel_depth.data() + std::size_t(y) * std::size_t(settings.width) + std::size_t(tx0), tx1 - tx0 + 1, 1.0f);
       }
       return;
     }
@@ -638,6 +639,7 @@ struct Renderer::Impl {
       }
     }
     resolve(color.data(), tx0, ty0, tx1, ty1, out);
+    if (!settings.keep_depth) return;
     for (int y = ty0; y <= ty1; ++y)  // the nearest sample of each pixel, for depth-tested marks
       for (int x = tx0; x <= tx1; ++x) {
         const float* d = depth.data() + (std::size_t(y - ty0) * kTile + std::size_t(x - tx0)) * std::size_t(ns);
@@ -712,7 +714,7 @@ const std::vector<float>& Renderer::depth() const { return impl_->pixel_depth; }
 void Renderer::render(const Camera& camera, std::span<const Light> lights, std::span<const DrawItem> items, Image& out) {
   Impl& r = *impl_;
   if (out.width != r.settings.width || out.height != r.settings.height) out = Image(r.settings.width, r.settings.height);
-  r.pixel_depth.resize(std::size_t(r.settings.width) * std::size_t(r.settings.height));
+  r.pixel_depth.resize(r.settings.keep_depth ? std::size_t(r.settings.width) * std::size_t(r.settings.height) : 0);
   r.set_lights(lights);
   r.transform(camera, items);                 // vertices to world and clip space
   r.setup_all(true);                          // clip, snap, cull, bin

@@ -82,6 +82,7 @@ struct FrameSettings {
   Vec3f background{0.1f, 0.1f, 0.12f};    // linear RGB
   Encoding encoding = Encoding::Srgb;
   bool transparent = false;               // background alpha 0, coverage in alpha (for ghosts)
+  bool keep_depth = false;                // keep the per-pixel depth for depth-tested marks
 
   static constexpr int kMaxSize = 16384;
   // Throws std::invalid_argument naming the bad setting.
@@ -111,7 +112,8 @@ class Renderer {
   void render(const Camera& camera, std::span<const Light> lights, std::span<const DrawItem> items, Image& out);
   const RenderStats& stats() const;  // of the last frame
   // The window depth ([0, 1], 1 = nothing) nearest the eye in each pixel of the last
-  // frame, row-major: what 3D marks are depth-tested against.
+  // frame, row-major: what 3D marks are depth-tested against. Empty unless
+  // FrameSettings::keep_depth is set.
   const std::vector<float>& depth() const;
 
   // For tests of the rasterizer itself: how many triangles cover each sample, with no

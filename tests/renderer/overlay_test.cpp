@@ -120,6 +120,7 @@ TEST_CASE("marks: a depth-tested 3D line hides behind the scene", "[marks][3d]")
   DrawItem item = test::unlit(quad, {0.5f, 0.5f, 0.5f});
   FrameSettings s = test::settings(64, 64, 4);
   s.background = {0, 0, 0};
+  s.keep_depth = true;
   Renderer r(s);
   Image img;
   const Camera cam = Camera::perspective({0, 0, 0}, {0, 0, -1}, {0, 1, 0}, radians(60.0f), 1.0f, 0.1f, 20.0f);
