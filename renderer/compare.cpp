@@ -236,8 +236,11 @@ CompareStats compare_images(const FloatImage& a, const FloatImage& b, const Comp
 
   CompareStats s;
   s.width = a.width, s.height = a.height, s.channels = a.channels;
+  // With no tolerance beyond the thresholds, OpenImageIO's single pass has every number
+  // needed (its counts follow the same definition); otherwise kaiten classifies each pixel.
+  const bool plain = !o.antialias && o.shift == 0 && o.ignore.empty() && !o.mask && t.allow_failures == 0;
   std::vector<Band> bands;
-  classify(a, b, o, bands, threads, t.allow_failures + 1);
+  if (!plain) classify(a, b, o, bands, threads, t.allow_failures + 1);
   Band total;
   std::vector<double> largest;
   for (const Band& r : bands) {
@@ -267,6 +270,11 @@ CompareStats compare_images(const FloatImage& a, const FloatImage& b, const Comp
     s.mean_error = r.meanerror, s.rms_error = r.rms_error, s.psnr = r.PSNR, s.max_error = r.maxerror;
     s.max_x = r.maxx, s.max_y = r.maxy, s.max_c = r.maxc;
     s.statistics_source = "OpenImageIO";
+    if (plain) {
+      s.pixels = std::size_t(a.width) * std::size_t(a.height);
+      s.warn_pixels = std::size_t(r.nwarn), s.fail_pixels = std::size_t(r.nfail);
+      s.hard_error = r.maxerror;
+    }
   } else {
     const double values = double(total.pixels) * a.channels;
     s.mean_error = values > 0 ? total.sum / values : 0;

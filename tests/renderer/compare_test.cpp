@@ -237,6 +237,25 @@ TEST_CASE("compare: difference image and heat map", "[compare]") {
   CHECK(heat.pixel(0, 0)[0] == heat.pixel(0, 0)[2]);  // unchanged: grey
 }
 
+TEST_CASE("compare: OpenImageIO's counts and kaiten's own agree", "[compare]") {
+  test::Rng rng(9);
+  FloatImage a = solid(97, 61, 3, 0.4f), b = a;
+  for (float& v : b.data) v += float(rng.uniform(-0.03, 0.03));
+  for (const auto& [warn, fail, rel] : {std::tuple{0.01, 0.02, 0.0}, std::tuple{0.005, 0.025, 0.05}}) {
+    CompareOptions plain = thresholds(warn, fail);  // answered by ImageBufAlgo::compare alone
+    plain.thresholds.fail_relative = plain.thresholds.warn_relative = rel;
+    CompareOptions own = plain;
+    own.thresholds.allow_failures = 1;  // makes kaiten classify every pixel itself
+    const auto p = compare_images(a, b, plain), k = compare_images(a, b, own);
+    CAPTURE(warn, fail, rel);
+    CHECK(p.warn_pixels == k.warn_pixels);
+    CHECK(p.fail_pixels == k.fail_pixels);
+    CHECK(p.fail_pixels > 0);
+    CHECK(p.hard_error == p.max_error);   // nothing excused: the hard limits see the largest error
+    CHECK(k.hard_error <= p.max_error);   // one failure excused: the second largest
+  }
+}
+
 TEST_CASE("compare: the same verdict for any thread count", "[compare][determinism]") {
   test::Rng rng(5);
   FloatImage a = solid(300, 200, 4, 0.3f), b = a;
