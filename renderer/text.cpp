@@ -169,22 +169,42 @@ std::vector<Typesetter::Run> Typesetter::layout(std::string_view utf8, const Tex
   return runs;
 }
 
-TextExtent Typesetter::measure(std::string_view utf8, const TextStyle& style) const {
-  TextExtent e;
-  for (const Run& r : layout(utf8, style)) {
+const Font& Typesetter::font_for(char32_t c) const {
+  if (primary_->has_glyph(c) || c <= ' ') return *primary_;
+  if (fallback_ && fallback_->has_glyph(c)) return *fallback_;
+  if (c >= 0x3000 && !fallback_)
+    throw FontError("Japanese text needs a CJK font: install fonts-ipafont-gothic (apt-get install fonts-ipafont-gothic)");
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "U+%04X", unsigned(c));
+  throw FontError(std::string("no font has the character ") + buf);
+}
+
+template <class F> float Typesetter::walk(const std::vector<Run>& runs, F&& f) const {
+  float pen = 0;
+  for (const Run& r : runs) {
     int prev = -1;
     const Font* prev_font = nullptr;
     for (char32_t c : r.text) {
-      const Font* f = primary_->has_glyph(c) || !fallback_ || !fallback_->has_glyph(c) ? primary_.get() : fallback_.get();
-      const auto& fi = *f->impl_;
+      const Font& font = font_for(c);
+      const auto& fi = *font.impl_;
       const int g = stbtt_FindGlyphIndex(&fi.info, int(c));
+      if (prev >= 0 && prev_font == &font) pen += float(stbtt_GetGlyphKernAdvance(&fi.info, prev, g)) * fi.scale(r.size);
+      f(fi, g, pen, r);
       int advance, lsb;
       stbtt_GetGlyphHMetrics(&fi.info, g, &advance, &lsb);
-      if (prev >= 0 && prev_font == f) e.width += float(stbtt_GetGlyphKernAdvance(&fi.info, prev, g)) * fi.scale(r.size);
-      e.width += float(advance) * fi.scale(r.size);
-      prev = g, prev_font = f;
+      pen += float(advance) * fi.scale(r.size);
+      prev = g, prev_font = &font;
     }
-    const auto& pi = *primary_->impl_;
+  }
+  return pen;
+}
+
+TextExtent Typesetter::measure(std::string_view utf8, const TextStyle& style) const {
+  const std::vector<Run> runs = layout(utf8, style);
+  TextExtent e;
+  e.width = walk(runs, [](const Font::Impl&, int, float, const Run&) {});
+  const auto& pi = *primary_->impl_;
+  for (const Run& r : runs) {
     e.ascent = std::max(e.ascent, float(pi.ascent) * pi.scale(r.size) + r.rise);
     e.descent = std::max(e.descent, -float(pi.descent) * pi.scale(r.size) - r.rise);
   }
@@ -205,43 +225,20 @@ void Typesetter::draw(Canvas& canvas, Vec2f at, std::string_view utf8, const Tex
   if (bw <= 2 * pad || bh <= 2 * pad) return;
   std::vector<float> cov(std::size_t(bw) * std::size_t(bh), 0.0f);
   const float baseline = float(pad) + std::ceil(e.ascent);
-  float pen = float(pad);
-  for (const Run& r : layout(utf8, style)) {
-    int prev = -1;
-    const Font* prev_font = nullptr;
-    for (char32_t c : r.text) {
-      const Font* f = primary_.get();
-      if (!primary_->has_glyph(c)) {
-        if (fallback_ && fallback_->has_glyph(c)) {
-          f = fallback_.get();
-        } else if (c >= 0x3000 && !fallback_) {
-          throw FontError("Japanese text needs a CJK font: install fonts-ipafont-gothic (apt-get install fonts-ipafont-gothic)");
-        } else if (c > ' ') {
-          char buf[16];
-          std::snprintf(buf, sizeof buf, "U+%04X", unsigned(c));
-          throw FontError(std::string("no font has the character ") + buf);
-        }
+  walk(layout(utf8, style), [&](const Font::Impl& fi, int g, float x, const Run& r) {
+    const float pen = float(pad) + x;
+    const float origin = std::floor(pen);
+    const int phase = std::clamp(int(std::lround((pen - origin) * 4)), 0, 3);  // quarter-pixel positions
+    const auto& glyph = fi.glyph(g, r.size, phase);
+    const int gx = int(origin) + glyph.x0, gy = int(std::lround(baseline - r.rise)) + glyph.y0;
+    for (int y = 0; y < glyph.h; ++y)
+      for (int xx = 0; xx < glyph.w; ++xx) {
+        const int px = gx + xx, py = gy + y;
+        if (px < 0 || py < 0 || px >= bw || py >= bh) continue;
+        float& dst = cov[std::size_t(py) * std::size_t(bw) + std::size_t(px)];
+        dst = std::min(1.0f, dst + glyph.alpha[std::size_t(y) * std::size_t(glyph.w) + std::size_t(xx)] / 255.0f);
       }
-      const auto& fi = *f->impl_;
-      const int g = stbtt_FindGlyphIndex(&fi.info, int(c));
-      if (prev >= 0 && prev_font == f) pen += float(stbtt_GetGlyphKernAdvance(&fi.info, prev, g)) * fi.scale(r.size);
-      const float origin = std::floor(pen);
-      const int phase = std::clamp(int(std::lround((pen - origin) * 4)), 0, 3);  // quarter-pixel positions
-      const auto& glyph = fi.glyph(g, r.size, phase);
-      const int gx = int(origin) + glyph.x0, gy = int(std::lround(baseline - r.rise)) + glyph.y0;
-      for (int y = 0; y < glyph.h; ++y)
-        for (int x = 0; x < glyph.w; ++x) {
-          const int px = gx + x, py = gy + y;
-          if (px < 0 || py < 0 || px >= bw || py >= bh) continue;
-          float& dst = cov[std::size_t(py) * std::size_t(bw) + std::size_t(px)];
-          dst = std::min(1.0f, dst + glyph.alpha[std::size_t(y) * std::size_t(glyph.w) + std::size_t(x)] / 255.0f);
-        }
-      int advance, lsb;
-      stbtt_GetGlyphHMetrics(&fi.info, g, &advance, &lsb);
-      pen += float(advance) * fi.scale(r.size);
-      prev = g, prev_font = f;
-    }
-  }
+  });
   // The buffer point that sits on the anchor.
   const float bx = float(pad) + ax, by = baseline + ay;
   const float ca = std::cos(style.angle), sa = std::sin(style.angle);
