@@ -89,4 +89,12 @@ TEST_CASE("texture: nearest and bilinear sampling, wrapping, rows upside down", 
   CHECK(mid.y == Approx(0.5f));
   CHECK(mid.z == Approx(0.5f));
   CHECK(tex.sample({0.25f, 0.75f}, Filter::Bilinear) == Vec3f{1, 0, 0});  // at a texel centre
+  // From a file through OpenImageIO, sRGB-decoded: code 188 is linear 0.5 to within a step.
+  Image grey(1, 1);
+  grey.rgba = {188, 188, 188, 255};
+  const auto path = temp_dir() / "grey.png";
+  write_png(path, grey);
+  CHECK(Texture::load(path).sample({0.5f, 0.5f}, Filter::Nearest).x == Approx(0.5f).epsilon(0.01));
+  CHECK(Texture::load(path, Encoding::Raw).sample({0.5f, 0.5f}, Filter::Nearest).x == Approx(188 / 255.0f));
+  CHECK_THROWS_AS(Texture::load(temp_dir() / "absent.png"), ImageError);
 }
