@@ -194,9 +194,15 @@ void add_diff_command(CLI::App& app, int& exit_code) {
       exit_code = kSizeMismatch;
       return;
     }
-    if (!st->out.empty() && (s.max_error > 0 || !st->only_if_different))
-      write_float_image(st->out, difference_image(a, b, st->absolute, st->scale));
-    if (!st->heat.empty()) write_png(st->heat, heatmap(a, b, options));
+    try {
+      if (!st->out.empty() && (s.max_error > 0 || !st->only_if_different))
+        write_float_image(st->out, difference_image(a, b, st->absolute, st->scale));
+      if (!st->heat.empty()) write_png(st->heat, heatmap(a, b, options));
+    } catch (const ImageError& e) {  // a file problem, not a verdict: exit 4 (1 would read as a warning)
+      std::cerr << "kaiten diff: " << e.what() << "\n";
+      exit_code = kUnreadable;
+      return;
+    }
     if (st->json) {
       std::cout << stats_json(s).set("a", st->a).set("b", st->b).dump() << "\n";
     } else {

@@ -2,7 +2,7 @@
 // the rules), and `kaiten verify`: a folder of renders against a folder of goldens.
 //
 // Exit codes, as idiff's: 0 pass, 1 warning, 2 failure, 3 sizes or channel counts differ,
-// 4 a file cannot be read. A bad command line exits 64.
+// 4 a file cannot be read (or an asked-for output written). A bad command line exits 64.
 #pragma once
 
 #include <string>

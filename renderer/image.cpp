@@ -38,6 +38,9 @@ void write_with(OIIO::ImageOutput& out, const std::string& file, const std::stri
 void write_atomically(const std::filesystem::path& path, const std::function<void(const std::filesystem::path&)>& write) {
   // The temporary name is unique per process and keeps the extension (OpenImageIO picks
   // the format by it), so concurrent writers never share one.
+  std::error_code ec;
+  if (path.has_parent_path() && !std::filesystem::is_directory(path.parent_path(), ec))
+    throw ImageError(path.string() + ": the folder " + path.parent_path().string() + " does not exist");
   std::filesystem::path tmp = path;
   tmp.replace_filename("." + path.filename().stem().string() + ".tmp-" + std::to_string(::getpid()) +
                        path.extension().string());
@@ -48,7 +51,6 @@ void write_atomically(const std::filesystem::path& path, const std::function<voi
     std::filesystem::remove(tmp, ignored);
     throw;
   }
-  std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
     std::filesystem::remove(tmp, ec);
