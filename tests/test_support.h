@@ -35,6 +35,17 @@ class Rng {
   std::mt19937_64 gen_;
 };
 
+// The message of the E that f throws, or "(no error)" when it throws none: for checking
+// that bad input names the problem.
+template <class E, class F> std::string error_message(F&& f) {
+  try {
+    f();
+  } catch (const E& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
 // The angle (radians) of the rotation between two orientations, in double.
 template <class T> double rotation_error(const Quat<T>& a, const Quatd& b) {
   return angle_between(static_cast<Quatd>(a), b);

@@ -22,14 +22,7 @@ TEST_CASE("rotation spec: every form", "[cli][spec]") {
 }
 
 TEST_CASE("rotation spec: bad input names the token and the problem", "[cli][spec][errors]") {
-  const auto message = [](const char* text) {
-    try {
-      parse_rotation(text);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("(no error)");
-  };
+  const auto message = [](const char* text) { return test::error_message<InputError>([&] { parse_rotation(text); }); };
   CHECK_THAT(message("z:abc"), Catch::Contains("'z:abc'") && Catch::Contains("not a number"));
   CHECK_THAT(message("z:nan"), Catch::Contains("not a finite number"));
   CHECK_THAT(message("z:inf"), Catch::Contains("not a finite number"));

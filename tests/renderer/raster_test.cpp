@@ -394,14 +394,7 @@ TEST_CASE("raster: degenerate, non-finite and empty input draw nothing and do no
 }
 
 TEST_CASE("raster: absurd settings are refused with a message", "[renderer][raster][errors]") {
-  const auto message = [](FrameSettings s) {
-    try {
-      Renderer r(s);
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string("(accepted)");
-  };
+  const auto message = [](FrameSettings s) { return test::error_message<std::invalid_argument>([&] { Renderer r(s); }); };
   CHECK_THAT(message(test::settings(0, 0)), Catch::Contains("0x0") && Catch::Contains("at least 1"));
   CHECK_THAT(message(test::settings(100000, 100000)), Catch::Contains("100000x100000") && Catch::Contains("16384"));
   CHECK_THAT(message(test::settings(-5, 10)), Catch::Contains("-5x10"));
