@@ -199,8 +199,9 @@ template <class F> float Typesetter::walk(const std::vector<Run>& runs, F&& f) c
   return pen;
 }
 
-TextExtent Typesetter::measure(std::string_view utf8, const TextStyle& style) const {
-  const std::vector<Run> runs = layout(utf8, style);
+TextExtent Typesetter::measure(std::string_view utf8, const TextStyle& style) const { return extent(layout(utf8, style)); }
+
+TextExtent Typesetter::extent(const std::vector<Run>& runs) const {
   TextExtent e;
   e.width = walk(runs, [](const Font::Impl&, int, float, const Run&) {});
   const auto& pi = *primary_->impl_;
@@ -212,7 +213,8 @@ TextExtent Typesetter::measure(std::string_view utf8, const TextStyle& style) co
 }
 
 void Typesetter::draw(Canvas& canvas, Vec2f at, std::string_view utf8, const TextStyle& style) const {
-  const TextExtent e = measure(utf8, style);
+  const std::vector<Run> runs = layout(utf8, style);  // laid out once, measured and drawn
+  const TextExtent e = extent(runs);
   // The anchor's offset from the start of the baseline, in the text's own frame.
   const float ax = style.halign == HAlign::Left ? 0 : (style.halign == HAlign::Center ? e.width / 2 : e.width);
   const float ay = style.valign == VAlign::Baseline ? 0
@@ -225,7 +227,7 @@ void Typesetter::draw(Canvas& canvas, Vec2f at, std::string_view utf8, const Tex
   if (bw <= 2 * pad || bh <= 2 * pad) return;
   std::vector<float> cov(std::size_t(bw) * std::size_t(bh), 0.0f);
   const float baseline = float(pad) + std::ceil(e.ascent);
-  walk(layout(utf8, style), [&](const Font::Impl& fi, int g, float x, const Run& r) {
+  walk(runs, [&](const Font::Impl& fi, int g, float x, const Run& r) {
     const float pen = float(pad) + x;
     const float origin = std::floor(pen);
     const int phase = std::clamp(int(std::lround((pen - origin) * 4)), 0, 3);  // quarter-pixel positions

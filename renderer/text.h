@@ -87,6 +87,7 @@ class Typesetter {
 
  private:
   std::vector<Run> layout(std::string_view utf8, const TextStyle& style) const;
+  TextExtent extent(const std::vector<Run>& runs) const;
   // The font that draws c: the primary, else the fallback; throws FontError when neither has it.
   const Font& font_for(char32_t c) const;
   // Walk the glyphs of laid-out runs, kerned, calling f(font, glyph index, pen x, run) at
