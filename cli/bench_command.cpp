@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <thread>
@@ -50,6 +51,8 @@ void run_bench(const BenchOptions& o) {
     throw InputError(e.what());
   }
   if (o.frames < 1) throw InputError("--frames " + std::to_string(o.frames) + ": must be at least 1");
+  if (const std::filesystem::path out(o.output); out.has_parent_path() && !std::filesystem::is_directory(out.parent_path()))
+    throw InputError("--output " + o.output + ": the folder " + out.parent_path().string() + " does not exist");  // before the work, not after
   const Mesh mesh = load_obj(o.mesh);
 
   // The workload: eye (0, 0, 4) looking at the origin, 45° vertical field of view.

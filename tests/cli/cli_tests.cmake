@@ -55,3 +55,4 @@ kaiten_cli_test("bench bad samples" 64 stderr "samples 3" bench --mesh ${M}/tetr
 kaiten_cli_test("sheet labels" 0 stdout "wrote .*labels.png" sheet labels -o ${CMAKE_CURRENT_BINARY_DIR}/output/labels.png)
 kaiten_cli_test("sheet unknown" 64 stderr "^kaiten: error: " sheet nonsense -o x.png)
 kaiten_cli_test("diff unwritable heat map" 4 stderr "the folder /nonexistent-folder does not exist" diff --heatmap /nonexistent-folder/h.png ${D}/base.png ${D}/same.png)
+kaiten_cli_test("bench output folder missing" 64 stderr "the folder /nonexistent-folder does not exist" bench --mesh ${M}/tetra.obj --output /nonexistent-folder/x.png)
