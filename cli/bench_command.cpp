@@ -8,6 +8,7 @@
 #include <optional>
 #include <thread>
 
+#include "arguments.h"
 #include "json.h"
 #include "math/interpolate.h"
 #include "renderer/marks.h"
@@ -25,21 +26,12 @@ struct BenchOptions {
   bool overlay = false;
 };
 
-std::pair<int, int> parse_size(const std::string& text) {
-  const auto x = text.find('x');
-  if (x == std::string::npos) throw InputError("--size: '" + text + "' is not WIDTHxHEIGHT, e.g. 1280x720");
-  const double w = parse_number(text.substr(0, x), "--size width"), h = parse_number(text.substr(x + 1), "--size height");
-  if (w != std::floor(w) || h != std::floor(h) || w < 1 || h < 1 || w > 1e6 || h > 1e6)
-    throw InputError("--size: '" + text + "' is not two positive whole numbers");
-  return {int(w), int(h)};
-}
-
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void run_bench(const BenchOptions& o) {
-  const auto [width, height] = parse_size(o.size);
+  const auto [width, height] = parse_size(o.size, "--size", 1 << 20);  // FrameSettings says what it renders
   FrameSettings settings;
   settings.width = width, settings.height = height, settings.samples = o.samples, settings.threads = o.threads;
   settings.background = {0.1f, 0.1f, 0.12f};
@@ -50,9 +42,13 @@ void run_bench(const BenchOptions& o) {
   } catch (const std::invalid_argument& e) {
     throw InputError(e.what());
   }
-  if (o.frames < 1) throw InputError("--frames " + std::to_string(o.frames) + ": must be at least 1");
-  if (const std::filesystem::path out(o.output); out.has_parent_path() && !std::filesystem::is_directory(out.parent_path()))
-    throw InputError("--output " + o.output + ": the folder " + out.parent_path().string() + " does not exist");  // before the work, not after
+  Outputs outputs;  // the output is checked before the work, not after it
+  outputs.add_input(o.mesh);
+  try {
+    if (!o.output.empty()) require_png_name(o.output), outputs.plan(o.output);
+  } catch (const FileError& e) {
+    throw InputError(std::string("--output ") + e.what());
+  }
   const Mesh mesh = load_obj(o.mesh);
 
   // The workload: eye (0, 0, 4) looking at the origin, 45° vertical field of view.
@@ -109,7 +105,7 @@ void run_bench(const BenchOptions& o) {
     png_bytes = encode_png(image).size();
     encode_ms += ms_since(t0);
   }
-  if (!o.output.empty()) write_png(o.output, image);
+  if (!o.output.empty()) write_png(outputs, o.output, image);
 
   const double per_frame = render_ms / o.frames;
   const double tris = double(mesh.triangle_count());
@@ -155,10 +151,10 @@ void add_bench_command(CLI::App& app) {
   auto* bench = app.add_subcommand("bench", "Render the standard benchmark workload and report timings");
   bench->add_option("--mesh", o->mesh, "The OBJ mesh (make it with shared/bench/make_mesh.py)")->required();
   bench->add_option("--size", o->size, "WIDTHxHEIGHT")->capture_default_str();
-  bench->add_option("--samples", o->samples, "1, 4 or 8")->capture_default_str();
-  bench->add_option("--frames", o->frames, "Frames timed after one warm-up frame")->capture_default_str();
-  bench->add_option("--threads", o->threads, "Threads; 0 = one per core")->capture_default_str();
-  bench->add_option("--output", o->output, "Write the last frame to this PNG");
+  bench->add_option("--samples", o->samples, "1, 4 or 8")->check(whole_number(1, 8))->capture_default_str();
+  bench->add_option("--frames", o->frames, "Frames timed after one warm-up frame")->check(whole_number(1, 1000000))->capture_default_str();
+  bench->add_option("--threads", o->threads, "Threads; 0 = one per core")->check(whole_number(0, 256))->capture_default_str();
+  bench->add_option("--output", o->output, "Write the last frame to this file (.png)");
   bench->add_flag("--no-encode", o->no_encode, "Skip timing the PNG encoder (for profiling the renderer)");
   bench->add_flag("--overlay", o->overlay, "Also draw and time a figure's marks: a 1,000-point trail and 20 labels");
   bench->callback([o] { run_bench(*o); });

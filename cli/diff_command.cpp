@@ -3,10 +3,13 @@
 #include <CLI/CLI.hpp>
 #include <OpenImageIO/parallel.h>
 #include <algorithm>
+#include <array>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <map>
 
+#include "arguments.h"
 #include "json.h"
 #include "report.h"
 #include "rotation_spec.h"
@@ -40,21 +43,18 @@ Rect parse_rect(const std::string& text) {
   return {int(v[0]), int(v[1]), int(v[2]), int(v[3])};
 }
 
-// Decode both files at once: PNG decoding is one thread's work per file.
-std::pair<FloatImage, FloatImage> load_pair(const std::filesystem::path& a, const std::filesystem::path& b) {
-  FloatImage images[2];
-  std::exception_ptr errors[2];
-  const std::filesystem::path* paths[2] = {&a, &b};
+// Run both at once (decoding a PNG is one thread's work); each side's exception is kept.
+std::array<std::exception_ptr, 2> run_both(const std::function<void()>& first, const std::function<void()>& second) {
+  std::array<std::exception_ptr, 2> errors;
+  const std::function<void()>* work[2] = {&first, &second};
   OIIO::parallel_for(0, 2, [&](int i) {
     try {
-      images[i] = load_float_image(*paths[i]);
+      (*work[i])();
     } catch (...) {
-      errors[i] = std::current_exception();
+      errors[std::size_t(i)] = std::current_exception();
     }
   }, OIIO::paropt(0, OIIO::paropt::SplitDir::Y, 1));  // minitems 1, or two items would run in turn
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
-  return {std::move(images[0]), std::move(images[1])};
+  return errors;
 }
 
 Json stats_json(const CompareStats& s) {
@@ -79,6 +79,7 @@ Json stats_json(const CompareStats& s) {
       .set("antialiased_pixels", s.antialiased)
       .set("shifted_pixels", s.shifted)
       .set("ignored_pixels", s.ignored)
+      .set("nonfinite_pixels", s.nonfinite)
       .set("hard_error", s.hard_error)
       .set("statistics", s.statistics_source)
       .set("rules", rules)
@@ -103,13 +104,14 @@ void print_stats(std::ostream& out, const CompareStats& s, const Thresholds& t, 
   if (s.antialiased) out << "  " << s.antialiased << " anti-aliased edge pixels excused (--aa)\n";
   if (s.shifted) out << "  " << s.shifted << " pixels matched within the shift radius (--shift)\n";
   if (s.ignored) out << "  " << s.ignored << " pixels ignored (--ignore, --mask)\n";
+  if (s.nonfinite) out << "  " << s.nonfinite << " pixels hold NaN or infinity where the other image does not\n";
   for (const RuleOutcome& r : s.rules)
     if (r.triggered) out << "  " << to_string(r.level) << " by " << r.rule << ": " << r.detail << "\n";
 }
 
 }  // namespace
 
-CompareOptions CompareFlags::options() const {
+CompareOptions CompareFlags::options(Outputs& outputs) const {
   CompareOptions o;
   o.thresholds = thresholds;
   try {
@@ -118,29 +120,42 @@ CompareOptions CompareFlags::options() const {
     throw InputError(e.what());
   }
   o.antialias = antialias;
-  if (shift < 0 || shift > 16) throw InputError("--shift " + std::to_string(shift) + ": must be 0 to 16 pixels");
   o.shift = shift;
   for (const auto& r : ignore) o.ignore.push_back(parse_rect(r));
-  if (!mask.empty()) o.mask = load_float_image(mask);
+  if (!mask.empty()) {
+    outputs.add_input(mask);
+    try {
+      o.mask = read_float_image(mask, limits());
+    } catch (const FileError& e) {
+      throw CommandError(kUnreadable, std::string("--mask ") + e.what());
+    }
+  }
   return o;
 }
 
+ImageLimits CompareFlags::limits() const { return {max_pixels}; }
+
 void add_compare_flags(CLI::App& cmd, CompareFlags& f) {
   Thresholds& t = f.thresholds;
-  cmd.add_option("--fail", t.fail, "Failure threshold on a channel value in [0, 1] (one 8-bit step is 1/255)")->capture_default_str();
-  cmd.add_option("--failpercent", t.fail_percent, "Allow this percentage of pixels over --fail")->capture_default_str();
-  cmd.add_option("--hardfail", t.hard_fail, "Fail if any counted pixel exceeds this error")->capture_default_str();
-  cmd.add_option("--allowfailures", t.allow_failures, "Allow this many pixels to fail by any amount")->capture_default_str();
-  cmd.add_option("--failrelative", t.fail_relative, "Also require |a-b| / mean(|a|, |b|) above this to fail")->capture_default_str();
-  cmd.add_option("--warn", t.warn, "Warning threshold")->capture_default_str();
-  cmd.add_option("--warnpercent", t.warn_percent, "Allow this percentage of pixels over --warn")->capture_default_str();
-  cmd.add_option("--hardwarn", t.hard_warn, "Warn if any counted pixel exceeds this error")->capture_default_str();
-  cmd.add_option("--warnrelative", t.warn_relative, "Also require the relative error above this to warn")->capture_default_str();
+  const auto real = finite_number();
+  cmd.add_option("--fail", t.fail, "Failure threshold on a channel value in [0, 1] (one 8-bit step is 1/255)")->check(real)->capture_default_str();
+  cmd.add_option("--failpercent", t.fail_percent, "Allow this percentage of pixels over --fail")->check(real)->capture_default_str();
+  cmd.add_option("--hardfail", t.hard_fail, "Fail if any counted pixel exceeds this error")->check(number_or_infinity())->capture_default_str();
+  cmd.add_option("--allowfailures", t.allow_failures, "Allow this many pixels to fail by any amount")
+      ->check(whole_number(0, kMaxPixelLimit))->capture_default_str();
+  cmd.add_option("--failrelative", t.fail_relative, "Also require |a-b| / mean(|a|, |b|) above this to fail")->check(real)->capture_default_str();
+  cmd.add_option("--warn", t.warn, "Warning threshold")->check(real)->capture_default_str();
+  cmd.add_option("--warnpercent", t.warn_percent, "Allow this percentage of pixels over --warn")->check(real)->capture_default_str();
+  cmd.add_option("--hardwarn", t.hard_warn, "Warn if any counted pixel exceeds this error")->check(number_or_infinity())->capture_default_str();
+  cmd.add_option("--warnrelative", t.warn_relative, "Also require the relative error above this to warn")->check(real)->capture_default_str();
   cmd.add_flag("--aa", f.antialias, "Excuse anti-aliased edge pixels (pixelmatch's detector); they are counted apart");
-  cmd.add_option("--shift", f.shift, "A pixel matches if the other image has a matching pixel within this radius");
+  cmd.add_option("--shift", f.shift, "A pixel matches if the other image has a matching pixel within this radius (0 to 16)")
+      ->check(whole_number(0, 16));
   cmd.add_option("--ignore", f.ignore, "Leave out the rectangle X,Y,W,H (repeatable)");
   cmd.add_option("--mask", f.mask, "Leave out pixels where this image's first channel is >= 0.5");
-  cmd.add_option("--threads", f.threads, "Threads; 0 = one per core")->check(CLI::Range(0, 256));
+  cmd.add_option("--threads", f.threads, "Threads; 0 = one per core")->check(whole_number(0, 256));
+  cmd.add_option("--max-pixels", f.max_pixels, "Refuse images declaring more pixels than this")
+      ->check(whole_number(1, kMaxPixelLimit))->capture_default_str();
 }
 
 void accept_idiff_spelling(std::vector<std::string>& args) {
@@ -164,25 +179,36 @@ void add_diff_command(CLI::App& app, int& exit_code) {
   diff->add_option("a", st->a, "The reference image")->required();
   diff->add_option("b", st->b, "The image to check")->required();
   add_compare_flags(*diff, st->flags);
-  diff->add_option("-o", st->out, "Write the difference image a - b (any format OpenImageIO writes)");
+  diff->add_option("-o", st->out, "Write the difference image a - b (.png, .exr, .tif, .pfm, ...: the name says the format)");
   diff->add_flag("--abs", st->absolute, "The difference image holds |a - b|");
-  diff->add_option("--scale", st->scale, "Scale the difference image");
+  diff->add_option("--scale", st->scale, "Scale the difference image")->check(finite_number());
   diff->add_flag("--od", st->only_if_different, "Write the difference image only if the images differ");
-  diff->add_option("--heatmap", st->heat, "Write a heat map of the differences over a faded copy of a (PNG)");
-  diff->add_flag("--json", st->json, "Print the statistics as JSON");
+  diff->add_option("--heatmap", st->heat, "Write a heat map of the differences over a faded copy of a (.png)");
+  diff->add_flag("--json", st->json, "Print the statistics as JSON (errors too)");
   diff->footer(
-      "Exit codes: 0 pass, 1 warning, 2 failure, 3 sizes or channel counts differ, 4 a file cannot be read.\n"
+      "Exit codes: 0 pass, 1 warning, 2 failure, 3 sizes or channel counts differ, 4 a file cannot be read\n"
+      "or an output cannot be written. NaN or infinity in either image fails unless both hold the same value.\n"
       "idiff's one-dash spellings (-fail 0.01) are accepted too.");
   diff->callback([st, &exit_code] {
-    CompareOptions options;
-    FloatImage a, b;
+    // Every output is checked before any work: never an input, never a device, never twice.
+    Outputs outputs;
+    outputs.add_input(st->a), outputs.add_input(st->b);
     try {
-      options = st->flags.options();  // reads the mask, if any
-      std::tie(a, b) = load_pair(st->a, st->b);
-    } catch (const ImageError& e) {
-      std::cerr << "kaiten diff: " << e.what() << "\n";
-      exit_code = kUnreadable;
-      return;
+      if (!st->out.empty()) require_image_name(st->out), outputs.plan(st->out);
+      if (!st->heat.empty()) require_png_name(st->heat), outputs.plan(st->heat);
+    } catch (const FileError& e) {
+      throw CommandError(kUnreadable, e.what());
+    }
+    const CompareOptions options = st->flags.options(outputs);  // reads the mask, if any
+    FloatImage a, b;
+    const ImageLimits limits = st->flags.limits();
+    const auto errors = run_both([&] { a = read_float_image(st->a, limits); }, [&] { b = read_float_image(st->b, limits); });
+    for (const auto& e : errors) {
+      try {
+        if (e) std::rethrow_exception(e);
+      } catch (const FileError& error) {
+        throw CommandError(kUnreadable, error.what());
+      }
     }
     if (!st->json) std::cout << "Comparing \"" << st->a << "\" and \"" << st->b << "\"\n";
     CompareStats s;
@@ -195,13 +221,11 @@ void add_diff_command(CLI::App& app, int& exit_code) {
       return;
     }
     try {
-      if (!st->out.empty() && (s.max_error > 0 || !st->only_if_different))
-        write_float_image(st->out, difference_image(a, b, st->absolute, st->scale));
-      if (!st->heat.empty()) write_png(st->heat, heatmap(a, b, options));
-    } catch (const ImageError& e) {  // a file problem, not a verdict: exit 4 (1 would read as a warning)
-      std::cerr << "kaiten diff: " << e.what() << "\n";
-      exit_code = kUnreadable;
-      return;
+      if (!st->out.empty() && (s.max_error > 0 || s.nonfinite > 0 || !st->only_if_different))
+        outputs.write(st->out, encode_image(difference_image(a, b, st->absolute, st->scale), st->out));
+      if (!st->heat.empty()) write_png(outputs, st->heat, heatmap(a, b, options));
+    } catch (const FileError& e) {  // a file problem, not a verdict: exit 4 (1 would read as a warning)
+      throw CommandError(kUnreadable, e.what());
     }
     if (st->json) {
       std::cout << stats_json(s).set("a", st->a).set("b", st->b).dump() << "\n";
@@ -215,55 +239,64 @@ void add_diff_command(CLI::App& app, int& exit_code) {
 
 namespace {
 
+namespace fs = std::filesystem;
+
 struct Input {
   std::string rel;  // relative path: the key into the golden folder
-  std::filesystem::path path;
+  fs::path path;
 };
 
-bool is_image(const std::filesystem::path& p) {
+bool is_image(const fs::path& p) {
   std::string ext = p.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   return ext == ".png" || ext == ".exr" || ext == ".tif" || ext == ".tiff" || ext == ".jpg" || ext == ".jpeg";
 }
 
+// The images under a folder, keyed by their path relative to it, taken lexically: a link
+// is never resolved into a key, so no key can climb out of the golden folder. Links to
+// folders are not followed.
+std::vector<Input> images_under(const fs::path& folder) {
+  std::vector<Input> found;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(folder, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
+    if (it->is_regular_file() && is_image(it->path())) found.push_back({it->path().lexically_relative(folder).generic_string(), it->path()});
+  if (ec) throw CommandError(kUnreadable, folder.string() + ": cannot list the folder: " + ec.message());
+  std::sort(found.begin(), found.end(), [](const Input& a, const Input& b) { return a.rel < b.rel; });
+  return found;
+}
+
 std::vector<Input> collect(const std::vector<std::string>& args, bool& any_folder) {
   std::vector<Input> inputs;
   for (const std::string& arg : args) {
-    const std::filesystem::path p(arg);
-    std::error_code ec;
-    if (std::filesystem::is_directory(p, ec)) {
+    const fs::path p(arg);
+    const std::string kind = describe_path(p);
+    if (kind == "a folder") {
       any_folder = true;
-      std::vector<Input> found;
-      for (const auto& e : std::filesystem::recursive_directory_iterator(p, ec))
-        if (e.is_regular_file() && is_image(e.path()))
-          found.push_back({std::filesystem::relative(e.path(), p).generic_string(), e.path()});
-      std::sort(found.begin(), found.end(), [](const Input& a, const Input& b) { return a.rel < b.rel; });
+      const auto found = images_under(p);
       inputs.insert(inputs.end(), found.begin(), found.end());
-    } else if (std::filesystem::is_regular_file(p, ec)) {
+    } else if (kind == "a regular file") {
       inputs.push_back({p.filename().generic_string(), p});
     } else {
-      throw InputError("verify: '" + arg + "' is neither an image nor a folder");
+      throw InputError("verify: '" + arg + "' is " + kind + ", not an image or a folder of images");
     }
   }
+  // Two renders for one golden: which one is right is not kaiten's guess.
+  std::vector<const Input*> by_key;
+  for (const Input& in : inputs) by_key.push_back(&in);
+  std::stable_sort(by_key.begin(), by_key.end(), [](const Input* a, const Input* b) { return a->rel < b->rel; });
+  for (std::size_t i = 1; i < by_key.size(); ++i)
+    if (by_key[i]->rel == by_key[i - 1]->rel)
+      throw InputError("verify: " + by_key[i - 1]->path.string() + " and " + by_key[i]->path.string() +
+                       " both stand for the golden " + by_key[i]->rel);
   return inputs;
 }
 
-Image read_or_empty(const std::filesystem::path& p) {
+Image read_or_empty(const fs::path& p) {
   try {
     return read_image(p);
-  } catch (const ImageError&) {
+  } catch (const FileError&) {
     return {};
   }
-}
-
-void copy_into_place(const std::filesystem::path& from, const std::filesystem::path& to) {
-  std::error_code ec;
-  std::filesystem::create_directories(to.parent_path(), ec);
-  if (ec) throw ImageError(to.parent_path().string() + ": cannot create the folder: " + ec.message());
-  write_atomically(to, [&](const std::filesystem::path& tmp) {
-    std::filesystem::copy_file(from, tmp, std::filesystem::copy_options::overwrite_existing, ec);
-    if (ec) throw ImageError(to.string() + ": cannot write: " + ec.message());
-  });
 }
 
 }  // namespace
@@ -279,18 +312,42 @@ void add_verify_command(CLI::App& app, int& exit_code) {
   auto* verify = app.add_subcommand("verify", "Compare rendered images with golden images, matched by relative path");
   verify->add_option("--golden", st->golden, "The folder of golden images")->required();
   verify->add_option("images", st->inputs, "Rendered images, or folders of them")->required();
-  verify->add_flag("--update", st->update, "Write the goldens that are new or failing, and say which");
+  verify->add_flag("--update", st->update, "Write the goldens that are new or failing, from renders that decode, and say which");
   verify->add_option("--report", st->report, "Write an HTML report: a .html file, or a folder for index.html");
-  verify->add_flag("--json", st->json, "Print one JSON object with every case");
+  verify->add_flag("--json", st->json, "Print one JSON object with every case (errors too)");
   add_compare_flags(*verify, st->flags);
-  verify->footer("Exit code: 0 when every image passes (warnings included), 2 when any fails, is new or is missing.");
+  verify->footer(
+      "Exit code: 0 when every image passes (warnings included); 2 when any fails, is new, is missing or\n"
+      "cannot be read. --update writes a golden only from a render that decoded, only inside the golden\n"
+      "folder, once; a render that cannot be read never replaces a golden.");
   verify->callback([st, &exit_code] {
-    const CompareOptions options = st->flags.options();
-    std::error_code ec;
-    if (!std::filesystem::is_directory(st->golden, ec) && !st->update)
+    const fs::path golden_root(st->golden);
+    const std::string golden_kind = describe_path(golden_root);
+    if (golden_kind == "missing" && st->update) {
+      std::error_code ec;
+      fs::create_directories(golden_root, ec);
+      if (ec) throw CommandError(kUnreadable, "verify: cannot create the golden folder '" + st->golden + "': " + ec.message());
+    } else if (golden_kind == "missing") {
       throw InputError("verify: the golden folder '" + st->golden + "' does not exist (use --update to create it)");
+    } else if (golden_kind != "a folder") {
+      throw InputError("verify: the golden folder '" + st->golden + "' is " + golden_kind + ", not a folder");
+    }
     bool any_folder = false;
     const std::vector<Input> inputs = collect(st->inputs, any_folder);
+    Outputs outputs;
+    for (const Input& in : inputs) outputs.add_input(in.path);
+    const CompareOptions options = st->flags.options(outputs);
+    const ImageLimits limits = st->flags.limits();
+    fs::path report_file;
+    try {
+      if (!st->report.empty()) report_file = plan_report(outputs, st->report);
+      // Every golden an update may write, checked before anything is written.
+      if (st->update)
+        for (const Input& in : inputs) outputs.plan(golden_root / in.rel, golden_root);
+    } catch (const FileError& e) {
+      throw CommandError(kUnreadable, std::string("verify: ") + e.what() + "; nothing was written");
+    }
+
     std::vector<ReportCase> cases;
     std::map<std::string, int> counts;
     Json json_cases = Json::array();
@@ -298,36 +355,64 @@ void add_verify_command(CLI::App& app, int& exit_code) {
     for (const Input& in : inputs) {
       ReportCase c;
       c.name = in.rel;
-      const std::filesystem::path golden = std::filesystem::path(st->golden) / in.rel;
-      if (!std::filesystem::exists(golden, ec)) {
+      const fs::path golden = golden_root / in.rel;
+      const bool golden_exists = describe_path(golden) != "missing";
+      FileBytes render;
+      FloatImage actual, expected;
+      std::string render_error, golden_error;
+      const auto errors = run_both(
+          [&] {
+            render = read_file(in.path, "image", limits.max_file_bytes());
+            actual = decode_float_image(render, limits);
+          },
+          [&] {
+            if (golden_exists) expected = read_float_image(golden, limits);
+          });
+      for (std::size_t i = 0; i < 2; ++i) {
+        try {
+          if (errors[i]) std::rethrow_exception(errors[i]);
+        } catch (const FileError& e) {
+          (i == 0 ? render_error : golden_error) = e.what();
+        }
+      }
+      bool write_golden = false;
+      if (!render_error.empty()) {
+        c.status = "error";
+        c.message = "the render cannot be read: " + render_error + (golden_exists ? "; the golden is left as it is" : "");
+      } else if (!golden_exists) {
         c.status = "new";
         c.message = "no golden image at " + golden.string();
-        if (st->update) {
-          copy_into_place(in.path, golden);
-          c.message = "written as a new golden: " + golden.string();
-        }
+        write_golden = st->update;
+      } else if (!golden_error.empty()) {
+        c.status = "error";
+        c.message = "the golden cannot be read: " + golden_error;
+        write_golden = st->update;
       } else {
         try {
-          const auto [expected, actual] = load_pair(golden, in.path);
-          try {
-            c.stats = compare_images(expected, actual, options, st->flags.threads);
-            c.status = c.stats->verdict == Verdict::Pass ? "pass" : (c.stats->verdict == Verdict::Warn ? "warn" : "fail");
-            c.message = std::string(to_string(c.stats->verdict)) + ": " + std::to_string(c.stats->fail_pixels) +
-                        " pixels over the fail threshold, max error " + num(c.stats->max_error) + " (" +
-                        num(c.stats->max_error * 255) + " steps)";
-            if (want_images && c.stats->max_error > 0) c.heat = heatmap(expected, actual, options);
-          } catch (const SizeMismatch& e) {
-            c.status = "fail";
-            c.message = e.what();
-          }
-        } catch (const ImageError& e) {
-          c.status = "error";
+          c.stats = compare_images(expected, actual, options, st->flags.threads);
+          c.status = c.stats->verdict == Verdict::Pass ? "pass" : (c.stats->verdict == Verdict::Warn ? "warn" : "fail");
+          c.message = std::string(to_string(c.stats->verdict)) + ": " + std::to_string(c.stats->fail_pixels) +
+                      " pixels over the fail threshold, max error " + num(c.stats->max_error) + " (" +
+                      num(c.stats->max_error * 255) + " steps)" +
+                      (c.stats->nonfinite ? ", " + std::to_string(c.stats->nonfinite) + " pixels NaN or infinite" : "");
+          if (want_images && (c.stats->max_error > 0 || c.stats->nonfinite > 0)) c.heat = heatmap(expected, actual, options);
+        } catch (const SizeMismatch& e) {
+          c.status = "fail";
           c.message = e.what();
         }
-        if (st->update && (c.status == "fail" || c.status == "error")) {
-          copy_into_place(in.path, golden);
-          c.status = "updated";
-          c.message = "golden rewritten (it was: " + c.message + ")";
+        write_golden = st->update && c.status == "fail";
+      }
+      if (write_golden) {
+        // The bytes that decoded, to the golden, synced: a golden must survive a crash.
+        try {
+          outputs.write(golden, render.bytes, Durability::Synced);
+          c.message = c.status == "new" ? "written as a new golden: " + golden.string()
+                                        : "golden rewritten (it was: " + c.message + ")";
+          c.status = c.status == "new" ? "new" : "updated";
+          if (c.status == "new") counts["written"]++;
+        } catch (const FileError& e) {
+          c.status = "error";
+          c.message = std::string("the golden cannot be written: ") + e.what();
         }
       }
       if (want_images) c.expected = read_or_empty(golden), c.actual = read_or_empty(in.path);
@@ -339,26 +424,29 @@ void add_verify_command(CLI::App& app, int& exit_code) {
       cases.push_back(std::move(c));
     }
     // With folders to compare, a golden no render produced is missing work.
-    if (any_folder && std::filesystem::is_directory(st->golden, ec)) {
+    if (any_folder) {
       std::vector<std::string> seen;
       for (const Input& in : inputs) seen.push_back(in.rel);
       std::sort(seen.begin(), seen.end());
-      for (const auto& e : std::filesystem::recursive_directory_iterator(st->golden, ec)) {
-        if (!e.is_regular_file() || !is_image(e.path())) continue;
-        const std::string rel = std::filesystem::relative(e.path(), st->golden).generic_string();
-        if (std::binary_search(seen.begin(), seen.end(), rel)) continue;
-        ReportCase c{rel, "missing", "a golden image with no rendered image to compare", std::nullopt, {}, {}, {}};
-        if (want_images) c.expected = read_or_empty(e.path());
+      for (const Input& g : images_under(golden_root)) {
+        if (std::binary_search(seen.begin(), seen.end(), g.rel)) continue;
+        ReportCase c{g.rel, "missing", "a golden image with no rendered image to compare", std::nullopt, {}, {}, {}};
+        if (want_images) c.expected = read_or_empty(g.path);
         counts[c.status]++;
         if (!st->json) std::cout << c.status << "  " << c.name << "  " << c.message << "\n";
         json_cases.push(Json::object().set("image", c.name).set("status", c.status).set("message", c.message));
         cases.push_back(std::move(c));
       }
     }
-    const int failed = counts["fail"] + counts["error"] + counts["missing"] + (st->update ? 0 : counts["new"]);
-    if (!st->report.empty()) {
-      const auto file = write_report(st->report, cases, options, "kaiten verify: " + st->golden);
-      if (!st->json) std::cout << "report: " << file.string() << "\n";
+    // A new golden that was written is done; one that was not is work left.
+    const int failed = counts["fail"] + counts["error"] + counts["missing"] + counts["new"] - counts["written"];
+    if (!report_file.empty()) {
+      try {
+        write_report(outputs, report_file, cases, options, "kaiten verify: " + st->golden);
+      } catch (const FileError& e) {
+        throw CommandError(kUnreadable, e.what());
+      }
+      if (!st->json) std::cout << "report: " << report_file.string() << "\n";
     }
     const std::string summary = "verify: " + std::to_string(counts["pass"] + counts["warn"]) + " passed (" +
                                 std::to_string(counts["warn"]) + " with warnings), " + std::to_string(failed) + " failed, " +

@@ -3,8 +3,10 @@
 //
 // Exit codes, as idiff's: 0 pass, 1 warning, 2 failure, 3 sizes or channel counts differ,
 // 4 a file cannot be read (or an asked-for output written). A bad command line exits 64.
+// Every output is checked before the work (files.h): `diff A B -o A` is refused, not run.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -19,6 +21,9 @@ namespace kaiten::cli {
 enum ExitCode : int { kPass = 0, kWarn = 1, kFail = 2, kSizeMismatch = 3, kUnreadable = 4, kUsage = 64 };
 
 // The threshold and tolerance flags diff and verify share.
+// The largest --max-pixels and --allowfailures: 2^36 pixels, 64 GiB as 8-bit grey.
+constexpr std::uint64_t kMaxPixelLimit = std::uint64_t(1) << 36;
+
 struct CompareFlags {
   Thresholds thresholds;
   bool antialias = false;
@@ -26,8 +31,11 @@ struct CompareFlags {
   std::vector<std::string> ignore;  // X,Y,W,H
   std::string mask;
   int threads = 0;
-  // Parsed and checked; throws InputError naming the flag.
-  CompareOptions options() const;
+  std::uint64_t max_pixels = ImageLimits::kDefaultMaxPixels;
+  // Parsed and checked; throws InputError naming the flag. Reads the mask (an input of
+  // the command: `outputs` learns it), throwing CommandError(kUnreadable) if it cannot.
+  CompareOptions options(Outputs& outputs) const;
+  ImageLimits limits() const;
 };
 void add_compare_flags(CLI::App& cmd, CompareFlags& flags);
 

@@ -2,10 +2,14 @@
 //
 // Exit codes: 0 success; 64 a bad command line (a flag, a value, a rotation token);
 // 1 any other error (a file that cannot be read or written); `diff` and `verify` use
-// idiff's codes (see diff_command.h).
+// idiff's codes (see diff_command.h). Every error is one line on stderr, and with --json
+// also {"error": ..., "exit_code": ...} on stdout.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <iostream>
 
+#include "arguments.h"
+#include "json.h"
 #include "bench_command.h"
 #include "diff_command.h"
 #include "quat_command.h"
@@ -30,6 +34,19 @@ int main(int argc, char** argv) {
   add_sheet_command(app);
 
   std::vector<std::string> args(argv, argv + argc);
+  // With --json, every outcome is a JSON object on stdout, errors too, so scripts can
+  // parse whatever happens; the line on stderr is for people.
+  const bool json = std::find(args.begin(), args.end(), "--json") != args.end();
+  const auto fail = [&](const std::string& message, int code) {
+    std::cerr << "kaiten: error: " << message << "\n";
+    if (json) std::cout << Json::object().set("error", message).set("exit_code", code).dump() << "\n";
+    return code;
+  };
+  try {
+    reject_empty_arguments(args);
+  } catch (const InputError& e) {
+    return fail(e.what(), kUsage);
+  }
   accept_idiff_spelling(args);
   std::vector<std::string> reversed(args.rbegin(), args.rend() - 1);  // CLI11 takes them last first
   try {
@@ -41,14 +58,13 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "kaiten: error: " << e.what() << " (see kaiten --help)\n";
-    return kUsage;
+    return fail(std::string(e.what()) + " (see kaiten --help)", kUsage);
   } catch (const InputError& e) {
-    std::cerr << "kaiten: error: " << e.what() << "\n";
-    return kUsage;
+    return fail(e.what(), kUsage);
+  } catch (const CommandError& e) {
+    return fail(e.what(), e.exit_code);
   } catch (const std::exception& e) {
-    std::cerr << "kaiten: error: " << e.what() << "\n";
-    return 1;
+    return fail(e.what(), 1);
   }
   return exit_code;
 }

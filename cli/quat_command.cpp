@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "../math/metrics.h"
+#include "arguments.h"
 #include "json.h"
 
 namespace kaiten::cli {
@@ -184,6 +185,9 @@ void quat_rotate(const RotationSpec& rotation, const Vec3d& r, const QuatOutput&
   const auto aa = to_axis_angle(q);
   const Vec3d by_rodrigues = rotate_rodrigues(aa.axis, aa.angle, r);  // Fig. 9d
   const Vec3d by_matrix = to_mat3(q) * r;                              // Fig. 11d
+  const auto finite = [](const Vec3d& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
+  if (!finite(result) || !finite(vector_part(qp)) || !std::isfinite(qp.w) || !finite(by_rodrigues) || !finite(by_matrix))
+    throw InputError("rotate: turning " + show(r) + " overflows double precision (a component would pass ±1.8e308)");
   if (how.json) {
     Json j = Json::object()
                  .set("rotation", rotation.text)
@@ -395,8 +399,8 @@ void add_quat_command(CLI::App& app) {
   auto* sl = quat->add_subcommand("slerp", "Spherical linear interpolation between two rotations");
   sl->add_option("from", state->from, "The rotation at t = 0")->required();
   sl->add_option("to", state->to, "The rotation at t = 1")->required();
-  sl->add_option("--t", state->ts, "Parameter values (repeatable; outside [0, 1] extrapolates)");
-  sl->add_option("--samples", state->samples, "N evenly spaced values of t from 0 to 1 (N >= 2)")->check(CLI::Range(2, 100000));
+  sl->add_option("--t", state->ts, "Parameter values (repeatable; outside [0, 1] extrapolates)")->check(finite_number());
+  sl->add_option("--samples", state->samples, "N evenly spaced values of t from 0 to 1 (2 to 100000)")->check(whole_number(2, 100000));
   sl->add_flag("--long-way", state->long_way, "Take the long arc (past 180°) instead of the short one");
   common(sl);
   sl->callback([state] {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 
 namespace kaiten::cli {
 
@@ -87,8 +86,8 @@ td { padding: 1px 12px 1px 0; vertical-align: top; } td:first-child { color: #55
 
 }  // namespace
 
-std::filesystem::path write_report(const std::filesystem::path& path, std::vector<ReportCase> cases,
-                                   const CompareOptions& options, const std::string& title) {
+void write_report(Outputs& outputs, const std::filesystem::path& file, std::vector<ReportCase> cases,
+                  const CompareOptions& options, const std::string& title) {
   std::stable_sort(cases.begin(), cases.end(), [](const ReportCase& a, const ReportCase& b) {
     return rank(a.status) < rank(b.status);
   });
@@ -111,7 +110,8 @@ std::filesystem::path write_report(const std::filesystem::path& path, std::vecto
           (options.shift > 0 ? "; shift tolerance " + std::to_string(options.shift) + " px" : "") +
           ".<br>Heat map: a faded copy of the expected image;<i style=\"background:#ffd900\"></i>small to"
           "<i style=\"background:#ff0000\"></i>large differences,<i style=\"background:#1accE6\"></i>anti-aliasing,"
-          "<i style=\"background:#3359ff\"></i>shift-matched,<i style=\"background:#a58ad0\"></i>ignored. "
+          "<i style=\"background:#3359ff\"></i>shift-matched,<i style=\"background:#a58ad0\"></i>ignored,"
+          "<i style=\"background:#ff00ff\"></i>NaN or infinity. "
           "Hover over (or click) the first image to see the actual one.</p>\n";
   for (const ReportCase& c : cases) {
     html += "<section class=\"case " + c.status + "\"><h2><span class=\"badge\">" + escape(c.status) + "</span>" +
@@ -148,16 +148,19 @@ std::filesystem::path write_report(const std::filesystem::path& path, std::vecto
   }
   html += "</body></html>\n";
 
-  std::filesystem::path file = path;
-  if (path.extension() != ".html") file = path / "index.html";
+  outputs.write(file, html);
+}
+
+std::filesystem::path plan_report(Outputs& outputs, const std::filesystem::path& path) {
+  if (path.extension() == ".html") return outputs.plan(path), path;
+  // A folder for index.html: the folder the command was given, made if it is missing.
   std::error_code ec;
-  std::filesystem::create_directories(file.parent_path().empty() ? "." : file.parent_path(), ec);
-  if (ec) throw ImageError(file.parent_path().string() + ": cannot create the report folder: " + ec.message());
-  write_atomically(file, [&](const std::filesystem::path& tmp) {
-    std::ofstream out(tmp, std::ios::binary);
-    out << html;
-    if (!out.flush()) throw ImageError(file.string() + ": cannot write the report");
-  });
+  if (!path.empty() && !std::filesystem::exists(path, ec)) std::filesystem::create_directories(path, ec);
+  if (ec) throw FileError(path.string() + ": cannot create the report folder: " + ec.message());
+  if (!path.empty() && !std::filesystem::is_directory(path, ec))
+    throw FileError(path.string() + ": is " + describe_path(path) + ", not a folder or a .html file for the report");
+  const std::filesystem::path file = path / "index.html";
+  outputs.plan(file, path);
   return file;
 }
 

@@ -21,9 +21,11 @@ struct ReportCase {
   Image expected, actual, heat;  // empty where there is none
 };
 
-// Writes `path` (a .html file, or a folder that receives index.html) atomically.
-// Returns the file written. Throws ImageError when it cannot be written.
-std::filesystem::path write_report(const std::filesystem::path& path, std::vector<ReportCase> cases,
-                                   const CompareOptions& options, const std::string& title);
+// Plan the report's file before the work: `path` is a .html file, or a folder (made if
+// missing) that receives index.html. Returns the file. Throws FileError.
+std::filesystem::path plan_report(Outputs& outputs, const std::filesystem::path& path);
+// Write the planned file through the command's writer. Throws FileError.
+void write_report(Outputs& outputs, const std::filesystem::path& file, std::vector<ReportCase> cases,
+                  const CompareOptions& options, const std::string& title);
 
 }  // namespace kaiten::cli

@@ -83,8 +83,7 @@ RotationSpec parse_rotation(std::string_view text) {
     expect_parts(3, "axis:X,Y,Z:DEG");
     spec.kind = RotationSpec::Kind::AxisAngle;
     spec.axis = parse_vec3(parts[1], what + " axis");
-    if (spec.axis == Vec3d{}) throw InputError(what + ": the axis is zero and has no direction");
-    if (!std::isfinite(length(spec.axis))) throw InputError(what + ": the axis is too long to normalize");
+    if (spec.axis == Vec3d{}) throw InputError(what + ": the axis is zero and has no direction");  // tiny is fine: normalize scales first
     spec.angle_deg = parse_number(parts[2], what);
     spec.q = Quatd::from_axis_angle(spec.axis, radians(spec.angle_deg));
     return spec;
@@ -104,9 +103,8 @@ RotationSpec parse_rotation(std::string_view text) {
     spec.kind = RotationSpec::Kind::Components;
     const auto c = parse_list(parts[1], 4, what);
     spec.q = {c[0], c[1], c[2], c[3]};  // scalar first, as stored
-    const double n2 = norm_squared(spec.q);
-    if (n2 == 0) throw InputError(what + ": the zero quaternion is not a rotation");
-    if (!std::isfinite(n2)) throw InputError(what + ": the components are too large to square");
+    if (spec.q == Quatd{0, 0, 0, 0}) throw InputError(what + ": the zero quaternion is not a rotation");  // 1e-200 is not zero
+    if (!std::isfinite(norm(spec.q))) throw InputError(what + ": the norm |q| overflows double precision");
     return spec;
   }
   throw InputError(what + ": unknown form; use identity, x:DEG, y:DEG, z:DEG, axis:X,Y,Z:DEG, "

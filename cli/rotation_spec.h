@@ -22,6 +22,12 @@ struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A failure with its own exit code (a file kaiten diff cannot read exits 4, as idiff's).
+struct CommandError : std::runtime_error {
+  CommandError(int code, const std::string& message) : std::runtime_error(message), exit_code(code) {}
+  int exit_code;
+};
+
 struct RotationSpec {
   enum class Kind { Identity, AxisAngle, Euler, Components };
   std::string text;       // the token as written

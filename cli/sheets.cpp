@@ -268,12 +268,14 @@ void add_sheet_command(CLI::App& app) {
   auto output = std::make_shared<std::string>();
   auto* sheet = app.add_subcommand("sheet", "Draw a reference sheet of every mark or every text style");
   sheet->add_option("which", *which, "marks or labels")->required()->check(CLI::IsMember({"marks", "labels"}));
-  sheet->add_option("-o,--output", *output, "The PNG to write")->required();
+  sheet->add_option("-o,--output", *output, "The PNG to write (its folder must exist)")->required();
   sheet->callback([which, output] {
-    const Image img = *which == "marks" ? mark_sheet() : label_sheet();
     const std::filesystem::path out(*output);
-    if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
-    write_png(out, img);
+    Outputs outputs;  // checked before drawing
+    require_png_name(out);
+    outputs.plan(out);
+    const Image img = *which == "marks" ? mark_sheet() : label_sheet();
+    write_png(outputs, out, img);
     std::cout << "wrote " << out.string() << " (" << img.width << "x" << img.height << ")\n";
   });
 }

@@ -13,6 +13,8 @@
 //   left_matrix()/right_matrix() use that layout so they read like the article.
 #pragma once
 
+#include <algorithm>
+
 #include "mat.h"
 
 namespace kaiten {
@@ -86,13 +88,32 @@ template <class T> constexpr T dot(const Quat<T>& a, const Quat<T>& b) {
   return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
 }
 template <class T> constexpr T norm_squared(const Quat<T>& q) { return dot(q, q); }
-template <class T> T norm(const Quat<T>& q) { return std::sqrt(norm_squared(q)); }  // Fig. 7a
+// |q| (Fig. 7a), exact also for components near the ends of the floating-point range:
+// (1e-200, 0, 0, 0) has norm 1e-200, not 0 (see squared_length_unreliable in vec.h).
+template <class T> T norm(const Quat<T>& q) {
+  const T squared = norm_squared(q);
+  if (squared_length_unreliable(squared)) [[unlikely]] {
+    const T largest = std::max({std::abs(q.w), std::abs(q.x), std::abs(q.y), std::abs(q.z)});
+    if (largest == 0 || !std::isfinite(largest)) return std::sqrt(squared);
+    const Quat<T> s{q.w / largest, q.x / largest, q.y / largest, q.z / largest};
+    return largest * std::sqrt(norm_squared(s));
+  }
+  return std::sqrt(squared);
+}
 
 // q / |q| (Fig. 7b). The zero quaternion has no direction; it normalizes to the identity,
 // the rotation that does nothing. Non-finite input stays non-finite.
 template <class T> Quat<T> normalize(const Quat<T>& q) {
-  const T n = norm(q);
-  return n > 0 ? q / n : Quat<T>{};
+  const T squared = norm_squared(q);
+  if (squared_length_unreliable(squared)) [[unlikely]] {  // scale first, as normalize(Vec) does
+    if (std::isnan(squared)) return q / squared;           // non-finite stays non-finite
+    const T largest = std::max({std::abs(q.w), std::abs(q.x), std::abs(q.y), std::abs(q.z)});
+    if (largest == 0) return {};
+    if (!std::isfinite(largest)) return q / std::sqrt(squared);
+    const Quat<T> s{q.w / largest, q.x / largest, q.y / largest, q.z / largest};
+    return s / std::sqrt(norm_squared(s));
+  }
+  return q / std::sqrt(squared);
 }
 
 template <class T> constexpr Quat<T> conjugate(const Quat<T>& q) { return {q.w, -q.x, -q.y, -q.z}; }

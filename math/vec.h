@@ -88,18 +88,28 @@ template <FixedVector V> constexpr auto dot(const V& a, const V& b) {
 template <FixedVector V> auto length(const V& v) { return std::sqrt(dot(v, v)); }
 template <FixedVector V> constexpr auto length_squared(const V& v) { return dot(v, v); }
 
+// Whether a squared length has lost precision: it overflowed, or it is so small that its
+// rounding is no longer relative (below min/epsilon: the components were under ~1e-146 in
+// double, ~3e-16 in float). Then the vector is scaled by its largest component first.
+template <class T> constexpr bool squared_length_unreliable(T squared) {
+  return !(squared >= std::numeric_limits<T>::min() / std::numeric_limits<T>::epsilon() &&
+           squared <= std::numeric_limits<T>::max());
+}
+
 // Unit vector along v; the zero vector stays zero (there is no direction to keep).
-// Vectors whose squared length overflows are scaled down first.
+// Vectors so long or so short that their squared length overflows or underflows are scaled
+// by their largest component first, so axis (1e-200, 1e-200, 1e-200) is exact too.
 template <FixedVector V> V normalize(const V& v) {
-  const auto len = length(v);
-  if (std::isinf(len)) [[unlikely]] {
+  const auto squared = dot(v, v);
+  if (squared_length_unreliable(squared)) [[unlikely]] {
     auto largest = std::abs(v[0]);
     for (std::size_t i = 1; i < dimension<V>; ++i) largest = std::max(largest, std::abs(v[i]));
-    if (!std::isfinite(largest)) return v / len;
+    if (!std::isfinite(largest)) return v / std::sqrt(squared);
+    if (largest == 0) return v;
     const V scaled = v / largest;
     return scaled / length(scaled);
   }
-  return len > 0 ? v / len : v;
+  return v / std::sqrt(squared);
 }
 
 template <FixedVector V> V lerp(const V& a, const V& b, decltype(a[0]) t) {

@@ -34,39 +34,6 @@ void Thresholds::validate() const {
   if (fail_percent > 100 || warn_percent > 100) throw std::invalid_argument("a percentage must be at most 100");
 }
 
-FloatImage load_float_image(const std::filesystem::path& path) {
-  const std::string name = path.string();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw ImageError(name + ": no such file");
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);  // compare what is stored, not premultiplied
-  const QuietStderr quiet;
-  // Straight from the file into our floats: one conversion, no intermediate buffer.
-  auto in = OIIO::ImageInput::open(name, &config);
-  if (!in) throw ImageError(name + ": cannot read image: " + first_line(OIIO::geterror()));
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) throw ImageError(name + ": the image has no pixels");
-  if (std::int64_t(spec.width) * spec.height * spec.nchannels > (std::int64_t(1) << 30))
-    throw ImageError(name + ": " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " is too large to compare");
-  FloatImage img;
-  img.width = spec.width, img.height = spec.height, img.channels = spec.nchannels;
-  img.channel_names.assign(spec.channelnames.begin(), spec.channelnames.end());
-  img.data.resize(std::size_t(img.width) * std::size_t(img.height) * std::size_t(img.channels));
-  if (!in->read_image(0, 0, 0, img.channels, OIIO::TypeDesc::FLOAT, img.data.data()))
-    throw ImageError(name + ": cannot read image: " + first_line(in->geterror()));
-  return img;
-}
-
-FloatImage to_float_image(const Image& rgba8) {
-  FloatImage img;
-  img.width = rgba8.width, img.height = rgba8.height, img.channels = 4;
-  img.channel_names = {"R", "G", "B", "A"};
-  img.data.resize(rgba8.rgba.size());
-  // As OpenImageIO converts 8-bit values, so both paths give identical floats.
-  for (std::size_t i = 0; i < rgba8.rgba.size(); ++i) img.data[i] = float(rgba8.rgba[i]) * (1.0f / 255.0f);
-  return img;
-}
-
 namespace {
 
 std::string shape(const FloatImage& i) {
@@ -153,13 +120,22 @@ bool shift_matches(const FloatImage& a, const FloatImage& b, int x, int y, int r
   return found(a, b) && found(b, a);
 }
 
-enum class PixelClass : std::uint8_t { Same, Differs, Ignored, Antialiased, Shifted };
+// NaN against NaN, or the same infinity on both sides: the same non-finite value.
+bool same_non_finite(float a, float b) {
+  return (std::isnan(a) && std::isnan(b)) || (std::isinf(a) && a == b);
+}
+
+bool any_non_finite(const FloatImage& img) {
+  return std::any_of(img.data.begin(), img.data.end(), [](float v) { return !std::isfinite(v); });
+}
+
+enum class PixelClass : std::uint8_t { Same, Differs, Ignored, Antialiased, Shifted, NonFinite };
 
 // What one band of rows found; bands merge in order, so sums do not depend on threads.
 struct Band {
   double sum = 0, sum_sq = 0, max_error = -1;
   int max_x = 0, max_y = 0, max_c = 0;
-  std::size_t pixels = 0, warn = 0, fail = 0, aa = 0, shifted = 0, ignored = 0;
+  std::size_t pixels = 0, warn = 0, fail = 0, aa = 0, shifted = 0, ignored = 0, nonfinite = 0;
   std::vector<double> largest;  // min-heap of the largest counted pixel errors
 };
 
@@ -194,15 +170,23 @@ std::vector<PixelClass> classify(const FloatImage& a, const FloatImage& b, const
         }
         ++r.pixels;
         double e = 0;
-        bool warn = false, fail = false;
+        bool warn = false, fail = false, nonfinite = false;
         for (int c = 0; c < a.channels; ++c) {
           const float va = a.at(x, y, c), vb = b.at(x, y, c);
+          if (!std::isfinite(va) || !std::isfinite(vb)) {  // out of the statistics either way
+            nonfinite = nonfinite || !same_non_finite(va, vb);
+            continue;
+          }
           const double f = std::abs(double(va) - double(vb));
           r.sum += f, r.sum_sq += f * f;
           if (f > r.max_error) r.max_error = f, r.max_x = x, r.max_y = y, r.max_c = c;
           e = std::max(e, f);
           warn = warn || exceeds(va, vb, t.warn, t.warn_relative);
           fail = fail || exceeds(va, vb, t.fail, t.fail_relative);
+        }
+        if (nonfinite) {  // a failure nothing excuses
+          cls = PixelClass::NonFinite, ++r.nonfinite, ++r.warn, ++r.fail;
+          continue;
         }
         if (e == 0) continue;
         cls = PixelClass::Differs;
@@ -238,7 +222,8 @@ CompareStats compare_images(const FloatImage& a, const FloatImage& b, const Comp
   s.width = a.width, s.height = a.height, s.channels = a.channels;
   // With no tolerance beyond the thresholds, OpenImageIO's single pass has every number
   // needed (its counts follow the same definition); otherwise kaiten classifies each pixel.
-  const bool plain = !o.antialias && o.shift == 0 && o.ignore.empty() && !o.mask && t.allow_failures == 0;
+  const bool finite = !any_non_finite(a) && !any_non_finite(b);
+  const bool plain = finite && !o.antialias && o.shift == 0 && o.ignore.empty() && !o.mask && t.allow_failures == 0;
   std::vector<Band> bands;
   if (!plain) classify(a, b, o, bands, threads, t.allow_failures + 1);
   Band total;
@@ -247,17 +232,17 @@ CompareStats compare_images(const FloatImage& a, const FloatImage& b, const Comp
     total.sum += r.sum, total.sum_sq += r.sum_sq;
     if (r.max_error > total.max_error) total.max_error = r.max_error, total.max_x = r.max_x, total.max_y = r.max_y, total.max_c = r.max_c;
     total.pixels += r.pixels, total.warn += r.warn, total.fail += r.fail, total.aa += r.aa, total.shifted += r.shifted,
-        total.ignored += r.ignored;
+        total.ignored += r.ignored, total.nonfinite += r.nonfinite;
     largest.insert(largest.end(), r.largest.begin(), r.largest.end());
   }
   std::sort(largest.begin(), largest.end(), std::greater<>{});
   s.pixels = total.pixels, s.warn_pixels = total.warn, s.fail_pixels = total.fail;
-  s.antialiased = total.aa, s.shifted = total.shifted, s.ignored = total.ignored;
+  s.antialiased = total.aa, s.shifted = total.shifted, s.ignored = total.ignored, s.nonfinite = total.nonfinite;
   // The hard limits judge the largest counted error once --allowfailures N pixels are
   // excused: the (N+1)-th largest.
   s.hard_error = largest.size() > t.allow_failures ? largest[t.allow_failures] : 0.0;
 
-  if (total.ignored == 0) {
+  if (total.ignored == 0 && finite) {
     // The statistics as OpenImageIO computes them (idiff's numbers), over views of our data.
     OIIO::ImageSpec spec(a.width, a.height, a.channels, OIIO::TypeDesc::FLOAT);
     OIIO::ImageBuf A(spec, const_cast<float*>(a.data.data())), B(spec, const_cast<float*>(b.data.data()));
@@ -282,7 +267,7 @@ CompareStats compare_images(const FloatImage& a, const FloatImage& b, const Comp
     s.psnr = s.rms_error > 0 ? 20 * std::log10(1 / s.rms_error) : std::numeric_limits<double>::infinity();
     s.max_error = std::max(0.0, total.max_error);
     s.max_x = total.max_x, s.max_y = total.max_y, s.max_c = total.max_c;
-    s.statistics_source = "kaiten (ignored pixels left out)";
+    s.statistics_source = finite ? "kaiten (ignored pixels left out)" : "kaiten (non-finite values left out)";
   }
   for (int c = 0; c < a.channels; ++c) {
     s.max_a.push_back(a.at(s.max_x, s.max_y, c));
@@ -298,6 +283,8 @@ CompareStats compare_images(const FloatImage& a, const FloatImage& b, const Comp
   const double allowed_fail = std::max(double(t.allow_failures), t.fail_percent / 100.0 * double(s.pixels));
   const double allowed_warn = t.warn_percent / 100.0 * double(s.pixels);
   s.rules = {
+      {"non-finite values", s.nonfinite > 0, Verdict::Fail,
+       std::to_string(s.nonfinite) + " pixels hold NaN or infinity where the other image does not, none allowed"},
       {"fail threshold", double(s.fail_pixels) > allowed_fail, Verdict::Fail,
        std::to_string(s.fail_pixels) + " pixels over " + fmt(t.fail) + ", " + fmt(std::floor(allowed_fail)) + " allowed"},
       {"hard fail", s.hard_error > t.hard_fail, Verdict::Fail,
@@ -323,19 +310,6 @@ FloatImage difference_image(const FloatImage& a, const FloatImage& b, bool absol
   return d;
 }
 
-void write_float_image(const std::filesystem::path& path, const FloatImage& image) {
-  auto out = OIIO::ImageOutput::create(path.string());
-  if (!out) throw ImageError(path.string() + ": no image format for this file name: " + first_line(OIIO::geterror()));
-  const std::string ext = path.extension().string();
-  const bool eight_bit = ext == ".png" || ext == ".PNG" || ext == ".jpg" || ext == ".jpeg";
-  OIIO::ImageSpec spec(image.width, image.height, image.channels, eight_bit ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
-  spec.attribute("oiio:UnassociatedAlpha", 1);
-  write_atomically(path, [&](const std::filesystem::path& tmp) {
-    if (!out->open(tmp.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, image.data.data()) || !out->close())
-      throw ImageError(path.string() + ": cannot write image: " + first_line(out->geterror()));
-  });
-}
-
 Image heatmap(const FloatImage& expected, const FloatImage& actual, const CompareOptions& options) {
   if (expected.width != actual.width || expected.height != actual.height || expected.channels != actual.channels)
     throw SizeMismatch("images differ in size or channels: " + shape(expected) + " versus " + shape(actual));
@@ -344,7 +318,8 @@ Image heatmap(const FloatImage& expected, const FloatImage& actual, const Compar
   Image out(expected.width, expected.height);
   for (int y = 0; y < expected.height; ++y)
     for (int x = 0; x < expected.width; ++x) {
-      const double grey = 0.7 + 0.3 * std::clamp(brightness(expected, x, y), 0.0, 1.0);  // faded reference
+      const double bright = brightness(expected, x, y);
+      const double grey = 0.7 + 0.3 * (std::isfinite(bright) ? std::clamp(bright, 0.0, 1.0) : 0.0);  // faded reference
       double r = grey, g = grey, b = grey;
       double e = 0;
       for (int c = 0; c < expected.channels; ++c) e = std::max(e, double(std::abs(expected.at(x, y, c) - actual.at(x, y, c))));
@@ -359,6 +334,7 @@ Image heatmap(const FloatImage& expected, const FloatImage& actual, const Compar
         case PixelClass::Antialiased: r = 0.1, g = 0.8, b = 0.9; break;
         case PixelClass::Shifted: r = 0.2, g = 0.35, b = 1.0; break;
         case PixelClass::Ignored: r = 0.55 * grey + 0.25, g = 0.45 * grey + 0.1, b = 0.6 * grey + 0.35; break;
+        case PixelClass::NonFinite: r = 1.0, g = 0.0, b = 1.0; break;
       }
       std::uint8_t* p = out.pixel(x, y);
       p[0] = std::uint8_t(std::lround(r * 255)), p[1] = std::uint8_t(std::lround(g * 255)),

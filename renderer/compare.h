@@ -17,6 +17,12 @@
 // that are anti-aliased edge pixels in either image (pixelmatch's detector, after
 // Vyšniauskas 2009) are counted apart and do not warn or fail; with --shift R, a pixel
 // matches if the other image has a pixel within R that would not warn.
+//
+// NaN and infinity are never "no difference" (idiff 2.4.7 passes them): a value that is
+// not finite in either image fails, whatever the thresholds, unless both images hold the
+// same non-finite value there (both NaN, both +inf or both -inf). Such pixels are counted
+// and reported apart ("non-finite values"), are excused by nothing (--allowfailures, --aa,
+// --shift), and are left out of the error statistics, which then come from kaiten.
 #pragma once
 
 #include <filesystem>
@@ -29,21 +35,6 @@
 #include "image.h"
 
 namespace kaiten {
-
-// Pixels as floats on [0, 1], channels interleaved, rows top to bottom.
-struct FloatImage {
-  int width = 0, height = 0, channels = 0;
-  std::vector<float> data;
-  std::vector<std::string> channel_names;
-  float at(int x, int y, int c) const {
-    return data[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * std::size_t(channels) + std::size_t(c)];
-  }
-};
-
-// Read any image OpenImageIO reads (straight alpha kept as stored). Throws ImageError
-// naming the file.
-FloatImage load_float_image(const std::filesystem::path& path);
-FloatImage to_float_image(const Image& rgba8);
 
 struct Thresholds {
   double fail = 1e-6, warn = 1e-6;
@@ -89,6 +80,7 @@ struct CompareStats {
   std::size_t antialiased = 0;       // differing pixels excused as anti-aliasing (--aa)
   std::size_t shifted = 0;           // differing pixels excused by --shift
   std::size_t ignored = 0;           // pixels under a mask
+  std::size_t nonfinite = 0;         // pixels holding NaN or infinity where the other image does not
   double hard_error = 0;             // the error the hard limits judge (see allow_failures)
   Verdict verdict = Verdict::Pass;
   std::vector<RuleOutcome> rules;
@@ -105,12 +97,10 @@ CompareStats compare_images(const FloatImage& a, const FloatImage& b, const Comp
 
 // idiff's difference image: a - b (or |a - b|) times scale, as floats.
 FloatImage difference_image(const FloatImage& a, const FloatImage& b, bool absolute, float scale);
-// Write a FloatImage in the format its extension names (8-bit for PNG). Throws ImageError.
-void write_float_image(const std::filesystem::path& path, const FloatImage& image);
 
 // A heat map a person reads at a glance: a faded grey copy of the reference, differing
 // pixels from yellow (small) to red (large) on a log scale, anti-aliasing excuses in
-// cyan, shift excuses in blue, ignored regions in a violet tint.
+// cyan, shift excuses in blue, ignored regions in a violet tint, non-finite values magenta.
 Image heatmap(const FloatImage& expected, const FloatImage& actual, const CompareOptions& options);
 
 }  // namespace kaiten

@@ -5,12 +5,94 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <mutex>
 
 namespace kaiten {
 
 namespace {
+
+std::string lower_extension(const std::filesystem::path& p) {
+  std::string ext = p.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return ext;
+}
+
+// The formats kaiten reads: each decodes from memory in OpenImageIO 2.4. Others (camera
+// raw, video through FFmpeg, ...) are refused by name rather than handed to more decoders.
+constexpr const char* kReadable[] = {"png", "openexr", "tiff", "jpeg", "pnm", "bmp", "targa", "hdr", "webp", "dpx"};
+constexpr const char* kReadableList = "PNG, OpenEXR, TIFF, JPEG, PNM/PFM, BMP, Targa, HDR, WebP and DPX";
+
+// deflate (RFC 1951) expands at most 1032:1: a 258-byte match costs at least 2 bits.
+constexpr std::uint64_t kDeflateRatio = 1032;
+
+template <class T> struct Raster {
+  int width = 0, height = 0, channels = 0;
+  std::vector<std::string> channel_names;
+  std::vector<T> data;
+};
+
+std::string mebibytes(std::uint64_t bytes) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f MiB", double(bytes) / (1024.0 * 1024.0));
+  return buf;
+}
+
+template <class T> Raster<T> decode(const FileBytes& file, const ImageLimits& limits, OIIO::TypeDesc type) {
+  const std::string name = file.path.string();
+  if (file.bytes.empty()) throw ImageError(name + ": is empty (0 bytes), not an image");
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);  // keep straight alpha as stored, no premultiply
+  OIIO::Filesystem::IOMemReader proxy(file.bytes.data(), file.bytes.size());
+  const QuietStderr quiet;
+  auto in = OIIO::ImageInput::open(name, &config, &proxy);
+  if (!in) throw ImageError(name + ": cannot read image: " + first_line(OIIO::geterror()));
+  const std::string format = in->format_name();
+  if (std::none_of(std::begin(kReadable), std::end(kReadable), [&](const char* f) { return format == f; }))
+    throw ImageError(name + ": is a " + format + " image; kaiten reads " + kReadableList);
+  const OIIO::ImageSpec& spec = in->spec();
+  if (spec.deep) throw ImageError(name + ": is a deep image (several samples a pixel); kaiten reads flat images");
+  if (spec.width <= 0 || spec.height <= 0 || spec.depth > 1 || spec.nchannels <= 0)
+    throw ImageError(name + ": the image has no pixels (" + std::to_string(spec.width) + "x" + std::to_string(spec.height) + ")");
+  if (spec.nchannels > 64) throw ImageError(name + ": has " + std::to_string(spec.nchannels) + " channels; kaiten reads at most 64");
+  const std::uint64_t pixels = std::uint64_t(spec.width) * std::uint64_t(spec.height);
+  const std::string dims = std::to_string(spec.width) + "x" + std::to_string(spec.height);
+  if (pixels > limits.max_pixels)
+    throw ImageError(name + ": declares " + dims + " = " + std::to_string(pixels) + " pixels, more than the limit of " +
+                     std::to_string(limits.max_pixels) + " (raise it with --max-pixels)");
+  if (format == "png") {
+    // The smallest stream these rows can be: one sample a pixel at the file's bit depth,
+    // and a filter byte a row.
+    const std::uint64_t bits = std::uint64_t(spec.get_int_attribute("oiio:BitsPerSample", int(spec.format.size() * 8)));
+    const std::uint64_t least = std::uint64_t(spec.height) * (1 + (std::uint64_t(spec.width) * bits + 7) / 8);
+    if (least > kDeflateRatio * file.bytes.size())
+      throw ImageError(name + ": declares " + dims + " pixels (at least " + mebibytes(least) + " of data) but holds " +
+                       std::to_string(file.bytes.size()) + " bytes, more than deflate can compress (1032:1): truncated or a decompression bomb");
+  }
+  Raster<T> r;
+  r.width = spec.width, r.height = spec.height, r.channels = spec.nchannels;
+  r.channel_names.assign(spec.channelnames.begin(), spec.channelnames.end());
+  const std::size_t row = std::size_t(spec.width) * std::size_t(spec.nchannels);
+  const auto fail = [&] { throw ImageError(name + ": cannot read image: " + first_line(in->geterror())); };
+  if (spec.tile_width > 0) {
+    r.data.resize(row * std::size_t(spec.height));  // tiled: read whole, within the pixel limit
+    if (!in->read_image(0, 0, 0, spec.nchannels, type, r.data.data())) fail();
+  } else {
+    // In strips, so memory grows only with what the file really holds.
+    constexpr int kStrip = 64;
+    for (int y = 0; y < spec.height; y += kStrip) {
+      const int rows = std::min(kStrip, spec.height - y);
+      r.data.resize(row * std::size_t(y + rows));
+      if (!in->read_scanlines(0, 0, spec.y + y, spec.y + y + rows, spec.z, 0, spec.nchannels, type,
+                              r.data.data() + row * std::size_t(y)))
+        fail();
+    }
+  }
+  in->close();
+  return r;
+}
 
 OIIO::ImageSpec png_spec(const Image& image, const PngOptions& options) {
   if (image.width <= 0 || image.height <= 0 ||
@@ -25,54 +107,104 @@ OIIO::ImageSpec png_spec(const Image& image, const PngOptions& options) {
   return spec;
 }
 
-// Write to `file`; errors name `shown` (the path the user asked for, not a temporary).
-void write_with(OIIO::ImageOutput& out, const std::string& file, const std::string& shown, const Image& image,
-                const OIIO::ImageSpec& spec, OIIO::Filesystem::IOProxy* proxy) {
-  if (proxy) out.set_ioproxy(proxy);
-  if (!out.open(file, spec) || !out.write_image(OIIO::TypeDesc::UINT8, image.rgba.data()) || !out.close())
-    throw ImageError(shown + ": cannot write PNG: " + first_line(out.geterror()));
+// Encode through an OpenImageIO writer into memory.
+std::vector<std::uint8_t> encode_with(OIIO::ImageOutput& out, const std::string& shown, const OIIO::ImageSpec& spec,
+                                      OIIO::TypeDesc type, const void* pixels) {
+  std::vector<unsigned char> bytes;
+  OIIO::Filesystem::IOVecOutput proxy(bytes);
+  out.set_ioproxy(&proxy);
+  if (!out.open("memory", spec) || !out.write_image(type, pixels) || !out.close())
+    throw ImageError(shown + ": cannot encode the image: " + first_line(out.geterror()));
+  return {bytes.begin(), bytes.end()};
+}
+
+// An OpenImageIO writer for the format the name's extension asks for.
+std::unique_ptr<OIIO::ImageOutput> writer_for(const std::filesystem::path& name) {
+  const std::string ext = lower_extension(name);
+  auto out = ext.size() > 1 ? OIIO::ImageOutput::create(ext.substr(1)) : nullptr;
+  if (!out || !out->supports("ioproxy"))
+    throw ImageError(name.string() + ": no image format has the extension '" + ext + "' (use .png, .exr, .tif, .pfm, ...)");
+  return out;
 }
 
 }  // namespace
 
-void write_atomically(const std::filesystem::path& path, const std::function<void(const std::filesystem::path&)>& write) {
-  // The temporary name is unique per process and keeps the extension (OpenImageIO picks
-  // the format by it), so concurrent writers never share one.
-  std::error_code ec;
-  if (path.has_parent_path() && !std::filesystem::is_directory(path.parent_path(), ec))
-    throw ImageError(path.string() + ": the folder " + path.parent_path().string() + " does not exist");
-  std::filesystem::path tmp = path;
-  tmp.replace_filename("." + path.filename().stem().string() + ".tmp-" + std::to_string(::getpid()) +
-                       path.extension().string());
-  try {
-    write(tmp);
-  } catch (...) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    throw;
-  }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw ImageError(path.string() + ": cannot move the finished file into place: " + ec.message());
-  }
+void require_image_name(const std::filesystem::path& path) { writer_for(path); }
+
+FloatImage decode_float_image(const FileBytes& file, const ImageLimits& limits) {
+  Raster<float> r = decode<float>(file, limits, OIIO::TypeDesc::FLOAT);
+  FloatImage img;
+  img.width = r.width, img.height = r.height, img.channels = r.channels;
+  img.channel_names = std::move(r.channel_names), img.data = std::move(r.data);
+  return img;
 }
 
-void write_png(const std::filesystem::path& path, const Image& image, const PngOptions& options) {
-  const OIIO::ImageSpec spec = png_spec(image, options);
-  auto out = OIIO::ImageOutput::create("png");
-  if (!out) throw ImageError(path.string() + ": OpenImageIO has no PNG writer: " + first_line(OIIO::geterror()));
-  write_atomically(path, [&](const std::filesystem::path& tmp) { write_with(*out, tmp.string(), path.string(), image, spec, nullptr); });
+Image decode_image(const FileBytes& file, const ImageLimits& limits) {
+  const Raster<std::uint8_t> r = decode<std::uint8_t>(file, limits, OIIO::TypeDesc::UINT8);
+  const int nc = r.channels;
+  Image image(r.width, r.height);
+  for (std::size_t i = 0, n = std::size_t(r.width) * std::size_t(r.height); i < n; ++i) {
+    const std::uint8_t* s = r.data.data() + i * std::size_t(nc);
+    std::uint8_t* d = image.rgba.data() + i * 4;
+    d[0] = s[0];
+    d[1] = nc >= 3 ? s[1] : s[0];
+    d[2] = nc >= 3 ? s[2] : s[0];
+    d[3] = nc >= 4 ? s[3] : (nc == 2 ? s[1] : 255);
+  }
+  return image;
+}
+
+FloatImage read_float_image(const std::filesystem::path& path, const ImageLimits& limits) {
+  return decode_float_image(read_file(path, "image", limits.max_file_bytes()), limits);
+}
+
+Image read_image(const std::filesystem::path& path, const ImageLimits& limits) {
+  return decode_image(read_file(path, "image", limits.max_file_bytes()), limits);
+}
+
+FloatImage to_float_image(const Image& rgba8) {
+  FloatImage img;
+  img.width = rgba8.width, img.height = rgba8.height, img.channels = 4;
+  img.channel_names = {"R", "G", "B", "A"};
+  img.data.resize(rgba8.rgba.size());
+  // As OpenImageIO converts 8-bit values, so both paths give identical floats.
+  for (std::size_t i = 0; i < rgba8.rgba.size(); ++i) img.data[i] = float(rgba8.rgba[i]) * (1.0f / 255.0f);
+  return img;
 }
 
 std::vector<std::uint8_t> encode_png(const Image& image, const PngOptions& options) {
   const OIIO::ImageSpec spec = png_spec(image, options);
   auto out = OIIO::ImageOutput::create("png");
   if (!out) throw ImageError("OpenImageIO has no PNG writer: " + first_line(OIIO::geterror()));
-  std::vector<unsigned char> bytes;
-  OIIO::Filesystem::IOVecOutput proxy(bytes);
-  write_with(*out, "memory.png", "PNG in memory", image, spec, &proxy);
-  return {bytes.begin(), bytes.end()};
+  return encode_with(*out, "PNG", spec, OIIO::TypeDesc::UINT8, image.rgba.data());
+}
+
+std::vector<std::uint8_t> encode_image(const FloatImage& image, const std::filesystem::path& name) {
+  const std::string shown = name.string();
+  if (image.width <= 0 || image.height <= 0 || image.channels <= 0 ||
+      image.data.size() != std::size_t(image.width) * std::size_t(image.height) * std::size_t(image.channels))
+    throw ImageError(shown + ": cannot write an empty or inconsistent image");
+  const auto out = writer_for(name);
+  const std::string format = out->format_name();
+  const bool eight_bit = format == "png" || format == "jpeg" || format == "bmp" || format == "targa" || format == "webp";
+  OIIO::ImageSpec spec(image.width, image.height, image.channels, eight_bit ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
+  spec.attribute("oiio:UnassociatedAlpha", 1);
+  return encode_with(*out, shown, spec, OIIO::TypeDesc::FLOAT, image.data.data());
+}
+
+void require_png_name(const std::filesystem::path& path) {
+  if (lower_extension(path) != ".png")
+    throw ImageError(path.string() + ": kaiten writes this image as PNG; name the file .png");
+}
+
+void write_png(Outputs& outputs, const std::filesystem::path& path, const Image& image, const PngOptions& options) {
+  require_png_name(path);
+  outputs.write(path, encode_png(image, options));
+}
+
+void write_png(const std::filesystem::path& path, const Image& image, const PngOptions& options) {
+  Outputs outputs;
+  write_png(outputs, path, image, options);
 }
 
 std::string first_line(const std::string& text) {
@@ -104,38 +236,6 @@ QuietStderr::~QuietStderr() {
   ::dup2(quiet_saved, 2);
   ::close(quiet_saved);
   quiet_saved = -1;
-}
-
-Image read_image(const std::filesystem::path& path) {
-  const std::string name = path.string();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw ImageError(name + ": no such file");
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);  // keep straight alpha as stored, no premultiply
-  const QuietStderr quiet;
-  auto in = OIIO::ImageInput::open(name, &config);
-  if (!in) throw ImageError(name + ": cannot read image: " + first_line(OIIO::geterror()));
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-    throw ImageError(name + ": the image has no pixels");
-  if (std::int64_t(spec.width) * spec.height > (std::int64_t(1) << 28))
-    throw ImageError(name + ": " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                     " is larger than kaiten reads (2^28 pixels)");
-  const int nc = spec.nchannels;
-  std::vector<std::uint8_t> raw(std::size_t(spec.width) * spec.height * nc);
-  if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::UINT8, raw.data()))
-    throw ImageError(name + ": cannot read image: " + first_line(in->geterror()));
-  in->close();
-  Image image(spec.width, spec.height);
-  for (std::size_t i = 0, n = std::size_t(spec.width) * spec.height; i < n; ++i) {
-    const std::uint8_t* s = raw.data() + i * nc;
-    std::uint8_t* d = image.rgba.data() + i * 4;
-    d[0] = s[0];
-    d[1] = nc >= 3 ? s[1] : s[0];
-    d[2] = nc >= 3 ? s[2] : s[0];
-    d[3] = nc == 4 ? s[3] : (nc == 2 ? s[1] : 255);
-  }
-  return image;
 }
 
 }  // namespace kaiten

@@ -1,23 +1,34 @@
-// kaiten renderer: 8-bit RGBA images and their files.
+// kaiten renderer: images and their files.
 //
-// Rows run top to bottom; a pixel is 4 bytes R, G, B, A. Files are read and written
-// through OpenImageIO. Writing is atomic: the image goes to a temporary file beside the
-// target, which is renamed over it only when complete, so a crash never leaves a
-// truncated PNG.
+// Image: 8 bits per channel RGBA, rows top to bottom, a pixel is 4 bytes R, G, B, A
+// (straight alpha). FloatImage: any channel count as floats, for comparison.
+//
+// Reading goes through the one reader (files.h): the file is read whole once, checked, and
+// decoded from memory by OpenImageIO, so the bytes decoded are the bytes read (an updated
+// golden is exactly the render that decoded). Before any pixel memory is allocated, the
+// declared size is checked against a pixel limit (ImageLimits, `--max-pixels` on the
+// command line) and, for PNG, against the file's size: deflate compresses at most 1032:1,
+// so a 69-byte PNG declaring 16384 x 16384 pixels is refused at once. Rows are decoded in
+// strips, so a truncated file costs only what it holds.
+//
+// Writing goes through the one writer (files.h): images are encoded in memory and written
+// through a temporary renamed over the target. Files kaiten writes as PNG must be named
+// .png: a name that asks for another format is refused rather than filled with PNG bytes.
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
-#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "files.h"
+
 namespace kaiten {
 
-// A file that cannot be read or written; the message names the file and the reason.
-struct ImageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+// An image file that cannot be read or written; the message names the file and the reason.
+struct ImageError : FileError {
+  using FileError::FileError;
 };
 
 struct Image {
@@ -33,18 +44,53 @@ struct Image {
   friend bool operator==(const Image&, const Image&) = default;
 };
 
+// Pixels as floats on [0, 1] for 8-bit sources (any range for float files), channels
+// interleaved, rows top to bottom.
+struct FloatImage {
+  int width = 0, height = 0, channels = 0;
+  std::vector<float> data;
+  std::vector<std::string> channel_names;
+  float at(int x, int y, int c) const {
+    return data[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * std::size_t(channels) + std::size_t(c)];
+  }
+};
+
+struct ImageLimits {
+  // 8192 x 8192: four times a 4K frame, and 1 GiB as four float channels.
+  static constexpr std::uint64_t kDefaultMaxPixels = std::uint64_t(1) << 26;
+  std::uint64_t max_pixels = kDefaultMaxPixels;
+  // No image format needs more than 64 bytes a pixel (16 float channels) plus its headers.
+  std::uint64_t max_file_bytes() const { return max_pixels * 64 + (std::uint64_t(1) << 20); }
+};
+
+// Decode a file's bytes (PNG, OpenEXR, TIFF, JPEG, PNM/PFM, BMP, Targa, HDR, WebP, DPX).
+// Throws ImageError naming the file: empty, not an image, another format, too many
+// pixels, a PNG declaring more than it can hold, truncated or corrupt.
+FloatImage decode_float_image(const FileBytes& file, const ImageLimits& limits = {});
+// As 8-bit RGBA: grey and RGB gain alpha 255.
+Image decode_image(const FileBytes& file, const ImageLimits& limits = {});
+// read_file() and decode. Throws FileError (the path is not a readable file) or ImageError.
+FloatImage read_float_image(const std::filesystem::path& path, const ImageLimits& limits = {});
+Image read_image(const std::filesystem::path& path, const ImageLimits& limits = {});
+FloatImage to_float_image(const Image& rgba8);
+
 struct PngOptions {
   int compression = 6;  // zlib level 0 (fastest) to 9 (smallest)
 };
 
-// Run write(temporary) for a temporary path beside `path`, then rename it over `path`; on
-// any failure the temporary is removed and `path` is untouched. Throws ImageError.
-void write_atomically(const std::filesystem::path& path, const std::function<void(const std::filesystem::path&)>& write);
-
-// Write atomically (temporary file, then rename). Throws ImageError.
-void write_png(const std::filesystem::path& path, const Image& image, const PngOptions& options = {});
-// Encode to PNG bytes in memory (for timing the encoder without the disk).
+// Encode to PNG bytes in memory. Throws ImageError for an empty or inconsistent image.
 std::vector<std::uint8_t> encode_png(const Image& image, const PngOptions& options = {});
+// Encode in the format the name's extension asks for (8-bit for PNG, JPEG and the like,
+// float where the format holds it). Throws ImageError for a name with no image format.
+std::vector<std::uint8_t> encode_image(const FloatImage& image, const std::filesystem::path& name);
+// Throws ImageError unless the name ends in .png (any case).
+void require_png_name(const std::filesystem::path& path);
+// Throws ImageError unless the name's extension is a format encode_image() writes.
+void require_image_name(const std::filesystem::path& path);
+// Encode and write through the one writer (with a command's Outputs, or a fresh one).
+void write_png(Outputs& outputs, const std::filesystem::path& path, const Image& image, const PngOptions& options = {});
+void write_png(const std::filesystem::path& path, const Image& image, const PngOptions& options = {});
+
 // The first line of a library's error text (OpenImageIO stacks several lines per failure).
 std::string first_line(const std::string& text);
 
@@ -56,11 +102,6 @@ class QuietStderr {
   ~QuietStderr();
   QuietStderr(const QuietStderr&) = delete;
   QuietStderr& operator=(const QuietStderr&) = delete;
-
 };
-
-// Read any format OpenImageIO reads, converted to 8-bit RGBA (grey and RGB gain alpha
-// 255). Throws ImageError.
-Image read_image(const std::filesystem::path& path);
 
 }  // namespace kaiten

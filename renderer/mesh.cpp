@@ -2,11 +2,14 @@
 
 #include <tiny_obj_loader.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 #include <fstream>
 #include <sstream>
 
+#include "files.h"
 #include "math/scalar.h"
 
 namespace kaiten {
@@ -74,19 +77,29 @@ void add_disc(Mesh& m, float radius, float y, float facing, int segments) {
   }
 }
 
-// tinyobjloader reads leniently: "nan", "1.2.3" or "f x y z" become zeros. kaiten reads
-// strictly, so a first pass checks every statement it uses and names the line of the first
-// problem: vertex data must be finite numbers, face indices whole numbers that exist.
+// tinyobjloader reads leniently: "nan", "1.2.3" or "f x y z" become zeros, and what it
+// does reject it words in its own terms. kaiten reads strictly, so a first pass checks every
+// statement it uses and names the line of the first problem: vertex data must be finite
+// numbers; a face corner is i, i/j, i//k or i/j/k with whole-number indices that exist
+// (negative ones count back from the vertices read so far); normals on every corner or on
+// none.
 void check_obj_text(const std::string& name, const std::string& text) {
   std::istringstream in(text);
   std::string line;
   std::size_t counts[3] = {0, 0, 0};  // v, vt, vn
-  std::vector<std::pair<std::size_t, std::string>> faces;
+  static constexpr const char* kWhat[3] = {"vertex", "texture coordinate", "normal"};
+  struct Face {
+    std::size_t line;
+    std::string text;
+    std::size_t counts[3];  // at this line, for negative indices
+  };
+  std::vector<Face> faces;
   const auto fail = [&](std::size_t n, const std::string& why) {
     throw MeshError(name + ":" + std::to_string(n) + ": " + why);
   };
   for (std::size_t n = 1; std::getline(in, line); ++n) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find('\0') != std::string::npos) fail(n, "the line holds a NUL byte: not a text OBJ file");
     std::istringstream words(line);
     std::string key;
     if (!(words >> key) || key[0] == '#') continue;
@@ -97,42 +110,57 @@ void check_obj_text(const std::string& name, const std::string& text) {
         char* end = nullptr;
         const double x = std::strtod(w.c_str(), &end);
         if (end == w.c_str() || *end) fail(n, "'" + w + "' is not a number");
-        if (!std::isfinite(x)) fail(n, "'" + w + "' is not a finite number");
+        if (!std::isfinite(x) || std::abs(x) > 3.4e38) fail(n, "'" + w + "' is not a finite number a float can hold");
         ++numbers;
       }
       const int need = key == "vt" ? 1 : 3;
       if (numbers < need) fail(n, "'" + key + "' needs at least " + std::to_string(need) + " numbers");
       ++counts[key == "v" ? 0 : (key == "vt" ? 1 : 2)];
     } else if (key == "f") {
-      faces.emplace_back(n, line);
+      faces.push_back({n, line, {counts[0], counts[1], counts[2]}});
     } else if (key != "o" && key != "g" && key != "s" && key != "usemtl" && key != "mtllib" && key != "l" && key != "p") {
       fail(n, "unsupported statement '" + key + "'");
     }
   }
-  for (const auto& [n, text_line] : faces) {
-    std::istringstream words(text_line);
+  std::optional<bool> normals;  // whether the first face's corners have normals
+  std::size_t normals_line = 0;
+  for (const Face& face : faces) {
+    std::istringstream words(face.text);
     std::string w;
     words >> w;  // "f"
     int corners = 0;
     while (words >> w) {
       ++corners;
-      std::size_t part = 0, start = 0;
-      for (;;) {  // i, i/j, i//k, i/j/k
+      std::vector<std::string> parts;
+      for (std::size_t start = 0;;) {
         const std::size_t slash = w.find('/', start);
-        const std::string field = w.substr(start, slash == std::string::npos ? std::string::npos : slash - start);
-        if (!(part > 0 && field.empty())) {
-          char* end = nullptr;
-          const long i = std::strtol(field.c_str(), &end, 10);
-          const std::size_t count = counts[part == 0 ? 0 : (part == 1 ? 1 : 2)];
-          if (field.empty() || *end) fail(n, "'" + w + "' is not a face corner (i, i/j, i//k or i/j/k)");
-          if (i == 0 || (i > 0 && std::size_t(i) > count) || (i < 0 && std::size_t(-i) > count))
-            fail(n, "face index " + field + " refers to a vertex that does not exist (there are " + std::to_string(count) + ")");
-        }
-        if (slash == std::string::npos || ++part > 2) break;
+        parts.push_back(w.substr(start, slash == std::string::npos ? std::string::npos : slash - start));
+        if (slash == std::string::npos) break;
         start = slash + 1;
       }
+      // i, i/j, i//k, i/j/k: the position always, a normal after a second slash.
+      const bool form_ok = parts.size() <= 3 && !parts[0].empty() && !(parts.size() == 2 && parts[1].empty()) &&
+                           !(parts.size() == 3 && parts[2].empty());
+      if (!form_ok) fail(face.line, "'" + w + "' is not a face corner (i, i/j, i//k or i/j/k)");
+      for (std::size_t k = 0; k < parts.size(); ++k) {
+        if (parts[k].empty()) continue;  // i//k: no texture coordinate
+        char* end = nullptr;
+        errno = 0;
+        const long i = std::strtol(parts[k].c_str(), &end, 10);
+        if (*end || errno == ERANGE) fail(face.line, "'" + w + "' is not a face corner (i, i/j, i//k or i/j/k)");
+        const std::size_t total = counts[k], so_far = face.counts[k];
+        if (i == 0 || (i > 0 && std::size_t(i) > total) || (i < 0 && std::size_t(-(i + 1)) >= so_far))
+          fail(face.line, "face index " + parts[k] + " refers to a " + kWhat[k] + " that does not exist (there are " +
+                              std::to_string(i < 0 ? so_far : total) + (i < 0 ? " before this line)" : ")"));
+      }
+      const bool has_normal = parts.size() == 3;
+      if (!normals) normals = has_normal, normals_line = face.line;
+      if (*normals != has_normal)
+        fail(face.line, "corner '" + w + "' " + (has_normal ? "has a normal" : "has no normal") + " but the face on line " +
+                            std::to_string(normals_line) + (has_normal ? " has none" : " has one") +
+                            ": give every corner a normal, or none");
     }
-    if (corners < 3) fail(n, "a face needs at least 3 corners");
+    if (corners < 3) fail(face.line, "a face needs at least 3 corners");
   }
 }
 
@@ -246,23 +274,34 @@ Mesh make_grid(float size, int cells) {
 }
 
 Mesh load_obj(const std::filesystem::path& path) {
-  const std::string name = path.string();
-  std::ifstream file(path);
-  if (!file) throw MeshError(name + ": cannot open the mesh file");
+  FileBytes file;
+  try {
+    file = read_file(path, "mesh", kMaxObjBytes);
+  } catch (const FileError& e) {
+    throw MeshError(e.what());
+  }
+  return parse_obj(std::string(file.bytes.begin(), file.bytes.end()), path.string());
+}
+
+Mesh parse_obj(const std::string& text, const std::string& name) {
+  check_obj_text(name, text);
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;
   tinyobj::ObjReader reader;
-  std::stringstream text;
-  text << file.rdbuf();
-  check_obj_text(name, text.str());
-  if (!reader.ParseFromString(text.str(), "", config)) {
+  if (!reader.ParseFromString(text, "", config)) {  // check_obj_text should have caught it first
     std::string why = reader.Error();
     while (!why.empty() && (why.back() == '\n' || why.back() == '\r')) why.pop_back();
-    throw MeshError(name + ": " + (why.empty() ? "not a valid OBJ file" : why));
+    throw MeshError(name + ": not a valid OBJ file (tinyobjloader: " + (why.empty() ? "no reason given" : why) + ")");
   }
   const auto& attrib = reader.GetAttrib();
-  const bool has_normals = !attrib.normals.empty();
+  // Every corner has a normal or none does (check_obj_text): the first one says which.
+  bool has_normals = false;
+  for (const auto& shape : reader.GetShapes())
+    if (!shape.mesh.indices.empty()) {
+      has_normals = shape.mesh.indices.front().normal_index >= 0;
+      break;
+    }
   Mesh mesh;
   // One output vertex per distinct (position, normal, uv) index triple, in first-use order.
   std::vector<std::pair<std::array<int, 3>, std::uint32_t>> seen;

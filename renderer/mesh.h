@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -45,9 +46,15 @@ Mesh make_cone(float radius, float height, int segments);      // base at y = 0,
 Mesh make_arrow(float length, float shaft_radius, float head_radius, float head_length, int segments);  // along +Y from the origin
 Mesh make_grid(float size, int cells);  // in the XZ plane facing +Y, UVs 0..1
 
-// Load an OBJ file through tinyobjloader: polygons are triangulated, normals computed when
-// the file has none. A missing or malformed file throws MeshError naming the file and,
-// where the parser says, the line.
+// The largest OBJ file kaiten reads: about 10 million triangles.
+constexpr std::uint64_t kMaxObjBytes = std::uint64_t(512) << 20;
+
+// Load an OBJ file (a regular file of at most kMaxObjBytes, through the one reader) with
+// tinyobjloader: polygons are triangulated, normals computed when the file has none. A
+// missing, unreadable or malformed file throws MeshError naming the file and, for what is
+// in it, the line.
 Mesh load_obj(const std::filesystem::path& path);
+// The same from text in memory; `name` stands for the file in messages.
+Mesh parse_obj(const std::string& text, const std::string& name);
 
 }  // namespace kaiten

@@ -2,16 +2,16 @@
 
 #include <stb_truetype.h>
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <iterator>
 
+#include "files.h"
 #include "math/scalar.h"
 
 namespace kaiten {
 
 struct Font::Impl {
-  std::vector<unsigned char> bytes;
+  std::vector<std::uint8_t> bytes;
   stbtt_fontinfo info{};
   float units_per_em = 0;
   int ascent = 0, descent = 0;
@@ -40,9 +40,11 @@ struct Font::Impl {
 };
 
 Font::Font(const std::filesystem::path& path) : path_(path), impl_(std::make_unique<Impl>()) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FontError(path.string() + ": cannot open the font file");
-  impl_->bytes.assign(std::istreambuf_iterator<char>(in), {});
+  try {
+    impl_->bytes = read_file(path, "font", std::uint64_t(64) << 20).bytes;  // the largest CJK fonts are ~30 MB
+  } catch (const FileError& e) {
+    throw FontError(e.what());
+  }
   const int offset = stbtt_GetFontOffsetForIndex(impl_->bytes.data(), 0);
   if (impl_->bytes.size() < 12 || offset < 0 || !stbtt_InitFont(&impl_->info, impl_->bytes.data(), offset))
     throw FontError(path.string() + ": not a TrueType font stb_truetype can read");

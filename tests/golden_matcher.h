@@ -72,8 +72,10 @@ class MatchesGolden : public Catch::MatcherBase<Image> {
     const auto golden = golden_dir() / name_;
     if (updating_goldens()) {
       std::filesystem::create_directories(golden.parent_path());
-      write_png(golden, img, {.compression = 9});
-      std::ofstream(golden_dir() / "FINGERPRINT") << build_fingerprint();
+      write_file(golden, encode_png(img, {.compression = 9}), Durability::Synced);
+      const std::string fingerprint = build_fingerprint();
+      write_file(golden_dir() / "FINGERPRINT", std::span(reinterpret_cast<const std::uint8_t*>(fingerprint.data()), fingerprint.size()),
+                 Durability::Synced);
       detail_ = "rewrote " + golden.string();
       return true;
     }
@@ -81,7 +83,7 @@ class MatchesGolden : public Catch::MatcherBase<Image> {
       detail_ = "no golden at " + golden.string() + " (run with KAITEN_UPDATE_GOLDEN=1 to create it)";
       return false;
     }
-    const FloatImage expected = load_float_image(golden), actual = to_float_image(img);
+    const FloatImage expected = read_float_image(golden), actual = to_float_image(img);
     try {
       stats_ = compare_images(expected, actual, options_);
     } catch (const SizeMismatch& e) {
@@ -94,10 +96,11 @@ class MatchesGolden : public Catch::MatcherBase<Image> {
     std::filesystem::create_directories(out);
     const Image expected8 = read_image(golden);
     const Image heat = heatmap(expected, actual, options_);
-    write_png(out / "actual.png", img);
-    write_png(out / "heatmap.png", heat);
-    const auto report = cli::write_report(out / "report.html", {{name_, "fail", "", stats_, expected8, img, heat}}, options_,
-                                          "golden test: " + name_);
+    Outputs outputs;
+    write_png(outputs, out / "actual.png", img);
+    write_png(outputs, out / "heatmap.png", heat);
+    const auto report = cli::plan_report(outputs, out / "report.html");
+    cli::write_report(outputs, report, {{name_, "fail", "", stats_, expected8, img, heat}}, options_, "golden test: " + name_);
     std::ostringstream d;
     d << "max error " << stats_.max_error * 255 << " steps at (" << stats_.max_x << ", " << stats_.max_y << "), "
       << stats_.fail_pixels << " of " << stats_.pixels << " pixels over the fail threshold, mean " << stats_.mean_error

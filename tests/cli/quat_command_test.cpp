@@ -60,3 +60,17 @@ TEST_CASE("quat slerp: Euler keys are compared with Euler-angle interpolation", 
              Arc::Shortest, {}, out);
   CHECK_THAT(out.str(), Catch::Contains("(intrinsic-ZYX) turns 340° in all; slerp turns 20°"));
 }
+
+TEST_CASE("quat rotate: a result that overflows double is an error, not inf or nan", "[cli][quat][errors]") {
+  std::ostringstream out;
+  CHECK_THROWS_WITH(quat_rotate(parse_rotation("z:45"), {1.7e308, 1.7e308, 0}, {}, out), Catch::Contains("overflows"));
+  CHECK(out.str().empty());
+  quat_rotate(parse_rotation("z:90"), {1.7e308, 0, 0}, {}, out);  // large but representable
+  CHECK_THAT(out.str(), Catch::Contains(", 1.7e+308, 0)") && !Catch::Contains("inf") && !Catch::Contains("nan"));
+}
+
+TEST_CASE("quat show: a tiny axis still gives a unit quaternion and its angle", "[cli][quat][accuracy]") {
+  std::ostringstream out;
+  quat_show(parse_rotation("axis:1e-200,1e-200,1e-200:90"), {}, {}, out);
+  CHECK_THAT(out.str(), Catch::Contains("90° about (0.57735, 0.57735, 0.57735)") && Catch::Contains("|q| = 1"));
+}

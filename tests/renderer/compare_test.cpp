@@ -40,8 +40,8 @@ FloatImage edge_image(float edge) {
 }  // namespace
 
 TEST_CASE("compare: identical images pass with zero error", "[compare]") {
-  const FloatImage a = load_float_image(data("base.png"));
-  const auto s = compare_images(a, load_float_image(data("same.png")), thresholds(0, 0));
+  const FloatImage a = read_float_image(data("base.png"));
+  const auto s = compare_images(a, read_float_image(data("same.png")), thresholds(0, 0));
   CHECK(s.verdict == Verdict::Pass);
   CHECK(s.max_error == 0);
   CHECK(s.mean_error == 0);
@@ -49,11 +49,11 @@ TEST_CASE("compare: identical images pass with zero error", "[compare]") {
   CHECK(s.pixels == 256);
   CHECK(s.statistics_source == "OpenImageIO");
   // An image in memory and the same image read from its file give the same floats.
-  CHECK(to_float_image(read_image(data("rgba.png"))).data == load_float_image(data("rgba.png")).data);
+  CHECK(to_float_image(read_image(data("rgba.png"))).data == read_float_image(data("rgba.png")).data);
 }
 
 TEST_CASE("compare: one pixel off by 5 steps warns where idiff 2.4 passes", "[compare][rules]") {
-  const auto s = compare_images(load_float_image(data("base.png")), load_float_image(data("onepixel.png")),
+  const auto s = compare_images(read_float_image(data("base.png")), read_float_image(data("onepixel.png")),
                                 thresholds(0.005, 0.05));
   CHECK(s.verdict == Verdict::Warn);  // idiff 2.4.7: PASS (it skips every rule when nothing fails)
   CHECK(s.warn_pixels == 1);
@@ -69,21 +69,21 @@ TEST_CASE("compare: one pixel off by 5 steps warns where idiff 2.4 passes", "[co
   // --hardfail below --fail is honoured too.
   CompareOptions o = thresholds(0.005, 0.05);
   o.thresholds.hard_fail = 0.01;
-  const auto h = compare_images(load_float_image(data("base.png")), load_float_image(data("onepixel.png")), o);
+  const auto h = compare_images(read_float_image(data("base.png")), read_float_image(data("onepixel.png")), o);
   CHECK(h.verdict == Verdict::Fail);
   CHECK(rule(h, "hard fail").triggered);
   CHECK_FALSE(rule(h, "fail threshold").triggered);
 }
 
 TEST_CASE("compare: a constant offset", "[compare]") {
-  const auto s = compare_images(load_float_image(data("base.png")), load_float_image(data("offset.png")),
+  const auto s = compare_images(read_float_image(data("base.png")), read_float_image(data("offset.png")),
                                 thresholds(1.5 / 255, 1.5 / 255));
   CHECK(s.verdict == Verdict::Fail);
   CHECK(s.fail_pixels == 256);  // blue is 128 against 130 everywhere
   CHECK(s.mean_error == Approx(2.0 / 255 / 3).epsilon(1e-6));
   CHECK(s.rms_error == Approx(2.0 / 255 / std::sqrt(3.0)).epsilon(1e-6));
   CHECK(s.psnr == Approx(20 * std::log10(1 / (2.0 / 255 / std::sqrt(3.0)))).epsilon(1e-6));
-  CHECK(compare_images(load_float_image(data("base.png")), load_float_image(data("offset.png")),
+  CHECK(compare_images(read_float_image(data("base.png")), read_float_image(data("offset.png")),
                        thresholds(2.5 / 255, 2.5 / 255)).verdict == Verdict::Pass);
 }
 
@@ -140,7 +140,7 @@ TEST_CASE("compare: every rule of the table", "[compare][rules]") {
   const auto rel = verdict([](Thresholds& t) { t.fail_relative = 0.3; t.warn_relative = 0.3; });
   CHECK(rel.fail_pixels == 2);  // 0.2 / 0.6 = 0.33 and 0.3 / 0.65 = 0.46 still fail
   // Every rule is reported, triggered or not.
-  CHECK(rel.rules.size() == 4);
+  CHECK(rel.rules.size() == 5);
 }
 
 TEST_CASE("compare: bad thresholds are refused", "[compare][errors]") {
@@ -212,17 +212,17 @@ TEST_CASE("compare: ignore rectangles and masks leave pixels out", "[compare][ma
 }
 
 TEST_CASE("compare: sizes and channel counts must agree", "[compare][errors]") {
-  const FloatImage base = load_float_image(data("base.png"));
-  CHECK_THROWS_WITH(compare_images(base, load_float_image(data("wide.png")), {}),
+  const FloatImage base = read_float_image(data("base.png"));
+  CHECK_THROWS_WITH(compare_images(base, read_float_image(data("wide.png")), {}),
                     Catch::Contains("16x16x3 versus 20x16x3"));
-  CHECK_THROWS_AS(compare_images(base, load_float_image(data("rgba.png")), {}), SizeMismatch);
-  CHECK_THROWS_AS(compare_images(base, load_float_image(data("grey.png")), {}), SizeMismatch);
+  CHECK_THROWS_AS(compare_images(base, read_float_image(data("rgba.png")), {}), SizeMismatch);
+  CHECK_THROWS_AS(compare_images(base, read_float_image(data("grey.png")), {}), SizeMismatch);
 }
 
 TEST_CASE("compare: unreadable and truncated files are errors naming the file", "[compare][errors]") {
-  CHECK_THROWS_WITH(load_float_image(data("truncated.png")), Catch::Contains("truncated.png"));
-  CHECK_THROWS_WITH(load_float_image(data("notpng.png")), Catch::Contains("notpng.png"));
-  CHECK_THROWS_WITH(load_float_image(data("absent.png")), Catch::Contains("no such file"));
+  CHECK_THROWS_WITH(read_float_image(data("truncated.png")), Catch::Contains("truncated.png"));
+  CHECK_THROWS_WITH(read_float_image(data("notpng.png")), Catch::Contains("notpng.png"));
+  CHECK_THROWS_WITH(read_float_image(data("absent.png")), Catch::Contains("no such file"));
 }
 
 TEST_CASE("compare: difference image and heat map", "[compare]") {

@@ -42,7 +42,7 @@ TEST_CASE("image: writing is atomic and leaves nothing behind on failure", "[ren
   std::size_t files = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir)) files += e.is_regular_file();
   CHECK(files == 1);  // no temporary left over
-  CHECK_THROWS_AS(write_png(dir / "missing-folder" / "x.png", pattern(8, 8)), ImageError);
+  CHECK_THROWS_WITH(write_png(dir / "missing-folder" / "x.png", pattern(8, 8)), Catch::Contains("missing-folder does not exist"));
   CHECK_THROWS_WITH(write_png(path, Image{}), Catch::Contains("0x0"));
   CHECK_THROWS_WITH(write_png(path, pattern(4, 4), {.compression = 12}), Catch::Contains("compression level 12"));
   CHECK(read_image(path) == pattern(8, 8));  // the failures did not touch the old file
@@ -96,5 +96,5 @@ TEST_CASE("texture: nearest and bilinear sampling, wrapping, rows upside down", 
   write_png(path, grey);
   CHECK(Texture::load(path).sample({0.5f, 0.5f}, Filter::Nearest).x == Approx(0.5f).epsilon(0.01));
   CHECK(Texture::load(path, Encoding::Raw).sample({0.5f, 0.5f}, Filter::Nearest).x == Approx(188 / 255.0f));
-  CHECK_THROWS_AS(Texture::load(temp_dir() / "absent.png"), ImageError);
+  CHECK_THROWS_WITH(Texture::load(temp_dir() / "absent.png"), Catch::Contains("absent.png: no such file"));
 }

@@ -82,7 +82,7 @@ TEST_CASE("mesh: OBJ loading, with and without normals", "[renderer][mesh][obj]"
 
 TEST_CASE("mesh: missing and malformed OBJ files name the file", "[renderer][mesh][obj][errors]") {
   const auto message = [](const std::filesystem::path& p) { return test::error_message<MeshError>([&] { load_obj(p); }); };
-  CHECK_THAT(message("/nonexistent/kaiten.obj"), Catch::Contains("/nonexistent/kaiten.obj") && Catch::Contains("cannot open"));
+  CHECK_THAT(message("/nonexistent/kaiten.obj"), Catch::Contains("/nonexistent/kaiten.obj: no such file"));
   const auto bad_index = temp_file("bad-index.obj", "v 0 0 0\nv 1 0 0\nf 1 2 7\n");
   CHECK_THAT(message(bad_index), Catch::Contains("bad-index.obj:3: face index 7"));
   const auto no_faces = temp_file("no-faces.obj", "v 0 0 0\nv 1 0 0\n");

@@ -1,0 +1,372 @@
+#include "files.h"
+
+#include <fcntl.h>
+#include <limits.h>
+#include <pthread.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <mutex>
+#include <random>
+#include <thread>
+
+namespace kaiten {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+std::string errno_text(int e) { return std::strerror(e); }
+
+std::string kind_of(mode_t mode) {
+  if (S_ISREG(mode)) return "a regular file";
+  if (S_ISDIR(mode)) return "a folder";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a file";
+}
+
+std::optional<struct stat> stat_of(const fs::path& p, bool follow = true) {
+  struct stat st {};
+  if ((follow ? ::stat(p.c_str(), &st) : ::lstat(p.c_str(), &st)) != 0) return std::nullopt;
+  return st;
+}
+
+FileId id_of(const struct stat& st) { return {st.st_dev, st.st_ino}; }
+
+// ---- The table of live temporaries, and the signal handler that removes them. ----
+//
+// Slots are claimed with a compare-exchange and published with a release store, so the
+// handler (which may run on any thread, at any moment) sees only complete names. Signals
+// are blocked in the writing thread while it creates, registers, renames and unregisters a
+// temporary, so no temporary exists unregistered.
+constexpr int kSlots = 64;
+enum SlotState : int { kFree = 0, kFilling = 1, kLive = 2 };
+struct Slot {
+  std::atomic<int> state{kFree};
+  char path[PATH_MAX];
+};
+Slot slots[kSlots];
+constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
+struct sigaction previous_action[NSIG];
+
+extern "C" void remove_temporaries_and_reraise(int sig) {
+  const int saved_errno = errno;
+  for (Slot& s : slots)
+    if (s.state.load(std::memory_order_acquire) == kLive) ::unlink(s.path);  // async-signal-safe
+  ::sigaction(sig, &previous_action[sig], nullptr);
+  ::raise(sig);  // pending until this handler returns; then the previous action (by default: terminate)
+  errno = saved_errno;
+}
+
+void install_handlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    for (int sig : kSignals) {
+      struct sigaction old {};
+      ::sigaction(sig, nullptr, &old);
+      if (old.sa_handler == SIG_IGN) continue;  // e.g. SIGHUP under nohup: keep ignoring it
+      previous_action[sig] = old;
+      struct sigaction act {};
+      act.sa_handler = remove_temporaries_and_reraise;
+      sigfillset(&act.sa_mask);
+      ::sigaction(sig, &act, nullptr);
+    }
+  });
+}
+
+// Blocks the cleanup signals in this thread while alive.
+class SignalsHeld {
+ public:
+  SignalsHeld() {
+    sigset_t set;
+    sigemptyset(&set);
+    for (int sig : kSignals) sigaddset(&set, sig);
+    ::pthread_sigmask(SIG_BLOCK, &set, &old_);
+  }
+  ~SignalsHeld() { ::pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
+  SignalsHeld(const SignalsHeld&) = delete;
+  SignalsHeld& operator=(const SignalsHeld&) = delete;
+
+ private:
+  sigset_t old_;
+};
+
+int claim_slot(const std::string& path) {
+  for (;;) {
+    for (int i = 0; i < kSlots; ++i) {
+      int expected = kFree;
+      if (slots[i].state.compare_exchange_strong(expected, kFilling, std::memory_order_acq_rel)) {
+        std::memcpy(slots[i].path, path.c_str(), path.size() + 1);
+        slots[i].state.store(kLive, std::memory_order_release);
+        return i;
+      }
+    }
+    std::this_thread::yield();  // 64 writes in flight at once: wait for one to finish
+  }
+}
+
+std::string random_suffix() {
+  thread_local std::mt19937_64 rng{std::random_device{}() ^ (std::uint64_t(::getpid()) << 32) ^
+                                   std::hash<std::thread::id>{}(std::this_thread::get_id())};
+  static constexpr char kChars[] = "abcdefghijklmnopqrstuvwxyz0123456789";
+  std::string s(8, ' ');
+  for (char& c : s) c = kChars[rng() % (sizeof kChars - 1)];
+  return s;
+}
+
+// A temporary file beside a target, registered for cleanup until committed or destroyed.
+class Temporary {
+ public:
+  Temporary(const fs::path& folder, const fs::path& shown) : shown_(shown) {
+    install_handlers();
+    std::string ext = shown.extension().string();  // OpenImageIO and people recognise the kind
+    if (ext.size() > 16) ext.clear();
+    for (int attempt = 0; attempt < 100; ++attempt) {
+      path_ = (folder / (".kaiten-" + random_suffix() + ext)).string();
+      if (path_.size() >= PATH_MAX) throw FileError(shown.string() + ": the folder's path is too long to write in");
+      const SignalsHeld held;
+      fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0666);
+      if (fd_ >= 0) {
+        slot_ = claim_slot(path_);
+        return;
+      }
+      if (errno != EEXIST)
+        throw FileError(shown.string() + ": cannot create a file in " + quoted(folder) + ": " + errno_text(errno));
+    }
+    throw FileError(shown.string() + ": cannot find a free temporary name in " + quoted(folder));
+  }
+  ~Temporary() {
+    if (fd_ >= 0) ::close(fd_);
+    if (slot_ < 0) return;
+    const SignalsHeld held;
+    ::unlink(path_.c_str());
+    slots[slot_].state.store(kFree, std::memory_order_release);
+  }
+  Temporary(const Temporary&) = delete;
+  Temporary& operator=(const Temporary&) = delete;
+
+  void write_all(std::span<const std::uint8_t> bytes) {
+    std::size_t done = 0;
+    while (done < bytes.size()) {
+      const ssize_t n = ::write(fd_, bytes.data() + done, std::min<std::size_t>(bytes.size() - done, 1 << 30));
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) throw FileError(shown_.string() + ": cannot write: " + errno_text(n < 0 ? errno : ENOSPC));
+      done += std::size_t(n);
+    }
+  }
+  void finish(std::optional<mode_t> mode, Durability durability) {
+    if (mode) ::fchmod(fd_, *mode & 07777);  // an overwritten file keeps its permissions
+    if (durability == Durability::Synced && ::fsync(fd_) != 0)
+      throw FileError(shown_.string() + ": cannot flush to disk: " + errno_text(errno));
+    const int fd = fd_;
+    fd_ = -1;
+    if (::close(fd) != 0) throw FileError(shown_.string() + ": cannot write: " + errno_text(errno));
+  }
+  // Rename over `target`, refusing at the last moment if something not a regular file
+  // has appeared there.
+  void commit(const fs::path& target) {
+    const SignalsHeld held;
+    if (const auto st = stat_of(target, false); st && !S_ISREG(st->st_mode) && !S_ISLNK(st->st_mode))
+      throw FileError(shown_.string() + ": became " + kind_of(st->st_mode) + " while kaiten was writing; left alone");
+    if (::rename(path_.c_str(), target.c_str()) != 0)
+      throw FileError(shown_.string() + ": cannot move the finished file into place: " + errno_text(errno));
+    slots[slot_].state.store(kFree, std::memory_order_release);
+    slot_ = -1;
+  }
+
+ private:
+  fs::path shown_;
+  std::string path_;
+  int fd_ = -1, slot_ = -1;
+};
+
+void sync_folder(const fs::path& folder) {
+  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+bool inside(const fs::path& path, const fs::path& folder) {
+  const fs::path rel = path.lexically_relative(folder);
+  return !rel.empty() && *rel.begin() != "..";
+}
+
+}  // namespace
+
+std::string describe_path(const fs::path& path) {
+  if (path.empty()) return "an empty name";
+  if (const auto st = stat_of(path)) return kind_of(st->st_mode);
+  const int e = errno;
+  if (const auto l = stat_of(path, false); l && S_ISLNK(l->st_mode)) return "a link to a missing file";
+  if (e == ENOENT || e == ENOTDIR) return "missing";
+  return "unreachable (" + errno_text(e) + ")";
+}
+
+FileBytes read_file(const fs::path& path, std::string_view what, std::uint64_t max_bytes) {
+  const std::string name = path.string();
+  const std::string role(what);
+  if (path.empty()) throw FileError("an empty name is not a " + role + " file");
+  // O_NONBLOCK: opening a FIFO with no writer returns at once instead of waiting forever.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) {
+    const int e = errno;
+    if (e == ENOENT || e == ENOTDIR) {
+      if (describe_path(path) == "a link to a missing file") throw FileError(name + ": is a link to a missing file");
+      throw FileError(name + ": no such file");
+    }
+    throw FileError(name + ": cannot open: " + errno_text(e));
+  }
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) throw FileError(name + ": cannot open: " + errno_text(errno));
+  if (!S_ISREG(st.st_mode)) throw FileError(name + ": is " + kind_of(st.st_mode) + ", not a " + role + " file");
+  if (std::uint64_t(st.st_size) > max_bytes)
+    throw FileError(name + ": is " + std::to_string(st.st_size) + " bytes, more than kaiten reads as a " + role +
+                    " file (" + std::to_string(max_bytes) + ")");
+  FileBytes out{path, {}, id_of(st)};
+  out.bytes.resize(std::size_t(st.st_size));
+  std::size_t done = 0;
+  for (;;) {
+    if (done == out.bytes.size()) {
+      if (done > max_bytes) throw FileError(name + ": grew past " + std::to_string(max_bytes) + " bytes while being read");
+      out.bytes.resize(done + std::min<std::size_t>(1 << 16, max_bytes + 1 - done));  // a file still growing
+    }
+    const ssize_t n = ::read(fd, out.bytes.data() + done, out.bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw FileError(name + ": cannot read: " + errno_text(errno));
+    if (n == 0) break;
+    done += std::size_t(n);
+  }
+  out.bytes.resize(done);
+  return out;
+}
+
+void Outputs::add_input(const fs::path& path) {
+  if (const auto st = stat_of(path)) inputs_.push_back(id_of(*st));
+}
+
+const Outputs::Planned* Outputs::find(const fs::path& given) const {
+  for (const Planned& p : planned_)
+    if (p.given == given) return &p;
+  return nullptr;
+}
+
+namespace {
+
+// Where writing `given` would land, after every check but the one against other outputs.
+fs::path resolve(const fs::path& given, const fs::path& root, const std::vector<FileId>& inputs) {
+  const std::string name = given.string();
+  if (given.empty()) throw FileError("an empty name is not a file to write: name the output file");
+  const fs::path file = given.filename();
+  if (name.back() == '/' || file.empty() || file == "." || file == "..")
+    throw FileError(name + ": names a folder; give the name of the file to write");
+  const fs::path parent = given.has_parent_path() ? given.parent_path() : fs::path(".");
+  // Under a named root, missing folders are allowed (write() creates them): find the
+  // deepest folder that exists; the rest must be plain names.
+  fs::path existing = parent;
+  std::vector<fs::path> missing;  // innermost first
+  while (!root.empty() && !stat_of(existing) && existing.has_relative_path() && existing.has_parent_path()) {
+    missing.push_back(existing.filename());
+    existing = existing.parent_path();
+  }
+  for (const fs::path& part : missing)
+    if (part == ".." || part == "." || part.empty())
+      throw FileError(name + ": a folder to create is named '" + part.string() + "'");
+  const auto pst = stat_of(existing);
+  if (!pst) throw FileError(name + ": the folder " + parent.string() + " does not exist");
+  if (!S_ISDIR(pst->st_mode)) throw FileError(name + ": " + existing.string() + " is " + kind_of(pst->st_mode) + ", not a folder");
+  std::error_code ec;
+  fs::path real_parent = fs::canonical(existing, ec);
+  for (auto part = missing.rbegin(); part != missing.rend(); ++part) real_parent /= *part;
+  if (ec) throw FileError(name + ": cannot resolve the folder " + existing.string() + ": " + ec.message());
+
+  fs::path target = real_parent / file;
+  const auto lst = stat_of(given, false);
+  const bool is_link = lst && S_ISLNK(lst->st_mode);
+  if (is_link) {
+    target = fs::canonical(given, ec);
+    if (ec) throw FileError(name + ": is a link to a missing file; kaiten does not create files through links");
+  }
+  const auto st = stat_of(target);
+  if (st && S_ISDIR(st->st_mode)) throw FileError(name + ": is a folder; give the name of the file to write");
+  if (st && !S_ISREG(st->st_mode))
+    throw FileError(name + ": is " + (is_link ? "a link to " : "") + kind_of(st->st_mode) +
+                    "; kaiten writes only regular files and never replaces or writes into anything else");
+
+  const fs::path real_root = root.empty() ? real_parent : fs::canonical(root, ec);
+  if (ec) throw FileError(name + ": cannot resolve the folder " + root.string() + ": " + ec.message());
+  if (!inside(target.parent_path(), real_root))
+    throw FileError(name + ": " + (is_link ? "is a link to " + target.string() + ", which is" : "resolves to " + target.string() + ",") +
+                    " outside the folder " + real_root.string() + "; kaiten follows no link out of the folder it writes into");
+  if (st && std::find(inputs.begin(), inputs.end(), id_of(*st)) != inputs.end())
+    throw FileError(name + ": is an input of this command; kaiten never writes over a file it reads");
+  return target;
+}
+
+}  // namespace
+
+fs::path Outputs::plan(const fs::path& target, const fs::path& root) {
+  const fs::path final_path = resolve(target, root, inputs_);
+  const auto st = stat_of(final_path);
+  for (const Planned& p : planned_) {
+    const auto other = stat_of(p.final_path);
+    if (p.final_path == final_path || (st && other && id_of(*st) == id_of(*other))) {
+      if (p.given == target) throw FileError(target.string() + ": named twice as an output of one command");
+      throw FileError(p.given.string() + " and " + target.string() + " are the same file (" + final_path.string() +
+                      "): one command cannot write two outputs to one file");
+    }
+  }
+  planned_.push_back({target, root, final_path});
+  return final_path;
+}
+
+void Outputs::write(const fs::path& target, std::span<const std::uint8_t> bytes, Durability durability) {
+  const Planned* p = find(target);
+  if (!p) {
+    plan(target);
+    p = &planned_.back();
+  }
+  const fs::path final_path = resolve(p->given, p->root, inputs_);  // checked again: the disk may have changed
+  if (final_path != p->final_path)
+    throw FileError(target.string() + ": now resolves to " + final_path.string() + ", not " + p->final_path.string() +
+                    " as when the command started; left alone");
+  std::error_code ec;
+  fs::create_directories(final_path.parent_path(), ec);  // only under a named root (see resolve)
+  if (ec) throw FileError(target.string() + ": cannot create the folder " + final_path.parent_path().string() + ": " + ec.message());
+  const auto existing = stat_of(final_path);
+  Temporary tmp(final_path.parent_path(), target);
+  tmp.write_all(bytes);
+  tmp.finish(existing ? std::optional<mode_t>(existing->st_mode) : std::nullopt, durability);
+  tmp.commit(final_path);
+  if (durability == Durability::Synced) sync_folder(final_path.parent_path());  // the rename itself survives
+}
+
+void Outputs::write(const fs::path& target, std::string_view text, Durability durability) {
+  write(target, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()), durability);
+}
+
+void write_file(const fs::path& target, std::span<const std::uint8_t> bytes, Durability durability) {
+  Outputs outputs;
+  outputs.write(target, bytes, durability);
+}
+
+int live_temporaries() {
+  int n = 0;
+  for (const Slot& s : slots) n += s.state.load(std::memory_order_acquire) != kFree;
+  return n;
+}
+
+}  // namespace kaiten

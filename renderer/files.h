@@ -1,0 +1,107 @@
+// kaiten renderer: the one reader and the one writer every command goes through
+// (DESIGN.md, "Output": a user's files are worth more than any feature).
+//
+// Reading. read_file() opens a path once, without blocking (a FIFO cannot hang it), checks
+// on the open descriptor that it is a regular file within a byte limit, and reads it
+// whole. Anything else is a FileError that says what the path is: "is a folder", "is a
+// character device", "is a FIFO", "does not exist".
+//
+// Writing. An Outputs belongs to one command. Every target is checked when the command
+// plans it, before any work, and again when it is written:
+//   - it is a file name: not empty, not a folder, not ending in '/';
+//   - its folder exists;
+//   - an existing target is a regular file: devices, FIFOs, sockets and folders are
+//     refused, never replaced or written through;
+//   - a link at the target is followed to its final file only when that file is inside
+//     the folder the command writes into (the target's own folder, or the root it names:
+//     the golden folder, a sequence's folder); the link stays, the file it names changes;
+//   - it is none of the command's inputs (device and inode compared, not names) and no
+//     other output of the command.
+// The bytes go to a temporary with a short name (".kaiten-XXXXXXXX.ext", so a target name
+// of 255 bytes still works) in the target's folder, are fsynced when they must survive a
+// power cut (goldens, manifests), and the temporary is renamed over the target. A
+// temporary is removed when anything fails and on SIGINT, SIGTERM and SIGHUP: a fixed
+// table of live temporaries is cleaned by a signal handler, which then re-raises the signal.
+#pragma once
+
+#include <sys/types.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace kaiten {
+
+// A path that cannot be read or written; the message names the path and the reason.
+struct FileError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// A file's identity: two paths name one file when these agree.
+struct FileId {
+  dev_t device = 0;
+  ino_t inode = 0;
+  friend bool operator==(const FileId&, const FileId&) = default;
+};
+
+// What a path is, for messages: "a folder", "a character device", "a FIFO", "a socket", "a
+// block device", "a regular file", "missing" (links followed).
+std::string describe_path(const std::filesystem::path& path);
+
+struct FileBytes {
+  std::filesystem::path path;
+  std::vector<std::uint8_t> bytes;
+  FileId id;
+};
+
+// The whole of a regular file. `what` names the file's role in messages ("image", "mesh",
+// "font"). Throws FileError when the path is empty, missing, not a regular file, unreadable
+// or larger than max_bytes.
+FileBytes read_file(const std::filesystem::path& path, std::string_view what, std::uint64_t max_bytes);
+
+enum class Durability { Normal, Synced };  // Synced: fsync the file and its folder (goldens, manifests)
+
+class Outputs {
+ public:
+  Outputs() = default;
+  Outputs(const Outputs&) = delete;
+  Outputs& operator=(const Outputs&) = delete;
+
+  // A file the command reads: it is never written. A missing path is ignored (reading it
+  // will fail and say so).
+  void add_input(const std::filesystem::path& path);
+  // Check a target now, before the work that produces it (see the header comment). `root`
+  // is the folder it must stay inside; empty means the target's own folder. Under a named
+  // root, folders between it and the target may be missing: write() creates them. Planning the
+  // same target twice is an error: two outputs of one command would overwrite each other.
+  // Returns the file that will be written (links resolved). Throws FileError.
+  std::filesystem::path plan(const std::filesystem::path& target, const std::filesystem::path& root = {});
+  // Write the bytes to the target through a temporary and a rename, checking it again
+  // first. A target not planned yet is planned now. Throws FileError; the target is
+  // untouched then.
+  void write(const std::filesystem::path& target, std::span<const std::uint8_t> bytes,
+             Durability durability = Durability::Normal);
+  void write(const std::filesystem::path& target, std::string_view text, Durability durability = Durability::Normal);
+
+ private:
+  struct Planned {
+    std::filesystem::path given, root, final_path;
+  };
+  const Planned* find(const std::filesystem::path& given) const;
+  std::vector<FileId> inputs_;
+  std::vector<Planned> planned_;
+};
+
+// Write one file through a fresh Outputs (no inputs, the target's own folder as root).
+void write_file(const std::filesystem::path& target, std::span<const std::uint8_t> bytes,
+                Durability durability = Durability::Normal);
+
+// How many temporaries are live now (for tests: none once every write has returned).
+int live_temporaries();
+
+}  // namespace kaiten
