@@ -45,7 +45,7 @@ void run_bench(const BenchOptions& o) {
   Outputs outputs;  // the output is checked before the work, not after it
   outputs.add_input(o.mesh);
   try {
-    if (!o.output.empty()) require_png_name(o.output), outputs.plan(o.output);
+    if (!o.output.empty()) outputs.plan(o.output), require_png_name(o.output);
   } catch (const FileError& e) {
     throw InputError(std::string("--output ") + e.what());
   }

@@ -179,7 +179,7 @@ void add_diff_command(CLI::App& app, int& exit_code) {
   diff->add_option("a", st->a, "The reference image")->required();
   diff->add_option("b", st->b, "The image to check")->required();
   add_compare_flags(*diff, st->flags);
-  diff->add_option("-o", st->out, "Write the difference image a - b (.png, .exr, .tif, .pfm, ...: the name says the format)");
+  diff->add_option("-o", st->out, "Write the difference image a - b (.png, .exr, .tif, .ppm, ...: the name says the format)");
   diff->add_flag("--abs", st->absolute, "The difference image holds |a - b|");
   diff->add_option("--scale", st->scale, "Scale the difference image")->check(finite_number());
   diff->add_flag("--od", st->only_if_different, "Write the difference image only if the images differ");
@@ -194,8 +194,8 @@ void add_diff_command(CLI::App& app, int& exit_code) {
     Outputs outputs;
     outputs.add_input(st->a), outputs.add_input(st->b);
     try {
-      if (!st->out.empty()) require_image_name(st->out), outputs.plan(st->out);
-      if (!st->heat.empty()) require_png_name(st->heat), outputs.plan(st->heat);
+      if (!st->out.empty()) outputs.plan(st->out), require_image_name(st->out);
+      if (!st->heat.empty()) outputs.plan(st->heat), require_png_name(st->heat);
     } catch (const FileError& e) {
       throw CommandError(kUnreadable, e.what());
     }

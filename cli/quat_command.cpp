@@ -12,17 +12,21 @@ namespace kaiten::cli {
 
 namespace {
 
-// Numbers for people: six significant digits, and no "-0".
-std::string num(double v) {
-  if (std::abs(v) < 5e-13) v = 0;
+// Numbers for people: six significant digits, and no "-0". Rounding noise below 5e-13 of
+// the scale prints as 0: a lone number's scale is 1, a tuple's is its largest component, so
+// q:1e-200,0,0,0 keeps its 1e-200 while cos 90° = 6e-17 prints as 0.
+std::string num(double v, double scale = 1) {
+  if (std::abs(v) < 5e-13 * scale) v = 0;
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
 }
 std::string deg(double radians_value) { return num(degrees(radians_value)) + "°"; }
 std::string tuple(std::initializer_list<double> values) {
+  double scale = 0;
+  for (double v : values) scale = std::max(scale, std::abs(v));
   std::string s = "(";
-  for (double v : values) s += (s.size() > 1 ? ", " : "") + num(v);
+  for (double v : values) s += (s.size() > 1 ? ", " : "") + num(v, scale);
   return s + ")";
 }
 std::string show(const Quatd& q) { return tuple({q.w, q.x, q.y, q.z}); }
@@ -97,7 +101,7 @@ void print_construction_steps(const RotationSpec& r, std::ostream& out) {
     }
     case RotationSpec::Kind::Components: {
       const double n = norm(r.q);
-      out << "  Fig. 7a: |q| = sqrt(w² + x² + y² + z²) = " << num(n) << "\n";
+      out << "  Fig. 7a: |q| = sqrt(w² + x² + y² + z²) = " << num(n, 0) << "\n";
       if (std::abs(n - 1) > 1e-12)
         out << "  Fig. 7b: normalize(q) = q / |q| = " << show(unit(r)) << "  (the rotation used)\n";
       break;
@@ -167,7 +171,7 @@ void quat_show(const RotationSpec& rotation, const std::vector<EulerConvention>&
   }
   out << label("rotation") << rotation.text << "\n";
   if (how.steps) print_construction_steps(rotation, out);
-  out << label("quaternion") << "(w, x, y, z) = " << show(rotation.q) << "   |q| = " << num(norm(rotation.q)) << "\n";
+  out << label("quaternion") << "(w, x, y, z) = " << show(rotation.q) << "   |q| = " << num(norm(rotation.q), 0) << "\n";
   out << label("axis-angle") << deg(aa.angle) << " about " << show(aa.axis) << "\n";
   if (how.steps) print_matrix_steps(q, out);
   print_matrix(out, label("matrix"), m);

@@ -272,8 +272,8 @@ void add_sheet_command(CLI::App& app) {
   sheet->callback([which, output] {
     const std::filesystem::path out(*output);
     Outputs outputs;  // checked before drawing
-    require_png_name(out);
     outputs.plan(out);
+    require_png_name(out);
     const Image img = *which == "marks" ? mark_sheet() : label_sheet();
     write_png(outputs, out, img);
     std::cout << "wrote " << out.string() << " (" << img.width << "x" << img.height << ")\n";

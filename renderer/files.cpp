@@ -23,6 +23,9 @@ namespace {
 
 std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
 std::string errno_text(int e) { return std::strerror(e); }
+std::string with_article(const std::string& noun) {  // "an image file", "a mesh file"
+  return (std::string("aeiou").find(noun.empty() ? 'x' : noun[0]) != std::string::npos ? "an " : "a ") + noun;
+}
 
 std::string kind_of(mode_t mode) {
   if (S_ISREG(mode)) return "a regular file";
@@ -215,7 +218,7 @@ std::string describe_path(const fs::path& path) {
 FileBytes read_file(const fs::path& path, std::string_view what, std::uint64_t max_bytes) {
   const std::string name = path.string();
   const std::string role(what);
-  if (path.empty()) throw FileError("an empty name is not a " + role + " file");
+  if (path.empty()) throw FileError("an empty name is not " + with_article(role + " file"));
   // O_NONBLOCK: opening a FIFO with no writer returns at once instead of waiting forever.
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
   if (fd < 0) {
@@ -232,9 +235,9 @@ FileBytes read_file(const fs::path& path, std::string_view what, std::uint64_t m
   } closer{fd};
   struct stat st {};
   if (::fstat(fd, &st) != 0) throw FileError(name + ": cannot open: " + errno_text(errno));
-  if (!S_ISREG(st.st_mode)) throw FileError(name + ": is " + kind_of(st.st_mode) + ", not a " + role + " file");
+  if (!S_ISREG(st.st_mode)) throw FileError(name + ": is " + kind_of(st.st_mode) + ", not " + with_article(role + " file"));
   if (std::uint64_t(st.st_size) > max_bytes)
-    throw FileError(name + ": is " + std::to_string(st.st_size) + " bytes, more than kaiten reads as a " + role +
+    throw FileError(name + ": is " + std::to_string(st.st_size) + " bytes, more than kaiten reads as " + with_article(role) +
                     " file (" + std::to_string(max_bytes) + ")");
   FileBytes out{path, {}, id_of(st)};
   out.bytes.resize(std::size_t(st.st_size));

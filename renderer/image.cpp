@@ -121,9 +121,9 @@ std::vector<std::uint8_t> encode_with(OIIO::ImageOutput& out, const std::string&
 // An OpenImageIO writer for the format the name's extension asks for.
 std::unique_ptr<OIIO::ImageOutput> writer_for(const std::filesystem::path& name) {
   const std::string ext = lower_extension(name);
-  auto out = ext.size() > 1 ? OIIO::ImageOutput::create(ext.substr(1)) : nullptr;
+  auto out = ext.size() > 1 ? OIIO::ImageOutput::create("image" + ext) : nullptr;  // found by the extension
   if (!out || !out->supports("ioproxy"))
-    throw ImageError(name.string() + ": no image format has the extension '" + ext + "' (use .png, .exr, .tif, .pfm, ...)");
+    throw ImageError(name.string() + ": no image format has the extension '" + ext + "' (use .png, .exr, .tif, .ppm, ...)");
   return out;
 }
 

@@ -56,3 +56,15 @@ kaiten_cli_test("sheet labels" 0 stdout "wrote .*labels.png" sheet labels -o ${C
 kaiten_cli_test("sheet unknown" 64 stderr "^kaiten: error: " sheet nonsense -o x.png)
 kaiten_cli_test("diff unwritable heat map" 4 stderr "the folder /nonexistent-folder does not exist" diff --heatmap /nonexistent-folder/h.png ${D}/base.png ${D}/same.png)
 kaiten_cli_test("bench output folder missing" 64 stderr "the folder /nonexistent-folder does not exist" bench --mesh ${M}/tetra.obj --output /nonexistent-folder/x.png)
+
+# The hostile-input table (tests/cli/hostile.sh): one ctest test a case.
+execute_process(COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile.sh --list OUTPUT_VARIABLE hostile_cases
+                OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile.sh)
+string(REPLACE "\n" ";" hostile_cases "${hostile_cases}")
+foreach(case IN LISTS hostile_cases)
+  add_test(NAME "hostile: ${case}"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile.sh $<TARGET_FILE:kaiten> ${CMAKE_CURRENT_SOURCE_DIR}/data
+                   ${CMAKE_CURRENT_BINARY_DIR}/hostile ${case})
+  set_tests_properties("hostile: ${case}" PROPERTIES TIMEOUT 300)
+endforeach()

@@ -66,7 +66,7 @@ TEST_CASE("quat rotate: a result that overflows double is an error, not inf or n
   CHECK_THROWS_WITH(quat_rotate(parse_rotation("z:45"), {1.7e308, 1.7e308, 0}, {}, out), Catch::Contains("overflows"));
   CHECK(out.str().empty());
   quat_rotate(parse_rotation("z:90"), {1.7e308, 0, 0}, {}, out);  // large but representable
-  CHECK_THAT(out.str(), Catch::Contains(", 1.7e+308, 0)") && !Catch::Contains("inf") && !Catch::Contains("nan"));
+  CHECK_THAT(out.str(), Catch::Contains("r'          (0, 1.7e+308, 0)"));  // rounding noise relative to 1.7e308 is 0
 }
 
 TEST_CASE("quat show: a tiny axis still gives a unit quaternion and its angle", "[cli][quat][accuracy]") {

@@ -1,0 +1,344 @@
+#!/usr/bin/env bash
+# The hostile-input table (issue 8): what a hostile or careless user does to kaiten's
+# commands, one case a function, each run in a scratch folder of its own. A case passes
+# only when kaiten refuses (or handles) the input with one clear line and a non-zero
+# exit, and every file it must not touch is byte-for-byte as before.
+#
+#   hostile.sh --list                     the case names (ctest registers one test each)
+#   hostile.sh KAITEN DATA WORK CASE      run one case; DATA is tests/data, WORK a scratch root
+set -uo pipefail
+
+cases=()
+def() { cases+=("$1"); }
+
+if [[ ${1:-} == --list ]]; then LIST=1; else
+  LIST=0
+  K=$1 DATA=$2 WORK=$3 CASE=$4
+  D=$DATA/diff H=$DATA/hostile M=$DATA/mesh
+fi
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+# run EXPECTED_RC STDERR_REGEX -- command...: one line on stderr, matching; the exit code.
+run() {
+  local want=$1 pattern=$2; shift 3
+  local err rc
+  err=$(timeout 60 "$@" 2>&1 >/dev/null); rc=$?
+  [[ $rc -eq $want ]] || fail "exit $rc, expected $want: $*"$'\n'"$err"
+  [[ $err =~ $pattern ]] || fail "stderr does not match '$pattern': $*"$'\n'"$err"
+  [[ -z $pattern || $(printf '%s' "$err" | grep -c '') -eq 1 ]] || fail "the error takes more than one line: $*"$'\n'"$err"
+}
+same() { cmp -s "$1" "$2" || fail "$1 changed"; }
+no_temporaries() {
+  local left
+  left=$(find "${1:-.}" -name '.kaiten-*' 2>/dev/null)
+  [[ -z $left ]] || fail "temporaries left behind: $left"
+}
+setup() {
+  cp "$D/base.png" A.png; cp "$D/offset.png" B.png; cp "$D/onepixel.png" M.png
+  cp A.png A.orig; cp B.png B.orig; cp M.png M.orig
+}
+
+# 1. Devices, FIFOs and links at an output path are refused, never replaced.
+def device_outputs
+device_outputs() {
+  setup
+  ln -s /dev/null null.png
+  mkfifo fifo.png
+  run 1 "null.png: is a link to a character device" -- "$K" sheet marks -o null.png
+  run 1 "fifo.png: is a FIFO" -- "$K" sheet marks -o fifo.png
+  run 64 "null.png: is a link to a character device" -- "$K" bench --mesh "$M/tetra.obj" --size 32x32 --frames 1 --output null.png
+  run 64 "fifo.png: is a FIFO" -- "$K" bench --mesh "$M/tetra.obj" --size 32x32 --frames 1 --output fifo.png
+  run 4 "null.png: is a link to a character device" -- "$K" diff --heatmap null.png A.png B.png
+  run 4 "fifo.png: is a FIFO" -- "$K" diff -o fifo.png A.png B.png
+  [[ -L null.png && -c /dev/null && -p fifo.png ]] || fail "a device, link or FIFO was replaced"
+  if [[ $(id -u) -eq 0 ]]; then  # a real device node, as the issue found it
+    mknod dev.png c 1 3
+    run 1 "dev.png: is a character device" -- "$K" sheet marks -o dev.png
+    [[ -c dev.png ]] || fail "the device node was replaced"
+  fi
+  no_temporaries
+}
+
+# 2. An input is never overwritten; two outputs never name one file.
+def inputs_never_overwritten
+inputs_never_overwritten() {
+  setup
+  ln A.png hard.png
+  ln -s A.png soft.png
+  run 4 "A.png: is an input of this command" -- "$K" diff A.png B.png -o A.png
+  run 4 "A.png: is an input of this command" -- "$K" diff A.png B.png --heatmap A.png
+  run 4 "B.png: is an input of this command" -- "$K" diff A.png B.png -o B.png
+  run 4 "M.png: is an input of this command" -- "$K" diff --mask M.png A.png B.png -o M.png
+  run 4 "hard.png: is an input of this command" -- "$K" diff A.png B.png -o hard.png
+  run 4 "soft.png: is an input of this command" -- "$K" diff A.png B.png --heatmap soft.png
+  run 4 "named twice as an output" -- "$K" diff A.png B.png -o same.png --heatmap same.png
+  run 4 "are the same file" -- "$K" diff A.png B.png -o same.png --heatmap ./same.png
+  cp "$M/tetra.obj" mesh.png; cp mesh.png mesh.orig
+  run 64 "mesh.png: is an input of this command" -- "$K" bench --mesh mesh.png --size 32x32 --frames 1 --output mesh.png
+  same mesh.png mesh.orig
+  same A.png A.orig; same B.png B.orig; same M.png M.orig
+  [[ ! -e same.png ]] || fail "same.png was written"
+  no_temporaries
+}
+
+# 3. verify --update never copies an unreadable render over a golden, and exits non-zero.
+def update_needs_a_decoded_render
+update_needs_a_decoded_render() {
+  mkdir -p golden renders
+  cp "$D/base.png" golden/a.png; cp "$D/base.png" golden/b.png; cp golden/a.png a.orig
+  : >renders/a.png                          # 0 bytes
+  cp "$D/notpng.png" renders/b.png          # not an image
+  cp "$D/truncated.png" renders/c.png       # no golden yet, and cannot be read
+  run 2 "" -- "$K" verify --golden golden renders --update
+  out=$("$K" verify --golden golden renders --update 2>&1)
+  [[ $out == *"error  a.png  the render cannot be read"*"is empty"* ]] || fail "no error for the empty render:"$'\n'"$out"
+  [[ $out == *"error  c.png"* ]] || fail "no error for the truncated new render:"$'\n'"$out"
+  same golden/a.png a.orig; same golden/b.png a.orig
+  [[ ! -e golden/c.png ]] || fail "an unreadable render became a golden"
+  no_temporaries
+}
+
+# 4. verify --update writes only inside the golden folder: links in the renders or the
+# goldens cannot lead it out.
+def update_stays_in_the_golden_folder
+update_stays_in_the_golden_folder() {
+  mkdir -p work/golden work/renders other outside
+  cp "$D/offset.png" other/l.png
+  ln -s ../../other work/renders/linked          # a folder link among the renders
+  cp "$D/base.png" outside/g.png; cp outside/g.png g.orig
+  ln -s ../../outside/g.png work/golden/g.png    # a golden that is a link out
+  cp "$D/offset.png" work/renders/g.png
+  run 4 "work/golden/g.png: is a link to .*outside/g.png, which is outside the folder .*nothing was written" -- \
+    "$K" verify --golden work/golden work/renders --update
+  same outside/g.png g.orig
+  rm work/golden/g.png work/renders/g.png
+  run 0 "" -- "$K" verify --golden work/golden work/renders --update
+  [[ -z $(find . -path ./work -prune -o -newer g.orig -name '*.png' -print | grep -v '^./other/l.png$') ]] ||
+    fail "a file was written outside the golden folder: $(find . -newer g.orig -name '*.png')"
+  [[ ! -e work/golden/linked ]] || fail "the folder link was followed into the goldens"
+  no_temporaries
+}
+
+# 5. SIGINT, SIGTERM and SIGHUP at any moment leave no temporary, and the target is
+# either untouched or complete. The write itself is caught in the act: the signal is sent
+# the moment a temporary appears.
+def signals_leave_nothing
+signals_leave_nothing() {
+  "$K" bench --mesh "$M/tetra.obj" --size 2048x2048 --frames 1 --no-encode --output big-a.png >/dev/null || fail "setup"
+  "$K" bench --mesh "$M/tetra.obj" --size 2048x2048 --frames 2 --no-encode --output big-b.png >/dev/null || fail "setup"
+  "$K" diff big-a.png big-b.png -o whole.bmp >/dev/null
+  local caught=0
+  for sig in INT TERM HUP; do
+    # Caught in the write: a 16 MiB uncompressed difference image; the signal goes the
+    # moment its temporary appears.
+    "$K" diff big-a.png big-b.png -o diff.bmp >/dev/null 2>&1 &
+    pid=$!
+    for ((i = 0; i < 20000; i++)); do
+      [[ -n $(find . -maxdepth 1 -name '.kaiten-*' -print -quit) ]] && { caught=$((caught + 1)); break; }
+      kill -0 $pid 2>/dev/null || break
+    done
+    kill -$sig $pid 2>/dev/null
+    wait $pid 2>/dev/null
+    no_temporaries
+    if [[ -e diff.bmp ]]; then  # the rename won the race: then the file is whole
+      cmp -s diff.bmp whole.bmp || fail "a partial diff.bmp after SIG$sig"
+      rm diff.bmp
+    fi
+    # And at moments spread over the whole run.
+    for delay in 0.01 0.1 0.25 0.4 0.55 0.7; do
+      "$K" diff big-a.png big-b.png -o diff.bmp --heatmap heat.png >/dev/null 2>&1 &
+      pid=$!
+      sleep $delay
+      kill -$sig $pid 2>/dev/null
+      wait $pid 2>/dev/null
+      no_temporaries
+      rm -f diff.bmp heat.png
+    done
+  done
+  [[ $caught -ge 1 ]] || fail "no signal arrived while a temporary existed: the test did not test the cleanup"
+  echo "signals sent while a temporary existed: $caught of 3"
+}
+
+# 6. Two renders for one golden are an error, and nothing is written.
+def two_renders_one_golden
+two_renders_one_golden() {
+  mkdir -p g r1 r2
+  cp "$D/base.png" r1/a.png; cp "$D/offset.png" r2/a.png
+  run 64 "r1/a.png and .*r2/a.png both stand for the golden a.png" -- "$K" verify --golden g r1/a.png r2/a.png --update
+  mkdir -p f1/sub f2/sub; cp "$D/base.png" f1/sub/x.png; cp "$D/offset.png" f2/sub/x.png
+  run 64 "both stand for the golden sub/x.png" -- "$K" verify --golden g f1 f2 --update
+  [[ -z $(ls -A g) ]] || fail "a golden was written"
+}
+
+# 7. Names up to the 255-byte limit work: the temporary's name is short.
+def long_names
+long_names() {
+  local name
+  for n in 245 251 255; do
+    name=$(printf 'n%.0s' $(seq 1 $((n - 4)))).png
+    run 0 "" -- "$K" sheet labels -o "$name"
+    [[ -s $name ]] || fail "no file of a $n-byte name"
+  done
+  no_temporaries
+}
+
+# 8. NaN and infinity are failures, unless both images hold the same value.
+def non_finite_values_fail
+non_finite_values_fail() {
+  expect() {
+    local want=$1 text=$2; shift 2
+    local out rc
+    out=$("$K" diff "$@" 2>&1); rc=$?
+    [[ $rc -eq $want ]] || fail "exit $rc, expected $want: diff $*"$'\n'"$out"
+    [[ $out == *"$text"* ]] || fail "no '$text': diff $*"$'\n'"$out"
+  }
+  expect 2 "FAILURE by non-finite values: 1 pixels" "$H/finite.pfm" "$H/inf.pfm"
+  expect 2 "FAILURE by non-finite values: 1 pixels" "$H/finite.pfm" "$H/nan.pfm"
+  expect 2 "FAILURE by non-finite values: 16 pixels" --hardfail 0.1 "$H/finite.pfm" "$H/allnan.pfm"
+  expect 2 "FAILURE by non-finite values: 16 pixels" --failpercent 100 --allowfailures 100 --warnpercent 100 "$H/allnan.pfm" "$H/finite.pfm"
+  expect 2 "FAILURE by non-finite values: 2 pixels" --aa --shift 2 "$H/inf.pfm" "$H/nan.pfm"
+  expect 0 "PASS" "$H/allnan.pfm" "$H/allnan.pfm"
+  expect 0 "PASS" "$H/inf.pfm" "$H/inf.pfm"
+  expect 2 '"nonfinite_pixels": 1' --json "$H/finite.pfm" "$H/inf.pfm"
+}
+
+# 9. Negative and overflowing counts are errors, not 1.8e19.
+def counts_do_not_wrap
+counts_do_not_wrap() {
+  run 64 "--allowfailures: '-1' is not a whole number" -- "$K" diff --allowfailures -1 "$D/base.png" "$D/offset.png"
+  run 64 "--allowfailures: 18446744073709551616 is out of range" -- "$K" diff --allowfailures 18446744073709551616 "$D/base.png" "$D/offset.png"
+  run 64 "--allowfailures: 18446744073709551615 is out of range" -- "$K" diff --allowfailures 18446744073709551615 "$D/base.png" "$D/offset.png"
+  run 64 "--threads: '-2' is not a whole number" -- "$K" diff --threads -2 "$D/base.png" "$D/offset.png"
+  run 64 "--frames: '1e3' is not a whole number" -- "$K" bench --mesh "$M/tetra.obj" --frames 1e3
+  run 64 "--samples: '4.0' is not a whole number" -- "$K" bench --mesh "$M/tetra.obj" --samples 4.0
+  run 64 "--samples: 0 is out of range" -- "$K" quat slerp x:0 x:90 --samples 0
+}
+
+# 10. Decompression bombs and huge declared sizes are refused before allocating.
+def image_bombs
+image_bombs() {
+  run 4 "bomb.png: declares 16384x16384 = 268435456 pixels, more than the limit of 67108864" -- "$K" diff "$H/bomb.png" "$H/bomb.png"
+  run 4 "bomb.png: declares 16384x16384 pixels .* but holds 68 bytes, more than deflate can compress" -- \
+    "$K" diff --max-pixels 300000000 "$H/bomb.png" "$H/bomb.png"
+  run 4 "declares 16x16 = 256 pixels, more than the limit of 100" -- "$K" diff --max-pixels 100 "$D/base.png" "$D/base.png"
+  run 64 "--max-pixels: 0 is out of range" -- "$K" diff --max-pixels 0 "$D/base.png" "$D/base.png"
+  local kb
+  kb=$( { /usr/bin/time -f '%M' "$K" diff --max-pixels 300000000 "$H/bomb.png" "$H/bomb.png" >/dev/null 2>/dev/null; } 2>&1 | tail -1)
+  [[ -z $kb || $kb -lt 400000 ]] || fail "refusing the bomb took $kb KB"
+}
+
+# 11. Inputs that are not regular files are refused, without hanging or growing.
+def inputs_must_be_files
+inputs_must_be_files() {
+  mkfifo pipe.obj pipe.png
+  mkdir folder
+  run 1 "/dev/zero: is a character device, not a mesh file" -- "$K" bench --mesh /dev/zero --frames 1
+  run 1 "pipe.obj: is a FIFO, not a mesh file" -- "$K" bench --mesh pipe.obj --frames 1
+  run 1 "folder/: is a folder, not a mesh file" -- "$K" bench --mesh folder/ --frames 1
+  run 4 "pipe.png: is a FIFO, not an image file" -- "$K" diff pipe.png "$D/base.png"
+  run 4 "/dev/null: is a character device, not an image file" -- "$K" diff /dev/null "$D/base.png"
+  run 4 "folder: is a folder, not an image file" -- "$K" diff folder "$D/base.png"
+  run 4 "--mask folder: is a folder" -- "$K" diff --mask folder "$D/base.png" "$D/base.png"
+  run 64 "'/dev/null' is a character device, not an image or a folder" -- "$K" verify --golden folder /dev/null
+  run 64 "the golden folder '.*base.png' is a regular file, not a folder" -- "$K" verify --golden "$D/base.png" "$D/base.png"
+}
+
+# 12. Folders and empty values as outputs and flags: said, not taken as 0 or "none".
+def empty_values_and_folders
+empty_values_and_folders() {
+  mkdir dir
+  run 4 "\\.: names a folder" -- "$K" diff -o . "$D/base.png" "$D/offset.png"
+  run 4 "\\.: names a folder" -- "$K" diff --heatmap . "$D/base.png" "$D/offset.png"
+  run 4 "dir: is a folder" -- "$K" diff --heatmap dir "$D/base.png" "$D/offset.png"
+  run 64 "dir/: names a folder" -- "$K" bench --mesh "$M/tetra.obj" --frames 1 --output dir/
+  run 1 "dir/: names a folder" -- "$K" sheet marks -o dir/
+  for flag in -o --heatmap --fail --threads --mask --allowfailures --max-pixels; do
+    run 64 "^kaiten: error: $flag: the value is empty" -- "$K" diff $flag '' "$D/base.png" "$D/offset.png"
+  done
+  run 64 "--fail: the value is empty" -- "$K" diff --fail= "$D/base.png" "$D/offset.png"
+  run 64 "--t: the value is empty" -- "$K" quat slerp x:0 x:90 --t ''
+  run 64 "--output: the value is empty" -- "$K" bench --mesh "$M/tetra.obj" --output ''
+  run 64 "argument 2 is empty" -- "$K" diff '' "$D/base.png"
+  no_temporaries
+}
+
+# 13-14. Mesh files: what is wrong, on which line, in kaiten's words.
+def obj_messages
+obj_messages() {
+  printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//5\n' >normal.obj
+  printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/4\n' >uv.obj
+  printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/ 2// 3///\n' >slashes.obj
+  printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\nf 1 2 3\n' >mixed.obj
+  printf 'f -1 -2 -3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n' >backwards.obj
+  run 1 "normal.obj:5: face index 5 refers to a normal that does not exist \\(there are 1\\)" -- "$K" bench --mesh normal.obj --frames 1
+  run 1 "uv.obj:5: face index 4 refers to a texture coordinate that does not exist" -- "$K" bench --mesh uv.obj --frames 1
+  run 1 "slashes.obj:4: '1/' is not a face corner" -- "$K" bench --mesh slashes.obj --frames 1
+  run 1 "mixed.obj:6: corner '1' has no normal but the face on line 5 has one" -- "$K" bench --mesh mixed.obj --frames 1
+  run 1 "backwards.obj:1: face index -1 refers to a vertex that does not exist \\(there are 0 before this line\\)" -- \
+    "$K" bench --mesh backwards.obj --frames 1
+  for f in normal uv slashes mixed backwards; do
+    "$K" bench --mesh $f.obj --frames 1 2>&1 | grep -q "tinyobjloader" && fail "$f.obj: tinyobjloader's words reached the user"
+  done
+  return 0
+}
+
+# 15. Outputs written as PNG must be named .png; diff -o writes the format its name asks.
+def output_formats
+output_formats() {
+  run 64 "x.jpg: kaiten writes this image as PNG; name the file .png" -- "$K" bench --mesh "$M/tetra.obj" --frames 1 --output x.jpg
+  run 1 "x.exr: kaiten writes this image as PNG" -- "$K" sheet marks -o x.exr
+  run 1 "noext: kaiten writes this image as PNG" -- "$K" sheet marks -o noext
+  run 4 "h.jpg: kaiten writes this image as PNG" -- "$K" diff --heatmap h.jpg "$D/base.png" "$D/offset.png"
+  run 4 "d.nope: no image format has the extension '.nope'" -- "$K" diff -o d.nope "$D/base.png" "$D/offset.png"
+  run 2 "" -- "$K" diff -o d.exr "$D/base.png" "$D/offset.png"
+  run 2 "" -- "$K" diff -o d.tif "$D/base.png" "$D/offset.png"
+  [[ $(head -c 4 d.exr | od -An -tx1 | tr -d ' ') == 762f3101 ]] || fail "d.exr is not OpenEXR"
+  [[ $(head -c 2 d.tif) == II || $(head -c 2 d.tif) == MM ]] || fail "d.tif is not TIFF"
+  [[ ! -e x.jpg && ! -e x.exr && ! -e noext && ! -e h.jpg ]] || fail "a refused output was written"
+}
+
+# 16. diff --json prints JSON for every outcome, errors included.
+def json_for_every_outcome
+json_for_every_outcome() {
+  local out
+  out=$("$K" diff --json "$D/base.png" absent.png 2>/dev/null); [[ $? -eq 4 ]] || fail "exit code"
+  [[ $out == *'"error": "absent.png: no such file"'* && $out == *'"exit_code": 4'* ]] || fail "no JSON error: $out"
+  out=$("$K" diff --json --fail abc "$D/base.png" "$D/base.png" 2>/dev/null); [[ $? -eq 64 ]] || fail "exit code"
+  [[ $out == *'"error": "--fail: '* ]] || fail "no JSON error for a bad flag: $out"
+  out=$("$K" verify --json --golden absent-folder "$D/base.png" 2>/dev/null); [[ $? -eq 64 ]] || fail "exit code"
+  [[ $out == *'"error": "verify: the golden folder'* ]] || fail "no JSON error from verify: $out"
+}
+
+# 17. Sizes are whole numbers in digits; scales are finite.
+def numbers_are_numbers
+numbers_are_numbers() {
+  run 64 "--size width: '1e3' is not a whole number" -- "$K" bench --mesh "$M/tetra.obj" --size 1e3x10
+  run 64 "--size width: '10.5' is not a whole number" -- "$K" bench --mesh "$M/tetra.obj" --size 10.5x10
+  run 64 "--size height: '' is not a whole number" -- "$K" bench --mesh "$M/tetra.obj" --size 10x
+  run 64 "--size: '10' is not WIDTHxHEIGHT" -- "$K" bench --mesh "$M/tetra.obj" --size 10
+  run 64 "--scale: 'nan' is not a finite number" -- "$K" diff --scale nan -o d.png "$D/base.png" "$D/offset.png"
+  run 64 "--scale: 'inf' is not a finite number" -- "$K" diff --scale inf -o d.png "$D/base.png" "$D/offset.png"
+  run 64 "--fail: 'nan' is not a finite number" -- "$K" diff --fail nan "$D/base.png" "$D/offset.png"
+  run 64 "--t: 'inf' is not a finite number" -- "$K" quat slerp x:0 x:90 --t inf
+  run 2 "" -- "$K" diff --hardfail inf --fail 0.001 "$D/base.png" "$D/offset.png"
+}
+
+# 18. The calculator at the ends of the double range: exact, or an error.
+def extreme_magnitudes
+extreme_magnitudes() {
+  local out
+  out=$("$K" quat show axis:1e-200,1e-200,1e-200:90) || fail "tiny axis refused"
+  [[ $out == *"90° about (0.57735, 0.57735, 0.57735)"* && $out == *"|q| = 1"* ]] || fail "tiny axis: $out"
+  out=$("$K" quat show axis:1e-160,0,0:90) || fail "1e-160 axis refused"
+  [[ $out == *"(0.707107, 0.707107, 0, 0)"* ]] || fail "1e-160 axis: $out"
+  out=$("$K" quat show q:1e-200,0,0,0) || fail "q:1e-200,0,0,0 refused"
+  [[ $out == *"|q| = 1e-200"* && $out == *"0° about"* ]] || fail "q:1e-200: $out"
+  run 64 "rotate: turning .* overflows double precision" -- "$K" quat rotate z:45 1.7e308,1.7e308,0
+  run 64 "the zero quaternion is not a rotation" -- "$K" quat show q:0,0,0,0
+}
+
+if [[ $LIST -eq 1 ]]; then printf '%s\n' "${cases[@]}"; exit 0; fi
+[[ " ${cases[*]} " == *" $CASE "* ]] || fail "no case named $CASE"
+rm -rf "${WORK:?}/$CASE" && mkdir -p "$WORK/$CASE" && cd "$WORK/$CASE" || fail "cannot make $WORK/$CASE"
+"$CASE"
+echo "ok: $CASE"

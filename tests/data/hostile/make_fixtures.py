@@ -1,0 +1,31 @@
+#!/usr/bin/env python3
+"""Writes the hostile-input fixtures of tests/cli/hostile.sh (committed; rerun to remake).
+
+finite.pfm   4x4 RGB floats, every value 0.5
+inf.pfm      finite.pfm with one value +inf (pixel 1,2, green)
+nan.pfm      finite.pfm with one value NaN (pixel 3,0, red)
+allnan.pfm   every value NaN
+bomb.png     a 68-byte PNG declaring 16384 x 16384 RGB at 16 bits (1.5 GiB of pixels)
+"""
+import math, struct, zlib
+
+def pfm(name, values):  # values[y][x] = (r, g, b), rows top to bottom
+    h, w = len(values), len(values[0])
+    with open(name, "wb") as f:
+        f.write(b"PF\n%d %d\n-1.0\n" % (w, h))
+        for row in reversed(values):  # PFM stores the bottom row first
+            for px in row:
+                f.write(struct.pack("<3f", *px))
+
+base = [[(0.5, 0.5, 0.5) for _ in range(4)] for _ in range(4)]
+pfm("finite.pfm", base)
+inf = [list(r) for r in base]; inf[2][1] = (0.5, math.inf, 0.5); pfm("inf.pfm", inf)
+nan = [list(r) for r in base]; nan[0][3] = (math.nan, 0.5, 0.5); pfm("nan.pfm", nan)
+pfm("allnan.pfm", [[(math.nan,) * 3 for _ in range(4)] for _ in range(4)])
+
+def chunk(kind, data):
+    return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+ihdr = struct.pack(">IIBBBBB", 16384, 16384, 16, 2, 0, 0, 0)
+png = b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr) + chunk(b"IDAT", zlib.compress(b"\0" * 16, 9)) + chunk(b"IEND", b"")
+open("bomb.png", "wb").write(png)
+print(len(png), "bytes in bomb.png")
