@@ -5,6 +5,7 @@ include(CTest)  # defines BUILD_TESTING (ON by default)
 
 option(KAITEN_WERROR "Treat compiler warnings as errors" OFF)
 option(KAITEN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(KAITEN_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; implies the sanitizers)" OFF)
 
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR OR CMAKE_BINARY_DIR MATCHES "/out(/|$)")
   message(FATAL_ERROR "Build in build/ (cmake --preset release), not in the source tree or out/")
@@ -20,7 +21,14 @@ add_library(kaiten::flags ALIAS kaiten_flags)
 target_compile_features(kaiten_flags INTERFACE cxx_std_20)
 # -Wno-restrict: GCC 12 reports std::string concatenations falsely (GCC bug 105329).
 target_compile_options(kaiten_flags INTERFACE -ffp-contract=off -fno-math-errno -Wall -Wextra -Wpedantic
-                       -Wno-restrict $<$<BOOL:${KAITEN_WERROR}>:-Werror>)
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict> $<$<BOOL:${KAITEN_WERROR}>:-Werror>)
+if(KAITEN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "KAITEN_FUZZ needs clang (libFuzzer): cmake --preset fuzz")
+  endif()
+  set(KAITEN_SANITIZE ON)
+  target_compile_options(kaiten_flags INTERFACE -fsanitize=fuzzer-no-link)
+endif()
 if(KAITEN_SANITIZE)
   target_compile_options(kaiten_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                          -fno-sanitize-recover=all)
@@ -43,4 +51,7 @@ add_subdirectory(cli)
 
 if(BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+if(KAITEN_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

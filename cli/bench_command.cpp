@@ -31,7 +31,8 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 }
 
 void run_bench(const BenchOptions& o) {
-  const auto [width, height] = parse_size(o.size, "--size", 1 << 20);  // FrameSettings says what it renders
+  const auto size = parse_size(o.size, "--size", 1 << 20);  // FrameSettings says what it renders
+  const int width = size.first, height = size.second;
   FrameSettings settings;
   settings.width = width, settings.height = height, settings.samples = o.samples, settings.threads = o.threads;
   settings.background = {0.1f, 0.1f, 0.12f};

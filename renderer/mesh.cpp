@@ -80,15 +80,15 @@ void add_disc(Mesh& m, float radius, float y, float facing, int segments) {
 // tinyobjloader reads leniently: "nan", "1.2.3" or "f x y z" become zeros, and what it
 // does reject it words in its own terms. kaiten reads strictly, so a first pass checks every
 // statement it uses and names the line of the first problem: vertex data must be finite
-// numbers; a face corner is i, i/j, i//k or i/j/k with whole-number indices that exist
-// (negative ones count back from the vertices read so far); normals on every corner or on
-// none.
+// numbers; a face corner is i, i/j, i//k or i/j/k (a line's i or i/j, a point's i) with
+// whole-number indices that exist (negative ones count back from the vertices read so far);
+// normals on every face corner or on none.
 void check_obj_text(const std::string& name, const std::string& text) {
   std::istringstream in(text);
   std::string line;
   std::size_t counts[3] = {0, 0, 0};  // v, vt, vn
   static constexpr const char* kWhat[3] = {"vertex", "texture coordinate", "normal"};
-  struct Face {
+  struct Face {  // a face, or a line (l) or points (p): statements with vertex indices
     std::size_t line;
     std::string text;
     std::size_t counts[3];  // at this line, for negative indices
@@ -116,9 +116,9 @@ void check_obj_text(const std::string& name, const std::string& text) {
       const int need = key == "vt" ? 1 : 3;
       if (numbers < need) fail(n, "'" + key + "' needs at least " + std::to_string(need) + " numbers");
       ++counts[key == "v" ? 0 : (key == "vt" ? 1 : 2)];
-    } else if (key == "f") {
+    } else if (key == "f" || key == "l" || key == "p") {
       faces.push_back({n, line, {counts[0], counts[1], counts[2]}});
-    } else if (key != "o" && key != "g" && key != "s" && key != "usemtl" && key != "mtllib" && key != "l" && key != "p") {
+    } else if (key != "o" && key != "g" && key != "s" && key != "usemtl" && key != "mtllib") {
       fail(n, "unsupported statement '" + key + "'");
     }
   }
@@ -127,7 +127,12 @@ void check_obj_text(const std::string& name, const std::string& text) {
   for (const Face& face : faces) {
     std::istringstream words(face.text);
     std::string w;
-    words >> w;  // "f"
+    words >> w;  // "f", "l" or "p"
+    const char kind = w[0];
+    // Faces take i, i/j, i//k, i/j/k; lines i or i/j; points i (kaiten draws only faces,
+    // but tinyobjloader reads all three and rejects bad indices in any of them).
+    const std::size_t max_parts = kind == 'f' ? 3 : (kind == 'l' ? 2 : 1);
+    const char* forms = kind == 'f' ? "i, i/j, i//k or i/j/k" : (kind == 'l' ? "i or i/j" : "i");
     int corners = 0;
     while (words >> w) {
       ++corners;
@@ -139,20 +144,22 @@ void check_obj_text(const std::string& name, const std::string& text) {
         start = slash + 1;
       }
       // i, i/j, i//k, i/j/k: the position always, a normal after a second slash.
-      const bool form_ok = parts.size() <= 3 && !parts[0].empty() && !(parts.size() == 2 && parts[1].empty()) &&
+      const bool form_ok = parts.size() <= max_parts && !parts[0].empty() && !(parts.size() == 2 && parts[1].empty()) &&
                            !(parts.size() == 3 && parts[2].empty());
-      if (!form_ok) fail(face.line, "'" + w + "' is not a face corner (i, i/j, i//k or i/j/k)");
+      const std::string what_corner = kind == 'f' ? "a face corner" : (kind == 'l' ? "a line vertex" : "a point");
+      if (!form_ok) fail(face.line, "'" + w + "' is not " + what_corner + " (" + forms + ")");
       for (std::size_t k = 0; k < parts.size(); ++k) {
         if (parts[k].empty()) continue;  // i//k: no texture coordinate
         char* end = nullptr;
         errno = 0;
         const long i = std::strtol(parts[k].c_str(), &end, 10);
-        if (*end || errno == ERANGE) fail(face.line, "'" + w + "' is not a face corner (i, i/j, i//k or i/j/k)");
+        if (*end || errno == ERANGE) fail(face.line, "'" + w + "' is not " + what_corner + " (" + forms + ")");
         const std::size_t total = counts[k], so_far = face.counts[k];
         if (i == 0 || (i > 0 && std::size_t(i) > total) || (i < 0 && std::size_t(-(i + 1)) >= so_far))
-          fail(face.line, "face index " + parts[k] + " refers to a " + kWhat[k] + " that does not exist (there are " +
+          fail(face.line, std::string(kind == 'f' ? "face index " : "index ") + parts[k] + " refers to a " + kWhat[k] + " that does not exist (there are " +
                               std::to_string(i < 0 ? so_far : total) + (i < 0 ? " before this line)" : ")"));
       }
+      if (kind != 'f') continue;
       const bool has_normal = parts.size() == 3;
       if (!normals) normals = has_normal, normals_line = face.line;
       if (*normals != has_normal)
@@ -160,7 +167,9 @@ void check_obj_text(const std::string& name, const std::string& text) {
                             std::to_string(normals_line) + (has_normal ? " has none" : " has one") +
                             ": give every corner a normal, or none");
     }
-    if (corners < 3) fail(face.line, "a face needs at least 3 corners");
+    if (kind == 'f' && corners < 3) fail(face.line, "a face needs at least 3 corners");
+    if (kind == 'l' && corners < 2) fail(face.line, "a line needs at least 2 vertices");
+    if (kind == 'p' && corners < 1) fail(face.line, "'p' needs at least 1 vertex");
   }
 }
 

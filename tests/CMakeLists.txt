@@ -15,6 +15,7 @@ add_executable(kaiten_tests
   renderer/golden_test.cpp
   renderer/shading_test.cpp
   renderer/compare_test.cpp
+  renderer/files_test.cpp
   renderer/overlay_test.cpp
   cli/rotation_spec_test.cpp
   cli/quat_command_test.cpp

@@ -285,3 +285,58 @@ TEST_CASE("golden matcher: fails with statistics and a report on a changed image
   CHECK_THAT(said, Catch::Contains("64 steps at (100, 100)") && Catch::Contains("heatmap.png") && Catch::Contains("report.html"));
   CHECK(std::filesystem::exists(test::test_output_dir() / "golden" / "torus" / "report.html"));
 }
+
+TEST_CASE("compare: NaN and infinity fail unless both images hold the same value", "[compare][nonfinite]") {
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  const FloatImage base = solid(8, 8, 3, 0.5f);
+  const auto with = [&](float v, int x = 3, int y = 4) {
+    FloatImage img = base;
+    at(img, x, y, 1) = v;
+    return img;
+  };
+  // One value against a finite one: a failure, whatever the thresholds allow.
+  for (float v : {nan, inf, -inf}) {
+    CAPTURE(v);
+    CompareOptions lenient = thresholds(1, 1);
+    lenient.thresholds.fail_percent = lenient.thresholds.warn_percent = 100;
+    lenient.thresholds.allow_failures = 64;
+    lenient.antialias = true, lenient.shift = 4;
+    const auto s = compare_images(base, with(v), lenient);
+    CHECK(s.verdict == Verdict::Fail);
+    CHECK(s.nonfinite == 1);
+    CHECK(rule(s, "non-finite values").triggered);
+    CHECK(std::isfinite(s.max_error));  // the statistics cover the finite values
+    CHECK(std::isfinite(s.mean_error));
+  }
+  // The same non-finite value on both sides is no difference.
+  for (float v : {nan, inf, -inf}) {
+    CAPTURE(v);
+    const auto s = compare_images(with(v), with(v), thresholds(0, 0));
+    CHECK(s.verdict == Verdict::Pass);
+    CHECK(s.nonfinite == 0);
+    CHECK(s.max_error == 0);
+  }
+  CHECK(compare_images(with(inf), with(-inf), {}).nonfinite == 1);
+  CHECK(compare_images(with(nan), with(inf), {}).nonfinite == 1);
+  // All NaN against finite, even with a hard limit: every pixel fails.
+  const auto all = compare_images(base, solid(8, 8, 3, nan), [] {
+    CompareOptions o;
+    o.thresholds.hard_fail = 0.1;
+    return o;
+  }());
+  CHECK(all.nonfinite == 64);
+  CHECK(all.fail_pixels == 64);
+  CHECK(all.statistics_source == "kaiten (non-finite values left out)");
+  // The heat map marks them magenta.
+  const Image heat = heatmap(base, with(nan), {});
+  const std::uint8_t* p = heat.pixel(3, 4);
+  CHECK((p[0] == 255 && p[1] == 0 && p[2] == 255));
+}
+
+TEST_CASE("compare: NaN and infinity read from PFM files", "[compare][nonfinite][files]") {
+  const auto hostile = [](const char* name) { return std::filesystem::path(KAITEN_TEST_DATA_DIR) / "data" / "hostile" / name; };
+  const FloatImage finite = read_float_image(hostile("finite.pfm")), inf = read_float_image(hostile("inf.pfm"));
+  CHECK(std::isinf(inf.at(1, 2, 1)));  // rows as the fixture's generator wrote them
+  CHECK(compare_images(finite, inf, {}).verdict == Verdict::Fail);
+  CHECK(compare_images(inf, inf, {}).verdict == Verdict::Pass);
+}

@@ -93,6 +93,30 @@ TEST_CASE("mesh: missing and malformed OBJ files name the file", "[renderer][mes
   CHECK_THAT(message(garbage), Catch::Contains("garbage.obj:2: unsupported statement"));
   const auto bad_corner = temp_file("corner.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n");
   CHECK_THAT(message(bad_corner), Catch::Contains("corner.obj:4: 'x' is not a face corner"));
+  // Normals and texture coordinates are named as what they are, with the line.
+  const auto normal = temp_file("normal.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//5\n");
+  CHECK_THAT(message(normal), Catch::Contains("normal.obj:5: face index 5 refers to a normal that does not exist (there are 1)"));
+  const auto uv = temp_file("uv.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/2\n");
+  CHECK_THAT(message(uv), Catch::Contains("uv.obj:5: face index 2 refers to a texture coordinate that does not exist"));
+  // Corners tinyobjloader rejects in its own words are kaiten's file:line messages.
+  for (const char* corner : {"1/", "2//", "3///", "/1", "1/2/3/4"}) {
+    CAPTURE(corner);
+    const auto f = temp_file("slash.obj", std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\nf 1 2 ") + corner + "\n");
+    CHECK_THAT(message(f), Catch::Contains("slash.obj:6: '" + std::string(corner) + "' is not a face corner"));
+  }
+  const auto mixed = temp_file("mixed.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\nf 1 2 3\n");
+  CHECK_THAT(message(mixed), Catch::Contains("mixed.obj:6: corner '1' has no normal but the face on line 5 has one"));
+  const auto early = temp_file("early.obj", "f -1 -2 -3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n");
+  CHECK_THAT(message(early), Catch::Contains("early.obj:1: face index -1 refers to a vertex that does not exist (there are 0 before this line)"));
+  CHECK(load_obj(temp_file("relative.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n")).triangle_count() == 1);
+  // Lines and points are not drawn, but their indices are checked too (found by fuzz_obj).
+  const auto line = temp_file("line.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nl 0 2\n");
+  CHECK_THAT(message(line), Catch::Contains("line.obj:5: index 0 refers to a vertex that does not exist"));
+  const auto point = temp_file("point.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\np 1/1\n");
+  CHECK_THAT(message(point), Catch::Contains("point.obj:5: '1/1' is not a point (i)"));
+  // Not regular files: said, and /dev/zero is not read forever.
+  CHECK_THAT(message("/dev/zero"), Catch::Contains("/dev/zero: is a character device, not a mesh file"));
+  CHECK_THAT(message(std::filesystem::temp_directory_path()), Catch::Contains("is a folder, not a mesh file"));
   const auto bad_number = temp_file("number.obj", "v 0 0 0\nv 1 0.5.5 0\n");
   CHECK_THAT(message(bad_number), Catch::Contains("number.obj:2: '0.5.5' is not a number"));
   const auto two = temp_file("two.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n");

@@ -1,0 +1,152 @@
+// The one reader and the one writer (renderer/files.h): what they refuse, and that a
+// refusal or a failure leaves every file as it was.
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <fstream>
+
+#include "render_support.h"
+#include "renderer/files.h"
+#include "renderer/image.h"
+
+using namespace kaiten;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A fresh, empty folder for one test case.
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / "kaiten-files-test" / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+void put(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+std::string get(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+std::span<const std::uint8_t> bytes(const std::string& s) {
+  return {reinterpret_cast<const std::uint8_t*>(s.data()), s.size()};
+}
+std::string plan_error(Outputs& o, const fs::path& p, const fs::path& root = {}) {
+  return test::error_message<FileError>([&] { o.plan(p, root); });
+}
+// Temporaries the writer leaves in a folder: there must never be any.
+int temporaries_in(const fs::path& d) {
+  int n = 0;
+  for (const auto& e : fs::recursive_directory_iterator(d))
+    n += e.path().filename().string().rfind(".kaiten-", 0) == 0;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("files: read_file says what a path is", "[files][reader][errors]") {
+  const fs::path d = scratch("read");
+  put(d / "a.txt", "hello");
+  CHECK(read_file(d / "a.txt", "text", 100).bytes.size() == 5);
+  const auto message = [](const fs::path& p, std::uint64_t max = 100) {
+    return test::error_message<FileError>([&] { read_file(p, "image", max); });
+  };
+  CHECK_THAT(message(d / "absent.png"), Catch::EndsWith("absent.png: no such file"));
+  CHECK_THAT(message(d), Catch::EndsWith(": is a folder, not an image file"));
+  CHECK_THAT(message("/dev/null"), Catch::Equals("/dev/null: is a character device, not an image file"));
+  CHECK_THAT(message(""), Catch::Equals("an empty name is not an image file"));
+  CHECK_THAT(message(d / "a.txt", 4), Catch::Contains("is 5 bytes, more than kaiten reads as an image file (4)"));
+  REQUIRE(::mkfifo((d / "fifo").c_str(), 0600) == 0);
+  CHECK_THAT(message(d / "fifo"), Catch::EndsWith("fifo: is a FIFO, not an image file"));  // and it did not hang
+  fs::create_symlink(d / "gone", d / "dangling");
+  CHECK_THAT(message(d / "dangling"), Catch::EndsWith("dangling: is a link to a missing file"));
+  CHECK(describe_path(d) == "a folder");
+  CHECK(describe_path(d / "absent") == "missing");
+  CHECK(describe_path("/dev/null") == "a character device");
+}
+
+TEST_CASE("files: a target is checked before any work", "[files][writer][errors]") {
+  const fs::path d = scratch("plan");
+  put(d / "input.png", "input");
+  fs::create_hard_link(d / "input.png", d / "hard.png");
+  fs::create_symlink(d / "input.png", d / "soft.png");
+  fs::create_symlink("/dev/null", d / "null.png");
+  REQUIRE(::mkfifo((d / "fifo.png").c_str(), 0600) == 0);
+  fs::create_directories(d / "sub");
+  Outputs o;
+  o.add_input(d / "input.png");
+  CHECK_THAT(plan_error(o, ""), Catch::Contains("an empty name is not a file to write"));
+  CHECK_THAT(plan_error(o, d / "sub/"), Catch::EndsWith("names a folder; give the name of the file to write"));
+  CHECK_THAT(plan_error(o, d / "."), Catch::Contains("names a folder"));
+  CHECK_THAT(plan_error(o, d / "sub"), Catch::Contains("is a folder"));
+  CHECK_THAT(plan_error(o, d / "none" / "x.png"), Catch::Contains("none does not exist"));
+  CHECK_THAT(plan_error(o, d / "null.png"), Catch::Contains("is a link to a character device"));
+  CHECK_THAT(plan_error(o, d / "fifo.png"), Catch::Contains("is a FIFO"));
+  // The input by any name: itself, a hard link, a symbolic link (device and inode compared).
+  for (const char* name : {"input.png", "hard.png", "soft.png"}) {
+    CAPTURE(name);
+    CHECK_THAT(plan_error(o, d / name), Catch::Contains("is an input of this command"));
+  }
+  CHECK(o.plan(d / "out.png") == fs::canonical(d) / "out.png");
+  CHECK_THAT(plan_error(o, d / "out.png"), Catch::Contains("named twice as an output"));
+  CHECK_THAT(plan_error(o, d / "sub" / ".." / "out.png"), Catch::Contains("are the same file"));
+  CHECK(get(d / "input.png") == "input");
+  CHECK(fs::is_character_file("/dev/null"));
+  CHECK(fs::is_fifo(d / "fifo.png"));
+}
+
+TEST_CASE("files: links are followed only inside the folder written into", "[files][writer][links]") {
+  const fs::path d = scratch("links");
+  fs::create_directories(d / "root" / "sub");
+  fs::create_directories(d / "outside");
+  put(d / "root" / "sub" / "real.png", "old");
+  put(d / "outside" / "victim.png", "precious");
+  fs::create_symlink("sub/real.png", d / "root" / "inside.png");
+  fs::create_symlink("../outside/victim.png", d / "root" / "out.png");
+  fs::create_symlink("../outside", d / "root" / "linked");
+  Outputs o;
+  CHECK_THAT(plan_error(o, d / "root" / "out.png", d / "root"),
+             Catch::Contains("is a link to") && Catch::Contains("outside the folder"));
+  CHECK_THAT(plan_error(o, d / "root" / "linked" / "new.png", d / "root"), Catch::Contains("outside the folder"));
+  CHECK_THAT(plan_error(o, d / "root" / "new" / ".." / ".." / "x.png", d / "root"), Catch::Contains("named '..'"));
+  // Inside: the file the link names changes, the link stays.
+  o.write(d / "root" / "inside.png", bytes("new"), Durability::Synced);
+  CHECK(fs::is_symlink(d / "root" / "inside.png"));
+  CHECK(get(d / "root" / "sub" / "real.png") == "new");
+  CHECK(get(d / "outside" / "victim.png") == "precious");
+  // Under a named root, missing folders are made; without one they are an error.
+  o.plan(d / "root" / "a" / "b" / "c.png", d / "root");
+  CHECK_FALSE(fs::exists(d / "root" / "a"));  // planning makes nothing
+  o.write(d / "root" / "a" / "b" / "c.png", bytes("deep"));
+  CHECK(get(d / "root" / "a" / "b" / "c.png") == "deep");
+  CHECK_THROWS_WITH(write_file(d / "root" / "x" / "y.png", bytes("no")), Catch::Contains("does not exist"));
+  CHECK(temporaries_in(d) == 0);
+}
+
+TEST_CASE("files: writing replaces whole files, keeps their mode, leaves nothing behind", "[files][writer]") {
+  const fs::path d = scratch("write");
+  put(d / "a.txt", "old contents");
+  ::chmod((d / "a.txt").c_str(), 0640);
+  write_file(d / "a.txt", bytes("new"));
+  CHECK(get(d / "a.txt") == "new");
+  CHECK((fs::status(d / "a.txt").permissions() & fs::perms::all) == (fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read));
+  // A name of 255 bytes, the limit: the temporary's name is short, so it still works.
+  const std::string longest(251, 'n');
+  write_file(d / (longest + ".png"), bytes("long"));
+  CHECK(get(d / (longest + ".png")) == "long");
+  CHECK_THROWS_WITH(write_file(d / (longest + "xx.png"), bytes("x")), Catch::Contains("File name too long"));
+  CHECK(temporaries_in(d) == 0);
+  CHECK(live_temporaries() == 0);
+}
+
+TEST_CASE("files: an image that declares more than it holds is refused before allocating", "[files][reader][image]") {
+  const fs::path bomb = fs::path(KAITEN_TEST_DATA_DIR) / "data" / "hostile" / "bomb.png";
+  CHECK_THAT(test::error_message<FileError>([&] { read_image(bomb); }),
+             Catch::Contains("16384x16384 = 268435456 pixels, more than the limit of 67108864"));
+  CHECK_THAT(test::error_message<FileError>([&] { read_float_image(bomb, {std::uint64_t(1) << 30}); }),
+             Catch::Contains("but holds 68 bytes, more than deflate can compress (1032:1)"));
+  const fs::path d = scratch("images");
+  put(d / "empty.png", "");
+  CHECK_THAT(test::error_message<FileError>([&] { read_image(d / "empty.png"); }), Catch::Contains("is empty (0 bytes)"));
+  const fs::path base = fs::path(KAITEN_TEST_DATA_DIR) / "data" / "diff" / "base.png";
+  CHECK_THAT(test::error_message<FileError>([&] { read_image(base, {255}); }), Catch::Contains("256 pixels, more than the limit of 255"));
+  CHECK(read_image(base, {256}).width == 16);
+}
