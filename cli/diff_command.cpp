@@ -269,15 +269,15 @@ std::vector<Input> collect(const std::vector<std::string>& args, bool& any_folde
   std::vector<Input> inputs;
   for (const std::string& arg : args) {
     const fs::path p(arg);
-    const std::string kind = describe_path(p);
-    if (kind == "a folder") {
+    const PathKind kind = path_kind(p);
+    if (kind == PathKind::Folder) {
       any_folder = true;
       const auto found = images_under(p);
       inputs.insert(inputs.end(), found.begin(), found.end());
-    } else if (kind == "a regular file") {
+    } else if (kind == PathKind::RegularFile) {
       inputs.push_back({p.filename().generic_string(), p});
     } else {
-      throw InputError("verify: '" + arg + "' is " + kind + ", not an image or a folder of images");
+      throw InputError("verify: '" + arg + "' is " + describe_path(p) + ", not an image or a folder of images");
     }
   }
   // Two renders for one golden: which one is right is not kaiten's guess.
@@ -322,15 +322,15 @@ void add_verify_command(CLI::App& app, int& exit_code) {
       "folder, once; a render that cannot be read never replaces a golden.");
   verify->callback([st, &exit_code] {
     const fs::path golden_root(st->golden);
-    const std::string golden_kind = describe_path(golden_root);
-    if (golden_kind == "missing" && st->update) {
+    const PathKind golden_kind = path_kind(golden_root);
+    if (golden_kind == PathKind::Missing && st->update) {
       std::error_code ec;
       fs::create_directories(golden_root, ec);
       if (ec) throw CommandError(kUnreadable, "verify: cannot create the golden folder '" + st->golden + "': " + ec.message());
-    } else if (golden_kind == "missing") {
+    } else if (golden_kind == PathKind::Missing) {
       throw InputError("verify: the golden folder '" + st->golden + "' does not exist (use --update to create it)");
-    } else if (golden_kind != "a folder") {
-      throw InputError("verify: the golden folder '" + st->golden + "' is " + golden_kind + ", not a folder");
+    } else if (golden_kind != PathKind::Folder) {
+      throw InputError("verify: the golden folder '" + st->golden + "' is " + describe_path(golden_root) + ", not a folder");
     }
     bool any_folder = false;
     const std::vector<Input> inputs = collect(st->inputs, any_folder);
@@ -356,7 +356,7 @@ void add_verify_command(CLI::App& app, int& exit_code) {
       ReportCase c;
       c.name = in.rel;
       const fs::path golden = golden_root / in.rel;
-      const bool golden_exists = describe_path(golden) != "missing";
+      const bool golden_exists = path_kind(golden) != PathKind::Missing;
       FileBytes render;
       FloatImage actual, expected;
       std::string render_error, golden_error;

@@ -206,13 +206,32 @@ bool inside(const fs::path& path, const fs::path& folder) {
 
 }  // namespace
 
+PathKind path_kind(const fs::path& path) {
+  if (const auto st = stat_of(path)) {
+    const mode_t m = st->st_mode;
+    return S_ISREG(m) ? PathKind::RegularFile : S_ISDIR(m) ? PathKind::Folder : S_ISCHR(m) ? PathKind::CharacterDevice
+         : S_ISBLK(m) ? PathKind::BlockDevice : S_ISFIFO(m) ? PathKind::Fifo : S_ISSOCK(m) ? PathKind::Socket
+                      : PathKind::Unreachable;
+  }
+  const int e = errno;
+  if (const auto l = stat_of(path, false); l && S_ISLNK(l->st_mode)) return PathKind::DanglingLink;
+  return e == ENOENT || e == ENOTDIR || path.empty() ? PathKind::Missing : PathKind::Unreachable;
+}
+
 std::string describe_path(const fs::path& path) {
   if (path.empty()) return "an empty name";
-  if (const auto st = stat_of(path)) return kind_of(st->st_mode);
-  const int e = errno;
-  if (const auto l = stat_of(path, false); l && S_ISLNK(l->st_mode)) return "a link to a missing file";
-  if (e == ENOENT || e == ENOTDIR) return "missing";
-  return "unreachable (" + errno_text(e) + ")";
+  switch (path_kind(path)) {
+    case PathKind::Missing: return "missing";
+    case PathKind::DanglingLink: return "a link to a missing file";
+    case PathKind::RegularFile: return "a regular file";
+    case PathKind::Folder: return "a folder";
+    case PathKind::CharacterDevice: return "a character device";
+    case PathKind::BlockDevice: return "a block device";
+    case PathKind::Fifo: return "a FIFO";
+    case PathKind::Socket: return "a socket";
+    case PathKind::Unreachable: break;
+  }
+  return "unreachable (" + errno_text(errno) + ")";
 }
 
 FileBytes read_file(const fs::path& path, std::string_view what, std::uint64_t max_bytes) {
@@ -224,7 +243,7 @@ FileBytes read_file(const fs::path& path, std::string_view what, std::uint64_t m
   if (fd < 0) {
     const int e = errno;
     if (e == ENOENT || e == ENOTDIR) {
-      if (describe_path(path) == "a link to a missing file") throw FileError(name + ": is a link to a missing file");
+      if (path_kind(path) == PathKind::DanglingLink) throw FileError(name + ": is a link to a missing file");
       throw FileError(name + ": no such file");
     }
     throw FileError(name + ": cannot open: " + errno_text(e));
@@ -258,19 +277,13 @@ FileBytes read_file(const fs::path& path, std::string_view what, std::uint64_t m
 }
 
 void Outputs::add_input(const fs::path& path) {
-  if (const auto st = stat_of(path)) inputs_.push_back(id_of(*st));
-}
-
-const Outputs::Planned* Outputs::find(const fs::path& given) const {
-  for (const Planned& p : planned_)
-    if (p.given == given) return &p;
-  return nullptr;
+  if (const auto st = stat_of(path)) inputs_.insert(id_of(*st));
 }
 
 namespace {
 
 // Where writing `given` would land, after every check but the one against other outputs.
-fs::path resolve(const fs::path& given, const fs::path& root, const std::vector<FileId>& inputs) {
+fs::path resolve(const fs::path& given, const fs::path& root, const std::set<FileId>& inputs) {
   const std::string name = given.string();
   if (given.empty()) throw FileError("an empty name is not a file to write: name the output file");
   const fs::path file = given.filename();
@@ -314,7 +327,7 @@ fs::path resolve(const fs::path& given, const fs::path& root, const std::vector<
   if (!inside(target.parent_path(), real_root))
     throw FileError(name + ": " + (is_link ? "is a link to " + target.string() + ", which is" : "resolves to " + target.string() + ",") +
                     " outside the folder " + real_root.string() + "; kaiten follows no link out of the folder it writes into");
-  if (st && std::find(inputs.begin(), inputs.end(), id_of(*st)) != inputs.end())
+  if (st && inputs.count(id_of(*st)))
     throw FileError(name + ": is an input of this command; kaiten never writes over a file it reads");
   return target;
 }
@@ -324,27 +337,32 @@ fs::path resolve(const fs::path& given, const fs::path& root, const std::vector<
 fs::path Outputs::plan(const fs::path& target, const fs::path& root) {
   const fs::path final_path = resolve(target, root, inputs_);
   const auto st = stat_of(final_path);
-  for (const Planned& p : planned_) {
-    const auto other = stat_of(p.final_path);
-    if (p.final_path == final_path || (st && other && id_of(*st) == id_of(*other))) {
-      if (p.given == target) throw FileError(target.string() + ": named twice as an output of one command");
-      throw FileError(p.given.string() + " and " + target.string() + " are the same file (" + final_path.string() +
-                      "): one command cannot write two outputs to one file");
-    }
+  const auto same = [&](const fs::path& other) -> fs::path {
+    if (other == target) throw FileError(target.string() + ": named twice as an output of one command");
+    throw FileError(other.string() + " and " + target.string() + " are the same file (" + final_path.string() +
+                    "): one command cannot write two outputs to one file");
+  };
+  if (const auto it = by_final_.find(final_path); it != by_final_.end()) same(it->second);
+  if (planned_.count(target)) same(target);
+  if (st) {
+    if (const auto it = by_id_.find(id_of(*st)); it != by_id_.end()) same(it->second);
+    by_id_.emplace(id_of(*st), target);
   }
-  planned_.push_back({target, root, final_path});
+  by_final_.emplace(final_path, target);
+  planned_.emplace(target, Planned{root, final_path});
   return final_path;
 }
 
 void Outputs::write(const fs::path& target, std::span<const std::uint8_t> bytes, Durability durability) {
-  const Planned* p = find(target);
-  if (!p) {
+  auto it = planned_.find(target);
+  if (it == planned_.end()) {
     plan(target);
-    p = &planned_.back();
+    it = planned_.find(target);
   }
-  const fs::path final_path = resolve(p->given, p->root, inputs_);  // checked again: the disk may have changed
-  if (final_path != p->final_path)
-    throw FileError(target.string() + ": now resolves to " + final_path.string() + ", not " + p->final_path.string() +
+  const Planned& p = it->second;
+  const fs::path final_path = resolve(target, p.root, inputs_);  // checked again: the disk may have changed
+  if (final_path != p.final_path)
+    throw FileError(target.string() + ": now resolves to " + final_path.string() + ", not " + p.final_path.string() +
                     " as when the command started; left alone");
   std::error_code ec;
   fs::create_directories(final_path.parent_path(), ec);  // only under a named root (see resolve)

@@ -26,9 +26,12 @@
 
 #include <sys/types.h>
 
+#include <compare>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
+#include <set>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -46,11 +49,13 @@ struct FileError : std::runtime_error {
 struct FileId {
   dev_t device = 0;
   ino_t inode = 0;
-  friend bool operator==(const FileId&, const FileId&) = default;
+  friend auto operator<=>(const FileId&, const FileId&) = default;
 };
 
-// What a path is, for messages: "a folder", "a character device", "a FIFO", "a socket", "a
-// block device", "a regular file", "missing" (links followed).
+// What a path is, links followed.
+enum class PathKind { Missing, DanglingLink, RegularFile, Folder, CharacterDevice, BlockDevice, Fifo, Socket, Unreachable };
+PathKind path_kind(const std::filesystem::path& path);
+// The same in words, for messages: "a folder", "a character device", "a FIFO", "missing", ...
 std::string describe_path(const std::filesystem::path& path);
 
 struct FileBytes {
@@ -90,11 +95,12 @@ class Outputs {
 
  private:
   struct Planned {
-    std::filesystem::path given, root, final_path;
+    std::filesystem::path root, final_path;
   };
-  const Planned* find(const std::filesystem::path& given) const;
-  std::vector<FileId> inputs_;
-  std::vector<Planned> planned_;
+  std::set<FileId> inputs_;
+  std::map<std::filesystem::path, Planned> planned_;                 // by the name given
+  std::map<std::filesystem::path, std::filesystem::path> by_final_;  // final path -> name given
+  std::map<FileId, std::filesystem::path> by_id_;                   // existing targets -> name given
 };
 
 // Write one file through a fresh Outputs (no inputs, the target's own folder as root).

@@ -13,7 +13,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const kaiten::Mesh mesh = kaiten::parse_obj(text, "fuzz.obj");
     mesh.validate();
   } catch (const kaiten::MeshError& e) {
-    if (std::string(e.what()).find("tinyobjloader") != std::string::npos) std::abort();  // the check missed a case
+    // Only this message has no line number: kaiten's check let through what tinyobjloader
+    // rejects. (Messages with a line may quote the file's words, "tinyobjloader" among them.)
+    if (std::string(e.what()).rfind("fuzz.obj: not a valid OBJ file (tinyobjloader:", 0) == 0) std::abort();
   }
   return 0;
 }
