@@ -2,8 +2,10 @@
 
 #include <tiny_obj_loader.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <optional>
 #include <fstream>
@@ -83,7 +85,67 @@ void add_disc(Mesh& m, float radius, float y, float facing, int segments) {
 // numbers; a face corner is i, i/j, i//k or i/j/k (a line's i or i/j, a point's i) with
 // whole-number indices that exist (negative ones count back from the vertices read so far);
 // normals on every face corner or on none.
-void check_obj_text(const std::string& name, const std::string& text) {
+// Words as tinyobjloader splits them: at spaces and tabs only (a form feed is part of a word).
+std::vector<std::string> obj_words(const std::string& line) {
+  std::vector<std::string> words;
+  for (std::size_t i = 0; i < line.size();) {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+    const std::size_t start = i;
+    while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
+    if (i > start) words.push_back(line.substr(start, i - start));
+  }
+  return words;
+}
+
+// A word for a message, quoted, with control and non-ASCII bytes as \xNN.
+std::string shown(const std::string& word) {
+  std::string out = "'";
+  for (unsigned char c : word) {
+    if (c >= 0x20 && c < 0x7f) {
+      out += char(c);
+    } else {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", c);
+      out += buf;
+    }
+  }
+  return out + "'";
+}
+
+// A decimal number as OBJ writes one: [+-]digits[.digits][(e|E)[+-]digits], or .digits.
+bool decimal_number(const std::string& w) {
+  std::size_t i = 0, digits = 0;
+  if (i < w.size() && (w[i] == '+' || w[i] == '-')) ++i;
+  while (i < w.size() && std::isdigit(static_cast<unsigned char>(w[i]))) ++i, ++digits;
+  if (i < w.size() && w[i] == '.') {
+    ++i;
+    while (i < w.size() && std::isdigit(static_cast<unsigned char>(w[i]))) ++i, ++digits;
+  }
+  if (digits == 0) return false;
+  if (i < w.size() && (w[i] == 'e' || w[i] == 'E')) {
+    ++i;
+    if (i < w.size() && (w[i] == '+' || w[i] == '-')) ++i;
+    std::size_t exponent = 0;
+    while (i < w.size() && std::isdigit(static_cast<unsigned char>(w[i]))) ++i, ++exponent;
+    if (exponent == 0) return false;
+  }
+  return i == w.size();
+}
+
+// A whole number: [-]digits.
+bool whole_number(const std::string& w) {
+  const std::size_t start = !w.empty() && w[0] == '-' ? 1 : 0;
+  return w.size() > start && w.find_first_not_of("0123456789", start) == std::string::npos;
+}
+
+void check_obj_text(const std::string& name, const std::string& raw) {
+  // Lines end at \n, \r\n or a lone \r, as tinyobjloader reads them (found by fuzz_obj).
+  std::string text;
+  text.reserve(raw.size());
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    if (raw[i] != '\r') text += raw[i];
+    else if (i + 1 == raw.size() || raw[i + 1] != '\n') text += '\n';
+  }
   std::istringstream in(text);
   std::string line;
   std::size_t counts[3] = {0, 0, 0};  // v, vt, vn
@@ -98,44 +160,41 @@ void check_obj_text(const std::string& name, const std::string& text) {
     throw MeshError(name + ":" + std::to_string(n) + ": " + why);
   };
   for (std::size_t n = 1; std::getline(in, line); ++n) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.find('\0') != std::string::npos) fail(n, "the line holds a NUL byte: not a text OBJ file");
-    std::istringstream words(line);
-    std::string key;
-    if (!(words >> key) || key[0] == '#') continue;
+    const std::vector<std::string> words = obj_words(line);
+    if (words.empty() || words[0][0] == '#') continue;
+    const std::string& key = words[0];
     if (key == "v" || key == "vt" || key == "vn") {
-      std::string w;
-      int numbers = 0;
-      while (words >> w) {
+      for (std::size_t k = 1; k < words.size(); ++k) {
+        const std::string& w = words[k];
         char* end = nullptr;
         const double x = std::strtod(w.c_str(), &end);
-        if (end == w.c_str() || *end) fail(n, "'" + w + "' is not a number");
-        if (!std::isfinite(x) || std::abs(x) > 3.4e38) fail(n, "'" + w + "' is not a finite number a float can hold");
-        ++numbers;
+        if (*end == '\0' && !std::isfinite(x)) fail(n, shown(w) + " is not a finite number");  // nan, inf
+        if (!decimal_number(w)) fail(n, shown(w) + " is not a number");
+        if (std::abs(x) > 3.4e38) fail(n, shown(w) + " is not a finite number a float can hold");
       }
-      const int need = key == "vt" ? 1 : 3;
-      if (numbers < need) fail(n, "'" + key + "' needs at least " + std::to_string(need) + " numbers");
+      const std::size_t need = key == "vt" ? 1 : 3;
+      if (words.size() - 1 < need) fail(n, "'" + key + "' needs at least " + std::to_string(need) + " numbers");
       ++counts[key == "v" ? 0 : (key == "vt" ? 1 : 2)];
     } else if (key == "f" || key == "l" || key == "p") {
       faces.push_back({n, line, {counts[0], counts[1], counts[2]}});
     } else if (key != "o" && key != "g" && key != "s" && key != "usemtl" && key != "mtllib") {
-      fail(n, "unsupported statement '" + key + "'");
+      fail(n, "unsupported statement " + shown(key));
     }
   }
   std::optional<bool> normals;  // whether the first face's corners have normals
   std::size_t normals_line = 0;
   for (const Face& face : faces) {
-    std::istringstream words(face.text);
+    const std::vector<std::string> words = obj_words(face.text);
+    const char kind = words[0][0];  // 'f', 'l' or 'p'
     std::string w;
-    words >> w;  // "f", "l" or "p"
-    const char kind = w[0];
     // Faces take i, i/j, i//k, i/j/k; lines i or i/j; points i (kaiten draws only faces,
     // but tinyobjloader reads all three and rejects bad indices in any of them).
     const std::size_t max_parts = kind == 'f' ? 3 : (kind == 'l' ? 2 : 1);
     const char* forms = kind == 'f' ? "i, i/j, i//k or i/j/k" : (kind == 'l' ? "i or i/j" : "i");
-    int corners = 0;
-    while (words >> w) {
-      ++corners;
+    const std::size_t corners = words.size() - 1;
+    for (std::size_t c = 1; c < words.size(); ++c) {
+      w = words[c];
       std::vector<std::string> parts;
       for (std::size_t start = 0;;) {
         const std::size_t slash = w.find('/', start);
@@ -147,13 +206,12 @@ void check_obj_text(const std::string& name, const std::string& text) {
       const bool form_ok = parts.size() <= max_parts && !parts[0].empty() && !(parts.size() == 2 && parts[1].empty()) &&
                            !(parts.size() == 3 && parts[2].empty());
       const std::string what_corner = kind == 'f' ? "a face corner" : (kind == 'l' ? "a line vertex" : "a point");
-      if (!form_ok) fail(face.line, "'" + w + "' is not " + what_corner + " (" + forms + ")");
+      if (!form_ok) fail(face.line, shown(w) + " is not " + what_corner + " (" + forms + ")");
       for (std::size_t k = 0; k < parts.size(); ++k) {
         if (parts[k].empty()) continue;  // i//k: no texture coordinate
-        char* end = nullptr;
         errno = 0;
-        const long i = std::strtol(parts[k].c_str(), &end, 10);
-        if (*end || errno == ERANGE) fail(face.line, "'" + w + "' is not " + what_corner + " (" + forms + ")");
+        const long i = whole_number(parts[k]) ? std::strtol(parts[k].c_str(), nullptr, 10) : 0;
+        if (!whole_number(parts[k]) || errno == ERANGE) fail(face.line, shown(w) + " is not " + what_corner + " (" + forms + ")");
         const std::size_t total = counts[k], so_far = face.counts[k];
         if (i == 0 || (i > 0 && std::size_t(i) > total) || (i < 0 && std::size_t(-(i + 1)) >= so_far))
           fail(face.line, std::string(kind == 'f' ? "face index " : "index ") + parts[k] + " refers to a " + kWhat[k] + " that does not exist (there are " +
@@ -163,7 +221,7 @@ void check_obj_text(const std::string& name, const std::string& text) {
       const bool has_normal = parts.size() == 3;
       if (!normals) normals = has_normal, normals_line = face.line;
       if (*normals != has_normal)
-        fail(face.line, "corner '" + w + "' " + (has_normal ? "has a normal" : "has no normal") + " but the face on line " +
+        fail(face.line, "corner " + shown(w) + " " + (has_normal ? "has a normal" : "has no normal") + " but the face on line " +
                             std::to_string(normals_line) + (has_normal ? " has none" : " has one") +
                             ": give every corner a normal, or none");
     }

@@ -109,6 +109,9 @@ TEST_CASE("mesh: missing and malformed OBJ files name the file", "[renderer][mes
   const auto early = temp_file("early.obj", "f -1 -2 -3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n");
   CHECK_THAT(message(early), Catch::Contains("early.obj:1: face index -1 refers to a vertex that does not exist (there are 0 before this line)"));
   CHECK(load_obj(temp_file("relative.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n")).triangle_count() == 1);
+  // A lone carriage return ends a line, as tinyobjloader reads it (found by fuzz_obj).
+  const auto cr = temp_file("cr.obj", "v 0 0 0\r\nv 1 0 0\rv 0 1 0\ns off\rf 1 2/ 3\n");
+  CHECK_THAT(message(cr), Catch::Contains("cr.obj:5: '2/' is not a face corner"));
   // Lines and points are not drawn, but their indices are checked too (found by fuzz_obj).
   const auto line = temp_file("line.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nl 0 2\n");
   CHECK_THAT(message(line), Catch::Contains("line.obj:5: index 0 refers to a vertex that does not exist"));
