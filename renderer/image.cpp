@@ -62,6 +62,10 @@ template <class T> Raster<T> decode(const FileBytes& file, const ImageLimits& li
   if (pixels > limits.max_pixels)
     throw ImageError(name + ": declares " + dims + " = " + std::to_string(pixels) + " pixels, more than the limit of " +
                      std::to_string(limits.max_pixels) + " (raise it with --max-pixels)");
+  if (spec.tile_width > 0 &&
+      std::uint64_t(spec.tile_width) * std::uint64_t(spec.tile_height) * std::uint64_t(std::max(spec.tile_depth, 1)) > limits.max_pixels)
+    throw ImageError(name + ": declares tiles of " + std::to_string(spec.tile_width) + "x" + std::to_string(spec.tile_height) +
+                     " pixels, more than the limit of " + std::to_string(limits.max_pixels));
   if (format == "png") {
     // The smallest stream these rows can be: one sample a pixel at the file's bit depth,
     // and a filter byte a row.

@@ -155,6 +155,23 @@ signals_leave_nothing() {
       rm -f diff.bmp heat.png
     done
   done
+  # Every other command that writes, at moments spread over its run.
+  mkdir -p renders golden
+  cp big-a.png renders/a.png; cp big-b.png renders/b.png; cp big-a.png renders/c.png
+  local commands=("sheet marks -o sheet.png" "verify --golden golden renders --update --report report"
+                  "bench --mesh $M/tetra.obj --size 2048x2048 --frames 3 --output bench.png")
+  for command in "${commands[@]}"; do
+    for delay in 0.02 0.1 0.2 0.35; do
+      # shellcheck disable=SC2086
+      "$K" $command >/dev/null 2>&1 &
+      pid=$!
+      sleep $delay
+      kill -INT $pid 2>/dev/null
+      wait $pid 2>/dev/null
+      no_temporaries
+      rm -rf sheet.png bench.png report golden/*
+    done
+  done
   [[ $caught -ge 1 ]] || fail "no signal arrived while a temporary existed: the test did not test the cleanup"
   echo "signals sent while a temporary existed: $caught of 3"
 }
