@@ -108,4 +108,132 @@ void Json::dump_to(std::string& out, int depth) const {
       value_);
 }
 
+namespace {
+
+class JsonReader {
+ public:
+  explicit JsonReader(std::string_view text) : s_(text) {}
+  Json document() {
+    Json v = value();
+    space();
+    if (i_ != s_.size()) fail("text after the value");
+    return v;
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& why) const {
+    throw std::invalid_argument("JSON at byte " + std::to_string(i_) + ": " + why);
+  }
+  void space() {
+    while (i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\n' || s_[i_] == '\t' || s_[i_] == '\r')) ++i_;
+  }
+  bool take(std::string_view word) {
+    if (s_.substr(i_, word.size()) != word) return false;
+    i_ += word.size();
+    return true;
+  }
+  Json value() {
+    if (++depth_ > 64) fail("nested too deeply");
+    space();
+    if (i_ >= s_.size()) fail("a value is missing");
+    Json v;
+    const char c = s_[i_];
+    if (c == '{') v = object();
+    else if (c == '[') v = list();
+    else if (c == '"') v = Json(text());
+    else if (take("true")) v = Json(true);
+    else if (take("false")) v = Json(false);
+    else if (take("null")) v = Json();
+    else v = Json(number());
+    --depth_;
+    return v;
+  }
+  Json object() {
+    ++i_;
+    Json o = Json::object();
+    space();
+    if (take("}")) return o;
+    for (;;) {
+      space();
+      if (i_ >= s_.size() || s_[i_] != '"') fail("a key in quotes is expected");
+      const std::string key = text();
+      space();
+      if (!take(":")) fail("':' is expected after a key");
+      o.set(key, value());
+      space();
+      if (take("}")) return o;
+      if (!take(",")) fail("',' or '}' is expected");
+    }
+  }
+  Json list() {
+    ++i_;
+    Json a = Json::array();
+    space();
+    if (take("]")) return a;
+    for (;;) {
+      a.push(value());
+      space();
+      if (take("]")) return a;
+      if (!take(",")) fail("',' or ']' is expected");
+    }
+  }
+  std::string text() {
+    ++i_;  // the opening quote
+    std::string out;
+    while (i_ < s_.size() && s_[i_] != '"') {
+      char c = s_[i_++];
+      if (static_cast<unsigned char>(c) < 0x20) fail("a control character in a string");
+      if (c == '\\') {
+        if (i_ >= s_.size()) break;
+        const char e = s_[i_++];
+        switch (e) {
+          case '"': c = '"'; break;
+          case '\\': c = '\\'; break;
+          case '/': c = '/'; break;
+          case 'b': c = '\b'; break;
+          case 'f': c = '\f'; break;
+          case 'n': c = '\n'; break;
+          case 'r': c = '\r'; break;
+          case 't': c = '\t'; break;
+          case 'u': {
+            unsigned code = 0;
+            if (i_ + 4 > s_.size() || std::from_chars(s_.data() + i_, s_.data() + i_ + 4, code, 16).ptr != s_.data() + i_ + 4)
+              fail("a bad \\u escape");
+            if (code >= 0x80) fail("\\u escapes beyond ASCII are not supported");
+            c = char(code);
+            i_ += 4;
+            break;
+          }
+          default: fail("an unknown escape");
+        }
+      }
+      out += c;
+    }
+    if (!take("\"")) fail("an unclosed string");
+    return out;
+  }
+  double number() {
+    double d = 0;
+    const auto [ptr, ec] = std::from_chars(s_.data() + i_, s_.data() + s_.size(), d);
+    if (ec != std::errc() || ptr == s_.data() + i_) fail("a value is expected");
+    i_ = std::size_t(ptr - s_.data());
+    return d;
+  }
+  std::string_view s_;
+  std::size_t i_ = 0;
+  int depth_ = 0;
+};
+
+}  // namespace
+
+Json Json::parse(std::string_view text) { return JsonReader(text).document(); }
+
+const Json* Json::get(const std::string& key) const {
+  const auto* obj = std::get_if<Object>(&value_);
+  if (!obj) return nullptr;
+  for (const auto& [k, v] : *obj)
+    if (k == key) return &v;
+  return nullptr;
+}
+
 }  // namespace kaiten::cli

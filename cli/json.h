@@ -2,7 +2,9 @@
 // they were set in, numbers print in their shortest round-trip form, so output is stable.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -37,6 +39,18 @@ class Json {
 
   // Two-space indented text, no trailing newline. Non-finite numbers print as null.
   std::string dump() const;
+
+  // Read JSON text (RFC 8259; \u escapes outside ASCII are not supported). Throws
+  // std::invalid_argument naming the byte offset of the first problem.
+  static Json parse(std::string_view text);
+  // Reading values: nullptr (or the fallback) when the value is not of that kind.
+  const Json* get(const std::string& key) const;
+  const Array* items() const { return std::get_if<Array>(&value_); }
+  const std::string* text() const { return std::get_if<std::string>(&value_); }
+  std::optional<double> number() const {
+    const double* d = std::get_if<double>(&value_);
+    return d ? std::optional<double>(*d) : std::nullopt;
+  }
 
  private:
   void dump_to(std::string& out, int depth) const;

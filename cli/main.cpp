@@ -13,6 +13,7 @@
 #include "bench_command.h"
 #include "diff_command.h"
 #include "quat_command.h"
+#include "render_command.h"
 #include "sheets.h"
 #include "renderer/image.h"
 #include "renderer/mesh.h"
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
   add_diff_command(app, exit_code);
   add_verify_command(app, exit_code);
   add_sheet_command(app);
+  add_render_command(app);
 
   std::vector<std::string> args(argv, argv + argc);
   // With --json, every outcome is a JSON object on stdout, errors too, so scripts can

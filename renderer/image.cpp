@@ -1,5 +1,7 @@
 #include "image.h"
 
+#include "color.h"
+
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <fcntl.h>
@@ -177,10 +179,43 @@ FloatImage to_float_image(const Image& rgba8) {
 }
 
 std::vector<std::uint8_t> encode_png(const Image& image, const PngOptions& options) {
-  const OIIO::ImageSpec spec = png_spec(image, options);
+  OIIO::ImageSpec spec = png_spec(image, options);
   auto out = OIIO::ImageOutput::create("png");
   if (!out) throw ImageError("OpenImageIO has no PNG writer: " + first_line(OIIO::geterror()));
-  return encode_with(*out, "PNG", spec, OIIO::TypeDesc::UINT8, image.rgba.data());
+  bool opaque = options.opaque_as_rgb;
+  for (std::size_t i = 3; opaque && i < image.rgba.size(); i += 4) opaque = image.rgba[i] == 255;
+  if (!opaque) return encode_with(*out, "PNG", spec, OIIO::TypeDesc::UINT8, image.rgba.data());
+  // A quarter less to compress, and what viewers expect of an opaque picture.
+  spec.nchannels = 3;
+  spec.channelnames = {"R", "G", "B"};
+  spec.alpha_channel = -1;
+  std::vector<std::uint8_t> rgb(std::size_t(image.width) * std::size_t(image.height) * 3);
+  for (std::size_t i = 0, n = std::size_t(image.width) * std::size_t(image.height); i < n; ++i)
+    std::copy_n(image.rgba.data() + i * 4, 3, rgb.data() + i * 3);
+  return encode_with(*out, "PNG", spec, OIIO::TypeDesc::UINT8, rgb.data());
+}
+
+Image downscale(const Image& image, int width, int height, Encoding encoding) {
+  if (width < 1 || height < 1 || image.width < 1 || image.height < 1) throw ImageError("cannot downscale to or from an empty image");
+  Image out(width, height);
+  const double sx = double(image.width) / width, sy = double(image.height) / height;
+  const float* decode = decode_table(encoding);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const int x0 = int(x * sx), x1 = std::max(x0 + 1, int((x + 1) * sx)), y0 = int(y * sy), y1 = std::max(y0 + 1, int((y + 1) * sy));
+      double sum[4] = {0, 0, 0, 0};
+      for (int v = y0; v < std::min(y1, image.height); ++v)
+        for (int u = x0; u < std::min(x1, image.width); ++u) {
+          const std::uint8_t* p = image.pixel(u, v);
+          for (int c = 0; c < 3; ++c) sum[c] += decode[p[c]];
+          sum[3] += p[3];
+        }
+      const double n = double((std::min(y1, image.height) - y0) * (std::min(x1, image.width) - x0));
+      std::uint8_t* d = out.pixel(x, y);
+      for (int c = 0; c < 3; ++c) d[c] = encode_channel(float(sum[c] / n), encoding);
+      d[3] = std::uint8_t(std::lround(sum[3] / n));
+    }
+  return out;
 }
 
 std::vector<std::uint8_t> encode_image(const FloatImage& image, const std::filesystem::path& name) {

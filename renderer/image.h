@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "color.h"
 #include "files.h"
 
 namespace kaiten {
@@ -76,7 +77,12 @@ FloatImage to_float_image(const Image& rgba8);
 
 struct PngOptions {
   int compression = 6;  // zlib level 0 (fastest) to 9 (smallest)
+  bool opaque_as_rgb = true;  // an image whose alpha is 255 everywhere is written without it
 };
+
+// A smaller copy (thumbnails of a contact sheet): each pixel the average, in linear
+// light, of the source pixels its area covers.
+Image downscale(const Image& image, int width, int height, Encoding encoding);
 
 // Encode to PNG bytes in memory. Throws ImageError for an empty or inconsistent image.
 std::vector<std::uint8_t> encode_png(const Image& image, const PngOptions& options = {});

@@ -1,0 +1,409 @@
+#include "render_command.h"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <deque>
+#include <iostream>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "arguments.h"
+#include "json.h"
+#include "renderer/figure.h"
+#include "scenes/frame.h"
+#include "scenes/load.h"
+#include "scenes/tracks.h"
+
+#ifndef KAITEN_VERSION
+#error "KAITEN_VERSION is set by CMake"
+#endif
+
+namespace kaiten::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+struct RenderOptions {
+  std::string scene, out, frames, still, size;
+  int frame = -1, samples = 0, threads = 0, encoders = 0, compression = 2;
+  std::vector<std::string> sets;
+  bool quiet = false;
+};
+
+// FNV-1a, 64 bits: the manifest's fingerprint of a frame's pixels and of the scene file.
+std::string fnv1a(const std::uint8_t* data, std::size_t n) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (std::size_t i = 0; i < n; ++i) h = (h ^ data[i]) * 1099511628211ull;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "fnv1a64:%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+std::string frame_name(const scenes::Scene& s, int i) {
+  const int digits = std::max(4, int(std::to_string(std::max(0, s.frames - 1)).size()));
+  std::string n = std::to_string(i);
+  return s.name + "_" + std::string(std::size_t(std::max(0, digits - int(n.size()))), '0') + n + ".png";
+}
+
+// A frame's line in the manifest.
+struct FrameRecord {
+  int index = -1;
+  std::string file, pixels;
+  double t = 0;
+  Json orientations = Json::object();
+  Json to_json() const {
+    return Json::object().set("index", index).set("file", file).set("t", t).set("pixels", pixels).set("orientations", orientations);
+  }
+};
+
+// A bounded queue of rendered frames waiting for an encoder.
+class FrameQueue {
+ public:
+  explicit FrameQueue(std::size_t capacity) : capacity_(capacity) {}
+  void push(int index, Image image) {
+    std::unique_lock lock(m_);
+    room_.wait(lock, [&] { return items_.size() < capacity_ || stopped_; });
+    if (stopped_) return;
+    items_.emplace_back(index, std::move(image));
+    ready_.notify_one();
+  }
+  std::optional<std::pair<int, Image>> pop() {
+    std::unique_lock lock(m_);
+    ready_.wait(lock, [&] { return !items_.empty() || closed_ || stopped_; });
+    if (items_.empty() || stopped_) return std::nullopt;
+    auto item = std::move(items_.front());
+    items_.pop_front();
+    room_.notify_one();
+    return item;
+  }
+  void close() {
+    std::lock_guard lock(m_);
+    closed_ = true;
+    ready_.notify_all();
+  }
+  void stop() {  // an encoder failed: everyone stops
+    std::lock_guard lock(m_);
+    stopped_ = true;
+    ready_.notify_all(), room_.notify_all();
+  }
+  bool stopped() {
+    std::lock_guard lock(m_);
+    return stopped_;
+  }
+
+ private:
+  std::size_t capacity_;
+  std::mutex m_;
+  std::condition_variable ready_, room_;
+  std::deque<std::pair<int, Image>> items_;
+  bool closed_ = false, stopped_ = false;
+};
+
+// Frames done of all, frames a second, elapsed and ETA: redrawn in place on a terminal,
+// a line every few seconds otherwise, nothing with --quiet.
+class Progress {
+ public:
+  Progress(int total, bool quiet) : total_(total), quiet_(quiet), tty_(::isatty(2)), start_(Clock::now()) {}
+  void frame_done() {
+    std::lock_guard lock(m_);
+    ++done_;
+    if (quiet_) return;
+    const auto now = Clock::now();
+    if (done_ < total_ && now - last_ < (tty_ ? std::chrono::milliseconds(100) : std::chrono::seconds(5))) return;
+    last_ = now;
+    const double elapsed = seconds(now - start_), fps = elapsed > 0 ? done_ / elapsed : 0;
+    const double eta = fps > 0 ? (total_ - done_) / fps : 0;
+    char line[160];
+    const int width = 24, filled = total_ ? done_ * width / total_ : width;
+    std::snprintf(line, sizeof line, "[%s%s] %d/%d frames  %.1f frames/s  elapsed %.1f s  ETA %.1f s",
+                  std::string(std::size_t(filled), '#').c_str(), std::string(std::size_t(width - filled), ' ').c_str(), done_, total_,
+                  fps, elapsed, eta);
+    std::cerr << (tty_ ? "\r" : "") << line << (tty_ && done_ < total_ ? "" : "\n") << std::flush;
+  }
+
+ private:
+  int total_, done_ = 0;
+  bool quiet_, tty_;
+  Clock::time_point start_, last_{};
+  std::mutex m_;
+};
+
+// An exclusive lock on the output folder while alive (flock on the folder itself: no lock
+// file to leave behind). Other kaiten processes writing the same folder's manifest wait.
+class FolderLock {
+ public:
+  explicit FolderLock(const fs::path& folder) : fd_(::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)) {
+    if (fd_ < 0 || ::flock(fd_, LOCK_EX) != 0) throw FileError(folder.string() + ": cannot lock the folder for the manifest");
+  }
+  ~FolderLock() {
+    if (fd_ >= 0) ::close(fd_);  // closing releases the lock
+  }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_;
+};
+
+std::pair<int, int> parse_range(const std::string& text, int frames) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos) throw InputError("--frames " + text + ": expected A:B, a half-open range such as 0:" + std::to_string(frames));
+  const auto a = colon == 0 ? 0 : parse_count(text.substr(0, colon), "--frames start");
+  const auto b = colon + 1 == text.size() ? std::uint64_t(frames) : parse_count(text.substr(colon + 1), "--frames end");
+  if (a >= b || b > std::uint64_t(frames))
+    throw InputError("--frames " + text + ": the scene has frames 0 to " + std::to_string(frames - 1) + "; give A:B with A < B <= " +
+                     std::to_string(frames));
+  return {int(a), int(b)};
+}
+
+// The contact sheet: up to 48 frames, evenly chosen (the first and the last among them),
+// each with its number and t.
+Image contact_sheet(const scenes::Scene& s, const std::vector<FrameRecord>& frames, const fs::path& folder,
+                    const std::map<int, Image>& thumbs) {
+  std::vector<const FrameRecord*> chosen;
+  const std::size_t n = frames.size(), most = 48;
+  for (std::size_t k = 0; k < std::min(n, most); ++k)
+    chosen.push_back(&frames[n <= most ? k : (k * (n - 1)) / (most - 1)]);
+  const int cols = int(std::min<std::size_t>(chosen.size(), 6)), rows = int((chosen.size() + std::size_t(cols) - 1) / std::size_t(cols));
+  const int tw = 240, th = std::max(1, int(std::lround(240.0 * s.height / s.width))), label = 24, gap = 12;
+  const int width = cols * tw + (cols + 1) * gap, height = rows * (th + label) + (rows + 1) * gap;
+  Canvas canvas(width, height, {1, 1, 1});
+  const Typesetter text = Typesetter::standard();
+  TextStyle style;
+  style.size = 14, style.halign = HAlign::Center, style.valign = VAlign::Middle;
+  for (std::size_t k = 0; k < chosen.size(); ++k) {
+    const int x = gap + int(k % std::size_t(cols)) * (tw + gap), y = gap + int(k / std::size_t(cols)) * (th + label + gap);
+    const auto it = thumbs.find(chosen[k]->index);
+    Image thumb;
+    if (it != thumbs.end()) {
+      thumb = it->second;
+    } else {  // rendered by another process into this folder
+      try {
+        thumb = downscale(read_image(folder / chosen[k]->file), tw, th, Encoding::Srgb);
+      } catch (const FileError&) {
+        continue;  // a frame another process has not written yet: its cell stays empty
+      }
+    }
+    canvas.blit(thumb, x, y, Encoding::Srgb);
+    char caption[64];
+    std::snprintf(caption, sizeof caption, "%d   t = %.3f", chosen[k]->index, chosen[k]->t);
+    text.draw(canvas, {float(x + tw / 2), float(y + th + label / 2)}, caption, style);
+  }
+  return canvas.to_image(Encoding::Srgb);
+}
+
+void run_render(const RenderOptions& o) {
+  const auto t_start = Clock::now();
+  std::vector<scenes::Override> overrides;
+  try {
+    for (const std::string& s : o.sets) overrides.push_back(scenes::parse_override(s));
+  } catch (const scenes::SceneError& e) {
+    throw InputError(e.what());
+  }
+  if (!o.size.empty()) {
+    const auto [w, h] = parse_size(o.size, "--size", FrameSettings::kMaxSize);
+    overrides.push_back({"canvas.size", "[" + std::to_string(w) + ", " + std::to_string(h) + "]"});
+  }
+  if (o.samples) overrides.push_back({"canvas.samples", std::to_string(o.samples)});
+  const scenes::Scene scene = scenes::load_scene(o.scene, overrides);
+
+  std::pair<int, int> range{0, scene.frames};
+  if (!o.frames.empty() && o.frame >= 0) throw InputError("--frames and --frame both choose frames: give one");
+  if (!o.frames.empty()) range = parse_range(o.frames, scene.frames);
+  if (o.frame >= 0) {
+    if (o.frame >= scene.frames)
+      throw InputError("--frame " + std::to_string(o.frame) + ": the scene has frames 0 to " + std::to_string(scene.frames - 1));
+    range = {o.frame, o.frame + 1};
+  }
+
+  Outputs outputs;
+  outputs.add_input(o.scene);
+  scenes::FrameRenderer renderer(scene, o.threads);
+  if (!o.still.empty()) {  // one frame to one file
+    if (!o.out.empty()) throw InputError("--still writes one file; --out names a folder for a sequence: give one");
+    try {
+      outputs.plan(o.still), require_png_name(o.still);
+    } catch (const FileError& e) {
+      throw InputError(std::string("--still ") + e.what());
+    }
+    const int f = o.frame >= 0 ? o.frame : 0;
+    write_png(outputs, o.still, renderer.render(f), {.compression = o.compression});
+    if (!o.quiet) std::cout << "wrote " << o.still << " (frame " << f << " of " << scene.name << ", " << scene.width << "x" << scene.height << ")\n";
+    return;
+  }
+
+  // The folder, every frame file, the manifest and the sheet: checked before the first frame.
+  const fs::path folder = o.out.empty() ? fs::path("out") / scene.name : fs::path(o.out);
+  const PathKind kind = path_kind(folder);
+  if (kind != PathKind::Folder && kind != PathKind::Missing)
+    throw InputError("--out " + folder.string() + ": is " + describe_path(folder) + ", not a folder");
+  std::error_code ec;
+  if (kind == PathKind::Missing && !fs::create_directories(folder, ec) && ec)
+    throw CommandError(1, folder.string() + ": cannot create the folder: " + ec.message());
+  try {
+    for (int f = range.first; f < range.second; ++f) outputs.plan(folder / frame_name(scene, f), folder);
+    outputs.plan(folder / "manifest.json", folder), outputs.plan(folder / "sheet.png", folder);
+  } catch (const FileError& e) {
+    throw CommandError(1, std::string(e.what()) + "; nothing was written");
+  }
+
+  const int count = range.second - range.first;
+  const int encoders = o.encoders > 0 ? o.encoders : int(std::max(1u, std::thread::hardware_concurrency()));
+  FrameQueue queue(std::size_t(encoders) * 2);
+  Progress progress(count, o.quiet);
+  std::vector<FrameRecord> records(static_cast<std::size_t>(count));
+  std::map<int, Image> thumbs;
+  std::mutex thumbs_mutex;
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  std::atomic<long long> encode_ns{0};
+  const int tw = 240, th = std::max(1, int(std::lround(240.0 * scene.height / scene.width)));
+  std::vector<std::thread> workers;
+  for (int w = 0; w < encoders; ++w)
+    workers.emplace_back([&] {
+      while (auto item = queue.pop()) {
+        try {
+          const auto t0 = Clock::now();
+          auto& [index, image] = *item;
+          FrameRecord& r = records[std::size_t(index - range.first)];
+          r.index = index, r.file = frame_name(scene, index), r.t = scene.time(index);
+          r.pixels = fnv1a(image.rgba.data(), image.rgba.size());
+          for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+            const Quatd q = scenes::world_orientation(scene, int(i), r.t);
+            r.orientations.set(scene.objects[i].name, Json::numbers(std::array{q.w, q.x, q.y, q.z}));
+          }
+          outputs.write(folder / r.file, encode_png(image, {.compression = o.compression}));
+          Image thumb = downscale(image, tw, th, scene.encoding);
+          {
+            std::lock_guard lock(thumbs_mutex);
+            thumbs.emplace(index, std::move(thumb));
+          }
+          encode_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0).count();
+          progress.frame_done();
+        } catch (...) {
+          std::lock_guard lock(failure_mutex);
+          if (!failure) failure = std::current_exception();
+          queue.stop();
+        }
+      }
+    });
+  double render_s = 0;
+  try {
+    for (int f = range.first; f < range.second && !queue.stopped(); ++f) {
+      const auto t0 = Clock::now();
+      Image image = renderer.render(f);
+      render_s += seconds(Clock::now() - t0);
+      queue.push(f, std::move(image));
+    }
+  } catch (...) {
+    queue.stop();
+    for (auto& t : workers) t.join();
+    throw;
+  }
+  queue.close();
+  for (auto& t : workers) t.join();
+  if (failure) std::rethrow_exception(failure);
+
+  // The manifest and the sheet: this run's frames merged with what is recorded already.
+  std::string scene_hash;
+  {
+    const FileBytes bytes = read_file(o.scene, "scene", 16 << 20);
+    scene_hash = fnv1a(bytes.bytes.data(), bytes.bytes.size());
+  }
+  Json options = Json::object()
+                     .set("size", Json::numbers(std::array{double(scene.width), double(scene.height)}))
+                     .set("samples", scene.samples);
+  Json sets = Json::array();
+  for (const std::string& s : o.sets) sets.push(s);
+  options.set("set", sets);
+  const std::string options_key = options.dump();
+  {
+    const FolderLock lock(folder);
+    std::map<int, FrameRecord> merged;
+    const fs::path manifest = folder / "manifest.json";
+    if (path_kind(manifest) == PathKind::RegularFile) {
+      try {
+        const FileBytes old = read_file(manifest, "manifest", 256 << 20);
+        const Json j = Json::parse(std::string(old.bytes.begin(), old.bytes.end()));
+        // Frames recorded for the same scene and options stay; anything else is replaced.
+        const bool same = j.get("scene_hash") && j.get("scene_hash")->text() && *j.get("scene_hash")->text() == scene_hash &&
+                          j.get("options") && j.get("options")->dump() == options_key;
+        if (same && j.get("frames") && j.get("frames")->items())
+          for (const Json& f : *j.get("frames")->items()) {
+            FrameRecord r;
+            r.index = int(f.get("index") && f.get("index")->number() ? *f.get("index")->number() : -1);
+            if (r.index < 0 || r.index >= scene.frames) continue;
+            r.file = f.get("file") && f.get("file")->text() ? *f.get("file")->text() : "";
+            r.t = f.get("t") && f.get("t")->number() ? *f.get("t")->number() : 0;
+            r.pixels = f.get("pixels") && f.get("pixels")->text() ? *f.get("pixels")->text() : "";
+            if (const Json* q = f.get("orientations")) r.orientations = *q;
+            merged[r.index] = r;
+          }
+      } catch (const std::exception&) {
+        // An unreadable manifest is rewritten from this run's frames.
+      }
+    }
+    for (const FrameRecord& r : records) merged[r.index] = r;
+    std::vector<FrameRecord> all;
+    Json frames = Json::array();
+    for (const auto& [i, r] : merged) all.push_back(r), frames.push(r.to_json());
+    const Json j = Json::object()
+                       .set("kaiten", KAITEN_VERSION)
+                       .set("scene", o.scene)
+                       .set("scene_hash", scene_hash)
+                       .set("options", options)
+                       .set("frames_total", scene.frames)
+                       .set("fps", scene.fps)
+                       .set("frames", frames);
+    outputs.write(manifest, j.dump() + "\n", Durability::Synced);
+    write_png(outputs, folder / "sheet.png", contact_sheet(scene, all, folder, thumbs));
+  }
+  const double total_s = seconds(Clock::now() - t_start), encode_s = double(encode_ns.load()) * 1e-9;
+  if (!o.quiet) {
+    char line[256];
+    std::snprintf(line, sizeof line, "rendered frames %d:%d of %s into %s: rendering %.2f s, encoding %.2f s on %d threads, %.1f frames/s end to end",
+                  range.first, range.second, scene.name.c_str(), folder.string().c_str(), render_s, encode_s, encoders,
+                  total_s > 0 ? count / total_s : 0.0);
+    std::cout << line << "\n";
+  }
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app) {
+  auto o = std::make_shared<RenderOptions>();
+  auto* render = app.add_subcommand("render", "Render a scene file to a PNG frame sequence, a manifest and a contact sheet");
+  render->add_option("scene", o->scene, "The scene file (TOML; see scenes/README.md)")->required();
+  render->add_option("--out", o->out, "The output folder (default out/<scene name>/)");
+  render->add_option("--frames", o->frames, "A half-open range A:B of frames (A: or :B work too)");
+  render->add_option("--frame", o->frame, "One frame N")->check(whole_number(0, 1000000));
+  render->add_option("--still", o->still, "Write one frame (--frame, default 0) to this .png, no sequence");
+  render->add_option("--size", o->size, "WIDTHxHEIGHT, instead of the scene's canvas.size");
+  render->add_option("--samples", o->samples, "1, 4 or 8, instead of the scene's canvas.samples")->check(whole_number(1, 8));
+  render->add_option("--threads", o->threads, "Rasterizer threads; 0 = one per core")->check(whole_number(0, 256));
+  render->add_option("--encoders", o->encoders, "PNG encoder threads; 0 = one per core")->check(whole_number(0, 64));
+  render->add_option("--compression", o->compression, "zlib level of the PNGs, 0 to 9")->check(whole_number(0, 9))->capture_default_str();
+  render->add_option("--set", o->sets, "KEY=VALUE: override one scene value, checked like the file (repeatable)");
+  render->add_flag("--quiet", o->quiet, "No progress and no summary");
+  render->footer("Example: kaiten render scenes/examples/euler-vs-slerp.toml --frames 0:30 --set timeline.frames=60");
+  render->callback([o] {
+    try {
+      run_render(*o);
+    } catch (const scenes::SceneError& e) {
+      throw CommandError(1, e.what());
+    }
+  });
+}
+
+}  // namespace kaiten::cli

@@ -1,0 +1,23 @@
+// `kaiten render SCENE.toml`: a scene file to a PNG frame sequence, a manifest and a contact
+// sheet (scenes/README.md has the format; the README the command).
+//
+// The pipeline: frames render in order on the calling thread (the rasterizer spreads each
+// over the cores) while encoder threads turn finished frames into PNGs and write them,
+// through a queue of a few frames, so memory stays bounded whatever the length. Frame
+// files are named by their index in the whole animation, so any range on any machine with
+// any thread count gives the same file with the same bytes.
+//
+// manifest.json and sheet.png are written under a lock on the output folder, merging what
+// other processes rendering other ranges into the same folder have recorded: a farm of
+// processes gets one manifest and one sheet of every frame, never a corrupt one.
+#pragma once
+
+namespace CLI {
+class App;
+}
+
+namespace kaiten::cli {
+
+void add_render_command(CLI::App& app);
+
+}  // namespace kaiten::cli

@@ -1,0 +1,145 @@
+#include "frame.h"
+
+#include <cmath>
+
+#include "load.h"
+#include "renderer/marks.h"
+#include "tracks.h"
+
+namespace kaiten::scenes {
+
+namespace {
+
+Vec3f to_f(const Vec3d& v) { return {float(v.x), float(v.y), float(v.z)}; }
+Mat4f to_f(const Mat4d& m) {
+  Mat4f f;
+  for (std::size_t c = 0; c < 4; ++c)
+    for (std::size_t r = 0; r < 4; ++r) f.cols[c][r] = float(m.cols[c][r]);
+  return f;
+}
+Vec3d transform_point(const Mat4d& m, const Vec3d& p) {
+  const Vec4d v = m * Vec4d{p.x, p.y, p.z, 1};
+  return {v.x, v.y, v.z};
+}
+
+Camera camera_for(const CameraSpec& c, float aspect) {
+  return c.orthographic ? Camera::orthographic(to_f(c.eye), to_f(c.target), to_f(c.up), float(c.half_height), aspect, float(c.near), float(c.far))
+                        : Camera::perspective(to_f(c.eye), to_f(c.target), to_f(c.up), float(c.fov), aspect, float(c.near), float(c.far));
+}
+
+}  // namespace
+
+struct FrameRenderer::Impl {
+  const Scene& scene;
+  Layout layout;
+  bool bare = false;  // one untitled panel, no caption: it fills the canvas
+  Typesetter text = Typesetter::standard();
+  std::vector<Renderer> renderers;  // one a panel, sized to it
+  std::vector<Image> panel_images;
+
+  Impl(const Scene& s, int threads) : scene(s) {
+    bare = s.panels.size() == 1 && s.panels[0].title.empty() && s.caption.empty();
+    if (bare) {
+      layout.content = {{0, 0, float(s.width), float(s.height)}};
+      layout.title = {{0, 0, 0, 0}};
+    } else {
+      const bool titles = std::any_of(s.panels.begin(), s.panels.end(), [](const Panel& p) { return !p.title.empty(); });
+      try {
+        layout = Layout::grid(s.width, s.height, s.rows, s.cols, 16, 16, titles ? 34 : 0, s.caption.empty() ? 0 : 44);
+      } catch (const std::invalid_argument& e) {
+        throw SceneError(s.file.string() + ": " + e.what() + " (" + std::to_string(s.width) + "x" + std::to_string(s.height) + ")");
+      }
+    }
+    for (std::size_t i = 0; i < s.panels.size(); ++i) {
+      const Box& b = layout.content[i];
+      FrameSettings fs;
+      fs.width = std::max(1, int(std::lround(b.w))), fs.height = std::max(1, int(std::lround(b.h)));
+      fs.samples = s.samples, fs.threads = threads, fs.encoding = s.encoding;
+      fs.background = s.panels[i].background;
+      fs.keep_depth = true;  // overlays are depth-tested against the panel
+      renderers.emplace_back(fs);
+    }
+    panel_images.resize(s.panels.size());
+  }
+
+  View view_of(std::size_t panel) const {
+    const Box& b = layout.content[panel];
+    const FrameSettings& fs = renderers[panel].settings();
+    View v;
+    v.camera = camera_for(scene.panels[panel].camera, float(fs.width) / float(fs.height));
+    v.x = int(std::lround(b.x)), v.y = int(std::lround(b.y)), v.width = fs.width, v.height = fs.height;
+    v.depth = &renderers[panel].depth();
+    return v;
+  }
+
+  void draw_overlay(Canvas& canvas, const Overlay& ov, int frame, const std::vector<Mat4d>& world) {
+    const double t = scene.time(frame);
+    const Mark3D mark = mark_3d(ov.stroke, ov.on_top ? DepthMode::OnTop : DepthMode::Tested, 0.15f);
+    const Mat4d frame_of = ov.object >= 0 ? world[std::size_t(ov.object)] : Mat4d{};
+    TextStyle style;
+    style.size = ov.size, style.paint = ov.stroke.paint, style.halign = ov.halign;
+    if (ov.kind == OverlayKind::Text) {
+      const std::string line = expand_placeholders(ov.text, scene, frame);
+      Vec2f at = ov.at;
+      if (ov.panel >= 0) at = at + Vec2f{layout.content[std::size_t(ov.panel)].x, layout.content[std::size_t(ov.panel)].y};
+      text.draw(canvas, at, line, style);
+      return;
+    }
+    const View view = view_of(std::size_t(ov.panel));
+    switch (ov.kind) {
+      case OverlayKind::Trail: {
+        // The point's path from t = 0 to now, rebuilt from the timeline every frame.
+        const int samples = ov.samples > 0 ? ov.samples : scene.frames;
+        Trail trail(std::size_t(samples) + 1);
+        for (int i = 0; i < samples; ++i) {
+          const double ti = samples > 1 ? double(i) / double(samples - 1) : 0.0;
+          if (ti > t) break;
+          trail.add(to_f(transform_point(world_matrices(scene, ti)[std::size_t(ov.object)], ov.point)));
+        }
+        trail.add(to_f(transform_point(frame_of, ov.point)));
+        trail.draw(canvas, view, mark, 0.25f);
+        break;
+      }
+      case OverlayKind::Axes:
+        axes_3d(canvas, view, text, to_f(transform_point(frame_of, {0, 0, 0})), float(ov.length), 0, ov.stroke.width,
+                ov.on_top ? DepthMode::OnTop : DepthMode::Tested);
+        break;
+      case OverlayKind::Arrow:
+        arrow_3d(canvas, view, to_f(transform_point(frame_of, ov.from)), to_f(transform_point(frame_of, ov.to)), mark);
+        break;
+      case OverlayKind::Label:
+        label_3d(canvas, view, text, to_f(transform_point(frame_of, ov.point)), expand_placeholders(ov.text, scene, frame), style);
+        break;
+      case OverlayKind::Text: break;
+    }
+  }
+
+  Image render(int frame) {
+    const double t = scene.time(frame);
+    const std::vector<Mat4d> world = world_matrices(scene, t);
+    Canvas canvas(scene.width, scene.height, scene.background);
+    for (std::size_t p = 0; p < scene.panels.size(); ++p) {
+      std::vector<DrawItem> items;
+      for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const Object& o = scene.objects[i];
+        if (o.panel != int(p)) continue;
+        DrawItem item;
+        item.mesh = o.mesh.get(), item.world_from_model = to_f(world[i]), item.material = o.material, item.cull = o.cull;
+        items.push_back(item);
+      }
+      const View view = view_of(p);
+      renderers[p].render(view.camera, scene.lights, items, panel_images[p]);
+      if (!bare) draw_panel(canvas, text, layout.content[p], layout.title[p], scene.panels[p].title);
+      canvas.blit(panel_images[p], view.x, view.y, scene.encoding);
+    }
+    for (const Overlay& ov : scene.overlays) draw_overlay(canvas, ov, frame, world);
+    if (!scene.caption.empty()) draw_caption(canvas, text, layout.caption, expand_placeholders(scene.caption, scene, frame));
+    return canvas.to_image(scene.encoding);
+  }
+};
+
+FrameRenderer::FrameRenderer(const Scene& scene, int threads) : impl_(std::make_unique<Impl>(scene, threads)) {}
+FrameRenderer::~FrameRenderer() = default;
+Image FrameRenderer::render(int frame) { return impl_->render(frame); }
+
+}  // namespace kaiten::scenes

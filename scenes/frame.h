@@ -1,0 +1,34 @@
+// kaiten scenes: one frame of a scene, as pixels.
+//
+//   the tracks at t -> world matrices (parents first) -> each panel: its objects through the
+//   rasterizer, pasted on the canvas -> overlays (trails, axes, arrows, labels depth-tested
+//   against the panel; text with live values) -> titles, caption -> Image.
+//
+// A frame depends only on its index: trails are rebuilt from the timeline, not carried
+// over from the frame before, so frame 57 of a split render is byte for byte frame 57 of
+// the whole one, for any thread count.
+#pragma once
+
+#include <memory>
+
+#include "scene.h"
+
+namespace kaiten::scenes {
+
+class FrameRenderer {
+ public:
+  // threads: the rasterizer's (0 = one per core). Throws SceneError when the canvas is too
+  // small for the layout, FontError when a font is missing.
+  FrameRenderer(const Scene& scene, int threads = 0);
+  ~FrameRenderer();
+  FrameRenderer(const FrameRenderer&) = delete;
+  FrameRenderer& operator=(const FrameRenderer&) = delete;
+
+  Image render(int frame);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace kaiten::scenes

@@ -1,0 +1,797 @@
+#include "load.h"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+
+#include "renderer/files.h"
+#include "tracks.h"
+
+namespace kaiten::scenes {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr std::uint64_t kMaxSceneBytes = 16 << 20;  // a scene is text: 16 MiB is far past any real one
+constexpr int kMaxFrames = 1000000;
+constexpr int kMaxSegments = 4096;
+
+std::string where(const toml::source_region& r, const fs::path& fallback) {
+  const std::string file = r.path ? *r.path : fallback.string();
+  return file + ":" + std::to_string(r.begin.line) + ":" + std::to_string(r.begin.column);
+}
+
+std::string type_name(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a number";
+    case toml::node_type::boolean: return "a boolean";
+    case toml::node_type::date: return "a date";
+    case toml::node_type::time: return "a time";
+    case toml::node_type::date_time: return "a date-time";
+    default: return "nothing";
+  }
+}
+
+std::string shown(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// One TOML table of the scene: its keys are taken one by one, and whatever is left when
+// the table is done is an unknown key, reported where it stands.
+class Fields {
+ public:
+  Fields(const toml::table& table, std::string path, const fs::path& file) : t_(table), path_(std::move(path)), file_(file) {}
+  Fields(const Fields&) = delete;
+  Fields& operator=(const Fields&) = delete;
+
+  [[noreturn]] void fail(const toml::node& at, const std::string& why) const { throw SceneError(where(at.source(), file_) + ": " + why); }
+  [[noreturn]] void fail_here(const std::string& why) const { throw SceneError(where(t_.source(), file_) + ": " + why); }
+  std::string name(std::string_view key) const { return path_.empty() ? std::string(key) : path_ + "." + std::string(key); }
+  const std::string& path() const { return path_; }
+  const fs::path& file() const { return file_; }
+
+  const toml::node* get(std::string_view key) {
+    used_.insert(std::string(key));
+    return t_.get(key);
+  }
+  bool has(std::string_view key) const { return t_.contains(key); }
+  const toml::node& require(std::string_view key) {
+    const toml::node* n = get(key);
+    if (!n) fail_here(name(key) + " is required");
+    return *n;
+  }
+
+  double number(const toml::node& n, std::string_view key, double lo, double hi) const {
+    double v = 0;
+    if (const auto* i = n.as_integer()) v = double(i->get());
+    else if (const auto* f = n.as_floating_point()) v = f->get();
+    else fail(n, name(key) + " must be a number, got " + type_name(n));
+    if (!std::isfinite(v)) fail(n, name(key) + " must be a finite number, got " + shown(v));
+    if (v < lo || v > hi) fail(n, name(key) + " must be from " + shown(lo) + " to " + shown(hi) + ", got " + shown(v));
+    return v;
+  }
+  double number(std::string_view key, double fallback, double lo, double hi) {
+    const toml::node* n = get(key);
+    return n ? number(*n, key, lo, hi) : fallback;
+  }
+  int integer(const toml::node& n, std::string_view key, long lo, long hi) const {
+    const auto* i = n.as_integer();
+    if (!i) fail(n, name(key) + " must be a whole number, got " + type_name(n));
+    if (i->get() < lo || i->get() > hi)
+      fail(n, name(key) + " must be from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " + std::to_string(i->get()));
+    return int(i->get());
+  }
+  int integer(std::string_view key, int fallback, long lo, long hi) {
+    const toml::node* n = get(key);
+    return n ? integer(*n, key, lo, hi) : fallback;
+  }
+  std::string string(const toml::node& n, std::string_view key) const {
+    const auto* s = n.as_string();
+    if (!s) fail(n, name(key) + " must be a string, got " + type_name(n));
+    return s->get();
+  }
+  std::string string(std::string_view key, const std::string& fallback) {
+    const toml::node* n = get(key);
+    return n ? string(*n, key) : fallback;
+  }
+  bool boolean(std::string_view key, bool fallback) {
+    const toml::node* n = get(key);
+    if (!n) return fallback;
+    const auto* b = n->as_boolean();
+    if (!b) fail(*n, name(key) + " must be true or false, got " + type_name(*n));
+    return b->get();
+  }
+  // One of a fixed set of words.
+  template <class E> E choice(std::string_view key, E fallback, std::initializer_list<std::pair<const char*, E>> words) {
+    const toml::node* n = get(key);
+    if (!n) return fallback;
+    const std::string s = string(*n, key);
+    std::string list;
+    for (const auto& [w, e] : words) {
+      if (s == w) return e;
+      list += (list.empty() ? "" : ", ") + std::string("\"") + w + "\"";
+    }
+    fail(*n, name(key) + " must be one of " + list + ", got \"" + s + "\"");
+  }
+  std::vector<double> numbers(const toml::node& n, std::string_view key, std::size_t count, double lo, double hi) const {
+    const auto* a = n.as_array();
+    if (!a || a->size() != count)
+      fail(n, name(key) + " must be an array of " + std::to_string(count) + " numbers, got " +
+                  (a ? "an array of " + std::to_string(a->size()) : type_name(n)));
+    std::vector<double> v;
+    for (const toml::node& e : *a) v.push_back(number(e, key, lo, hi));
+    return v;
+  }
+  Vec3d vec3(std::string_view key, Vec3d fallback, double lo = -1e9, double hi = 1e9) {
+    const toml::node* n = get(key);
+    if (!n) return fallback;
+    const auto v = numbers(*n, key, 3, lo, hi);
+    return {v[0], v[1], v[2]};
+  }
+  // A direction: three numbers, not all zero (normalized later by whoever uses it).
+  Vec3d direction(std::string_view key, Vec3d fallback) {
+    const toml::node* n = get(key);
+    if (!n) return fallback;
+    const auto v = numbers(*n, key, 3, -1e9, 1e9);
+    if (v[0] == 0 && v[1] == 0 && v[2] == 0) fail(*n, name(key) + " must not be the zero vector: it has no direction");
+    return {v[0], v[1], v[2]};
+  }
+  // "#rrggbb" (sRGB, as colour pickers give) or [r, g, b] in linear light on [0, 1].
+  Vec3f color(std::string_view key, Vec3f fallback) {
+    const toml::node* n = get(key);
+    if (!n) return fallback;
+    if (const auto* s = n->as_string()) {
+      const std::string& h = s->get();
+      const bool hex = h.size() == 7 && h[0] == '#' && h.find_first_not_of("0123456789abcdefABCDEF", 1) == std::string::npos;
+      if (!hex) fail(*n, name(key) + " must be \"#rrggbb\" or [r, g, b], got \"" + h + "\"");
+      const auto channel = [&](int i) { return srgb_to_linear(float(std::stoi(h.substr(std::size_t(1 + 2 * i), 2), nullptr, 16)) / 255.0f); };
+      return {channel(0), channel(1), channel(2)};
+    }
+    if (!n->is_array()) fail(*n, name(key) + " must be \"#rrggbb\" or [r, g, b], got " + type_name(*n));
+    const auto v = numbers(*n, key, 3, 0, 1);
+    return {float(v[0]), float(v[1]), float(v[2])};
+  }
+  const toml::table* table(std::string_view key) {
+    const toml::node* n = get(key);
+    if (!n) return nullptr;
+    if (!n->is_table()) fail(*n, name(key) + " must be a table, got " + type_name(*n));
+    return n->as_table();
+  }
+  // An array of tables ([[object]]), possibly absent.
+  std::vector<const toml::table*> tables(std::string_view key) {
+    std::vector<const toml::table*> out;
+    const toml::node* n = get(key);
+    if (!n) return out;
+    const auto* a = n->as_array();
+    if (!a) fail(*n, name(key) + " must be an array of tables ([[" + std::string(key) + "]]), got " + type_name(*n));
+    for (const toml::node& e : *a) {
+      if (!e.is_table()) fail(e, name(key) + " must hold tables, got " + type_name(e));
+      out.push_back(e.as_table());
+    }
+    return out;
+  }
+
+  // Every key not taken is unknown.
+  void done() const {
+    for (auto&& [k, v] : t_)
+      if (!used_.count(std::string(k.str())))
+        throw SceneError(where(k.source(), file_) + ": unknown key " + name(k.str()) + expected());
+  }
+  void expect(std::vector<std::string> keys) { known_ = std::move(keys); }
+
+ private:
+  std::string expected() const {
+    if (known_.empty()) return "";
+    std::string s = " (expected ";
+    for (std::size_t i = 0; i < known_.size(); ++i) s += (i ? ", " : "") + known_[i];
+    return s + ")";
+  }
+  const toml::table& t_;
+  std::string path_;
+  fs::path file_;
+  std::set<std::string> used_;
+  std::vector<std::string> known_;
+};
+
+// Overlay `over` onto `base`: tables merge key by key, anything else is replaced.
+void merge(toml::table& base, const toml::table& over) {
+  for (auto&& [k, v] : over) {
+    if (auto* bt = base.get_as<toml::table>(k.str()); bt && v.is_table()) {
+      merge(*bt, *v.as_table());
+    } else {
+      base.insert_or_assign(k, v);
+    }
+  }
+}
+
+toml::table parse_toml(const std::string& text, const fs::path& file) {
+  try {
+    return toml::parse(text, file.string());
+  } catch (const toml::parse_error& e) {
+    throw SceneError(where(e.source(), file) + ": " + std::string(e.description()));
+  }
+}
+
+std::string read_text(const fs::path& file, const std::string& what) {
+  FileBytes f;
+  try {
+    f = read_file(file, what, kMaxSceneBytes);
+  } catch (const FileError& e) {
+    throw SceneError(e.what());
+  }
+  return {f.bytes.begin(), f.bytes.end()};
+}
+
+// The scene's table with its includes merged under it (a style first, the scene over it).
+toml::table with_includes(toml::table table, const fs::path& file, std::vector<fs::path>& chain) {
+  const toml::node* inc = table.get("include");
+  if (!inc) return table;
+  std::vector<const toml::node*> names;
+  if (const auto* a = inc->as_array())
+    for (const toml::node& e : *a) names.push_back(&e);
+  else
+    names.push_back(inc);
+  toml::table base;
+  for (const toml::node* n : names) {
+    const auto* s = n->as_string();
+    if (!s) throw SceneError(where(n->source(), file) + ": include must be a file name or an array of them, got " + type_name(*n));
+    const fs::path path = file.parent_path() / s->get();
+    std::error_code ec;
+    const fs::path canonical = fs::weakly_canonical(path, ec);
+    if (std::find(chain.begin(), chain.end(), canonical) != chain.end())
+      throw SceneError(where(n->source(), file) + ": include \"" + s->get() + "\" includes itself (a cycle)");
+    if (path_kind(path) != PathKind::RegularFile)
+      throw SceneError(where(n->source(), file) + ": include \"" + s->get() + "\": " + path.string() + " is " + describe_path(path));
+    chain.push_back(canonical);
+    toml::table included = with_includes(parse_toml(read_text(path, "scene"), path), path, chain);
+    chain.pop_back();
+    merge(base, included);
+  }
+  table.erase("include");
+  merge(base, table);
+  return base;
+}
+
+void apply_override(toml::table& root, const Override& o) {
+  const fs::path source = "--set " + o.key + "=" + o.value;
+  toml::table parsed = parse_toml("value = " + o.value, source);
+  std::vector<std::string> parts;
+  for (std::size_t start = 0;;) {
+    const auto dot = o.key.find('.', start);
+    parts.push_back(o.key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  toml::table* t = &root;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    const std::string& p = parts[i];
+    if (p.empty()) throw SceneError(source.string() + ": the key has an empty part");
+    toml::node* n = t->get(p);
+    if (!n) {
+      t = t->insert_or_assign(p, toml::table{}).first->second.as_table();
+    } else if (n->is_table()) {
+      t = n->as_table();
+    } else if (auto* a = n->as_array(); a && i + 1 < parts.size()) {
+      // An element of an array of tables: by its name, or by its index.
+      const std::string& sel = parts[++i];
+      toml::table* found = nullptr;
+      for (toml::node& e : *a)
+        if (auto* et = e.as_table(); et && et->get_as<std::string>("name") && et->get_as<std::string>("name")->get() == sel) found = et;
+      if (!found && !sel.empty() && sel.find_first_not_of("0123456789") == std::string::npos && std::stoul(sel) < a->size())
+        found = (*a)[std::stoul(sel)].as_table();
+      if (!found) throw SceneError(source.string() + ": no " + p + " named or numbered '" + sel + "'");
+      t = found;
+      if (i + 1 == parts.size()) throw SceneError(source.string() + ": name a key of " + p + " " + sel);
+    } else {
+      throw SceneError(source.string() + ": " + p + " is not a table");
+    }
+  }
+  t->insert_or_assign(parts.back(), *parsed.get("value"));
+}
+
+// ---- The parts of a scene ----
+
+Quatd rotation_of(Fields& f, std::optional<Vec3d>* euler = nullptr, std::optional<EulerConvention>* convention = nullptr) {
+  const bool q = f.has("quat"), aa = f.has("axis") || f.has("angle"), e = f.has("euler");
+  if (int(q) + int(aa) + int(e) != 1)
+    f.fail_here(f.path() + " needs exactly one of quat = [w, x, y, z], axis = [x, y, z] with angle (degrees), or euler = [a1, a2, a3] with convention");
+  if (q) {
+    const toml::node& n = f.require("quat");
+    const auto v = f.numbers(n, "quat", 4, -1e9, 1e9);
+    const Quatd r{v[0], v[1], v[2], v[3]};
+    if (r == Quatd{0, 0, 0, 0}) f.fail(n, f.name("quat") + " is the zero quaternion, which is not a rotation");
+    return normalize(r);
+  }
+  if (aa) {
+    const Vec3d axis = f.direction("axis", {});
+    if (!f.has("axis")) f.fail_here(f.path() + ".axis is required with angle");
+    const toml::node& n = f.require("angle");
+    const double angle = f.number(n, "angle", -1e6, 1e6);
+    return Quatd::from_axis_angle(axis, radians(std::fmod(angle, 360.0)));  // fmod is exact: no drift for big angles
+  }
+  const toml::node& en = f.require("euler");
+  const auto v = f.numbers(en, "euler", 3, -1e6, 1e6);
+  if (!f.has("convention"))
+    f.fail_here(f.path() + ".convention is required with euler (e.g. \"intrinsic-ZYX\"; there is no default order)");
+  const toml::node& cn = f.require("convention");
+  const auto c = EulerConvention::parse(f.string(cn, "convention"));
+  if (!c)
+    f.fail(cn, f.name("convention") + " must be intrinsic-ABC or extrinsic-ABC (A, B, C from X, Y, Z, no axis twice in a row), got \"" +
+                   f.string(cn, "convention") + "\"");
+  const Vec3d angles{radians(std::fmod(v[0], 360.0)), radians(std::fmod(v[1], 360.0)), radians(std::fmod(v[2], 360.0))};
+  // Keep the angles as written (not reduced): Euler interpolation runs through them.
+  if (euler) *euler = Vec3d{radians(v[0]), radians(v[1]), radians(v[2])};
+  if (convention) *convention = *c;
+  return from_euler(angles, *c);
+}
+
+Material material_of(Fields& f) {
+  f.expect({"color", "shading", "ambient", "diffuse", "specular", "shininess", "vertex_colors", "checker", "checker_color"});
+  Material m;
+  m.base_color = f.color("color", m.base_color);
+  m.shading = f.choice("shading", m.shading, {{"unlit", Shading::Unlit}, {"flat", Shading::Flat}, {"gouraud", Shading::Gouraud}, {"phong", Shading::Phong}});
+  m.ambient = float(f.number("ambient", m.ambient, 0, 1));
+  m.diffuse = float(f.number("diffuse", m.diffuse, 0, 1));
+  m.specular = float(f.number("specular", m.specular, 0, 1));
+  m.shininess = float(f.number("shininess", m.shininess, 1, 1000));
+  m.vertex_colors = f.boolean("vertex_colors", m.vertex_colors);
+  m.checker.scale = float(f.number("checker", 0, 0, 1000));
+  m.checker.color = f.color("checker_color", m.checker.color);
+  f.done();
+  return m;
+}
+
+std::shared_ptr<const Mesh> mesh_of(Fields& f, const fs::path& scene_file) {
+  const toml::node& sn = f.require("shape");
+  const std::string shape = f.string(sn, "shape");
+  const auto segments = [&](const char* key, int a, int b) -> std::array<int, 2> {
+    const toml::node* n = f.get(key);
+    if (!n) return {a, b};
+    const auto v = f.numbers(*n, key, 2, 3, kMaxSegments);
+    for (double d : v)
+      if (d != std::floor(d)) f.fail(*n, f.name(key) + " must be whole numbers, got " + shown(d));
+    return {int(v[0]), int(v[1])};
+  };
+  Mesh m;
+  if (shape == "cube") {
+    m = make_cube(float(f.number("size", 1, 1e-6, 1e6)) / 2);
+  } else if (shape == "sphere") {
+    const auto s = segments("segments", 48, 24);
+    m = make_uv_sphere(float(f.number("radius", 1, 1e-6, 1e6)), s[0], s[1]);
+  } else if (shape == "torus") {
+    const auto s = segments("segments", 96, 48);
+    const double major = f.number("radius", 1, 1e-6, 1e6), minor = f.number("tube", 0.35, 1e-6, 1e6);
+    m = make_torus(float(major), float(minor), s[0], s[1]);
+  } else if (shape == "cylinder" || shape == "cone") {
+    const double r = f.number("radius", 0.5, 1e-6, 1e6), h = f.number("height", 1, 1e-6, 1e6);
+    const int seg = f.integer("segments", 48, 3, kMaxSegments);
+    m = shape == "cylinder" ? make_cylinder(float(r), float(h), seg) : make_cone(float(r), float(h), seg);
+  } else if (shape == "arrow") {
+    const double len = f.number("length", 1, 1e-6, 1e6);
+    const double shaft = f.number("shaft_radius", 0.03 * len, 1e-6, 1e6), head = f.number("head_radius", 0.08 * len, 1e-6, 1e6);
+    const double head_len = f.number("head_length", 0.25 * len, 1e-6, len);
+    m = make_arrow(float(len), float(shaft), float(head), float(head_len), f.integer("segments", 32, 3, kMaxSegments));
+  } else if (shape == "plane") {
+    m = make_grid(float(f.number("size", 2, 1e-6, 1e6)), f.integer("cells", 1, 1, kMaxSegments));
+  } else if (shape == "obj") {
+    const toml::node& fn = f.require("file");
+    const fs::path path = scene_file.parent_path() / f.string(fn, "file");
+    try {
+      m = load_obj(path);
+    } catch (const MeshError& e) {
+      f.fail(fn, f.name("file") + ": " + e.what());
+    }
+  } else {
+    f.fail(sn, f.name("shape") + " must be one of \"cube\", \"sphere\", \"torus\", \"cylinder\", \"cone\", \"arrow\", \"plane\", \"obj\", got \"" + shape + "\"");
+  }
+  return std::make_shared<const Mesh>(std::move(m));
+}
+
+}  // namespace
+
+Override parse_override(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+    throw SceneError("--set " + text + ": expected KEY=VALUE, e.g. canvas.samples=8");
+  return {text.substr(0, eq), text.substr(eq + 1)};
+}
+
+Scene load_scene(const fs::path& file, const std::vector<Override>& overrides) {
+  return parse_scene(read_text(file, "scene"), file, overrides);
+}
+
+Scene parse_scene(const std::string& text, const fs::path& file, const std::vector<Override>& overrides) {
+  std::vector<fs::path> chain;
+  std::error_code ec;
+  chain.push_back(fs::weakly_canonical(file, ec));
+  toml::table root = with_includes(parse_toml(text, file), file, chain);
+  for (const Override& o : overrides) apply_override(root, o);
+
+  Scene s;
+  s.file = file;
+  s.name = file.stem().string();
+  Fields top(root, "", file);
+  top.expect({"include", "canvas", "timeline", "layout", "panel", "light", "material", "object", "track", "overlay"});
+
+  if (const toml::table* t = top.table("canvas")) {
+    Fields f(*t, "canvas", file);
+    f.expect({"size", "background", "samples", "encoding"});
+    if (const toml::node* n = f.get("size")) {
+      const auto v = f.numbers(*n, "size", 2, 1, FrameSettings::kMaxSize);
+      if (v[0] != std::floor(v[0]) || v[1] != std::floor(v[1])) f.fail(*n, "canvas.size must be whole pixels");
+      s.width = int(v[0]), s.height = int(v[1]);
+    }
+    s.background = f.color("background", s.background);
+    if (const toml::node* n = f.get("samples")) {
+      const int v = f.integer(*n, "samples", LONG_MIN, LONG_MAX);
+      if (v != 1 && v != 4 && v != 8) f.fail(*n, "canvas.samples must be 1, 4 or 8, got " + std::to_string(v));
+      s.samples = v;
+    }
+    s.encoding = f.choice("encoding", s.encoding, {{"srgb", Encoding::Srgb}, {"raw", Encoding::Raw}});
+    f.done();
+  }
+  if (const toml::table* t = top.table("timeline")) {
+    Fields f(*t, "timeline", file);
+    f.expect({"frames", "fps", "duration"});
+    s.fps = f.number("fps", s.fps, 1e-3, 1000);
+    if (f.has("frames") && f.has("duration")) f.fail_here("timeline takes frames or duration, not both");
+    s.frames = f.integer("frames", 1, 1, kMaxFrames);
+    if (const toml::node* n = f.get("duration")) {
+      const double d = f.number(*n, "duration", 1e-6, 1e6);
+      const double frames = std::round(d * s.fps) + 1;  // both ends: 2 s at 30 fps is frames 0..60
+      if (frames > kMaxFrames) f.fail(*n, "timeline.duration gives " + shown(frames) + " frames, more than " + std::to_string(kMaxFrames));
+      s.frames = int(frames);
+    }
+    f.done();
+  }
+  if (const toml::table* t = top.table("layout")) {
+    Fields f(*t, "layout", file);
+    f.expect({"rows", "cols", "caption"});
+    s.rows = f.integer("rows", 1, 1, 16), s.cols = f.integer("cols", 1, 1, 16);
+    s.caption = f.string("caption", "");
+    f.done();
+  }
+
+  // Panels: a 3D view each, with its camera. None: one panel filling the canvas.
+  std::map<std::string, int> panel_index;
+  for (const toml::table* t : top.tables("panel")) {
+    Fields f(*t, "panel[" + std::to_string(s.panels.size()) + "]", file);
+    f.expect({"name", "title", "background", "camera"});
+    Panel p;
+    p.name = f.string(f.require("name"), "name");
+    if (panel_index.count(p.name)) f.fail(*f.get("name"), "a panel named \"" + p.name + "\" exists already");
+    p.title = f.string("title", "");
+    p.background = f.color("background", p.background);
+    if (const toml::table* ct = f.table("camera")) {
+      Fields c(*ct, f.path() + ".camera", file);
+      c.expect({"projection", "eye", "target", "up", "fov", "half_height", "near", "far", "orbit"});
+      CameraSpec& cam = p.camera;
+      cam.orthographic = c.choice("projection", false, {{"perspective", false}, {"orthographic", true}});
+      cam.target = c.vec3("target", cam.target);
+      if (const toml::node* on = c.get("orbit")) {  // [distance, azimuth°, elevation°] around the target
+        if (c.has("eye")) c.fail(*on, c.name("orbit") + " and eye both place the camera: give one");
+        const auto v = c.numbers(*on, "orbit", 3, -1e6, 1e6);
+        if (v[0] <= 0) c.fail(*on, c.name("orbit") + " distance must be positive, got " + shown(v[0]));
+        const double az = radians(v[1]), el = radians(v[2]);
+        cam.eye = cam.target + Vec3d{std::sin(az) * std::cos(el), std::sin(el), std::cos(az) * std::cos(el)} * v[0];
+      } else {
+        cam.eye = c.vec3("eye", cam.eye);
+      }
+      cam.up = c.direction("up", cam.up);
+      cam.fov = radians(c.number("fov", degrees(cam.fov), 1, 179));
+      cam.half_height = c.number("half_height", cam.half_height, 1e-6, 1e6);
+      cam.near = c.number("near", cam.near, 1e-6, 1e6);
+      cam.far = c.number("far", cam.far, 1e-6, 1e9);
+      if (cam.far <= cam.near) c.fail_here(c.path() + ".far must be beyond near");
+      if (cam.eye == cam.target) c.fail_here(c.path() + ": the eye is at the target, so there is no view direction");
+      if (length(cross(normalize(cam.target - cam.eye), normalize(cam.up))) < 1e-6)
+        c.fail_here(c.path() + ": up is parallel to the view direction");
+      c.done();
+    }
+    f.done();
+    panel_index[p.name] = int(s.panels.size());
+    s.panels.push_back(p);
+  }
+  if (s.panels.empty()) s.panels.push_back({});
+  if (int(s.panels.size()) > s.rows * s.cols)
+    top.fail_here(std::to_string(s.panels.size()) + " panels do not fit a layout of " + std::to_string(s.rows) + " x " +
+                  std::to_string(s.cols) + " (set layout.rows and layout.cols)");
+  const auto find_panel = [&](Fields& f) -> int {
+    const toml::node* n = f.get("panel");
+    if (!n) return 0;
+    const std::string name = f.string(*n, "panel");
+    const auto it = panel_index.find(name);
+    if (it == panel_index.end()) f.fail(*n, f.name("panel") + ": no panel is named \"" + name + "\"");
+    return it->second;
+  };
+
+  for (const toml::table* t : top.tables("light")) {
+    Fields f(*t, "light[" + std::to_string(s.lights.size()) + "]", file);
+    f.expect({"kind", "direction", "position", "color"});
+    Light l;
+    l.kind = f.choice("kind", Light::Kind::Directional, {{"directional", Light::Kind::Directional}, {"point", Light::Kind::Point}});
+    const Vec3d v = l.kind == Light::Kind::Directional ? normalize(f.direction("direction", {0.4, 0.8, 0.6})) : f.vec3("position", {2, 3, 4});
+    l.vector = {float(v.x), float(v.y), float(v.z)};
+    l.color = f.color("color", l.color);
+    f.done();
+    s.lights.push_back(l);
+  }
+  if (s.lights.empty()) s.lights.push_back({});
+
+  std::map<std::string, Material> materials;
+  if (const toml::table* t = top.table("material"))
+    for (auto&& [k, v] : *t) {
+      if (!v.is_table()) throw SceneError(where(v.source(), file) + ": material." + std::string(k.str()) + " must be a table, got " + type_name(v));
+      Fields f(*v.as_table(), "material." + std::string(k.str()), file);
+      materials[std::string(k.str())] = material_of(f);
+    }
+
+  std::map<std::string, int> track_index;
+  for (const toml::table* t : top.tables("track")) {
+    Fields f(*t, "track[" + std::to_string(s.tracks.size()) + "]", file);
+    f.expect({"name", "keys"});
+    Track tr;
+    tr.name = f.string(f.require("name"), "name");
+    if (track_index.count(tr.name)) f.fail(*f.get("name"), "a track named \"" + tr.name + "\" exists already");
+    const auto keys = f.tables("keys");
+    if (keys.empty()) f.fail_here(f.path() + ".keys is required: at least one key");
+    for (const toml::table* kt : keys) {
+      Fields kf(*kt, "track " + tr.name + ".keys[" + std::to_string(tr.keys.size()) + "]", file);
+      kf.expect({"t", "quat", "axis", "angle", "euler", "convention"});
+      Key k;
+      k.t = kf.number(kf.require("t"), "t", 0, 1);
+      if (!tr.keys.empty() && k.t <= tr.keys.back().t)
+        kf.fail(*kf.get("t"), kf.name("t") + " must be later than the key before (" + shown(tr.keys.back().t) + "), got " + shown(k.t));
+      k.rotation = rotation_of(kf, &k.euler, &k.convention);
+      kf.done();
+      tr.keys.push_back(k);
+    }
+    f.done();
+    track_index[tr.name] = int(s.tracks.size());
+    s.tracks.push_back(std::move(tr));
+  }
+
+  std::map<std::string, int> object_index;
+  for (const toml::table* t : top.tables("object")) {
+    Fields f(*t, "object[" + std::to_string(s.objects.size()) + "]", file);
+    f.expect({"name", "shape", "file", "size", "radius", "tube", "height", "segments", "length", "shaft_radius", "head_radius",
+              "head_length", "cells", "panel", "position", "scale", "material", "cull", "parent", "track", "interpolation",
+              "convention", "arc", "easing", "rotation"});
+    Object o;
+    o.name = f.string(f.require("name"), "name");
+    if (object_index.count(o.name)) f.fail(*f.get("name"), "an object named \"" + o.name + "\" exists already");
+    o.mesh = mesh_of(f, file);
+    o.panel = find_panel(f);
+    o.position = f.vec3("position", o.position);
+    if (const toml::node* n = f.get("scale")) {
+      if (n->is_array()) {
+        const auto v = f.numbers(*n, "scale", 3, 1e-6, 1e6);
+        o.scale = {v[0], v[1], v[2]};
+      } else {
+        const double v = f.number(*n, "scale", 1e-6, 1e6);
+        o.scale = {v, v, v};
+      }
+    }
+    if (const toml::node* n = f.get("material")) {
+      if (const auto* name = n->as_string()) {
+        const auto it = materials.find(name->get());
+        if (it == materials.end()) f.fail(*n, f.name("material") + ": no material is named \"" + name->get() + "\"");
+        o.material = it->second;
+      } else if (const auto* mt = n->as_table()) {
+        Fields mf(*mt, f.path() + ".material", file);
+        o.material = material_of(mf);
+      } else {
+        f.fail(*n, f.name("material") + " must be a material's name or a table, got " + type_name(*n));
+      }
+    }
+    o.cull = f.choice("cull", o.cull, {{"back", Cull::Back}, {"front", Cull::Front}, {"none", Cull::None}});
+    if (const toml::node* n = f.get("parent")) {
+      const std::string parent = f.string(*n, "parent");
+      if (parent == o.name) f.fail(*n, f.name("parent") + ": an object cannot be its own parent");
+      const auto it = object_index.find(parent);
+      if (it == object_index.end())
+        f.fail(*n, f.name("parent") + ": no earlier object is named \"" + parent + "\" (a parent comes before its children, so there are no cycles)");
+      o.parent = it->second;
+    }
+    Motion& m = o.motion;
+    if (const toml::table* rt = f.table("rotation")) {
+      if (f.has("track")) f.fail_here(f.path() + " takes a track or a fixed rotation, not both");
+      Fields rf(*rt, f.path() + ".rotation", file);
+      rf.expect({"quat", "axis", "angle", "euler", "convention"});
+      m.fixed = rotation_of(rf);
+      rf.done();
+    }
+    if (const toml::node* n = f.get("track")) {
+      const std::string name = f.string(*n, "track");
+      const auto it = track_index.find(name);
+      if (it == track_index.end()) f.fail(*n, f.name("track") + ": no track is named \"" + name + "\"");
+      m.track = it->second;
+      m.interpolation = f.choice("interpolation", Interpolation::Slerp,
+                                 {{"slerp", Interpolation::Slerp}, {"nlerp", Interpolation::Nlerp}, {"squad", Interpolation::Squad},
+                                  {"euler", Interpolation::Euler}});
+      if (m.interpolation == Interpolation::Euler) {
+        if (!f.has("convention"))
+          f.fail_here(f.path() + ".convention is required with interpolation = \"euler\" (e.g. \"intrinsic-ZYX\"; there is no default order)");
+        const toml::node& cn = f.require("convention");
+        const auto c = EulerConvention::parse(f.string(cn, "convention"));
+        if (!c) f.fail(cn, f.name("convention") + " must be intrinsic-ABC or extrinsic-ABC, got \"" + f.string(cn, "convention") + "\"");
+        m.convention = *c;
+      }
+      m.arc = f.choice("arc", Arc::Shortest, {{"short", Arc::Shortest}, {"long", Arc::Longest}});
+      m.easing = f.choice("easing", Easing::Linear, {{"linear", Easing::Linear}, {"in", Easing::EaseIn}, {"out", Easing::EaseOut}, {"in-out", Easing::EaseInOut}});
+    } else {
+      for (const char* k : {"interpolation", "convention", "arc", "easing"})
+        if (const toml::node* n = f.get(k)) f.fail(*n, f.name(k) + " needs a track to act on");
+    }
+    f.done();
+    object_index[o.name] = int(s.objects.size());
+    s.objects.push_back(std::move(o));
+  }
+
+  for (const toml::table* t : top.tables("overlay")) {
+    Fields f(*t, "overlay[" + std::to_string(s.overlays.size()) + "]", file);
+    f.expect({"kind", "panel", "object", "point", "from", "to", "length", "color", "width", "opacity", "on_top", "text", "at",
+              "size", "align", "samples"});
+    Overlay ov;
+    ov.kind = f.choice("kind", OverlayKind::Text,
+                       {{"trail", OverlayKind::Trail}, {"axes", OverlayKind::Axes}, {"arrow", OverlayKind::Arrow}, {"label", OverlayKind::Label},
+                        {"text", OverlayKind::Text}});
+    if (!f.has("kind")) f.fail_here(f.path() + ".kind is required: trail, axes, arrow, label or text");
+    ov.panel = f.has("panel") ? find_panel(f) : (ov.kind == OverlayKind::Text ? -1 : 0);
+    if (const toml::node* n = f.get("object")) {
+      const std::string name = f.string(*n, "object");
+      const auto it = object_index.find(name);
+      if (it == object_index.end()) f.fail(*n, f.name("object") + ": no object is named \"" + name + "\"");
+      ov.object = it->second;
+      if (!f.has("panel")) ov.panel = s.objects[std::size_t(ov.object)].panel;
+    } else if (ov.kind == OverlayKind::Trail) {
+      f.fail_here(f.path() + ".object is required: a trail follows a point of an object");
+    }
+    ov.point = f.vec3("point", ov.point);
+    ov.from = f.vec3("from", ov.from);
+    ov.to = f.vec3("to", ov.to);
+    ov.length = f.number("length", ov.length, 1e-6, 1e6);
+    const bool words = ov.kind == OverlayKind::Text || ov.kind == OverlayKind::Label;
+    ov.stroke.paint.color = f.color("color", words ? Vec3f{0.02f, 0.02f, 0.025f} : ov.stroke.paint.color);  // text: ink
+    ov.stroke.width = float(f.number("width", ov.stroke.width, 0.1, 100));
+    ov.stroke.paint.opacity = float(f.number("opacity", 1, 0, 1));
+    ov.on_top = f.boolean("on_top", ov.on_top);
+    ov.text = f.string("text", "");
+    if ((ov.kind == OverlayKind::Text || ov.kind == OverlayKind::Label) && !f.has("text"))
+      f.fail_here(f.path() + ".text is required for a " + (ov.kind == OverlayKind::Text ? "text" : "label"));
+    if (const toml::node* n = f.get("text")) {
+      try {
+        check_placeholders(ov.text, s);
+      } catch (const std::invalid_argument& e) {
+        f.fail(*n, f.name("text") + ": " + e.what());
+      }
+    }
+    if (const toml::node* n = f.get("at")) {
+      const auto v = f.numbers(*n, "at", 2, -1e5, 1e5);
+      ov.at = {float(v[0]), float(v[1])};
+    }
+    ov.size = float(f.number("size", ov.size, 4, 400));
+    ov.halign = f.choice("align", ov.halign, {{"left", HAlign::Left}, {"center", HAlign::Center}, {"right", HAlign::Right}});
+    ov.samples = f.integer("samples", 0, 0, 100000);
+    f.done();
+    s.overlays.push_back(std::move(ov));
+  }
+  top.done();
+  return s;
+}
+
+// ---- Placeholders ----
+
+namespace {
+
+struct Placeholder {
+  std::string what, object, convention;
+  int precision = -1;
+};
+
+// Parse "{...}" contents: NAME[:OBJECT][:CONVENTION][:.P].
+Placeholder parse_placeholder(const std::string& body, const Scene& scene) {
+  std::vector<std::string> parts;
+  for (std::size_t start = 0;;) {
+    const auto colon = body.find(':', start);
+    parts.push_back(body.substr(start, colon == std::string::npos ? std::string::npos : colon - start));
+    if (colon == std::string::npos) break;
+    start = colon + 1;
+  }
+  Placeholder p;
+  if (parts.size() > 1 && parts.back().size() >= 2 && parts.back()[0] == '.' &&
+      parts.back().find_first_not_of("0123456789", 1) == std::string::npos) {
+    p.precision = std::stoi(parts.back().substr(1));
+    if (p.precision > 12) throw std::invalid_argument("{" + body + "}: a precision of at most 12 digits");
+    parts.pop_back();
+  }
+  p.what = parts[0];
+  const auto need = [&](std::size_t n, const char* form) {
+    if (parts.size() != n) throw std::invalid_argument("{" + body + "}: expected " + form);
+  };
+  if (p.what == "frame" || p.what == "frames" || p.what == "t") {
+    need(1, "{frame}, {frames}, {t} or {t:.3}");
+    return p;
+  }
+  if (p.what == "quat" || p.what == "angle" || p.what == "axis" || p.what == "euler") {
+    if (p.what == "euler") need(3, "{euler:OBJECT:CONVENTION} or {euler:OBJECT:CONVENTION:.1}");
+    else need(2, "{quat:OBJECT}, {angle:OBJECT} or {axis:OBJECT}, with :.P for the precision");
+    p.object = parts[1];
+    if (std::none_of(scene.objects.begin(), scene.objects.end(), [&](const Object& o) { return o.name == p.object; }))
+      throw std::invalid_argument("{" + body + "}: no object is named \"" + p.object + "\" (objects come before overlays)");
+    if (p.what == "euler") {
+      p.convention = parts[2];
+      if (!EulerConvention::parse(p.convention)) throw std::invalid_argument("{" + body + "}: unknown Euler convention \"" + p.convention + "\"");
+    }
+    return p;
+  }
+  throw std::invalid_argument("{" + body + "}: unknown placeholder (frame, frames, t, quat, angle, axis, euler)");
+}
+
+template <class F> std::string walk_template(const std::string& text, F&& on_placeholder) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text.compare(i, 2, "{{") == 0) out += '{', ++i;
+    else if (text.compare(i, 2, "}}") == 0) out += '}', ++i;
+    else if (text[i] == '{') {
+      const auto end = text.find('}', i);
+      if (end == std::string::npos) throw std::invalid_argument("an unclosed { (write {{ for a brace)");
+      out += on_placeholder(text.substr(i + 1, end - i - 1));
+      i = end;
+    } else if (text[i] == '}') {
+      throw std::invalid_argument("a } with no { (write }} for a brace)");
+    } else {
+      out += text[i];
+    }
+  }
+  return out;
+}
+
+std::string fixed(double v, int precision) {
+  if (std::abs(v) < 0.5 * std::pow(10.0, -precision)) v = 0;  // no "-0.000"
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", precision, v);
+  return buf;
+}
+
+}  // namespace
+
+void check_placeholders(const std::string& text, const Scene& scene) {
+  walk_template(text, [&](const std::string& body) {
+    parse_placeholder(body, scene);
+    return std::string();
+  });
+}
+
+std::string expand_placeholders(const std::string& text, const Scene& scene, int frame) {
+  const double t = scene.time(frame);
+  return walk_template(text, [&](const std::string& body) -> std::string {
+    const Placeholder p = parse_placeholder(body, scene);
+    if (p.what == "frame") return std::to_string(frame);
+    if (p.what == "frames") return std::to_string(scene.frames);
+    if (p.what == "t") return fixed(t, p.precision < 0 ? 2 : p.precision);
+    int index = 0;
+    while (scene.objects[std::size_t(index)].name != p.object) ++index;
+    const Quatd q = world_orientation(scene, index, t);
+    const int prec = p.precision < 0 ? (p.what == "quat" ? 3 : 1) : p.precision;
+    if (p.what == "quat") return "(" + fixed(q.w, prec) + ", " + fixed(q.x, prec) + ", " + fixed(q.y, prec) + ", " + fixed(q.z, prec) + ")";
+    const auto aa = to_axis_angle(q);
+    if (p.what == "angle") return fixed(degrees(aa.angle), prec) + "\\circ";
+    if (p.what == "axis") return "(" + fixed(aa.axis.x, prec) + ", " + fixed(aa.axis.y, prec) + ", " + fixed(aa.axis.z, prec) + ")";
+    const auto e = to_euler(q, *EulerConvention::parse(p.convention)).angles;
+    return "(" + fixed(degrees(e.x), prec) + "\\circ, " + fixed(degrees(e.y), prec) + "\\circ, " + fixed(degrees(e.z), prec) + "\\circ)";
+  });
+}
+
+}  // namespace kaiten::scenes

@@ -1,0 +1,40 @@
+// kaiten scenes: reading a scene file (TOML, through toml++), as scenes/README.md documents.
+//
+// A scene loads completely or not at all: every key is checked (unknown keys, wrong types,
+// missing required values, values out of range, NaN and infinity, unknown Euler convention
+// names, parent cycles, missing files), and the first problem throws SceneError naming the
+// file, line and column and what was expected:
+//   scenes/fan.toml:12:9: canvas.samples must be 1, 4 or 8, got 3
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "scene.h"
+
+namespace kaiten::scenes {
+
+// One `--set KEY=VALUE` override: KEY is a dotted path (`canvas.samples`, `timeline.frames`,
+// `object.fan.position` — an element of an array of tables by its `name`, or by its index),
+// VALUE a TOML value (`8`, `[0, 1, 0]`, `"slerp"`). Checked like the file.
+struct Override {
+  std::string key, value;
+};
+// "KEY=VALUE" -> Override; throws SceneError when there is no '='.
+Override parse_override(const std::string& text);
+
+// Throws SceneError (the scene), MeshError wrapped in SceneError (an OBJ it names).
+Scene load_scene(const std::filesystem::path& file, const std::vector<Override>& overrides = {});
+// The same from text; `file` names it in messages and anchors relative paths.
+Scene parse_scene(const std::string& text, const std::filesystem::path& file, const std::vector<Override>& overrides = {});
+
+// The placeholders of a text overlay, checked against the scene: {frame}, {frames}, {t},
+// {t:.3}, {quat:OBJECT}, {quat:OBJECT:.3}, {angle:OBJECT}, {axis:OBJECT},
+// {euler:OBJECT:CONVENTION}, {euler:OBJECT:CONVENTION:.1}; {{ and }} are braces.
+// Throws SceneError-free std::invalid_argument with the reason.
+void check_placeholders(const std::string& text, const Scene& scene);
+// The text with every placeholder replaced by its value at `frame`.
+std::string expand_placeholders(const std::string& text, const Scene& scene, int frame);
+
+}  // namespace kaiten::scenes

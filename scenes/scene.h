@@ -1,0 +1,126 @@
+// kaiten scenes: a scene as the loader leaves it — complete, checked, in the units of the
+// code (radians, linear RGB, pixels). scenes/README.md documents the TOML it comes from.
+//
+// Time: t runs from 0 at the first frame to 1 at the last (frame i of n is t = i / (n - 1));
+// key times are in the same t. A track's keys drive any number of objects, each with its
+// own interpolation, which is how "Euler angles against slerp" is one scene.
+//
+// Objects form a hierarchy: world_from_model(object) = world_from_model(parent) *
+// translate(position) * rotate(orientation at t) * scale(scale), so a fan's head turns with
+// its stand and a gimbal's inner ring with the outer ones.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "math/interpolate.h"
+#include "renderer/figure.h"
+#include "renderer/mesh.h"
+#include "renderer/raster.h"
+
+namespace kaiten::scenes {
+
+// "file:line:column: what is wrong, and what was expected".
+struct SceneError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+enum class Interpolation : std::uint8_t {
+  Euler,  // linear in the angles of a named convention: the path the article warns about
+  Slerp,  // the great-circle arc (shortest unless `long`)
+  Nlerp,  // the same arc at uneven speed
+  Squad,  // Shoemake's C1 spline through all the keys
+};
+enum class Easing : std::uint8_t { Linear, EaseIn, EaseOut, EaseInOut };
+
+struct Key {
+  double t = 0;
+  Quatd rotation;                 // unit
+  std::optional<Vec3d> euler;     // radians, when the key was written as Euler angles
+  std::optional<EulerConvention> convention;
+};
+
+struct Track {
+  std::string name;
+  std::vector<Key> keys;  // at least one, in increasing t
+};
+
+// How one object follows a track.
+struct Motion {
+  int track = -1;  // index into Scene::tracks; -1 = a fixed orientation
+  Quatd fixed;
+  Interpolation interpolation = Interpolation::Slerp;
+  EulerConvention convention;  // Interpolation::Euler: the angles interpolated
+  Arc arc = Arc::Shortest;
+  Easing easing = Easing::Linear;
+};
+
+struct CameraSpec {
+  bool orthographic = false;
+  Vec3d eye{0, 0, 5}, target{0, 0, 0}, up{0, 1, 0};
+  double fov = radians(40.0);  // vertical, perspective
+  double half_height = 2;      // orthographic
+  double near = 0.1, far = 100;
+};
+
+struct Panel {
+  std::string name, title;
+  bool plane = false;     // a 2D coordinate system instead of a 3D view
+  CameraSpec camera;      // 3D
+  std::array<double, 4> range{-1, 1, -1, 1};  // 2D: x0, x1, y0, y1
+  Vec3f background{0.93f, 0.94f, 0.96f};
+};
+
+struct Object {
+  std::string name;
+  int panel = 0;
+  std::shared_ptr<const Mesh> mesh;
+  Vec3d position{0, 0, 0}, scale{1, 1, 1};
+  Material material;
+  Cull cull = Cull::Back;
+  int parent = -1;  // index into Scene::objects, always earlier than this one
+  Motion motion;
+};
+
+enum class OverlayKind : std::uint8_t { Trail, Axes, Arrow, Label, Text };
+
+struct Overlay {
+  OverlayKind kind = OverlayKind::Text;
+  int panel = 0;          // Text: -1 = the whole canvas
+  int object = -1;        // bound to this object's frame (Trail, Axes, Arrow, Label)
+  Vec3d point{1, 0, 0};   // Trail: the point in the object's model space; Label: where
+  Vec3d from{0, 0, 0}, to{1, 0, 0};  // Arrow, in the object's model space (or world)
+  double length = 1.5;    // Axes
+  Stroke stroke = solid_stroke(3, {0.1f, 0.3f, 0.8f});
+  bool on_top = false;    // drawn over the scene instead of depth-tested
+  std::string text;       // Label, Text: with {placeholders}
+  Vec2f at{0, 0};         // Text: pixels from the panel's (or canvas's) top-left
+  float size = 16;
+  HAlign halign = HAlign::Left;
+  int samples = 0;        // Trail: points along the whole timeline (0 = one a frame)
+};
+
+struct Scene {
+  std::filesystem::path file;  // as given
+  std::string name;            // the file's stem: frames are <name>_0000.png
+  int width = 1280, height = 720, samples = 4;
+  Encoding encoding = Encoding::Srgb;
+  Vec3f background{1, 1, 1};
+  int frames = 1;
+  double fps = 30;
+  int rows = 1, cols = 1;
+  std::string caption;
+  std::vector<Panel> panels;
+  std::vector<Light> lights;
+  std::vector<Object> objects;
+  std::vector<Track> tracks;
+  std::vector<Overlay> overlays;
+
+  // t of frame i.
+  double time(int frame) const { return frames > 1 ? double(frame) / double(frames - 1) : 0.0; }
+};
+
+}  // namespace kaiten::scenes

@@ -1,0 +1,67 @@
+#include "tracks.h"
+
+#include <algorithm>
+
+namespace kaiten::scenes {
+
+double ease(Easing easing, double u) {
+  switch (easing) {
+    case Easing::Linear: return u;
+    case Easing::EaseIn: return u * u * u;                            // cubic, from rest
+    case Easing::EaseOut: return 1 - (1 - u) * (1 - u) * (1 - u);     // cubic, to rest
+    case Easing::EaseInOut: return u * u * (3 - 2 * u);               // smoothstep: rest at both keys
+  }
+  return u;
+}
+
+namespace {
+
+// The Euler angles of a key in convention c: as written, when written in c.
+Vec3d key_angles(const Key& k, const EulerConvention& c) {
+  if (k.euler && k.convention && *k.convention == c) return *k.euler;
+  return to_euler(k.rotation, c).angles;
+}
+
+}  // namespace
+
+Quatd orientation(const Scene& scene, const Motion& m, double t) {
+  if (m.track < 0) return m.fixed;
+  const std::vector<Key>& keys = scene.tracks[std::size_t(m.track)].keys;
+  if (keys.size() == 1 || t <= keys.front().t) return keys.front().rotation;
+  if (t >= keys.back().t) return keys.back().rotation;
+  const auto next = std::upper_bound(keys.begin(), keys.end(), t, [](double v, const Key& k) { return v < k.t; });
+  const std::size_t i = std::size_t(next - keys.begin()) - 1;
+  const Key &a = keys[i], &b = keys[i + 1];
+  const double u = ease(m.easing, (t - a.t) / (b.t - a.t));
+  switch (m.interpolation) {
+    case Interpolation::Slerp: return slerp(a.rotation, b.rotation, u, m.arc);
+    case Interpolation::Nlerp: return nlerp(a.rotation, b.rotation, u, m.arc);
+    case Interpolation::Euler:
+      return from_euler(lerp_euler(key_angles(a, m.convention), key_angles(b, m.convention), u), m.convention);
+    case Interpolation::Squad: {
+      std::vector<Quatd> rotations;
+      for (const Key& k : keys) rotations.push_back(k.rotation);
+      return Squad<double>(rotations)(double(i) + u);
+    }
+  }
+  return a.rotation;
+}
+
+std::vector<Mat4d> world_matrices(const Scene& scene, double t) {
+  std::vector<Mat4d> world(scene.objects.size());
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const Object& o = scene.objects[i];
+    const Mat4d local = Mat4d::translation(o.position) * to_mat4(orientation(scene, o.motion, t)) * Mat4d::scale(o.scale);
+    world[i] = o.parent >= 0 ? world[std::size_t(o.parent)] * local : local;  // parents come first
+  }
+  return world;
+}
+
+Quatd world_orientation(const Scene& scene, int object, double t) {
+  Quatd q;
+  for (int i = object; i >= 0; i = scene.objects[std::size_t(i)].parent)
+    q = orientation(scene, scene.objects[std::size_t(i)].motion, t) * q;  // the parent's turn comes after
+  return normalize(q);
+}
+
+}  // namespace kaiten::scenes

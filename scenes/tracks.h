@@ -1,0 +1,27 @@
+// kaiten scenes: orientation tracks evaluated at a time t.
+//
+// Between two keys the local parameter u = (t - t_i) / (t_{i+1} - t_i) is eased, then the
+// rotation interpolated: slerp and nlerp between the two keys (the shortest arc unless the
+// motion asks for the long one), squad through all the keys (Shoemake's C1 spline), euler
+// linearly in the angles of the motion's convention — the angles the keys were written in
+// when they were written in that convention, so (170°, 10°, 0°) -> (-170°, 10°, 0°) travels
+// the 340° the article warns about, otherwise the keys' own decomposition. Before the first
+// key and after the last, the rotation holds.
+#pragma once
+
+#include "scene.h"
+
+namespace kaiten::scenes {
+
+double ease(Easing easing, double u);
+
+// The orientation a motion gives at t (unit, double).
+Quatd orientation(const Scene& scene, const Motion& motion, double t);
+
+// The world matrix of every object at t, parents first (Scene keeps parents earlier).
+std::vector<Mat4d> world_matrices(const Scene& scene, double t);
+
+// The world orientation of an object at t (its parents' rotations composed with its own).
+Quatd world_orientation(const Scene& scene, int object, double t);
+
+}  // namespace kaiten::scenes
