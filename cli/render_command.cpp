@@ -255,6 +255,7 @@ void run_render(const RenderOptions& o) {
     for (int f = range.first; f < range.second; ++f) outputs.plan(folder / frame_name(scene, f), folder);
     outputs.plan(folder / "manifest.json", folder), outputs.plan(folder / "sheet.png", folder);
   } catch (const FileError& e) {
+    if (kind == PathKind::Missing) fs::remove(folder, ec);  // the folder this run made, still empty
     throw CommandError(1, std::string(e.what()) + "; nothing was written");
   }
 

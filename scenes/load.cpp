@@ -204,13 +204,14 @@ class Fields {
   std::vector<std::string> known_;
 };
 
-// Overlay `over` onto `base`: tables merge key by key, anything else is replaced.
-void merge(toml::table& base, const toml::table& over) {
+// Overlay `over` onto `base`: tables merge key by key, anything else is replaced. The
+// nodes are moved, not copied: toml++ keeps a node's place in its file only through a move.
+void merge(toml::table& base, toml::table&& over) {
   for (auto&& [k, v] : over) {
     if (auto* bt = base.get_as<toml::table>(k.str()); bt && v.is_table()) {
-      merge(*bt, *v.as_table());
+      merge(*bt, std::move(*v.as_table()));
     } else {
-      base.insert_or_assign(k, v);
+      base.insert_or_assign(k, std::move(v));
     }
   }
 }
@@ -256,10 +257,10 @@ toml::table with_includes(toml::table table, const fs::path& file, std::vector<f
     chain.push_back(canonical);
     toml::table included = with_includes(parse_toml(read_text(path, "scene"), path), path, chain);
     chain.pop_back();
-    merge(base, included);
+    merge(base, std::move(included));
   }
   table.erase("include");
-  merge(base, table);
+  merge(base, std::move(table));
   return base;
 }
 
@@ -297,7 +298,7 @@ void apply_override(toml::table& root, const Override& o) {
       throw SceneError(source.string() + ": " + p + " is not a table");
     }
   }
-  t->insert_or_assign(parts.back(), *parsed.get("value"));
+  t->insert_or_assign(parts.back(), std::move(*parsed.get("value")));  // moved: it keeps its place for messages
 }
 
 // ---- The parts of a scene ----

@@ -68,3 +68,15 @@ foreach(case IN LISTS hostile_cases)
                    ${CMAKE_CURRENT_BINARY_DIR}/hostile ${case})
   set_tests_properties("hostile: ${case}" PROPERTIES TIMEOUT 300)
 endforeach()
+
+# kaiten render (tests/cli/render.sh): split and farm renders, stills, bad input.
+execute_process(COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/render.sh --list OUTPUT_VARIABLE render_cases
+                OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/render.sh)
+string(REPLACE "\n" ";" render_cases "${render_cases}")
+foreach(case IN LISTS render_cases)
+  add_test(NAME "render: ${case}"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/render.sh $<TARGET_FILE:kaiten> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/render ${case})
+  set_tests_properties("render: ${case}" PROPERTIES TIMEOUT 300)
+endforeach()

@@ -1,0 +1,82 @@
+#!/usr/bin/env bash
+# kaiten render as a user (and a render farm) runs it, one case a function.
+#   render.sh --list | render.sh KAITEN SOURCE_DIR WORK CASE
+set -uo pipefail
+cases=()
+def() { cases+=("$1"); }
+if [[ ${1:-} == --list ]]; then LIST=1; else
+  LIST=0
+  K=$1 SRC=$2 WORK=$3 CASE=$4
+  SCENE=$SRC/scenes/examples/euler-vs-slerp.toml
+fi
+fail() { echo "FAIL: $*" >&2; exit 1; }
+run() {
+  local want=$1 pattern=$2; shift 3
+  local err rc
+  err=$(timeout 120 "$@" 2>&1 >/dev/null); rc=$?
+  [[ $rc -eq $want ]] || fail "exit $rc, expected $want: $*"$'\n'"$err"
+  [[ $err =~ $pattern ]] || fail "stderr does not match '$pattern': $*"$'\n'"$err"
+  [[ -z $pattern || $(printf '%s' "$err" | grep -c '') -eq 1 ]] || fail "the error takes more than one line: $*"$'\n'"$err"
+}
+small=(--size 320x160 --samples 1 --set timeline.frames=24 --quiet)
+
+# A split render, by two processes at once into one folder (the farm case), with other
+# thread counts, gives the same frames byte for byte, one manifest of every frame and a sheet.
+def split_equals_full
+split_equals_full() {
+  "$K" render "$SCENE" "${small[@]}" --threads 1 --encoders 1 --out full || fail "full render"
+  "$K" render "$SCENE" "${small[@]}" --threads 2 --frames 0:9 --out split & a=$!
+  "$K" render "$SCENE" "${small[@]}" --threads 3 --frames 9:24 --out split & b=$!
+  wait $a || fail "first range"; wait $b || fail "second range"
+  for f in full/*_*.png; do cmp -s "$f" "split/${f#full/}" || fail "split/${f#full/} differs from the full render"; done
+  [[ $(ls split/*_*.png | wc -l) -eq 24 ]] || fail "frames missing from the split render"
+  [[ $(grep -c '"index"' split/manifest.json) -eq 24 ]] || fail "the merged manifest does not list all 24 frames"
+  cmp -s <(grep -v '"scene"' full/manifest.json) <(grep -v '"scene"' split/manifest.json) || fail "the manifests differ"
+  [[ -s split/sheet.png ]] || fail "no sheet"
+  [[ -z $(find . -name '.kaiten-*') ]] || fail "temporaries left"
+}
+
+# The same split with GNU parallel, as the README shows it (skipped without parallel).
+def gnu_parallel_recipe
+gnu_parallel_recipe() {
+  command -v parallel >/dev/null || { echo "skipped: GNU parallel is not installed (apt-get install parallel)"; return 0; }
+  "$K" render "$SCENE" "${small[@]}" --out full || fail "full render"
+  parallel --will-cite -j 2 "$K" render "$SCENE" "${small[@]}" --threads 1 --out farm --frames {} ::: 0:6 6:12 12:18 18:24 || fail "parallel"
+  for f in full/*_*.png; do cmp -s "$f" "farm/${f#full/}" || fail "farm/${f#full/} differs"; done
+  [[ $(grep -c '"index"' farm/manifest.json) -eq 24 ]] || fail "the farm's manifest does not list all 24 frames"
+}
+
+# Bad input: one line, a non-zero exit, and nothing written.
+def bad_input
+bad_input() {
+  : >a-file
+  run 64 "--frames 5:3: the scene has frames 0 to 23" -- "$K" render "$SCENE" "${small[@]}" --frames 5:3 --out o1
+  run 64 "--frames 0:99: the scene has frames 0 to 23" -- "$K" render "$SCENE" "${small[@]}" --frames 0:99 --out o1
+  run 64 "--frame 24: the scene has frames 0 to 23" -- "$K" render "$SCENE" "${small[@]}" --frame 24 --out o1
+  run 64 "--out a-file: is a regular file, not a folder" -- "$K" render "$SCENE" "${small[@]}" --out a-file
+  run 64 "--still x.jpg: kaiten writes this image as PNG" -- "$K" render "$SCENE" "${small[@]}" --still x.jpg
+  run 1 "--set canvas.samples=3:1:9: canvas.samples must be 1, 4 or 8, got 3" -- "$K" render "$SCENE" --set canvas.samples=3 --out o1
+  run 64 "--set canvas: expected KEY=VALUE" -- "$K" render "$SCENE" --set canvas --out o1
+  run 1 "absent.toml: no such file" -- "$K" render absent.toml --out o1
+  run 64 "--size width: 0 is out of range" -- "$K" render "$SCENE" --size 0x10 --out o1
+  printf '[canvas]\nsamples = 3\n' >bad.toml
+  run 1 "bad.toml:2:11: canvas.samples must be 1, 4 or 8, got 3" -- "$K" render bad.toml --out o1
+  [[ ! -e o1 && ! -e x.jpg ]] || fail "a refused render wrote something"
+  mkdir o2; ln -s /dev/null o2/euler-vs-slerp_0003.png
+  run 1 "euler-vs-slerp_0003.png: is a link to a character device.*nothing was written" -- "$K" render "$SCENE" "${small[@]}" --out o2
+  [[ $(ls o2 | wc -l) -eq 1 ]] || fail "a render that was refused wrote frames"
+}
+
+# --still and --frame.
+def stills
+stills() {
+  run 0 "" -- "$K" render "$SCENE" "${small[@]}" --still one.png --frame 5
+  "$K" render "$SCENE" "${small[@]}" --frames 5:6 --out seq || fail "sequence"
+  cmp -s one.png seq/euler-vs-slerp_0005.png || fail "--still differs from the same frame of a sequence"
+}
+
+if [[ $LIST -eq 1 ]]; then printf '%s\n' "${cases[@]}"; exit 0; fi
+[[ " ${cases[*]} " == *" $CASE "* ]] || fail "no case named $CASE"
+rm -rf "${WORK:?}/$CASE" && mkdir -p "$WORK/$CASE" && cd "$WORK/$CASE" || fail "cannot make $WORK/$CASE"
+"$CASE"
+echo "ok: $CASE"

@@ -1,0 +1,169 @@
+// The scene loader: what a good scene becomes, and a table of malformed scenes, each with
+// the message (file:line:column and what was expected) a user sees.
+#include "scenes/load.h"
+
+#include <fstream>
+
+#include "scenes/tracks.h"
+#include "test_support.h"
+
+using namespace kaiten;
+using namespace kaiten::scenes;
+
+namespace {
+const char* kGood = R"(
+[canvas]
+size = [320, 200]
+samples = 8
+background = "#808080"
+[timeline]
+duration = 2
+fps = 10
+[layout]
+cols = 2
+caption = "t = {t}"
+[[panel]]
+name = "left"
+title = "L"
+camera = { orbit = [5, 30, 20], fov = 30 }
+[[panel]]
+name = "right"
+camera = { projection = "orthographic", eye = [0, 0, 5], half_height = 1.5 }
+[material.red]
+color = [0.8, 0.1, 0.1]
+shading = "flat"
+[[track]]
+name = "spin"
+keys = [ { t = 0, quat = [1, 0, 0, 0] }, { t = 0.5, axis = [0, 1, 0], angle = 90 }, { t = 1, euler = [180, 0, 0], convention = "intrinsic-YXZ" } ]
+[[object]]
+name = "stand"
+shape = "cylinder"
+panel = "left"
+[[object]]
+name = "head"
+shape = "torus"
+segments = [12, 6]
+parent = "stand"
+material = "red"
+track = "spin"
+interpolation = "euler"
+convention = "intrinsic-ZYX"
+easing = "in-out"
+[[overlay]]
+kind = "text"
+text = "{quat:head:.2} {euler:head:extrinsic-XYZ}"
+)";
+}  // namespace
+
+TEST_CASE("scene: a good scene, every part", "[scenes][load]") {
+  const Scene s = parse_scene(kGood, "good.toml");
+  CHECK(s.name == "good");
+  CHECK(s.width == 320);
+  CHECK(s.samples == 8);
+  CHECK(s.frames == 21);  // 2 s at 10 fps: frames 0..20
+  CHECK(s.panels.size() == 2);
+  CHECK(s.panels[1].camera.orthographic);
+  CHECK(std::abs(length(s.panels[0].camera.eye - s.panels[0].camera.target) - 5) < 1e-12);
+  REQUIRE(s.objects.size() == 2);
+  CHECK(s.objects[1].parent == 0);
+  CHECK(s.objects[1].panel == 0);
+  CHECK(s.objects[1].mesh->triangle_count() == 12 * 6 * 2);
+  CHECK(s.objects[1].material.shading == Shading::Flat);
+  CHECK(s.objects[1].motion.interpolation == Interpolation::Euler);
+  CHECK(s.objects[1].motion.convention.name() == "intrinsic-ZYX");
+  REQUIRE(s.tracks[0].keys.size() == 3);
+  CHECK(angle_between(s.tracks[0].keys[1].rotation, Quatd::from_axis_angle({0, 1, 0}, pi<double> / 2)) < 1e-15);
+  CHECK(s.tracks[0].keys[2].euler.has_value());
+  CHECK(s.overlays[0].panel == -1);
+  CHECK(std::abs(s.background.x - srgb_to_linear(128 / 255.0f)) < 1e-6f);
+  // Placeholders expand to live values.
+  CHECK(expand_placeholders("{frame}/{frames} t={t:.3} {{x}}", s, 10) == "10/21 t=0.500 {x}");
+}
+
+TEST_CASE("scene: --set overrides are checked like the file", "[scenes][load]") {
+  const Scene s = parse_scene(kGood, "good.toml", {parse_override("canvas.samples=1"), parse_override("object.head.position=[0, 2, 0]"),
+                                                   parse_override("object.0.scale=2")});
+  CHECK(s.samples == 1);
+  CHECK(s.objects[1].position == Vec3d{0, 2, 0});
+  CHECK(s.objects[0].scale == Vec3d{2, 2, 2});
+  CHECK_THROWS_WITH(parse_scene(kGood, "good.toml", {parse_override("canvas.samples=3")}),
+                    Catch::Contains("--set canvas.samples=3:1:9: canvas.samples must be 1, 4 or 8, got 3"));
+  CHECK_THROWS_WITH(parse_scene(kGood, "good.toml", {parse_override("object.nobody.scale=2")}), Catch::Contains("no object named or numbered 'nobody'"));
+  CHECK_THROWS_WITH(parse_override("canvas.samples"), Catch::Contains("expected KEY=VALUE"));
+}
+
+TEST_CASE("scene: malformed scenes say where and what", "[scenes][load][errors]") {
+  struct Case {
+    const char* text;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"[canvas]\nsamples = 3\n", "bad.toml:2:11: canvas.samples must be 1, 4 or 8, got 3"},
+      {"[canvas]\nsize = [0, 10]\n", "bad.toml:2:9: canvas.size must be from 1 to 16384, got 0"},
+      {"[canvas]\nsize = [-5, 10]\n", "canvas.size must be from 1 to 16384, got -5"},
+      {"[canvas]\nsize = [10.5, 10]\n", "canvas.size must be whole pixels"},
+      {"[canvas]\nsize = 640\n", "canvas.size must be an array of 2 numbers, got an integer"},
+      {"[canvas]\nbackground = \"red\"\n", "canvas.background must be \"#rrggbb\" or [r, g, b], got \"red\""},
+      {"[canvas]\nbackground = [1, nan, 0]\n", "canvas.background must be a finite number, got nan"},
+      {"[canvas]\nbackground = [1, inf, 0]\n", "canvas.background must be a finite number, got inf"},
+      {"[canvas]\nsamples = 4\ncolour = 1\n", "bad.toml:3:1: unknown key canvas.colour (expected size, background, samples, encoding)"},
+      {"[camvas]\n", "bad.toml:1:2: unknown key camvas"},
+      {"[timeline]\nframes = 0\n", "timeline.frames must be from 1 to 1000000, got 0"},
+      {"[timeline]\nframes = 10\nduration = 1\n", "timeline takes frames or duration, not both"},
+      {"[timeline]\nframes = \"ten\"\n", "timeline.frames must be a whole number, got a string"},
+      {"[[object]]\nshape = \"cube\"\n", "bad.toml:1:1: object[0].name is required"},
+      {"[[object]]\nname = \"a\"\nshape = \"teapot\"\n", "object[0].shape must be one of \"cube\""},
+      {"[[object]]\nname = \"a\"\nshape = \"obj\"\nfile = \"missing.obj\"\n", "object[0].file: missing.obj: no such file"},
+      {"[[object]]\nname = \"a\"\nshape = \"torus\"\nsegments = [2, 8]\n", "object[0].segments must be from 3 to 4096, got 2"},
+      {"[[object]]\nname = \"a\"\nshape = \"cube\"\nparent = \"b\"\n[[object]]\nname = \"b\"\nshape = \"cube\"\nparent = \"a\"\n",
+       "object[0].parent: no earlier object is named \"b\" (a parent comes before its children, so there are no cycles)"},
+      {"[[object]]\nname = \"a\"\nshape = \"cube\"\nparent = \"a\"\n", "an object cannot be its own parent"},
+      {"[[object]]\nname = \"a\"\nshape = \"cube\"\n[[object]]\nname = \"a\"\nshape = \"cube\"\n", "bad.toml:5:8: an object named \"a\" exists already"},
+      {"[[object]]\nname = \"a\"\nshape = \"cube\"\ntrack = \"none\"\n", "object[0].track: no track is named \"none\""},
+      {"[[object]]\nname = \"a\"\nshape = \"cube\"\ninterpolation = \"slerp\"\n", "object[0].interpolation needs a track to act on"},
+      {"[[track]]\nname = \"k\"\nkeys = [{t = 0, quat = [1, 0, 0, 0]}]\n[[object]]\nname = \"a\"\nshape = \"cube\"\ntrack = \"k\"\ninterpolation = \"euler\"\n",
+       "object[0].convention is required with interpolation = \"euler\""},
+      {"[[track]]\nname = \"k\"\nkeys = [{t = 0, euler = [1, 2, 3]}]\n", "track k.keys[0].convention is required with euler"},
+      {"[[track]]\nname = \"k\"\nkeys = [{t = 0, euler = [1, 2, 3], convention = \"XYZ\"}]\n",
+       "track k.keys[0].convention must be intrinsic-ABC or extrinsic-ABC"},
+      {"[[track]]\nname = \"k\"\nkeys = [{t = 0, axis = [0, 0, 0], angle = 90}]\n", "track k.keys[0].axis must not be the zero vector"},
+      {"[[track]]\nname = \"k\"\nkeys = [{t = 0, quat = [0, 0, 0, 0]}]\n", "is the zero quaternion, which is not a rotation"},
+      {"[[track]]\nname = \"k\"\nkeys = [{t = 0.5, quat = [1, 0, 0, 0]}, {t = 0.5, quat = [1, 0, 0, 0]}]\n",
+       "track k.keys[1].t must be later than the key before (0.5), got 0.5"},
+      {"[[track]]\nname = \"k\"\nkeys = [{t = 2, quat = [1, 0, 0, 0]}]\n", "track k.keys[0].t must be from 0 to 1, got 2"},
+      {"[[track]]\nname = \"k\"\nkeys = [{t = 0, quat = [1, 0, 0, 0], axis = [1, 0, 0], angle = 3}]\n", "needs exactly one of quat"},
+      {"[[panel]]\nname = \"p\"\ncamera = { eye = [0, 0, 0] }\n", "the eye is at the target"},
+      {"[[panel]]\nname = \"p\"\ncamera = { eye = [0, 5, 0] }\n", "up is parallel to the view direction"},
+      {"[[panel]]\nname = \"p\"\n[[panel]]\nname = \"q\"\n", "2 panels do not fit a layout of 1 x 1"},
+      {"[[overlay]]\nkind = \"text\"\ntext = \"{quat:nobody}\"\n", "overlay[0].text: {quat:nobody}: no object is named \"nobody\""},
+      {"[[overlay]]\nkind = \"text\"\ntext = \"{euler:x}\"\n", "{euler:x}: expected {euler:OBJECT:CONVENTION}"},
+      {"[[overlay]]\nkind = \"text\"\ntext = \"open { brace\"\n", "an unclosed { (write {{ for a brace)"},
+      {"[[overlay]]\nkind = \"trail\"\n", "overlay[0].object is required: a trail follows a point of an object"},
+      {"[[overlay]]\nkind = \"sparkle\"\n", "overlay[0].kind must be one of \"trail\""},
+      {"include = \"missing-style.toml\"\n", "bad.toml:1:11: include \"missing-style.toml\""},
+      {"[canvas\n", "bad.toml:1:8:"},
+      {"[[light]]\nkind = \"point\"\nposition = [1, 2]\n", "light[0].position must be an array of 3 numbers, got an array of 2"},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.text);
+    CHECK_THAT(test::error_message<SceneError>([&] { parse_scene(c.text, "bad.toml"); }), Catch::Contains(c.message));
+  }
+}
+
+TEST_CASE("scene: includes merge under the scene; cycles are errors", "[scenes][load][include]") {
+  const auto dir = std::filesystem::temp_directory_path() / "kaiten-scene-include";
+  std::filesystem::create_directories(dir);
+  const auto put = [&](const char* name, const char* text) { std::ofstream(dir / name) << text; };
+  put("style.toml", "[canvas]\nsamples = 8\nbackground = \"#102030\"\n[material.ink]\ncolor = [0, 0, 0]\n");
+  put("scene.toml", "include = \"style.toml\"\n[canvas]\nsamples = 1\n[[object]]\nname = \"a\"\nshape = \"cube\"\nmaterial = \"ink\"\n");
+  const Scene s = load_scene(dir / "scene.toml");
+  CHECK(s.samples == 1);  // the scene's own value wins
+  CHECK(std::abs(s.background.x - srgb_to_linear(16 / 255.0f)) < 1e-6f);  // the style's fills in
+  CHECK(s.objects[0].material.base_color == Vec3f{0, 0, 0});
+  put("a.toml", "include = \"b.toml\"\n");
+  put("b.toml", "include = \"a.toml\"\n");
+  CHECK_THROWS_WITH(load_scene(dir / "a.toml"), Catch::Contains("b.toml:1:11: include \"a.toml\" includes itself (a cycle)"));
+  put("wrong.toml", "[canvas]\nsamples = 5\n");
+  put("uses-wrong.toml", "include = \"wrong.toml\"\n");
+  CHECK_THROWS_WITH(load_scene(dir / "uses-wrong.toml"), Catch::Contains("wrong.toml:2:11: canvas.samples must be 1, 4 or 8, got 5"));
+}
