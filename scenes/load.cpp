@@ -20,6 +20,8 @@ namespace {
 constexpr std::uint64_t kMaxSceneBytes = 16 << 20;  // a scene is text: 16 MiB is far past any real one
 constexpr int kMaxFrames = 1000000;
 constexpr int kMaxSegments = 4096;
+constexpr double kMaxSegmentProduct = 1 << 21;            // 4 million triangles a primitive
+constexpr std::size_t kMaxSceneTriangles = std::size_t(1) << 25;  // 33 million in a scene
 
 std::string where(const toml::source_region& r, const fs::path& fallback) {
   const std::string file = r.path ? *r.path : fallback.string();
@@ -362,6 +364,9 @@ std::shared_ptr<const Mesh> mesh_of(Fields& f, const fs::path& scene_file) {
     const auto v = f.numbers(*n, key, 2, 3, kMaxSegments);
     for (double d : v)
       if (d != std::floor(d)) f.fail(*n, f.name(key) + " must be whole numbers, got " + shown(d));
+    if (v[0] * v[1] > kMaxSegmentProduct)
+      f.fail(*n, f.name(key) + " makes " + shown(2 * v[0] * v[1]) + " triangles, more than a primitive may have (" +
+                     shown(2.0 * kMaxSegmentProduct) + ")");
     return {int(v[0]), int(v[1])};
   };
   Mesh m;
@@ -384,7 +389,7 @@ std::shared_ptr<const Mesh> mesh_of(Fields& f, const fs::path& scene_file) {
     const double head_len = f.number("head_length", 0.25 * len, 1e-6, len);
     m = make_arrow(float(len), float(shaft), float(head), float(head_len), f.integer("segments", 32, 3, kMaxSegments));
   } else if (shape == "plane") {
-    m = make_grid(float(f.number("size", 2, 1e-6, 1e6)), f.integer("cells", 1, 1, kMaxSegments));
+    m = make_grid(float(f.number("size", 2, 1e-6, 1e6)), f.integer("cells", 1, 1, 1448));  // 1448² cells: the primitive limit
   } else if (shape == "obj") {
     const toml::node& fn = f.require("file");
     const fs::path path = scene_file.parent_path() / f.string(fn, "file");
@@ -456,11 +461,13 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
     }
     f.done();
   }
+  std::string caption_at;  // checked once the objects its placeholders name are known
   if (const toml::table* t = top.table("layout")) {
     Fields f(*t, "layout", file);
     f.expect({"rows", "cols", "caption"});
     s.rows = f.integer("rows", 1, 1, 16), s.cols = f.integer("cols", 1, 1, 16);
     s.caption = f.string("caption", "");
+    if (const toml::node* n = f.get("caption")) caption_at = where(n->source(), file);
     f.done();
   }
 
@@ -564,6 +571,7 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
   }
 
   std::map<std::string, int> object_index;
+  std::size_t triangles = 0;
   for (const toml::table* t : top.tables("object")) {
     Fields f(*t, "object[" + std::to_string(s.objects.size()) + "]", file);
     f.expect({"name", "shape", "file", "size", "radius", "tube", "height", "segments", "length", "shaft_radius", "head_radius",
@@ -573,6 +581,10 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
     o.name = f.string(f.require("name"), "name");
     if (object_index.count(o.name)) f.fail(*f.get("name"), "an object named \"" + o.name + "\" exists already");
     o.mesh = mesh_of(f, file);
+    triangles += o.mesh->triangle_count();
+    if (triangles > kMaxSceneTriangles)
+      f.fail_here("the scene's objects have " + std::to_string(triangles) + " triangles so far, more than kaiten renders (" +
+                  std::to_string(kMaxSceneTriangles) + ")");
     o.panel = find_panel(f);
     o.position = f.vec3("position", o.position);
     if (const toml::node* n = f.get("scale")) {
@@ -689,6 +701,11 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
     s.overlays.push_back(std::move(ov));
   }
   top.done();
+  try {
+    check_placeholders(s.caption, s);
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(caption_at + ": layout.caption: " + e.what());
+  }
   return s;
 }
 
