@@ -42,9 +42,51 @@ std::string mebibytes(std::uint64_t bytes) {
   return buf;
 }
 
+// OpenEXR 3.1 believes the sizes in a header: a 263-byte file whose attribute declares 2 GB
+// makes it allocate 2 GB (3.8 GB resident, 1.5 s) before it notices the end of the file. So
+// kaiten walks the header first (magic, version, then name\0 type\0 int32 size, value),
+// and checks every size against what the file holds and the data window against the
+// pixel limit. Multi-part files (version flag 0x1000) are left to OpenEXR after the first header.
+void check_exr_header(const std::vector<std::uint8_t>& b, const std::string& name, const ImageLimits& limits) {
+  const auto fail = [&](const std::string& why) { throw ImageError(name + ": is not an OpenEXR file kaiten reads: " + why); };
+  const auto u32 = [&](std::size_t at) {
+    return std::uint32_t(b[at]) | std::uint32_t(b[at + 1]) << 8 | std::uint32_t(b[at + 2]) << 16 | std::uint32_t(b[at + 3]) << 24;
+  };
+  std::size_t i = 8;  // magic and version
+  for (int attributes = 0;; ++attributes) {
+    if (i >= b.size()) fail("the header has no end");
+    if (b[i] == 0) return;  // the end of the header
+    if (attributes > 10000) fail("more than 10000 header attributes");
+    const auto name_end = std::find(b.begin() + std::ptrdiff_t(i), b.end(), std::uint8_t(0));
+    if (name_end == b.end()) fail("an attribute name runs off the end");
+    const std::string attr(b.begin() + std::ptrdiff_t(i), name_end);
+    const auto type_end = std::find(name_end + 1, b.end(), std::uint8_t(0));
+    if (type_end == b.end()) fail("the type of attribute '" + attr + "' runs off the end");
+    const std::string type(name_end + 1, type_end);
+    const std::size_t at = std::size_t(type_end - b.begin()) + 1;
+    if (at + 4 > b.size()) fail("attribute '" + attr + "' has no size");
+    const std::uint32_t size = u32(at);
+    if (size > b.size() - (at + 4))
+      fail("attribute '" + attr + "' declares " + std::to_string(size) + " bytes, and the file holds " + std::to_string(b.size()));
+    if (attr == "dataWindow" && type == "box2i" && size == 16) {
+      const auto i32 = [&](std::size_t k) { return std::int64_t(std::int32_t(u32(at + 4 + 4 * k))); };
+      const std::int64_t w = i32(2) - i32(0) + 1, h = i32(3) - i32(1) + 1;
+      if (w <= 0 || h <= 0) fail("the data window is empty");
+      if (std::uint64_t(w) * std::uint64_t(h) > limits.max_pixels)
+        throw ImageError(name + ": declares " + std::to_string(w) + "x" + std::to_string(h) + " = " + std::to_string(w * h) +
+                         " pixels, more than the limit of " + std::to_string(limits.max_pixels) + " (raise it with --max-pixels)");
+      // One 8-byte offset per chunk of at most 256 lines follows the header.
+      if (std::uint64_t(h) / 256 * 8 > b.size()) fail("the data window's " + std::to_string(h) + " lines need more offsets than the file holds");
+    }
+    i = at + 4 + size;
+  }
+}
+
 template <class T> Raster<T> decode(const FileBytes& file, const ImageLimits& limits, OIIO::TypeDesc type) {
   const std::string name = file.path.string();
   if (file.bytes.empty()) throw ImageError(name + ": is empty (0 bytes), not an image");
+  const std::uint8_t kExrMagic[4] = {0x76, 0x2f, 0x31, 0x01};
+  if (file.bytes.size() >= 8 && std::equal(kExrMagic, kExrMagic + 4, file.bytes.begin())) check_exr_header(file.bytes, name, limits);
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);  // keep straight alpha as stored, no premultiply
   OIIO::Filesystem::IOMemReader proxy(file.bytes.data(), file.bytes.size());
@@ -86,10 +128,11 @@ template <class T> Raster<T> decode(const FileBytes& file, const ImageLimits& li
     r.data.resize(row * std::size_t(spec.height));  // tiled: read whole, within the pixel limit
     if (!in->read_image(0, 0, 0, spec.nchannels, type, r.data.data())) fail();
   } else {
-    // In strips, so memory grows only with what the file really holds.
-    constexpr int kStrip = 64;
-    for (int y = 0; y < spec.height; y += kStrip) {
-      const int rows = std::min(kStrip, spec.height - y);
+    // In strips of about 4 MiB, so memory grows only with what the file really holds.
+    const std::size_t row_bytes = row * sizeof(T);
+    const int strip = int(std::clamp<std::size_t>((std::size_t(4) << 20) / std::max<std::size_t>(row_bytes, 1), 1, 64));
+    for (int y = 0; y < spec.height; y += strip) {
+      const int rows = std::min(strip, spec.height - y);
       r.data.resize(row * std::size_t(y + rows));
       if (!in->read_scanlines(0, 0, spec.y + y, spec.y + y + rows, spec.z, 0, spec.nchannels, type,
                               r.data.data() + row * std::size_t(y)))

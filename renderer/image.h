@@ -8,8 +8,8 @@
 // golden is exactly the render that decoded). Before any pixel memory is allocated, the
 // declared size is checked against a pixel limit (ImageLimits, `--max-pixels` on the
 // command line) and, for PNG, against the file's size: deflate compresses at most 1032:1,
-// so a 69-byte PNG declaring 16384 x 16384 pixels is refused at once. Rows are decoded in
-// strips, so a truncated file costs only what it holds.
+// so a 68-byte PNG declaring 16384 x 16384 pixels is refused at once. Rows are decoded in
+// strips of about 4 MiB, so a truncated file costs little more than what it holds.
 //
 // Writing goes through the one writer (files.h): images are encoded in memory and written
 // through a temporary renamed over the target. Files kaiten writes as PNG must be named

@@ -239,9 +239,15 @@ image_bombs() {
     "$K" diff --max-pixels 300000000 "$H/bomb.png" "$H/bomb.png"
   run 4 "declares 16x16 = 256 pixels, more than the limit of 100" -- "$K" diff --max-pixels 100 "$D/base.png" "$D/base.png"
   run 64 "--max-pixels: 0 is out of range" -- "$K" diff --max-pixels 0 "$D/base.png" "$D/base.png"
+  # An OpenEXR header attribute declaring 2 GB in a 263-byte file (found by fuzz_image):
+  # OpenEXR would allocate it before noticing; kaiten walks the header first.
+  run 4 "attribute-bomb.exr: is not an OpenEXR file kaiten reads: attribute 'channelcapDate' declares 1996488723 bytes" -- \
+    "$K" diff "$H/attribute-bomb.exr" "$H/attribute-bomb.exr"
   local kb
-  kb=$( { /usr/bin/time -f '%M' "$K" diff --max-pixels 300000000 "$H/bomb.png" "$H/bomb.png" >/dev/null 2>/dev/null; } 2>&1 | tail -1)
-  [[ -z $kb || $kb -lt 400000 ]] || fail "refusing the bomb took $kb KB"
+  for bomb in bomb.png attribute-bomb.exr; do
+    kb=$( { /usr/bin/time -f '%M' "$K" diff --max-pixels 300000000 "$H/$bomb" "$H/$bomb" >/dev/null 2>/dev/null; } 2>&1 | tail -1)
+    [[ -z $kb || $kb -lt 400000 ]] || fail "refusing $bomb took $kb KB"
+  done
 }
 
 # 11. Inputs that are not regular files are refused, without hanging or growing.

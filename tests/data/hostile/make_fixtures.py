@@ -6,6 +6,9 @@ inf.pfm      finite.pfm with one value +inf (pixel 1,2, green)
 nan.pfm      finite.pfm with one value NaN (pixel 3,0, red)
 allnan.pfm   every value NaN
 bomb.png     a 68-byte PNG declaring 16384 x 16384 RGB at 16 bits (1.5 GiB of pixels)
+
+Not made here: attribute-bomb.exr, 263 bytes found by fuzz_image, whose header attribute
+declares 1,996,488,723 bytes (OpenEXR 3.1 allocated them before noticing the end).
 """
 import math, struct, zlib
 
