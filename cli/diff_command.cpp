@@ -8,6 +8,7 @@
 #include <functional>
 #include <iostream>
 #include <map>
+#include <set>
 
 #include "arguments.h"
 #include "json.h"
@@ -340,10 +341,16 @@ void add_verify_command(CLI::App& app, int& exit_code) {
     const ImageLimits limits = st->flags.limits();
     fs::path report_file;
     try {
-      if (!st->report.empty()) report_file = plan_report(outputs, st->report);
-      // Every golden an update may write, checked before anything is written.
+      // Every golden an update may write, checked before anything is written; every other
+      // golden is an input, which the report (or anything else) may never overwrite.
+      std::set<std::string> written;
       if (st->update)
-        for (const Input& in : inputs) outputs.plan(golden_root / in.rel, golden_root);
+        for (const Input& in : inputs) outputs.plan(golden_root / in.rel, golden_root), written.insert(in.rel);
+      for (const Input& g : images_under(golden_root))
+        if (!written.count(g.rel)) outputs.add_input(g.path);
+      for (const Input& in : inputs)
+        if (!written.count(in.rel)) outputs.add_input(golden_root / in.rel);
+      if (!st->report.empty()) report_file = plan_report(outputs, st->report);
     } catch (const FileError& e) {
       throw CommandError(kUnreadable, std::string("verify: ") + e.what() + "; nothing was written");
     }

@@ -6,6 +6,7 @@
 // also {"error": ..., "exit_code": ...} on stdout.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cctype>
 #include <iostream>
 
 #include "arguments.h"
@@ -50,6 +51,14 @@ int main(int argc, char** argv) {
     return fail(e.what(), kUsage);
   }
   accept_idiff_spelling(args);
+  // CLI11 would read "-heatmap" as -h followed by more letters and print the help with exit
+  // 0, which diff and verify mean as PASS. kaiten has no combined short flags: a single dash
+  // and a word is an unknown option (idiff's own one-dash spellings are rewritten above).
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a.size() > 2 && a[0] == '-' && a[1] != '-' && std::isalpha(static_cast<unsigned char>(a[1])))
+      return fail("unknown option '" + a + "' (kaiten's options take two dashes: -" + a + ")", kUsage);
+  }
   std::vector<std::string> reversed(args.rbegin(), args.rend() - 1);  // CLI11 takes them last first
   try {
     app.parse(reversed);

@@ -58,7 +58,9 @@ struct Slot {
   char path[PATH_MAX];
 };
 Slot slots[kSlots];
-constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
+// Every signal whose default action ends the process (SIGKILL and SIGSTOP cannot be caught):
+// a file too large for `ulimit -f` (SIGXFSZ) or a closed pipe (SIGPIPE) too.
+constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGXFSZ, SIGXCPU, SIGUSR1, SIGUSR2, SIGALRM, SIGVTALRM, SIGPROF};
 struct sigaction previous_action[NSIG];
 
 extern "C" void remove_temporaries_and_reraise(int sig) {

@@ -27,6 +27,30 @@ std::string lower_extension(const std::filesystem::path& p) {
 constexpr const char* kReadable[] = {"png", "openexr", "tiff", "jpeg", "pnm", "bmp", "targa", "hdr", "webp", "dpx"};
 constexpr const char* kReadableList = "PNG, OpenEXR, TIFF, JPEG, PNM/PFM, BMP, Targa, HDR, WebP and DPX";
 
+// The format of a file by its first bytes (its magic number), or, for Targa, which has
+// none, by its extension; empty for anything else.
+std::string sniff_format(const std::vector<std::uint8_t>& b, const std::filesystem::path& path) {
+  const auto starts = [&](std::initializer_list<int> magic) {
+    if (b.size() < magic.size()) return false;
+    std::size_t i = 0;
+    for (int m : magic)
+      if (b[i++] != std::uint8_t(m)) return false;
+    return true;
+  };
+  if (starts({0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'})) return "png";
+  if (starts({0x76, 0x2f, 0x31, 0x01})) return "openexr";
+  if (starts({'I', 'I', 42, 0}) || starts({'M', 'M', 0, 42}) || starts({'I', 'I', 43, 0}) || starts({'M', 'M', 0, 43})) return "tiff";
+  if (starts({0xff, 0xd8, 0xff})) return "jpeg";
+  if (starts({'B', 'M'})) return "bmp";
+  if (b.size() >= 2 && b[0] == 'P' && (std::string("1234567fF").find(char(b[1])) != std::string::npos)) return "pnm";
+  if (starts({'#', '?'})) return "hdr";
+  if (b.size() >= 12 && starts({'R', 'I', 'F', 'F'}) && std::equal(b.begin() + 8, b.begin() + 12, "WEBP")) return "webp";
+  if (starts({'S', 'D', 'P', 'X'}) || starts({'X', 'P', 'D', 'S'})) return "dpx";
+  const std::string ext = lower_extension(path);
+  if (ext == ".tga" || ext == ".tpic") return "targa";
+  return "";
+}
+
 // deflate (RFC 1951) expands at most 1032:1: a 258-byte match costs at least 2 bits.
 constexpr std::uint64_t kDeflateRatio = 1032;
 
@@ -91,11 +115,18 @@ template <class T> Raster<T> decode(const FileBytes& file, const ImageLimits& li
   config.attribute("oiio:UnassociatedAlpha", 1);  // keep straight alpha as stored, no premultiply
   OIIO::Filesystem::IOMemReader proxy(file.bytes.data(), file.bytes.size());
   const QuietStderr quiet;
-  auto in = OIIO::ImageInput::open(name, &config, &proxy);
-  if (!in) throw ImageError(name + ": cannot read image: " + first_line(OIIO::geterror()));
-  const std::string format = in->format_name();
-  if (std::none_of(std::begin(kReadable), std::end(kReadable), [&](const char* f) { return format == f; }))
-    throw ImageError(name + ": is a " + format + " image; kaiten reads " + kReadableList);
+  // OpenImageIO 2.4 opens the file by its name as well as through the proxy (to guess the
+  // format), so a file swapped between kaiten's read and the decode would be decoded in
+  // place of the bytes read. It gets a name that exists nowhere, keeping the extension that
+  // says the format: only the proxy, the bytes kaiten read, can be decoded.
+  const std::string unreachable = "/nonexistent/kaiten-in-memory/image" + lower_extension(file.path);
+  const std::string format = sniff_format(file.bytes, file.path);
+  if (format.empty()) throw ImageError(name + ": cannot read image: not a file of a format kaiten reads (" + kReadableList + ")");
+  auto in = OIIO::ImageInput::create(format, false, nullptr, &proxy);
+  if (!in) throw ImageError(name + ": cannot read image: OpenImageIO has no " + format + " reader: " + first_line(OIIO::geterror()));
+  OIIO::ImageSpec opened;
+  in->set_ioproxy(&proxy);
+  if (!in->open(unreachable, opened, config)) throw ImageError(name + ": cannot read image: " + first_line(in->geterror()));
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.deep) throw ImageError(name + ": is a deep image (several samples a pixel); kaiten reads flat images");
   if (spec.width <= 0 || spec.height <= 0 || spec.depth > 1 || spec.nchannels <= 0)
@@ -106,6 +137,9 @@ template <class T> Raster<T> decode(const FileBytes& file, const ImageLimits& li
   if (pixels > limits.max_pixels)
     throw ImageError(name + ": declares " + dims + " = " + std::to_string(pixels) + " pixels, more than the limit of " +
                      std::to_string(limits.max_pixels) + " (raise it with --max-pixels)");
+  if (pixels * std::uint64_t(spec.nchannels) > limits.max_pixels * 4)
+    throw ImageError(name + ": declares " + dims + " pixels of " + std::to_string(spec.nchannels) + " channels, more values than the limit allows (" +
+                     std::to_string(limits.max_pixels) + " pixels of 4 channels; raise it with --max-pixels)");
   if (spec.tile_width > 0 &&
       std::uint64_t(spec.tile_width) * std::uint64_t(spec.tile_height) * std::uint64_t(std::max(spec.tile_depth, 1)) > limits.max_pixels)
     throw ImageError(name + ": declares tiles of " + std::to_string(spec.tile_width) + "x" + std::to_string(spec.tile_height) +
@@ -113,7 +147,8 @@ template <class T> Raster<T> decode(const FileBytes& file, const ImageLimits& li
   if (format == "png") {
     // The smallest stream these rows can be: one sample a pixel at the file's bit depth,
     // and a filter byte a row.
-    const std::uint64_t bits = std::uint64_t(spec.get_int_attribute("oiio:BitsPerSample", int(spec.format.size() * 8)));
+    // The bit depth as IHDR states it (byte 24): OpenImageIO reports 1-bit files as 8-bit.
+    const std::uint64_t bits = file.bytes.size() > 24 && file.bytes[24] >= 1 && file.bytes[24] <= 16 ? file.bytes[24] : 8;
     const std::uint64_t least = std::uint64_t(spec.height) * (1 + (std::uint64_t(spec.width) * bits + 7) / 8);
     if (least > kDeflateRatio * file.bytes.size())
       throw ImageError(name + ": declares " + dims + " pixels (at least " + mebibytes(least) + " of data) but holds " +
@@ -180,8 +215,17 @@ std::unique_ptr<OIIO::ImageOutput> writer_for(const std::filesystem::path& name)
 
 void require_image_name(const std::filesystem::path& path) { writer_for(path); }
 
+// decode(), with running out of memory said as a problem of the file.
+template <class T> Raster<T> decode_or_say(const FileBytes& file, const ImageLimits& limits, OIIO::TypeDesc type) {
+  try {
+    return decode<T>(file, limits, type);
+  } catch (const std::bad_alloc&) {
+    throw ImageError(file.path.string() + ": not enough memory to decode the image (lower --max-pixels to refuse such files sooner)");
+  }
+}
+
 FloatImage decode_float_image(const FileBytes& file, const ImageLimits& limits) {
-  Raster<float> r = decode<float>(file, limits, OIIO::TypeDesc::FLOAT);
+  Raster<float> r = decode_or_say<float>(file, limits, OIIO::TypeDesc::FLOAT);
   FloatImage img;
   img.width = r.width, img.height = r.height, img.channels = r.channels;
   img.channel_names = std::move(r.channel_names), img.data = std::move(r.data);
@@ -189,7 +233,7 @@ FloatImage decode_float_image(const FileBytes& file, const ImageLimits& limits) 
 }
 
 Image decode_image(const FileBytes& file, const ImageLimits& limits) {
-  const Raster<std::uint8_t> r = decode<std::uint8_t>(file, limits, OIIO::TypeDesc::UINT8);
+  const Raster<std::uint8_t> r = decode_or_say<std::uint8_t>(file, limits, OIIO::TypeDesc::UINT8);
   const int nc = r.channels;
   Image image(r.width, r.height);
   for (std::size_t i = 0, n = std::size_t(r.width) * std::size_t(r.height); i < n; ++i) {

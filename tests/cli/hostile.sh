@@ -72,6 +72,17 @@ inputs_never_overwritten() {
   run 4 "hard.png: is an input of this command" -- "$K" diff A.png B.png -o hard.png
   run 4 "soft.png: is an input of this command" -- "$K" diff A.png B.png --heatmap soft.png
   run 4 "named twice as an output" -- "$K" diff A.png B.png -o same.png --heatmap same.png
+  # The report of verify never lands on a golden, through a link or as a hard link (found
+  # by a hostile helper: golden/report.html -> a.png once turned a golden into HTML).
+  mkdir -p golden renders rep; cp A.png golden/a.png; cp A.png renders/a.png; cp A.png golden.orig
+  ln -s a.png golden/report.html; ln golden/a.png rep/hard.html
+  run 4 "golden/report.html: is an input of this command" -- "$K" verify --golden golden renders --report golden/report.html
+  run 4 "rep/hard.html: is an input of this command" -- "$K" verify --golden golden renders --report rep/hard.html
+  run 4 "golden/a.png and golden/report.html are the same file" -- "$K" verify --golden golden renders --update --report golden/report.html
+  same golden/a.png golden.orig
+  # A single dash and a word is not -h and more: it is an unknown option, not help with exit 0.
+  run 64 "unknown option '-heatmap' \\(kaiten's options take two dashes: --heatmap\\)" -- "$K" diff A.png B.png -heatmap h.png
+  run 64 "unknown option '-hq'" -- "$K" bench --mesh absent.obj -hq
   run 4 "are the same file" -- "$K" diff A.png B.png -o same.png --heatmap ./same.png
   cp "$M/tetra.obj" mesh.png; cp mesh.png mesh.orig
   run 64 "mesh.png: is an input of this command" -- "$K" bench --mesh mesh.png --size 32x32 --frames 1 --output mesh.png
@@ -172,6 +183,22 @@ signals_leave_nothing() {
       rm -rf sheet.png bench.png report golden/*
     done
   done
+  # A file larger than `ulimit -f` (SIGXFSZ) and SIGQUIT, SIGPIPE: no temporary either.
+  (ulimit -f 2000; "$K" diff big-a.png big-b.png -o diff.bmp >/dev/null 2>&1)
+  no_temporaries
+  [[ ! -e diff.bmp ]] || fail "a partial diff.bmp past ulimit -f"
+  for sig in QUIT PIPE USR1; do
+    "$K" diff big-a.png big-b.png -o diff.bmp >/dev/null 2>&1 &
+    pid=$!
+    for ((i = 0; i < 20000; i++)); do
+      [[ -n $(find . -maxdepth 1 -name '.kaiten-*' -print -quit) ]] && break
+      kill -0 $pid 2>/dev/null || break
+    done
+    kill -$sig $pid 2>/dev/null
+    wait $pid 2>/dev/null
+    no_temporaries
+    rm -f diff.bmp core core.*
+  done
   [[ $caught -ge 1 ]] || fail "no signal arrived while a temporary existed: the test did not test the cleanup"
   echo "signals sent while a temporary existed: $caught of 3"
 }
@@ -244,6 +271,7 @@ image_bombs() {
   run 4 "attribute-bomb.exr: is not an OpenEXR file kaiten reads: attribute 'channelcapDate' declares 1996488723 bytes" -- \
     "$K" diff "$H/attribute-bomb.exr" "$H/attribute-bomb.exr"
   local kb
+  run 0 "" -- "$K" diff "$H/onebit.png" "$H/onebit.png"  # 624:1 at 1 bit a pixel is a real PNG, not a bomb
   for bomb in bomb.png attribute-bomb.exr; do
     kb=$( { /usr/bin/time -f '%M' "$K" diff --max-pixels 300000000 "$H/$bomb" "$H/$bomb" >/dev/null 2>/dev/null; } 2>&1 | tail -1)
     [[ -z $kb || $kb -lt 400000 ]] || fail "refusing $bomb took $kb KB"

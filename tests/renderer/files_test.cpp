@@ -150,3 +150,13 @@ TEST_CASE("files: an image that declares more than it holds is refused before al
   CHECK_THAT(test::error_message<FileError>([&] { read_image(base, {255}); }), Catch::Contains("256 pixels, more than the limit of 255"));
   CHECK(read_image(base, {256}).width == 16);
 }
+
+TEST_CASE("files: images decode from the bytes read, never from the file again", "[files][reader][image]") {
+  // A file swapped between kaiten's read and the decode must not be what is decoded: the
+  // decoder sees only the bytes, under a name that exists nowhere.
+  FileBytes file = read_file(std::filesystem::path(KAITEN_TEST_DATA_DIR) / "data" / "diff" / "base.png", "image", 1 << 20);
+  file.path = "/nonexistent/folder/base.png";
+  CHECK(decode_image(file).width == 16);
+  file.bytes.resize(40);
+  CHECK_THROWS_WITH(decode_image(file), Catch::Contains("/nonexistent/folder/base.png: cannot read image"));
+}

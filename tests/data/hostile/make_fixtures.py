@@ -32,3 +32,11 @@ ihdr = struct.pack(">IIBBBBB", 16384, 16384, 16, 2, 0, 0, 0)
 png = b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr) + chunk(b"IDAT", zlib.compress(b"\0" * 16, 9)) + chunk(b"IEND", b"")
 open("bomb.png", "wb").write(png)
 print(len(png), "bytes in bomb.png")
+
+# onebit.png: a valid 1000 x 1000 PNG at 1 bit a pixel, all black (202 bytes, 624:1): it must
+# pass the deflate bound, which counts bits, not bytes.
+rows = b"".join(b"\0" + b"\0" * 125 for _ in range(1000))
+ihdr = struct.pack(">IIBBBBB", 1000, 1000, 1, 0, 0, 0, 0)
+png = b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr) + chunk(b"IDAT", zlib.compress(rows, 9)) + chunk(b"IEND", b"")
+open("onebit.png", "wb").write(png)
+print(len(png), "bytes in onebit.png")
