@@ -31,17 +31,18 @@ std::string percent(std::size_t n, std::size_t of) {
 }
 
 Rect parse_rect(const std::string& text) {
-  std::vector<double> v;
-  std::size_t start = 0;
-  for (;;) {
+  std::vector<std::string> parts;
+  for (std::size_t start = 0;;) {
     const std::size_t comma = text.find(',', start);
-    v.push_back(parse_number(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start), "--ignore"));
+    parts.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
-  if (v.size() != 4 || v[2] <= 0 || v[3] <= 0 || std::any_of(v.begin(), v.end(), [](double d) { return d != std::floor(d) || std::abs(d) > 1e6; }))
-    throw InputError("--ignore '" + text + "': expected X,Y,WIDTH,HEIGHT in whole pixels, with a positive size");
-  return {int(v[0]), int(v[1]), int(v[2]), int(v[3])};
+  if (parts.size() != 4) throw InputError("--ignore '" + text + "': expected X,Y,WIDTH,HEIGHT in whole pixels");
+  const char* names[4] = {"--ignore X", "--ignore Y", "--ignore WIDTH", "--ignore HEIGHT"};
+  int v[4];
+  for (int i = 0; i < 4; ++i) v[i] = int(parse_count(parts[std::size_t(i)], names[i], i < 2 ? 0 : 1, 1 << 20));
+  return {v[0], v[1], v[2], v[3]};
 }
 
 // Run both at once (decoding a PNG is one thread's work); each side's exception is kept.
@@ -216,7 +217,7 @@ void add_diff_command(CLI::App& app, int& exit_code) {
     try {
       s = compare_images(a, b, options, st->flags.threads);
     } catch (const SizeMismatch& e) {
-      if (st->json) std::cout << Json::object().set("verdict", "SIZE MISMATCH").set("error", e.what()).dump() << "\n";
+      if (st->json) std::cout << Json::object().set("verdict", "SIZE MISMATCH").set("error", e.what()).set("exit_code", int(kSizeMismatch)).dump() << "\n";
       else std::cout << "  " << e.what() << "\n";
       exit_code = kSizeMismatch;
       return;
@@ -250,7 +251,9 @@ struct Input {
 bool is_image(const fs::path& p) {
   std::string ext = p.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return ext == ".png" || ext == ".exr" || ext == ".tif" || ext == ".tiff" || ext == ".jpg" || ext == ".jpeg";
+  for (const char* e : {".png", ".exr", ".tif", ".tiff", ".jpg", ".jpeg", ".pfm", ".ppm", ".pgm", ".bmp", ".tga", ".hdr", ".webp", ".dpx"})
+    if (ext == e) return true;
+  return false;
 }
 
 // The images under a folder, keyed by their path relative to it, taken lexically: a link

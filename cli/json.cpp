@@ -30,7 +30,25 @@ std::string Json::dump() const {
 
 namespace {
 
-void append_string(std::string& out, const std::string& s) {
+// The length of the valid UTF-8 sequence starting at s[i], or 0.
+std::size_t utf8_length(const std::string& s, std::size_t i) {
+  const unsigned char c = static_cast<unsigned char>(s[i]);
+  const std::size_t n = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
+  if (n == 0 || i + n > s.size() || (n == 2 && c < 0xc2)) return 0;
+  for (std::size_t k = 1; k < n; ++k)
+    if ((static_cast<unsigned char>(s[i + k]) >> 6) != 2) return 0;
+  return n;
+}
+
+void append_string(std::string& out, const std::string& text) {
+  // JSON text is Unicode: a byte that is not valid UTF-8 (a file name in another
+  // encoding) becomes U+FFFD, so every output parses.
+  std::string s;
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t n = utf8_length(text, i);
+    if (n == 0) s += "\xEF\xBF\xBD", ++i;
+    else s.append(text, i, n), i += n;
+  }
   out += '"';
   for (unsigned char c : s) {
     switch (c) {

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <iostream>
 
 #include "arguments.h"
@@ -40,7 +41,18 @@ int main(int argc, char** argv) {
   // With --json, every outcome is a JSON object on stdout, errors too, so scripts can
   // parse whatever happens; the line on stderr is for people.
   const bool json = std::find(args.begin(), args.end(), "--json") != args.end();
-  const auto fail = [&](const std::string& message, int code) {
+  const auto fail = [&](const std::string& raw, int code) {
+    // One line whatever the names in it hold: control characters are written as \xNN.
+    std::string message;
+    for (unsigned char c : raw) {
+      if (c >= 0x20 && c != 0x7f) {
+        message += char(c);
+      } else {
+        char buf[8];
+        std::snprintf(buf, sizeof buf, "\\x%02x", c);
+        message += buf;
+      }
+    }
     std::cerr << "kaiten: error: " << message << "\n";
     if (json) std::cout << Json::object().set("error", message).set("exit_code", code).dump() << "\n";
     return code;
@@ -77,5 +89,7 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     return fail(e.what(), 1);
   }
+  std::cout.flush();
+  if (!std::cout) return fail("cannot write to standard output (a full disk, or a closed pipe?)", 1);
   return exit_code;
 }

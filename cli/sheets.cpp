@@ -272,8 +272,12 @@ void add_sheet_command(CLI::App& app) {
   sheet->callback([which, output] {
     const std::filesystem::path out(*output);
     Outputs outputs;  // checked before drawing
-    outputs.plan(out);
-    require_png_name(out);
+    try {
+      outputs.plan(out);
+      require_png_name(out);
+    } catch (const FileError& e) {
+      throw InputError(std::string("-o ") + e.what());
+    }
     const Image img = *which == "marks" ? mark_sheet() : label_sheet();
     write_png(outputs, out, img);
     std::cout << "wrote " << out.string() << " (" << img.width << "x" << img.height << ")\n";

@@ -25,13 +25,18 @@ const char* to_string(Verdict v) {
 void Thresholds::validate() const {
   const auto check = [](double v, const char* name, bool allow_inf) {
     if (std::isnan(v) || v < 0 || (!allow_inf && std::isinf(v)))
-      throw std::invalid_argument(std::string(name) + " must be a non-negative number, not " + std::to_string(v));
+      throw std::invalid_argument(std::string(name) + " must be a non-negative number, not " + [&] {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%g", v);
+        return std::string(buf);
+      }());
   };
   check(fail, "--fail", false), check(warn, "--warn", false);
   check(fail_percent, "--failpercent", false), check(warn_percent, "--warnpercent", false);
   check(hard_fail, "--hardfail", true), check(hard_warn, "--hardwarn", true);
   check(fail_relative, "--failrelative", false), check(warn_relative, "--warnrelative", false);
-  if (fail_percent > 100 || warn_percent > 100) throw std::invalid_argument("a percentage must be at most 100");
+  if (fail_percent > 100) throw std::invalid_argument("--failpercent must be at most 100");
+  if (warn_percent > 100) throw std::invalid_argument("--warnpercent must be at most 100");
 }
 
 namespace {

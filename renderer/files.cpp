@@ -291,12 +291,17 @@ fs::path resolve(const fs::path& given, const fs::path& root, const std::set<Fil
   const fs::path file = given.filename();
   if (name.back() == '/' || file.empty() || file == "." || file == "..")
     throw FileError(name + ": names a folder; give the name of the file to write");
+  if (file.string().size() > NAME_MAX)
+    throw FileError(name + ": the name is " + std::to_string(file.string().size()) + " bytes, longer than a file name may be (" +
+                    std::to_string(NAME_MAX) + ")");
   const fs::path parent = given.has_parent_path() ? given.parent_path() : fs::path(".");
   // Under a named root, missing folders are allowed (write() creates them): find the
   // deepest folder that exists; the rest must be plain names.
   fs::path existing = parent;
   std::vector<fs::path> missing;  // innermost first
   while (!root.empty() && !stat_of(existing) && existing.has_relative_path() && existing.has_parent_path()) {
+    if (const auto l = stat_of(existing, false); l && S_ISLNK(l->st_mode))
+      throw FileError(name + ": " + existing.string() + " is a link to a missing folder; kaiten does not create folders through links");
     missing.push_back(existing.filename());
     existing = existing.parent_path();
   }

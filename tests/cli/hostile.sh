@@ -44,8 +44,8 @@ device_outputs() {
   setup
   ln -s /dev/null null.png
   mkfifo fifo.png
-  run 1 "null.png: is a link to a character device" -- "$K" sheet marks -o null.png
-  run 1 "fifo.png: is a FIFO" -- "$K" sheet marks -o fifo.png
+  run 64 "null.png: is a link to a character device" -- "$K" sheet marks -o null.png
+  run 64 "fifo.png: is a FIFO" -- "$K" sheet marks -o fifo.png
   run 64 "null.png: is a link to a character device" -- "$K" bench --mesh "$M/tetra.obj" --size 32x32 --frames 1 --output null.png
   run 64 "fifo.png: is a FIFO" -- "$K" bench --mesh "$M/tetra.obj" --size 32x32 --frames 1 --output fifo.png
   run 4 "null.png: is a link to a character device" -- "$K" diff --heatmap null.png A.png B.png
@@ -53,7 +53,7 @@ device_outputs() {
   [[ -L null.png && -c /dev/null && -p fifo.png ]] || fail "a device, link or FIFO was replaced"
   if [[ $(id -u) -eq 0 ]]; then  # a real device node, as the issue found it
     mknod dev.png c 1 3
-    run 1 "dev.png: is a character device" -- "$K" sheet marks -o dev.png
+    run 64 "dev.png: is a character device" -- "$K" sheet marks -o dev.png
     [[ -c dev.png ]] || fail "the device node was replaced"
   fi
   no_temporaries
@@ -123,6 +123,10 @@ update_stays_in_the_golden_folder() {
     "$K" verify --golden work/golden work/renders --update
   same outside/g.png g.orig
   rm work/golden/g.png work/renders/g.png
+  ln -s ../../nowhere/newdir work/golden/sub; mkdir -p work/renders/sub; cp "$D/base.png" work/renders/sub/x.png
+  run 4 "work/golden/sub is a link to a missing folder.*nothing was written" -- "$K" verify --golden work/golden work/renders --update
+  [[ ! -e nowhere ]] || fail "a folder was made through a dangling link"
+  rm -r work/golden/sub work/renders/sub
   run 0 "" -- "$K" verify --golden work/golden work/renders --update
   [[ -z $(find . -path ./work -prune -o -newer g.orig -name '*.png' -print | grep -v '^./other/l.png$') ]] ||
     fail "a file was written outside the golden folder: $(find . -newer g.orig -name '*.png')"
@@ -302,7 +306,7 @@ empty_values_and_folders() {
   run 4 "\\.: names a folder" -- "$K" diff --heatmap . "$D/base.png" "$D/offset.png"
   run 4 "dir: is a folder" -- "$K" diff --heatmap dir "$D/base.png" "$D/offset.png"
   run 64 "dir/: names a folder" -- "$K" bench --mesh "$M/tetra.obj" --frames 1 --output dir/
-  run 1 "dir/: names a folder" -- "$K" sheet marks -o dir/
+  run 64 "dir/: names a folder" -- "$K" sheet marks -o dir/
   for flag in -o --heatmap --fail --threads --mask --allowfailures --max-pixels; do
     run 64 "^kaiten: error: $flag: the value is empty" -- "$K" diff $flag '' "$D/base.png" "$D/offset.png"
   done
@@ -337,8 +341,8 @@ obj_messages() {
 def output_formats
 output_formats() {
   run 64 "x.jpg: kaiten writes this image as PNG; name the file .png" -- "$K" bench --mesh "$M/tetra.obj" --frames 1 --output x.jpg
-  run 1 "x.exr: kaiten writes this image as PNG" -- "$K" sheet marks -o x.exr
-  run 1 "noext: kaiten writes this image as PNG" -- "$K" sheet marks -o noext
+  run 64 "x.exr: kaiten writes this image as PNG" -- "$K" sheet marks -o x.exr
+  run 64 "noext: kaiten writes this image as PNG" -- "$K" sheet marks -o noext
   run 4 "h.jpg: kaiten writes this image as PNG" -- "$K" diff --heatmap h.jpg "$D/base.png" "$D/offset.png"
   run 4 "d.nope: no image format has the extension '.nope'" -- "$K" diff -o d.nope "$D/base.png" "$D/offset.png"
   run 2 "" -- "$K" diff -o d.exr "$D/base.png" "$D/offset.png"
@@ -358,6 +362,14 @@ json_for_every_outcome() {
   [[ $out == *'"error": "--fail: '* ]] || fail "no JSON error for a bad flag: $out"
   out=$("$K" verify --json --golden absent-folder "$D/base.png" 2>/dev/null); [[ $? -eq 64 ]] || fail "exit code"
   [[ $out == *'"error": "verify: the golden folder'* ]] || fail "no JSON error from verify: $out"
+  # A file name that is not UTF-8 still gives valid JSON (U+FFFD in its place).
+  out=$("$K" diff --json "$D/base.png" $'miss\xff.png' 2>/dev/null)
+  [[ $out == *$'miss\xef\xbf\xbd.png'* ]] || fail "the JSON holds an invalid byte: $out"
+  out=$("$K" diff --json "$D/base.png" "$D/wide.png" 2>/dev/null); [[ $? -eq 3 ]] || fail "exit code"
+  [[ $out == *'"exit_code": 3'* ]] || fail "no exit code in the size mismatch's JSON: $out"
+  # A name with a newline still makes one line; output that cannot be written is an error.
+  run 4 "new\\\\x0aline.png: no such file" -- "$K" diff "$D/base.png" $'new\nline.png'
+  "$K" diff --json "$D/base.png" "$D/base.png" >/dev/full 2>/dev/null; [[ $? -eq 1 ]] || fail "writing to /dev/full exited 0"
 }
 
 # 17. Sizes are whole numbers in digits; scales are finite.
@@ -371,6 +383,9 @@ numbers_are_numbers() {
   run 64 "--scale: 'inf' is not a finite number" -- "$K" diff --scale inf -o d.png "$D/base.png" "$D/offset.png"
   run 64 "--fail: 'nan' is not a finite number" -- "$K" diff --fail nan "$D/base.png" "$D/offset.png"
   run 64 "--t: 'inf' is not a finite number" -- "$K" quat slerp x:0 x:90 --t inf
+  run 64 "--ignore X: '-1' is not a whole number" -- "$K" diff --ignore -1,0,5,5 "$D/base.png" "$D/offset.png"
+  run 64 "--ignore X: '\\+1' is not a whole number" -- "$K" diff --ignore +1,2,3,4 "$D/base.png" "$D/offset.png"
+  run 64 "--failpercent must be at most 100" -- "$K" diff --failpercent 200 "$D/base.png" "$D/offset.png"
   run 2 "" -- "$K" diff --hardfail inf --fail 0.001 "$D/base.png" "$D/offset.png"
 }
 

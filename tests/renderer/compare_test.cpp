@@ -150,7 +150,7 @@ TEST_CASE("compare: bad thresholds are refused", "[compare][errors]") {
   CHECK_THROWS_WITH(compare_images(a, a, o), Catch::Contains("--fail"));
   o = {};
   o.thresholds.warn_percent = 101;
-  CHECK_THROWS_WITH(compare_images(a, a, o), Catch::Contains("percentage"));
+  CHECK_THROWS_WITH(compare_images(a, a, o), Catch::Contains("--warnpercent must be at most 100"));
   o = {};
   o.thresholds.fail = std::numeric_limits<double>::quiet_NaN();
   CHECK_THROWS(compare_images(a, a, o));

@@ -132,7 +132,7 @@ TEST_CASE("files: writing replaces whole files, keeps their mode, leaves nothing
   const std::string longest(251, 'n');
   write_file(d / (longest + ".png"), bytes("long"));
   CHECK(get(d / (longest + ".png")) == "long");
-  CHECK_THROWS_WITH(write_file(d / (longest + "xx.png"), bytes("x")), Catch::Contains("File name too long"));
+  CHECK_THROWS_WITH(write_file(d / (longest + "xx.png"), bytes("x")), Catch::Contains("the name is 257 bytes, longer than a file name may be (255)"));  // before any work
   CHECK(temporaries_in(d) == 0);
   CHECK(live_temporaries() == 0);
 }
