@@ -53,6 +53,7 @@ add_subdirectory(cli)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+add_subdirectory(tests/bench)  # the llvmpipe peer, when OSMesa is installed
 if(KAITEN_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()

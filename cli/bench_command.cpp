@@ -20,7 +20,7 @@ namespace kaiten::cli {
 namespace {
 
 struct BenchOptions {
-  std::string mesh, size = "1280x720", output;
+  std::string mesh, torus, size = "1280x720", output, write_obj;
   int samples = 1, frames = 60, threads = 0;
   bool no_encode = false;
   bool overlay = false;
@@ -44,13 +44,29 @@ void run_bench(const BenchOptions& o) {
     throw InputError(e.what());
   }
   Outputs outputs;  // the output is checked before the work, not after it
-  outputs.add_input(o.mesh);
+  if (!o.mesh.empty()) outputs.add_input(o.mesh);
   try {
     if (!o.output.empty()) outputs.plan(o.output), require_png_name(o.output);
+    if (!o.write_obj.empty()) outputs.plan(o.write_obj);
   } catch (const FileError& e) {
-    throw InputError(std::string("--output ") + e.what());
+    throw InputError(std::string(o.write_obj.empty() ? "--output " : "") + e.what());
   }
-  const Mesh mesh = load_obj(o.mesh);
+  if (!o.mesh.empty() && !o.torus.empty()) throw InputError("--mesh and --torus both give the mesh: name one");
+  // The workload's torus: major radius 1, tube 0.4, U segments around and V around the tube.
+  const auto segments = parse_size(o.torus.empty() ? "96x48" : o.torus, "--torus", 4096);
+  const Mesh mesh = o.mesh.empty() ? make_torus(1.0f, 0.4f, segments.first, segments.second) : load_obj(o.mesh);
+  if (!o.write_obj.empty()) {  // the same mesh for the llvmpipe peer
+    std::string text = "# kaiten bench: " + std::to_string(mesh.triangle_count()) + " triangles\n";
+    char line[128];
+    for (const Vec3f& p : mesh.positions) text.append(line, std::size_t(std::snprintf(line, sizeof line, "v %.9g %.9g %.9g\n", p.x, p.y, p.z)));
+    for (const Vec3f& n : mesh.normals) text.append(line, std::size_t(std::snprintf(line, sizeof line, "vn %.9g %.9g %.9g\n", n.x, n.y, n.z)));
+    for (const auto& t : mesh.triangles)
+      text.append(line, std::size_t(std::snprintf(line, sizeof line, "f %u//%u %u//%u %u//%u\n", t[0] + 1, t[0] + 1, t[1] + 1, t[1] + 1, t[2] + 1, t[2] + 1)));
+    outputs.write(o.write_obj, text);
+    std::cout << "wrote " << o.write_obj << " (" << mesh.triangle_count() << " triangles)\n";
+    return;
+  }
+  const std::string mesh_name = o.mesh.empty() ? "torus:" + std::to_string(segments.first) + "x" + std::to_string(segments.second) : o.mesh;
 
   // The workload: eye (0, 0, 4) looking at the origin, 45° vertical field of view.
   const Camera camera = Camera::perspective({0, 0, 4}, {0, 0, 0}, {0, 1, 0}, radians(45.0f),
@@ -117,11 +133,11 @@ void run_bench(const BenchOptions& o) {
   std::snprintf(line, sizeof line,
                 "kaiten %s %dx%d samples=%d frames=%d triangles=%zu threads=%d render_ms_per_frame=%.3f "
                 "encode_ms_per_frame=%.3f overlay_ms_per_frame=%.3f mtri_per_s=%.2f msamples_per_s=%.1f",
-                o.mesh.c_str(), width, height, o.samples, o.frames, mesh.triangle_count(), threads, per_frame,
+                mesh_name.c_str(), width, height, o.samples, o.frames, mesh.triangle_count(), threads, per_frame,
                 encode_ms / o.frames, overlay_ms / o.frames, mtri, msamples);
   std::cout << line << "\n";
   Json j = Json::object()
-               .set("mesh", o.mesh)
+               .set("mesh", mesh_name)
                .set("width", width)
                .set("height", height)
                .set("samples", o.samples)
@@ -150,7 +166,9 @@ void run_bench(const BenchOptions& o) {
 void add_bench_command(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
   auto* bench = app.add_subcommand("bench", "Render the standard benchmark workload and report timings");
-  bench->add_option("--mesh", o->mesh, "The OBJ mesh (make it with shared/bench/make_mesh.py)")->required();
+  bench->add_option("--mesh", o->mesh, "An OBJ mesh instead of the built-in torus");
+  bench->add_option("--torus", o->torus, "The built-in torus, UxV segments (default 96x48: 9,216 triangles; 512x256: 262,144)");
+  bench->add_option("--write-obj", o->write_obj, "Write the mesh as an OBJ for the llvmpipe peer and stop");
   bench->add_option("--size", o->size, "WIDTHxHEIGHT")->capture_default_str();
   bench->add_option("--samples", o->samples, "1, 4 or 8")->check(whole_number(1, 8))->capture_default_str();
   bench->add_option("--frames", o->frames, "Frames timed after one warm-up frame")->check(whole_number(1, 1000000))->capture_default_str();

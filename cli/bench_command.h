@@ -1,4 +1,4 @@
-// `kaiten bench`: the standard workload of ../shared/bench/README.md ("rotating torus").
+// `kaiten bench`: the standard workload, "a rotating torus" (README.md, "kaiten bench").
 #pragma once
 
 namespace CLI {

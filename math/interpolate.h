@@ -7,7 +7,7 @@
 //
 // q and -q are the same rotation, so a quaternion slerp takes the shorter of the two arcs
 // (to q2 or to -q2) unless asked for the long way; the article's "slerp cannot go beyond
-// 180°" is exactly the choice between them (ERRATA.md).
+// 180°" is exactly the choice between them (README.md, "The article's slips").
 #pragma once
 
 #include <span>

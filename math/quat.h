@@ -9,7 +9,7 @@
 // - Composition: "first q1, then q2" is q2 * q1 (Fig. 12a), the same order as matrices
 //   acting on column vectors: to_mat3(q2 * q1) = to_mat3(q2) * to_mat3(q1).
 // - The article's matrix forms L(q), R(q) (Fig. 11) lay a quaternion out as the column
-//   (x, y, z, w), scalar last (see ERRATA.md); to_xyzw()/from_xyzw() convert, and
+//   (x, y, z, w), scalar last (README.md, "The article's slips"); to_xyzw()/from_xyzw() convert, and
 //   left_matrix()/right_matrix() use that layout so they read like the article.
 #pragma once
 
