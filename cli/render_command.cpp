@@ -12,6 +12,7 @@
 #include <iostream>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <thread>
 
 #include "arguments.h"
@@ -36,7 +37,7 @@ struct RenderOptions {
   std::string scene, out, frames, still, size;
   int frame = -1, samples = 0, threads = 0, encoders = 0, compression = 2;
   std::vector<std::string> sets;
-  bool quiet = false;
+  bool quiet = false, resume = false;
 };
 
 // FNV-1a, 64 bits: the manifest's fingerprint of a frame's pixels and of the scene file.
@@ -66,6 +67,34 @@ struct FrameRecord {
     return Json::object().set("index", index).set("file", file).set("t", t).set("pixels", pixels).set("orientations", orientations);
   }
 };
+
+// The frames a folder's manifest records for this scene file and these options (none when
+// there is no manifest, it cannot be read, or it was written for something else).
+std::map<int, FrameRecord> recorded_frames(const fs::path& manifest, const std::string& scene_hash, const std::string& options_key,
+                                           int frames_total) {
+  std::map<int, FrameRecord> out;
+  if (path_kind(manifest) != PathKind::RegularFile) return out;
+  try {
+    const FileBytes old = read_file(manifest, "manifest", 256 << 20);
+    const Json j = Json::parse(std::string(old.bytes.begin(), old.bytes.end()));
+    const bool same = j.get("scene_hash") && j.get("scene_hash")->text() && *j.get("scene_hash")->text() == scene_hash &&
+                      j.get("options") && j.get("options")->dump() == options_key;
+    if (!same || !j.get("frames") || !j.get("frames")->items()) return out;
+    for (const Json& f : *j.get("frames")->items()) {
+      FrameRecord r;
+      r.index = int(f.get("index") && f.get("index")->number() ? *f.get("index")->number() : -1);
+      if (r.index < 0 || r.index >= frames_total) continue;
+      r.file = f.get("file") && f.get("file")->text() ? *f.get("file")->text() : "";
+      r.t = f.get("t") && f.get("t")->number() ? *f.get("t")->number() : 0;
+      r.pixels = f.get("pixels") && f.get("pixels")->text() ? *f.get("pixels")->text() : "";
+      if (const Json* q = f.get("orientations")) r.orientations = *q;
+      out[r.index] = r;
+    }
+  } catch (const std::exception&) {
+    out.clear();  // an unreadable manifest is rewritten from the frames this run knows
+  }
+  return out;
+}
 
 // A bounded queue of rendered frames waiting for an encoder.
 class FrameQueue {
@@ -167,14 +196,23 @@ std::pair<int, int> parse_range(const std::string& text, int frames) {
   return {int(a), int(b)};
 }
 
-// The contact sheet: up to 48 frames, evenly chosen (the first and the last among them),
-// each with its number and t.
-Image contact_sheet(const scenes::Scene& s, const std::vector<FrameRecord>& frames, const fs::path& folder,
+// The frames a contact sheet shows: up to 48, evenly spread over the whole animation,
+// the first and the last among them.
+std::set<int> sheet_indices(int frames_total) {
+  std::set<int> out;
+  const int most = 48;
+  for (int k = 0; k < std::min(frames_total, most); ++k)
+    out.insert(frames_total <= most ? k : int((std::int64_t(k) * (frames_total - 1) + (most - 1) / 2) / (most - 1)));
+  return out;
+}
+
+// The contact sheet: the sheet's frames that are recorded, each with its number and t.
+Image contact_sheet(const scenes::Scene& s, const std::map<int, FrameRecord>& frames, const fs::path& folder,
                     const std::map<int, Image>& thumbs) {
   std::vector<const FrameRecord*> chosen;
-  const std::size_t n = frames.size(), most = 48;
-  for (std::size_t k = 0; k < std::min(n, most); ++k)
-    chosen.push_back(&frames[n <= most ? k : (k * (n - 1)) / (most - 1)]);
+  for (int i : sheet_indices(s.frames))
+    if (const auto it = frames.find(i); it != frames.end()) chosen.push_back(&it->second);
+  if (chosen.empty()) return Image(1, 1);
   const int cols = int(std::min<std::size_t>(chosen.size(), 6)), rows = int((chosen.size() + std::size_t(cols) - 1) / std::size_t(cols));
   const int tw = 240, th = std::max(1, int(std::lround(240.0 * s.height / s.width))), label = 24, gap = 12;
   const int width = cols * tw + (cols + 1) * gap, height = rows * (th + label) + (rows + 1) * gap;
@@ -187,7 +225,7 @@ Image contact_sheet(const scenes::Scene& s, const std::vector<FrameRecord>& fram
     const auto it = thumbs.find(chosen[k]->index);
     Image thumb;
     if (it != thumbs.end()) {
-      thumb = it->second;
+      thumb = it->second;  // rendered by this run
     } else {  // rendered by another process into this folder
       try {
         thumb = downscale(read_image(folder / chosen[k]->file), tw, th, Encoding::Srgb);
@@ -243,6 +281,19 @@ void run_render(const RenderOptions& o) {
     return;
   }
 
+  std::string scene_hash;
+  {
+    const FileBytes bytes = read_file(o.scene, "scene", 16 << 20);
+    scene_hash = fnv1a(bytes.bytes.data(), bytes.bytes.size());
+  }
+  Json options = Json::object()
+                     .set("size", Json::numbers(std::array{double(scene.width), double(scene.height)}))
+                     .set("samples", scene.samples);
+  Json sets = Json::array();
+  for (const std::string& s : o.sets) sets.push(s);
+  options.set("set", sets);
+  const std::string options_key = options.dump();
+
   // The folder, every frame file, the manifest and the sheet: checked before the first frame.
   const fs::path folder = o.out.empty() ? fs::path("out") / scene.name : fs::path(o.out);
   const PathKind kind = path_kind(folder);
@@ -251,21 +302,69 @@ void run_render(const RenderOptions& o) {
   std::error_code ec;
   if (kind == PathKind::Missing && !fs::create_directories(folder, ec) && ec)
     throw CommandError(1, folder.string() + ": cannot create the folder: " + ec.message());
+  // --resume: a frame whose file decodes to the pixels its manifest records is done.
+  std::vector<int> todo;
+  std::map<int, FrameRecord> done;
+  const std::map<int, FrameRecord> recorded =
+      o.resume ? recorded_frames(folder / "manifest.json", scene_hash, options_key, scene.frames) : std::map<int, FrameRecord>{};
+  for (int f = range.first; f < range.second; ++f) {
+    const auto it = recorded.find(f);
+    if (it != recorded.end() && it->second.file == frame_name(scene, f)) {
+      try {
+        const Image existing = read_image(folder / it->second.file);
+        if (fnv1a(existing.rgba.data(), existing.rgba.size()) == it->second.pixels) {
+          done.emplace(f, it->second);
+          continue;
+        }
+      } catch (const FileError&) {
+        // missing, truncated or not an image: rendered again
+      }
+    }
+    todo.push_back(f);
+  }
   try {
-    for (int f = range.first; f < range.second; ++f) outputs.plan(folder / frame_name(scene, f), folder);
+    for (int f : todo) outputs.plan(folder / frame_name(scene, f), folder);
     outputs.plan(folder / "manifest.json", folder), outputs.plan(folder / "sheet.png", folder);
   } catch (const FileError& e) {
     if (kind == PathKind::Missing) fs::remove(folder, ec);  // the folder this run made, still empty
     throw CommandError(1, std::string(e.what()) + "; nothing was written");
   }
 
-  const int count = range.second - range.first;
+  const int count = int(todo.size());
   const int encoders = o.encoders > 0 ? o.encoders : int(std::max(1u, std::thread::hardware_concurrency()));
   FrameQueue queue(std::size_t(encoders) * 2);
   Progress progress(count, o.quiet);
   std::vector<FrameRecord> records(static_cast<std::size_t>(count));
   std::map<int, Image> thumbs;
-  std::mutex thumbs_mutex;
+  std::mutex thumbs_mutex, records_mutex;
+  const std::set<int> on_sheet = sheet_indices(scene.frames);
+  // The manifest: what is recorded already, the frames found done, and this run's frames
+  // once their files are in place; written now and then during the run (so a killed
+  // render loses nothing to --resume) and at the end with the sheet.
+  const fs::path manifest = folder / "manifest.json";
+  const auto write_manifest = [&](bool with_sheet) {
+    const FolderLock lock(folder);
+    std::map<int, FrameRecord> merged = recorded_frames(manifest, scene_hash, options_key, scene.frames);
+    for (const auto& [i, r] : done) merged[i] = r;
+    {
+      std::lock_guard records_lock(records_mutex);
+      for (const FrameRecord& r : records)
+        if (r.index >= 0) merged[r.index] = r;
+    }
+    Json frames = Json::array();
+    for (const auto& [i, r] : merged) frames.push(r.to_json());
+    const Json j = Json::object()
+                       .set("kaiten", KAITEN_VERSION)
+                       .set("scene", o.scene)
+                       .set("scene_hash", scene_hash)
+                       .set("options", options)
+                       .set("frames_total", scene.frames)
+                       .set("fps", scene.fps)
+                       .set("frames", frames);
+    outputs.write(manifest, j.dump() + "\n", Durability::Synced);
+    if (with_sheet) write_png(outputs, folder / "sheet.png", contact_sheet(scene, merged, folder, thumbs));
+  };
+  auto last_manifest = Clock::now();
   std::exception_ptr failure;
   std::mutex failure_mutex;
   std::atomic<long long> encode_ns{0};
@@ -277,7 +376,7 @@ void run_render(const RenderOptions& o) {
         try {
           const auto t0 = Clock::now();
           auto& [index, image] = *item;
-          FrameRecord& r = records[std::size_t(index - range.first)];
+          FrameRecord r;
           r.index = index, r.file = frame_name(scene, index), r.t = scene.time(index);
           r.pixels = fnv1a(image.rgba.data(), image.rgba.size());
           for (std::size_t i = 0; i < scene.objects.size(); ++i) {
@@ -285,8 +384,12 @@ void run_render(const RenderOptions& o) {
             r.orientations.set(scene.objects[i].name, Json::numbers(std::array{q.w, q.x, q.y, q.z}));
           }
           outputs.write(folder / r.file, encode_png(image, {.compression = o.compression}));
-          Image thumb = downscale(image, tw, th, scene.encoding);
           {
+            std::lock_guard lock(records_mutex);  // recorded only once the file is in place
+            records[std::size_t(std::lower_bound(todo.begin(), todo.end(), index) - todo.begin())] = std::move(r);
+          }
+          if (on_sheet.count(index)) {  // thumbnails only of the sheet's frames: memory stays bounded
+            Image thumb = downscale(image, tw, th, scene.encoding);
             std::lock_guard lock(thumbs_mutex);
             thumbs.emplace(index, std::move(thumb));
           }
@@ -301,11 +404,13 @@ void run_render(const RenderOptions& o) {
     });
   double render_s = 0;
   try {
-    for (int f = range.first; f < range.second && !queue.stopped(); ++f) {
+    for (int f : todo) {
+      if (queue.stopped()) break;
       const auto t0 = Clock::now();
       Image image = renderer.render(f);
       render_s += seconds(Clock::now() - t0);
       queue.push(f, std::move(image));
+      if (Clock::now() - last_manifest > std::chrono::seconds(1)) write_manifest(false), last_manifest = Clock::now();
     }
   } catch (...) {
     queue.stop();
@@ -316,67 +421,15 @@ void run_render(const RenderOptions& o) {
   for (auto& t : workers) t.join();
   if (failure) std::rethrow_exception(failure);
 
-  // The manifest and the sheet: this run's frames merged with what is recorded already.
-  std::string scene_hash;
-  {
-    const FileBytes bytes = read_file(o.scene, "scene", 16 << 20);
-    scene_hash = fnv1a(bytes.bytes.data(), bytes.bytes.size());
-  }
-  Json options = Json::object()
-                     .set("size", Json::numbers(std::array{double(scene.width), double(scene.height)}))
-                     .set("samples", scene.samples);
-  Json sets = Json::array();
-  for (const std::string& s : o.sets) sets.push(s);
-  options.set("set", sets);
-  const std::string options_key = options.dump();
-  {
-    const FolderLock lock(folder);
-    std::map<int, FrameRecord> merged;
-    const fs::path manifest = folder / "manifest.json";
-    if (path_kind(manifest) == PathKind::RegularFile) {
-      try {
-        const FileBytes old = read_file(manifest, "manifest", 256 << 20);
-        const Json j = Json::parse(std::string(old.bytes.begin(), old.bytes.end()));
-        // Frames recorded for the same scene and options stay; anything else is replaced.
-        const bool same = j.get("scene_hash") && j.get("scene_hash")->text() && *j.get("scene_hash")->text() == scene_hash &&
-                          j.get("options") && j.get("options")->dump() == options_key;
-        if (same && j.get("frames") && j.get("frames")->items())
-          for (const Json& f : *j.get("frames")->items()) {
-            FrameRecord r;
-            r.index = int(f.get("index") && f.get("index")->number() ? *f.get("index")->number() : -1);
-            if (r.index < 0 || r.index >= scene.frames) continue;
-            r.file = f.get("file") && f.get("file")->text() ? *f.get("file")->text() : "";
-            r.t = f.get("t") && f.get("t")->number() ? *f.get("t")->number() : 0;
-            r.pixels = f.get("pixels") && f.get("pixels")->text() ? *f.get("pixels")->text() : "";
-            if (const Json* q = f.get("orientations")) r.orientations = *q;
-            merged[r.index] = r;
-          }
-      } catch (const std::exception&) {
-        // An unreadable manifest is rewritten from this run's frames.
-      }
-    }
-    for (const FrameRecord& r : records) merged[r.index] = r;
-    std::vector<FrameRecord> all;
-    Json frames = Json::array();
-    for (const auto& [i, r] : merged) all.push_back(r), frames.push(r.to_json());
-    const Json j = Json::object()
-                       .set("kaiten", KAITEN_VERSION)
-                       .set("scene", o.scene)
-                       .set("scene_hash", scene_hash)
-                       .set("options", options)
-                       .set("frames_total", scene.frames)
-                       .set("fps", scene.fps)
-                       .set("frames", frames);
-    outputs.write(manifest, j.dump() + "\n", Durability::Synced);
-    write_png(outputs, folder / "sheet.png", contact_sheet(scene, all, folder, thumbs));
-  }
+  write_manifest(true);
   const double total_s = seconds(Clock::now() - t_start), encode_s = double(encode_ns.load()) * 1e-9;
   if (!o.quiet) {
     char line[256];
-    std::snprintf(line, sizeof line, "rendered frames %d:%d of %s into %s: rendering %.2f s, encoding %.2f s on %d threads, %.1f frames/s end to end",
-                  range.first, range.second, scene.name.c_str(), folder.string().c_str(), render_s, encode_s, encoders,
+    std::snprintf(line, sizeof line, "rendered %d frames of %d:%d of %s into %s: rendering %.2f s, encoding %.2f s on %d threads, %.1f frames/s end to end",
+                  count, range.first, range.second, scene.name.c_str(), folder.string().c_str(), render_s, encode_s, encoders,
                   total_s > 0 ? count / total_s : 0.0);
     std::cout << line << "\n";
+    if (o.resume) std::cout << "resumed: " << done.size() << " frames were done already (their files match the manifest)\n";
   }
 }
 
@@ -397,6 +450,7 @@ void add_render_command(CLI::App& app) {
   render->add_option("--compression", o->compression, "zlib level of the PNGs, 0 to 9")->check(whole_number(0, 9))->capture_default_str();
   render->add_option("--set", o->sets, "KEY=VALUE: override one scene value, checked like the file (repeatable)");
   render->add_flag("--quiet", o->quiet, "No progress and no summary");
+  render->add_flag("--resume", o->resume, "Skip the frames whose files already hold the pixels the manifest records");
   render->footer("Example: kaiten render scenes/examples/euler-vs-slerp.toml --frames 0:30 --set timeline.frames=60");
   render->callback([o] {
     try {

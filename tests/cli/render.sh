@@ -75,6 +75,34 @@ stills() {
   cmp -s one.png seq/euler-vs-slerp_0005.png || fail "--still differs from the same frame of a sequence"
 }
 
+# --resume redoes exactly what is missing or wrong, and a killed render loses nothing.
+def resume
+resume() {
+  "$K" render "$SCENE" "${small[@]}" --out full || fail "full render"
+  cp -r full part
+  rm part/euler-vs-slerp_0003.png part/euler-vs-slerp_0010.png
+  cp part/euler-vs-slerp_0006.png part/euler-vs-slerp_0005.png          # the wrong pixels
+  head -c 100 full/euler-vs-slerp_0007.png >part/euler-vs-slerp_0007.png  # truncated
+  out=$("$K" render "$SCENE" --size 320x160 --samples 1 --set timeline.frames=24 --out part --resume 2>/dev/null) || fail "resume"
+  [[ $out == *"rendered 4 frames of 0:24"* && $out == *"resumed: 20 frames were done already"* ]] || fail "resume did other work: $out"
+  for f in full/*_*.png; do cmp -s "$f" "part/${f#full/}" || fail "part/${f#full/} differs after --resume"; done
+  # Killed mid-way (once the manifest records some frames), then resumed: only the rest is
+  # rendered, the frames are the same, no temporaries.
+  local slow=(--size 640x320 --samples 8 --set timeline.frames=48 --encoders 1 --threads 1)
+  "$K" render "$SCENE" "${slow[@]}" --out slow-full --quiet || fail "full render"
+  "$K" render "$SCENE" "${slow[@]}" --out killed --quiet &
+  pid=$!
+  for ((i = 0; i < 3000; i++)); do [[ -s killed/manifest.json ]] && break; sleep 0.01; done
+  kill -INT $pid 2>/dev/null
+  wait $pid 2>/dev/null
+  [[ -s killed/manifest.json ]] || fail "no manifest was written during the render"
+  [[ -z $(find killed -name '.kaiten-*' 2>/dev/null) ]] || fail "a killed render left temporaries"
+  out=$("$K" render "$SCENE" "${slow[@]}" --out killed --resume 2>/dev/null) || fail "resume after the kill"
+  [[ $out =~ resumed:\ ([0-9]+)\ frames && ${BASH_REMATCH[1]} -ge 1 ]] || fail "the resumed render redid everything: $out"
+  for f in slow-full/*_*.png; do cmp -s "$f" "killed/${f#slow-full/}" || fail "killed/${f#slow-full/} differs after --resume"; done
+  cmp -s <(grep -v '"scene"' slow-full/manifest.json) <(grep -v '"scene"' killed/manifest.json) || fail "the manifests differ"
+}
+
 if [[ $LIST -eq 1 ]]; then printf '%s\n' "${cases[@]}"; exit 0; fi
 [[ " ${cases[*]} " == *" $CASE "* ]] || fail "no case named $CASE"
 rm -rf "${WORK:?}/$CASE" && mkdir -p "$WORK/$CASE" && cd "$WORK/$CASE" || fail "cannot make $WORK/$CASE"
