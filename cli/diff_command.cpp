@@ -13,6 +13,8 @@
 #include "arguments.h"
 #include "json.h"
 #include "report.h"
+#include "scenes/frame.h"
+#include "scenes/load.h"
 #include "rotation_spec.h"
 
 namespace kaiten::cli {
@@ -245,8 +247,55 @@ namespace fs = std::filesystem;
 
 struct Input {
   std::string rel;  // relative path: the key into the golden folder
-  fs::path path;
+  fs::path path;    // a rendered file; empty for a frame rendered in memory (verify --scenes)
+  std::function<FileBytes()> render;  // --scenes: the frame, encoded as the PNG a golden would hold
 };
+
+// verify --scenes: every scene file in a folder, and for each the frames its goldens name
+// (GOLDEN/<scene>/<scene>_NNNN.png); a scene with no goldens yet stands for its first,
+// middle and last frames. Frames are rendered in memory when the case is judged.
+std::vector<Input> scene_inputs(const fs::path& folder, const fs::path& golden_root, int threads) {
+  if (path_kind(folder) != PathKind::Folder)
+    throw InputError("verify: --scenes " + folder.string() + " is " + describe_path(folder) + ", not a folder of scene files");
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(folder, ec))
+    if (e.is_regular_file() && e.path().extension() == ".toml") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw InputError("verify: --scenes " + folder.string() + " holds no .toml scene files");
+  std::vector<Input> inputs;
+  for (const fs::path& file : files) {
+    auto scene = std::make_shared<scenes::Scene>(scenes::load_scene(file));
+    const auto renderer = std::make_shared<std::unique_ptr<scenes::FrameRenderer>>();
+    std::set<int> frames;
+    const fs::path dir = golden_root / scene->name;
+    if (path_kind(dir) == PathKind::Folder)
+      for (const auto& e : fs::directory_iterator(dir, ec)) {
+        const std::string n = e.path().filename().string(), prefix = scene->name + "_";
+        if (n.rfind(prefix, 0) != 0 || e.path().extension() != ".png") continue;
+        const std::string digits = n.substr(prefix.size(), n.size() - prefix.size() - 4);
+        if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+        const long f = std::stol(digits);
+        if (f >= scene->frames)
+          throw InputError("verify: the golden " + e.path().string() + " names frame " + digits + ", but " + file.string() + " has " +
+                           std::to_string(scene->frames) + " frames");
+        frames.insert(int(f));
+      }
+    if (frames.empty()) frames = {0, (scene->frames - 1) / 2, scene->frames - 1};
+    for (int f : frames) {
+      char name[32];
+      std::snprintf(name, sizeof name, "_%04d.png", f);
+      inputs.push_back({scene->name + "/" + scene->name + name, {}, [scene, renderer, f, threads] {
+                          if (!*renderer) *renderer = std::make_unique<scenes::FrameRenderer>(*scene, threads);
+                          FileBytes b;
+                          b.path = scene->name + "/frame " + std::to_string(f);
+                          b.bytes = encode_png((*renderer)->render(f), {.compression = 9});
+                          return b;
+                        }});
+    }
+  }
+  return inputs;
+}
 
 bool is_image(const fs::path& p) {
   std::string ext = p.extension().string();
@@ -263,7 +312,7 @@ std::vector<Input> images_under(const fs::path& folder) {
   std::vector<Input> found;
   std::error_code ec;
   for (auto it = fs::recursive_directory_iterator(folder, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
-    if (it->is_regular_file() && is_image(it->path())) found.push_back({it->path().lexically_relative(folder).generic_string(), it->path()});
+    if (it->is_regular_file() && is_image(it->path())) found.push_back({it->path().lexically_relative(folder).generic_string(), it->path(), {}});
   if (ec) throw CommandError(kUnreadable, folder.string() + ": cannot list the folder: " + ec.message());
   std::sort(found.begin(), found.end(), [](const Input& a, const Input& b) { return a.rel < b.rel; });
   return found;
@@ -279,7 +328,7 @@ std::vector<Input> collect(const std::vector<std::string>& args, bool& any_folde
       const auto found = images_under(p);
       inputs.insert(inputs.end(), found.begin(), found.end());
     } else if (kind == PathKind::RegularFile) {
-      inputs.push_back({p.filename().generic_string(), p});
+      inputs.push_back({p.filename().generic_string(), p, {}});
     } else {
       throw InputError("verify: '" + arg + "' is " + describe_path(p) + ", not an image or a folder of images");
     }
@@ -307,7 +356,7 @@ Image read_or_empty(const fs::path& p) {
 
 void add_verify_command(CLI::App& app, int& exit_code) {
   struct State {
-    std::string golden, report;
+    std::string golden, report, scenes;
     std::vector<std::string> inputs;
     bool update = false, json = false;
     CompareFlags flags;
@@ -315,7 +364,8 @@ void add_verify_command(CLI::App& app, int& exit_code) {
   auto st = std::make_shared<State>();
   auto* verify = app.add_subcommand("verify", "Compare rendered images with golden images, matched by relative path");
   verify->add_option("--golden", st->golden, "The folder of golden images")->required();
-  verify->add_option("images", st->inputs, "Rendered images, or folders of them")->required();
+  verify->add_option("images", st->inputs, "Rendered images, or folders of them");
+  verify->add_option("--scenes", st->scenes, "Instead of images: a folder of scene files, rendered frame by frame as the goldens name them");
   verify->add_flag("--update", st->update, "Write the goldens that are new or failing, from renders that decode, and say which");
   verify->add_option("--report", st->report, "Write an HTML report: a .html file, or a folder for index.html");
   verify->add_flag("--json", st->json, "Print one JSON object with every case (errors too)");
@@ -336,10 +386,19 @@ void add_verify_command(CLI::App& app, int& exit_code) {
     } else if (golden_kind != PathKind::Folder) {
       throw InputError("verify: the golden folder '" + st->golden + "' is " + describe_path(golden_root) + ", not a folder");
     }
+    if (st->inputs.empty() == st->scenes.empty()) throw InputError("verify: give rendered images (or folders), or --scenes FOLDER: one of them");
     bool any_folder = false;
-    const std::vector<Input> inputs = collect(st->inputs, any_folder);
+    std::vector<Input> inputs;
+    try {
+      inputs = st->scenes.empty() ? collect(st->inputs, any_folder) : scene_inputs(st->scenes, golden_root, st->flags.threads);
+    } catch (const scenes::SceneError& e) {
+      throw CommandError(1, e.what());
+    }
+    any_folder = any_folder || !st->scenes.empty();  // a golden no scene frame stands for is missing work
     Outputs outputs;
-    for (const Input& in : inputs) outputs.add_input(in.path);
+    for (const Input& in : inputs)
+      if (!in.path.empty()) outputs.add_input(in.path);
+    if (!st->scenes.empty()) outputs.add_input(st->scenes);
     const CompareOptions options = st->flags.options(outputs);
     const ImageLimits limits = st->flags.limits();
     fs::path report_file;
@@ -372,7 +431,7 @@ void add_verify_command(CLI::App& app, int& exit_code) {
       std::string render_error, golden_error;
       const auto errors = run_both(
           [&] {
-            render = read_file(in.path, "image", limits.max_file_bytes());
+            render = in.render ? in.render() : read_file(in.path, "image", limits.max_file_bytes());
             actual = decode_float_image(render, limits);
           },
           [&] {
@@ -425,7 +484,13 @@ void add_verify_command(CLI::App& app, int& exit_code) {
           c.message = std::string("the golden cannot be written: ") + e.what();
         }
       }
-      if (want_images) c.expected = read_or_empty(golden), c.actual = read_or_empty(in.path);
+      if (want_images) {
+        c.expected = read_or_empty(golden);
+        try {
+          if (!render.bytes.empty()) c.actual = decode_image(render, limits);
+        } catch (const FileError&) {
+        }
+      }
       counts[c.status]++;
       if (!st->json) std::cout << c.status << "  " << c.name << "  " << c.message << "\n";
       Json jc = Json::object().set("image", c.name).set("status", c.status).set("message", c.message);

@@ -80,3 +80,11 @@ foreach(case IN LISTS render_cases)
                    ${CMAKE_CURRENT_BINARY_DIR}/render ${case})
   set_tests_properties("render: ${case}" PROPERTIES TIMEOUT 300)
 endforeach()
+
+# The example scenes against their goldens, rendered in memory by kaiten verify --scenes
+# (the goldens' tolerance policy for other machines: one step on 0.1% of the pixels).
+kaiten_cli_test("verify example scenes" 0 stdout "verify: [1-9][0-9]* passed \\(0 with warnings\\), 0 failed, 0 new"
+                verify --scenes ${PROJECT_SOURCE_DIR}/scenes/examples --golden ${CMAKE_CURRENT_SOURCE_DIR}/golden/scenes
+                --fail 0.002 --failpercent 0.1 --hardfail 0.006)
+kaiten_cli_test("verify scenes needs a folder" 64 stderr "--scenes .*tetra.obj is a regular file, not a folder of scene files"
+                verify --scenes ${CMAKE_CURRENT_SOURCE_DIR}/data/mesh/tetra.obj --golden ${CMAKE_CURRENT_SOURCE_DIR}/golden/scenes)
