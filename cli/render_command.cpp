@@ -35,7 +35,8 @@ using Clock = std::chrono::steady_clock;
 
 struct RenderOptions {
   std::string scene, out, frames, still, size;
-  int frame = -1, samples = 0, threads = 0, encoders = 0, compression = 2;
+  // Chosen by measurement (README.md, "kaiten render"): libpng's sub filter at zlib level 2.
+  int frame = -1, samples = 0, threads = 0, encoders = 0, compression = 2, filter = 16;
   std::vector<std::string> sets;
   bool quiet = false, resume = false;
 };
@@ -383,7 +384,7 @@ void run_render(const RenderOptions& o) {
             const Quatd q = scenes::world_orientation(scene, int(i), r.t);
             r.orientations.set(scene.objects[i].name, Json::numbers(std::array{q.w, q.x, q.y, q.z}));
           }
-          outputs.write(folder / r.file, encode_png(image, {.compression = o.compression}));
+          outputs.write(folder / r.file, encode_png(image, {.compression = o.compression, .filter = o.filter}));
           {
             std::lock_guard lock(records_mutex);  // recorded only once the file is in place
             records[std::size_t(std::lower_bound(todo.begin(), todo.end(), index) - todo.begin())] = std::move(r);
@@ -448,6 +449,7 @@ void add_render_command(CLI::App& app) {
   render->add_option("--threads", o->threads, "Rasterizer threads; 0 = one per core")->check(whole_number(0, 256));
   render->add_option("--encoders", o->encoders, "PNG encoder threads; 0 = one per core")->check(whole_number(0, 64));
   render->add_option("--compression", o->compression, "zlib level of the PNGs, 0 to 9")->check(whole_number(0, 9))->capture_default_str();
+  render->add_option("--png-filter", o->filter, "libpng filter set: 8 none, 16 sub, 32 up, 64 average, 128 Paeth, their sum to let libpng choose, 0 its default")->check(whole_number(0, 248))->capture_default_str();
   render->add_option("--set", o->sets, "KEY=VALUE: override one scene value, checked like the file (repeatable)");
   render->add_flag("--quiet", o->quiet, "No progress and no summary");
   render->add_flag("--resume", o->resume, "Skip the frames whose files already hold the pixels the manifest records");

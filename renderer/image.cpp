@@ -187,6 +187,7 @@ OIIO::ImageSpec png_spec(const Image& image, const PngOptions& options) {
     throw ImageError("PNG compression level " + std::to_string(options.compression) + " is not in 0..9");
   OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::UINT8);
   spec.attribute("png:compressionLevel", options.compression);
+  if (options.filter) spec.attribute("png:filter", options.filter);
   spec.attribute("oiio:UnassociatedAlpha", 1);  // our alpha is straight: write it untouched
   return spec;
 }

@@ -77,6 +77,7 @@ FloatImage to_float_image(const Image& rgba8);
 
 struct PngOptions {
   int compression = 6;  // zlib level 0 (fastest) to 9 (smallest)
+  int filter = 0;       // libpng's filter set (PNG_FILTER_SUB = 0x10, ...); 0 = libpng's adaptive choice
   bool opaque_as_rgb = true;  // an image whose alpha is 255 everywhere is written without it
 };
 

@@ -713,7 +713,8 @@ const std::vector<float>& Renderer::depth() const { return impl_->pixel_depth; }
 
 void Renderer::render(const Camera& camera, std::span<const Light> lights, std::span<const DrawItem> items, Image& out) {
   Impl& r = *impl_;
-  if (out.width != r.settings.width || out.height != r.settings.height) out = Image(r.settings.width, r.settings.height);
+  if (out.width != r.settings.width || out.height != r.settings.height || out.rgba.size() != std::size_t(out.width) * std::size_t(out.height) * 4)
+    out = Image(r.settings.width, r.settings.height);  // also a moved-from image, which keeps its sizes but not its pixels
   r.pixel_depth.resize(r.settings.keep_depth ? std::size_t(r.settings.width) * std::size_t(r.settings.height) : 0);
   r.set_lights(lights);
   r.transform(camera, items);                 // vertices to world and clip space

@@ -56,7 +56,9 @@ struct FrameRenderer::Impl {
       fs.width = std::max(1, int(std::lround(b.w))), fs.height = std::max(1, int(std::lround(b.h)));
       fs.samples = s.samples, fs.threads = threads, fs.encoding = s.encoding;
       fs.background = s.panels[i].background;
-      fs.keep_depth = true;  // overlays are depth-tested against the panel
+      // Overlays are depth-tested against the panel's depth: kept only where one is drawn.
+      fs.keep_depth = std::any_of(s.overlays.begin(), s.overlays.end(),
+                                  [&](const Overlay& o) { return o.kind != OverlayKind::Text && o.panel == int(i); });
       renderers.emplace_back(fs);
     }
     panel_images.resize(s.panels.size());
@@ -114,22 +116,36 @@ struct FrameRenderer::Impl {
     }
   }
 
+  // The panel's objects, rendered into panel_images[p].
+  View render_panel(std::size_t p, const std::vector<Mat4d>& world) {
+    std::vector<DrawItem> items;
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+      const Object& o = scene.objects[i];
+      if (o.panel != int(p)) continue;
+      DrawItem item;
+      item.mesh = o.mesh.get(), item.world_from_model = to_f(world[i]), item.material = o.material, item.cull = o.cull;
+      items.push_back(item);
+    }
+    const View view = view_of(p);
+    renderers[p].render(view.camera, scene.lights, items, panel_images[p]);
+    return view;
+  }
+
   Image render(int frame) {
     const double t = scene.time(frame);
     const std::vector<Mat4d> world = world_matrices(scene, t);
+    if (bare) {
+      // One panel filling the canvas: the rendered frame is the canvas, decoded only where
+      // overlays draw (a frame with none is never decoded and encoded again).
+      render_panel(0, world);
+      Canvas canvas = Canvas::from_image(std::move(panel_images[0]), scene.encoding);
+      for (const Overlay& ov : scene.overlays) draw_overlay(canvas, ov, frame, world);
+      return canvas.release_image(scene.encoding);
+    }
     Canvas canvas(scene.width, scene.height, scene.background);
     for (std::size_t p = 0; p < scene.panels.size(); ++p) {
-      std::vector<DrawItem> items;
-      for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-        const Object& o = scene.objects[i];
-        if (o.panel != int(p)) continue;
-        DrawItem item;
-        item.mesh = o.mesh.get(), item.world_from_model = to_f(world[i]), item.material = o.material, item.cull = o.cull;
-        items.push_back(item);
-      }
-      const View view = view_of(p);
-      renderers[p].render(view.camera, scene.lights, items, panel_images[p]);
-      if (!bare) draw_panel(canvas, text, layout.content[p], layout.title[p], scene.panels[p].title);
+      const View view = render_panel(p, world);
+      draw_panel(canvas, text, layout.content[p], layout.title[p], scene.panels[p].title);
       canvas.blit(panel_images[p], view.x, view.y, scene.encoding);
     }
     for (const Overlay& ov : scene.overlays) draw_overlay(canvas, ov, frame, world);

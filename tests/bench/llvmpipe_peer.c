@@ -2,14 +2,18 @@
  * (README.md, "kaiten bench") so kaiten can be timed against it on the same machine in the
  * same run. The mesh is the OBJ `kaiten bench --write-obj` writes: v, vn and f a//a lines.
  *
- *   llvmpipe_peer MESH.obj WIDTH HEIGHT FRAMES SAMPLES
+ *   llvmpipe_peer MESH.obj WIDTH HEIGHT FRAMES SAMPLES [PNG_FOLDER]
  *   -> one line: "llvmpipe ... ms_per_frame=N" (clear, draw, resolve, read back; one warm-up
- *      frame first, for the shader compiler). LP_NUM_THREADS sets llvmpipe's threads. */
+ *      frame first, for the shader compiler). LP_NUM_THREADS sets llvmpipe's threads.
+ *   With PNG_FOLDER, each frame is also written there as a PNG by libpng at level 6, one
+ *   after another (the end-to-end pipeline kaiten render is measured against), and the time
+ *   per frame includes it. */
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <GL/osmesa.h>
 #include <math.h>
+#include <png.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -86,6 +90,33 @@ static GLuint compile(GLenum kind, const char *source) {
   return s;
 }
 
+/* One frame as an RGB PNG, libpng's default filters at zlib level 6; rows flipped (OpenGL
+ * reads bottom-up). Returns 0 on success. */
+static int write_png(const char *path, const unsigned char *rgba, int width, int height, unsigned char *row) {
+  FILE *f = fopen(path, "wb");
+  if (!f) return 1;
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
+  png_infop info = png ? png_create_info_struct(png) : NULL;
+  if (!png || !info || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    fclose(f);
+    return 1;
+  }
+  png_init_io(png, f);
+  png_set_compression_level(png, 6);
+  png_set_IHDR(png, info, (png_uint_32)width, (png_uint_32)height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (int y = height - 1; y >= 0; --y) {
+    const unsigned char *src = rgba + (size_t)y * width * 4;
+    for (int x = 0; x < width; ++x) row[3 * x] = src[4 * x], row[3 * x + 1] = src[4 * x + 1], row[3 * x + 2] = src[4 * x + 2];
+    png_write_row(png, row);
+  }
+  png_write_end(png, NULL);
+  png_destroy_write_struct(&png, &info);
+  return fclose(f);
+}
+
 /* A growing array of floats or indices. */
 typedef struct { void *data; size_t count, capacity, size; } Array;
 static void *push(Array *a) {
@@ -98,8 +129,8 @@ static void *push(Array *a) {
 }
 
 int main(int argc, char **argv) {
-  if (argc != 6) {
-    fprintf(stderr, "usage: %s MESH.obj WIDTH HEIGHT FRAMES SAMPLES\n", argv[0]);
+  if (argc != 6 && argc != 7) {
+    fprintf(stderr, "usage: %s MESH.obj WIDTH HEIGHT FRAMES SAMPLES [PNG_FOLDER]\n", argv[0]);
     return 2;
   }
   const int width = atoi(argv[2]), height = atoi(argv[3]), frames = atoi(argv[4]), samples = atoi(argv[5]);
@@ -134,6 +165,8 @@ int main(int argc, char **argv) {
                             OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
   OSMesaContext context = OSMesaCreateContextAttribs(attributes, NULL);
   unsigned char *window = malloc((size_t)width * height * 4), *pixels = malloc((size_t)width * height * 4);
+  unsigned char *row = malloc((size_t)width * 3);
+  const char *png_folder = argc == 7 ? argv[6] : NULL;
   if (!context || !window || !pixels || !OSMesaMakeCurrent(context, window, GL_UNSIGNED_BYTE, width, height)) {
     fprintf(stderr, "llvmpipe_peer: no OSMesa context (is libosmesa6 installed?)\n");
     return 1;
@@ -207,10 +240,15 @@ int main(int argc, char **argv) {
       glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fb);
     }
     glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+    if (png_folder && i >= 0) {
+      char path[4096];
+      snprintf(path, sizeof path, "%s/frame_%04d.png", png_folder, i);
+      if (write_png(path, pixels, width, height, row) != 0) { fprintf(stderr, "llvmpipe_peer: cannot write %s\n", path); return 1; }
+    }
   }
   const double elapsed = seconds_now() - start;
-  printf("llvmpipe %s %dx%d samples=%d frames=%d triangles=%zu ms_per_frame=%.3f\n", argv[1], width, height, samples, frames,
-         triangles.count, elapsed * 1000 / frames);
+  printf("llvmpipe %s %dx%d samples=%d frames=%d triangles=%zu%s ms_per_frame=%.3f\n", argv[1], width, height, samples, frames,
+         triangles.count, png_folder ? " with_png_level6=1" : "", elapsed * 1000 / frames);
   OSMesaDestroyContext(context);
   return 0;
 }
