@@ -277,7 +277,7 @@ void run_render(const RenderOptions& o) {
       throw InputError(std::string("--still ") + e.what());
     }
     const int f = o.frame >= 0 ? o.frame : 0;
-    write_png(outputs, o.still, renderer.render(f), {.compression = o.compression});
+    write_png(outputs, o.still, renderer.render(f), {.compression = o.compression, .filter = o.filter});  // the bytes of the same frame in a sequence
     if (!o.quiet) std::cout << "wrote " << o.still << " (frame " << f << " of " << scene.name << ", " << scene.width << "x" << scene.height << ")\n";
     return;
   }
