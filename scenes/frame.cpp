@@ -109,6 +109,26 @@ struct FrameRenderer::Impl {
       case OverlayKind::Arrow:
         arrow_3d(canvas, view, to_f(transform_point(frame_of, ov.from)), to_f(transform_point(frame_of, ov.to)), mark);
         break;
+      case OverlayKind::Arc: {
+        // From direction `from` to direction `to` (in the object's frame) around its origin.
+        const Vec3d origin = transform_point(frame_of, {0, 0, 0});
+        arc_3d(canvas, view, to_f(origin), to_f(transform_point(frame_of, ov.from) - origin), to_f(transform_point(frame_of, ov.to) - origin),
+               float(ov.radius), mark, 12);
+        break;
+      }
+      case OverlayKind::Gimbal: {
+        // The three rings of the object's orientation decomposed in the convention: an
+        // extrinsic ABC is the intrinsic CBA with the angles reversed.
+        const EulerConvention& c = ov.convention;
+        const auto e = to_euler(world_orientation(scene, ov.object, t), c).angles;
+        const bool intrinsic = c.frame == EulerFrame::Intrinsic;
+        const Axis a0 = intrinsic ? c.axes[0] : c.axes[2], a1 = c.axes[1], a2 = intrinsic ? c.axes[2] : c.axes[0];
+        const double g0 = intrinsic ? e.x : e.z, g1 = e.y, g2 = intrinsic ? e.z : e.x;
+        const auto turn = [](Axis a, double angle) { return Quatf(Quatd::from_axis_angle(unit_axis<double>(a), angle)); };
+        gimbal_rings(canvas, view, to_f(transform_point(frame_of, {0, 0, 0})), turn(a0, g0), turn(a1, g1), turn(a2, g2), a0, a1, a2,
+                     float(ov.radius), ov.stroke.width);
+        break;
+      }
       case OverlayKind::Label:
         label_3d(canvas, view, text, to_f(transform_point(frame_of, ov.point)), expand_placeholders(ov.text, scene, frame), style);
         break;

@@ -654,13 +654,13 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
 
   for (const toml::table* t : top.tables("overlay")) {
     Fields f(*t, "overlay[" + std::to_string(s.overlays.size()) + "]", file);
-    f.expect({"kind", "panel", "object", "point", "from", "to", "length", "color", "width", "opacity", "on_top", "text", "at",
-              "size", "align", "samples"});
+    f.expect({"kind", "panel", "object", "point", "from", "to", "length", "radius", "convention", "color", "width", "opacity",
+              "on_top", "text", "at", "size", "align", "samples"});
     Overlay ov;
     ov.kind = f.choice("kind", OverlayKind::Text,
                        {{"trail", OverlayKind::Trail}, {"axes", OverlayKind::Axes}, {"arrow", OverlayKind::Arrow}, {"label", OverlayKind::Label},
-                        {"text", OverlayKind::Text}});
-    if (!f.has("kind")) f.fail_here(f.path() + ".kind is required: trail, axes, arrow, label or text");
+                        {"text", OverlayKind::Text}, {"arc", OverlayKind::Arc}, {"gimbal", OverlayKind::Gimbal}});
+    if (!f.has("kind")) f.fail_here(f.path() + ".kind is required: trail, axes, arrow, arc, gimbal, label or text");
     ov.panel = f.has("panel") ? find_panel(f) : (ov.kind == OverlayKind::Text ? -1 : 0);
     if (const toml::node* n = f.get("object")) {
       const std::string name = f.string(*n, "object");
@@ -668,8 +668,17 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
       if (it == object_index.end()) f.fail(*n, f.name("object") + ": no object is named \"" + name + "\"");
       ov.object = it->second;
       if (!f.has("panel")) ov.panel = s.objects[std::size_t(ov.object)].panel;
-    } else if (ov.kind == OverlayKind::Trail) {
-      f.fail_here(f.path() + ".object is required: a trail follows a point of an object");
+    } else if (ov.kind == OverlayKind::Trail || ov.kind == OverlayKind::Gimbal) {
+      f.fail_here(f.path() + ".object is required: a " + (ov.kind == OverlayKind::Trail ? "trail follows a point" : "gimbal shows the rings") +
+                  " of an object");
+    }
+    ov.radius = f.number("radius", ov.radius, 1e-6, 1e6);
+    if (ov.kind == OverlayKind::Gimbal) {
+      if (!f.has("convention")) f.fail_here(f.path() + ".convention is required for a gimbal: the Euler sequence its rings turn in");
+      const toml::node& cn = f.require("convention");
+      const auto c = EulerConvention::parse(f.string(cn, "convention"));
+      if (!c) f.fail(cn, f.name("convention") + " must be intrinsic-ABC or extrinsic-ABC, got \"" + f.string(cn, "convention") + "\"");
+      ov.convention = *c;
     }
     ov.point = f.vec3("point", ov.point);
     ov.from = f.vec3("from", ov.from);

@@ -85,7 +85,7 @@ struct Object {
   Motion motion;
 };
 
-enum class OverlayKind : std::uint8_t { Trail, Axes, Arrow, Label, Text };
+enum class OverlayKind : std::uint8_t { Trail, Axes, Arrow, Label, Text, Arc, Gimbal };
 
 struct Overlay {
   OverlayKind kind = OverlayKind::Text;
@@ -94,6 +94,8 @@ struct Overlay {
   Vec3d point{1, 0, 0};   // Trail: the point in the object's model space; Label: where
   Vec3d from{0, 0, 0}, to{1, 0, 0};  // Arrow, in the object's model space (or world)
   double length = 1.5;    // Axes
+  double radius = 1.2;    // Arc, Gimbal
+  EulerConvention convention;  // Gimbal: the rings of this decomposition
   Stroke stroke = solid_stroke(3, {0.1f, 0.3f, 0.8f});
   bool on_top = false;    // drawn over the scene instead of depth-tested
   std::string text;       // Label, Text: with {placeholders}
