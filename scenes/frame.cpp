@@ -50,6 +50,11 @@ struct FrameRenderer::Impl {
         throw SceneError(s.file.string() + ": " + e.what() + " (" + std::to_string(s.width) + "x" + std::to_string(s.height) + ")");
       }
     }
+    if (bare && s.panels[0].plot) bare = false;  // a plot is drawn on a canvas
+    if (!bare && layout.content.size() < s.panels.size()) {
+      const bool titles = std::any_of(s.panels.begin(), s.panels.end(), [](const Panel& p) { return !p.title.empty(); });
+      layout = Layout::grid(s.width, s.height, s.rows, s.cols, 16, 16, titles ? 34 : 0, s.caption.empty() ? 0 : 44);
+    }
     for (std::size_t i = 0; i < s.panels.size(); ++i) {
       const Box& b = layout.content[i];
       FrameSettings fs;
@@ -62,6 +67,51 @@ struct FrameRenderer::Impl {
       renderers.emplace_back(fs);
     }
     panel_images.resize(s.panels.size());
+  }
+
+  // A plot panel: each object's quantity from t = 0 up to the frame's t, on axes that span the
+  // whole timeline, so the curve grows as the animation plays.
+  void draw_plot_panel(Canvas& canvas, std::size_t p, double t) {
+    const Panel& panel = scene.panels[p];
+    static const Vec3f palette[] = {{0.85f, 0.28f, 0.06f}, {0.09f, 0.39f, 0.67f}, {0.18f, 0.55f, 0.24f}, {0.50f, 0.20f, 0.70f}};
+    const int samples = std::max(scene.frames, 241);
+    const double seconds = scene.frames > 1 ? double(scene.frames - 1) / scene.fps : 1.0;
+    Plot plot;
+    plot.x_label = "t";
+    plot.y_label = panel.quantity == Quantity::AngularSpeed ? "degrees a second" : "degrees";
+    plot.x_range = std::array<double, 2>{0, 1};
+    double top = 0;
+    for (std::size_t k = 0; k < panel.series.size(); ++k) {
+      const int object = panel.series[k];
+      Series series;
+      series.label = scene.objects[std::size_t(object)].name;
+      series.stroke = solid_stroke(2.5f, palette[k % 4]);
+      const Quatd first = world_orientation(scene, object, 0), last = world_orientation(scene, object, 1);
+      Quatd previous = first;
+      for (int i = 0; i < samples; ++i) {
+        const double ti = double(i) / double(samples - 1);
+        const Quatd q = world_orientation(scene, object, ti);
+        double y = 0;
+        if (panel.quantity == Quantity::AngleFromStart) y = degrees(angle_between(first, q));
+        if (panel.quantity == Quantity::AngleToEnd) y = degrees(angle_between(q, last));
+        if (panel.quantity == Quantity::AngularSpeed) {
+          if (i == 0) continue;
+          y = degrees(angle_between(previous, q)) / (seconds / double(samples - 1));
+          previous = q;
+        }
+        top = std::max(top, y);
+        if (ti <= t + 1e-12) series.points.push_back({ti, y});
+      }
+      plot.series.push_back(std::move(series));
+    }
+    plot.y_range = std::array<double, 2>{0, top > 0 ? top * 1.08 : 1};
+    try {
+      draw_plot(canvas, text, layout.content[p], plot);
+    } catch (const std::invalid_argument& e) {
+      const Box& b = layout.content[p];
+      throw SceneError(scene.file.string() + ": panel " + panel.name + ": " + e.what() + " (" + std::to_string(int(b.w)) + "x" +
+                       std::to_string(int(b.h)) + " pixels; make the canvas larger)");
+    }
   }
 
   View view_of(std::size_t panel) const {
@@ -164,8 +214,12 @@ struct FrameRenderer::Impl {
     }
     Canvas canvas(scene.width, scene.height, scene.background);
     for (std::size_t p = 0; p < scene.panels.size(); ++p) {
-      const View view = render_panel(p, world);
       draw_panel(canvas, text, layout.content[p], layout.title[p], scene.panels[p].title);
+      if (scene.panels[p].plot) {
+        draw_plot_panel(canvas, p, t);
+        continue;
+      }
+      const View view = render_panel(p, world);
       canvas.blit(panel_images[p], view.x, view.y, scene.encoding);
     }
     for (const Overlay& ov : scene.overlays) draw_overlay(canvas, ov, frame, world);

@@ -471,16 +471,34 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
     f.done();
   }
 
-  // Panels: a 3D view each, with its camera. None: one panel filling the canvas.
+  // Panels: a 3D view each, with its camera, or a plot. None: one panel filling the canvas.
   std::map<std::string, int> panel_index;
+  struct PlotObject {
+    int panel;
+    std::string name, at;  // resolved once the objects are read
+  };
+  std::vector<PlotObject> plot_objects;
   for (const toml::table* t : top.tables("panel")) {
     Fields f(*t, "panel[" + std::to_string(s.panels.size()) + "]", file);
-    f.expect({"name", "title", "background", "camera"});
+    f.expect({"name", "title", "background", "camera", "kind", "quantity", "objects"});
     Panel p;
     p.name = f.string(f.require("name"), "name");
     if (panel_index.count(p.name)) f.fail(*f.get("name"), "a panel named \"" + p.name + "\" exists already");
     p.title = f.string("title", "");
     p.background = f.color("background", p.background);
+    p.plot = f.choice("kind", false, {{"view", false}, {"plot", true}});
+    if (p.plot) {
+      p.quantity = f.choice("quantity", Quantity::AngularSpeed,
+                            {{"angular_speed", Quantity::AngularSpeed}, {"angle_from_start", Quantity::AngleFromStart}, {"angle_to_end", Quantity::AngleToEnd}});
+      const toml::node& on = f.require("objects");
+      const auto* list = on.as_array();
+      if (!list || list->empty()) f.fail(on, f.name("objects") + " must be an array of object names, at least one");
+      for (const toml::node& e : *list) plot_objects.push_back({int(s.panels.size()), f.string(e, "objects"), where(e.source(), file)});
+      if (f.has("camera")) f.fail(*f.get("camera"), f.name("camera") + ": a plot panel has no camera");
+    } else {
+      for (const char* k : {"quantity", "objects"})
+        if (const toml::node* n = f.get(k)) f.fail(*n, f.name(k) + " belongs to a plot panel (kind = \"plot\")");
+    }
     if (const toml::table* ct = f.table("camera")) {
       Fields c(*ct, f.path() + ".camera", file);
       c.expect({"projection", "eye", "target", "up", "fov", "half_height", "near", "far", "orbit"});
@@ -521,6 +539,7 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
     const std::string name = f.string(*n, "panel");
     const auto it = panel_index.find(name);
     if (it == panel_index.end()) f.fail(*n, f.name("panel") + ": no panel is named \"" + name + "\"");
+    if (s.panels[std::size_t(it->second)].plot) f.fail(*n, f.name("panel") + ": \"" + name + "\" is a plot panel; objects and marks go in a view");
     return it->second;
   };
 
@@ -652,6 +671,11 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
     s.objects.push_back(std::move(o));
   }
 
+  for (const PlotObject& po : plot_objects) {
+    const auto it = object_index.find(po.name);
+    if (it == object_index.end()) throw SceneError(po.at + ": panel " + s.panels[std::size_t(po.panel)].name + ": no object is named \"" + po.name + "\"");
+    s.panels[std::size_t(po.panel)].series.push_back(it->second);
+  }
   for (const toml::table* t : top.tables("overlay")) {
     Fields f(*t, "overlay[" + std::to_string(s.overlays.size()) + "]", file);
     f.expect({"kind", "panel", "object", "point", "from", "to", "length", "radius", "convention", "color", "width", "opacity",

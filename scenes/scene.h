@@ -66,12 +66,20 @@ struct CameraSpec {
   double near = 0.1, far = 100;
 };
 
+// What a plot panel shows along the timeline, for each of its objects (degrees).
+enum class Quantity : std::uint8_t {
+  AngularSpeed,    // how fast the orientation turns, degrees a second
+  AngleFromStart,  // the rotation angle from the orientation at t = 0
+  AngleToEnd,      // the rotation angle still to go to the orientation at t = 1
+};
+
 struct Panel {
   std::string name, title;
-  bool plane = false;     // a 2D coordinate system instead of a 3D view
+  bool plot = false;      // a plot of a quantity along the timeline instead of a 3D view
   CameraSpec camera;      // 3D
-  std::array<double, 4> range{-1, 1, -1, 1};  // 2D: x0, x1, y0, y1
   Vec3f background{0.93f, 0.94f, 0.96f};
+  Quantity quantity = Quantity::AngularSpeed;  // plot
+  std::vector<int> series;                     // plot: the objects, one curve each
 };
 
 struct Object {

@@ -18,7 +18,7 @@ run() {
   [[ $err =~ $pattern ]] || fail "stderr does not match '$pattern': $*"$'\n'"$err"
   [[ -z $pattern || $(printf '%s' "$err" | grep -c '') -eq 1 ]] || fail "the error takes more than one line: $*"$'\n'"$err"
 }
-small=(--size 320x160 --samples 1 --set timeline.frames=24 --quiet)
+small=(--size 780x280 --samples 1 --set timeline.frames=24 --quiet)
 
 # A split render, by two processes at once into one folder (the farm case), with other
 # thread counts, gives the same frames byte for byte, one manifest of every frame and a sheet.
@@ -83,12 +83,12 @@ resume() {
   rm part/euler-vs-slerp_0003.png part/euler-vs-slerp_0010.png
   cp part/euler-vs-slerp_0006.png part/euler-vs-slerp_0005.png          # the wrong pixels
   head -c 100 full/euler-vs-slerp_0007.png >part/euler-vs-slerp_0007.png  # truncated
-  out=$("$K" render "$SCENE" --size 320x160 --samples 1 --set timeline.frames=24 --out part --resume 2>/dev/null) || fail "resume"
+  out=$("$K" render "$SCENE" --size 780x280 --samples 1 --set timeline.frames=24 --out part --resume 2>/dev/null) || fail "resume"
   [[ $out == *"rendered 4 frames of 0:24"* && $out == *"resumed: 20 frames were done already"* ]] || fail "resume did other work: $out"
   for f in full/*_*.png; do cmp -s "$f" "part/${f#full/}" || fail "part/${f#full/} differs after --resume"; done
   # Killed mid-way (once the manifest records some frames), then resumed: only the rest is
   # rendered, the frames are the same, no temporaries.
-  local slow=(--size 640x320 --samples 8 --set timeline.frames=48 --encoders 1 --threads 1)
+  local slow=(--size 1170x420 --samples 8 --set timeline.frames=48 --encoders 1 --threads 1)
   "$K" render "$SCENE" "${slow[@]}" --out slow-full --quiet || fail "full render"
   "$K" render "$SCENE" "${slow[@]}" --out killed --quiet &
   pid=$!
