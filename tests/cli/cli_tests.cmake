@@ -57,29 +57,22 @@ kaiten_cli_test("sheet unknown" 64 stderr "^kaiten: error: " sheet nonsense -o x
 kaiten_cli_test("diff unwritable heat map" 4 stderr "the folder /nonexistent-folder does not exist" diff --heatmap /nonexistent-folder/h.png ${D}/base.png ${D}/same.png)
 kaiten_cli_test("bench output folder missing" 64 stderr "the folder /nonexistent-folder does not exist" bench --mesh ${M}/tetra.obj --output /nonexistent-folder/x.png)
 
-# The hostile-input table (tests/cli/hostile.sh): one ctest test a case.
-execute_process(COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile.sh --list OUTPUT_VARIABLE hostile_cases
-                OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile.sh)
-string(REPLACE "\n" ";" hostile_cases "${hostile_cases}")
-foreach(case IN LISTS hostile_cases)
-  add_test(NAME "hostile: ${case}"
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile.sh $<TARGET_FILE:kaiten> ${CMAKE_CURRENT_SOURCE_DIR}/data
-                   ${CMAKE_CURRENT_BINARY_DIR}/hostile ${case})
-  set_tests_properties("hostile: ${case}" PROPERTIES TIMEOUT 300)
-endforeach()
-
-# kaiten render (tests/cli/render.sh): split and farm renders, stills, bad input.
-execute_process(COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/render.sh --list OUTPUT_VARIABLE render_cases
-                OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/render.sh)
-string(REPLACE "\n" ";" render_cases "${render_cases}")
-foreach(case IN LISTS render_cases)
-  add_test(NAME "render: ${case}"
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/render.sh $<TARGET_FILE:kaiten> ${PROJECT_SOURCE_DIR}
-                   ${CMAKE_CURRENT_BINARY_DIR}/render ${case})
-  set_tests_properties("render: ${case}" PROPERTIES TIMEOUT 300)
-endforeach()
+# Case scripts (tests/cli/cases.sh): one ctest test a case, named "PREFIX: case".
+function(kaiten_case_script prefix script arg)
+  execute_process(COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script} --list OUTPUT_VARIABLE names
+                  OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}
+                                                                  ${CMAKE_CURRENT_SOURCE_DIR}/cli/cases.sh)
+  string(REPLACE "\n" ";" names "${names}")
+  foreach(case IN LISTS names)
+    add_test(NAME "${prefix}: ${case}"
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script} $<TARGET_FILE:kaiten> ${arg} ${CMAKE_CURRENT_BINARY_DIR}/${prefix} ${case})
+    set_tests_properties("${prefix}: ${case}" PROPERTIES TIMEOUT 300)
+  endforeach()
+endfunction()
+# The hostile-input table; kaiten render (split and farm renders, --resume, stills, bad input).
+kaiten_case_script(hostile hostile.sh ${CMAKE_CURRENT_SOURCE_DIR}/data)
+kaiten_case_script(render render.sh ${PROJECT_SOURCE_DIR})
 
 # The example scenes against their goldens, rendered in memory by kaiten verify --scenes
 # (the goldens' tolerance policy for other machines: one step on 0.1% of the pixels).

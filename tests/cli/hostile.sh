@@ -7,26 +7,13 @@
 #   hostile.sh --list                     the case names (ctest registers one test each)
 #   hostile.sh KAITEN DATA WORK CASE      run one case; DATA is tests/data, WORK a scratch root
 set -uo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/cases.sh"
 
-cases=()
-def() { cases+=("$1"); }
-
-if [[ ${1:-} == --list ]]; then LIST=1; else
-  LIST=0
+if [[ ${1:-} != --list ]]; then
   K=$1 DATA=$2 WORK=$3 CASE=$4
   D=$DATA/diff H=$DATA/hostile M=$DATA/mesh
 fi
 
-fail() { echo "FAIL: $*" >&2; exit 1; }
-# run EXPECTED_RC STDERR_REGEX -- command...: one line on stderr, matching; the exit code.
-run() {
-  local want=$1 pattern=$2; shift 3
-  local err rc
-  err=$(timeout 60 "$@" 2>&1 >/dev/null); rc=$?
-  [[ $rc -eq $want ]] || fail "exit $rc, expected $want: $*"$'\n'"$err"
-  [[ $err =~ $pattern ]] || fail "stderr does not match '$pattern': $*"$'\n'"$err"
-  [[ -z $pattern || $(printf '%s' "$err" | grep -c '') -eq 1 ]] || fail "the error takes more than one line: $*"$'\n'"$err"
-}
 same() { cmp -s "$1" "$2" || fail "$1 changed"; }
 no_temporaries() {
   local left
@@ -403,8 +390,4 @@ extreme_magnitudes() {
   run 64 "the zero quaternion is not a rotation" -- "$K" quat show q:0,0,0,0
 }
 
-if [[ $LIST -eq 1 ]]; then printf '%s\n' "${cases[@]}"; exit 0; fi
-[[ " ${cases[*]} " == *" $CASE "* ]] || fail "no case named $CASE"
-rm -rf "${WORK:?}/$CASE" && mkdir -p "$WORK/$CASE" && cd "$WORK/$CASE" || fail "cannot make $WORK/$CASE"
-"$CASE"
-echo "ok: $CASE"
+run_cases "$@"

@@ -2,22 +2,11 @@
 # kaiten render as a user (and a render farm) runs it, one case a function.
 #   render.sh --list | render.sh KAITEN SOURCE_DIR WORK CASE
 set -uo pipefail
-cases=()
-def() { cases+=("$1"); }
-if [[ ${1:-} == --list ]]; then LIST=1; else
-  LIST=0
+source "$(dirname "${BASH_SOURCE[0]}")/cases.sh"
+if [[ ${1:-} != --list ]]; then
   K=$1 SRC=$2 WORK=$3 CASE=$4
   SCENE=$SRC/scenes/examples/euler-vs-slerp.toml
 fi
-fail() { echo "FAIL: $*" >&2; exit 1; }
-run() {
-  local want=$1 pattern=$2; shift 3
-  local err rc
-  err=$(timeout 120 "$@" 2>&1 >/dev/null); rc=$?
-  [[ $rc -eq $want ]] || fail "exit $rc, expected $want: $*"$'\n'"$err"
-  [[ $err =~ $pattern ]] || fail "stderr does not match '$pattern': $*"$'\n'"$err"
-  [[ -z $pattern || $(printf '%s' "$err" | grep -c '') -eq 1 ]] || fail "the error takes more than one line: $*"$'\n'"$err"
-}
 small=(--size 780x280 --samples 1 --set timeline.frames=24 --quiet)
 
 # A split render, by two processes at once into one folder (the farm case), with other
@@ -103,8 +92,4 @@ resume() {
   cmp -s <(grep -v '"scene"' slow-full/manifest.json) <(grep -v '"scene"' killed/manifest.json) || fail "the manifests differ"
 }
 
-if [[ $LIST -eq 1 ]]; then printf '%s\n' "${cases[@]}"; exit 0; fi
-[[ " ${cases[*]} " == *" $CASE "* ]] || fail "no case named $CASE"
-rm -rf "${WORK:?}/$CASE" && mkdir -p "$WORK/$CASE" && cd "$WORK/$CASE" || fail "cannot make $WORK/$CASE"
-"$CASE"
-echo "ok: $CASE"
+run_cases "$@"
