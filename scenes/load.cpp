@@ -775,9 +775,9 @@ Placeholder parse_placeholder(const std::string& body, const Scene& scene) {
     need(1, "{frame}, {frames}, {t} or {t:.3}");
     return p;
   }
-  if (p.what == "quat" || p.what == "angle" || p.what == "axis" || p.what == "euler") {
+  if (p.what == "quat" || p.what == "angle" || p.what == "axis" || p.what == "euler" || p.what == "matrix") {
     if (p.what == "euler") need(3, "{euler:OBJECT:CONVENTION} or {euler:OBJECT:CONVENTION:.1}");
-    else need(2, "{quat:OBJECT}, {angle:OBJECT} or {axis:OBJECT}, with :.P for the precision");
+    else need(2, "{quat:OBJECT}, {angle:OBJECT}, {axis:OBJECT} or {matrix:OBJECT}, with :.P for the precision");
     p.object = parts[1];
     if (std::none_of(scene.objects.begin(), scene.objects.end(), [&](const Object& o) { return o.name == p.object; }))
       throw std::invalid_argument("{" + body + "}: no object is named \"" + p.object + "\" (objects come before overlays)");
@@ -787,7 +787,7 @@ Placeholder parse_placeholder(const std::string& body, const Scene& scene) {
     }
     return p;
   }
-  throw std::invalid_argument("{" + body + "}: unknown placeholder (frame, frames, t, quat, angle, axis, euler)");
+  throw std::invalid_argument("{" + body + "}: unknown placeholder (frame, frames, t, quat, angle, axis, euler, matrix)");
 }
 
 template <class F> std::string walk_template(const std::string& text, F&& on_placeholder) {
@@ -835,7 +835,14 @@ std::string expand_placeholders(const std::string& text, const Scene& scene, int
     int index = 0;
     while (scene.objects[std::size_t(index)].name != p.object) ++index;
     const Quatd q = world_orientation(scene, index, t);
-    const int prec = p.precision < 0 ? (p.what == "quat" ? 3 : 1) : p.precision;
+    const int prec = p.precision < 0 ? (p.what == "quat" || p.what == "matrix" ? 3 : 1) : p.precision;
+    if (p.what == "matrix") {  // the rotation matrix built from q (Fig. 11d), row by row
+      const Mat3d m = to_mat3(q);
+      std::string out = "[";
+      for (std::size_t r = 0; r < 3; ++r)
+        out += std::string(r ? "; " : "") + fixed(m(r, 0), prec) + " " + fixed(m(r, 1), prec) + " " + fixed(m(r, 2), prec);
+      return out + "]";
+    }
     if (p.what == "quat") return "(" + fixed(q.w, prec) + ", " + fixed(q.x, prec) + ", " + fixed(q.y, prec) + ", " + fixed(q.z, prec) + ")";
     const auto aa = to_axis_angle(q);
     if (p.what == "angle") return fixed(degrees(aa.angle), prec) + "\\circ";

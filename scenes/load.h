@@ -31,8 +31,8 @@ Scene parse_scene(const std::string& text, const std::filesystem::path& file, co
 
 // The placeholders of a text overlay, checked against the scene: {frame}, {frames}, {t},
 // {t:.3}, {quat:OBJECT}, {quat:OBJECT:.3}, {angle:OBJECT}, {axis:OBJECT},
-// {euler:OBJECT:CONVENTION}, {euler:OBJECT:CONVENTION:.1}; {{ and }} are braces.
-// Throws SceneError-free std::invalid_argument with the reason.
+// {euler:OBJECT:CONVENTION}, {euler:OBJECT:CONVENTION:.1}, {matrix:OBJECT}; {{ and }} are braces.
+// Throws std::invalid_argument with the reason (the loader adds where it stands).
 void check_placeholders(const std::string& text, const Scene& scene);
 // The text with every placeholder replaced by its value at `frame`.
 std::string expand_placeholders(const std::string& text, const Scene& scene, int frame);

@@ -78,6 +78,7 @@ TEST_CASE("scene: a good scene, every part", "[scenes][load]") {
   CHECK(std::abs(s.background.x - srgb_to_linear(128 / 255.0f)) < 1e-6f);
   // Placeholders expand to live values.
   CHECK(expand_placeholders("{frame}/{frames} t={t:.3} {{x}}", s, 10) == "10/21 t=0.500 {x}");
+  CHECK(expand_placeholders("{matrix:stand:.1}", s, 0) == "[1.0 0.0 0.0; 0.0 1.0 0.0; 0.0 0.0 1.0]");
 }
 
 TEST_CASE("scene: --set overrides are checked like the file", "[scenes][load]") {
