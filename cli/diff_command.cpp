@@ -274,7 +274,7 @@ std::vector<Input> scene_inputs(const fs::path& folder, const fs::path& golden_r
         const std::string n = e.path().filename().string(), prefix = scene->name + "_";
         if (n.rfind(prefix, 0) != 0 || e.path().extension() != ".png") continue;
         const std::string digits = n.substr(prefix.size(), n.size() - prefix.size() - 4);
-        if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+        if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
         const long f = std::stol(digits);
         if (f >= scene->frames)
           throw InputError("verify: the golden " + e.path().string() + " names frame " + digits + ", but " + file.string() + " has " +
@@ -398,7 +398,8 @@ void add_verify_command(CLI::App& app, int& exit_code) {
     Outputs outputs;
     for (const Input& in : inputs)
       if (!in.path.empty()) outputs.add_input(in.path);
-    if (!st->scenes.empty()) outputs.add_input(st->scenes);
+    if (!st->scenes.empty())
+      for (const auto& e : fs::recursive_directory_iterator(st->scenes)) outputs.add_input(e.path());  // scenes, includes, OBJs
     const CompareOptions options = st->flags.options(outputs);
     const ImageLimits limits = st->flags.limits();
     fs::path report_file;

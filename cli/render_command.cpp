@@ -267,7 +267,9 @@ void run_render(const RenderOptions& o) {
   }
 
   Outputs outputs;
-  outputs.add_input(o.scene);
+  for (const fs::path& source : scene.sources) outputs.add_input(source);  // the scene, its includes, its OBJs
+  if (o.filter != 0 && (o.filter % 8 != 0 || o.filter < 8))
+    throw InputError("--png-filter " + std::to_string(o.filter) + ": a sum of 8 (none), 16 (sub), 32 (up), 64 (average), 128 (Paeth), or 0");
   scenes::FrameRenderer renderer(scene, o.threads);
   if (!o.still.empty()) {  // one frame to one file
     if (!o.out.empty()) throw InputError("--still writes one file; --out names a folder for a sequence: give one");
@@ -282,10 +284,17 @@ void run_render(const RenderOptions& o) {
     return;
   }
 
+  // The scene's fingerprint covers every file it was read from (includes and OBJs too), so
+  // --resume never keeps frames of an older style or mesh.
   std::string scene_hash;
   {
-    const FileBytes bytes = read_file(o.scene, "scene", 16 << 20);
-    scene_hash = fnv1a(bytes.bytes.data(), bytes.bytes.size());
+    std::vector<std::uint8_t> all;
+    for (const fs::path& source : scene.sources) {
+      const FileBytes bytes = read_file(source, "scene", kMaxObjBytes);
+      all.insert(all.end(), bytes.bytes.begin(), bytes.bytes.end());
+      all.push_back(0);
+    }
+    scene_hash = fnv1a(all.data(), all.size());
   }
   Json options = Json::object()
                      .set("size", Json::numbers(std::array{double(scene.width), double(scene.height)}))
@@ -324,6 +333,11 @@ void run_render(const RenderOptions& o) {
     todo.push_back(f);
   }
   try {
+    // The frames are kaiten's own files: a link at a frame's name (which --resume would
+    // otherwise write through, over another frame) is refused.
+    for (int f = range.first; f < range.second; ++f)
+      if (fs::is_symlink(folder / frame_name(scene, f)))
+        throw FileError((folder / frame_name(scene, f)).string() + ": is a link; kaiten render writes its frames itself");
     for (int f : todo) outputs.plan(folder / frame_name(scene, f), folder);
     outputs.plan(folder / "manifest.json", folder), outputs.plan(folder / "sheet.png", folder);
   } catch (const FileError& e) {

@@ -237,7 +237,9 @@ std::string read_text(const fs::path& file, const std::string& what) {
 }
 
 // The scene's table with its includes merged under it (a style first, the scene over it).
-toml::table with_includes(toml::table table, const fs::path& file, std::vector<fs::path>& chain) {
+constexpr std::size_t kMaxIncludeDepth = 16, kMaxIncludes = 256;
+
+toml::table with_includes(toml::table table, const fs::path& file, std::vector<fs::path>& chain, std::vector<fs::path>& sources) {
   const toml::node* inc = table.get("include");
   if (!inc) return table;
   std::vector<const toml::node*> names;
@@ -256,8 +258,14 @@ toml::table with_includes(toml::table table, const fs::path& file, std::vector<f
       throw SceneError(where(n->source(), file) + ": include \"" + s->get() + "\" includes itself (a cycle)");
     if (path_kind(path) != PathKind::RegularFile)
       throw SceneError(where(n->source(), file) + ": include \"" + s->get() + "\": " + path.string() + " is " + describe_path(path));
+    if (chain.size() >= kMaxIncludeDepth)
+      throw SceneError(where(n->source(), file) + ": include \"" + s->get() + "\" nests " + std::to_string(chain.size()) +
+                       " files deep; kaiten follows at most " + std::to_string(kMaxIncludeDepth));
+    if (sources.size() >= kMaxIncludes)
+      throw SceneError(where(n->source(), file) + ": more than " + std::to_string(kMaxIncludes) + " included files in all");
     chain.push_back(canonical);
-    toml::table included = with_includes(parse_toml(read_text(path, "scene"), path), path, chain);
+    sources.push_back(path);
+    toml::table included = with_includes(parse_toml(read_text(path, "scene"), path), path, chain, sources);
     chain.pop_back();
     merge(base, std::move(included));
   }
@@ -291,7 +299,7 @@ void apply_override(toml::table& root, const Override& o) {
       toml::table* found = nullptr;
       for (toml::node& e : *a)
         if (auto* et = e.as_table(); et && et->get_as<std::string>("name") && et->get_as<std::string>("name")->get() == sel) found = et;
-      if (!found && !sel.empty() && sel.find_first_not_of("0123456789") == std::string::npos && std::stoul(sel) < a->size())
+      if (!found && !sel.empty() && sel.size() <= 9 && sel.find_first_not_of("0123456789") == std::string::npos && std::stoul(sel) < a->size())
         found = (*a)[std::stoul(sel)].as_table();
       if (!found) throw SceneError(source.string() + ": no " + p + " named or numbered '" + sel + "'");
       t = found;
@@ -355,7 +363,7 @@ Material material_of(Fields& f) {
   return m;
 }
 
-std::shared_ptr<const Mesh> mesh_of(Fields& f, const fs::path& scene_file) {
+std::shared_ptr<const Mesh> mesh_of(Fields& f, const fs::path& scene_file, std::vector<fs::path>& sources) {
   const toml::node& sn = f.require("shape");
   const std::string shape = f.string(sn, "shape");
   const auto segments = [&](const char* key, int a, int b) -> std::array<int, 2> {
@@ -395,6 +403,7 @@ std::shared_ptr<const Mesh> mesh_of(Fields& f, const fs::path& scene_file) {
     const fs::path path = scene_file.parent_path() / f.string(fn, "file");
     try {
       m = load_obj(path);
+      sources.push_back(path);
     } catch (const MeshError& e) {
       f.fail(fn, f.name("file") + ": " + e.what());
     }
@@ -421,12 +430,16 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
   std::vector<fs::path> chain;
   std::error_code ec;
   chain.push_back(fs::weakly_canonical(file, ec));
-  toml::table root = with_includes(parse_toml(text, file), file, chain);
+  Scene s;
+  s.sources.push_back(file);
+  toml::table root = with_includes(parse_toml(text, file), file, chain, s.sources);
   for (const Override& o : overrides) apply_override(root, o);
 
-  Scene s;
   s.file = file;
   s.name = file.stem().string();
+  // Frames are named after the scene: a name that is not a plain word would put them elsewhere.
+  if (s.name.empty() || s.name == "." || s.name == ".." || s.name.rfind(".kaiten-", 0) == 0)
+    throw SceneError(file.string() + ": the file's name \"" + s.name + "\" cannot name frames; rename the scene file");
   Fields top(root, "", file);
   top.expect({"include", "canvas", "timeline", "layout", "panel", "light", "material", "object", "track", "overlay"});
 
@@ -440,9 +453,11 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
     }
     s.background = f.color("background", s.background);
     if (const toml::node* n = f.get("samples")) {
-      const int v = f.integer(*n, "samples", LONG_MIN, LONG_MAX);
+      const auto* i = n->as_integer();
+      if (!i) f.fail(*n, "canvas.samples must be a whole number, got " + type_name(*n));
+      const std::int64_t v = i->get();  // compared whole: 4294967297 is not 1
       if (v != 1 && v != 4 && v != 8) f.fail(*n, "canvas.samples must be 1, 4 or 8, got " + std::to_string(v));
-      s.samples = v;
+      s.samples = int(v);
     }
     s.encoding = f.choice("encoding", s.encoding, {{"srgb", Encoding::Srgb}, {"raw", Encoding::Raw}});
     f.done();
@@ -599,7 +614,7 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
     Object o;
     o.name = f.string(f.require("name"), "name");
     if (object_index.count(o.name)) f.fail(*f.get("name"), "an object named \"" + o.name + "\" exists already");
-    o.mesh = mesh_of(f, file);
+    o.mesh = mesh_of(f, file, s.sources);
     triangles += o.mesh->triangle_count();
     if (triangles > kMaxSceneTriangles)
       f.fail_here("the scene's objects have " + std::to_string(triangles) + " triangles so far, more than kaiten renders (" +
@@ -714,6 +729,7 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
     ov.stroke.paint.opacity = float(f.number("opacity", 1, 0, 1));
     ov.on_top = f.boolean("on_top", ov.on_top);
     ov.text = f.string("text", "");
+    if (ov.text.size() > 4096) f.fail(*f.get("text"), f.name("text") + " is " + std::to_string(ov.text.size()) + " bytes; a text overlay holds at most 4096");
     if ((ov.kind == OverlayKind::Text || ov.kind == OverlayKind::Label) && !f.has("text"))
       f.fail_here(f.path() + ".text is required for a " + (ov.kind == OverlayKind::Text ? "text" : "label"));
     if (const toml::node* n = f.get("text")) {
@@ -763,6 +779,7 @@ Placeholder parse_placeholder(const std::string& body, const Scene& scene) {
   Placeholder p;
   if (parts.size() > 1 && parts.back().size() >= 2 && parts.back()[0] == '.' &&
       parts.back().find_first_not_of("0123456789", 1) == std::string::npos) {
+    if (parts.back().size() > 3) throw std::invalid_argument("{" + body + "}: a precision of at most 12 digits");
     p.precision = std::stoi(parts.back().substr(1));
     if (p.precision > 12) throw std::invalid_argument("{" + body + "}: a precision of at most 12 digits");
     parts.pop_back();

@@ -115,6 +115,7 @@ struct Overlay {
 
 struct Scene {
   std::filesystem::path file;  // as given
+  std::vector<std::filesystem::path> sources;  // every file the scene was read from: itself, its includes, its OBJs
   std::string name;            // the file's stem: frames are <name>_0000.png
   int width = 1280, height = 720, samples = 4;
   Encoding encoding = Encoding::Srgb;

@@ -52,8 +52,17 @@ bad_input() {
   run 1 "bad.toml:2:11: canvas.samples must be 1, 4 or 8, got 3" -- "$K" render bad.toml --out o1
   [[ ! -e o1 && ! -e x.jpg ]] || fail "a refused render wrote something"
   mkdir o2; ln -s /dev/null o2/euler-vs-slerp_0003.png
-  run 1 "euler-vs-slerp_0003.png: is a link to a character device.*nothing was written" -- "$K" render "$SCENE" "${small[@]}" --out o2
+  run 1 "euler-vs-slerp_0003.png: is a link; kaiten render writes its frames itself; nothing was written" -- "$K" render "$SCENE" "${small[@]}" --out o2
   [[ $(ls o2 | wc -l) -eq 1 ]] || fail "a render that was refused wrote frames"
+  # The files a scene reads (its OBJs, its includes) are inputs: never written over
+  # (found by a hostile helper: an OBJ sitting at a frame's name was replaced by a PNG).
+  mkdir o3; printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >o3/m_0001.png; cp o3/m_0001.png mesh.orig
+  printf '[timeline]\nframes = 3\n[canvas]\nsize = [64, 64]\n[[object]]\nname = "a"\nshape = "obj"\nfile = "o3/m_0001.png"\n' >m.toml
+  run 1 "o3/m_0001.png: is an input of this command; kaiten never writes over a file it reads" -- "$K" render m.toml --out o3
+  cmp -s o3/m_0001.png mesh.orig || fail "the OBJ was overwritten"
+  # Numbers that would wrap are refused, not rendered with 1 sample.
+  run 1 "canvas.samples must be 1, 4 or 8, got 4294967297" -- "$K" render "$SCENE" --set canvas.samples=4294967297 --out o4
+  run 64 "--png-filter 5: a sum of 8" -- "$K" render "$SCENE" "${small[@]}" --png-filter 5 --out o4
 }
 
 # --still and --frame.
@@ -75,6 +84,13 @@ resume() {
   out=$("$K" render "$SCENE" --size 780x280 --samples 1 --set timeline.frames=24 --out part --resume 2>/dev/null) || fail "resume"
   [[ $out == *"rendered 4 frames of 0:24"* && $out == *"resumed: 20 frames were done already"* ]] || fail "resume did other work: $out"
   for f in full/*_*.png; do cmp -s "$f" "part/${f#full/}" || fail "part/${f#full/} differs after --resume"; done
+  # A change to an included file (or an OBJ) makes the recorded frames stale.
+  printf 'include = "style.toml"\n[timeline]\nframes = 2\n[canvas]\nsize = [64, 64]\nsamples = 1\n[[object]]\nname = "a"\nshape = "cube"\n' >inc.toml
+  printf '[[light]]\ndirection = [1, 0, 0]\n' >style.toml
+  "$K" render inc.toml --out inc --quiet || fail "include render"
+  printf '[[light]]\ndirection = [0, 0, 1]\n' >style.toml
+  out=$("$K" render inc.toml --out inc --resume 2>/dev/null) || fail "include resume"
+  [[ $out == *"resumed: 0 frames were done already"* ]] || fail "--resume kept frames of the old style: $out"
   # Killed mid-way (once the manifest records some frames), then resumed: only the rest is
   # rendered, the frames are the same, no temporaries.
   local slow=(--size 1170x420 --samples 8 --set timeline.frames=48 --encoders 1 --threads 1)
