@@ -328,7 +328,7 @@ Quatd rotation_of(Fields& f, std::optional<Vec3d>* euler = nullptr, std::optiona
     const Vec3d axis = f.direction("axis", {});
     if (!f.has("axis")) f.fail_here(f.path() + ".axis is required with angle");
     const toml::node& n = f.require("angle");
-    const double angle = f.number(n, "angle", -1e6, 1e6);
+    const double angle = f.number(n, "angle", -1e300, 1e300);
     return Quatd::from_axis_angle(axis, radians(std::fmod(angle, 360.0)));  // fmod is exact: no drift for big angles
   }
   const toml::node& en = f.require("euler");
