@@ -273,6 +273,8 @@ void run_render(const RenderOptions& o) {
   scenes::FrameRenderer renderer(scene, o.threads);
   if (!o.still.empty()) {  // one frame to one file
     if (!o.out.empty()) throw InputError("--still writes one file; --out names a folder for a sequence: give one");
+    if (!o.frames.empty() || o.resume) throw InputError(std::string("--still writes one frame (choose it with --frame N); ") +
+                                                        (o.resume ? "--resume" : "--frames") + " belongs to a sequence");
     try {
       outputs.plan(o.still), require_png_name(o.still);
     } catch (const FileError& e) {

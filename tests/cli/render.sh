@@ -44,6 +44,7 @@ bad_input() {
   run 64 "--frame 24: the scene has frames 0 to 23" -- "$K" render "$SCENE" "${small[@]}" --frame 24 --out o1
   run 64 "--out a-file: is a regular file, not a folder" -- "$K" render "$SCENE" "${small[@]}" --out a-file
   run 64 "--still x.jpg: kaiten writes this image as PNG" -- "$K" render "$SCENE" "${small[@]}" --still x.jpg
+  run 64 "--still writes one frame \\(choose it with --frame N\\); --frames belongs to a sequence" -- "$K" render "$SCENE" "${small[@]}" --still x.png --frames 0:2
   run 1 "--set canvas.samples=3:1:9: canvas.samples must be 1, 4 or 8, got 3" -- "$K" render "$SCENE" --set canvas.samples=3 --out o1
   run 64 "--set canvas: expected KEY=VALUE" -- "$K" render "$SCENE" --set canvas --out o1
   run 1 "absent.toml: no such file" -- "$K" render absent.toml --out o1
