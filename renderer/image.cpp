@@ -212,10 +212,6 @@ std::unique_ptr<OIIO::ImageOutput> writer_for(const std::filesystem::path& name)
   return out;
 }
 
-}  // namespace
-
-void require_image_name(const std::filesystem::path& path) { writer_for(path); }
-
 // decode(), with running out of memory said as a problem of the file.
 template <class T> Raster<T> decode_or_say(const FileBytes& file, const ImageLimits& limits, OIIO::TypeDesc type) {
   try {
@@ -224,6 +220,10 @@ template <class T> Raster<T> decode_or_say(const FileBytes& file, const ImageLim
     throw ImageError(file.path.string() + ": not enough memory to decode the image (lower --max-pixels to refuse such files sooner)");
   }
 }
+
+}  // namespace
+
+void require_image_name(const std::filesystem::path& path) { writer_for(path); }
 
 FloatImage decode_float_image(const FileBytes& file, const ImageLimits& limits) {
   Raster<float> r = decode_or_say<float>(file, limits, OIIO::TypeDesc::FLOAT);

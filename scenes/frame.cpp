@@ -1,6 +1,8 @@
 #include "frame.h"
 
 #include <cmath>
+#include <map>
+#include <optional>
 
 #include "load.h"
 #include "renderer/marks.h"
@@ -36,6 +38,8 @@ struct FrameRenderer::Impl {
   Typesetter text = Typesetter::standard();
   std::vector<Renderer> renderers;  // one a panel, sized to it
   std::vector<Image> panel_images;
+  std::vector<std::optional<Plot>> plots;                                 // a plot panel's whole curves
+  std::map<const Overlay*, std::vector<std::pair<double, Vec3f>>> trails;  // a trail's whole path, with t
 
   Impl(const Scene& s, int threads) : scene(s) {
     bare = s.panels.size() == 1 && s.panels[0].title.empty() && s.caption.empty();
@@ -67,11 +71,15 @@ struct FrameRenderer::Impl {
       renderers.emplace_back(fs);
     }
     panel_images.resize(s.panels.size());
+    plots.resize(s.panels.size());
   }
 
   // A plot panel: each object's quantity from t = 0 up to the frame's t, on axes that span the
   // whole timeline, so the curve grows as the animation plays.
-  void draw_plot_panel(Canvas& canvas, std::size_t p, double t) {
+  // The whole curves of a plot panel, computed once: a frame draws their prefix.
+  const Plot& full_plot(std::size_t p) {
+    auto& cached = plots[p];
+    if (cached) return *cached;
     const Panel& panel = scene.panels[p];
     static const Vec3f palette[] = {{0.85f, 0.28f, 0.06f}, {0.09f, 0.39f, 0.67f}, {0.18f, 0.55f, 0.24f}, {0.50f, 0.20f, 0.70f}};
     const int samples = std::max(scene.frames, 241);
@@ -100,11 +108,20 @@ struct FrameRenderer::Impl {
           previous = q;
         }
         top = std::max(top, y);
-        if (ti <= t + 1e-12) series.points.push_back({ti, y});
+        series.points.push_back({ti, y});
       }
       plot.series.push_back(std::move(series));
     }
     plot.y_range = std::array<double, 2>{0, top > 0 ? top * 1.08 : 1};
+    cached = std::move(plot);
+    return *cached;
+  }
+
+  void draw_plot_panel(Canvas& canvas, std::size_t p, double t) {
+    const Panel& panel = scene.panels[p];
+    Plot plot = full_plot(p);
+    for (Series& series : plot.series)
+      while (!series.points.empty() && series.points.back()[0] > t + 1e-12) series.points.pop_back();
     try {
       draw_plot(canvas, text, layout.content[p], plot);
     } catch (const std::invalid_argument& e) {
@@ -112,6 +129,17 @@ struct FrameRenderer::Impl {
       throw SceneError(scene.file.string() + ": panel " + panel.name + ": " + e.what() + " (" + std::to_string(int(b.w)) + "x" +
                        std::to_string(int(b.h)) + " pixels; make the canvas larger)");
     }
+  }
+
+  const std::vector<std::pair<double, Vec3f>>& trail_path(const Overlay& ov) {
+    auto& path = trails[&ov];
+    if (!path.empty()) return path;
+    const int samples = ov.samples > 0 ? ov.samples : scene.frames;
+    for (int i = 0; i < samples; ++i) {
+      const double ti = samples > 1 ? double(i) / double(samples - 1) : 0.0;
+      path.emplace_back(ti, to_f(transform_point(world_matrices(scene, ti)[std::size_t(ov.object)], ov.point)));
+    }
+    return path;
   }
 
   View view_of(std::size_t panel) const {
@@ -140,13 +168,14 @@ struct FrameRenderer::Impl {
     const View view = view_of(std::size_t(ov.panel));
     switch (ov.kind) {
       case OverlayKind::Trail: {
-        // The point's path from t = 0 to now, rebuilt from the timeline every frame.
-        const int samples = ov.samples > 0 ? ov.samples : scene.frames;
-        Trail trail(std::size_t(samples) + 1);
-        for (int i = 0; i < samples; ++i) {
-          const double ti = samples > 1 ? double(i) / double(samples - 1) : 0.0;
+        // The point's path from t = 0 to now: the whole path is computed from the timeline
+        // once (not carried from the frame before, so any frame renders alone), and each
+        // frame draws it up to its t.
+        const std::vector<std::pair<double, Vec3f>>& path = trail_path(ov);
+        Trail trail(path.size() + 1);
+        for (const auto& [ti, point] : path) {
           if (ti > t) break;
-          trail.add(to_f(transform_point(world_matrices(scene, ti)[std::size_t(ov.object)], ov.point)));
+          trail.add(point);
         }
         trail.add(to_f(transform_point(frame_of, ov.point)));
         trail.draw(canvas, view, mark, 0.25f);
