@@ -326,6 +326,7 @@ void run_render(const RenderOptions& o) {
         const Image existing = read_image(folder / it->second.file);
         if (fnv1a(existing.rgba.data(), existing.rgba.size()) == it->second.pixels) {
           done.emplace(f, it->second);
+          outputs.add_input(folder / it->second.file);  // read to check it: never written by this run
           continue;
         }
       } catch (const FileError&) {
