@@ -240,7 +240,7 @@ StrokePieces stroke_pieces(std::span<const Vec2f> polyline, const Stroke& s, boo
   return pieces;
 }
 
-Canvas::Canvas(int width, int height, Vec3f background) : w_(width), h_(height) {
+Canvas::Canvas(int width, int height, Vec3f background) : w_(width), h_(height), clip_x1_(width), clip_y1_(height) {
   if (width < 1 || height < 1 || width > 16384 || height > 16384)
     throw std::invalid_argument("canvas size " + std::to_string(width) + "x" + std::to_string(height) +
                                 " must be 1 to 16384 on each side");
@@ -253,6 +253,7 @@ Canvas Canvas::from_image(Image image, Encoding encoding) {
   Canvas c(1, 1);
   c.w_ = image.width, c.h_ = image.height;
   if (c.w_ < 1 || c.h_ < 1) throw std::invalid_argument("a canvas needs an image with pixels");
+  c.reset_clip();
   c.blocks_x_ = (c.w_ + kBlock - 1) / kBlock;
   c.blocks_.assign(std::size_t(c.blocks_x_) * std::size_t((c.h_ + kBlock - 1) / kBlock), {});  // decoded on first touch
   for (std::size_t i = 3; i < image.rgba.size() && c.source_opaque_; i += 4) c.source_opaque_ = image.rgba[i] == 255;
@@ -284,8 +285,13 @@ Vec3f Canvas::pixel(int x, int y) const {
   return block(x / kBlock, y / kBlock)[std::size_t(y % kBlock) * kBlock + std::size_t(x % kBlock)];
 }
 
+void Canvas::set_clip(int x0, int y0, int x1, int y1) {
+  clip_x0_ = std::clamp(x0, 0, w_), clip_y0_ = std::clamp(y0, 0, h_);
+  clip_x1_ = std::clamp(x1, clip_x0_, w_), clip_y1_ = std::clamp(y1, clip_y0_, h_);
+}
+
 void Canvas::blend_pixel(int x, int y, const Vec3f& color, float alpha) {
-  if (x < 0 || y < 0 || x >= w_ || y >= h_ || !(alpha > 0)) return;
+  if (x < clip_x0_ || y < clip_y0_ || x >= clip_x1_ || y >= clip_y1_ || !(alpha > 0)) return;
   Vec3f& p = at(x, y);
   const float a = std::min(alpha, 1.0f);
   p = p * (1 - a) + color * a;  // "over", in linear light

@@ -108,6 +108,10 @@ class Canvas {
   void blit(const Image& image, int x, int y, Encoding encoding);
   // Composite a linear RGB image with a coverage in [0, 1] per pixel (glyphs, ghosts).
   void blend_pixel(int x, int y, const Vec3f& color, float alpha);
+  // Marks land only inside [x0, x1) x [y0, y1) (cut to the canvas) until the clip is reset:
+  // a panel's marks stay in the panel. blit() ignores it.
+  void set_clip(int x0, int y0, int x1, int y1);
+  void reset_clip() { set_clip(0, 0, w_, h_); }
 
   // The 8-bit image. A canvas made from an image decodes it lazily, block by block, where
   // marks are drawn; untouched blocks are copied back as they were (in the same encoding),
@@ -122,6 +126,7 @@ class Canvas {
   std::vector<Vec3f>& block(int bx, int by) const;
   void encode_into(Image& out, Encoding encoding, bool keep_untouched) const;
   int w_, h_, blocks_x_ = 0;
+  int clip_x0_ = 0, clip_y0_ = 0, clip_x1_, clip_y1_;  // the whole canvas unless set
   mutable std::vector<std::vector<Vec3f>> blocks_;  // kBlock x kBlock each; empty until decoded
   Image source_;                                    // the image a canvas was made from, if any
   Encoding source_encoding_ = Encoding::Srgb;

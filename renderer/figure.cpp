@@ -117,6 +117,58 @@ void grid_2d(Canvas& canvas, const Frame2D& f, double step, const Stroke& stroke
   }
 }
 
+namespace {
+std::string tick_label(double v, double step) {
+  char buf[32];
+  const int decimals = std::max(0, int(std::ceil(-std::log10(step) - 1e-9)));
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  std::string s = buf;
+  if (s[0] == '-') s = "−" + s.substr(1);  // a real minus sign
+  return s;
+}
+}  // namespace
+
+void draw_axes_2d(Canvas& canvas, const Typesetter& text, const Frame2D& f, const Axes2D& axes) {
+  const Vec3f ink{0.12f, 0.12f, 0.14f}, soft{0.62f, 0.62f, 0.66f};
+  const float s = f.scale();
+  grid_2d(canvas, f, axes.grid, solid_stroke(1, {0.86f, 0.86f, 0.89f}));
+  if (axes.unit_circle) canvas.stroke(circle_polygon(f.to_canvas(0, 0), s), solid_stroke(1.5f, soft), true);
+  // The axes cross at the origin, or at the nearest edge when it is out of view.
+  const double ax = std::clamp(0.0, f.x0, f.x1), ay = std::clamp(0.0, f.y0, f.y1);
+  const Stroke axis = solid_stroke(1.8f, ink);
+  arrow_2d(canvas, f.to_canvas(f.x0, ay), f.to_canvas(f.x1, ay), axis, 11);
+  arrow_2d(canvas, f.to_canvas(ax, f.y0), f.to_canvas(ax, f.y1), axis, 11);
+  TextStyle t;
+  t.size = axes.font_size, t.paint = {ink, 1};
+  t.halign = HAlign::Right, t.valign = VAlign::Top;
+  text.draw(canvas, f.to_canvas(f.x1, ay) + Vec2f{-2, 6}, axes.x_label, t);
+  t.halign = HAlign::Left, t.valign = VAlign::Top;
+  text.draw(canvas, f.to_canvas(ax, f.y1) + Vec2f{8, 0}, axes.y_label, t);
+  if (!(axes.grid > 0) || !axes.ticks) return;
+  // Tick numbers on grid lines at least 36 pixels apart, none at the crossing.
+  const double every = axes.grid * std::max(1.0, std::ceil(36.0 / (axes.grid * s)));
+  TextStyle n = t;
+  n.size = axes.font_size * 0.82f, n.paint = {{0.35f, 0.35f, 0.38f}, 1};
+  const auto label = [&](double v) { return tick_label(v, every); };
+  const float tick = 4;
+  for (double x = std::ceil(f.x0 / every - 1e-9) * every; x <= f.x1 - every * 0.5; x += every) {
+    if (std::abs(x - ax) < every * 1e-6) continue;
+    const Vec2f p = f.to_canvas(x, ay);
+    const Vec2f l[2] = {p + Vec2f{0, -tick}, p + Vec2f{0, tick}};
+    canvas.stroke(l, solid_stroke(1.2f, ink));
+    n.halign = HAlign::Center, n.valign = VAlign::Top;
+    text.draw(canvas, p + Vec2f{0, tick + 2}, label(x), n);
+  }
+  for (double y = std::ceil(f.y0 / every - 1e-9) * every; y <= f.y1 - every * 0.5; y += every) {
+    if (std::abs(y - ay) < every * 1e-6) continue;
+    const Vec2f p = f.to_canvas(ax, y);
+    const Vec2f l[2] = {p + Vec2f{-tick, 0}, p + Vec2f{tick, 0}};
+    canvas.stroke(l, solid_stroke(1.2f, ink));
+    n.halign = HAlign::Right, n.valign = VAlign::Middle;
+    text.draw(canvas, p + Vec2f{-tick - 3, 0}, label(y), n);
+  }
+}
+
 void draw_complex_plane(Canvas& canvas, const Typesetter& text, const Box& box, bool powers_of_i) {
   Frame2D f{box, -1.6, 1.6, -1.45, 1.45, true};
   const float s = f.scale();
@@ -168,18 +220,13 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
   return ticks;
 }
 
-namespace {
-std::string tick_label(double v, double step) {
-  char buf[32];
-  const int decimals = std::max(0, int(std::ceil(-std::log10(step) - 1e-9)));
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  std::string s = buf;
-  if (s[0] == '-') s = "−" + s.substr(1);  // a real minus sign
-  return s;
-}
-}  // namespace
 
-void draw_plot(Canvas& canvas, const Typesetter& text, const Box& box, const Plot& plot) {
+namespace {
+struct Ranges {
+  double xlo, xhi, ylo, yhi;
+};
+// The data ranges a plot is drawn over: as given, or the data's with room above and below.
+Ranges ranges_of(const Plot& plot) {
   double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
   for (const Series& s : plot.series)
     for (const auto& p : s.points) {
@@ -194,6 +241,25 @@ void draw_plot(Canvas& canvas, const Typesetter& text, const Box& box, const Plo
     const double pad = (yhi - ylo) * 0.06;
     ylo -= pad, yhi += pad;
   }
+  return {xlo, xhi, ylo, yhi};
+}
+}  // namespace
+
+Corner quietest_corner(const Plot& plot) {
+  const Ranges r = ranges_of(plot);
+  // Points in the third of the width and the 40% of the height at each corner.
+  int count[4] = {0, 0, 0, 0};
+  for (const Series& s : plot.series)
+    for (const auto& p : s.points) {
+      const double u = (p[0] - r.xlo) / (r.xhi - r.xlo), v = (p[1] - r.ylo) / (r.yhi - r.ylo);
+      const bool right = u > 2.0 / 3, left = u < 1.0 / 3, top = v > 0.6, bottom = v < 0.4;
+      count[0] += right && top, count[1] += left && top, count[2] += right && bottom, count[3] += left && bottom;
+    }
+  return Corner(std::min_element(std::begin(count), std::end(count)) - std::begin(count));
+}
+
+void draw_plot(Canvas& canvas, const Typesetter& text, const Box& box, const Plot& plot) {
+  const auto [xlo, xhi, ylo, yhi] = ranges_of(plot);
   const float fs = plot.font_size;
   TextStyle label;
   label.size = fs, label.paint = {{0.15f, 0.15f, 0.17f}, 1};
@@ -256,7 +322,10 @@ void draw_plot(Canvas& canvas, const Typesetter& text, const Box& box, const Plo
     s.size = fs * 0.9f, s.valign = VAlign::Middle;
     for (const Series& ser : plot.series) w = std::max(w, text.measure(ser.label, s).width);
     const float row = fs * 1.5f, lw = w + fs * 3.6f, lh = row * float(plot.series.size()) + fs * 0.6f;
-    const Box lb{area.x + area.w - lw - 10, area.y + 10, lw, lh};
+    const Corner corner = plot.legend_corner ? *plot.legend_corner : quietest_corner(plot);
+    const bool right = corner == Corner::TopRight || corner == Corner::BottomRight;
+    const bool top = corner == Corner::TopRight || corner == Corner::TopLeft;
+    const Box lb{right ? area.x + area.w - lw - 10 : area.x + 10, top ? area.y + 10 : area.y + area.h - lh - 10, lw, lh};
     canvas.fill_rect(lb.x, lb.y, lb.w, lb.h, {{1, 1, 1}, 0.88f});
     const Vec2f lf[4] = {{lb.x, lb.y}, {lb.x + lb.w, lb.y}, {lb.x + lb.w, lb.y + lb.h}, {lb.x, lb.y + lb.h}};
     canvas.stroke(lf, solid_stroke(1, {0.7f, 0.7f, 0.72f}), true);

@@ -61,6 +61,18 @@ void arc_2d(Canvas& canvas, Vec2f centre, float radius, float a0, float a1, cons
 // Grid lines of a frame every `step` data units.
 void grid_2d(Canvas& canvas, const Frame2D& frame, double step, const Stroke& stroke);
 
+// A 2D coordinate system in a frame: grid lines every `grid` units (0: none), the x and y
+// axes through the origin (along the frame's edges when the origin is outside it) with
+// arrow heads and labels, tick numbers where they have room, and the unit circle if asked.
+struct Axes2D {
+  std::string x_label = "x", y_label = "y";
+  double grid = 1;
+  bool ticks = true;  // numbers along the axes
+  bool unit_circle = false;
+  float font_size = 15;
+};
+void draw_axes_2d(Canvas& canvas, const Typesetter& text, const Frame2D& frame, const Axes2D& axes);
+
 // The complex plane (Figs 2 and 3): real and imaginary axes labelled Re and Im, the unit
 // circle, and, with powers_of_i, the points 1, i, -1, -i with the quarter turns that
 // multiplying by i makes (counter-clockwise: the article's "反時計回り").
@@ -72,13 +84,21 @@ struct Series {
   Stroke stroke = solid_stroke(2.5f, {0.1f, 0.3f, 0.8f});
 };
 
+enum class Corner : std::uint8_t { TopRight, TopLeft, BottomRight, BottomLeft };
+
 struct Plot {
   std::string title, x_label, y_label;
   std::vector<Series> series;
   std::optional<std::array<double, 2>> x_range, y_range;  // default: the data's, padded
   bool legend = true, grid = true;
+  std::optional<Corner> legend_corner;  // default: quietest_corner(*this)
   float font_size = 15;
 };
+
+// The corner of the plot's data area its curves cross least (top right on a tie): where the
+// legend hides the least. An animation that draws a growing prefix of its curves asks this
+// of the whole curves once, so the legend stays put.
+Corner quietest_corner(const Plot& plot);
 
 // Tick positions 1-2-5 apart, about `target` of them over [lo, hi].
 std::vector<double> nice_ticks(double lo, double hi, int target = 6);

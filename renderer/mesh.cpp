@@ -138,7 +138,7 @@ bool whole_number(const std::string& w) {
   return w.size() > start && w.find_first_not_of("0123456789", start) == std::string::npos;
 }
 
-void check_obj_text(const std::string& name, const std::string& raw) {
+void check_obj_text(const std::string& name, const std::string& raw, std::size_t max_triangles) {
   // Lines end at \n, \r\n or a lone \r, as tinyobjloader reads them (found by fuzz_obj).
   std::string text;
   text.reserve(raw.size());
@@ -156,6 +156,7 @@ void check_obj_text(const std::string& name, const std::string& raw) {
     std::size_t counts[3];  // at this line, for negative indices
   };
   std::vector<Face> faces;
+  std::size_t triangles = 0;  // after triangulation: a face of k corners makes k - 2
   const auto fail = [&](std::size_t n, const std::string& why) {
     throw MeshError(name + ":" + std::to_string(n) + ": " + why);
   };
@@ -177,6 +178,8 @@ void check_obj_text(const std::string& name, const std::string& raw) {
       if (words.size() - 1 < need) fail(n, "'" + key + "' needs at least " + std::to_string(need) + " numbers");
       ++counts[key == "v" ? 0 : (key == "vt" ? 1 : 2)];
     } else if (key == "f" || key == "l" || key == "p") {
+      if (key == "f" && words.size() > 3 && (triangles += words.size() - 3) > max_triangles)
+        fail(n, "the mesh has more than " + std::to_string(max_triangles) + " triangles by this line, more than kaiten may draw here");
       faces.push_back({n, line, {counts[0], counts[1], counts[2]}});
     } else if (key != "o" && key != "g" && key != "s" && key != "usemtl" && key != "mtllib") {
       fail(n, "unsupported statement " + shown(key));
@@ -340,18 +343,18 @@ Mesh make_grid(float size, int cells) {
   return m;
 }
 
-Mesh load_obj(const std::filesystem::path& path) {
+Mesh load_obj(const std::filesystem::path& path, std::size_t max_triangles) {
   FileBytes file;
   try {
     file = read_file(path, "mesh", kMaxObjBytes);
   } catch (const FileError& e) {
     throw MeshError(e.what());
   }
-  return parse_obj(std::string(file.bytes.begin(), file.bytes.end()), path.string());
+  return parse_obj(std::string(file.bytes.begin(), file.bytes.end()), path.string(), max_triangles);
 }
 
-Mesh parse_obj(const std::string& text, const std::string& name) {
-  check_obj_text(name, text);
+Mesh parse_obj(const std::string& text, const std::string& name, std::size_t max_triangles) {
+  check_obj_text(name, text, max_triangles);
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;

@@ -52,9 +52,10 @@ constexpr std::uint64_t kMaxObjBytes = std::uint64_t(512) << 20;
 // Load an OBJ file (a regular file of at most kMaxObjBytes, through the one reader) with
 // tinyobjloader: polygons are triangulated, normals computed when the file has none. A
 // missing, unreadable or malformed file throws MeshError naming the file and, for what is
-// in it, the line.
-Mesh load_obj(const std::filesystem::path& path);
+// in it, the line. More than max_triangles triangles (after triangulation) is an error found
+// while the file is checked, before any of it is built.
+Mesh load_obj(const std::filesystem::path& path, std::size_t max_triangles = SIZE_MAX);
 // The same from text in memory; `name` stands for the file in messages.
-Mesh parse_obj(const std::string& text, const std::string& name);
+Mesh parse_obj(const std::string& text, const std::string& name, std::size_t max_triangles = SIZE_MAX);
 
 }  // namespace kaiten

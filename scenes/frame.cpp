@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "load.h"
+#include "renderer/figure.h"
 #include "renderer/marks.h"
 #include "tracks.h"
 
@@ -54,7 +55,7 @@ struct FrameRenderer::Impl {
         throw SceneError(s.file.string() + ": " + e.what() + " (" + std::to_string(s.width) + "x" + std::to_string(s.height) + ")");
       }
     }
-    if (bare && s.panels[0].plot) bare = false;  // a plot is drawn on a canvas
+    if (bare && s.panels[0].kind != PanelKind::View) bare = false;  // plots and planes are drawn on a canvas
     if (!bare && layout.content.size() < s.panels.size()) {
       const bool titles = std::any_of(s.panels.begin(), s.panels.end(), [](const Panel& p) { return !p.title.empty(); });
       layout = Layout::grid(s.width, s.height, s.rows, s.cols, 16, 16, titles ? 34 : 0, s.caption.empty() ? 0 : 44);
@@ -66,12 +67,29 @@ struct FrameRenderer::Impl {
       fs.samples = s.samples, fs.threads = threads, fs.encoding = s.encoding;
       fs.background = s.panels[i].background;
       // Overlays are depth-tested against the panel's depth: kept only where one is drawn.
-      fs.keep_depth = std::any_of(s.overlays.begin(), s.overlays.end(),
-                                  [&](const Overlay& o) { return o.kind != OverlayKind::Text && o.panel == int(i); });
+      fs.keep_depth = s.panels[i].kind == PanelKind::View &&
+                      std::any_of(s.overlays.begin(), s.overlays.end(), [&](const Overlay& o) { return o.kind != OverlayKind::Text && o.panel == int(i); });
       renderers.emplace_back(fs);
     }
     panel_images.resize(s.panels.size());
     plots.resize(s.panels.size());
+    check_text();
+  }
+
+  // Every text the scene writes, laid out once before any frame: a bad markup or a character
+  // no font has is an error of the scene at the place it was written, found before anything
+  // is rendered or written. Placeholders add only digits, signs and symbols kaiten knows.
+  void check_text() const {
+    const auto check = [&](const std::string& at, const std::string& what, const std::string& utf8) {
+      try {
+        text.measure(expand_placeholders(utf8, scene, 0), {});
+      } catch (const FontError& e) {
+        throw SceneError((at.empty() ? scene.file.string() : at) + ": " + what + ": " + e.what());
+      }
+    };
+    for (const Panel& p : scene.panels) check(p.title_at, "panel " + p.name + ": title", p.title);
+    check(scene.caption_at, "layout.caption", scene.caption);
+    for (const Overlay& ov : scene.overlays) check(ov.at_source, "overlay text", ov.text);
   }
 
   // A plot panel: each object's quantity from t = 0 up to the frame's t, on axes that span the
@@ -81,19 +99,28 @@ struct FrameRenderer::Impl {
     auto& cached = plots[p];
     if (cached) return *cached;
     const Panel& panel = scene.panels[p];
-    static const Vec3f palette[] = {{0.85f, 0.28f, 0.06f}, {0.09f, 0.39f, 0.67f}, {0.18f, 0.55f, 0.24f}, {0.50f, 0.20f, 0.70f}};
+    // A curve takes the colour of its object's trail, when it has one, so the plot and the
+    // views read together; otherwise the next of eight distinct colours.
+    static const Vec3f palette[] = {{0.85f, 0.28f, 0.06f}, {0.09f, 0.39f, 0.67f}, {0.18f, 0.55f, 0.24f}, {0.50f, 0.20f, 0.70f},
+                                    {0.90f, 0.47f, 0.00f}, {0.05f, 0.55f, 0.55f}, {0.80f, 0.15f, 0.45f}, {0.40f, 0.40f, 0.42f}};
+    const auto colour_of = [&](int object, std::size_t k) {
+      for (const Overlay& ov : scene.overlays)
+        if (ov.kind == OverlayKind::Trail && ov.object == object) return ov.stroke.paint.color;
+      return palette[k % std::size(palette)];
+    };
     const int samples = std::max(scene.frames, 241);
-    const double seconds = scene.frames > 1 ? double(scene.frames - 1) / scene.fps : 1.0;
+    const double seconds = scene.seconds();
     Plot plot;
     plot.x_label = "t";
     plot.y_label = panel.quantity == Quantity::AngularSpeed ? "degrees a second" : "degrees";
+    if (panel.quantity == Quantity::Deviation) plot.y_label = "degrees from slerp";
     plot.x_range = std::array<double, 2>{0, 1};
     double top = 0;
     for (std::size_t k = 0; k < panel.series.size(); ++k) {
       const int object = panel.series[k];
       Series series;
       series.label = scene.objects[std::size_t(object)].name;
-      series.stroke = solid_stroke(2.5f, palette[k % 4]);
+      series.stroke = solid_stroke(2.5f, colour_of(object, k));
       const Quatd first = world_orientation(scene, object, 0), last = world_orientation(scene, object, 1);
       Quatd previous = first;
       for (int i = 0; i < samples; ++i) {
@@ -102,6 +129,7 @@ struct FrameRenderer::Impl {
         double y = 0;
         if (panel.quantity == Quantity::AngleFromStart) y = degrees(angle_between(first, q));
         if (panel.quantity == Quantity::AngleToEnd) y = degrees(angle_between(q, last));
+        if (panel.quantity == Quantity::Deviation) y = degrees(angle_between(q, slerp(first, last, ti)));
         if (panel.quantity == Quantity::AngularSpeed) {
           if (i == 0) continue;
           y = degrees(angle_between(previous, q)) / (seconds / double(samples - 1));
@@ -113,6 +141,7 @@ struct FrameRenderer::Impl {
       plot.series.push_back(std::move(series));
     }
     plot.y_range = std::array<double, 2>{0, top > 0 ? top * 1.08 : 1};
+    plot.legend_corner = quietest_corner(plot);  // of the whole curves: it stays put as they grow
     cached = std::move(plot);
     return *cached;
   }
@@ -165,6 +194,17 @@ struct FrameRenderer::Impl {
       text.draw(canvas, at, line, style);
       return;
     }
+    // A panel's marks stay in the panel.
+    const Box& b = layout.content[std::size_t(ov.panel)];
+    canvas.set_clip(int(std::lround(b.x)), int(std::lround(b.y)), int(std::lround(b.x + b.w)), int(std::lround(b.y + b.h)));
+    struct Unclip {
+      Canvas& c;
+      ~Unclip() { c.reset_clip(); }
+    } unclip{canvas};
+    if (scene.panels[std::size_t(ov.panel)].kind == PanelKind::Plane) {
+      draw_plane_overlay(canvas, ov, frame, frame_of, style);
+      return;
+    }
     const View view = view_of(std::size_t(ov.panel));
     switch (ov.kind) {
       case OverlayKind::Trail: {
@@ -188,6 +228,14 @@ struct FrameRenderer::Impl {
       case OverlayKind::Arrow:
         arrow_3d(canvas, view, to_f(transform_point(frame_of, ov.from)), to_f(transform_point(frame_of, ov.to)), mark);
         break;
+      case OverlayKind::Line: {
+        const Vec3f ends[2] = {to_f(transform_point(frame_of, ov.from)), to_f(transform_point(frame_of, ov.to))};
+        line_3d(canvas, view, ends, mark);
+        break;
+      }
+      case OverlayKind::Point:
+        point_3d(canvas, view, to_f(transform_point(frame_of, ov.point)), ov.dot, ov.stroke.paint, ov.on_top ? DepthMode::OnTop : DepthMode::Tested);
+        break;
       case OverlayKind::Arc: {
         // From direction `from` to direction `to` (in the object's frame) around its origin.
         const Vec3d origin = transform_point(frame_of, {0, 0, 0});
@@ -209,9 +257,64 @@ struct FrameRenderer::Impl {
         break;
       }
       case OverlayKind::Label:
-        label_3d(canvas, view, text, to_f(transform_point(frame_of, ov.point)), expand_placeholders(ov.text, scene, frame), style);
+        label_3d(canvas, view, text, to_f(transform_point(frame_of, ov.point)), expand_placeholders(ov.text, scene, frame), style, ov.offset);
         break;
       case OverlayKind::Text: break;
+    }
+  }
+
+  // A plane panel's coordinate system on the canvas: its range fitted into the panel with
+  // equal scales, inside a margin for the axis labels.
+  Frame2D plane_frame(std::size_t p) const {
+    const PlaneSpec& pl = scene.panels[p].plane;
+    Box b = layout.content[p];
+    const float margin = std::min({28.0f, b.w / 8, b.h / 8});
+    b.x += margin, b.y += margin, b.w -= 2 * margin, b.h -= 2 * margin;
+    return {b, pl.x0, pl.x1, pl.y0, pl.y1, true};
+  }
+
+  // An overlay in a plane: its points are turned and moved by its object (if any), and seen
+  // from +Z: x right, y up, z dropped.
+  void draw_plane_overlay(Canvas& canvas, const Overlay& ov, int frame, const Mat4d& frame_of, const TextStyle& style) {
+    const Frame2D f = plane_frame(std::size_t(ov.panel));
+    const auto at = [&](const Vec3d& p) {
+      const Vec3d w = transform_point(frame_of, p);
+      return f.to_canvas(w.x, w.y);
+    };
+    const float head = 9 + 1.5f * ov.stroke.width;
+    switch (ov.kind) {
+      case OverlayKind::Trail: {
+        std::vector<Vec2f> points;
+        for (const auto& [ti, point] : trail_path(ov)) {
+          if (ti > scene.time(frame)) break;
+          points.push_back(f.to_canvas(point.x, point.y));
+        }
+        points.push_back(at(ov.point));
+        canvas.stroke(points, ov.stroke);
+        break;
+      }
+      case OverlayKind::Arrow: arrow_2d(canvas, at(ov.from), at(ov.to), ov.stroke, head); break;
+      case OverlayKind::Line: {
+        const Vec2f ends[2] = {at(ov.from), at(ov.to)};
+        canvas.stroke(ends, ov.stroke);
+        break;
+      }
+      case OverlayKind::Point: canvas.fill_circle(at(ov.point), ov.dot, ov.stroke.paint); break;
+      case OverlayKind::Arc: {
+        // Around the object's origin, from direction `from` to `to` the shorter way, with a head.
+        const Vec2f o = at({0, 0, 0}), a = at(ov.from) - o, b = at(ov.to) - o;
+        const float a0 = std::atan2(-a.y, a.x);  // canvas y is down: counter-clockwise as seen
+        const float turn = std::remainder(std::atan2(-b.y, b.x) - a0, 2 * pi<float>);
+        arc_2d(canvas, o, float(ov.radius) * f.scale(), a0, a0 + turn, ov.stroke, head);
+        break;
+      }
+      case OverlayKind::Label: {
+        TextStyle centred = style;
+        centred.valign = VAlign::Middle;
+        text.draw(canvas, at(ov.point) + ov.offset, expand_placeholders(ov.text, scene, frame), centred);
+        break;
+      }
+      case OverlayKind::Axes: case OverlayKind::Gimbal: case OverlayKind::Text: break;  // refused by the loader; text is drawn before
     }
   }
 
@@ -220,7 +323,7 @@ struct FrameRenderer::Impl {
     std::vector<DrawItem> items;
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
       const Object& o = scene.objects[i];
-      if (o.panel != int(p)) continue;
+      if (o.panel != int(p) || !o.mesh) continue;
       DrawItem item;
       item.mesh = o.mesh.get(), item.world_from_model = to_f(world[i]), item.material = o.material, item.cull = o.cull;
       items.push_back(item);
@@ -244,8 +347,14 @@ struct FrameRenderer::Impl {
     Canvas canvas(scene.width, scene.height, scene.background);
     for (std::size_t p = 0; p < scene.panels.size(); ++p) {
       draw_panel(canvas, text, layout.content[p], layout.title[p], scene.panels[p].title);
-      if (scene.panels[p].plot) {
+      if (scene.panels[p].kind == PanelKind::Plot) {
         draw_plot_panel(canvas, p, t);
+        continue;
+      }
+      if (scene.panels[p].kind == PanelKind::Plane) {
+        const PlaneSpec& pl = scene.panels[p].plane;
+        canvas.fill_rect(layout.content[p].x, layout.content[p].y, layout.content[p].w, layout.content[p].h, {scene.panels[p].background, 1});
+        draw_axes_2d(canvas, text, plane_frame(p), {.x_label = pl.x_label, .y_label = pl.y_label, .grid = pl.grid, .ticks = pl.ticks, .unit_circle = pl.unit_circle});
         continue;
       }
       const View view = render_panel(p, world);

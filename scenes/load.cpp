@@ -9,6 +9,8 @@
 #include <set>
 
 #include "renderer/files.h"
+#include "renderer/text.h"
+#include "models.h"
 #include "tracks.h"
 
 namespace kaiten::scenes {
@@ -23,8 +25,13 @@ constexpr int kMaxSegments = 4096;
 constexpr double kMaxSegmentProduct = 1 << 21;            // 4 million triangles a primitive
 constexpr std::size_t kMaxSceneTriangles = std::size_t(1) << 25;  // 33 million in a scene
 
+// A value from `--set KEY=VALUE` is parsed as "value = VALUE" in a source named after the
+// option: its line and column would count that hidden prefix, so the option names it alone.
+constexpr std::string_view kSetSource = "--set ";
+
 std::string where(const toml::source_region& r, const fs::path& fallback) {
   const std::string file = r.path ? *r.path : fallback.string();
+  if (file.rfind(kSetSource, 0) == 0) return file;
   return file + ":" + std::to_string(r.begin.line) + ":" + std::to_string(r.begin.column);
 }
 
@@ -147,7 +154,9 @@ class Fields {
     if (!n) return fallback;
     const auto v = numbers(*n, key, 3, -1e9, 1e9);
     if (v[0] == 0 && v[1] == 0 && v[2] == 0) fail(*n, name(key) + " must not be the zero vector: it has no direction");
-    return {v[0], v[1], v[2]};
+    // Scaled so its largest part is 1: [1e-300, 0, 0] would square to zero when normalized.
+    const double big = std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2])});
+    return {v[0] / big, v[1] / big, v[2] / big};
   }
   // "#rrggbb" (sRGB, as colour pickers give) or [r, g, b] in linear light on [0, 1].
   Vec3f color(std::string_view key, Vec3f fallback) {
@@ -218,7 +227,54 @@ void merge(toml::table& base, toml::table&& over) {
   }
 }
 
+// toml++ 3.3 recurses once per part of a dotted key (`a.b.c = 1`, `[a.b.c]`), so 50,000
+// parts overflow the stack before it reports anything: count them first. A light scan that
+// knows strings, comments and where keys stand (line starts, headers, inline tables).
+constexpr int kMaxKeyParts = 64;
+
+void check_key_depth(const std::string& text, const fs::path& file) {
+  enum class Context : std::uint8_t { Array, Inline };
+  std::vector<Context> nesting;  // open [ and { of values
+  bool in_key = true;            // where a key may stand: a line's start, a header, after { or , in an inline table
+  int dots = 0, line = 1, column = 0;
+  for (std::size_t i = 0; i < text.size(); ++i, ++column) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line, column = 0;
+      if (nesting.empty()) in_key = true, dots = 0;
+      continue;
+    }
+    if (c == '#') {  // a comment, to the line's end
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+      continue;
+    }
+    if (c == '"' || c == '\'') {  // a string, basic or literal, one line or multi-line
+      const bool multi = text.compare(i, 3, std::string(3, c)) == 0;
+      for (i += multi ? 3 : 1; i < text.size(); ++i) {
+        if (text[i] == '\n') ++line, column = 0;
+        if (c == '"' && text[i] == '\\') { ++i; continue; }
+        if (multi ? text.compare(i, 3, std::string(3, c)) == 0 : text[i] == c) break;
+      }
+      if (multi) i += 2;
+      continue;
+    }
+    if (in_key) {
+      if (c == '.' && ++dots >= kMaxKeyParts)
+        throw SceneError(file.string() + ":" + std::to_string(line) + ":" + std::to_string(column + 1) + ": a dotted key of more than " +
+                         std::to_string(kMaxKeyParts) + " parts; a scene nests far less deep");
+      if (c == '=') in_key = false, dots = 0;
+      else if (c == ']' && nesting.empty()) dots = 0;
+      continue;
+    }
+    if (c == '[') nesting.push_back(Context::Array);
+    else if (c == '{') nesting.push_back(Context::Inline), in_key = true, dots = 0;
+    else if ((c == ']' || c == '}') && !nesting.empty()) nesting.pop_back();
+    else if (c == ',' && !nesting.empty() && nesting.back() == Context::Inline) in_key = true, dots = 0;
+  }
+}
+
 toml::table parse_toml(const std::string& text, const fs::path& file) {
+  check_key_depth(text, file);
   try {
     return toml::parse(text, file.string());
   } catch (const toml::parse_error& e) {
@@ -275,8 +331,12 @@ toml::table with_includes(toml::table table, const fs::path& file, std::vector<f
 }
 
 void apply_override(toml::table& root, const Override& o) {
-  const fs::path source = "--set " + o.key + "=" + o.value;
+  const fs::path source = std::string(kSetSource) + o.key + "=" + o.value;
   toml::table parsed = parse_toml("value = " + o.value, source);
+  if (parsed.size() != 1)  // "8\n[timeline]\nframes = 9" would smuggle in a table of its own
+    throw SceneError(source.string() + ": VALUE must be one TOML value (a number, a string, an array or an inline table)");
+  if (std::count(o.key.begin(), o.key.end(), '.') >= kMaxKeyParts)
+    throw SceneError(source.string() + ": a key of more than " + std::to_string(kMaxKeyParts) + " parts");
   std::vector<std::string> parts;
   for (std::size_t start = 0;;) {
     const auto dot = o.key.find('.', start);
@@ -363,9 +423,16 @@ Material material_of(Fields& f) {
   return m;
 }
 
-std::shared_ptr<const Mesh> mesh_of(Fields& f, const fs::path& scene_file, std::vector<fs::path>& sources) {
+// A built-in shape or an OBJ file, refused before it is built when it would take the scene
+// past `budget` more triangles.
+std::shared_ptr<const Mesh> mesh_of(Fields& f, std::vector<fs::path>& sources, std::size_t budget) {
   const toml::node& sn = f.require("shape");
   const std::string shape = f.string(sn, "shape");
+  const auto afford = [&](double triangles) {  // an upper bound of what the shape will have
+    if (triangles > double(budget))
+      f.fail(sn, f.name("shape") + ": this " + shape + " has up to " + shown(triangles) + " triangles, more than the scene has left (" +
+                     std::to_string(budget) + " of " + std::to_string(kMaxSceneTriangles) + ")");
+  };
   const auto segments = [&](const char* key, int a, int b) -> std::array<int, 2> {
     const toml::node* n = f.get(key);
     if (!n) return {a, b};
@@ -382,33 +449,49 @@ std::shared_ptr<const Mesh> mesh_of(Fields& f, const fs::path& scene_file, std::
     m = make_cube(float(f.number("size", 1, 1e-6, 1e6)) / 2);
   } else if (shape == "sphere") {
     const auto s = segments("segments", 48, 24);
+    afford(2.0 * s[0] * s[1]);
     m = make_uv_sphere(float(f.number("radius", 1, 1e-6, 1e6)), s[0], s[1]);
   } else if (shape == "torus") {
     const auto s = segments("segments", 96, 48);
     const double major = f.number("radius", 1, 1e-6, 1e6), minor = f.number("tube", 0.35, 1e-6, 1e6);
+    afford(2.0 * s[0] * s[1]);
     m = make_torus(float(major), float(minor), s[0], s[1]);
   } else if (shape == "cylinder" || shape == "cone") {
     const double r = f.number("radius", 0.5, 1e-6, 1e6), h = f.number("height", 1, 1e-6, 1e6);
     const int seg = f.integer("segments", 48, 3, kMaxSegments);
+    afford(4.0 * seg);
     m = shape == "cylinder" ? make_cylinder(float(r), float(h), seg) : make_cone(float(r), float(h), seg);
   } else if (shape == "arrow") {
     const double len = f.number("length", 1, 1e-6, 1e6);
     const double shaft = f.number("shaft_radius", 0.03 * len, 1e-6, 1e6), head = f.number("head_radius", 0.08 * len, 1e-6, 1e6);
     const double head_len = f.number("head_length", 0.25 * len, 1e-6, len);
-    m = make_arrow(float(len), float(shaft), float(head), float(head_len), f.integer("segments", 32, 3, kMaxSegments));
+    if (head_len >= len) f.fail(*f.get("head_length"), f.name("head_length") + " must be shorter than the arrow's length (" + shown(len) + ")");
+    if (head <= shaft)
+      f.fail(f.has("head_radius") ? *f.get("head_radius") : *f.get("shaft_radius"),
+             f.name("head_radius") + " (" + shown(head) + ") must be wider than shaft_radius (" + shown(shaft) + ")");
+    const int seg = f.integer("segments", 32, 3, kMaxSegments);
+    afford(8.0 * seg);
+    m = make_arrow(float(len), float(shaft), float(head), float(head_len), seg);
   } else if (shape == "plane") {
-    m = make_grid(float(f.number("size", 2, 1e-6, 1e6)), f.integer("cells", 1, 1, 1448));  // 1448² cells: the primitive limit
+    const double size = f.number("size", 2, 1e-6, 1e6);
+    const int cells = f.integer("cells", 1, 1, 1448);  // 1448² cells: the primitive limit
+    afford(2.0 * cells * cells);
+    m = make_grid(float(size), cells);
   } else if (shape == "obj") {
     const toml::node& fn = f.require("file");
-    const fs::path path = scene_file.parent_path() / f.string(fn, "file");
+    // Relative to the file that names it (a style file's OBJ sits beside the style), or to
+    // the current folder when it comes from --set, as command-line paths do.
+    const std::string named_in = fn.source().path ? *fn.source().path : f.file().string();
+    const fs::path base = named_in.rfind(kSetSource, 0) == 0 ? fs::path() : fs::path(named_in).parent_path();
+    const fs::path path = base / f.string(fn, "file");
     try {
-      m = load_obj(path);
+      m = load_obj(path, budget);
       sources.push_back(path);
     } catch (const MeshError& e) {
       f.fail(fn, f.name("file") + ": " + e.what());
     }
   } else {
-    f.fail(sn, f.name("shape") + " must be one of \"cube\", \"sphere\", \"torus\", \"cylinder\", \"cone\", \"arrow\", \"plane\", \"obj\", got \"" + shape + "\"");
+    f.fail(sn, f.name("shape") + " must be one of \"cube\", \"axis_cube\", \"sphere\", \"torus\", \"cylinder\", \"cone\", \"arrow\", \"plane\", \"obj\", \"none\", got \"" + shape + "\"");
   }
   return std::make_shared<const Mesh>(std::move(m));
 }
@@ -449,6 +532,7 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
     if (const toml::node* n = f.get("size")) {
       const auto v = f.numbers(*n, "size", 2, 1, FrameSettings::kMaxSize);
       if (v[0] != std::floor(v[0]) || v[1] != std::floor(v[1])) f.fail(*n, "canvas.size must be whole pixels");
+      s.size_at = where(n->source(), file);
       s.width = int(v[0]), s.height = int(v[1]);
     }
     s.background = f.color("background", s.background);
@@ -476,13 +560,12 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
     }
     f.done();
   }
-  std::string caption_at;  // checked once the objects its placeholders name are known
   if (const toml::table* t = top.table("layout")) {
     Fields f(*t, "layout", file);
     f.expect({"rows", "cols", "caption"});
     s.rows = f.integer("rows", 1, 1, 16), s.cols = f.integer("cols", 1, 1, 16);
     s.caption = f.string("caption", "");
-    if (const toml::node* n = f.get("caption")) caption_at = where(n->source(), file);
+    if (const toml::node* n = f.get("caption")) s.caption_at = where(n->source(), file);
     f.done();
   }
 
@@ -495,24 +578,50 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
   std::vector<PlotObject> plot_objects;
   for (const toml::table* t : top.tables("panel")) {
     Fields f(*t, "panel[" + std::to_string(s.panels.size()) + "]", file);
-    f.expect({"name", "title", "background", "camera", "kind", "quantity", "objects"});
+    f.expect({"name", "title", "background", "camera", "kind", "quantity", "objects", "range", "grid", "ticks", "x_label", "y_label", "unit_circle"});
     Panel p;
     p.name = f.string(f.require("name"), "name");
     if (panel_index.count(p.name)) f.fail(*f.get("name"), "a panel named \"" + p.name + "\" exists already");
     p.title = f.string("title", "");
+    if (const toml::node* n = f.get("title")) p.title_at = where(n->source(), file);
     p.background = f.color("background", p.background);
-    p.plot = f.choice("kind", false, {{"view", false}, {"plot", true}});
-    if (p.plot) {
+    p.kind = f.choice("kind", PanelKind::View, {{"view", PanelKind::View}, {"plot", PanelKind::Plot}, {"plane", PanelKind::Plane}});
+    const auto only_for = [&](PanelKind kind, std::initializer_list<const char*> keys, const char* what) {
+      if (p.kind == kind) return;
+      for (const char* k : keys)
+        if (const toml::node* n = f.get(k)) f.fail(*n, f.name(k) + " belongs to a " + what);
+    };
+    only_for(PanelKind::Plot, {"quantity", "objects"}, "plot panel (kind = \"plot\")");
+    only_for(PanelKind::Plane, {"range", "grid", "ticks", "x_label", "y_label", "unit_circle"}, "plane panel (kind = \"plane\")");
+    if (p.kind != PanelKind::View && f.has("camera"))
+      f.fail(*f.get("camera"), f.name("camera") + ": only a view has a camera");
+    if (p.kind == PanelKind::Plot) {
       p.quantity = f.choice("quantity", Quantity::AngularSpeed,
-                            {{"angular_speed", Quantity::AngularSpeed}, {"angle_from_start", Quantity::AngleFromStart}, {"angle_to_end", Quantity::AngleToEnd}});
+                            {{"angular_speed", Quantity::AngularSpeed}, {"angle_from_start", Quantity::AngleFromStart},
+                             {"angle_to_end", Quantity::AngleToEnd}, {"deviation", Quantity::Deviation}});
       const toml::node& on = f.require("objects");
       const auto* list = on.as_array();
       if (!list || list->empty()) f.fail(on, f.name("objects") + " must be an array of object names, at least one");
       for (const toml::node& e : *list) plot_objects.push_back({int(s.panels.size()), f.string(e, "objects"), where(e.source(), file)});
-      if (f.has("camera")) f.fail(*f.get("camera"), f.name("camera") + ": a plot panel has no camera");
-    } else {
-      for (const char* k : {"quantity", "objects"})
-        if (const toml::node* n = f.get(k)) f.fail(*n, f.name(k) + " belongs to a plot panel (kind = \"plot\")");
+    }
+    if (p.kind == PanelKind::Plane) {
+      PlaneSpec& pl = p.plane;
+      if (const toml::node* n = f.get("range")) {
+        const auto v = f.numbers(*n, "range", 4, -1e6, 1e6);
+        if (!(v[1] - v[0] >= 1e-6) || !(v[3] - v[2] >= 1e-6))
+          f.fail(*n, f.name("range") + " must be [x_min, x_max, y_min, y_max] with each max above its min");
+        pl.x0 = v[0], pl.x1 = v[1], pl.y0 = v[2], pl.y1 = v[3];
+      }
+      if (const toml::node* n = f.get("grid")) {
+        pl.grid = f.number(*n, "grid", 0, 1e6);
+        const double span = std::max(pl.x1 - pl.x0, pl.y1 - pl.y0);
+        if (pl.grid > 0 && span / pl.grid > 200)
+          f.fail(*n, f.name("grid") + " of " + shown(pl.grid) + " draws more than 200 lines across the range; make it larger (or 0 for none)");
+      }
+      pl.x_label = f.string("x_label", pl.x_label);
+      pl.y_label = f.string("y_label", pl.y_label);
+      pl.unit_circle = f.boolean("unit_circle", pl.unit_circle);
+      pl.ticks = f.boolean("ticks", pl.ticks);
     }
     if (const toml::table* ct = f.table("camera")) {
       Fields c(*ct, f.path() + ".camera", file);
@@ -535,7 +644,9 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
       cam.near = c.number("near", cam.near, 1e-6, 1e6);
       cam.far = c.number("far", cam.far, 1e-6, 1e9);
       if (cam.far <= cam.near) c.fail_here(c.path() + ".far must be beyond near");
-      if (cam.eye == cam.target) c.fail_here(c.path() + ": the eye is at the target, so there is no view direction");
+      // The camera is built in float: nearer than 1e-6, the direction rounds to nothing.
+      if (length(cam.target - cam.eye) < 1e-6)
+        c.fail_here(c.path() + ": the eye is at the target (less than 1e-6 apart), so there is no view direction");
       if (length(cross(normalize(cam.target - cam.eye), normalize(cam.up))) < 1e-6)
         c.fail_here(c.path() + ": up is parallel to the view direction");
       c.done();
@@ -554,7 +665,7 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
     const std::string name = f.string(*n, "panel");
     const auto it = panel_index.find(name);
     if (it == panel_index.end()) f.fail(*n, f.name("panel") + ": no panel is named \"" + name + "\"");
-    if (s.panels[std::size_t(it->second)].plot) f.fail(*n, f.name("panel") + ": \"" + name + "\" is a plot panel; objects and marks go in a view");
+    if (s.panels[std::size_t(it->second)].plot()) f.fail(*n, f.name("panel") + ": \"" + name + "\" is a plot panel; objects and marks go in a view or a plane");
     return it->second;
   };
 
@@ -614,12 +725,27 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
     Object o;
     o.name = f.string(f.require("name"), "name");
     if (object_index.count(o.name)) f.fail(*f.get("name"), "an object named \"" + o.name + "\" exists already");
-    o.mesh = mesh_of(f, file, s.sources);
-    triangles += o.mesh->triangle_count();
+    o.panel = find_panel(f);
+    const bool plane = s.panels[std::size_t(o.panel)].kind == PanelKind::Plane;
+    if (const toml::node* n = f.get("shape"); n && n->is_string() && n->as_string()->get() == "none") {
+      // A frame only: it carries children and overlays and draws nothing.
+    } else if (plane) {
+      f.fail(f.require("shape"), f.name("shape") + ": panel " + s.panels[std::size_t(o.panel)].name +
+                                     " is a plane, which draws no meshes; give its objects shape = \"none\" and draw them with overlays");
+    } else if (n && n->is_string() && n->as_string()->get() == "axis_cube") {
+      o.mesh = std::make_shared<const Mesh>(make_axis_cube(float(f.number("size", 1, 1e-6, 1e6)) / 2));
+      try {
+        o.texture = axis_cube_labels();
+      } catch (const FontError& e) {
+        f.fail(*n, f.name("shape") + ": the axis cube's labels: " + e.what());
+      }
+    } else {
+      o.mesh = mesh_of(f, s.sources, kMaxSceneTriangles - triangles);
+    }
+    if (o.mesh) triangles += o.mesh->triangle_count();
     if (triangles > kMaxSceneTriangles)
       f.fail_here("the scene's objects have " + std::to_string(triangles) + " triangles so far, more than kaiten renders (" +
                   std::to_string(kMaxSceneTriangles) + ")");
-    o.panel = find_panel(f);
     o.position = f.vec3("position", o.position);
     if (const toml::node* n = f.get("scale")) {
       if (n->is_array()) {
@@ -641,7 +767,11 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
       } else {
         f.fail(*n, f.name("material") + " must be a material's name or a table, got " + type_name(*n));
       }
+    } else if (o.texture) {
+      o.material.base_color = {1, 1, 1};  // the labels' own colours, and a highlight that leaves them legible
+      o.material.specular = 0.12f;
     }
+    o.material.texture = o.texture.get();
     o.cull = f.choice("cull", o.cull, {{"back", Cull::Back}, {"front", Cull::Front}, {"none", Cull::None}});
     if (const toml::node* n = f.get("parent")) {
       const std::string parent = f.string(*n, "parent");
@@ -694,12 +824,14 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
   for (const toml::table* t : top.tables("overlay")) {
     Fields f(*t, "overlay[" + std::to_string(s.overlays.size()) + "]", file);
     f.expect({"kind", "panel", "object", "point", "from", "to", "length", "radius", "convention", "color", "width", "opacity",
-              "on_top", "text", "at", "size", "align", "samples"});
+              "on_top", "text", "at", "size", "align", "samples", "dash", "dot", "offset"});
     Overlay ov;
+    ov.at_source = where(t->source(), file);
     ov.kind = f.choice("kind", OverlayKind::Text,
-                       {{"trail", OverlayKind::Trail}, {"axes", OverlayKind::Axes}, {"arrow", OverlayKind::Arrow}, {"label", OverlayKind::Label},
-                        {"text", OverlayKind::Text}, {"arc", OverlayKind::Arc}, {"gimbal", OverlayKind::Gimbal}});
-    if (!f.has("kind")) f.fail_here(f.path() + ".kind is required: trail, axes, arrow, arc, gimbal, label or text");
+                       {{"trail", OverlayKind::Trail}, {"axes", OverlayKind::Axes}, {"arrow", OverlayKind::Arrow}, {"line", OverlayKind::Line},
+                        {"point", OverlayKind::Point}, {"label", OverlayKind::Label}, {"text", OverlayKind::Text}, {"arc", OverlayKind::Arc},
+                        {"gimbal", OverlayKind::Gimbal}});
+    if (!f.has("kind")) f.fail_here(f.path() + ".kind is required: trail, axes, arrow, line, point, arc, gimbal, label or text");
     ov.panel = f.has("panel") ? find_panel(f) : (ov.kind == OverlayKind::Text ? -1 : 0);
     if (const toml::node* n = f.get("object")) {
       const std::string name = f.string(*n, "object");
@@ -711,6 +843,10 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
       f.fail_here(f.path() + ".object is required: a " + (ov.kind == OverlayKind::Trail ? "trail follows a point" : "gimbal shows the rings") +
                   " of an object");
     }
+    const bool plane = ov.panel >= 0 && s.panels[std::size_t(ov.panel)].kind == PanelKind::Plane;
+    if (plane && (ov.kind == OverlayKind::Axes || ov.kind == OverlayKind::Gimbal))
+      f.fail(*f.get("kind"), f.name("kind") + ": panel " + s.panels[std::size_t(ov.panel)].name + " is a plane, which has its own axes; " +
+                                 (ov.kind == OverlayKind::Axes ? "axes" : "a gimbal") + " goes in a view");
     ov.radius = f.number("radius", ov.radius, 1e-6, 1e6);
     if (ov.kind == OverlayKind::Gimbal) {
       if (!f.has("convention")) f.fail_here(f.path() + ".convention is required for a gimbal: the Euler sequence its rings turn in");
@@ -719,15 +855,40 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
       if (!c) f.fail(cn, f.name("convention") + " must be intrinsic-ABC or extrinsic-ABC, got \"" + f.string(cn, "convention") + "\"");
       ov.convention = *c;
     }
-    ov.point = f.vec3("point", ov.point);
-    ov.from = f.vec3("from", ov.from);
-    ov.to = f.vec3("to", ov.to);
+    // A plane's points are [x, y] (z = 0), or [x, y, z] turned by the object and seen from +Z.
+    const auto point = [&](const char* key, Vec3d fallback) {
+      const toml::node* n = f.get(key);
+      if (!n) return fallback;
+      const auto* a = n->as_array();
+      if (plane && a && a->size() == 2) {
+        const auto v = f.numbers(*n, key, 2, -1e9, 1e9);
+        return Vec3d{v[0], v[1], 0};
+      }
+      if (plane && (!a || a->size() != 3)) f.fail(*n, f.name(key) + " must be [x, y] (or [x, y, z]) in a plane");
+      const auto v = f.numbers(*n, key, 3, -1e9, 1e9);
+      return Vec3d{v[0], v[1], v[2]};
+    };
+    ov.point = point("point", ov.point);
+    ov.from = point("from", ov.from);
+    ov.to = point("to", ov.to);
     ov.length = f.number("length", ov.length, 1e-6, 1e6);
     const bool words = ov.kind == OverlayKind::Text || ov.kind == OverlayKind::Label;
     ov.stroke.paint.color = f.color("color", words ? Vec3f{0.02f, 0.02f, 0.025f} : ov.stroke.paint.color);  // text: ink
     ov.stroke.width = float(f.number("width", ov.stroke.width, 0.1, 100));
     ov.stroke.paint.opacity = float(f.number("opacity", 1, 0, 1));
     ov.on_top = f.boolean("on_top", ov.on_top);
+    if (const toml::node* n = f.get("dash")) {
+      const auto* a = n->as_array();
+      if (!a || a->size() != 2) f.fail(*n, f.name("dash") + " must be [on, off] in pixels");
+      const auto v = f.numbers(*n, "dash", 2, 0.5, 1000);
+      ov.stroke.dash = {float(v[0]), float(v[1])};
+      ov.stroke.cap = Cap::Butt;
+    }
+    ov.dot = float(f.number("dot", ov.dot, 0.5, 200));
+    if (const toml::node* n = f.get("offset")) {
+      const auto v = f.numbers(*n, "offset", 2, -1e4, 1e4);
+      ov.offset = {float(v[0]), float(v[1])};
+    }
     ov.text = f.string("text", "");
     if (ov.text.size() > 4096) f.fail(*f.get("text"), f.name("text") + " is " + std::to_string(ov.text.size()) + " bytes; a text overlay holds at most 4096");
     if ((ov.kind == OverlayKind::Text || ov.kind == OverlayKind::Label) && !f.has("text"))
@@ -753,7 +914,7 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
   try {
     check_placeholders(s.caption, s);
   } catch (const std::invalid_argument& e) {
-    throw SceneError(caption_at + ": layout.caption: " + e.what());
+    throw SceneError(s.caption_at + ": layout.caption: " + e.what());
   }
   return s;
 }
@@ -766,6 +927,31 @@ struct Placeholder {
   std::string what, object, convention;
   int precision = -1;
 };
+
+// The path metrics of math/metrics.h an object's text can show, over its whole timeline.
+enum class Unit : std::uint8_t { Degrees, DegreesPerSecond, Ratio, T };
+struct MetricName {
+  const char* name;
+  Unit unit;
+  double PathMetrics<double>::*field;
+};
+constexpr MetricName kMetrics[] = {
+    {"arc_length", Unit::Degrees, &PathMetrics<double>::arc_length},
+    {"geodesic", Unit::Degrees, &PathMetrics<double>::geodesic},
+    {"length_ratio", Unit::Ratio, &PathMetrics<double>::length_ratio},
+    {"speed_min", Unit::DegreesPerSecond, &PathMetrics<double>::speed_min},
+    {"speed_max", Unit::DegreesPerSecond, &PathMetrics<double>::speed_max},
+    {"speed_mean", Unit::DegreesPerSecond, &PathMetrics<double>::speed_mean},
+    {"speed_ratio", Unit::Ratio, &PathMetrics<double>::speed_ratio},
+    {"speed_cv", Unit::Ratio, &PathMetrics<double>::speed_cv},
+    {"max_deviation", Unit::Degrees, &PathMetrics<double>::max_deviation},
+    {"max_deviation_t", Unit::T, &PathMetrics<double>::max_deviation_t},
+};
+std::string metric_names() {
+  std::string s;
+  for (const MetricName& m : kMetrics) s += (s.empty() ? "" : ", ") + std::string(m.name);
+  return s;
+}
 
 // Parse "{...}" contents: NAME[:OBJECT][:CONVENTION][:.P].
 Placeholder parse_placeholder(const std::string& body, const Scene& scene) {
@@ -785,15 +971,16 @@ Placeholder parse_placeholder(const std::string& body, const Scene& scene) {
     parts.pop_back();
   }
   p.what = parts[0];
-  const auto need = [&](std::size_t n, const char* form) {
+  const auto need = [&](std::size_t n, const std::string& form) {
     if (parts.size() != n) throw std::invalid_argument("{" + body + "}: expected " + form);
   };
   if (p.what == "frame" || p.what == "frames" || p.what == "t") {
     need(1, "{frame}, {frames}, {t} or {t:.3}");
     return p;
   }
-  if (p.what == "quat" || p.what == "angle" || p.what == "axis" || p.what == "euler" || p.what == "matrix") {
+  if (p.what == "quat" || p.what == "angle" || p.what == "axis" || p.what == "euler" || p.what == "matrix" || p.what == "metric") {
     if (p.what == "euler") need(3, "{euler:OBJECT:CONVENTION} or {euler:OBJECT:CONVENTION:.1}");
+    else if (p.what == "metric") need(3, "{metric:OBJECT:NAME}, NAME one of " + metric_names());
     else need(2, "{quat:OBJECT}, {angle:OBJECT}, {axis:OBJECT} or {matrix:OBJECT}, with :.P for the precision");
     p.object = parts[1];
     if (std::none_of(scene.objects.begin(), scene.objects.end(), [&](const Object& o) { return o.name == p.object; }))
@@ -802,9 +989,14 @@ Placeholder parse_placeholder(const std::string& body, const Scene& scene) {
       p.convention = parts[2];
       if (!EulerConvention::parse(p.convention)) throw std::invalid_argument("{" + body + "}: unknown Euler convention \"" + p.convention + "\"");
     }
+    if (p.what == "metric") {
+      p.convention = parts[2];  // the metric's name
+      if (std::none_of(std::begin(kMetrics), std::end(kMetrics), [&](const MetricName& m) { return p.convention == m.name; }))
+        throw std::invalid_argument("{" + body + "}: unknown metric \"" + p.convention + "\" (" + metric_names() + ")");
+    }
     return p;
   }
-  throw std::invalid_argument("{" + body + "}: unknown placeholder (frame, frames, t, quat, angle, axis, euler, matrix)");
+  throw std::invalid_argument("{" + body + "}: unknown placeholder (frame, frames, t, quat, angle, axis, euler, matrix, metric)");
 }
 
 template <class F> std::string walk_template(const std::string& text, F&& on_placeholder) {
@@ -812,7 +1004,13 @@ template <class F> std::string walk_template(const std::string& text, F&& on_pla
   for (std::size_t i = 0; i < text.size(); ++i) {
     if (text.compare(i, 2, "{{") == 0) out += '{', ++i;
     else if (text.compare(i, 2, "}}") == 0) out += '}', ++i;
-    else if (text[i] == '{') {
+    else if (text[i] == '{' && i > 0 && (text[i - 1] == '_' || text[i - 1] == '^')) {
+      // Markup, not a placeholder: q_{1}, x^{2} (the group is kept whole for the typesetter).
+      const auto end = text.find('}', i);
+      if (end == std::string::npos) throw std::invalid_argument("an unclosed { after " + std::string(1, text[i - 1]) + " (markup: q_{1}, x^{2})");
+      out += text.substr(i, end - i + 1);
+      i = end;
+    } else if (text[i] == '{') {
       const auto end = text.find('}', i);
       if (end == std::string::npos) throw std::invalid_argument("an unclosed { (write {{ for a brace)");
       out += on_placeholder(text.substr(i + 1, end - i - 1));
@@ -851,6 +1049,17 @@ std::string expand_placeholders(const std::string& text, const Scene& scene, int
     if (p.what == "t") return fixed(t, p.precision < 0 ? 2 : p.precision);
     int index = 0;
     while (scene.objects[std::size_t(index)].name != p.object) ++index;
+    if (p.what == "metric") {
+      const MetricName& m = *std::find_if(std::begin(kMetrics), std::end(kMetrics), [&](const MetricName& k) { return p.convention == k.name; });
+      const double v = object_path_metrics(scene, index).*m.field;
+      const int prec = p.precision < 0 ? (m.unit == Unit::Ratio || m.unit == Unit::T ? 2 : 1) : p.precision;
+      if (!std::isfinite(v)) return "\\infty";
+      switch (m.unit) {
+        case Unit::Degrees: return fixed(degrees(v), prec) + "\\circ";
+        case Unit::DegreesPerSecond: return fixed(degrees(v) / scene.seconds(), prec) + "\\circ/s";
+        case Unit::Ratio: case Unit::T: return fixed(v, prec);
+      }
+    }
     const Quatd q = world_orientation(scene, index, t);
     const int prec = p.precision < 0 ? (p.what == "quat" || p.what == "matrix" ? 3 : 1) : p.precision;
     if (p.what == "matrix") {  // the rotation matrix built from q (Fig. 11d), row by row

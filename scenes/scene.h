@@ -20,6 +20,7 @@
 #include "renderer/figure.h"
 #include "renderer/mesh.h"
 #include "renderer/raster.h"
+#include "renderer/texture.h"
 
 namespace kaiten::scenes {
 
@@ -71,21 +72,41 @@ enum class Quantity : std::uint8_t {
   AngularSpeed,    // how fast the orientation turns, degrees a second
   AngleFromStart,  // the rotation angle from the orientation at t = 0
   AngleToEnd,      // the rotation angle still to go to the orientation at t = 1
+  Deviation,       // the angle from slerp(orientation at 0, orientation at 1) at the same t
+};
+
+enum class PanelKind : std::uint8_t {
+  View,   // a 3D view of its objects through a camera
+  Plot,   // a quantity of some objects along the timeline
+  Plane,  // a 2D coordinate system: the world's XY plane seen from +Z, x right, y up
+};
+
+// A plane panel's coordinate system.
+struct PlaneSpec {
+  double x0 = -2, x1 = 2, y0 = -2, y1 = 2;  // the range shown (equal scales: circles stay round)
+  double grid = 1;                           // grid lines and ticks every `grid` units (0: none)
+  bool ticks = true;                         // numbers along the axes
+  std::string x_label = "x", y_label = "y";
+  bool unit_circle = false;
 };
 
 struct Panel {
   std::string name, title;
-  bool plot = false;      // a plot of a quantity along the timeline instead of a 3D view
-  CameraSpec camera;      // 3D
+  std::string title_at;   // "file:line:col" of the title, for messages about its text
+  PanelKind kind = PanelKind::View;
+  CameraSpec camera;      // View
+  PlaneSpec plane;        // Plane
   Vec3f background{0.93f, 0.94f, 0.96f};
-  Quantity quantity = Quantity::AngularSpeed;  // plot
-  std::vector<int> series;                     // plot: the objects, one curve each
+  Quantity quantity = Quantity::AngularSpeed;  // Plot
+  std::vector<int> series;                     // Plot: the objects, one curve each
+  bool plot() const { return kind == PanelKind::Plot; }
 };
 
 struct Object {
   std::string name;
   int panel = 0;
-  std::shared_ptr<const Mesh> mesh;
+  std::shared_ptr<const Mesh> mesh;        // null: shape "none", a frame that carries children and overlays
+  std::shared_ptr<const Texture> texture;  // what material.texture points at (the axis cube's labels)
   Vec3d position{0, 0, 0}, scale{1, 1, 1};
   Material material;
   Cull cull = Cull::Back;
@@ -93,7 +114,7 @@ struct Object {
   Motion motion;
 };
 
-enum class OverlayKind : std::uint8_t { Trail, Axes, Arrow, Label, Text, Arc, Gimbal };
+enum class OverlayKind : std::uint8_t { Trail, Axes, Arrow, Line, Point, Label, Text, Arc, Gimbal };
 
 struct Overlay {
   OverlayKind kind = OverlayKind::Text;
@@ -111,6 +132,9 @@ struct Overlay {
   float size = 16;
   HAlign halign = HAlign::Left;
   int samples = 0;        // Trail: points along the whole timeline (0 = one a frame)
+  float dot = 5;          // Point: radius in pixels
+  Vec2f offset{0, 0};     // Label: pixels from where the point lands (right, down)
+  std::string at_source;  // "file:line:col" of the overlay, for messages about its text
 };
 
 struct Scene {
@@ -124,6 +148,7 @@ struct Scene {
   double fps = 30;
   int rows = 1, cols = 1;
   std::string caption;
+  std::string caption_at, size_at;  // "file:line:col" of layout.caption and canvas.size, for messages
   std::vector<Panel> panels;
   std::vector<Light> lights;
   std::vector<Object> objects;
@@ -132,6 +157,8 @@ struct Scene {
 
   // t of frame i.
   double time(int frame) const { return frames > 1 ? double(frame) / double(frames - 1) : 0.0; }
+  // How long t = 0 to 1 lasts when played at fps (a still: one second), for speeds.
+  double seconds() const { return frames > 1 ? double(frames - 1) / fps : 1.0; }
 };
 
 }  // namespace kaiten::scenes

@@ -58,10 +58,28 @@ std::vector<Mat4d> world_matrices(const Scene& scene, double t) {
 }
 
 Quatd world_orientation(const Scene& scene, int object, double t) {
-  Quatd q;
-  for (int i = object; i >= 0; i = scene.objects[std::size_t(i)].parent)
-    q = orientation(scene, scene.objects[std::size_t(i)].motion, t) * q;  // the parent's turn comes after
-  return normalize(q);
+  std::vector<int> chain;  // the object and its parents, the root last
+  for (int i = object; i >= 0; i = scene.objects[std::size_t(i)].parent) chain.push_back(i);
+  Quatd q = orientation(scene, scene.objects[std::size_t(chain.back())].motion, t);
+  for (auto i = chain.rbegin() + 1; i != chain.rend(); ++i)
+    q = normalize(q * orientation(scene, scene.objects[std::size_t(*i)].motion, t));  // as world_orientations: bit for bit
+  return q;
+}
+
+std::vector<Quatd> world_orientations(const Scene& scene, double t) {
+  std::vector<Quatd> world(scene.objects.size());
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const Object& o = scene.objects[i];
+    const Quatd local = orientation(scene, o.motion, t);
+    world[i] = o.parent >= 0 ? normalize(world[std::size_t(o.parent)] * local) : local;  // the parent's turn comes after
+  }
+  return world;
+}
+
+PathMetrics<double> object_path_metrics(const Scene& scene, int object) {
+  std::vector<Quatd> path(kMetricSamples);
+  for (int i = 0; i < kMetricSamples; ++i) path[std::size_t(i)] = world_orientation(scene, object, double(i) / (kMetricSamples - 1));
+  return path_metrics<double>(path);
 }
 
 }  // namespace kaiten::scenes

@@ -9,6 +9,7 @@
 // key and after the last, the rotation holds.
 #pragma once
 
+#include "math/metrics.h"
 #include "scene.h"
 
 namespace kaiten::scenes {
@@ -23,5 +24,12 @@ std::vector<Mat4d> world_matrices(const Scene& scene, double t);
 
 // The world orientation of an object at t (its parents' rotations composed with its own).
 Quatd world_orientation(const Scene& scene, int object, double t);
+// The same for every object at once, parents first: one pass, however deep the hierarchy.
+std::vector<Quatd> world_orientations(const Scene& scene, double t);
+
+// The path metrics (math/metrics.h) of an object's world orientation over the whole
+// timeline, sampled at kMetricSamples evenly spaced t: radians, radians per unit t.
+constexpr int kMetricSamples = 1001;
+PathMetrics<double> object_path_metrics(const Scene& scene, int object);
 
 }  // namespace kaiten::scenes

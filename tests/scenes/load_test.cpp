@@ -88,7 +88,7 @@ TEST_CASE("scene: --set overrides are checked like the file", "[scenes][load]") 
   CHECK(s.objects[1].position == Vec3d{0, 2, 0});
   CHECK(s.objects[0].scale == Vec3d{2, 2, 2});
   CHECK_THROWS_WITH(parse_scene(kGood, "good.toml", {parse_override("canvas.samples=3")}),
-                    Catch::Contains("--set canvas.samples=3:1:9: canvas.samples must be 1, 4 or 8, got 3"));
+                    Catch::Contains("--set canvas.samples=3: canvas.samples must be 1, 4 or 8, got 3"));
   CHECK_THROWS_WITH(parse_scene(kGood, "good.toml", {parse_override("object.nobody.scale=2")}), Catch::Contains("no object named or numbered 'nobody'"));
   CHECK_THROWS_WITH(parse_override("canvas.samples"), Catch::Contains("expected KEY=VALUE"));
 }
@@ -156,6 +156,18 @@ TEST_CASE("scene: malformed scenes say where and what", "[scenes][load][errors]"
       {"include = \"missing-style.toml\"\n", "bad.toml:1:11: include \"missing-style.toml\""},
       {"[canvas\n", "bad.toml:1:8:"},
       {"[[light]]\nkind = \"point\"\nposition = [1, 2]\n", "light[0].position must be an array of 3 numbers, got an array of 2"},
+      {"[[panel]]\nname = \"p\"\ncamera = { eye = [1e-300, 0, 0] }\n", "the eye is at the target (less than 1e-6 apart)"},
+      {"[[panel]]\nname = \"p\"\nkind = \"plane\"\nrange = [1, 0, 0, 1]\n", "panel[0].range must be [x_min, x_max, y_min, y_max] with each max above its min"},
+      {"[[panel]]\nname = \"p\"\nkind = \"plane\"\ngrid = 0.001\n", "bad.toml:4:8: panel[0].grid of 0.001 draws more than 200 lines"},
+      {"[[panel]]\nname = \"p\"\nkind = \"plane\"\ncamera = { eye = [0, 0, 5] }\n", "panel[0].camera: only a view has a camera"},
+      {"[[panel]]\nname = \"p\"\nrange = [0, 1, 0, 1]\n", "panel[0].range belongs to a plane panel (kind = \"plane\")"},
+      {"[[panel]]\nname = \"p\"\nkind = \"plane\"\n[[object]]\nname = \"a\"\nshape = \"cube\"\n", "panel p is a plane, which draws no meshes"},
+      {"[[panel]]\nname = \"p\"\nkind = \"plane\"\n[[overlay]]\nkind = \"axes\"\npanel = \"p\"\n", "panel p is a plane, which has its own axes"},
+      {"[[panel]]\nname = \"p\"\nkind = \"plane\"\n[[overlay]]\nkind = \"point\"\npanel = \"p\"\npoint = [1]\n",
+       "overlay[0].point must be [x, y] (or [x, y, z]) in a plane"},
+      {"[[object]]\nname = \"a\"\nshape = \"none\"\n[[overlay]]\nkind = \"text\"\ntext = \"{metric:a:bogus}\"\n", "unknown metric \"bogus\" (arc_length, geodesic"},
+      {"[[overlay]]\nkind = \"line\"\ndash = [1]\n", "overlay[0].dash must be [on, off] in pixels"},
+      {"[[overlay]]\nkind = \"text\"\ntext = \"q_{1\"\n", "an unclosed { after _ (markup: q_{1}, x^{2})"},
   };
   for (const Case& c : cases) {
     CAPTURE(c.text);
@@ -179,4 +191,106 @@ TEST_CASE("scene: includes merge under the scene; cycles are errors", "[scenes][
   put("wrong.toml", "[canvas]\nsamples = 5\n");
   put("uses-wrong.toml", "include = \"wrong.toml\"\n");
   CHECK_THROWS_WITH(load_scene(dir / "uses-wrong.toml"), Catch::Contains("wrong.toml:2:11: canvas.samples must be 1, 4 or 8, got 5"));
+}
+
+TEST_CASE("scene: what would crash or hang a parser is refused first", "[scenes][load][errors]") {
+  // toml++ recurses once a part of a dotted key: 50,000 parts overflowed its stack.
+  std::string deep = "a";
+  for (int i = 0; i < 50000; ++i) deep += ".a";
+  CHECK_THAT(test::error_message<SceneError>([&] { parse_scene(deep + " = 1\n", "deep.toml"); }),
+             Catch::Contains("deep.toml:1:128: a dotted key of more than 64 parts"));
+  CHECK_THAT(test::error_message<SceneError>([&] { parse_scene("[" + deep + "]\n", "deep.toml"); }), Catch::Contains("a dotted key of more than 64 parts"));
+  CHECK_THAT(test::error_message<SceneError>([&] { parse_scene("x = { " + deep + " = 1 }\n", "deep.toml"); }), Catch::Contains("a dotted key of more than 64 parts"));
+  CHECK_THAT(test::error_message<SceneError>([&] { parse_scene(kGood, "good.toml", {parse_override(deep + "=1")}); }), Catch::Contains("a key of more than 64 parts"));
+  // Dots in strings, comments and values are not keys.
+  std::string dots(200, '.');
+  CHECK_NOTHROW(parse_scene("# " + dots + "\n[layout]\ncaption = \"" + dots + "\"\n[canvas]\nbackground = [0.5, 0.5, 0.5]\n", "dots.toml"));
+  // The triangle budget is counted before a shape is built: the ninth sphere of 4 million is refused unbuilt.
+  std::string spheres;
+  for (int i = 0; i < 9; ++i) spheres += "[[object]]\nname = \"s" + std::to_string(i) + "\"\nshape = \"sphere\"\nsegments = [4096, 512]\n";
+  CHECK_THAT(test::error_message<SceneError>([&] { parse_scene(spheres, "big.toml"); }),
+             Catch::Contains("object[8].shape: this sphere has up to 4.1943e+06 triangles, more than the scene has left (0 of 33554432)"));
+  // --set takes one value: a newline cannot smuggle in a table.
+  CHECK_THAT(test::error_message<SceneError>([&] { parse_scene(kGood, "good.toml", {parse_override("canvas.samples=4\n[timeline]\nframes = 9")}); }),
+             Catch::Contains("VALUE must be one TOML value"));
+}
+
+TEST_CASE("scene: planes, frames, axis cubes, metrics and markup", "[scenes][load]") {
+  const char* text = R"(
+[timeline]
+frames = 11
+[layout]
+cols = 2
+[[panel]]
+name = "plane"
+kind = "plane"
+range = [-1.5, 1.5, -1.2, 1.2]
+grid = 0.5
+x_label = "Re"
+y_label = "Im"
+unit_circle = true
+[[panel]]
+name = "view"
+[[track]]
+name = "turn"
+keys = [{ t = 0, euler = [170, 10, 0], convention = "intrinsic-ZYX" }, { t = 1, euler = [-170, 10, 0], convention = "intrinsic-ZYX" }]
+[[object]]
+name = "rotor"
+shape = "none"
+panel = "plane"
+rotation = { axis = [0, 0, 1], angle = 90 }
+[[object]]
+name = "e"
+shape = "axis_cube"
+panel = "view"
+track = "turn"
+interpolation = "euler"
+convention = "intrinsic-ZYX"
+[[object]]
+name = "s"
+shape = "none"
+panel = "view"
+track = "turn"
+[[overlay]]
+kind = "arrow"
+panel = "plane"
+object = "rotor"
+to = [1, 0]
+dash = [6, 4]
+[[overlay]]
+kind = "label"
+panel = "plane"
+point = [1, 0]
+offset = [8, -8]
+text = "q_{1} = {metric:e:arc_length:.1} vs {metric:s:arc_length:.1}, ratio {metric:e:length_ratio:.2}, x^{2}"
+)";
+  const Scene s = parse_scene(text, "plane.toml");
+  REQUIRE(s.panels.size() == 2);
+  CHECK(s.panels[0].kind == PanelKind::Plane);
+  CHECK(s.panels[0].plane.x0 == -1.5);
+  CHECK(s.panels[0].plane.y_label == "Im");
+  CHECK(s.panels[0].plane.unit_circle);
+  CHECK(s.objects[0].mesh == nullptr);
+  REQUIRE(s.objects[1].mesh);
+  CHECK(s.objects[1].mesh->triangle_count() == 12);
+  REQUIRE(s.objects[1].texture);
+  CHECK(s.objects[1].material.texture == s.objects[1].texture.get());
+  CHECK(s.overlays[0].from == Vec3d{0, 0, 0});
+  CHECK(s.overlays[0].to == Vec3d{1, 0, 0});
+  CHECK(s.overlays[0].stroke.dash == std::vector<float>{6, 4});
+  // Euler angles sweep 340° where slerp turns 20°: the path metrics say so, and the markup
+  // groups q_{1} and x^{2} pass through as markup, not placeholders.
+  CHECK(expand_placeholders(s.overlays[1].text, s, 0) == "q_{1} = 340.0\\circ vs 20.0\\circ, ratio 17.00, x^{2}");
+}
+
+TEST_CASE("scene: an OBJ named in a style file is found beside the style", "[scenes][load][include]") {
+  const auto dir = std::filesystem::temp_directory_path() / "kaiten-scene-include-obj";
+  std::filesystem::create_directories(dir / "style");
+  std::ofstream(dir / "style" / "tri.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  std::ofstream(dir / "style" / "style.toml") << "[[object]]\nname = \"m\"\nshape = \"obj\"\nfile = \"tri.obj\"\n";
+  std::ofstream(dir / "scene.toml") << "include = \"style/style.toml\"\n";
+  const Scene s = load_scene(dir / "scene.toml");
+  REQUIRE(s.objects.size() == 1);
+  CHECK(s.objects[0].mesh->triangle_count() == 1);
+  CHECK(std::find(s.sources.begin(), s.sources.end(), dir / "style" / "tri.obj") != s.sources.end());
 }
