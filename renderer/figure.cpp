@@ -247,13 +247,14 @@ Ranges ranges_of(const Plot& plot) {
 
 Corner quietest_corner(const Plot& plot) {
   const Ranges r = ranges_of(plot);
-  // Points in the third of the width and the 40% of the height at each corner.
-  int count[4] = {0, 0, 0, 0};
+  // Points in the third of the width and the 40% of the height at each place.
+  int count[6] = {0, 0, 0, 0, 0, 0};
   for (const Series& s : plot.series)
     for (const auto& p : s.points) {
       const double u = (p[0] - r.xlo) / (r.xhi - r.xlo), v = (p[1] - r.ylo) / (r.yhi - r.ylo);
-      const bool right = u > 2.0 / 3, left = u < 1.0 / 3, top = v > 0.6, bottom = v < 0.4;
+      const bool right = u > 2.0 / 3, left = u < 1.0 / 3, top = v > 0.6, bottom = v < 0.4, middle = v > 0.3 && v < 0.7;
       count[0] += right && top, count[1] += left && top, count[2] += right && bottom, count[3] += left && bottom;
+      count[4] += right && middle, count[5] += left && middle;
     }
   return Corner(std::min_element(std::begin(count), std::end(count)) - std::begin(count));
 }
@@ -323,9 +324,11 @@ void draw_plot(Canvas& canvas, const Typesetter& text, const Box& box, const Plo
     for (const Series& ser : plot.series) w = std::max(w, text.measure(ser.label, s).width);
     const float row = fs * 1.5f, lw = w + fs * 3.6f, lh = row * float(plot.series.size()) + fs * 0.6f;
     const Corner corner = plot.legend_corner ? *plot.legend_corner : quietest_corner(plot);
-    const bool right = corner == Corner::TopRight || corner == Corner::BottomRight;
+    const bool right = corner == Corner::TopRight || corner == Corner::BottomRight || corner == Corner::MiddleRight;
     const bool top = corner == Corner::TopRight || corner == Corner::TopLeft;
-    const Box lb{right ? area.x + area.w - lw - 10 : area.x + 10, top ? area.y + 10 : area.y + area.h - lh - 10, lw, lh};
+    const bool middle = corner == Corner::MiddleRight || corner == Corner::MiddleLeft;
+    const float y = top ? area.y + 10 : middle ? area.y + (area.h - lh) / 2 : area.y + area.h - lh - 10;
+    const Box lb{right ? area.x + area.w - lw - 10 : area.x + 10, y, lw, lh};
     canvas.fill_rect(lb.x, lb.y, lb.w, lb.h, {{1, 1, 1}, 0.88f});
     const Vec2f lf[4] = {{lb.x, lb.y}, {lb.x + lb.w, lb.y}, {lb.x + lb.w, lb.y + lb.h}, {lb.x, lb.y + lb.h}};
     canvas.stroke(lf, solid_stroke(1, {0.7f, 0.7f, 0.72f}), true);

@@ -84,7 +84,7 @@ struct Series {
   Stroke stroke = solid_stroke(2.5f, {0.1f, 0.3f, 0.8f});
 };
 
-enum class Corner : std::uint8_t { TopRight, TopLeft, BottomRight, BottomLeft };
+enum class Corner : std::uint8_t { TopRight, TopLeft, BottomRight, BottomLeft, MiddleRight, MiddleLeft };  // in order of preference
 
 struct Plot {
   std::string title, x_label, y_label;
@@ -95,7 +95,8 @@ struct Plot {
   float font_size = 15;
 };
 
-// The corner of the plot's data area its curves cross least (top right on a tie): where the
+// The corner (or side's middle) of the plot's data area its curves cross least (the first in
+// Corner's order on a tie): where the
 // legend hides the least. An animation that draws a growing prefix of its curves asks this
 // of the whole curves once, so the legend stays put.
 Corner quietest_corner(const Plot& plot);

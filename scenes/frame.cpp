@@ -82,14 +82,14 @@ struct FrameRenderer::Impl {
   void check_text() const {
     const auto check = [&](const std::string& at, const std::string& what, const std::string& utf8) {
       try {
-        text.measure(expand_placeholders(utf8, scene, 0), {});
+        text.measure(utf8, {});
       } catch (const FontError& e) {
         throw SceneError((at.empty() ? scene.file.string() : at) + ": " + what + ": " + e.what());
       }
     };
-    for (const Panel& p : scene.panels) check(p.title_at, "panel " + p.name + ": title", p.title);
-    check(scene.caption_at, "layout.caption", scene.caption);
-    for (const Overlay& ov : scene.overlays) check(ov.at_source, "overlay text", ov.text);
+    for (const Panel& p : scene.panels) check(p.title_at, "panel " + p.name + ": title", p.title);  // titles have no placeholders
+    check(scene.caption_at, "layout.caption", expand_placeholders(scene.caption, scene, 0));
+    for (const Overlay& ov : scene.overlays) check(ov.at_source, "overlay text", expand_placeholders(ov.text, scene, 0));
   }
 
   // A plot panel: each object's quantity from t = 0 up to the frame's t, on axes that span the

@@ -19,6 +19,7 @@ add_executable(kaiten_tests
   renderer/overlay_test.cpp
   scenes/load_test.cpp
   scenes/tracks_test.cpp
+  scenes/frame_test.cpp
   cli/rotation_spec_test.cpp
   cli/quat_command_test.cpp
 )

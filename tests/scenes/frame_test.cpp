@@ -1,0 +1,151 @@
+// One frame of a scene, looked at pixel by pixel: where a plane puts its marks, that a
+// panel's marks stay in the panel, what an axis cube shows, and that a bad text is an error
+// of the scene before anything renders.
+#include "scenes/frame.h"
+
+#include "renderer/canvas.h"
+#include "scenes/load.h"
+#include "test_support.h"
+
+using namespace kaiten;
+using namespace kaiten::scenes;
+
+namespace {
+
+Vec3f pixel(const Image& image, int x, int y) {
+  const std::uint8_t* p = &image.rgba[(std::size_t(y) * std::size_t(image.width) + std::size_t(x)) * 4];
+  return {p[0] / 255.0f, p[1] / 255.0f, p[2] / 255.0f};
+}
+
+struct Blob {
+  int count = 0;
+  double x = 0, y = 0;  // centroid, of pixel centres
+  int min_x = 1 << 30, max_x = -1;
+};
+// The pixels of a pure red (r > 0.8, g and b < 0.3) or pure blue mark.
+template <class F> Blob find(const Image& image, F&& is) {
+  Blob b;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x)
+      if (is(pixel(image, x, y))) ++b.count, b.x += x + 0.5, b.y += y + 0.5, b.min_x = std::min(b.min_x, x), b.max_x = std::max(b.max_x, x);
+  if (b.count) b.x /= b.count, b.y /= b.count;
+  return b;
+}
+bool red(const Vec3f& c) { return c.x > 0.8f && c.y < 0.3f && c.z < 0.3f; }
+bool blue(const Vec3f& c) { return c.z > 0.8f && c.x < 0.3f && c.y < 0.3f; }
+
+}  // namespace
+
+TEST_CASE("frame: a plane puts x right and y up, and turns counter-clockwise about +Z", "[scenes][frame]") {
+  const Scene s = parse_scene(R"(
+[canvas]
+size = [240, 240]
+samples = 1
+[[panel]]
+name = "p"
+kind = "plane"
+range = [-1, 1, -1, 1]
+grid = 0
+[[object]]
+name = "rotor"
+panel = "p"
+shape = "none"
+rotation = { axis = [0, 0, 1], angle = 90 }
+[[overlay]]
+kind = "point"
+panel = "p"
+point = [0.5, 0.5]
+dot = 4
+color = [1, 0, 0]
+[[overlay]]
+kind = "point"
+object = "rotor"
+point = [0.5, 0]
+dot = 4
+color = [0, 0, 1]
+)", "plane.toml");
+  FrameRenderer renderer(s, 1);
+  const Image image = renderer.render(0);
+  const Blob r = find(image, red), b = find(image, blue);
+  REQUIRE(r.count > 20);
+  REQUIRE(b.count > 20);
+  // Symmetric square margins: the plane's origin is the canvas's centre.
+  const double cx = 120, cy = 120;
+  CHECK(r.x > cx + 20);  // x = 0.5: right of the centre
+  CHECK(r.y < cy - 20);  // y = 0.5: above it (canvas y grows down)
+  CHECK(std::abs((r.x - cx) - (cy - r.y)) < 1.0);  // equal scales
+  // (0.5, 0) turned 90° about +Z is (0, 0.5): straight above the centre, as high as the red.
+  CHECK(std::abs(b.x - cx) < 1.0);
+  CHECK(std::abs(b.y - r.y) < 1.0);
+}
+
+TEST_CASE("frame: a panel's marks stay in the panel", "[scenes][frame]") {
+  const Scene s = parse_scene(R"(
+[canvas]
+size = [400, 200]
+samples = 1
+[layout]
+cols = 2
+[[panel]]
+name = "left"
+kind = "plane"
+range = [-1, 1, -1, 1]
+grid = 0
+[[panel]]
+name = "right"
+kind = "plane"
+[[overlay]]
+kind = "point"
+panel = "left"
+point = [1.3, 0]
+dot = 60
+color = [1, 0, 0]
+)", "clip.toml");
+  FrameRenderer renderer(s, 1);
+  const Image image = renderer.render(0);
+  const Blob r = find(image, red);
+  REQUIRE(r.count > 100);  // it shows, cut
+  CHECK(r.max_x < 200);    // and never reaches the right panel (which starts past the middle)
+}
+
+TEST_CASE("frame: an axis cube shows +Z on the face towards +Z, in blue with white letters", "[scenes][frame]") {
+  const Scene s = parse_scene(R"(
+[canvas]
+size = [200, 200]
+samples = 4
+[[panel]]
+name = "v"
+camera = { projection = "orthographic", eye = [0, 0, 5], half_height = 1 }
+[[light]]
+direction = [0, 0, 1]
+[[object]]
+name = "c"
+shape = "axis_cube"
+size = 1.6
+)", "cube.toml");
+  FrameRenderer renderer(s, 1);
+  const Image image = renderer.render(0);
+  // The face, lit head-on, is a light blue; the letters white.
+  const auto is_blue = [](const Vec3f& c) { return c.z > 0.9f && c.z - c.x > 0.25f && c.z - c.y > 0.2f; };
+  const auto is_white = [](const Vec3f& c) { return c.x > 0.9f && c.y > 0.9f && c.z > 0.9f; };
+  int blue_pixels = 0, white_pixels = 0;
+  for (int y = 30; y < 170; ++y)
+    for (int x = 30; x < 170; ++x) blue_pixels += is_blue(pixel(image, x, y)), white_pixels += is_white(pixel(image, x, y));
+  CHECK(blue_pixels > 140 * 140 / 2);
+  CHECK(white_pixels > 500);
+  // "+Z" as written: at mid-height the plus's bar runs across the left half, while the Z
+  // has only its thin diagonal in the right half. Seen from behind, it would be the other way.
+  int left = 0, right = 0;
+  for (int y = 96; y < 104; ++y)
+    for (int x = 30; x < 170; ++x)
+      if (is_white(pixel(image, x, y))) (x < 100 ? left : right)++;
+  CHECK(left > 2 * right);
+}
+
+TEST_CASE("frame: bad text is an error of the scene where it was written", "[scenes][frame][errors]") {
+  const Scene s = parse_scene("[[overlay]]\nkind = \"text\"\ntext = \"\\\\nosuchsymbol\"\n", "text.toml");
+  CHECK_THAT(test::error_message<SceneError>([&] { FrameRenderer r(s, 1); }),
+             Catch::Contains("text.toml:1:1: overlay text: unknown symbol \\nosuchsymbol in text"));
+  const Scene t = parse_scene("[[panel]]\nname = \"p\"\ntitle = \"q_{1\"\n", "title.toml");
+  CHECK_THAT(test::error_message<SceneError>([&] { FrameRenderer r(t, 1); }), Catch::Contains("title.toml:3:9: panel p: title: unclosed { in text markup"));
+}
