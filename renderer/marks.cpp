@@ -261,12 +261,12 @@ Vec3f arc_3d(Canvas& canvas, const View& view, const Vec3f& centre, const Vec3f&
 }
 
 void axes_3d(Canvas& canvas, const View& view, const Typesetter& text, const Vec3f& origin, float length, int ticks,
-             float width, DepthMode depth) {
+             float width, DepthMode depth, const Quatf& frame) {
   const Vec3f colors[3] = {{0.80f, 0.08f, 0.06f}, {0.06f, 0.55f, 0.10f}, {0.08f, 0.22f, 0.85f}};
   const char* names[3] = {"X", "Y", "Z"};
   for (int k = 0; k < 3; ++k) {
     const Mark3D m = mark_3d(solid_stroke(width, colors[k]), depth, 0.25f);
-    const Vec3f axis = unit_of(Axis(k));
+    const Vec3f axis = rotate(frame, unit_of(Axis(k)));
     arrow_3d(canvas, view, origin, origin + axis * length, m, 4 * width + 6);
     const auto o = view.project(origin), tip = view.project(origin + axis * length);
     if (!o || !tip) continue;

@@ -68,9 +68,10 @@ inline void great_circle(Canvas& c, const View& v, const Vec3f& centre, float ra
   circle_3d(c, v, centre, normal, radius, m);
 }
 // Coordinate axes X (red), Y (green), Z (blue) from `origin`, `length` long, with `ticks`
-// marks per axis and the letters at the tips.
+// marks per axis and the letters at the tips: the world's, or a frame turned by `frame`
+// (an object's own axes).
 void axes_3d(Canvas& canvas, const View& view, const Typesetter& text, const Vec3f& origin, float length, int ticks,
-             float width = 2.5f, DepthMode depth = DepthMode::OnTop);
+             float width = 2.5f, DepthMode depth = DepthMode::OnTop, const Quatf& frame = {});
 // The edges of a mesh (each once) under a model matrix.
 void wireframe_3d(Canvas& canvas, const View& view, const Mesh& mesh, const Mat4f& world_from_model, const Mark3D& mark);
 // Three gimbal rings: the outer one turned by `outer`, the middle by outer * middle, the

@@ -222,8 +222,9 @@ struct FrameRenderer::Impl {
         break;
       }
       case OverlayKind::Axes:
+        // The object's own axes (turned with it), or the world's.
         axes_3d(canvas, view, text, to_f(transform_point(frame_of, {0, 0, 0})), float(ov.length), 0, ov.stroke.width,
-                ov.on_top ? DepthMode::OnTop : DepthMode::Tested);
+                ov.on_top ? DepthMode::OnTop : DepthMode::Tested, ov.object >= 0 ? Quatf(world_orientation(scene, ov.object, t)) : Quatf{});
         break;
       case OverlayKind::Arrow:
         arrow_3d(canvas, view, to_f(transform_point(frame_of, ov.from)), to_f(transform_point(frame_of, ov.to)), mark);
