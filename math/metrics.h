@@ -27,7 +27,7 @@ template <class T> struct PathMetrics {
   T speed_ratio = 1;          // speed_max / speed_min (1 for slerp; infinite if it stops)
   T speed_cv = 0;             // coefficient of variation of the step speeds (0 for slerp)
   T max_deviation = 0;        // largest angle between the path and slerp(first, last) at the same t
-  T max_deviation_t = 0;      // where it happens
+  T max_deviation_t = 0;      // where it happens (0 when the path never leaves slerp by 1e-7 rad)
 };
 
 // Metrics of a sampled path (at least two samples, taken at t = i / (n - 1)).
@@ -53,10 +53,13 @@ template <class T> PathMetrics<T> path_metrics(std::span<const Quat<T>> path) {
   m.speed_ratio = m.speed_min > 0 ? m.speed_max / m.speed_min
                   : (m.speed_max > 0 ? std::numeric_limits<T>::infinity() : T(1));
   m.length_ratio = m.geodesic > 0 ? m.arc_length / m.geodesic : (m.arc_length > 0 ? std::numeric_limits<T>::infinity() : T(1));
+  // Below 1e-7 rad a deviation is the rounding of two ways to the same point, not a path
+  // leaving slerp: it is counted as none, so max_deviation_t does not chase noise.
+  const T noise = T(1e-7);
   for (std::size_t i = 0; i < n; ++i) {
     const T t = T(i) * dt;
     const T dev = angle_between(path[i], slerp(path.front(), path.back(), t));
-    if (dev > m.max_deviation) m.max_deviation = dev, m.max_deviation_t = t;
+    if (dev > m.max_deviation && dev > noise) m.max_deviation = dev, m.max_deviation_t = t;
   }
   return m;
 }

@@ -134,38 +134,77 @@ std::vector<Vec2f> circle_polygon(Vec2f centre, float radius) {
 
 namespace {
 
-// Split a polyline into its dashes: on, off, on, off... by arc length.
-std::vector<std::vector<Vec2f>> dashes(std::span<const Vec2f> line, const std::vector<float>& pattern, float offset) {
+// The part [t0, t1] of the segment a -> b inside the window (Liang-Barsky); empty when t0 > t1.
+std::pair<float, float> inside_part(Vec2f a, Vec2f b, const Window& w) {
+  float t0 = 0, t1 = 1;
+  const Vec2f d = b - a;
+  const auto edge = [&](float p, float q) {  // p t <= q
+    if (p == 0) {
+      if (q < 0) t0 = 1, t1 = 0;
+      return;
+    }
+    const float r = q / p;
+    if (p < 0) t0 = std::max(t0, r);
+    else t1 = std::min(t1, r);
+  };
+  edge(-d.x, a.x - w.x0), edge(d.x, w.x1 - a.x), edge(-d.y, a.y - w.y0), edge(d.y, w.y1 - a.y);
+  return {t0, t1};
+}
+
+// Split a polyline into its dashes: on, off, on, off... by arc length, inside the window.
+std::vector<std::vector<Vec2f>> dashes(std::span<const Vec2f> line, const std::vector<float>& pattern, float offset, const Window& window) {
   float period = 0;
   for (float d : pattern) period += std::max(d, 0.0f);
   if (pattern.empty() || !(period > 0)) return {std::vector<Vec2f>(line.begin(), line.end())};
   std::vector<std::vector<Vec2f>> out;
   std::size_t k = 0;
   float left = std::max(pattern[0], 0.0f);
-  float shift = std::fmod(std::max(offset, 0.0f), period);
-  while (shift > 0) {  // start partway into the pattern
-    const float step = std::min(shift, left);
-    left -= step, shift -= step;
-    if (left <= 0) k = (k + 1) % pattern.size(), left = std::max(pattern[k], 0.0f);
-  }
-  bool on = k % 2 == 0;
-  if (on) out.push_back({line[0]});
+  bool on = true;
+  const auto next = [&] {
+    k = (k + 1) % pattern.size();
+    left = std::max(pattern[k], 0.0f);
+    on = k % 2 == 0;
+  };
+  // Move along the pattern by `len` without drawing: whole periods at once.
+  const auto skip = [&](float len) {
+    while (len > 0) {
+      if (len < left) {
+        left -= len;
+        return;
+      }
+      len -= left;
+      next();
+      len = std::fmod(len, period);  // at an element's start, a period comes back to it
+    }
+  };
+  skip(std::fmod(std::max(offset, 0.0f), period));  // start partway into the pattern
+  bool drawing = false;  // whether out.back() is the dash being drawn
   for (std::size_t i = 0; i + 1 < line.size(); ++i) {
-    Vec2f a = line[i];
-    const Vec2f b = line[i + 1];
-    float seg = length(b - a);
+    const Vec2f a0 = line[i], b = line[i + 1];
+    const float full = length(b - a0);
+    const auto [t0, t1] = inside_part(a0, b, window);
+    if (!(full > 0) || t0 > t1) {  // wholly outside: the pattern moves on
+      skip(full);
+      drawing = false;
+      continue;
+    }
+    if (t0 > 0) skip(full * t0), drawing = false;
+    Vec2f a = a0 + (b - a0) * t0;
+    const Vec2f end = a0 + (b - a0) * t1;
+    if (on && !drawing) out.push_back({a}), drawing = true;
+    float seg = full * (t1 - t0);
     while (seg > 0) {
       const float step = std::min(seg, left);
-      const Vec2f p = a + (b - a) * (step / seg);
+      const Vec2f p = a + (end - a) * (step / seg);
       if (on) out.back().push_back(p);
       a = p, seg -= step, left -= step;
       if (left <= 0) {
-        k = (k + 1) % pattern.size();
-        left = std::max(pattern[k], 0.0f);
-        on = k % 2 == 0;
+        next();
+        drawing = on;
         if (on) out.push_back({a});
       }
     }
+    if (t1 < 1) skip(full * (1 - t1)), drawing = false;
   }
   std::erase_if(out, [](const std::vector<Vec2f>& d) { return d.size() < 2; });
   return out;
@@ -173,7 +212,7 @@ std::vector<std::vector<Vec2f>> dashes(std::span<const Vec2f> line, const std::v
 
 }  // namespace
 
-StrokePieces stroke_pieces(std::span<const Vec2f> polyline, const Stroke& s, bool closed) {
+StrokePieces stroke_pieces(std::span<const Vec2f> polyline, const Stroke& s, bool closed, const Window& window) {
   StrokePieces pieces;
   const float h = s.width / 2;
   if (polyline.empty() || !(h > 0)) return pieces;
@@ -182,7 +221,7 @@ StrokePieces stroke_pieces(std::span<const Vec2f> polyline, const Stroke& s, boo
     if (closed) path.push_back(polyline.front());
     Stroke solid = s;
     solid.dash.clear();
-    for (const auto& d : dashes(path, s.dash, s.dash_offset)) {
+    for (const auto& d : dashes(path, s.dash, s.dash_offset, window)) {
       auto p = stroke_pieces(d, solid, false);
       pieces.bodies.insert(pieces.bodies.end(), p.bodies.begin(), p.bodies.end());
       pieces.extras.insert(pieces.extras.end(), p.extras.begin(), p.extras.end());
@@ -336,7 +375,9 @@ void Canvas::fill_circle(Vec2f centre, float radius, const Paint& paint) {
 }
 
 void Canvas::stroke(std::span<const Vec2f> polyline, const Stroke& s, bool closed) {
-  const auto pieces = stroke_pieces(polyline, s, closed);
+  const float pad = s.width * 2 + 2;  // room for caps and miters
+  const auto pieces = stroke_pieces(polyline, s, closed,
+                                    {float(clip_x0_) - pad, float(clip_y0_) - pad, float(clip_x1_) + pad, float(clip_y1_) + pad});
   if (pieces.empty()) return;
   Coverage cov = coverage_for(polyline, s.width * 2 + 2, w_, h_);  // room for caps and miters
   pieces.add_to(cov);

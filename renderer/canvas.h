@@ -83,7 +83,12 @@ struct StrokePieces {
   bool empty() const { return bodies.empty() && extras.empty(); }
   void add_to(Coverage& coverage, float weight = 1) const;
 };
-StrokePieces stroke_pieces(std::span<const Vec2f> polyline, const Stroke& stroke, bool closed);
+// Where pieces can land, in pixels: dashes are made only inside it (a dashed line a million
+// pixels long outside the canvas costs nothing), the pattern's phase kept as if they were all.
+struct Window {
+  float x0 = -1e30f, y0 = -1e30f, x1 = 1e30f, y1 = 1e30f;
+};
+StrokePieces stroke_pieces(std::span<const Vec2f> polyline, const Stroke& stroke, bool closed, const Window& window = {});
 // A circle as a polygon fine enough that its area is within 1e-4 of the true one.
 std::vector<Vec2f> circle_polygon(Vec2f centre, float radius);
 

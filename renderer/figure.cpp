@@ -78,7 +78,8 @@ void arrow_2d(Canvas& canvas, Vec2f from, Vec2f to, const Stroke& stroke, float 
 }
 
 void arc_2d(Canvas& canvas, Vec2f c, float r, float a0, float a1, const Stroke& stroke, float head) {
-  const int n = std::max(8, int(std::ceil(std::abs(a1 - a0) * r / 2)));
+  // A point every 2 pixels, at most 20,000 (a huge arc's chords then stray < 0.1 px at 1e8 px).
+  const int n = std::clamp(int(std::min(std::ceil(std::abs(a1 - a0) * r / 2), 2e4f)), 8, 20000);
   std::vector<Vec2f> pts;
   for (int i = 0; i <= n; ++i) {
     const float a = a0 + (a1 - a0) * float(i) / float(n);
@@ -145,28 +146,47 @@ void draw_axes_2d(Canvas& canvas, const Typesetter& text, const Frame2D& f, cons
   t.halign = HAlign::Left, t.valign = VAlign::Top;
   text.draw(canvas, f.to_canvas(ax, f.y1) + Vec2f{8, 0}, axes.y_label, t);
   if (!(axes.grid > 0) || !axes.ticks) return;
-  // Tick numbers on grid lines at least 36 pixels apart, none at the crossing.
-  const double every = axes.grid * std::max(1.0, std::ceil(36.0 / (axes.grid * s)));
+  // Tick numbers on every grid line, or every 2nd, 5th, 10th, 20th, ... (round multiples of
+  // the grid), whichever first leaves room between neighbours; none at the crossing.
   TextStyle n = t;
   n.size = axes.font_size * 0.82f, n.paint = {{0.35f, 0.35f, 0.38f}, 1};
-  const auto label = [&](double v) { return tick_label(v, every); };
   const float tick = 4;
-  for (double x = std::ceil(f.x0 / every - 1e-9) * every; x <= f.x1 - every * 0.5; x += every) {
-    if (std::abs(x - ax) < every * 1e-6) continue;
-    const Vec2f p = f.to_canvas(x, ay);
-    const Vec2f l[2] = {p + Vec2f{0, -tick}, p + Vec2f{0, tick}};
-    canvas.stroke(l, solid_stroke(1.2f, ink));
-    n.halign = HAlign::Center, n.valign = VAlign::Top;
-    text.draw(canvas, p + Vec2f{0, tick + 2}, label(x), n);
-  }
-  for (double y = std::ceil(f.y0 / every - 1e-9) * every; y <= f.y1 - every * 0.5; y += every) {
-    if (std::abs(y - ay) < every * 1e-6) continue;
-    const Vec2f p = f.to_canvas(ax, y);
-    const Vec2f l[2] = {p + Vec2f{-tick, 0}, p + Vec2f{tick, 0}};
-    canvas.stroke(l, solid_stroke(1.2f, ink));
-    n.halign = HAlign::Right, n.valign = VAlign::Middle;
-    text.draw(canvas, p + Vec2f{-tick - 3, 0}, label(y), n);
-  }
+  const auto decimals = [](double step) {  // the fewest that write every multiple of step exactly
+    int d = 0;
+    while (d < 12 && std::abs(step * std::pow(10.0, d) - std::round(step * std::pow(10.0, d))) > 1e-6 * step * std::pow(10.0, d)) ++d;
+    return d;
+  };
+  const auto label = [&](double v, double step) {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%.*f", decimals(step), std::abs(v) < step * 1e-9 ? 0.0 : v);
+    std::string out = buf;
+    return out[0] == '-' ? "\u2212" + out.substr(1) : out;  // a real minus sign
+  };
+  const auto step_for = [&](double lo, double hi, bool horizontal) {
+    for (double m = 1;; m *= 10)
+      for (double k : {1.0, 2.0, 5.0}) {
+        const double step = axes.grid * m * k;
+        // The widest label such a step writes, from the ends of the range.
+        const float widest = std::max(text.measure(label(lo, step), n).width, text.measure(label(hi, step), n).width);
+        const float room = horizontal ? widest + 14 : n.size * 1.6f;
+        if (step * s >= std::max(36.0f, room) || step > (hi - lo)) return step;
+      }
+  };
+  const auto ticks = [&](double lo, double hi, double cross, bool horizontal) {
+    const double step = step_for(lo, hi, horizontal);
+    for (double k = std::ceil(lo / step - 1e-9); k * step <= hi - step * 0.5; ++k) {
+      const double v = k * step;
+      if (std::abs(v - cross) < step * 1e-6) continue;
+      const Vec2f p = horizontal ? f.to_canvas(v, ay) : f.to_canvas(ax, v);
+      const Vec2f along = horizontal ? Vec2f{0, tick} : Vec2f{tick, 0};
+      const Vec2f l[2] = {p - along, p + along};
+      canvas.stroke(l, solid_stroke(1.2f, ink));
+      n.halign = horizontal ? HAlign::Center : HAlign::Right, n.valign = horizontal ? VAlign::Top : VAlign::Middle;
+      text.draw(canvas, horizontal ? p + Vec2f{0, tick + 2} : p + Vec2f{-tick - 3, 0}, label(v, step), n);
+    }
+  };
+  ticks(f.x0, f.x1, ax, true);
+  ticks(f.y0, f.y1, ay, false);
 }
 
 void draw_complex_plane(Canvas& canvas, const Typesetter& text, const Box& box, bool powers_of_i) {
@@ -321,7 +341,11 @@ void draw_plot(Canvas& canvas, const Typesetter& text, const Box& box, const Plo
     float w = 0;
     TextStyle s = label;
     s.size = fs * 0.9f, s.valign = VAlign::Middle;
-    for (const Series& ser : plot.series) w = std::max(w, text.measure(ser.label, s).width);
+    for (const Series& ser : plot.series) {
+      TextStyle named = s;
+      named.markup = ser.label_markup;
+      w = std::max(w, text.measure(ser.label, named).width);
+    }
     const float row = fs * 1.5f, lw = w + fs * 3.6f, lh = row * float(plot.series.size()) + fs * 0.6f;
     const Corner corner = plot.legend_corner ? *plot.legend_corner : quietest_corner(plot);
     const bool right = corner == Corner::TopRight || corner == Corner::BottomRight || corner == Corner::MiddleRight;
@@ -336,7 +360,9 @@ void draw_plot(Canvas& canvas, const Typesetter& text, const Box& box, const Plo
       const float y = lb.y + fs * 0.3f + row * (float(i) + 0.5f);
       const Vec2f sample[2] = {{lb.x + fs * 0.5f, y}, {lb.x + fs * 2.5f, y}};
       canvas.stroke(sample, plot.series[i].stroke);
-      text.draw(canvas, {lb.x + fs * 3.0f, y}, plot.series[i].label, s);
+      TextStyle named = s;
+      named.markup = plot.series[i].label_markup;
+      text.draw(canvas, {lb.x + fs * 3.0f, y}, plot.series[i].label, named);
     }
   }
 }

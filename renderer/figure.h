@@ -82,6 +82,7 @@ struct Series {
   std::string label;
   std::vector<std::array<double, 2>> points;
   Stroke stroke = solid_stroke(2.5f, {0.1f, 0.3f, 0.8f});
+  bool label_markup = true;  // false for names (an object's name "my_cube" is no subscript)
 };
 
 enum class Corner : std::uint8_t { TopRight, TopLeft, BottomRight, BottomLeft, MiddleRight, MiddleLeft };  // in order of preference

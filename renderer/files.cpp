@@ -128,6 +128,8 @@ std::string random_suffix() {
   return s;
 }
 
+}  // namespace
+
 // A temporary file beside a target, registered for cleanup until committed or destroyed.
 class Temporary {
  public:
@@ -136,12 +138,12 @@ class Temporary {
     std::string ext = shown.extension().string();  // OpenImageIO and people recognise the kind
     if (ext.size() > 16) ext.clear();
     for (int attempt = 0; attempt < 100; ++attempt) {
-      path_ = (folder / (".kaiten-" + random_suffix() + ext)).string();
-      if (path_.size() >= PATH_MAX) throw FileError(shown.string() + ": the folder's path is too long to write in");
+      path_ = folder / (".kaiten-" + random_suffix() + ext);
+      if (path_.native().size() >= PATH_MAX) throw FileError(shown.string() + ": the folder's path is too long to write in");
       const SignalsHeld held;
       fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0666);
       if (fd_ >= 0) {
-        slot_ = claim_slot(path_);
+        slot_ = claim_slot(path_.native());
         return;
       }
       if (errno != EEXIST)
@@ -159,6 +161,16 @@ class Temporary {
   Temporary(const Temporary&) = delete;
   Temporary& operator=(const Temporary&) = delete;
 
+  int fd() const { return fd_; }
+  const fs::path& path() const { return path_; }
+  // Refuses a temporary that is no longer the file kaiten made: renamed away, or replaced
+  // (by a link, say) while another program wrote it.
+  void check_unmoved() const {
+    struct stat mine {};
+    const auto named = stat_of(path_, false);
+    if (fd_ < 0 || ::fstat(fd_, &mine) != 0 || !named || id_of(*named) != id_of(mine))
+      throw FileError(shown_.string() + ": its temporary " + quoted(path_) + " was moved or replaced while it was written; left alone");
+  }
   void write_all(std::span<const std::uint8_t> bytes) {
     std::size_t done = 0;
     while (done < bytes.size()) {
@@ -189,10 +201,11 @@ class Temporary {
   }
 
  private:
-  fs::path shown_;
-  std::string path_;
+  fs::path shown_, path_;
   int fd_ = -1, slot_ = -1;
 };
+
+namespace {
 
 void sync_folder(const fs::path& folder) {
   const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
@@ -360,7 +373,7 @@ fs::path Outputs::plan(const fs::path& target, const fs::path& root) {
   return final_path;
 }
 
-void Outputs::write(const fs::path& target, std::span<const std::uint8_t> bytes, Durability durability) {
+fs::path Outputs::recheck(const fs::path& target) {
   auto it = planned_.find(target);
   if (it == planned_.end()) {
     plan(target);
@@ -374,6 +387,11 @@ void Outputs::write(const fs::path& target, std::span<const std::uint8_t> bytes,
   std::error_code ec;
   fs::create_directories(final_path.parent_path(), ec);  // only under a named root (see resolve)
   if (ec) throw FileError(target.string() + ": cannot create the folder " + final_path.parent_path().string() + ": " + ec.message());
+  return final_path;
+}
+
+void Outputs::write(const fs::path& target, std::span<const std::uint8_t> bytes, Durability durability) {
+  const fs::path final_path = recheck(target);
   const auto existing = stat_of(final_path);
   Temporary tmp(final_path.parent_path(), target);
   tmp.write_all(bytes);
@@ -384,6 +402,27 @@ void Outputs::write(const fs::path& target, std::span<const std::uint8_t> bytes,
 
 void Outputs::write(const fs::path& target, std::string_view text, Durability durability) {
   write(target, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()), durability);
+}
+
+StagedFile Outputs::stage(const fs::path& target) {
+  const fs::path final_path = recheck(target);
+  return StagedFile(*this, target, std::make_unique<Temporary>(final_path.parent_path(), target));
+}
+
+StagedFile::StagedFile(Outputs& outputs, fs::path target, std::unique_ptr<Temporary> temporary)
+    : outputs_(&outputs), target_(std::move(target)), temporary_(std::move(temporary)) {}
+StagedFile::StagedFile(StagedFile&&) noexcept = default;
+StagedFile::~StagedFile() = default;  // Temporary's destructor removes an uncommitted file
+int StagedFile::fd() const { return temporary_->fd(); }
+const fs::path& StagedFile::path() const { return temporary_->path(); }
+
+void StagedFile::commit(Durability durability) {
+  temporary_->check_unmoved();
+  const fs::path final_path = outputs_->recheck(target_);  // again: the program may have run for minutes
+  const auto existing = stat_of(final_path);
+  temporary_->finish(existing ? std::optional<mode_t>(existing->st_mode) : std::nullopt, durability);
+  temporary_->commit(final_path);
+  if (durability == Durability::Synced) sync_folder(final_path.parent_path());
 }
 
 void write_file(const fs::path& target, std::span<const std::uint8_t> bytes, Durability durability) {

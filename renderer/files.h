@@ -22,6 +22,10 @@
 // power cut (goldens, manifests), and the temporary is renamed over the target. A
 // temporary is removed when anything fails and on SIGINT, SIGTERM and SIGHUP: a fixed
 // table of live temporaries is cleaned by a signal handler, which then re-raises the signal.
+//
+// Another program's output (ffmpeg writing a video) goes the same way: stage() checks the
+// target and makes the registered temporary, the program writes it, commit() checks the
+// target again and renames the temporary over it.
 #pragma once
 
 #include <sys/types.h>
@@ -30,6 +34,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <span>
@@ -71,6 +76,9 @@ FileBytes read_file(const std::filesystem::path& path, std::string_view what, st
 
 enum class Durability { Normal, Synced };  // Synced: fsync the file and its folder (goldens, manifests)
 
+class Temporary;  // a registered temporary beside a target (files.cpp)
+class StagedFile;
+
 class Outputs {
  public:
   Outputs() = default;
@@ -92,8 +100,16 @@ class Outputs {
   void write(const std::filesystem::path& target, std::span<const std::uint8_t> bytes,
              Durability durability = Durability::Normal);
   void write(const std::filesystem::path& target, std::string_view text, Durability durability = Durability::Normal);
+  // The temporary another program writes for the target, checked again first like write().
+  // A target not planned yet is planned now. Throws FileError. The StagedFile must not
+  // outlive this Outputs.
+  StagedFile stage(const std::filesystem::path& target);
 
  private:
+  friend class StagedFile;
+  // The planned target checked again (the disk may have changed since plan()), its folders
+  // made under a named root; returns the file to write.
+  std::filesystem::path recheck(const std::filesystem::path& target);
   struct Planned {
     std::filesystem::path root, final_path;
   };
@@ -101,6 +117,33 @@ class Outputs {
   std::map<std::filesystem::path, Planned> planned_;                 // by the name given
   std::map<std::filesystem::path, std::filesystem::path> by_final_;  // final path -> name given
   std::map<FileId, std::filesystem::path> by_id_;                   // existing targets -> name given
+};
+
+// A target another program writes (Outputs::stage): the program writes the temporary, by
+// fd() or path(), and commit() puts it in place. Destroyed uncommitted (the program failed,
+// an exception), it removes the temporary; a signal removes it too, as for write().
+class StagedFile {
+ public:
+  StagedFile(StagedFile&&) noexcept;
+  StagedFile& operator=(StagedFile&&) = delete;
+  ~StagedFile();
+
+  // The temporary, open for writing and close-on-exec: a child given it with dup2 writes this
+  // very file, whatever happens to its name (it cannot create another one at the name).
+  int fd() const;
+  // The temporary's name, ".kaiten-XXXXXXXX.ext" beside the target.
+  const std::filesystem::path& path() const;
+  // Check that the temporary is still the file kaiten made and the target still what was
+  // planned, then rename the temporary over the target (an overwritten target keeps its
+  // permissions). Throws FileError; the target is untouched then.
+  void commit(Durability durability = Durability::Normal);
+
+ private:
+  friend class Outputs;
+  StagedFile(Outputs& outputs, std::filesystem::path target, std::unique_ptr<Temporary> temporary);
+  Outputs* outputs_;
+  std::filesystem::path target_;
+  std::unique_ptr<Temporary> temporary_;
 };
 
 // Write one file through a fresh Outputs (no inputs, the target's own folder as root).

@@ -120,7 +120,8 @@ void stroke_run(Canvas& canvas, const View& view, const Run& run, const Mark3D& 
     float d = 0, w = 0;
     for (std::size_t i = 0; i < n; ++i) d += run.depth[i], w += run.weight[i];
     d /= float(n), w /= float(n);
-    const auto pieces = stroke_pieces(run.pts, s, closed);
+    const float pad = s.width * 2 + 2;
+    const auto pieces = stroke_pieces(run.pts, s, closed, {-pad, -pad, float(canvas.width()) + pad, float(canvas.height()) + pad});
     const auto flat = [d](int, int) { return d; };
     for (const auto& b : pieces.bodies) add(b, w, Coverage::Combine::Add, flat);
     for (const auto& e : pieces.extras) add(e, w, Coverage::Combine::Max, flat);

@@ -132,6 +132,12 @@ Typesetter Typesetter::standard() {
 
 std::vector<Typesetter::Run> Typesetter::layout(std::string_view utf8, const TextStyle& style) const {
   const std::u32string text = decode_utf8(utf8);
+  for (char32_t c : text)  // a text is one line: a tab or a newline would draw as a box
+    if (c < 0x20 || (c >= 0x7f && c < 0xa0)) {
+      char buf[16];
+      std::snprintf(buf, sizeof buf, "U+%04X", unsigned(c));
+      throw FontError(std::string("text holds the control character ") + buf + "; a text is one line, without tabs");
+    }
   std::vector<Run> runs{{{}, style.size, 0}};
   if (!style.markup) {
     runs[0].text = text;
@@ -156,7 +162,10 @@ std::vector<Typesetter::Run> Typesetter::layout(std::string_view utf8, const Tex
       Run r{{}, small, c == '_' ? -0.22f * style.size : 0.38f * style.size};
       std::size_t j = i + 1;
       if (text[j] == '{') {
-        for (++j; j < text.size() && text[j] != '}'; ++j) r.text += text[j] == '\\' ? symbol_at(j) : text[j];
+        for (++j; j < text.size() && text[j] != '}'; ++j) {
+          if (text[j] == '{') throw FontError("markup groups do not nest: x^{2} is one, x^{a^{b}} is not");
+          r.text += text[j] == '\\' ? symbol_at(j) : text[j];
+        }
         if (j >= text.size()) throw FontError("unclosed { in text markup");
       } else {
         r.text += text[j] == '\\' ? symbol_at(j) : text[j];

@@ -80,14 +80,20 @@ struct FrameRenderer::Impl {
   // no font has is an error of the scene at the place it was written, found before anything
   // is rendered or written. Placeholders add only digits, signs and symbols kaiten knows.
   void check_text() const {
-    const auto check = [&](const std::string& at, const std::string& what, const std::string& utf8) {
+    const auto check = [&](const std::string& at, const std::string& what, const std::string& utf8, bool markup = true) {
       try {
-        text.measure(utf8, {});
+        TextStyle style;
+        style.markup = markup;
+        text.measure(utf8, style);
       } catch (const FontError& e) {
         throw SceneError((at.empty() ? scene.file.string() : at) + ": " + what + ": " + e.what());
       }
     };
-    for (const Panel& p : scene.panels) check(p.title_at, "panel " + p.name + ": title", p.title);  // titles have no placeholders
+    for (const Panel& p : scene.panels) {
+      check(p.title_at, "panel " + p.name + ": title", p.title);  // titles have no placeholders
+      if (p.kind == PanelKind::Plane) check(p.title_at, "panel " + p.name + ": x_label", p.plane.x_label), check(p.title_at, "panel " + p.name + ": y_label", p.plane.y_label);
+      for (int o : p.series) check(p.title_at, "panel " + p.name + ": the legend's name of object", scene.objects[std::size_t(o)].name, false);
+    }
     check(scene.caption_at, "layout.caption", expand_placeholders(scene.caption, scene, 0));
     for (const Overlay& ov : scene.overlays) check(ov.at_source, "overlay text", expand_placeholders(ov.text, scene, 0));
   }
@@ -119,7 +125,7 @@ struct FrameRenderer::Impl {
     for (std::size_t k = 0; k < panel.series.size(); ++k) {
       const int object = panel.series[k];
       Series series;
-      series.label = scene.objects[std::size_t(object)].name;
+      series.label = scene.objects[std::size_t(object)].name, series.label_markup = false;
       series.stroke = solid_stroke(2.5f, colour_of(object, k));
       const Quatd first = world_orientation(scene, object, 0), last = world_orientation(scene, object, 1);
       Quatd previous = first;
@@ -187,6 +193,15 @@ struct FrameRenderer::Impl {
     const Mat4d frame_of = ov.object >= 0 ? world[std::size_t(ov.object)] : Mat4d{};
     TextStyle style;
     style.size = ov.size, style.paint = ov.stroke.paint, style.halign = ov.halign;
+    // A panel's marks (and texts) stay in the panel; a text of the whole canvas goes anywhere.
+    struct Unclip {
+      Canvas& c;
+      ~Unclip() { c.reset_clip(); }
+    } unclip{canvas};
+    if (ov.panel >= 0) {
+      const Box& b = layout.content[std::size_t(ov.panel)];
+      canvas.set_clip(int(std::lround(b.x)), int(std::lround(b.y)), int(std::lround(b.x + b.w)), int(std::lround(b.y + b.h)));
+    }
     if (ov.kind == OverlayKind::Text) {
       const std::string line = expand_placeholders(ov.text, scene, frame);
       Vec2f at = ov.at;
@@ -194,13 +209,6 @@ struct FrameRenderer::Impl {
       text.draw(canvas, at, line, style);
       return;
     }
-    // A panel's marks stay in the panel.
-    const Box& b = layout.content[std::size_t(ov.panel)];
-    canvas.set_clip(int(std::lround(b.x)), int(std::lround(b.y)), int(std::lround(b.x + b.w)), int(std::lround(b.y + b.h)));
-    struct Unclip {
-      Canvas& c;
-      ~Unclip() { c.reset_clip(); }
-    } unclip{canvas};
     if (scene.panels[std::size_t(ov.panel)].kind == PanelKind::Plane) {
       draw_plane_overlay(canvas, ov, frame, frame_of, style);
       return;
@@ -366,6 +374,19 @@ struct FrameRenderer::Impl {
     return canvas.to_image(scene.encoding);
   }
 };
+
+std::uint64_t FrameRenderer::bytes_per_frame(const Scene& s) {
+  const std::uint64_t pixels = std::uint64_t(s.width) * std::uint64_t(s.height);
+  // The panels together cover at most the canvas: an RGBA8 image and a float depth each.
+  std::uint64_t bytes = pixels * (4 + 4);
+  // The canvas of linear-light pixels (12 bytes), unless one bare view is the frame itself.
+  const bool bare = s.panels.size() == 1 && s.panels[0].title.empty() && s.caption.empty() && s.panels[0].kind == PanelKind::View;
+  if (!bare || !s.overlays.empty()) bytes += pixels * 12;
+  // Vertices transformed and binned: about 64 bytes a triangle.
+  for (const Object& o : s.objects)
+    if (o.mesh) bytes += std::uint64_t(o.mesh->triangle_count()) * 64;
+  return bytes;
+}
 
 FrameRenderer::FrameRenderer(const Scene& scene, int threads) : impl_(std::make_unique<Impl>(scene, threads)) {}
 FrameRenderer::~FrameRenderer() = default;

@@ -26,6 +26,11 @@ class FrameRenderer {
 
   Image render(int frame);
 
+  // About how many bytes of memory rendering one frame of the scene takes (panel images and
+  // depth, the canvas, the scene's meshes as the rasterizer holds them), for refusing a
+  // size the machine cannot hold before any work.
+  static std::uint64_t bytes_per_frame(const Scene& scene);
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

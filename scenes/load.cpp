@@ -96,6 +96,7 @@ class Fields {
   }
   int integer(const toml::node& n, std::string_view key, long lo, long hi) const {
     const auto* i = n.as_integer();
+    if (const auto* f = n.as_floating_point(); !i && f) fail(n, name(key) + " must be a whole number, got " + shown(f->get()));
     if (!i) fail(n, name(key) + " must be a whole number, got " + type_name(n));
     if (i->get() < lo || i->get() > hi)
       fail(n, name(key) + " must be from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " + std::to_string(i->get()));
@@ -197,7 +198,7 @@ class Fields {
   void done() const {
     for (auto&& [k, v] : t_)
       if (!used_.count(std::string(k.str())))
-        throw SceneError(where(k.source(), file_) + ": unknown key " + name(k.str()) + expected());
+        throw SceneError(where(k.source().begin.line ? k.source() : v.source(), file_) + ": unknown key " + name(k.str()) + expected());  // a key --set added has no place of its own
   }
   void expect(std::vector<std::string> keys) { known_ = std::move(keys); }
 
@@ -313,7 +314,8 @@ toml::table with_includes(toml::table table, const fs::path& file, std::vector<f
     if (std::find(chain.begin(), chain.end(), canonical) != chain.end())
       throw SceneError(where(n->source(), file) + ": include \"" + s->get() + "\" includes itself (a cycle)");
     if (path_kind(path) != PathKind::RegularFile)
-      throw SceneError(where(n->source(), file) + ": include \"" + s->get() + "\": " + path.string() + " is " + describe_path(path));
+      throw SceneError(where(n->source(), file) + ": include \"" + s->get() + "\": " +
+                       (s->get().empty() ? std::string("an empty name") : path.string() + " is " + describe_path(path)));
     if (chain.size() >= kMaxIncludeDepth)
       throw SceneError(where(n->source(), file) + ": include \"" + s->get() + "\" nests " + std::to_string(chain.size()) +
                        " files deep; kaiten follows at most " + std::to_string(kMaxIncludeDepth));
@@ -335,6 +337,8 @@ void apply_override(toml::table& root, const Override& o) {
   toml::table parsed = parse_toml("value = " + o.value, source);
   if (parsed.size() != 1)  // "8\n[timeline]\nframes = 9" would smuggle in a table of its own
     throw SceneError(source.string() + ": VALUE must be one TOML value (a number, a string, an array or an inline table)");
+  if (o.key == "include" || o.key.rfind("include.", 0) == 0)
+    throw SceneError(source.string() + ": include is read with the file; name the style in the scene, not with --set");
   if (std::count(o.key.begin(), o.key.end(), '.') >= kMaxKeyParts)
     throw SceneError(source.string() + ": a key of more than " + std::to_string(kMaxKeyParts) + " parts");
   std::vector<std::string> parts;
@@ -608,15 +612,18 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
       PlaneSpec& pl = p.plane;
       if (const toml::node* n = f.get("range")) {
         const auto v = f.numbers(*n, "range", 4, -1e6, 1e6);
-        if (!(v[1] - v[0] >= 1e-6) || !(v[3] - v[2] >= 1e-6))
-          f.fail(*n, f.name("range") + " must be [x_min, x_max, y_min, y_max] with each max above its min");
+        if (!(v[1] > v[0]) || !(v[3] > v[2])) f.fail(*n, f.name("range") + " must be [x_min, x_max, y_min, y_max] with each max above its min");
+        if (v[1] - v[0] < 1e-6 || v[3] - v[2] < 1e-6) f.fail(*n, f.name("range") + " must span at least 1e-6 on each axis");
         pl.x0 = v[0], pl.x1 = v[1], pl.y0 = v[2], pl.y1 = v[3];
       }
+      const double span = std::max(pl.x1 - pl.x0, pl.y1 - pl.y0);
       if (const toml::node* n = f.get("grid")) {
         pl.grid = f.number(*n, "grid", 0, 1e6);
-        const double span = std::max(pl.x1 - pl.x0, pl.y1 - pl.y0);
         if (pl.grid > 0 && span / pl.grid > 200)
           f.fail(*n, f.name("grid") + " of " + shown(pl.grid) + " draws more than 200 lines across the range; make it larger (or 0 for none)");
+      } else {  // a round step, 1, 2 or 5 times a power of ten, for 5 to 10 lines across
+        const double raw = span / 10, mag = std::pow(10.0, std::floor(std::log10(raw)));
+        pl.grid = mag * (raw <= mag ? 1 : raw <= 2 * mag ? 2 : raw <= 5 * mag ? 5 : 10);
       }
       pl.x_label = f.string("x_label", pl.x_label);
       pl.y_label = f.string("y_label", pl.y_label);
@@ -657,7 +664,7 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
   }
   if (s.panels.empty()) s.panels.push_back({});
   if (int(s.panels.size()) > s.rows * s.cols)
-    top.fail_here(std::to_string(s.panels.size()) + " panels do not fit a layout of " + std::to_string(s.rows) + " x " +
+    throw SceneError(where(top.tables("panel").back()->source(), file) + ": " + std::to_string(s.panels.size()) + " panels do not fit a layout of " + std::to_string(s.rows) + " x " +
                   std::to_string(s.cols) + " (set layout.rows and layout.cols)");
   const auto find_panel = [&](Fields& f) -> int {
     const toml::node* n = f.get("panel");
@@ -725,6 +732,24 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
     Object o;
     o.name = f.string(f.require("name"), "name");
     if (object_index.count(o.name)) f.fail(*f.get("name"), "an object named \"" + o.name + "\" exists already");
+    if (const toml::node* sn = f.get("shape"); sn && sn->is_string()) {  // each shape takes its own keys
+      static const std::map<std::string, std::set<std::string>> kKeys = {
+          {"cube", {"size"}}, {"axis_cube", {"size"}}, {"sphere", {"radius", "segments"}}, {"torus", {"radius", "tube", "segments"}},
+          {"cylinder", {"radius", "height", "segments"}}, {"cone", {"radius", "height", "segments"}},
+          {"arrow", {"length", "shaft_radius", "head_radius", "head_length", "segments"}}, {"plane", {"size", "cells"}},
+          {"obj", {"file"}}, {"none", {}},
+      };
+      static const std::set<std::string> kShapeKeys = {"file", "size", "radius", "tube", "height", "segments", "length", "shaft_radius",
+                                                       "head_radius", "head_length", "cells"};
+      const std::string shape = sn->as_string()->get();
+      if (const auto it = kKeys.find(shape); it != kKeys.end())
+        for (auto&& [k, v] : *t) {
+          const std::string key(k.str());
+          if ((kShapeKeys.count(key) && !it->second.count(key)) || (shape == "none" && (key == "material" || key == "cull")))
+            f.fail(v, f.name(key) + (shape == "none" ? " means nothing for shape \"none\", which draws nothing"
+                                                      : " is not a key of shape \"" + shape + "\""));
+        }
+    }
     o.panel = find_panel(f);
     const bool plane = s.panels[std::size_t(o.panel)].kind == PanelKind::Plane;
     if (const toml::node* n = f.get("shape"); n && n->is_string() && n->as_string()->get() == "none") {
@@ -843,6 +868,29 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
       f.fail_here(f.path() + ".object is required: a " + (ov.kind == OverlayKind::Trail ? "trail follows a point" : "gimbal shows the rings") +
                   " of an object");
     }
+    {  // each kind takes its own keys: another kind's key is an error, not silently unused
+      static const std::map<OverlayKind, std::pair<const char*, std::set<std::string>>> kKeys = {
+          {OverlayKind::Trail, {"trail", {"point", "samples", "dash", "width", "on_top"}}},
+          {OverlayKind::Axes, {"axes", {"length", "width", "on_top"}}},
+          {OverlayKind::Arrow, {"arrow", {"from", "to", "dash", "width", "on_top"}}},
+          {OverlayKind::Line, {"line", {"from", "to", "dash", "width", "on_top"}}},
+          {OverlayKind::Point, {"point", {"point", "dot", "on_top"}}},
+          {OverlayKind::Arc, {"arc", {"from", "to", "radius", "dash", "width", "on_top"}}},
+          {OverlayKind::Gimbal, {"gimbal", {"convention", "radius", "width"}}},
+          {OverlayKind::Label, {"label", {"point", "text", "size", "align", "offset", "on_top"}}},
+          {OverlayKind::Text, {"text", {"text", "at", "size", "align"}}},
+      };
+      static const std::set<std::string> kCommon = {"kind", "panel", "object", "color", "opacity"};
+      const auto& [kind_name, own] = kKeys.at(ov.kind);
+      for (auto&& [k, v] : *t) {
+        const std::string key(k.str());
+        if (kCommon.count(key) || own.count(key)) continue;
+        std::string owners;
+        for (const auto& [other, entry] : kKeys)
+          if (entry.second.count(key)) owners += std::string(owners.empty() ? "" : ", ") + entry.first;
+        if (!owners.empty()) f.fail(v, f.name(key) + " belongs to " + owners + " overlays, not to a " + kind_name);
+      }
+    }
     const bool plane = ov.panel >= 0 && s.panels[std::size_t(ov.panel)].kind == PanelKind::Plane;
     if (plane && (ov.kind == OverlayKind::Axes || ov.kind == OverlayKind::Gimbal))
       f.fail(*f.get("kind"), f.name("kind") + ": panel " + s.panels[std::size_t(ov.panel)].name + " is a plane, which has its own axes; " +
@@ -871,6 +919,15 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
     ov.point = point("point", ov.point);
     ov.from = point("from", ov.from);
     ov.to = point("to", ov.to);
+    if (ov.kind == OverlayKind::Arc) {
+      if (length(ov.from) == 0 || length(ov.to) == 0) f.fail_here(f.path() + ": an arc turns between two directions: from and to must not be zero");
+      const double turn = angle_between(normalize(ov.from), normalize(ov.to));
+      if (turn < 1e-6 || turn > pi<double> - 1e-6)
+        f.fail_here(f.path() + ": from and to are " + (turn < 1e-6 ? "the same direction" : "opposite directions") +
+                    ", so the arc between them " + (turn < 1e-6 ? "is empty" : "has no one shorter way"));
+    }
+    if ((ov.kind == OverlayKind::Arrow || ov.kind == OverlayKind::Line) && ov.from == ov.to)
+      f.fail_here(f.path() + ": from and to are the same point, so there is nothing to draw");
     ov.length = f.number("length", ov.length, 1e-6, 1e6);
     const bool words = ov.kind == OverlayKind::Text || ov.kind == OverlayKind::Label;
     ov.stroke.paint.color = f.color("color", words ? Vec3f{0.02f, 0.02f, 0.025f} : ov.stroke.paint.color);  // text: ink
@@ -890,6 +947,7 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
       ov.offset = {float(v[0]), float(v[1])};
     }
     ov.text = f.string("text", "");
+    if (const toml::node* n = f.get("text")) ov.at_source = where(n->source(), file);
     if (ov.text.size() > 4096) f.fail(*f.get("text"), f.name("text") + " is " + std::to_string(ov.text.size()) + " bytes; a text overlay holds at most 4096");
     if ((ov.kind == OverlayKind::Text || ov.kind == OverlayKind::Label) && !f.has("text"))
       f.fail_here(f.path() + ".text is required for a " + (ov.kind == OverlayKind::Text ? "text" : "label"));
@@ -906,7 +964,7 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
     }
     ov.size = float(f.number("size", ov.size, 4, 400));
     ov.halign = f.choice("align", ov.halign, {{"left", HAlign::Left}, {"center", HAlign::Center}, {"right", HAlign::Right}});
-    ov.samples = f.integer("samples", 0, 0, 100000);
+    ov.samples = f.integer("samples", 0, 2, 100000);  // 0: one a frame
     f.done();
     s.overlays.push_back(std::move(ov));
   }
@@ -999,17 +1057,22 @@ Placeholder parse_placeholder(const std::string& body, const Scene& scene) {
   throw std::invalid_argument("{" + body + "}: unknown placeholder (frame, frames, t, quat, angle, axis, euler, matrix, metric)");
 }
 
+// Placeholders in a text, and the markup groups around them: a `{` right after `_` or `^`
+// opens a group (q_{1}, x^{2}, q_{{frame}}) that the next `}` closes; inside and outside,
+// {NAME...} is a placeholder, {{ and }} are braces.
 template <class F> std::string walk_template(const std::string& text, F&& on_placeholder) {
   std::string out;
+  bool group = false;
   for (std::size_t i = 0; i < text.size(); ++i) {
-    if (text.compare(i, 2, "{{") == 0) out += '{', ++i;
-    else if (text.compare(i, 2, "}}") == 0) out += '}', ++i;
-    else if (text[i] == '{' && i > 0 && (text[i - 1] == '_' || text[i - 1] == '^')) {
-      // Markup, not a placeholder: q_{1}, x^{2} (the group is kept whole for the typesetter).
-      const auto end = text.find('}', i);
-      if (end == std::string::npos) throw std::invalid_argument("an unclosed { after " + std::string(1, text[i - 1]) + " (markup: q_{1}, x^{2})");
-      out += text.substr(i, end - i + 1);
-      i = end;
+    if (text[i] == '{' && i > 0 && (text[i - 1] == '_' || text[i - 1] == '^')) {
+      if (group) throw std::invalid_argument("markup groups do not nest: x^{2} is one, x^{a^{b}} is not");
+      group = true, out += '{';
+    } else if (text[i] == '}' && group) {
+      group = false, out += '}';
+    } else if (text.compare(i, 2, "{{") == 0) {
+      out += '{', ++i;
+    } else if (text.compare(i, 2, "}}") == 0) {
+      out += '}', ++i;
     } else if (text[i] == '{') {
       const auto end = text.find('}', i);
       if (end == std::string::npos) throw std::invalid_argument("an unclosed { (write {{ for a brace)");
@@ -1021,6 +1084,7 @@ template <class F> std::string walk_template(const std::string& text, F&& on_pla
       out += text[i];
     }
   }
+  if (group) throw std::invalid_argument("an unclosed { of a markup group (q_{1}, x^{2})");
   return out;
 }
 

@@ -72,7 +72,7 @@ class MatchesGolden : public Catch::MatcherBase<Image> {
     const auto golden = golden_dir() / name_;
     if (updating_goldens()) {
       std::filesystem::create_directories(golden.parent_path());
-      write_file(golden, encode_png(img, {.compression = 9}), Durability::Synced);
+      write_file(golden, encode_png(img, {.compression = 9, .opaque_as_rgb = false}), Durability::Synced);  // RGBA, as compared
       const std::string fingerprint = build_fingerprint();
       write_file(golden_dir() / "FINGERPRINT", std::span(reinterpret_cast<const std::uint8_t*>(fingerprint.data()), fingerprint.size()),
                  Durability::Synced);

@@ -102,6 +102,23 @@ TEST_CASE("marks: dashes cover their on-lengths", "[marks][coverage]") {
   CHECK(stroke_coverage(l, s).total() == Approx(6 * 10 * 2).epsilon(1e-3));
 }
 
+TEST_CASE("marks: dashes are made only where they can land, in the pattern's phase", "[marks][coverage]") {
+  Stroke s = solid_stroke(2, {}, 1, Cap::Butt);
+  s.dash = {3, 2};
+  // A line a hundred million pixels long across a 128-pixel window: only the window's dashes.
+  const Vec2f far[2] = {{-5e7f, 64}, {5e7f, 64}};
+  const auto pieces = stroke_pieces(far, s, false, {0, 0, 128, 128});
+  CHECK(pieces.bodies.size() < 40);
+  CHECK(pieces.bodies.size() > 20);
+  // Cut by the window or not, a dashed line covers the window alike.
+  const Vec2f near[2] = {{-200, 64.5f}, {300, 64.5f}};
+  Coverage cut(0, 0, 128, 128), whole(0, 0, 128, 128);
+  stroke_pieces(near, s, false, {-10, -10, 138, 138}).add_to(cut);
+  stroke_pieces(near, s, false).add_to(whole);
+  CHECK(std::abs(cut.total() - whole.total()) < 1e-3 * whole.total());
+  for (int x = 0; x < 128; ++x) CHECK(std::abs(cut.at(x, 64) - whole.at(x, 64)) < 1e-3f);
+}
+
 TEST_CASE("marks: the canvas composites in linear light", "[marks][canvas]") {
   Canvas c(8, 8, {0, 0, 0});
   c.fill_rect(0, 0, 8, 8, {{1, 1, 1}, 0.5f});

@@ -145,7 +145,10 @@ size = 1.6
 TEST_CASE("frame: bad text is an error of the scene where it was written", "[scenes][frame][errors]") {
   const Scene s = parse_scene("[[overlay]]\nkind = \"text\"\ntext = \"\\\\nosuchsymbol\"\n", "text.toml");
   CHECK_THAT(test::error_message<SceneError>([&] { FrameRenderer r(s, 1); }),
-             Catch::Contains("text.toml:1:1: overlay text: unknown symbol \\nosuchsymbol in text"));
+             Catch::Contains("text.toml:3:8: overlay text: unknown symbol \\nosuchsymbol in text"));
   const Scene t = parse_scene("[[panel]]\nname = \"p\"\ntitle = \"q_{1\"\n", "title.toml");
   CHECK_THAT(test::error_message<SceneError>([&] { FrameRenderer r(t, 1); }), Catch::Contains("title.toml:3:9: panel p: title: unclosed { in text markup"));
+  const Scene u = parse_scene("[[panel]]\nname = \"p\"\nkind = \"plane\"\ntitle = \"plane\"\nx_label = \"a\\tb\"\n", "label.toml");
+  CHECK_THAT(test::error_message<SceneError>([&] { FrameRenderer r(u, 1); }),
+             Catch::Contains("label.toml:4:9: panel p: x_label: text holds the control character U+0009; a text is one line"));
 }

@@ -136,7 +136,6 @@ TEST_CASE("scene: malformed scenes say where and what", "[scenes][load][errors]"
       {"[[track]]\nname = \"k\"\nkeys = [{t = 0, quat = [1, 0, 0, 0], axis = [1, 0, 0], angle = 3}]\n", "needs exactly one of quat"},
       {"[[panel]]\nname = \"p\"\ncamera = { eye = [0, 0, 0] }\n", "the eye is at the target"},
       {"[[panel]]\nname = \"p\"\ncamera = { eye = [0, 5, 0] }\n", "up is parallel to the view direction"},
-      {"[[panel]]\nname = \"p\"\n[[panel]]\nname = \"q\"\n", "2 panels do not fit a layout of 1 x 1"},
       {"[[panel]]\nname = \"p\"\nkind = \"plot\"\n", "panel[0].objects is required"},
       {"[[panel]]\nname = \"p\"\nkind = \"plot\"\nobjects = [\"ghost\"]\n", "bad.toml:4:12: panel p: no object is named \"ghost\""},
       {"[[panel]]\nname = \"p\"\nquantity = \"angular_speed\"\n", "panel[0].quantity belongs to a plot panel (kind = \"plot\")"},
@@ -167,7 +166,25 @@ TEST_CASE("scene: malformed scenes say where and what", "[scenes][load][errors]"
        "overlay[0].point must be [x, y] (or [x, y, z]) in a plane"},
       {"[[object]]\nname = \"a\"\nshape = \"none\"\n[[overlay]]\nkind = \"text\"\ntext = \"{metric:a:bogus}\"\n", "unknown metric \"bogus\" (arc_length, geodesic"},
       {"[[overlay]]\nkind = \"line\"\ndash = [1]\n", "overlay[0].dash must be [on, off] in pixels"},
-      {"[[overlay]]\nkind = \"text\"\ntext = \"q_{1\"\n", "an unclosed { after _ (markup: q_{1}, x^{2})"},
+      {"[[overlay]]\nkind = \"text\"\ntext = \"q_{1\"\n", "an unclosed { of a markup group (q_{1}, x^{2})"},
+      {"[[overlay]]\nkind = \"text\"\ntext = \"a^{b^{c}}\"\n", "markup groups do not nest"},
+      {"[[overlay]]\nkind = \"line\"\nto = [1, 0, 0]\ndot = 3\n", "bad.toml:4:7: overlay[0].dot belongs to point overlays, not to a line"},
+      {"[[overlay]]\nkind = \"point\"\ndash = [2, 2]\n", "overlay[0].dash belongs to trail, arrow, line, arc overlays, not to a point"},
+      {"[[overlay]]\nkind = \"text\"\ntext = \"x\"\noffset = [1, 1]\n", "overlay[0].offset belongs to label overlays, not to a text"},
+      {"[[overlay]]\nkind = \"arc\"\nfrom = [1, 0, 0]\nto = [2, 0, 0]\n", "overlay[0]: from and to are the same direction, so the arc between them is empty"},
+      {"[[overlay]]\nkind = \"arc\"\nfrom = [1, 0, 0]\nto = [-1, 0, 0]\n", "opposite directions, so the arc between them has no one shorter way"},
+      {"[[overlay]]\nkind = \"arc\"\nfrom = [0, 0, 0]\n", "from and to must not be zero"},
+      {"[[overlay]]\nkind = \"arrow\"\nfrom = [1, 0, 0]\n", "overlay[0]: from and to are the same point, so there is nothing to draw"},
+      {"[[object]]\nname = \"a\"\nshape = \"trail\"\n[[overlay]]\nkind = \"trail\"\nobject = \"a\"\nsamples = 1\n", "object[0].shape must be one of"},
+      {"[[object]]\nname = \"a\"\nshape = \"none\"\n[[overlay]]\nkind = \"trail\"\nobject = \"a\"\nsamples = 1\n", "overlay[0].samples must be from 2 to 100000, got 1"},
+      {"[[object]]\nname = \"a\"\nshape = \"none\"\nsize = 1\n", "bad.toml:4:8: object[0].size means nothing for shape \"none\""},
+      {"[[object]]\nname = \"a\"\nshape = \"none\"\nmaterial = \"x\"\n", "object[0].material means nothing for shape \"none\", which draws nothing"},
+      {"[[object]]\nname = \"a\"\nshape = \"axis_cube\"\nsegments = [4, 4]\n", "object[0].segments is not a key of shape \"axis_cube\""},
+      {"[[object]]\nname = \"a\"\nshape = \"arrow\"\nshaft_radius = 0.5\n", "object[0].head_radius (0.08) must be wider than shaft_radius (0.5)"},
+      {"[[panel]]\nname = \"p\"\nkind = \"plane\"\nrange = [0, 1e-7, 0, 1]\n", "panel[0].range must span at least 1e-6 on each axis"},
+      {"[timeline]\nframes = 1.5\n", "timeline.frames must be a whole number, got 1.5"},
+      {"[[panel]]\nname = \"p\"\n[[panel]]\nname = \"q\"\n", "bad.toml:3:1: 2 panels do not fit a layout of 1 x 1"},
+      {"include = \"\"\n", "include \"\": an empty name"},
   };
   for (const Case& c : cases) {
     CAPTURE(c.text);
@@ -213,6 +230,10 @@ TEST_CASE("scene: what would crash or hang a parser is refused first", "[scenes]
   // --set takes one value: a newline cannot smuggle in a table.
   CHECK_THAT(test::error_message<SceneError>([&] { parse_scene(kGood, "good.toml", {parse_override("canvas.samples=4\n[timeline]\nframes = 9")}); }),
              Catch::Contains("VALUE must be one TOML value"));
+  CHECK_THAT(test::error_message<SceneError>([&] { parse_scene(kGood, "good.toml", {parse_override("include=\"x.toml\"")}); }),
+             Catch::Contains("include is read with the file"));
+  CHECK_THAT(test::error_message<SceneError>([&] { parse_scene(kGood, "good.toml", {parse_override("panel.left.bogus=1")}); }),
+             Catch::Contains("--set panel.left.bogus=1: unknown key panel[0].bogus"));
 }
 
 TEST_CASE("scene: planes, frames, axis cubes, metrics and markup", "[scenes][load]") {
@@ -262,7 +283,7 @@ kind = "label"
 panel = "plane"
 point = [1, 0]
 offset = [8, -8]
-text = "q_{1} = {metric:e:arc_length:.1} vs {metric:s:arc_length:.1}, ratio {metric:e:length_ratio:.2}, x^{2}"
+text = "q_{1} = {metric:e:arc_length:.1} vs {metric:s:arc_length:.1}, ratio {metric:e:length_ratio:.2}, x^{2}, q_{{frames}}"
 )";
   const Scene s = parse_scene(text, "plane.toml");
   REQUIRE(s.panels.size() == 2);
@@ -270,6 +291,10 @@ text = "q_{1} = {metric:e:arc_length:.1} vs {metric:s:arc_length:.1}, ratio {met
   CHECK(s.panels[0].plane.x0 == -1.5);
   CHECK(s.panels[0].plane.y_label == "Im");
   CHECK(s.panels[0].plane.unit_circle);
+  CHECK(s.panels[0].plane.grid == 0.5);
+  // Without a grid, a round step of 5 to 10 lines: 2e6 across is a step of 2e5 (not a million lines of 1).
+  CHECK(parse_scene("[[panel]]\nname = \"p\"\nkind = \"plane\"\nrange = [-1e6, 1e6, -1, 1]\n", "p.toml").panels[0].plane.grid == 2e5);
+  CHECK(parse_scene("[[panel]]\nname = \"p\"\nkind = \"plane\"\n", "p.toml").panels[0].plane.grid == 0.5);
   CHECK(s.objects[0].mesh == nullptr);
   REQUIRE(s.objects[1].mesh);
   CHECK(s.objects[1].mesh->triangle_count() == 12);
@@ -280,7 +305,7 @@ text = "q_{1} = {metric:e:arc_length:.1} vs {metric:s:arc_length:.1}, ratio {met
   CHECK(s.overlays[0].stroke.dash == std::vector<float>{6, 4});
   // Euler angles sweep 340° where slerp turns 20°: the path metrics say so, and the markup
   // groups q_{1} and x^{2} pass through as markup, not placeholders.
-  CHECK(expand_placeholders(s.overlays[1].text, s, 0) == "q_{1} = 340.0\\circ vs 20.0\\circ, ratio 17.00, x^{2}");
+  CHECK(expand_placeholders(s.overlays[1].text, s, 0) == "q_{1} = 340.0\\circ vs 20.0\\circ, ratio 17.00, x^{2}, q_{11}");
 }
 
 TEST_CASE("scene: an OBJ named in a style file is found beside the style", "[scenes][load][include]") {
