@@ -33,7 +33,7 @@ enum class Interpolation : std::uint8_t {
   Euler,  // linear in the angles of a named convention: the path the article warns about
   Slerp,  // the great-circle arc (shortest unless `long`)
   Nlerp,  // the same arc at uneven speed
-  Squad,  // Shoemake's C1 spline through all the keys
+  Squad,  // Shoemake's spline through all the keys, C1 in the key index (so in t when keys are evenly spaced)
 };
 enum class Easing : std::uint8_t { Linear, EaseIn, EaseOut, EaseInOut };
 

@@ -2,7 +2,7 @@
 //
 // Between two keys the local parameter u = (t - t_i) / (t_{i+1} - t_i) is eased, then the
 // rotation interpolated: slerp and nlerp between the two keys (the shortest arc unless the
-// motion asks for the long one), squad through all the keys (Shoemake's C1 spline), euler
+// motion asks for the long one), squad through all the keys (Shoemake's spline, C1 in the key index), euler
 // linearly in the angles of the motion's convention — the angles the keys were written in
 // when they were written in that convention, so (170°, 10°, 0°) -> (-170°, 10°, 0°) travels
 // the 340° the article warns about, otherwise the keys' own decomposition. Before the first
