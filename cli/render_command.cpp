@@ -21,6 +21,7 @@
 #include "scenes/frame.h"
 #include "scenes/load.h"
 #include "scenes/tracks.h"
+#include "video.h"
 
 #ifndef KAITEN_VERSION
 #error "KAITEN_VERSION is set by CMake"
@@ -34,7 +35,7 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 struct RenderOptions {
-  std::string scene, out, frames, still, size;
+  std::string scene, out, frames, still, size, video;
   // Chosen by measurement (README.md, "kaiten render"): libpng's sub filter at zlib level 2.
   int frame = -1, samples = 0, threads = 0, encoders = 0, compression = 2, filter = 16;
   std::vector<std::string> sets;
@@ -97,18 +98,21 @@ std::map<int, FrameRecord> recorded_frames(const fs::path& manifest, const std::
   return out;
 }
 
+// A rendered frame, shared by the PNG encoder and the video.
+using Frame = std::shared_ptr<const Image>;
+
 // A bounded queue of rendered frames waiting for an encoder.
 class FrameQueue {
  public:
   explicit FrameQueue(std::size_t capacity) : capacity_(capacity) {}
-  void push(int index, Image image) {
+  void push(int index, Frame image) {
     std::unique_lock lock(m_);
     room_.wait(lock, [&] { return items_.size() < capacity_ || stopped_; });
     if (stopped_) return;
     items_.emplace_back(index, std::move(image));
     ready_.notify_one();
   }
-  std::optional<std::pair<int, Image>> pop() {
+  std::optional<std::pair<int, Frame>> pop() {
     std::unique_lock lock(m_);
     ready_.wait(lock, [&] { return !items_.empty() || closed_ || stopped_; });
     if (items_.empty() || stopped_) return std::nullopt;
@@ -136,7 +140,7 @@ class FrameQueue {
   std::size_t capacity_;
   std::mutex m_;
   std::condition_variable ready_, room_;
-  std::deque<std::pair<int, Image>> items_;
+  std::deque<std::pair<int, Frame>> items_;
   bool closed_ = false, stopped_ = false;
 };
 
@@ -265,6 +269,12 @@ void run_render(const RenderOptions& o) {
       throw InputError("--frame " + std::to_string(o.frame) + ": the scene has frames 0 to " + std::to_string(scene.frames - 1));
     range = {o.frame, o.frame + 1};
   }
+  std::optional<fs::path> ffmpeg;  // with --video: found before any work
+  if (!o.video.empty()) {
+    if (!o.still.empty()) throw InputError("--still writes one PNG; --video encodes a sequence: give one");
+    video_format(o.video);  // throws for a name that asks for no format kaiten writes
+    ffmpeg = find_ffmpeg();
+  }
 
   Outputs outputs;
   for (const fs::path& source : scene.sources) outputs.add_input(source);  // the scene, its includes, its OBJs
@@ -343,6 +353,7 @@ void run_render(const RenderOptions& o) {
         throw FileError((folder / frame_name(scene, f)).string() + ": is a link; kaiten render writes its frames itself");
     for (int f : todo) outputs.plan(folder / frame_name(scene, f), folder);
     outputs.plan(folder / "manifest.json", folder), outputs.plan(folder / "sheet.png", folder);
+    if (ffmpeg) outputs.plan(o.video);  // its own folder, which must exist, like --still's
   } catch (const FileError& e) {
     if (kind == PathKind::Missing) fs::remove(folder, ec);  // the folder this run made, still empty
     throw CommandError(1, std::string(e.what()) + "; nothing was written");
@@ -387,6 +398,28 @@ void run_render(const RenderOptions& o) {
   std::mutex failure_mutex;
   std::atomic<long long> encode_ns{0};
   const int tw = 240, th = std::max(1, int(std::lround(240.0 * scene.height / scene.width)));
+  // The video takes the frames in order from its own queue, on one thread, while the
+  // encoders write the PNGs in any order.
+  std::optional<VideoWriter> video;
+  if (ffmpeg) video.emplace(*ffmpeg, outputs, o.video, scene.width, scene.height, scene.fps);
+  FrameQueue to_video(2);
+  const auto stop_all = [&] { queue.stop(), to_video.stop(); };
+  const auto record_failure = [&] {
+    std::lock_guard lock(failure_mutex);
+    if (!failure) failure = std::current_exception();
+    stop_all();
+  };
+  std::thread video_thread;
+  if (video)
+    video_thread = std::thread([&] {
+      while (auto item = to_video.pop()) {
+        try {
+          video->write(*item->second);
+        } catch (...) {
+          record_failure();
+        }
+      }
+    });
   std::vector<std::thread> workers;
   for (int w = 0; w < encoders; ++w)
     workers.emplace_back([&] {
@@ -396,50 +429,58 @@ void run_render(const RenderOptions& o) {
           auto& [index, image] = *item;
           FrameRecord r;
           r.index = index, r.file = frame_name(scene, index), r.t = scene.time(index);
-          r.pixels = fnv1a(image.rgba.data(), image.rgba.size());
+          r.pixels = fnv1a(image->rgba.data(), image->rgba.size());
           for (std::size_t i = 0; i < scene.objects.size(); ++i) {
             const Quatd q = scenes::world_orientation(scene, int(i), r.t);
             r.orientations.set(scene.objects[i].name, Json::numbers(std::array{q.w, q.x, q.y, q.z}));
           }
-          outputs.write(folder / r.file, encode_png(image, {.compression = o.compression, .filter = o.filter}));
+          outputs.write(folder / r.file, encode_png(*image, {.compression = o.compression, .filter = o.filter}));
           {
             std::lock_guard lock(records_mutex);  // recorded only once the file is in place
             records[std::size_t(std::lower_bound(todo.begin(), todo.end(), index) - todo.begin())] = std::move(r);
           }
           if (on_sheet.count(index)) {  // thumbnails only of the sheet's frames: memory stays bounded
-            Image thumb = downscale(image, tw, th, scene.encoding);
+            Image thumb = downscale(*image, tw, th, scene.encoding);
             std::lock_guard lock(thumbs_mutex);
             thumbs.emplace(index, std::move(thumb));
           }
           encode_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0).count();
           progress.frame_done();
         } catch (...) {
-          std::lock_guard lock(failure_mutex);
-          if (!failure) failure = std::current_exception();
-          queue.stop();
+          record_failure();
         }
       }
     });
+  const auto join_all = [&] {
+    for (auto& t : workers) t.join();
+    if (video_thread.joinable()) video_thread.join();
+  };
   double render_s = 0;
   try {
-    for (int f : todo) {
+    for (int f = range.first; f < range.second; ++f) {
+      // --resume: a frame done needs no PNG, but the video needs its pixels: rendered again
+      // (a frame depends only on its index), its file left alone.
+      const bool png = !done.count(f);
+      if (!png && !video) continue;
       if (queue.stopped()) break;
       const auto t0 = Clock::now();
-      Image image = renderer.render(f);
+      const Frame image = std::make_shared<const Image>(renderer.render(f));
       render_s += seconds(Clock::now() - t0);
-      queue.push(f, std::move(image));
+      if (video) to_video.push(f, image);
+      if (png) queue.push(f, image);
       if (Clock::now() - last_manifest > std::chrono::seconds(1)) write_manifest(false), last_manifest = Clock::now();
     }
   } catch (...) {
-    queue.stop();
-    for (auto& t : workers) t.join();
+    stop_all();
+    join_all();
     throw;
   }
-  queue.close();
-  for (auto& t : workers) t.join();
+  queue.close(), to_video.close();
+  join_all();
   if (failure) std::rethrow_exception(failure);
 
   write_manifest(true);
+  if (video) video->finish();  // after the manifest and the sheet: a failing ffmpeg costs only the video
   const double total_s = seconds(Clock::now() - t_start), encode_s = double(encode_ns.load()) * 1e-9;
   if (!o.quiet) {
     char line[256];
@@ -448,6 +489,9 @@ void run_render(const RenderOptions& o) {
                   total_s > 0 ? count / total_s : 0.0);
     std::cout << line << "\n";
     if (o.resume) std::cout << "resumed: " << done.size() << " frames were done already (their files match the manifest)\n";
+    if (video)
+      std::cout << "wrote " << o.video << " (" << video->frames() << " frames, " << scene.width << "x" << scene.height << " at "
+                << scene.fps << " frames/s)\n";
   }
 }
 
@@ -470,6 +514,7 @@ void add_render_command(CLI::App& app) {
   render->add_option("--set", o->sets, "KEY=VALUE: override one scene value, checked like the file (repeatable)");
   render->add_flag("--quiet", o->quiet, "No progress and no summary");
   render->add_flag("--resume", o->resume, "Skip the frames whose files already hold the pixels the manifest records");
+  render->add_option("--video", o->video, "Also stream the frames to ffmpeg into this .mp4 (H.264), .webm (VP9) or .gif");
   render->footer("Example: kaiten render scenes/examples/euler-vs-slerp.toml --frames 0:30 --set timeline.frames=60");
   render->callback([o] {
     try {

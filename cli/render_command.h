@@ -5,7 +5,8 @@
 // over the cores) while encoder threads turn finished frames into PNGs and write them,
 // through a queue of a few frames, so memory stays bounded whatever the length. Frame
 // files are named by their index in the whole animation, so any range on any machine with
-// any thread count gives the same file with the same bytes.
+// any thread count gives the same file with the same bytes. With --video the same frames
+// also go, in order, to ffmpeg (cli/video.h) through a queue of their own.
 //
 // manifest.json and sheet.png are written under a lock on the output folder, merging what
 // other processes rendering other ranges into the same folder have recorded: a farm of

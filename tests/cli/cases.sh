@@ -1,10 +1,12 @@
-# What the case scripts (hostile.sh, render.sh) share: a script defines its cases with
+# What the case scripts (hostile.sh, render.sh, video.sh) share: a script defines its cases with
 # `def NAME` and a function NAME each, then ends with `run_cases "$@"`.
 #   SCRIPT --list                 the case names (ctest registers one test each)
 #   SCRIPT KAITEN ARG WORK CASE   run one case in WORK/CASE, a fresh folder
 cases=()
 def() { cases+=("$1"); }
 fail() { echo "FAIL: $*" >&2; exit 1; }
+# skip WHY: the case cannot run here (a tool is missing); ctest reports it skipped, not passed.
+skip() { echo "skipped: $*"; exit 77; }
 # run EXPECTED_RC STDERR_REGEX -- command...: the exit code, and (when a pattern is given)
 # one line on stderr that matches it.
 run() {

@@ -67,12 +67,13 @@ function(kaiten_case_script prefix script arg)
   foreach(case IN LISTS names)
     add_test(NAME "${prefix}: ${case}"
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script} $<TARGET_FILE:kaiten> ${arg} ${CMAKE_CURRENT_BINARY_DIR}/${prefix} ${case})
-    set_tests_properties("${prefix}: ${case}" PROPERTIES TIMEOUT 300)
+    set_tests_properties("${prefix}: ${case}" PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)  # 77: skip in cases.sh
   endforeach()
 endfunction()
-# The hostile-input table; kaiten render (split and farm renders, --resume, stills, bad input).
+# The hostile-input table; kaiten render (split and farm renders, --resume, stills, bad input; videos).
 kaiten_case_script(hostile hostile.sh ${CMAKE_CURRENT_SOURCE_DIR}/data)
 kaiten_case_script(render render.sh ${PROJECT_SOURCE_DIR})
+kaiten_case_script(video video.sh ${PROJECT_SOURCE_DIR})  # kaiten render --video (skipped without ffmpeg)
 
 # The example scenes against their goldens, rendered in memory by kaiten verify --scenes
 # (the goldens' tolerance policy for other machines: one step on 0.1% of the pixels).

@@ -28,7 +28,7 @@ split_equals_full() {
 # The same split with GNU parallel, as the README shows it (skipped without parallel).
 def gnu_parallel_recipe
 gnu_parallel_recipe() {
-  command -v parallel >/dev/null || { echo "skipped: GNU parallel is not installed (apt-get install parallel)"; return 0; }
+  command -v parallel >/dev/null || skip "GNU parallel is not installed (apt-get install parallel)"
   "$K" render "$SCENE" "${small[@]}" --out full || fail "full render"
   parallel --will-cite -j 2 "$K" render "$SCENE" "${small[@]}" --threads 1 --out farm --frames {} ::: 0:6 6:12 12:18 18:24 || fail "parallel"
   for f in full/*_*.png; do cmp -s "$f" "farm/${f#full/}" || fail "farm/${f#full/} differs"; done
@@ -45,7 +45,7 @@ bad_input() {
   run 64 "--out a-file: is a regular file, not a folder" -- "$K" render "$SCENE" "${small[@]}" --out a-file
   run 64 "--still x.jpg: kaiten writes this image as PNG" -- "$K" render "$SCENE" "${small[@]}" --still x.jpg
   run 64 "--still writes one frame \\(choose it with --frame N\\); --frames belongs to a sequence" -- "$K" render "$SCENE" "${small[@]}" --still x.png --frames 0:2
-  run 1 "--set canvas.samples=3:1:9: canvas.samples must be 1, 4 or 8, got 3" -- "$K" render "$SCENE" --set canvas.samples=3 --out o1
+  run 1 "--set canvas.samples=3: canvas.samples must be 1, 4 or 8, got 3" -- "$K" render "$SCENE" --set canvas.samples=3 --out o1
   run 64 "--set canvas: expected KEY=VALUE" -- "$K" render "$SCENE" --set canvas --out o1
   run 1 "absent.toml: no such file" -- "$K" render absent.toml --out o1
   run 64 "--size width: 0 is out of range" -- "$K" render "$SCENE" --size 0x10 --out o1

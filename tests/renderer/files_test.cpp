@@ -160,3 +160,75 @@ TEST_CASE("files: images decode from the bytes read, never from the file again",
   file.bytes.resize(40);
   CHECK_THROWS_WITH(decode_image(file), Catch::Contains("/nonexistent/folder/base.png: cannot read image"));
 }
+
+TEST_CASE("files: a staged target is written by another program, then committed", "[files][writer][staged]") {
+  const fs::path d = scratch("staged");
+  put(d / "video.mp4", "old video");
+  ::chmod((d / "video.mp4").c_str(), 0640);
+  Outputs o;
+  {
+    StagedFile staged = o.stage(d / "video.mp4");
+    CHECK(staged.path().parent_path() == fs::canonical(d));
+    CHECK_THAT(staged.path().filename().string(), Catch::StartsWith(".kaiten-") && Catch::EndsWith(".mp4"));
+    CHECK(staged.path().filename().string().size() == std::string(".kaiten-12345678.mp4").size());
+    CHECK(live_temporaries() == 1);  // in the signal handler's table
+    // As ffmpeg does: open the descriptor it was given by its /proc name, truncating.
+    put("/proc/self/fd/" + std::to_string(staged.fd()), "new video");
+    CHECK(get(d / "video.mp4") == "old video");  // untouched until the commit
+    staged.commit();
+  }
+  CHECK(get(d / "video.mp4") == "new video");
+  CHECK((fs::status(d / "video.mp4").permissions() & fs::perms::all) == (fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read));
+  CHECK(temporaries_in(d) == 0);
+  CHECK(live_temporaries() == 0);
+}
+
+TEST_CASE("files: a staged target that is not committed stays as it was", "[files][writer][staged]") {
+  const fs::path d = scratch("staged-failed");
+  put(d / "keep.gif", "precious");
+  Outputs o;
+  {
+    StagedFile staged = o.stage(d / "keep.gif");
+    put(staged.path(), "half a gif");
+  }  // the program failed: destroyed uncommitted
+  CHECK(get(d / "keep.gif") == "precious");
+  CHECK(temporaries_in(d) == 0);
+  CHECK(live_temporaries() == 0);
+}
+
+TEST_CASE("files: a staged target is checked like a written one, at staging and at the commit", "[files][writer][staged][errors]") {
+  const fs::path d = scratch("staged-checks");
+  put(d / "scene.toml", "input");
+  fs::create_hard_link(d / "scene.toml", d / "scene.mp4");
+  REQUIRE(::mkfifo((d / "fifo.mp4").c_str(), 0600) == 0);
+  fs::create_directories(d / "folder.mp4");
+  Outputs o;
+  o.add_input(d / "scene.toml");
+  const auto stage_error = [&](const fs::path& p) { return test::error_message<FileError>([&] { o.stage(p); }); };
+  CHECK_THAT(stage_error(d / "scene.mp4"), Catch::Contains("is an input of this command"));
+  CHECK_THAT(stage_error(d / "fifo.mp4"), Catch::Contains("is a FIFO"));
+  CHECK_THAT(stage_error(d / "folder.mp4"), Catch::Contains("is a folder"));
+  CHECK_THAT(stage_error(d / "none" / "v.mp4"), Catch::Contains("does not exist"));
+  CHECK(temporaries_in(d) == 0);
+
+  // Something not a regular file appears at the target while the program writes: left alone.
+  {
+    StagedFile staged = o.stage(d / "late.webm");
+    put(staged.path(), "video");
+    REQUIRE(::mkfifo((d / "late.webm").c_str(), 0600) == 0);
+    CHECK_THROWS_WITH(staged.commit(), Catch::Contains("late.webm") && Catch::Contains("FIFO"));
+  }
+  CHECK(fs::is_fifo(d / "late.webm"));
+  // The temporary itself is replaced (by a link out of the folder): not moved into place.
+  put(d / "victim.txt", "precious");
+  {
+    StagedFile staged = o.stage(d / "swapped.mp4");
+    fs::remove(staged.path());
+    fs::create_symlink(d / "victim.txt", staged.path());
+    CHECK_THROWS_WITH(staged.commit(), Catch::Contains("was moved or replaced while it was written; left alone"));
+  }
+  CHECK_FALSE(fs::exists(d / "swapped.mp4"));
+  CHECK(get(d / "victim.txt") == "precious");
+  CHECK(temporaries_in(d) == 0);
+  CHECK(live_temporaries() == 0);
+}

@@ -1,0 +1,63 @@
+// `kaiten render --video FILE`: the frames, as they are rendered, streamed raw to ffmpeg.
+//
+// ffmpeg runs as a child (posix_spawn, no shell) reading RGBA frames on a pipe (stdin) and
+// writing the staged temporary of the one writer (renderer/files.h, Outputs::stage), which is
+// renamed over the target once ffmpeg has exited 0. The name's extension picks the format:
+//   .mp4    H.264 (libx264), yuv420p, CRF 18, BT.709, +faststart; odd sizes padded to even
+//           with the edge pixels (4:2:0 H.264 needs even sides)
+//   .webm   VP9 (libvpx-vp9), yuv420p, CRF 30 in constant-quality mode, BT.709
+//   .gif    one palette generated from every frame, dithered (sierra2_4a), only changed
+//           rectangles redrawn
+// The child inherits nothing but its stdin (the pipe), stdout (/dev/null), stderr (an
+// in-memory file whose last lines go into kaiten's message when ffmpeg fails) and the
+// temporary as fd 3, opened by its /proc name: ffmpeg never creates a file by name, so a
+// kaiten killed by a signal (the temporary removed by files.cpp's handler) leaves nothing;
+// ffmpeg reads end of file and exits.
+#pragma once
+
+#include <sys/types.h>
+
+#include <filesystem>
+#include <string>
+
+#include "renderer/files.h"
+#include "renderer/image.h"
+
+namespace kaiten::cli {
+
+enum class VideoFormat { Mp4, Webm, Gif };
+
+// The format the name's extension asks for (any case). Throws InputError naming the three.
+VideoFormat video_format(const std::filesystem::path& name);
+// ffmpeg's path, found on PATH. Throws CommandError naming the package to install.
+std::filesystem::path find_ffmpeg();
+
+class VideoWriter {
+ public:
+  // Starts ffmpeg writing `target` (planned in `outputs`, which must outlive this) from
+  // frames of width x height at fps. Throws FileError or CommandError.
+  VideoWriter(const std::filesystem::path& ffmpeg, Outputs& outputs, const std::filesystem::path& target, int width,
+              int height, double fps);
+  // Unfinished (a failure anywhere): ffmpeg is killed and the temporary removed.
+  ~VideoWriter();
+  VideoWriter(const VideoWriter&) = delete;
+  VideoWriter& operator=(const VideoWriter&) = delete;
+
+  // The next frame, in order. Throws CommandError with ffmpeg's own words if it has stopped.
+  void write(const Image& frame);
+  // End of the frames: waits for ffmpeg and, when it exited 0, puts the video in place.
+  void finish();
+  int frames() const { return frames_; }
+
+ private:
+  [[noreturn]] void fail(const std::string& what);
+  std::string wait_for_ffmpeg();  // empty when ffmpeg exited 0, else how it ended and its last words
+
+  std::filesystem::path target_;
+  int frames_ = 0;
+  StagedFile staged_;
+  int pipe_ = -1, stderr_ = -1;  // the write end of ffmpeg's stdin; its stderr, in memory
+  pid_t pid_ = -1;
+};
+
+}  // namespace kaiten::cli
