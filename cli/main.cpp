@@ -9,6 +9,7 @@
 #include <cctype>
 #include <cstdio>
 #include <iostream>
+#include <new>
 
 #include "arguments.h"
 #include "json.h"
@@ -86,6 +87,8 @@ int main(int argc, char** argv) {
     return fail(e.what(), kUsage);
   } catch (const CommandError& e) {
     return fail(e.what(), e.exit_code);
+  } catch (const std::bad_alloc&) {
+    return fail("out of memory: the machine could not give kaiten what this job needs (try a smaller size)", 1);
   } catch (const std::exception& e) {
     return fail(e.what(), 1);
   }

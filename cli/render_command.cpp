@@ -9,7 +9,9 @@
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
+#include <fstream>
 #include <iostream>
+#include <limits>
 #include <mutex>
 #include <optional>
 #include <set>
@@ -96,6 +98,55 @@ std::map<int, FrameRecord> recorded_frames(const fs::path& manifest, const std::
     out.clear();  // an unreadable manifest is rewritten from the frames this run knows
   }
   return out;
+}
+
+// A frame file as kaiten writes it: a PNG of 8 bits a channel, RGB or RGBA (IHDR's bit depth
+// and colour type). A 16-bit file whose high bytes match would decode to the same pixels, but
+// it is not the frame this run would write, so --resume renders it again.
+constexpr std::uint64_t kMaxFrameBytes = std::uint64_t(4) << 30;
+bool written_by_kaiten(const std::vector<std::uint8_t>& png) {
+  static constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  return png.size() > 26 && std::equal(std::begin(kSignature), std::end(kSignature), png.begin()) && png[24] == 8 &&
+         (png[25] == 2 || png[25] == 6);
+}
+
+// The memory this machine can give now (MemAvailable), or nothing when /proc does not say.
+std::optional<std::uint64_t> available_memory() {
+  std::ifstream in("/proc/meminfo");  // the kernel's, not a user's file: its size reads as 0
+  for (std::string key; in >> key;) {
+    std::uint64_t kb = 0;
+    if (!(in >> kb)) break;
+    if (key == "MemAvailable:") return kb * 1024;
+    in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+  }
+  return std::nullopt;
+}
+
+// A folder holds the frames of one scene: a manifest of another scene (or a manifest.json
+// that is not kaiten's) is refused, not replaced. The same scene at another version or with
+// other options is replaced: its frames are stale.
+void check_folder_manifest(const fs::path& manifest, const scenes::Scene& scene) {
+  if (path_kind(manifest) == PathKind::Missing) return;
+  std::optional<std::string> other;
+  try {
+    const FileBytes f = read_file(manifest, "manifest", 256 << 20);
+    const Json j = Json::parse(std::string(f.bytes.begin(), f.bytes.end()));
+    const Json* of = j.get("scene");
+    if (!j.get("kaiten") || !of || !of->text()) throw std::runtime_error("not kaiten's");
+    if (fs::path(*of->text()).stem() == scene.name) return;
+    other = *of->text();
+  } catch (const FileError& e) {
+    throw CommandError(1, std::string(e.what()) + "; nothing was written");
+  } catch (const std::exception&) {
+    throw CommandError(1, manifest.string() + ": is not a manifest kaiten wrote, so kaiten will not replace it; choose another --out");
+  }
+  throw CommandError(1, manifest.string() + ": holds the frames of another scene (" + *other + "); one folder holds one scene's frames: choose another --out");
+}
+
+std::string gigabytes(std::uint64_t bytes) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f GB", double(bytes) / 1e9);
+  return buf;
 }
 
 // A rendered frame, shared by the PNG encoder and the video.
@@ -192,6 +243,8 @@ class FolderLock {
 
 std::pair<int, int> parse_range(const std::string& text, int frames) {
   const auto colon = text.find(':');
+  if (colon != std::string::npos && text.find(':', colon + 1) != std::string::npos)
+    throw InputError("--frames " + text + ": expected A:B with one colon, a half-open range such as 0:" + std::to_string(frames));
   if (colon == std::string::npos) throw InputError("--frames " + text + ": expected A:B, a half-open range such as 0:" + std::to_string(frames));
   const auto a = colon == 0 ? 0 : parse_count(text.substr(0, colon), "--frames start");
   const auto b = colon + 1 == text.size() ? std::uint64_t(frames) : parse_count(text.substr(colon + 1), "--frames end");
@@ -280,6 +333,16 @@ void run_render(const RenderOptions& o) {
   for (const fs::path& source : scene.sources) outputs.add_input(source);  // the scene, its includes, its OBJs
   if (o.filter != 0 && (o.filter % 8 != 0 || o.filter < 8))
     throw InputError("--png-filter " + std::to_string(o.filter) + ": a sum of 8 (none), 16 (sub), 32 (up), 64 (average), 128 (Paeth), or 0");
+  {  // A size the machine cannot hold is refused now, not by a failed allocation mid-way.
+    const int encoders = o.still.empty() ? (o.encoders > 0 ? o.encoders : int(std::max(1u, std::thread::hardware_concurrency()))) : 0;
+    const std::uint64_t frame = std::uint64_t(scene.width) * std::uint64_t(scene.height) * 4;
+    // One frame rendering, two a encoder waiting, one being encoded by each, two for the video.
+    const std::uint64_t need = scenes::FrameRenderer::bytes_per_frame(scene) + frame * std::uint64_t(3 * encoders + (o.video.empty() ? 0 : 2));
+    if (const auto have = available_memory(); have && need > *have)
+      throw CommandError(1, o.scene + ": at " + std::to_string(scene.width) + "x" + std::to_string(scene.height) + " a render needs about " +
+                                gigabytes(need) + " of memory and this machine has " + gigabytes(*have) +
+                                " free; render smaller (--size) or with fewer --encoders; nothing was written");
+  }
   scenes::FrameRenderer renderer(scene, o.threads);
   if (!o.still.empty()) {  // one frame to one file
     if (!o.out.empty()) throw InputError("--still writes one file; --out names a folder for a sequence: give one");
@@ -321,6 +384,11 @@ void run_render(const RenderOptions& o) {
   const PathKind kind = path_kind(folder);
   if (kind != PathKind::Folder && kind != PathKind::Missing)
     throw InputError("--out " + folder.string() + ": is " + describe_path(folder) + ", not a folder");
+  if (kind == PathKind::Folder) {
+    check_folder_manifest(folder / "manifest.json", scene);
+    for (const fs::path& p : sweep_temporaries(folder))  // left by a kaiten killed with SIGKILL
+      if (!o.quiet) std::cerr << "kaiten: removed " << p.string() << ", a temporary a killed render left\n";
+  }
   std::error_code ec;
   if (kind == PathKind::Missing && !fs::create_directories(folder, ec) && ec)
     throw CommandError(1, folder.string() + ": cannot create the folder: " + ec.message());
@@ -333,8 +401,9 @@ void run_render(const RenderOptions& o) {
     const auto it = recorded.find(f);
     if (it != recorded.end() && it->second.file == frame_name(scene, f)) {
       try {
-        const Image existing = read_image(folder / it->second.file);
-        if (fnv1a(existing.rgba.data(), existing.rgba.size()) == it->second.pixels) {
+        const FileBytes bytes = read_file(folder / it->second.file, "frame", kMaxFrameBytes);
+        const Image existing = decode_image(bytes);
+        if (written_by_kaiten(bytes.bytes) && fnv1a(existing.rgba.data(), existing.rgba.size()) == it->second.pixels) {
           done.emplace(f, it->second);
           outputs.add_input(folder / it->second.file);  // read to check it: never written by this run
           continue;
@@ -430,10 +499,9 @@ void run_render(const RenderOptions& o) {
           FrameRecord r;
           r.index = index, r.file = frame_name(scene, index), r.t = scene.time(index);
           r.pixels = fnv1a(image->rgba.data(), image->rgba.size());
-          for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-            const Quatd q = scenes::world_orientation(scene, int(i), r.t);
-            r.orientations.set(scene.objects[i].name, Json::numbers(std::array{q.w, q.x, q.y, q.z}));
-          }
+          const std::vector<Quatd> world = scenes::world_orientations(scene, r.t);  // one pass, however deep the parents
+          for (std::size_t i = 0; i < scene.objects.size(); ++i)
+            r.orientations.set(scene.objects[i].name, Json::numbers(std::array{world[i].w, world[i].x, world[i].y, world[i].z}));
           outputs.write(folder / r.file, encode_png(*image, {.compression = o.compression, .filter = o.filter}));
           {
             std::lock_guard lock(records_mutex);  // recorded only once the file is in place

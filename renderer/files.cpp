@@ -4,6 +4,8 @@
 #include <limits.h>
 #include <pthread.h>
 #include <signal.h>
+#include <ctime>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -144,6 +146,10 @@ class Temporary {
       fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0666);
       if (fd_ >= 0) {
         slot_ = claim_slot(path_.native());
+        // Held until the temporary is renamed or removed, and dropped by the kernel when the
+        // process dies, even by SIGKILL: sweep_temporaries() removes only unlocked ones.
+        lock_fd_ = ::fcntl(fd_, F_DUPFD_CLOEXEC, 0);
+        if (lock_fd_ >= 0) ::flock(lock_fd_, LOCK_EX | LOCK_NB);
         return;
       }
       if (errno != EEXIST)
@@ -153,10 +159,12 @@ class Temporary {
   }
   ~Temporary() {
     if (fd_ >= 0) ::close(fd_);
-    if (slot_ < 0) return;
-    const SignalsHeld held;
-    ::unlink(path_.c_str());
-    slots[slot_].state.store(kFree, std::memory_order_release);
+    if (slot_ >= 0) {
+      const SignalsHeld held;
+      ::unlink(path_.c_str());
+      slots[slot_].state.store(kFree, std::memory_order_release);
+    }
+    if (lock_fd_ >= 0) ::close(lock_fd_);  // after the unlink or the rename: never a live temporary unlocked
   }
   Temporary(const Temporary&) = delete;
   Temporary& operator=(const Temporary&) = delete;
@@ -202,7 +210,7 @@ class Temporary {
 
  private:
   fs::path shown_, path_;
-  int fd_ = -1, slot_ = -1;
+  int fd_ = -1, slot_ = -1, lock_fd_ = -1;
 };
 
 namespace {
@@ -220,6 +228,27 @@ bool inside(const fs::path& path, const fs::path& folder) {
 }
 
 }  // namespace
+
+std::vector<fs::path> sweep_temporaries(const fs::path& folder) {
+  std::vector<fs::path> removed;
+  std::error_code ec;
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const fs::path p = it->path();
+    if (p.filename().native().rfind(".kaiten-", 0) != 0) continue;
+    const auto named = stat_of(p, false);
+    if (!named || !S_ISREG(named->st_mode)) continue;  // a link or a folder of that name is not kaiten's
+    const int fd = ::open(p.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);
+    if (fd < 0) continue;
+    struct stat opened {};
+    // Unlocked: no living writer holds it. Untouched for 10 s: not one created a moment ago
+    // whose writer has yet to lock it. The same file as named: not swapped meanwhile.
+    const bool old = std::time(nullptr) - named->st_mtime > 10;
+    if (old && ::fstat(fd, &opened) == 0 && id_of(opened) == id_of(*named) && ::flock(fd, LOCK_EX | LOCK_NB) == 0 && ::unlink(p.c_str()) == 0)
+      removed.push_back(p);
+    ::close(fd);
+  }
+  return removed;
+}
 
 PathKind path_kind(const fs::path& path) {
   if (const auto st = stat_of(path)) {

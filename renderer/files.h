@@ -57,6 +57,12 @@ struct FileId {
   friend auto operator<=>(const FileId&, const FileId&) = default;
 };
 
+// Removes the temporaries (".kaiten-*") that a killed kaiten left in `folder` — those no
+// living process holds and none has touched for 10 s: every writer keeps an flock on its
+// temporary until it is renamed or removed, and the kernel drops it when the process dies,
+// even by SIGKILL. Returns them.
+std::vector<std::filesystem::path> sweep_temporaries(const std::filesystem::path& folder);
+
 // What a path is, links followed.
 enum class PathKind { Missing, DanglingLink, RegularFile, Folder, CharacterDevice, BlockDevice, Fifo, Socket, Unreachable };
 PathKind path_kind(const std::filesystem::path& path);

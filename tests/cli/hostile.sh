@@ -126,6 +126,7 @@ update_stays_in_the_golden_folder() {
 # the moment a temporary appears.
 def signals_leave_nothing
 signals_leave_nothing() {
+  set -m  # job control: a background job of a script otherwise starts with SIGINT ignored (so SIGINT tested nothing)
   "$K" bench --mesh "$M/tetra.obj" --size 2048x2048 --frames 1 --no-encode --output big-a.png >/dev/null || fail "setup"
   "$K" bench --mesh "$M/tetra.obj" --size 2048x2048 --frames 2 --no-encode --output big-b.png >/dev/null || fail "setup"
   "$K" diff big-a.png big-b.png -o whole.bmp >/dev/null

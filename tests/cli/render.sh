@@ -40,6 +40,7 @@ def bad_input
 bad_input() {
   : >a-file
   run 64 "--frames 5:3: the scene has frames 0 to 23" -- "$K" render "$SCENE" "${small[@]}" --frames 5:3 --out o1
+  run 64 "--frames 8::: expected A:B with one colon" -- "$K" render "$SCENE" "${small[@]}" --frames 8:: --out o1
   run 64 "--frames 0:99: the scene has frames 0 to 23" -- "$K" render "$SCENE" "${small[@]}" --frames 0:99 --out o1
   run 64 "--frame 24: the scene has frames 0 to 23" -- "$K" render "$SCENE" "${small[@]}" --frame 24 --out o1
   run 64 "--out a-file: is a regular file, not a folder" -- "$K" render "$SCENE" "${small[@]}" --out a-file
@@ -96,8 +97,10 @@ resume() {
   # rendered, the frames are the same, no temporaries.
   local slow=(--size 1170x420 --samples 8 --set timeline.frames=48 --encoders 1 --threads 1)
   "$K" render "$SCENE" "${slow[@]}" --out slow-full --quiet || fail "full render"
+  set -m  # job control: a background job of a script otherwise starts with SIGINT ignored
   "$K" render "$SCENE" "${slow[@]}" --out killed --quiet &
   pid=$!
+  set +m
   for ((i = 0; i < 3000; i++)); do [[ -s killed/manifest.json ]] && break; sleep 0.01; done
   kill -INT $pid 2>/dev/null
   wait $pid 2>/dev/null
@@ -107,6 +110,47 @@ resume() {
   [[ $out =~ resumed:\ ([0-9]+)\ frames && ${BASH_REMATCH[1]} -ge 1 ]] || fail "the resumed render redid everything: $out"
   for f in slow-full/*_*.png; do cmp -s "$f" "killed/${f#slow-full/}" || fail "killed/${f#slow-full/} differs after --resume"; done
   cmp -s <(grep -v '"scene"' slow-full/manifest.json) <(grep -v '"scene"' killed/manifest.json) || fail "the manifests differ"
+}
+
+# A folder holds one scene's frames; what a killed render left is swept; a size the machine
+# cannot hold is refused before anything is written.
+def folders
+folders() {
+  printf '[timeline]\nframes = 4\n[canvas]\nsize = [64, 48]\nsamples = 1\n[[object]]\nname = "a"\nshape = "cube"\n' >a.toml
+  cp a.toml b.toml
+  "$K" render a.toml --out f --quiet || fail "render a"
+  run 1 "f/manifest.json: holds the frames of another scene \\(a.toml\\); one folder holds one scene's frames" -- "$K" render b.toml --out f
+  [[ ! -e f/b_0000.png ]] || fail "b rendered into a's folder"
+  mkdir g; echo '{"mine": true}' >g/manifest.json
+  run 1 "g/manifest.json: is not a manifest kaiten wrote, so kaiten will not replace it" -- "$K" render a.toml --out g
+  [[ $(cat g/manifest.json) == '{"mine": true}' ]] || fail "a foreign manifest.json was replaced"
+  # A 16-bit frame with the same high bytes decodes to the same pixels, but it is not what
+  # kaiten writes: --resume renders it again.
+  if command -v ffmpeg >/dev/null; then
+    "$K" render a.toml --out h --quiet || fail "render h"
+    cp h/a_0001.png a1.png
+    ffmpeg -nostdin -loglevel error -y -i a1.png -pix_fmt rgb48be h/deep.png && mv h/deep.png h/a_0001.png || fail "ffmpeg"
+    out=$("$K" render a.toml --out h --resume) || fail "resume h"
+    [[ $out == *"rendered 1 frames"* ]] || fail "the 16-bit frame was kept: $out"
+    cmp -s h/a_0001.png a1.png || fail "the frame rendered again differs"
+  fi
+  # SIGKILL cannot be caught: its temporary stays, unlocked, and the next render into the
+  # folder removes it (one a minute old; a fresh one might be a living writer's).
+  local slow=(--size 1170x420 --samples 8 --set timeline.frames=48 --encoders 1 --threads 1)
+  "$K" render "$SCENE" "${slow[@]}" --quiet --out k &
+  pid=$!
+  for ((i = 0; i < 20000; i++)); do [[ -n $(find k -maxdepth 1 -name '.kaiten-*' -print -quit 2>/dev/null) ]] && break; done
+  kill -KILL $pid 2>/dev/null; wait $pid 2>/dev/null
+  local left; left=$(find k -maxdepth 1 -name '.kaiten-*' | head -1)
+  if [[ -n $left ]]; then
+    touch -d '1 minute ago' k/.kaiten-*
+    err=$("$K" render "$SCENE" "${slow[@]}" --out k --resume --frames 0:1 2>&1 >/dev/null) || fail "resume after SIGKILL"
+    [[ $err == *"removed $left, a temporary a killed render left"* ]] || fail "not swept: $err"
+  fi
+  [[ -z $(find k -name '.kaiten-*') ]] || fail "a temporary stayed"
+  run 1 "a render needs about .* GB of memory and this machine has .* free; render smaller \\(--size\\) or with fewer --encoders; nothing was written" -- \
+    "$K" render a.toml --size 16384x16384 --encoders 64 --out huge
+  [[ ! -e huge ]] || fail "the refused render made its folder"
 }
 
 run_cases "$@"

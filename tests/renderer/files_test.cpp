@@ -1,8 +1,11 @@
 // The one reader and the one writer (renderer/files.h): what they refuse, and that a
 // refusal or a failure leaves every file as it was.
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <ctime>
 #include <fstream>
 
 #include "render_support.h"
@@ -231,4 +234,36 @@ TEST_CASE("files: a staged target is checked like a written one, at staging and 
   CHECK(get(d / "victim.txt") == "precious");
   CHECK(temporaries_in(d) == 0);
   CHECK(live_temporaries() == 0);
+}
+
+TEST_CASE("files: temporaries a killed kaiten left are swept, live ones never", "[files][writer][sweep]") {
+  const fs::path d = scratch("sweep");
+  const auto aged = [](const fs::path& p) {  // last written a minute ago
+    const struct timespec times[2] = {{std::time(nullptr) - 60, 0}, {std::time(nullptr) - 60, 0}};
+    REQUIRE(::utimensat(AT_FDCWD, p.c_str(), times, 0) == 0);
+  };
+  put(d / ".kaiten-deadbeef.png", "left by a SIGKILL");
+  aged(d / ".kaiten-deadbeef.png");
+  put(d / ".kaiten-fresh000.png", "created a moment ago, its writer about to lock it");
+  put(d / ".kaiten-held0000.png", "a living writer's");
+  aged(d / ".kaiten-held0000.png");
+  const int held = ::open((d / ".kaiten-held0000.png").c_str(), O_RDONLY);
+  REQUIRE(::flock(held, LOCK_EX) == 0);
+  put(d / "frame.png", "not a temporary");
+  aged(d / "frame.png");
+  fs::create_symlink(d / "frame.png", d / ".kaiten-link0000.png");
+  const auto removed = sweep_temporaries(d);
+  ::close(held);
+  REQUIRE(removed.size() == 1);
+  CHECK(removed[0] == d / ".kaiten-deadbeef.png");
+  CHECK(!fs::exists(d / ".kaiten-deadbeef.png"));
+  for (const char* kept : {".kaiten-fresh000.png", ".kaiten-held0000.png", "frame.png", ".kaiten-link0000.png"}) CHECK(fs::exists(fs::symlink_status(d / kept)));
+  // A temporary of this process is locked while it lives: a sweep in the middle of a write leaves it.
+  Outputs outputs;
+  outputs.plan(d / "staged.bin");
+  StagedFile staged = outputs.stage(d / "staged.bin");
+  aged(staged.path());
+  const auto second = sweep_temporaries(d);  // the held one, now let go, goes; the staged one stays
+  CHECK(second == std::vector<fs::path>{d / ".kaiten-held0000.png"});
+  CHECK(fs::exists(staged.path()));
 }
