@@ -1,5 +1,7 @@
 #include "arguments.h"
 
+#include <algorithm>
+
 #include <CLI/CLI.hpp>
 #include <charconv>
 
@@ -52,6 +54,15 @@ std::pair<int, int> parse_size(std::string_view text, std::string_view what, int
 CLI::Validator whole_number(std::uint64_t lo, std::uint64_t hi) {
   return validator([lo, hi](const std::string& v) { parse_count(v, "value", lo, hi); },
                    "UINT in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+}
+
+CLI::Validator one_of_counts(std::vector<std::uint64_t> allowed) {
+  std::string list;
+  for (std::size_t i = 0; i < allowed.size(); ++i) list += (i ? (i + 1 == allowed.size() ? " or " : ", ") : "") + std::to_string(allowed[i]);
+  return validator([allowed, list](const std::string& v) {
+    const std::uint64_t n = parse_count(v, "value");
+    if (std::find(allowed.begin(), allowed.end(), n) == allowed.end()) throw InputError("value: must be " + list + ", got " + v);
+  }, list);
 }
 
 CLI::Validator finite_number() {

@@ -30,6 +30,8 @@ std::pair<int, int> parse_size(std::string_view text, std::string_view what, int
 // CLI11 checks that run on the text before CLI11 converts it.
 CLI::Validator whole_number(std::uint64_t lo, std::uint64_t hi);
 CLI::Validator finite_number();
+// A whole number from a short list ("1, 4 or 8").
+CLI::Validator one_of_counts(std::vector<std::uint64_t> allowed);
 CLI::Validator number_or_infinity();  // a finite number, or inf for "no limit"
 
 // Throws InputError for an empty argument (`--fail ''`, `--fail=`, or an empty path),

@@ -264,6 +264,26 @@ std::set<int> sheet_indices(int frames_total) {
   return out;
 }
 
+// A thumbnail's size: the frame fitted into 240 x 240, so a tall or a wide frame makes a sheet
+// of sensible size (a 1x100 frame once asked for a 516x24048 canvas).
+std::pair<int, int> thumb_size(const scenes::Scene& s) {
+  const double scale = 240.0 / std::max(s.width, s.height);
+  return {std::max(1, int(std::lround(s.width * scale))), std::max(1, int(std::lround(s.height * scale)))};
+}
+
+// A folder's manifest was written for this scene file and these options (or there is none).
+bool manifest_matches(const fs::path& manifest, const std::string& scene_hash, const std::string& options_key) {
+  if (path_kind(manifest) == PathKind::Missing) return true;
+  try {
+    const FileBytes f = read_file(manifest, "manifest", 256 << 20);
+    const Json j = Json::parse(std::string(f.bytes.begin(), f.bytes.end()));
+    return j.get("scene_hash") && j.get("scene_hash")->text() && *j.get("scene_hash")->text() == scene_hash && j.get("options") &&
+           j.get("options")->dump() == options_key;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 // The contact sheet: the sheet's frames that are recorded, each with its number and t.
 Image contact_sheet(const scenes::Scene& s, const std::map<int, FrameRecord>& frames, const fs::path& folder,
                     const std::map<int, Image>& thumbs) {
@@ -272,14 +292,15 @@ Image contact_sheet(const scenes::Scene& s, const std::map<int, FrameRecord>& fr
     if (const auto it = frames.find(i); it != frames.end()) chosen.push_back(&it->second);
   if (chosen.empty()) return Image(1, 1);
   const int cols = int(std::min<std::size_t>(chosen.size(), 6)), rows = int((chosen.size() + std::size_t(cols) - 1) / std::size_t(cols));
-  const int tw = 240, th = std::max(1, int(std::lround(240.0 * s.height / s.width))), label = 24, gap = 12;
-  const int width = cols * tw + (cols + 1) * gap, height = rows * (th + label) + (rows + 1) * gap;
+  const auto [tw, th] = thumb_size(s);
+  const int label = 24, gap = 12, cell = std::max(tw, 130);  // room for the caption under a narrow frame
+  const int width = cols * cell + (cols + 1) * gap, height = rows * (th + label) + (rows + 1) * gap;
   Canvas canvas(width, height, {1, 1, 1});
   const Typesetter text = Typesetter::standard();
   TextStyle style;
   style.size = 14, style.halign = HAlign::Center, style.valign = VAlign::Middle;
   for (std::size_t k = 0; k < chosen.size(); ++k) {
-    const int x = gap + int(k % std::size_t(cols)) * (tw + gap), y = gap + int(k / std::size_t(cols)) * (th + label + gap);
+    const int x = gap + int(k % std::size_t(cols)) * (cell + gap) + (cell - tw) / 2, y = gap + int(k / std::size_t(cols)) * (th + label + gap);
     const auto it = thumbs.find(chosen[k]->index);
     Image thumb;
     if (it != thumbs.end()) {
@@ -309,9 +330,9 @@ void run_render(const RenderOptions& o) {
   }
   if (!o.size.empty()) {
     const auto [w, h] = parse_size(o.size, "--size", FrameSettings::kMaxSize);
-    overrides.push_back({"canvas.size", "[" + std::to_string(w) + ", " + std::to_string(h) + "]"});
+    overrides.push_back({"canvas.size", "[" + std::to_string(w) + ", " + std::to_string(h) + "]", "--size " + o.size});
   }
-  if (o.samples) overrides.push_back({"canvas.samples", std::to_string(o.samples)});
+  if (o.samples) overrides.push_back({"canvas.samples", std::to_string(o.samples), "--samples " + std::to_string(o.samples)});
   const scenes::Scene scene = scenes::load_scene(o.scene, overrides);
 
   std::pair<int, int> range{0, scene.frames};
@@ -384,11 +405,24 @@ void run_render(const RenderOptions& o) {
   const PathKind kind = path_kind(folder);
   if (kind != PathKind::Folder && kind != PathKind::Missing)
     throw InputError("--out " + folder.string() + ": is " + describe_path(folder) + ", not a folder");
-  if (kind == PathKind::Folder) {
-    check_folder_manifest(folder / "manifest.json", scene);
-    for (const fs::path& p : sweep_temporaries(folder))  // left by a kaiten killed with SIGKILL
-      if (!o.quiet) std::cerr << "kaiten: removed " << p.string() << ", a temporary a killed render left\n";
+  if (const std::size_t n = frame_name(scene, 0).size(); n > 255)
+    throw CommandError(1, o.scene + ": the scene's name makes frame names of " + std::to_string(n) +
+                              " bytes, more than a file name may have (255); rename the scene file");
+  if (ffmpeg) {  // before any folder is made
+    try {
+      outputs.plan(o.video);  // its own folder, which must exist, like --still's
+    } catch (const FileError& e) {
+      throw InputError(std::string("--video ") + e.what());
+    }
   }
+  if (kind == PathKind::Folder) check_folder_manifest(folder / "manifest.json", scene);
+  // The folders this run makes, deepest first: removed again if it stops before writing.
+  std::vector<fs::path> made;
+  for (fs::path p = folder; !p.empty() && path_kind(p) == PathKind::Missing; p = p.parent_path()) made.push_back(p);
+  const auto unmake = [&] {
+    std::error_code ignored;
+    for (const fs::path& p : made) fs::remove(p, ignored);  // only empty folders go
+  };
   std::error_code ec;
   if (kind == PathKind::Missing && !fs::create_directories(folder, ec) && ec)
     throw CommandError(1, folder.string() + ": cannot create the folder: " + ec.message());
@@ -415,18 +449,23 @@ void run_render(const RenderOptions& o) {
     todo.push_back(f);
   }
   try {
-    // The frames are kaiten's own files: a link at a frame's name (which --resume would
-    // otherwise write through, over another frame) is refused.
-    for (int f = range.first; f < range.second; ++f)
-      if (fs::is_symlink(folder / frame_name(scene, f)))
-        throw FileError((folder / frame_name(scene, f)).string() + ": is a link; kaiten render writes its frames itself");
+    // The frames, the manifest and the sheet are kaiten's own files: a link at one of their
+    // names (which would be written through, over another frame or a file of the user's) is
+    // refused.
+    std::vector<fs::path> own{folder / "manifest.json", folder / "sheet.png"};
+    for (int f = range.first; f < range.second; ++f) own.push_back(folder / frame_name(scene, f));
+    for (const fs::path& p : own)
+      if (fs::is_symlink(p)) throw FileError(p.string() + ": is a link; kaiten render writes its frames, manifest and sheet itself");
     for (int f : todo) outputs.plan(folder / frame_name(scene, f), folder);
     outputs.plan(folder / "manifest.json", folder), outputs.plan(folder / "sheet.png", folder);
-    if (ffmpeg) outputs.plan(o.video);  // its own folder, which must exist, like --still's
   } catch (const FileError& e) {
-    if (kind == PathKind::Missing) fs::remove(folder, ec);  // the folder this run made, still empty
+    unmake();
     throw CommandError(1, std::string(e.what()) + "; nothing was written");
   }
+  // The run goes ahead: temporaries a killed render (SIGKILL) left here are removed.
+  for (const fs::path& dir : {folder, ffmpeg ? fs::path(o.video).parent_path() : folder})
+    for (const fs::path& p : sweep_temporaries(dir.empty() ? fs::path(".") : dir))
+      std::cerr << "kaiten: removed " << p.string() << ", a temporary a killed render left\n";
 
   const int count = int(todo.size());
   const int encoders = o.encoders > 0 ? o.encoders : int(std::max(1u, std::thread::hardware_concurrency()));
@@ -440,8 +479,16 @@ void run_render(const RenderOptions& o) {
   // once their files are in place; written now and then during the run (so a killed
   // render loses nothing to --resume) and at the end with the sheet.
   const fs::path manifest = folder / "manifest.json";
+  bool manifest_written = false;
   const auto write_manifest = [&](bool with_sheet) {
     const FolderLock lock(folder);
+    // Another render may have started in this folder since: of another scene, or of this one
+    // with other options. Then this one stops rather than replace its manifest.
+    check_folder_manifest(manifest, scene);
+    if (manifest_written && !manifest_matches(manifest, scene_hash, options_key))
+      throw CommandError(1, manifest.string() + ": another render of " + scene.name +
+                                ", with other options or another version of the scene, has taken over this folder; stopped");
+    manifest_written = true;
     std::map<int, FrameRecord> merged = recorded_frames(manifest, scene_hash, options_key, scene.frames);
     for (const auto& [i, r] : done) merged[i] = r;
     {
@@ -462,11 +509,12 @@ void run_render(const RenderOptions& o) {
     outputs.write(manifest, j.dump() + "\n", Durability::Synced);
     if (with_sheet) write_png(outputs, folder / "sheet.png", contact_sheet(scene, merged, folder, thumbs));
   };
+  write_manifest(false);  // now, before any frame: a manifest that cannot be replaced stops the run before its frames
   auto last_manifest = Clock::now();
   std::exception_ptr failure;
   std::mutex failure_mutex;
   std::atomic<long long> encode_ns{0};
-  const int tw = 240, th = std::max(1, int(std::lround(240.0 * scene.height / scene.width)));
+  const auto [tw, th] = thumb_size(scene);
   // The video takes the frames in order from its own queue, on one thread, while the
   // encoders write the PNGs in any order.
   std::optional<VideoWriter> video;
@@ -574,12 +622,12 @@ void add_render_command(CLI::App& app) {
   render->add_option("--frame", o->frame, "One frame N")->check(whole_number(0, 1000000));
   render->add_option("--still", o->still, "Write one frame (--frame, default 0) to this .png, no sequence");
   render->add_option("--size", o->size, "WIDTHxHEIGHT, instead of the scene's canvas.size");
-  render->add_option("--samples", o->samples, "1, 4 or 8, instead of the scene's canvas.samples")->check(whole_number(1, 8));
+  render->add_option("--samples", o->samples, "1, 4 or 8, instead of the scene's canvas.samples")->check(one_of_counts({1, 4, 8}));
   render->add_option("--threads", o->threads, "Rasterizer threads; 0 = one per core")->check(whole_number(0, 256));
   render->add_option("--encoders", o->encoders, "PNG encoder threads; 0 = one per core")->check(whole_number(0, 64));
   render->add_option("--compression", o->compression, "zlib level of the PNGs, 0 to 9")->check(whole_number(0, 9))->capture_default_str();
   render->add_option("--png-filter", o->filter, "libpng filter set: 8 none, 16 sub, 32 up, 64 average, 128 Paeth, their sum to let libpng choose, 0 its default")->check(whole_number(0, 248))->capture_default_str();
-  render->add_option("--set", o->sets, "KEY=VALUE: override one scene value, checked like the file (repeatable)");
+  render->add_option("--set", o->sets, "KEY=VALUE: override one scene value, checked like the file (repeatable)")->allow_extra_args(false);  // one a --set: it never takes the scene's name
   render->add_flag("--quiet", o->quiet, "No progress and no summary");
   render->add_flag("--resume", o->resume, "Skip the frames whose files already hold the pixels the manifest records");
   render->add_option("--video", o->video, "Also stream the frames to ffmpeg into this .mp4 (H.264), .webm (VP9) or .gif");

@@ -4,6 +4,7 @@
 #include <limits.h>
 #include <pthread.h>
 #include <signal.h>
+#include <cctype>
 #include <ctime>
 #include <sys/file.h>
 #include <sys/stat.h>
@@ -229,12 +230,23 @@ bool inside(const fs::path& path, const fs::path& folder) {
 
 }  // namespace
 
+// Exactly the names Temporary makes: ".kaiten-", 8 of [a-z0-9], and the target's extension
+// (a dot and at most 15 more, no dot among them) or none.
+bool temporary_name(const std::string& name) {
+  constexpr std::size_t kPrefix = 8, kRandom = 8;
+  if (name.size() < kPrefix + kRandom || name.compare(0, kPrefix, ".kaiten-") != 0) return false;
+  for (std::size_t i = kPrefix; i < kPrefix + kRandom; ++i)
+    if (!std::islower(static_cast<unsigned char>(name[i])) && !std::isdigit(static_cast<unsigned char>(name[i]))) return false;
+  const std::string ext = name.substr(kPrefix + kRandom);
+  return ext.empty() || (ext[0] == '.' && ext.size() <= 16 && ext.size() >= 2 && ext.find('.', 1) == std::string::npos);
+}
+
 std::vector<fs::path> sweep_temporaries(const fs::path& folder) {
   std::vector<fs::path> removed;
   std::error_code ec;
   for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
     const fs::path p = it->path();
-    if (p.filename().native().rfind(".kaiten-", 0) != 0) continue;
+    if (!temporary_name(p.filename().native())) continue;  // ".kaiten-notes.txt" is a user's
     const auto named = stat_of(p, false);
     if (!named || !S_ISREG(named->st_mode)) continue;  // a link or a folder of that name is not kaiten's
     const int fd = ::open(p.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);

@@ -114,7 +114,7 @@ struct FrameRenderer::Impl {
         if (ov.kind == OverlayKind::Trail && ov.object == object) return ov.stroke.paint.color;
       return palette[k % std::size(palette)];
     };
-    const int samples = std::max(scene.frames, 241);
+    const int samples = std::clamp(scene.frames, 241, 4096);  // a curve is at most a few thousand pixels wide
     const double seconds = scene.seconds();
     Plot plot;
     plot.x_label = "t";
@@ -169,7 +169,7 @@ struct FrameRenderer::Impl {
   const std::vector<std::pair<double, Vec3f>>& trail_path(const Overlay& ov) {
     auto& path = trails[&ov];
     if (!path.empty()) return path;
-    const int samples = ov.samples > 0 ? ov.samples : scene.frames;
+    const int samples = ov.samples > 0 ? ov.samples : std::min(scene.frames, 10000);  // one a frame, up to 10,000
     for (int i = 0; i < samples; ++i) {
       const double ti = samples > 1 ? double(i) / double(samples - 1) : 0.0;
       path.emplace_back(ti, to_f(transform_point(world_matrices(scene, ti)[std::size_t(ov.object)], ov.point)));

@@ -50,9 +50,9 @@ std::string type_name(const toml::node& n) {
   }
 }
 
-std::string shown(double v) {
+std::string shown(double v) {  // 33554432, not 3.35544e+07; 0.1, not 0.100000
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
+  std::snprintf(buf, sizeof buf, "%.12g", v);
   return buf;
 }
 
@@ -333,7 +333,8 @@ toml::table with_includes(toml::table table, const fs::path& file, std::vector<f
 }
 
 void apply_override(toml::table& root, const Override& o) {
-  const fs::path source = std::string(kSetSource) + o.key + "=" + o.value;
+  // Named "--set ..." (or the option it stands for) wherever its values land in messages.
+  const fs::path source = std::string(kSetSource) + o.key + "=" + o.value + (o.origin.empty() ? "" : " (" + o.origin + ")");
   toml::table parsed = parse_toml("value = " + o.value, source);
   if (parsed.size() != 1)  // "8\n[timeline]\nframes = 9" would smuggle in a table of its own
     throw SceneError(source.string() + ": VALUE must be one TOML value (a number, a string, an array or an inline table)");
@@ -354,7 +355,9 @@ void apply_override(toml::table& root, const Override& o) {
     if (p.empty()) throw SceneError(source.string() + ": the key has an empty part");
     toml::node* n = t->get(p);
     if (!n) {
-      t = t->insert_or_assign(p, toml::table{}).first->second.as_table();
+      // A table parsed from the option's own source, so an unknown key inside names the option.
+      toml::table empty = parse_toml("value = {}", source);
+      t = t->insert_or_assign(p, std::move(*empty.get("value"))).first->second.as_table();
     } else if (n->is_table()) {
       t = n->as_table();
     } else if (auto* a = n->as_array(); a && i + 1 < parts.size()) {
@@ -372,6 +375,8 @@ void apply_override(toml::table& root, const Override& o) {
       throw SceneError(source.string() + ": " + p + " is not a table");
     }
   }
+  // A timeline takes frames or duration: setting one replaces the other the file gave.
+  if (parts.size() == 2 && parts[0] == "timeline" && (parts[1] == "frames" || parts[1] == "duration")) t->erase(parts[1] == "frames" ? "duration" : "frames");
   t->insert_or_assign(parts.back(), std::move(*parsed.get("value")));  // moved: it keeps its place for messages
 }
 
@@ -506,7 +511,7 @@ Override parse_override(const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
     throw SceneError("--set " + text + ": expected KEY=VALUE, e.g. canvas.samples=8");
-  return {text.substr(0, eq), text.substr(eq + 1)};
+  return {text.substr(0, eq), text.substr(eq + 1), ""};
 }
 
 Scene load_scene(const fs::path& file, const std::vector<Override>& overrides) {

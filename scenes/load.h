@@ -20,6 +20,7 @@ namespace kaiten::scenes {
 // VALUE a TOML value (`8`, `[0, 1, 0]`, `"slerp"`). Checked like the file.
 struct Override {
   std::string key, value;
+  std::string origin;  // how messages name it: "--size 640x480"; empty: "--set KEY=VALUE"
 };
 // "KEY=VALUE" -> Override; throws SceneError when there is no '='.
 Override parse_override(const std::string& text);

@@ -54,7 +54,7 @@ bad_input() {
   run 1 "bad.toml:2:11: canvas.samples must be 1, 4 or 8, got 3" -- "$K" render bad.toml --out o1
   [[ ! -e o1 && ! -e x.jpg ]] || fail "a refused render wrote something"
   mkdir o2; ln -s /dev/null o2/euler-vs-slerp_0003.png
-  run 1 "euler-vs-slerp_0003.png: is a link; kaiten render writes its frames itself; nothing was written" -- "$K" render "$SCENE" "${small[@]}" --out o2
+  run 1 "euler-vs-slerp_0003.png: is a link; kaiten render writes its frames, manifest and sheet itself; nothing was written" -- "$K" render "$SCENE" "${small[@]}" --out o2
   [[ $(ls o2 | wc -l) -eq 1 ]] || fail "a render that was refused wrote frames"
   # The files a scene reads (its OBJs, its includes) are inputs: never written over
   # (found by a hostile helper: an OBJ sitting at a frame's name was replaced by a PNG).
@@ -101,7 +101,7 @@ resume() {
   "$K" render "$SCENE" "${slow[@]}" --out killed --quiet &
   pid=$!
   set +m
-  for ((i = 0; i < 3000; i++)); do [[ -s killed/manifest.json ]] && break; sleep 0.01; done
+  for ((i = 0; i < 3000; i++)); do grep -qs '"index"' killed/manifest.json && break; sleep 0.01; done  # a frame recorded
   kill -INT $pid 2>/dev/null
   wait $pid 2>/dev/null
   [[ -s killed/manifest.json ]] || fail "no manifest was written during the render"
@@ -148,6 +148,23 @@ folders() {
     [[ $err == *"removed $left, a temporary a killed render left"* ]] || fail "not swept: $err"
   fi
   [[ -z $(find k -name '.kaiten-*') ]] || fail "a temporary stayed"
+  # Another scene taking over the folder mid-render stops the render, not its manifest.
+  "$K" render b.toml --out bfolder --quiet || fail "render b"
+  "$K" render "$SCENE" "${slow[@]}" --quiet --out takeover & pid=$!
+  for ((i = 0; i < 3000; i++)); do grep -qs '"index"' takeover/manifest.json && break; sleep 0.01; done
+  cp bfolder/manifest.json takeover/manifest.json
+  wait $pid; rc=$?
+  [[ $rc -eq 1 ]] || fail "a render whose folder another scene took over exited $rc"
+  cmp -s bfolder/manifest.json takeover/manifest.json || fail "the other scene's manifest was replaced"
+  # kaiten's own names are never links, even to a file inside the folder.
+  mkdir l; echo keep >l/keep.txt; ln -s keep.txt l/sheet.png
+  run 1 "l/sheet.png: is a link; kaiten render writes its frames, manifest and sheet itself; nothing was written" -- "$K" render a.toml --out l
+  [[ $(cat l/keep.txt) == keep ]] || fail "a link at sheet.png was written through"
+  # A tall narrow canvas makes a sheet of thumbnails fitted into 240 x 240.
+  run 0 "" -- "$K" render a.toml --size 1x100 --out tall
+  [[ -s tall/sheet.png ]] || fail "no sheet for a tall canvas"
+  run 64 "--samples: must be 1, 4 or 8, got 2" -- "$K" render a.toml --samples 2 --out s2
+  run 0 "" -- "$K" render --set timeline.frames=2 a.toml --out setfirst  # --set takes one value, never the scene
   run 1 "a render needs about .* GB of memory and this machine has .* free; render smaller \\(--size\\) or with fewer --encoders; nothing was written" -- \
     "$K" render a.toml --size 16384x16384 --encoders 64 --out huge
   [[ ! -e huge ]] || fail "the refused render made its folder"

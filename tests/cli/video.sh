@@ -103,13 +103,13 @@ refused_targets() {
   ln -s /dev/null null.mp4
   mkdir inner; echo precious >outside.gif; ln -s ../outside.gif inner/out.gif
   local r=("$K" render scene.toml --quiet)
-  run 1 "folder.mp4: is a folder; give the name of the file to write; nothing was written" -- "${r[@]}" --out o1 --video folder.mp4
-  run 1 "fifo.webm: is a FIFO; kaiten writes only regular files" -- "${r[@]}" --out o1 --video fifo.webm
-  run 1 "null.mp4: is a link to a character device" -- "${r[@]}" --out o1 --video null.mp4
-  run 1 "hard.mp4: is an input of this command; kaiten never writes over a file it reads" -- "${r[@]}" --out o1 --video hard.mp4
-  run 1 "soft.gif: is an input of this command" -- "${r[@]}" --out o1 --video soft.gif
-  run 1 "inner/out.gif: is a link to .*outside.gif, which is outside the folder" -- "${r[@]}" --out o1 --video inner/out.gif
-  run 1 "nowhere/v.mp4: the folder nowhere does not exist" -- "${r[@]}" --out o1 --video nowhere/v.mp4
+  run 64 "folder.mp4: is a folder; give the name of the file to write" -- "${r[@]}" --out o1 --video folder.mp4
+  run 64 "fifo.webm: is a FIFO; kaiten writes only regular files" -- "${r[@]}" --out o1 --video fifo.webm
+  run 64 "null.mp4: is a link to a character device" -- "${r[@]}" --out o1 --video null.mp4
+  run 64 "hard.mp4: is an input of this command; kaiten never writes over a file it reads" -- "${r[@]}" --out o1 --video hard.mp4
+  run 64 "soft.gif: is an input of this command" -- "${r[@]}" --out o1 --video soft.gif
+  run 64 "inner/out.gif: is a link to .*outside.gif, which is outside the folder" -- "${r[@]}" --out o1 --video inner/out.gif
+  run 64 "nowhere/v.mp4: the folder nowhere does not exist" -- "${r[@]}" --out o1 --video nowhere/v.mp4
   [[ ! -e o1 ]] || fail "a refused render made its folder"
   # A link to one of the render's own frames: written by this run, or kept by --resume.
   "${r[@]}" --out o2 || fail "render"
@@ -184,7 +184,7 @@ killed_mid_video() {
     "$K" render "$SCENE" "${slow[@]}" --quiet --out "k-$sig" --video "k-$sig.mp4" &
     pid=$!
     set +m
-    for ((i = 0; i < 3000; i++)); do [[ -s k-$sig/manifest.json ]] && break; sleep 0.01; done
+    for ((i = 0; i < 3000; i++)); do grep -qs '"index"' k-$sig/manifest.json && break; sleep 0.01; done  # a frame recorded
     [[ -n $(find . -maxdepth 1 -name '.kaiten-*.mp4') ]] || fail "no temporary video during the render: the kill tests nothing"
     ffmpeg_pid=$(pgrep -P $pid)
     kill -$sig $pid

@@ -250,6 +250,10 @@ TEST_CASE("files: temporaries a killed kaiten left are swept, live ones never", 
   const int held = ::open((d / ".kaiten-held0000.png").c_str(), O_RDONLY);
   REQUIRE(::flock(held, LOCK_EX) == 0);
   put(d / "frame.png", "not a temporary");
+  for (const char* mine : {".kaiten-notes.txt", ".kaiten-config", ".kaiten-jsonfff.json", ".kaiten-ABCDEFGH.png"}) {
+    put(d / mine, "a user's file with a name like a temporary's");
+    aged(d / mine);
+  }
   aged(d / "frame.png");
   fs::create_symlink(d / "frame.png", d / ".kaiten-link0000.png");
   const auto removed = sweep_temporaries(d);
@@ -257,7 +261,9 @@ TEST_CASE("files: temporaries a killed kaiten left are swept, live ones never", 
   REQUIRE(removed.size() == 1);
   CHECK(removed[0] == d / ".kaiten-deadbeef.png");
   CHECK(!fs::exists(d / ".kaiten-deadbeef.png"));
-  for (const char* kept : {".kaiten-fresh000.png", ".kaiten-held0000.png", "frame.png", ".kaiten-link0000.png"}) CHECK(fs::exists(fs::symlink_status(d / kept)));
+  for (const char* kept : {".kaiten-fresh000.png", ".kaiten-held0000.png", "frame.png", ".kaiten-link0000.png", ".kaiten-notes.txt",
+                           ".kaiten-config", ".kaiten-jsonfff.json", ".kaiten-ABCDEFGH.png"})
+    CHECK(fs::exists(fs::symlink_status(d / kept)));
   // A temporary of this process is locked while it lives: a sweep in the middle of a write leaves it.
   Outputs outputs;
   outputs.plan(d / "staged.bin");

@@ -118,7 +118,7 @@ TEST_CASE("scene: malformed scenes say where and what", "[scenes][load][errors]"
       {"[[object]]\nname = \"a\"\nshape = \"torus\"\nsegments = [2, 8]\n", "object[0].segments must be from 3 to 4096, got 2"},
       {"[[object]]\nname = \"a\"\nshape = \"cube\"\nparent = \"b\"\n[[object]]\nname = \"b\"\nshape = \"cube\"\nparent = \"a\"\n",
        "object[0].parent: no earlier object is named \"b\" (a parent comes before its children, so there are no cycles)"},
-      {"[[object]]\nname = \"a\"\nshape = \"torus\"\nsegments = [4096, 4096]\n", "object[0].segments makes 3.35544e+07 triangles, more than a primitive may have"},
+      {"[[object]]\nname = \"a\"\nshape = \"torus\"\nsegments = [4096, 4096]\n", "object[0].segments makes 33554432 triangles, more than a primitive may have (4194304)"},
       {"[[object]]\nname = \"a\"\nshape = \"cube\"\nparent = \"a\"\n", "an object cannot be its own parent"},
       {"[[object]]\nname = \"a\"\nshape = \"cube\"\n[[object]]\nname = \"a\"\nshape = \"cube\"\n", "bad.toml:5:8: an object named \"a\" exists already"},
       {"[[object]]\nname = \"a\"\nshape = \"cube\"\ntrack = \"none\"\n", "object[0].track: no track is named \"none\""},
@@ -226,7 +226,7 @@ TEST_CASE("scene: what would crash or hang a parser is refused first", "[scenes]
   std::string spheres;
   for (int i = 0; i < 9; ++i) spheres += "[[object]]\nname = \"s" + std::to_string(i) + "\"\nshape = \"sphere\"\nsegments = [4096, 512]\n";
   CHECK_THAT(test::error_message<SceneError>([&] { parse_scene(spheres, "big.toml"); }),
-             Catch::Contains("object[8].shape: this sphere has up to 4.1943e+06 triangles, more than the scene has left (0 of 33554432)"));
+             Catch::Contains("object[8].shape: this sphere has up to 4194304 triangles, more than the scene has left (0 of 33554432)"));
   // --set takes one value: a newline cannot smuggle in a table.
   CHECK_THAT(test::error_message<SceneError>([&] { parse_scene(kGood, "good.toml", {parse_override("canvas.samples=4\n[timeline]\nframes = 9")}); }),
              Catch::Contains("VALUE must be one TOML value"));
@@ -234,6 +234,12 @@ TEST_CASE("scene: what would crash or hang a parser is refused first", "[scenes]
              Catch::Contains("include is read with the file"));
   CHECK_THAT(test::error_message<SceneError>([&] { parse_scene(kGood, "good.toml", {parse_override("panel.left.bogus=1")}); }),
              Catch::Contains("--set panel.left.bogus=1: unknown key panel[0].bogus"));
+  CHECK_THAT(test::error_message<SceneError>([&] { parse_scene(kGood, "good.toml", {parse_override("nothing.here=1")}); }),
+             Catch::Contains("--set nothing.here=1: unknown key nothing"));
+  CHECK_THAT(test::error_message<SceneError>([&] { parse_scene(kGood, "good.toml", {{"canvas.samples", "3", "--samples 3"}}); }),
+             Catch::Contains("--set canvas.samples=3 (--samples 3): canvas.samples must be 1, 4 or 8, got 3"));
+  // kGood's timeline has a duration: setting frames replaces it, and the other way round.
+  CHECK(parse_scene(kGood, "good.toml", {parse_override("timeline.frames=7")}).frames == 7);
 }
 
 TEST_CASE("scene: planes, frames, axis cubes, metrics and markup", "[scenes][load]") {
