@@ -254,7 +254,7 @@ struct Input {
 // verify --scenes: every scene file in a folder, and for each the frames its goldens name
 // (GOLDEN/<scene>/<scene>_NNNN.png); a scene with no goldens yet stands for its first,
 // middle and last frames. Frames are rendered in memory when the case is judged.
-std::vector<Input> scene_inputs(const fs::path& folder, const fs::path& golden_root, int threads) {
+std::vector<Input> scene_inputs(const fs::path& folder, const fs::path& golden_root, int threads, const std::string& lang) {
   if (path_kind(folder) != PathKind::Folder)
     throw InputError("verify: --scenes " + folder.string() + " is " + describe_path(folder) + ", not a folder of scene files");
   std::vector<fs::path> files;
@@ -265,7 +265,7 @@ std::vector<Input> scene_inputs(const fs::path& folder, const fs::path& golden_r
   if (files.empty()) throw InputError("verify: --scenes " + folder.string() + " holds no .toml scene files");
   std::vector<Input> inputs;
   for (const fs::path& file : files) {
-    auto scene = std::make_shared<scenes::Scene>(scenes::load_scene(file));
+    auto scene = std::make_shared<scenes::Scene>(scenes::load_scene(file, {}, lang));
     const auto renderer = std::make_shared<std::unique_ptr<scenes::FrameRenderer>>();
     std::set<int> frames;
     const fs::path dir = golden_root / scene->name;
@@ -356,7 +356,7 @@ Image read_or_empty(const fs::path& p) {
 
 void add_verify_command(CLI::App& app, int& exit_code) {
   struct State {
-    std::string golden, report, scenes;
+    std::string golden, report, scenes, lang = "en";
     std::vector<std::string> inputs;
     bool update = false, json = false;
     CompareFlags flags;
@@ -366,6 +366,7 @@ void add_verify_command(CLI::App& app, int& exit_code) {
   verify->add_option("--golden", st->golden, "The folder of golden images")->required();
   verify->add_option("images", st->inputs, "Rendered images, or folders of them");
   verify->add_option("--scenes", st->scenes, "Instead of images: a folder of scene files, rendered frame by frame as the goldens name them");
+  verify->add_option("--lang", st->lang, "With --scenes: the language of the scenes' texts (en, ja)")->capture_default_str();
   verify->add_flag("--update", st->update, "Write the goldens that are new or failing, from renders that decode, and say which");
   verify->add_option("--report", st->report, "Write an HTML report: a .html file, or a folder for index.html");
   verify->add_flag("--json", st->json, "Print one JSON object with every case (errors too)");
@@ -390,7 +391,7 @@ void add_verify_command(CLI::App& app, int& exit_code) {
     bool any_folder = false;
     std::vector<Input> inputs;
     try {
-      inputs = st->scenes.empty() ? collect(st->inputs, any_folder) : scene_inputs(st->scenes, golden_root, st->flags.threads);
+      inputs = st->scenes.empty() ? collect(st->inputs, any_folder) : scene_inputs(st->scenes, golden_root, st->flags.threads, st->lang);
     } catch (const scenes::SceneError& e) {
       throw CommandError(1, e.what());
     }

@@ -15,6 +15,7 @@
 #include "json.h"
 #include "bench_command.h"
 #include "diff_command.h"
+#include "figures_command.h"
 #include "quat_command.h"
 #include "render_command.h"
 #include "sheets.h"
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
   add_verify_command(app, exit_code);
   add_sheet_command(app);
   add_render_command(app);
+  add_figures_command(app);
 
   std::vector<std::string> args(argv, argv + argc);
   // With --json, every outcome is a JSON object on stdout, errors too, so scripts can

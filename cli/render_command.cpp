@@ -36,14 +36,6 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-struct RenderOptions {
-  std::string scene, out, frames, still, size, video;
-  // Chosen by measurement (README.md, "kaiten render"): libpng's sub filter at zlib level 2.
-  int frame = -1, samples = 0, threads = 0, encoders = 0, compression = 2, filter = 16;
-  std::vector<std::string> sets;
-  bool quiet = false, resume = false;
-};
-
 // FNV-1a, 64 bits: the manifest's fingerprint of a frame's pixels and of the scene file.
 std::string fnv1a(const std::uint8_t* data, std::size_t n) {
   std::uint64_t h = 1469598103934665603ull;
@@ -320,6 +312,8 @@ Image contact_sheet(const scenes::Scene& s, const std::map<int, FrameRecord>& fr
   return canvas.to_image(Encoding::Srgb);
 }
 
+}  // namespace
+
 void run_render(const RenderOptions& o) {
   const auto t_start = Clock::now();
   std::vector<scenes::Override> overrides;
@@ -333,7 +327,7 @@ void run_render(const RenderOptions& o) {
     overrides.push_back({"canvas.size", "[" + std::to_string(w) + ", " + std::to_string(h) + "]", "--size " + o.size});
   }
   if (o.samples) overrides.push_back({"canvas.samples", std::to_string(o.samples), "--samples " + std::to_string(o.samples)});
-  const scenes::Scene scene = scenes::load_scene(o.scene, overrides);
+  const scenes::Scene scene = scenes::load_scene(o.scene, overrides, o.lang);
 
   std::pair<int, int> range{0, scene.frames};
   if (!o.frames.empty() && o.frame >= 0) throw InputError("--frames and --frame both choose frames: give one");
@@ -394,7 +388,8 @@ void run_render(const RenderOptions& o) {
   }
   Json options = Json::object()
                      .set("size", Json::numbers(std::array{double(scene.width), double(scene.height)}))
-                     .set("samples", scene.samples);
+                     .set("samples", scene.samples)
+                     .set("lang", scene.lang);
   Json sets = Json::array();
   for (const std::string& s : o.sets) sets.push(s);
   options.set("set", sets);
@@ -611,8 +606,6 @@ void run_render(const RenderOptions& o) {
   }
 }
 
-}  // namespace
-
 void add_render_command(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();
   auto* render = app.add_subcommand("render", "Render a scene file to a PNG frame sequence, a manifest and a contact sheet");
@@ -628,6 +621,7 @@ void add_render_command(CLI::App& app) {
   render->add_option("--compression", o->compression, "zlib level of the PNGs, 0 to 9")->check(whole_number(0, 9))->capture_default_str();
   render->add_option("--png-filter", o->filter, "libpng filter set: 8 none, 16 sub, 32 up, 64 average, 128 Paeth, their sum to let libpng choose, 0 its default")->check(whole_number(0, 248))->capture_default_str();
   render->add_option("--set", o->sets, "KEY=VALUE: override one scene value, checked like the file (repeatable)")->allow_extra_args(false);  // one a --set: it never takes the scene's name
+  render->add_option("--lang", o->lang, "The language of the scene's texts written per language: en, ja, ...")->capture_default_str();
   render->add_flag("--quiet", o->quiet, "No progress and no summary");
   render->add_flag("--resume", o->resume, "Skip the frames whose files already hold the pixels the manifest records");
   render->add_option("--video", o->video, "Also stream the frames to ffmpeg into this .mp4 (H.264), .webm (VP9) or .gif");

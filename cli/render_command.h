@@ -13,11 +13,27 @@
 // processes gets one manifest and one sheet of every frame, never a corrupt one.
 #pragma once
 
+#include <string>
+#include <vector>
+
 namespace CLI {
 class App;
 }
 
 namespace kaiten::cli {
+
+// The options of `kaiten render`, as the command line gives them.
+struct RenderOptions {
+  std::string scene, out, frames, still, size, video, lang = "en";
+  // Chosen by measurement (README.md, "kaiten render"): libpng's sub filter at zlib level 2.
+  int frame = -1, samples = 0, threads = 0, encoders = 0, compression = 2, filter = 16;
+  std::vector<std::string> sets;
+  bool quiet = false, resume = false;
+};
+
+// One render, as `kaiten render` runs it (kaiten figures runs one a scene). Throws
+// InputError, CommandError, scenes::SceneError, FileError.
+void run_render(const RenderOptions& options);
 
 void add_render_command(CLI::App& app);
 

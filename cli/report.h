@@ -13,6 +13,9 @@
 
 namespace kaiten::cli {
 
+// Text for HTML: & < > " written as entities.
+std::string html_escape(const std::string& text);
+
 struct ReportCase {
   std::string name;      // the relative path of the image
   std::string status;    // "fail", "warn", "pass", "new", "updated", "missing", "error"

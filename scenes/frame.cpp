@@ -92,7 +92,11 @@ struct FrameRenderer::Impl {
     for (const Panel& p : scene.panels) {
       check(p.title_at, "panel " + p.name + ": title", p.title);  // titles have no placeholders
       if (p.kind == PanelKind::Plane) check(p.title_at, "panel " + p.name + ": x_label", p.plane.x_label), check(p.title_at, "panel " + p.name + ": y_label", p.plane.y_label);
-      for (int o : p.series) check(p.title_at, "panel " + p.name + ": the legend's name of object", scene.objects[std::size_t(o)].name, false);
+      for (int o : p.series) {
+        const Object& obj = scene.objects[std::size_t(o)];
+        check(p.title_at, "panel " + p.name + ": the legend's name of object " + obj.name, obj.label.empty() ? obj.name : obj.label, !obj.label.empty());
+      }
+      if (p.plot()) check(p.title_at, "panel " + p.name + ": x_label", p.plot_x_label), check(p.title_at, "panel " + p.name + ": y_label", p.plot_y_label);
     }
     check(scene.caption_at, "layout.caption", expand_placeholders(scene.caption, scene, 0));
     for (const Overlay& ov : scene.overlays) check(ov.at_source, "overlay text", expand_placeholders(ov.text, scene, 0));
@@ -120,12 +124,15 @@ struct FrameRenderer::Impl {
     plot.x_label = "t";
     plot.y_label = panel.quantity == Quantity::AngularSpeed ? "degrees a second" : "degrees";
     if (panel.quantity == Quantity::Deviation) plot.y_label = "degrees from slerp";
+    if (!panel.plot_x_label.empty()) plot.x_label = panel.plot_x_label;
+    if (!panel.plot_y_label.empty()) plot.y_label = panel.plot_y_label;
     plot.x_range = std::array<double, 2>{0, 1};
     double top = 0;
     for (std::size_t k = 0; k < panel.series.size(); ++k) {
       const int object = panel.series[k];
       Series series;
-      series.label = scene.objects[std::size_t(object)].name, series.label_markup = false;
+      const Object& o = scene.objects[std::size_t(object)];
+      series.label = o.label.empty() ? o.name : o.label, series.label_markup = !o.label.empty();  // a name is no markup; a label is text
       series.stroke = solid_stroke(2.5f, colour_of(object, k));
       const Quatd first = world_orientation(scene, object, 0), last = world_orientation(scene, object, 1);
       Quatd previous = first;

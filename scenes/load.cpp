@@ -3,6 +3,7 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -115,6 +116,25 @@ class Fields {
     const toml::node* n = get(key);
     return n ? string(*n, key) : fallback;
   }
+  // A text a reader sees: a string, or one per language ({ en = "angle", ja = "回転角" }),
+  // of which the scene's language is taken.
+  std::string text(std::string_view key, const std::string& fallback) {
+    const toml::node* n = get(key);
+    if (!n) return fallback;
+    const auto* t = n->as_table();
+    if (!t) return string(*n, key);
+    std::string have;
+    for (auto&& [k, v] : *t) {
+      if (!v.is_string()) fail(v, name(key) + "." + std::string(k.str()) + " must be a string, got " + type_name(v));
+      if (k.str().size() != 2 || !std::islower(static_cast<unsigned char>(k.str()[0])) || !std::islower(static_cast<unsigned char>(k.str()[1])))
+        fail(v, name(key) + ": \"" + std::string(k.str()) + "\" is not a language code (two letters: en, ja)");
+      have += (have.empty() ? "" : ", ") + std::string(k.str());
+    }
+    const toml::node* chosen = t->get(scene_language);
+    if (!chosen) fail(*n, name(key) + " has no \"" + scene_language + "\" text (it has " + have + ")");
+    return chosen->as_string()->get();
+  }
+  static inline thread_local std::string scene_language = "en";  // set by parse_scene for the scene it reads
   bool boolean(std::string_view key, bool fallback) {
     const toml::node* n = get(key);
     if (!n) return fallback;
@@ -514,11 +534,18 @@ Override parse_override(const std::string& text) {
   return {text.substr(0, eq), text.substr(eq + 1), ""};
 }
 
-Scene load_scene(const fs::path& file, const std::vector<Override>& overrides) {
-  return parse_scene(read_text(file, "scene"), file, overrides);
+Scene load_scene(const fs::path& file, const std::vector<Override>& overrides, const std::string& lang) {
+  return parse_scene(read_text(file, "scene"), file, overrides, lang);
 }
 
-Scene parse_scene(const std::string& text, const fs::path& file, const std::vector<Override>& overrides) {
+Scene parse_scene(const std::string& text, const fs::path& file, const std::vector<Override>& overrides, const std::string& lang) {
+  if (lang.size() != 2 || !std::islower(static_cast<unsigned char>(lang[0])) || !std::islower(static_cast<unsigned char>(lang[1])))
+    throw SceneError("language \"" + lang + "\": expected a two-letter code such as en or ja");
+  struct Language {  // the texts of this scene in `lang`, whatever the thread read before
+    std::string before = Fields::scene_language;
+    explicit Language(const std::string& l) { Fields::scene_language = l; }
+    ~Language() { Fields::scene_language = before; }
+  } language(lang);
   std::vector<fs::path> chain;
   std::error_code ec;
   chain.push_back(fs::weakly_canonical(file, ec));
@@ -533,7 +560,17 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
   if (s.name.empty() || s.name == "." || s.name == ".." || s.name.rfind(".kaiten-", 0) == 0)
     throw SceneError(file.string() + ": the file's name \"" + s.name + "\" cannot name frames; rename the scene file");
   Fields top(root, "", file);
-  top.expect({"include", "canvas", "timeline", "layout", "panel", "light", "material", "object", "track", "overlay"});
+  top.expect({"include", "figure", "canvas", "timeline", "layout", "panel", "light", "material", "object", "track", "overlay"});
+  s.lang = lang;
+  if (const toml::table* t = top.table("figure")) {  // what a gallery says of the scene
+    Fields f(*t, "figure", file);
+    f.expect({"title", "summary", "article"});
+    s.figure.title = f.text("title", "");
+    if (s.figure.title.empty()) f.fail_here("figure.title is required: the figure's name in a gallery");
+    s.figure.summary = f.text("summary", "");
+    s.figure.article = f.text("article", "");
+    f.done();
+  }
 
   if (const toml::table* t = top.table("canvas")) {
     Fields f(*t, "canvas", file);
@@ -573,7 +610,7 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
     Fields f(*t, "layout", file);
     f.expect({"rows", "cols", "caption"});
     s.rows = f.integer("rows", 1, 1, 16), s.cols = f.integer("cols", 1, 1, 16);
-    s.caption = f.string("caption", "");
+    s.caption = f.text("caption", "");
     if (const toml::node* n = f.get("caption")) s.caption_at = where(n->source(), file);
     f.done();
   }
@@ -591,7 +628,7 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
     Panel p;
     p.name = f.string(f.require("name"), "name");
     if (panel_index.count(p.name)) f.fail(*f.get("name"), "a panel named \"" + p.name + "\" exists already");
-    p.title = f.string("title", "");
+    p.title = f.text("title", "");
     if (const toml::node* n = f.get("title")) p.title_at = where(n->source(), file);
     p.background = f.color("background", p.background);
     p.kind = f.choice("kind", PanelKind::View, {{"view", PanelKind::View}, {"plot", PanelKind::Plot}, {"plane", PanelKind::Plane}});
@@ -601,7 +638,10 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
         if (const toml::node* n = f.get(k)) f.fail(*n, f.name(k) + " belongs to a " + what);
     };
     only_for(PanelKind::Plot, {"quantity", "objects"}, "plot panel (kind = \"plot\")");
-    only_for(PanelKind::Plane, {"range", "grid", "ticks", "x_label", "y_label", "unit_circle"}, "plane panel (kind = \"plane\")");
+    only_for(PanelKind::Plane, {"range", "grid", "ticks", "unit_circle"}, "plane panel (kind = \"plane\")");
+    if (p.kind == PanelKind::View)
+      for (const char* k : {"x_label", "y_label"})
+        if (const toml::node* n = f.get(k)) f.fail(*n, f.name(k) + " belongs to a plot or a plane panel");
     if (p.kind != PanelKind::View && f.has("camera"))
       f.fail(*f.get("camera"), f.name("camera") + ": only a view has a camera");
     if (p.kind == PanelKind::Plot) {
@@ -612,6 +652,8 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
       const auto* list = on.as_array();
       if (!list || list->empty()) f.fail(on, f.name("objects") + " must be an array of object names, at least one");
       for (const toml::node& e : *list) plot_objects.push_back({int(s.panels.size()), f.string(e, "objects"), where(e.source(), file)});
+      p.plot_x_label = f.text("x_label", "");
+      p.plot_y_label = f.text("y_label", "");
     }
     if (p.kind == PanelKind::Plane) {
       PlaneSpec& pl = p.plane;
@@ -630,8 +672,8 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
         const double raw = span / 10, mag = std::pow(10.0, std::floor(std::log10(raw)));
         pl.grid = mag * (raw <= mag ? 1 : raw <= 2 * mag ? 2 : raw <= 5 * mag ? 5 : 10);
       }
-      pl.x_label = f.string("x_label", pl.x_label);
-      pl.y_label = f.string("y_label", pl.y_label);
+      pl.x_label = f.text("x_label", pl.x_label);
+      pl.y_label = f.text("y_label", pl.y_label);
       pl.unit_circle = f.boolean("unit_circle", pl.unit_circle);
       pl.ticks = f.boolean("ticks", pl.ticks);
     }
@@ -733,7 +775,7 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
     Fields f(*t, "object[" + std::to_string(s.objects.size()) + "]", file);
     f.expect({"name", "shape", "file", "size", "radius", "tube", "height", "segments", "length", "shaft_radius", "head_radius",
               "head_length", "cells", "panel", "position", "scale", "material", "cull", "parent", "track", "interpolation",
-              "convention", "arc", "easing", "rotation"});
+              "convention", "arc", "easing", "rotation", "label"});
     Object o;
     o.name = f.string(f.require("name"), "name");
     if (object_index.count(o.name)) f.fail(*f.get("name"), "an object named \"" + o.name + "\" exists already");
@@ -776,6 +818,7 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
     if (triangles > kMaxSceneTriangles)
       f.fail_here("the scene's objects have " + std::to_string(triangles) + " triangles so far, more than kaiten renders (" +
                   std::to_string(kMaxSceneTriangles) + ")");
+    o.label = f.text("label", "");
     o.position = f.vec3("position", o.position);
     if (const toml::node* n = f.get("scale")) {
       if (n->is_array()) {
@@ -951,7 +994,7 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
       const auto v = f.numbers(*n, "offset", 2, -1e4, 1e4);
       ov.offset = {float(v[0]), float(v[1])};
     }
-    ov.text = f.string("text", "");
+    ov.text = f.text("text", "");
     if (const toml::node* n = f.get("text")) ov.at_source = where(n->source(), file);
     if (ov.text.size() > 4096) f.fail(*f.get("text"), f.name("text") + " is " + std::to_string(ov.text.size()) + " bytes; a text overlay holds at most 4096");
     if ((ov.kind == OverlayKind::Text || ov.kind == OverlayKind::Label) && !f.has("text"))

@@ -26,9 +26,12 @@ struct Override {
 Override parse_override(const std::string& text);
 
 // Throws SceneError (the scene), MeshError wrapped in SceneError (an OBJ it names).
-Scene load_scene(const std::filesystem::path& file, const std::vector<Override>& overrides = {});
+// `lang` picks the texts written per language ({ en = "...", ja = "..." }); a text with no
+// version in it is an error.
+Scene load_scene(const std::filesystem::path& file, const std::vector<Override>& overrides = {}, const std::string& lang = "en");
 // The same from text; `file` names it in messages and anchors relative paths.
-Scene parse_scene(const std::string& text, const std::filesystem::path& file, const std::vector<Override>& overrides = {});
+Scene parse_scene(const std::string& text, const std::filesystem::path& file, const std::vector<Override>& overrides = {},
+                  const std::string& lang = "en");
 
 // The placeholders of a text overlay, checked against the scene: {frame}, {frames}, {t},
 // {t:.3}, {quat:OBJECT}, {quat:OBJECT:.3}, {angle:OBJECT}, {axis:OBJECT},

@@ -99,11 +99,13 @@ struct Panel {
   Vec3f background{0.93f, 0.94f, 0.96f};
   Quantity quantity = Quantity::AngularSpeed;  // Plot
   std::vector<int> series;                     // Plot: the objects, one curve each
+  std::string plot_x_label, plot_y_label;      // Plot: the axes' names (empty: "t" and the quantity's unit)
   bool plot() const { return kind == PanelKind::Plot; }
 };
 
 struct Object {
   std::string name;
+  std::string label;  // how a plot's legend names it (empty: by its name)
   int panel = 0;
   std::shared_ptr<const Mesh> mesh;        // null: shape "none", a frame that carries children and overlays
   std::shared_ptr<const Texture> texture;  // what material.texture points at (the axis cube's labels)
@@ -137,10 +139,18 @@ struct Overlay {
   std::string at_source;  // "file:line:col" of the overlay, for messages about its text
 };
 
+// What a gallery says of a scene ([figure]): its title, a sentence on what it shows, and the
+// figures of the article it belongs to.
+struct FigureInfo {
+  std::string title, summary, article;
+};
+
 struct Scene {
   std::filesystem::path file;  // as given
   std::vector<std::filesystem::path> sources;  // every file the scene was read from: itself, its includes, its OBJs
   std::string name;            // the file's stem: frames are <name>_0000.png
+  std::string lang = "en";     // the language its texts were taken in
+  FigureInfo figure;           // title empty: no [figure] table
   int width = 1280, height = 720, samples = 4;
   Encoding encoding = Encoding::Srgb;
   Vec3f background{1, 1, 1};

@@ -74,11 +74,18 @@ endfunction()
 kaiten_case_script(hostile hostile.sh ${CMAKE_CURRENT_SOURCE_DIR}/data)
 kaiten_case_script(render render.sh ${PROJECT_SOURCE_DIR})
 kaiten_case_script(video video.sh ${PROJECT_SOURCE_DIR})  # kaiten render --video (skipped without ffmpeg)
+kaiten_case_script(figures figures.sh ${PROJECT_SOURCE_DIR})  # kaiten figures and its gallery
 
 # The example scenes against their goldens, rendered in memory by kaiten verify --scenes
 # (the goldens' tolerance policy for other machines: one step on 0.1% of the pixels).
 kaiten_cli_test("verify example scenes" 0 stdout "verify: [1-9][0-9]* passed \\(0 with warnings\\), 0 failed, 0 new"
                 verify --scenes ${PROJECT_SOURCE_DIR}/scenes/examples --golden ${CMAKE_CURRENT_SOURCE_DIR}/golden/scenes
                 --fail 0.002 --failpercent 0.1 --hardfail 0.006)
+# The tutorial's figures, in English and in Japanese, against their goldens.
+foreach(lang en ja)
+  kaiten_cli_test("verify tutorial figures (${lang})" 0 stdout "verify: [1-9][0-9]* passed \\(0 with warnings\\), 0 failed, 0 new"
+                  verify --scenes ${PROJECT_SOURCE_DIR}/scenes/tutorial --golden ${CMAKE_CURRENT_SOURCE_DIR}/golden/tutorial/${lang} --lang ${lang}
+                  --fail 0.002 --failpercent 0.1 --hardfail 0.006)
+endforeach()
 kaiten_cli_test("verify scenes needs a folder" 64 stderr "--scenes .*tetra.obj is a regular file, not a folder of scene files"
                 verify --scenes ${CMAKE_CURRENT_SOURCE_DIR}/data/mesh/tetra.obj --golden ${CMAKE_CURRENT_SOURCE_DIR}/golden/scenes)

@@ -325,3 +325,34 @@ TEST_CASE("scene: an OBJ named in a style file is found beside the style", "[sce
   CHECK(s.objects[0].mesh->triangle_count() == 1);
   CHECK(std::find(s.sources.begin(), s.sources.end(), dir / "style" / "tri.obj") != s.sources.end());
 }
+
+TEST_CASE("scene: texts per language, and what a gallery says of a figure", "[scenes][load][lang]") {
+  const char* text = R"(
+[figure]
+title = { en = "Gimbal lock", ja = "ジンバルロック" }
+summary = "Three rings."
+article = { en = "Fig 1", ja = "図 1" }
+[layout]
+caption = { en = "t = {t:.1}", ja = "時刻 {t:.1}" }
+[[panel]]
+name = "p"
+title = { en = "rings", ja = "リング" }
+)";
+  const Scene en = parse_scene(text, "fig.toml");
+  CHECK(en.lang == "en");
+  CHECK(en.figure.title == "Gimbal lock");
+  CHECK(en.figure.summary == "Three rings.");  // one string serves every language
+  CHECK(en.panels[0].title == "rings");
+  const Scene ja = parse_scene(text, "fig.toml", {}, "ja");
+  CHECK(ja.figure.title == "ジンバルロック");
+  CHECK(ja.figure.article == "図 1");
+  CHECK(expand_placeholders(ja.caption, ja, 0) == "時刻 0.0");
+  CHECK_THAT(test::error_message<SceneError>([&] { parse_scene(text, "fig.toml", {}, "de"); }),
+             Catch::Contains("fig.toml:3:9: figure.title has no \"de\" text (it has en, ja)"));
+  CHECK_THAT(test::error_message<SceneError>([&] { parse_scene(text, "fig.toml", {}, "japanese"); }),
+             Catch::Contains("language \"japanese\": expected a two-letter code such as en or ja"));
+  CHECK_THAT(test::error_message<SceneError>([&] { parse_scene("[layout]\ncaption = { english = \"x\" }\n", "c.toml"); }),
+             Catch::Contains("layout.caption: \"english\" is not a language code (two letters: en, ja)"));
+  CHECK_THAT(test::error_message<SceneError>([&] { parse_scene("[figure]\nsummary = \"x\"\n", "f.toml"); }),
+             Catch::Contains("figure.title is required"));
+}

@@ -1,0 +1,180 @@
+#include "figures_command.h"
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+
+#include "arguments.h"
+#include "render_command.h"
+#include "report.h"
+#include "rotation_spec.h"
+#include "scenes/load.h"
+#include "video.h"
+
+namespace kaiten::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct FiguresOptions {
+  std::string scenes = "scenes/tutorial", out = "out/figures", lang = "en";
+  std::vector<std::string> only;
+  bool quick = false, print = false, no_video = false, quiet = false;
+  int threads = 0;
+};
+
+struct Figure {
+  fs::path file;
+  scenes::Scene scene;
+  bool animation() const { return scene.frames > 1; }
+};
+
+// Every scene file directly in the folder, in name order (styles live in a subfolder).
+std::vector<fs::path> scene_files(const fs::path& folder) {
+  if (path_kind(folder) != PathKind::Folder) throw InputError(folder.string() + ": is " + describe_path(folder) + ", not a folder of scenes");
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec))
+    if (it->path().extension() == ".toml" && path_kind(it->path()) == PathKind::RegularFile) files.push_back(it->path());
+  if (ec) throw CommandError(1, folder.string() + ": cannot list the folder: " + ec.message());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// The page: each figure's title, what it shows, the article's figures, the still or the
+// animation (the video playing when there is one, else its contact sheet), and its scene.
+std::string gallery(const std::vector<Figure>& figures, const fs::path& out, const FiguresOptions& o, bool videos) {
+  const bool ja = o.lang == "ja";
+  std::string html = "<!DOCTYPE html>\n<html lang=\"" + html_escape(o.lang) + "\"><head><meta charset=\"utf-8\">\n<title>" +
+                     std::string(ja ? "回れクォータニオン: kaiten の図" : "kaiten: the tutorial's figures") + "</title>\n";
+  html +=
+      "<style>body{font-family:'DejaVu Sans',sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;color:#222}"
+      "h1{font-weight:normal}section{margin:2.5em 0;border-top:1px solid #ccc;padding-top:1em}"
+      "h2{margin:0 0 .2em;font-weight:normal}.article{color:#666;margin:0 0 .6em}"
+      "img,video{max-width:100%;border:1px solid #ddd}.scene{font-size:90%;color:#666}</style></head><body>\n";
+  html += std::string("<h1>") + (ja ? "回れクォータニオン: 記事の図を kaiten で" : "The tutorial's figures, rendered by kaiten") + "</h1>\n";
+  html += std::string("<p>") +
+          (ja ? "2001 年の記事「回れクォータニオン」の図を、kaiten がシーンファイルから描いたものです。"
+              : "The figures of the 2001 magazine tutorial on quaternions, each drawn by kaiten from a scene file.") +
+          "</p>\n";
+  for (const Figure& f : figures) {
+    const scenes::FigureInfo& info = f.scene.figure;
+    const std::string name = f.scene.name;
+    html += "<section id=\"" + html_escape(name) + "\">\n<h2>" + html_escape(info.title) + "</h2>\n";
+    if (!info.article.empty()) html += "<p class=\"article\">" + html_escape(info.article) + "</p>\n";
+    if (!info.summary.empty()) html += "<p>" + html_escape(info.summary) + "</p>\n";
+    if (!f.animation()) {
+      html += "<img src=\"" + html_escape(name) + ".png\" alt=\"" + html_escape(info.title) + "\">\n";
+    } else if (videos) {
+      html += "<video src=\"" + html_escape(name) + ".mp4\" poster=\"" + html_escape(name) +
+              "/sheet.png\" autoplay loop muted playsinline></video>\n";
+    } else {
+      html += "<img src=\"" + html_escape(name) + "/sheet.png\" alt=\"" + html_escape(info.title) + "\">\n";
+    }
+    std::error_code ec;
+    const fs::path relative = fs::relative(f.file, out, ec);
+    const std::string link = ec || relative.empty() ? fs::absolute(f.file).string() : relative.string();
+    html += "<p class=\"scene\">" + std::string(ja ? "シーン: " : "scene: ") + "<a href=\"" + html_escape(link) + "\">" +
+            html_escape(f.file.filename().string()) + "</a>" + (f.animation() ? " · " + std::to_string(f.scene.frames) + (ja ? " フレーム" : " frames") +
+            " · <a href=\"" + html_escape(name) + "/\">" + (ja ? "フレーム" : "the frames") + "</a>" : std::string()) + "</p>\n</section>\n";
+  }
+  return html + "</body></html>\n";
+}
+
+void run_figures(const FiguresOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  if (o.quick && o.print) throw InputError("--quick and --print choose two sizes: give one");
+  // Every scene loads before anything is rendered: one bad scene stops the run at once.
+  std::vector<Figure> figures;
+  for (const fs::path& file : scene_files(o.scenes)) {
+    if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), file.stem().string()) == o.only.end()) continue;
+    Figure f{file, scenes::load_scene(file, {}, o.lang)};
+    if (f.scene.figure.title.empty()) throw CommandError(1, file.string() + ": has no [figure] table (title, summary, article) for the gallery");
+    figures.push_back(std::move(f));
+  }
+  for (const std::string& name : o.only)
+    if (std::none_of(figures.begin(), figures.end(), [&](const Figure& f) { return f.scene.name == name; }))
+      throw InputError("--only " + name + ": no scene of that name in " + o.scenes);
+  if (figures.empty()) throw CommandError(1, o.scenes + ": holds no scene files");
+  const bool videos = !o.no_video && [] {
+    try {
+      find_ffmpeg();
+      return true;
+    } catch (const CommandError&) {
+      return false;
+    }
+  }();
+
+  const fs::path out = o.out;
+  if (const PathKind k = path_kind(out); k != PathKind::Folder && k != PathKind::Missing)
+    throw InputError("--out " + out.string() + ": is " + describe_path(out) + ", not a folder");
+  Outputs outputs;
+  for (const Figure& f : figures)
+    for (const fs::path& source : f.scene.sources) outputs.add_input(source);
+  const fs::path index = out / "index.html";
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw CommandError(1, out.string() + ": cannot create the folder: " + ec.message());
+  outputs.plan(index, out);
+  if (!videos && !o.no_video && !o.quiet)
+    std::cerr << "kaiten figures: ffmpeg is not installed (apt-get install ffmpeg): animations get their contact sheets, no videos\n";
+
+  const double scale = o.quick ? 0.5 : o.print ? 2.0 : 1.0;
+  for (std::size_t k = 0; k < figures.size(); ++k) {
+    const Figure& f = figures[k];
+    const scenes::Scene& s = f.scene;
+    RenderOptions r;
+    r.scene = f.file.string(), r.lang = o.lang, r.threads = o.threads, r.quiet = true;
+    if (scale != 1.0) r.size = std::to_string(std::max(1L, std::lround(s.width * scale))) + "x" + std::to_string(std::max(1L, std::lround(s.height * scale)));
+    if (f.animation()) {
+      r.out = (out / s.name).string();
+      if (videos) r.video = (out / (s.name + ".mp4")).string();
+    } else {
+      r.still = (out / (s.name + ".png")).string();
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    run_render(r);
+    if (!o.quiet) {
+      char line[256];
+      std::snprintf(line, sizeof line, "[%zu/%zu] %s: %s in %.1f s", k + 1, figures.size(), s.name.c_str(),
+                    f.animation() ? (std::to_string(s.frames) + " frames" + (videos ? " and a video" : "")).c_str() : "a still",
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      std::cerr << line << "\n";
+    }
+  }
+  outputs.write(index, gallery(figures, out, o, videos));
+  if (!o.quiet) {
+    char line[256];
+    std::snprintf(line, sizeof line, "wrote %zu figures and %s in %.1f s", figures.size(), index.string().c_str(),
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    std::cout << line << "\n";
+  }
+}
+
+}  // namespace
+
+void add_figures_command(CLI::App& app) {
+  auto o = std::make_shared<FiguresOptions>();
+  auto* figures = app.add_subcommand("figures", "Render every tutorial figure (scenes/tutorial/) and a gallery, index.html");
+  figures->add_option("--scenes", o->scenes, "The folder of scene files")->capture_default_str();
+  figures->add_option("--out", o->out, "The output folder")->capture_default_str();
+  figures->add_option("--lang", o->lang, "The language of titles, labels and captions: en or ja")->capture_default_str();
+  figures->add_option("--only", o->only, "Only these figures (scene names, repeatable)")->allow_extra_args(false);
+  figures->add_flag("--quick", o->quick, "A preview: half the scenes' sizes");
+  figures->add_flag("--print", o->print, "For print: twice the scenes' sizes");
+  figures->add_flag("--no-video", o->no_video, "No videos, even with ffmpeg installed");
+  figures->add_option("--threads", o->threads, "Rasterizer threads; 0 = one per core")->check(whole_number(0, 256));
+  figures->add_flag("--quiet", o->quiet, "No progress and no summary");
+  figures->callback([o] {
+    try {
+      run_figures(*o);
+    } catch (const scenes::SceneError& e) {
+      throw CommandError(1, e.what());
+    }
+  });
+}
+
+}  // namespace kaiten::cli

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# kaiten figures: the tutorial's scenes rendered into one folder with a gallery, one case a function.
+#   figures.sh --list | figures.sh KAITEN SOURCE_DIR WORK CASE
+set -uo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/cases.sh"
+if [[ ${1:-} != --list ]]; then
+  K=$1 SRC=$2 WORK=$3 CASE=$4
+  TUTORIAL=$SRC/scenes/tutorial
+fi
+
+# Every scene of the folder: an animation's frames, sheet and manifest (a still's PNG), and
+# a gallery that names each with its title and shows it.
+def gallery
+gallery() {
+  "$K" figures --scenes "$TUTORIAL" --out g --quick --no-video --quiet || fail "figures"
+  local n=0
+  for scene in "$TUTORIAL"/*.toml; do
+    name=$(basename "$scene" .toml); n=$((n + 1))
+    if grep -q '^frames = 1$' "$scene"; then
+      [[ -s g/$name.png ]] || fail "no still for $name"
+    else
+      [[ -s g/$name/sheet.png && -s g/$name/manifest.json && -s g/${name}/${name}_0000.png ]] || fail "no frames or sheet for $name"
+    fi
+    grep -q "<section id=\"$name\">" g/index.html || fail "the gallery does not show $name"
+    grep -q "href=\"[^\"]*$name.toml\"" g/index.html || fail "the gallery does not link $name's scene"
+  done
+  [[ $(grep -c '<section' g/index.html) -eq $n ]] || fail "the gallery shows other than the $n scenes"
+  grep -q '<h2>Gimbal lock</h2>' g/index.html || fail "the gallery lacks a title"
+  [[ -z $(find g -name '.kaiten-*') ]] || fail "temporaries left"
+  # --quick renders at half the scene's size.
+  python3 -c "import json,sys; o=json.load(open('g/02-euler-vs-slerp/manifest.json'))['options']; sys.exit(o['size'] != [780, 280])" ||
+    fail "--quick did not halve the size"
+}
+
+# The same figures in Japanese: the texts the scenes give in ja, the page in Japanese.
+def japanese
+japanese() {
+  "$K" figures --scenes "$TUTORIAL" --out ja --lang ja --quick --no-video --quiet --only 04-complex-plane || fail "figures --lang ja"
+  grep -q '<html lang="ja">' ja/index.html || fail "the page is not Japanese"
+  grep -q '<h2>複素平面</h2>' ja/index.html || fail "the title is not Japanese"
+  [[ $(grep -c '<section' ja/index.html) -eq 1 ]] || fail "--only rendered more than one"
+}
+
+# Bad input stops before anything is rendered.
+def bad_input
+bad_input() {
+  mkdir s; printf '[canvas]\nsize = [64, 48]\n' >s/nofigure.toml
+  run 1 "s/nofigure.toml: has no \\[figure\\] table" -- "$K" figures --scenes s --out o1
+  run 64 "--only nothing: no scene of that name" -- "$K" figures --scenes "$TUTORIAL" --only nothing --out o1
+  run 64 "--quick and --print choose two sizes: give one" -- "$K" figures --scenes "$TUTORIAL" --quick --print --out o1
+  printf '[figure]\ntitle = { en = "only English" }\n' >s/nofigure.toml
+  run 1 "s/nofigure.toml:2:9: figure.title has no \"ja\" text \\(it has en\\)" -- "$K" figures --scenes s --lang ja --out o1
+  [[ ! -e o1 ]] || fail "a refused run wrote something"
+}
+
+run_cases "$@"
