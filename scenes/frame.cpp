@@ -227,6 +227,11 @@ struct FrameRenderer::Impl {
         // once (not carried from the frame before, so any frame renders alone), and each
         // frame draws it up to its t.
         const std::vector<std::pair<double, Vec3f>>& path = trail_path(ov);
+        if (ov.dots) {
+          for (const auto& [ti, point] : path)
+            if (ti <= t + 1e-12) point_3d(canvas, view, point, ov.dot, ov.stroke.paint, ov.on_top ? DepthMode::OnTop : DepthMode::Tested);
+          break;
+        }
         Trail trail(path.size() + 1);
         for (const auto& [ti, point] : path) {
           if (ti > t) break;
@@ -302,8 +307,12 @@ struct FrameRenderer::Impl {
       case OverlayKind::Trail: {
         std::vector<Vec2f> points;
         for (const auto& [ti, point] : trail_path(ov)) {
-          if (ti > scene.time(frame)) break;
+          if (ti > scene.time(frame) + 1e-12) break;
           points.push_back(f.to_canvas(point.x, point.y));
+        }
+        if (ov.dots) {  // where the samples fall: even steps of t, uneven along the path when the speed varies
+          for (const Vec2f& p : points) canvas.fill_circle(p, ov.dot, ov.stroke.paint);
+          break;
         }
         points.push_back(at(ov.point));
         canvas.stroke(points, ov.stroke);
@@ -369,8 +378,11 @@ struct FrameRenderer::Impl {
       }
       if (scene.panels[p].kind == PanelKind::Plane) {
         const PlaneSpec& pl = scene.panels[p].plane;
-        canvas.fill_rect(layout.content[p].x, layout.content[p].y, layout.content[p].w, layout.content[p].h, {scene.panels[p].background, 1});
+        const Box& b = layout.content[p];
+        canvas.fill_rect(b.x, b.y, b.w, b.h, {scene.panels[p].background, 1});
+        canvas.set_clip(int(std::lround(b.x)), int(std::lround(b.y)), int(std::lround(b.x + b.w)), int(std::lround(b.y + b.h)));  // the unit circle too
         draw_axes_2d(canvas, text, plane_frame(p), {.x_label = pl.x_label, .y_label = pl.y_label, .grid = pl.grid, .ticks = pl.ticks, .unit_circle = pl.unit_circle});
+        canvas.reset_clip();
         continue;
       }
       const View view = render_panel(p, world);

@@ -918,7 +918,7 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
     }
     {  // each kind takes its own keys: another kind's key is an error, not silently unused
       static const std::map<OverlayKind, std::pair<const char*, std::set<std::string>>> kKeys = {
-          {OverlayKind::Trail, {"trail", {"point", "samples", "dash", "width", "on_top"}}},
+          {OverlayKind::Trail, {"trail", {"point", "samples", "dash", "width", "on_top", "dots", "dot"}}},
           {OverlayKind::Axes, {"axes", {"length", "width", "on_top"}}},
           {OverlayKind::Arrow, {"arrow", {"from", "to", "dash", "width", "on_top"}}},
           {OverlayKind::Line, {"line", {"from", "to", "dash", "width", "on_top"}}},
@@ -990,6 +990,7 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
       ov.stroke.cap = Cap::Butt;
     }
     ov.dot = float(f.number("dot", ov.dot, 0.5, 200));
+    ov.dots = f.boolean("dots", ov.dots);
     if (const toml::node* n = f.get("offset")) {
       const auto v = f.numbers(*n, "offset", 2, -1e4, 1e4);
       ov.offset = {float(v[0]), float(v[1])};

@@ -134,7 +134,8 @@ struct Overlay {
   float size = 16;
   HAlign halign = HAlign::Left;
   int samples = 0;        // Trail: points along the whole timeline (0 = one a frame)
-  float dot = 5;          // Point: radius in pixels
+  float dot = 5;          // Point (and a dotted trail): radius in pixels
+  bool dots = false;      // Trail: a dot at each sample instead of a line (where the samples fall)
   Vec2f offset{0, 0};     // Label: pixels from where the point lands (right, down)
   std::string at_source;  // "file:line:col" of the overlay, for messages about its text
 };

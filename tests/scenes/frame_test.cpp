@@ -152,3 +152,48 @@ TEST_CASE("frame: bad text is an error of the scene where it was written", "[sce
   CHECK_THAT(test::error_message<SceneError>([&] { FrameRenderer r(u, 1); }),
              Catch::Contains("label.toml:4:9: panel p: x_label: text holds the control character U+0009; a text is one line"));
 }
+
+TEST_CASE("frame: a dotted trail puts a dot at each sample, and nothing between", "[scenes][frame]") {
+  const Scene s = parse_scene(R"(
+[canvas]
+size = [240, 240]
+samples = 1
+[timeline]
+frames = 3
+[[panel]]
+name = "p"
+kind = "plane"
+range = [-1.2, 1.2, -1.2, 1.2]
+grid = 0
+[[track]]
+name = "turn"
+keys = [{ t = 0, quat = [1, 0, 0, 0] }, { t = 1, axis = [0, 0, 1], angle = 90 }]
+[[object]]
+name = "rotor"
+panel = "p"
+shape = "none"
+track = "turn"
+[[overlay]]
+kind = "trail"
+object = "rotor"
+point = [1, 0]
+samples = 4
+dots = true
+dot = 4
+color = [1, 0, 0]
+)", "dots.toml");
+  FrameRenderer renderer(s, 1);
+  const Image image = renderer.render(2);
+  // The plane's frame is the canvas centre with equal scales; (1, 0) lies scale px to the right.
+  const Blob all = find(image, red);
+  REQUIRE(all.count > 4 * 20);
+  const double cx = 120, cy = 120, r = all.max_x + 0.5 - 4 - cx;  // the rightmost dot's centre is at radius r
+  for (int k = 0; k < 4; ++k) {  // the dots at 0°, 30°, 60°, 90°
+    const double a = radians(30.0 * k);
+    CHECK(red(pixel(image, int(cx + r * std::cos(a)), int(cy - r * std::sin(a)))));
+  }
+  for (int k = 0; k < 3; ++k) {  // and nothing halfway between them
+    const double a = radians(30.0 * k + 15);
+    CHECK_FALSE(red(pixel(image, int(cx + r * std::cos(a)), int(cy - r * std::sin(a)))));
+  }
+}
