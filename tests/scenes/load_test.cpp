@@ -168,7 +168,7 @@ TEST_CASE("scene: malformed scenes say where and what", "[scenes][load][errors]"
       {"[[overlay]]\nkind = \"line\"\ndash = [1]\n", "overlay[0].dash must be [on, off] in pixels"},
       {"[[overlay]]\nkind = \"text\"\ntext = \"q_{1\"\n", "an unclosed { of a markup group (q_{1}, x^{2})"},
       {"[[overlay]]\nkind = \"text\"\ntext = \"a^{b^{c}}\"\n", "markup groups do not nest"},
-      {"[[overlay]]\nkind = \"line\"\nto = [1, 0, 0]\ndot = 3\n", "bad.toml:4:7: overlay[0].dot belongs to point overlays, not to a line"},
+      {"[[overlay]]\nkind = \"line\"\nto = [1, 0, 0]\ndot = 3\n", "bad.toml:4:7: overlay[0].dot belongs to trail, point overlays, not to a line"},
       {"[[overlay]]\nkind = \"point\"\ndash = [2, 2]\n", "overlay[0].dash belongs to trail, arrow, line, arc overlays, not to a point"},
       {"[[overlay]]\nkind = \"text\"\ntext = \"x\"\noffset = [1, 1]\n", "overlay[0].offset belongs to label overlays, not to a text"},
       {"[[overlay]]\nkind = \"arc\"\nfrom = [1, 0, 0]\nto = [2, 0, 0]\n", "overlay[0]: from and to are the same direction, so the arc between them is empty"},
