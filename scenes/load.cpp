@@ -1088,7 +1088,11 @@ Placeholder parse_placeholder(const std::string& body, const Scene& scene) {
   if (p.what == "quat" || p.what == "angle" || p.what == "axis" || p.what == "euler" || p.what == "matrix" || p.what == "metric") {
     if (p.what == "euler") need(3, "{euler:OBJECT:CONVENTION} or {euler:OBJECT:CONVENTION:.1}");
     else if (p.what == "metric") need(3, "{metric:OBJECT:NAME}, NAME one of " + metric_names());
-    else need(2, "{quat:OBJECT}, {angle:OBJECT}, {axis:OBJECT} or {matrix:OBJECT}, with :.P for the precision");
+    else if (p.what == "matrix" && (parts.size() == 3 || parts.size() == 4)) {  // a row {matrix:OBJECT:2}, an entry {matrix:OBJECT:2:3}
+      for (std::size_t k = 2; k < parts.size(); ++k)
+        if (parts[k] != "1" && parts[k] != "2" && parts[k] != "3") throw std::invalid_argument("{" + body + "}: a matrix's rows and columns are 1, 2 or 3");
+      p.convention = parts[2] + (parts.size() == 4 ? parts[3] : "");
+    } else need(2, "{quat:OBJECT}, {angle:OBJECT}, {axis:OBJECT}, {matrix:OBJECT}, {matrix:OBJECT:ROW} or {matrix:OBJECT:ROW:COLUMN}, with :.P for the precision");
     p.object = parts[1];
     if (std::none_of(scene.objects.begin(), scene.objects.end(), [&](const Object& o) { return o.name == p.object; }))
       throw std::invalid_argument("{" + body + "}: no object is named \"" + p.object + "\" (objects come before overlays)");
@@ -1177,6 +1181,11 @@ std::string expand_placeholders(const std::string& text, const Scene& scene, int
     const int prec = p.precision < 0 ? (p.what == "quat" || p.what == "matrix" ? 3 : 1) : p.precision;
     if (p.what == "matrix") {  // the rotation matrix built from q (Fig. 11d), row by row
       const Mat3d m = to_mat3(q);
+      if (p.convention.size() == 2) return fixed(m(std::size_t(p.convention[0] - '1'), std::size_t(p.convention[1] - '1')), prec);
+      if (!p.convention.empty()) {  // one row, its entries apart
+        const std::size_t r = std::size_t(p.convention[0] - '1');
+        return fixed(m(r, 0), prec) + "   " + fixed(m(r, 1), prec) + "   " + fixed(m(r, 2), prec);
+      }
       std::string out = "[";
       for (std::size_t r = 0; r < 3; ++r)
         out += std::string(r ? "; " : "") + fixed(m(r, 0), prec) + " " + fixed(m(r, 1), prec) + " " + fixed(m(r, 2), prec);

@@ -79,6 +79,9 @@ TEST_CASE("scene: a good scene, every part", "[scenes][load]") {
   // Placeholders expand to live values.
   CHECK(expand_placeholders("{frame}/{frames} t={t:.3} {{x}}", s, 10) == "10/21 t=0.500 {x}");
   CHECK(expand_placeholders("{matrix:stand:.1}", s, 0) == "[1.0 0.0 0.0; 0.0 1.0 0.0; 0.0 0.0 1.0]");
+  CHECK(expand_placeholders("{matrix:stand:2:.1}", s, 0) == "0.0   1.0   0.0");
+  CHECK(expand_placeholders("{matrix:stand:3:3:.2}", s, 0) == "1.00");
+  CHECK_THROWS_WITH(check_placeholders("{matrix:stand:4}", s), Catch::Contains("a matrix's rows and columns are 1, 2 or 3"));
 }
 
 TEST_CASE("scene: --set overrides are checked like the file", "[scenes][load]") {
