@@ -134,6 +134,7 @@ void draw_axes_2d(Canvas& canvas, const Typesetter& text, const Frame2D& f, cons
   const float s = f.scale();
   grid_2d(canvas, f, axes.grid, solid_stroke(1, {0.86f, 0.86f, 0.89f}));
   if (axes.unit_circle) canvas.stroke(circle_polygon(f.to_canvas(0, 0), s), solid_stroke(1.5f, soft), true);
+  if (!axes.axes) return;
   // The axes cross at the origin, or at the nearest edge when it is out of view.
   const double ax = std::clamp(0.0, f.x0, f.x1), ay = std::clamp(0.0, f.y0, f.y1);
   const Stroke axis = solid_stroke(1.8f, ink);

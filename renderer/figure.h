@@ -68,6 +68,7 @@ struct Axes2D {
   std::string x_label = "x", y_label = "y";
   double grid = 1;
   bool ticks = true;  // numbers along the axes
+  bool axes = true;   // the axes themselves (false: only the grid and the circle)
   bool unit_circle = false;
   float font_size = 15;
 };

@@ -381,7 +381,7 @@ struct FrameRenderer::Impl {
         const Box& b = layout.content[p];
         canvas.fill_rect(b.x, b.y, b.w, b.h, {scene.panels[p].background, 1});
         canvas.set_clip(int(std::lround(b.x)), int(std::lround(b.y)), int(std::lround(b.x + b.w)), int(std::lround(b.y + b.h)));  // the unit circle too
-        draw_axes_2d(canvas, text, plane_frame(p), {.x_label = pl.x_label, .y_label = pl.y_label, .grid = pl.grid, .ticks = pl.ticks, .unit_circle = pl.unit_circle});
+        draw_axes_2d(canvas, text, plane_frame(p), {.x_label = pl.x_label, .y_label = pl.y_label, .grid = pl.grid, .ticks = pl.ticks, .axes = pl.axes, .unit_circle = pl.unit_circle});
         canvas.reset_clip();
         continue;
       }

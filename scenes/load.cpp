@@ -624,7 +624,7 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
   std::vector<PlotObject> plot_objects;
   for (const toml::table* t : top.tables("panel")) {
     Fields f(*t, "panel[" + std::to_string(s.panels.size()) + "]", file);
-    f.expect({"name", "title", "background", "camera", "kind", "quantity", "objects", "range", "grid", "ticks", "x_label", "y_label", "unit_circle"});
+    f.expect({"name", "title", "background", "camera", "kind", "quantity", "objects", "range", "grid", "ticks", "axes", "x_label", "y_label", "unit_circle"});
     Panel p;
     p.name = f.string(f.require("name"), "name");
     if (panel_index.count(p.name)) f.fail(*f.get("name"), "a panel named \"" + p.name + "\" exists already");
@@ -638,7 +638,7 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
         if (const toml::node* n = f.get(k)) f.fail(*n, f.name(k) + " belongs to a " + what);
     };
     only_for(PanelKind::Plot, {"quantity", "objects"}, "plot panel (kind = \"plot\")");
-    only_for(PanelKind::Plane, {"range", "grid", "ticks", "unit_circle"}, "plane panel (kind = \"plane\")");
+    only_for(PanelKind::Plane, {"range", "grid", "ticks", "axes", "unit_circle"}, "plane panel (kind = \"plane\")");
     if (p.kind == PanelKind::View)
       for (const char* k : {"x_label", "y_label"})
         if (const toml::node* n = f.get(k)) f.fail(*n, f.name(k) + " belongs to a plot or a plane panel");
@@ -676,6 +676,7 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
       pl.y_label = f.text("y_label", pl.y_label);
       pl.unit_circle = f.boolean("unit_circle", pl.unit_circle);
       pl.ticks = f.boolean("ticks", pl.ticks);
+      pl.axes = f.boolean("axes", pl.axes);
     }
     if (const toml::table* ct = f.table("camera")) {
       Fields c(*ct, f.path() + ".camera", file);

@@ -86,6 +86,7 @@ struct PlaneSpec {
   double x0 = -2, x1 = 2, y0 = -2, y1 = 2;  // the range shown (equal scales: circles stay round)
   double grid = 1;                           // grid lines and ticks every `grid` units (0: none)
   bool ticks = true;                         // numbers along the axes
+  bool axes = true;                          // the x and y axes (false: a blank sheet for text and marks)
   std::string x_label = "x", y_label = "y";
   bool unit_circle = false;
 };
