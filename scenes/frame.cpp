@@ -136,6 +136,7 @@ struct FrameRenderer::Impl {
       series.stroke = solid_stroke(2.5f, colour_of(object, k));
       const Quatd first = world_orientation(scene, object, 0), last = world_orientation(scene, object, 1);
       Quatd previous = first;
+      double travelled = 0;
       for (int i = 0; i < samples; ++i) {
         const double ti = double(i) / double(samples - 1);
         const Quatd q = world_orientation(scene, object, ti);
@@ -147,6 +148,10 @@ struct FrameRenderer::Impl {
           if (i == 0) continue;
           y = degrees(angle_between(previous, q)) / (seconds / double(samples - 1));
           previous = q;
+        }
+        if (panel.quantity == Quantity::Travelled) {
+          travelled += degrees(angle_between(previous, q));
+          y = travelled, previous = q;
         }
         top = std::max(top, y);
         series.points.push_back({ti, y});

@@ -647,7 +647,7 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
     if (p.kind == PanelKind::Plot) {
       p.quantity = f.choice("quantity", Quantity::AngularSpeed,
                             {{"angular_speed", Quantity::AngularSpeed}, {"angle_from_start", Quantity::AngleFromStart},
-                             {"angle_to_end", Quantity::AngleToEnd}, {"deviation", Quantity::Deviation}});
+                             {"angle_to_end", Quantity::AngleToEnd}, {"deviation", Quantity::Deviation}, {"travelled", Quantity::Travelled}});
       const toml::node& on = f.require("objects");
       const auto* list = on.as_array();
       if (!list || list->empty()) f.fail(on, f.name("objects") + " must be an array of object names, at least one");

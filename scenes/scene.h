@@ -73,6 +73,7 @@ enum class Quantity : std::uint8_t {
   AngleFromStart,  // the rotation angle from the orientation at t = 0
   AngleToEnd,      // the rotation angle still to go to the orientation at t = 1
   Deviation,       // the angle from slerp(orientation at 0, orientation at 1) at the same t
+  Travelled,       // the angle turned so far, step by step (the path's arc length up to t)
 };
 
 enum class PanelKind : std::uint8_t {

@@ -28,11 +28,14 @@ Quatd orientation(const Scene& scene, const Motion& m, double t) {
   if (m.track < 0) return m.fixed;
   const std::vector<Key>& keys = scene.tracks[std::size_t(m.track)].keys;
   if (keys.size() == 1 || t <= keys.front().t) return keys.front().rotation;
-  if (t >= keys.back().t) return keys.back().rotation;
-  const auto next = std::upper_bound(keys.begin(), keys.end(), t, [](double v, const Key& k) { return v < k.t; });
-  const std::size_t i = std::size_t(next - keys.begin()) - 1;
+  // From the last key on, the path's own end (u = 1 of the last pair), not the key as written:
+  // slerp may have arrived at -q of it (the shorter arc, or the long one), and a readout of q
+  // must not flip sign at the last frame.
+  const std::size_t i = t >= keys.back().t ? keys.size() - 2
+                                           : std::size_t(std::upper_bound(keys.begin(), keys.end(), t, [](double v, const Key& k) { return v < k.t; }) -
+                                                         keys.begin()) - 1;
   const Key &a = keys[i], &b = keys[i + 1];
-  const double u = ease(m.easing, (t - a.t) / (b.t - a.t));
+  const double u = ease(m.easing, std::min(1.0, (t - a.t) / (b.t - a.t)));
   switch (m.interpolation) {
     case Interpolation::Slerp: return slerp(a.rotation, b.rotation, u, m.arc);
     case Interpolation::Nlerp: return nlerp(a.rotation, b.rotation, u, m.arc);

@@ -84,3 +84,29 @@ rotation = { axis = [1, 0, 0], angle = 90 }
   const Quatd want = Quatd::from_axis_angle({0, 1, 0}, pi<double> / 2) * Quatd::from_axis_angle({1, 0, 0}, pi<double> / 2);
   CHECK(angle_between(world_orientation(s, 1, 1.0), want) < 1e-12);
 }
+
+TEST_CASE("tracks: the last key is where the path arrives, its sign included", "[scenes][tracks]") {
+  // 240° -> 360° about Z: slerp takes the shorter arc to -1, the quaternion of a full turn;
+  // the key written as 360° reduces to +1. The readout at t = 1 must not flip to +1.
+  const Scene s = parse_scene(R"(
+[timeline]
+frames = 11
+[[track]]
+name = "k"
+keys = [{ t = 0, axis = [0, 0, 1], angle = 240 }, { t = 1, axis = [0, 0, 1], angle = 360 }]
+[[object]]
+name = "a"
+shape = "none"
+track = "k"
+[[object]]
+name = "b"
+shape = "none"
+track = "k"
+arc = "long"
+)", "sign.toml");
+  const Quatd end = world_orientation(s, 0, 1.0), before = world_orientation(s, 0, 0.999);
+  CHECK(end.w == Approx(-1).margin(1e-12));
+  CHECK(dot(end, before) > 0.99);  // continuous: no jump to +1
+  CHECK(world_orientation(s, 1, 1.0).w == Approx(1).margin(1e-12));  // the long way ends at the other sign
+  CHECK(world_orientation(s, 0, 2.0) == end);                       // and holds there
+}
