@@ -16,8 +16,8 @@ gallery() {
   local n=0
   for scene in "$TUTORIAL"/*.toml; do
     name=$(basename "$scene" .toml); n=$((n + 1))
-    if grep -q '^frames = 1$' "$scene"; then
-      [[ -s g/$name.png ]] || fail "no still for $name"
+    if grep -q "<img src=\"$name.png\"" g/index.html; then  # a still (the scene has one frame)
+      [[ -s g/$name.png && ! -e g/$name ]] || fail "no still for $name"
     else
       [[ -s g/$name/sheet.png && -s g/$name/manifest.json && -s g/${name}/${name}_0000.png ]] || fail "no frames or sheet for $name"
     fi
@@ -26,6 +26,7 @@ gallery() {
   done
   [[ $(grep -c '<section' g/index.html) -eq $n ]] || fail "the gallery shows other than the $n scenes"
   grep -q '<h2>Gimbal lock</h2>' g/index.html || fail "the gallery lacks a title"
+  [[ -s g/05-quaternion-rules.png ]] || fail "the typeset still is missing"
   [[ -z $(find g -name '.kaiten-*') ]] || fail "temporaries left"
   # --quick renders at half the scene's size.
   python3 -c "import json,sys; o=json.load(open('g/02-euler-vs-slerp/manifest.json'))['options']; sys.exit(o['size'] != [780, 280])" ||
