@@ -25,7 +25,7 @@ gallery() {
     grep -q "href=\"[^\"]*$name.toml\"" g/index.html || fail "the gallery does not link $name's scene"
   done
   [[ $(grep -c '<section' g/index.html) -eq $n ]] || fail "the gallery shows other than the $n scenes"
-  grep -q '<h2>Gimbal lock</h2>' g/index.html || fail "the gallery lacks a title"
+  grep -q '<h2>Gimbal lock: the oscillating fan</h2>' g/index.html || fail "the gallery lacks a title"
   [[ -s g/05-quaternion-rules.png ]] || fail "the typeset still is missing"
   [[ -z $(find g -name '.kaiten-*') ]] || fail "temporaries left"
   # --quick renders at half the scene's size.
