@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <iostream>
 
 #include "arguments.h"
@@ -136,7 +137,14 @@ void run_figures(const FiguresOptions& o) {
       r.still = (out / (s.name + ".png")).string();
     }
     const auto t0 = std::chrono::steady_clock::now();
-    run_render(r);
+    try {
+      run_render(r);
+    } catch (const InputError& e) {  // about a file this command chose, not an option the user gave
+      std::string why = e.what();
+      for (const char* option : {"--still ", "--video ", "--out "})
+        if (why.rfind(option, 0) == 0) why = why.substr(std::strlen(option));
+      throw CommandError(1, s.name + ": " + why);
+    }
     if (!o.quiet) {
       char line[256];
       std::snprintf(line, sizeof line, "[%zu/%zu] %s: %s in %.1f s", k + 1, figures.size(), s.name.c_str(),

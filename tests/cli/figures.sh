@@ -52,6 +52,11 @@ bad_input() {
   printf '[figure]\ntitle = { en = "only English" }\n' >s/nofigure.toml
   run 1 "s/nofigure.toml:2:9: figure.title has no \"ja\" text \\(it has en\\)" -- "$K" figures --scenes s --lang ja --out o1
   [[ ! -e o1 ]] || fail "a refused run wrote something"
+  # A link at a figure's name out of the folder is refused, and named as the figure's, not as an option.
+  mkdir l; ln -s "$TUTORIAL/05-quaternion-rules.toml" l/05-quaternion-rules.png
+  run 1 "05-quaternion-rules: l/05-quaternion-rules.png: is a link to .*, which is outside the folder" -- \
+    "$K" figures --scenes "$TUTORIAL" --only 05-quaternion-rules --out l --no-video
+  [[ -L l/05-quaternion-rules.png ]] || fail "the link was replaced"
 }
 
 run_cases "$@"
