@@ -150,7 +150,7 @@ folders() {
   [[ -z $(find k -name '.kaiten-*') ]] || fail "a temporary stayed"
   # Another scene taking over the folder mid-render stops the render, not its manifest.
   "$K" render b.toml --out bfolder --quiet || fail "render b"
-  "$K" render "$SCENE" "${slow[@]}" --quiet --out takeover & pid=$!
+  "$K" render "$SCENE" "${slow[@]}" --set timeline.frames=400 --quiet --out takeover & pid=$!  # long enough to be caught mid-way
   for ((i = 0; i < 3000; i++)); do grep -qs '"index"' takeover/manifest.json && break; sleep 0.01; done
   cp bfolder/manifest.json takeover/manifest.json
   wait $pid; rc=$?
