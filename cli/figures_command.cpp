@@ -129,7 +129,7 @@ void run_figures(const FiguresOptions& o) {
     const scenes::Scene& s = f.scene;
     RenderOptions r;
     r.scene = f.file.string(), r.lang = o.lang, r.threads = o.threads, r.quiet = true;
-    if (scale != 1.0) r.size = std::to_string(std::max(1L, std::lround(s.width * scale))) + "x" + std::to_string(std::max(1L, std::lround(s.height * scale)));
+    r.scale = scale;  // the canvas and its text, lines and margins alike
     if (f.animation()) {
       r.out = (out / s.name).string();
       if (videos) r.video = (out / (s.name + ".mp4")).string();
@@ -171,8 +171,8 @@ void add_figures_command(CLI::App& app) {
   figures->add_option("--out", o->out, "The output folder")->capture_default_str();
   figures->add_option("--lang", o->lang, "The language of titles, labels and captions: en or ja")->capture_default_str();
   figures->add_option("--only", o->only, "Only these figures (scene names, repeatable)")->allow_extra_args(false);
-  figures->add_flag("--quick", o->quick, "A preview: half the scenes' sizes");
-  figures->add_flag("--print", o->print, "For print: twice the scenes' sizes");
+  figures->add_flag("--quick", o->quick, "A preview: everything at half size");
+  figures->add_flag("--print", o->print, "For print: everything at twice the size, text and lines included");
   figures->add_flag("--no-video", o->no_video, "No videos, even with ffmpeg installed");
   figures->add_option("--threads", o->threads, "Rasterizer threads; 0 = one per core")->check(whole_number(0, 256));
   figures->add_flag("--quiet", o->quiet, "No progress and no summary");

@@ -327,7 +327,15 @@ void run_render(const RenderOptions& o) {
     overrides.push_back({"canvas.size", "[" + std::to_string(w) + ", " + std::to_string(h) + "]", "--size " + o.size});
   }
   if (o.samples) overrides.push_back({"canvas.samples", std::to_string(o.samples), "--samples " + std::to_string(o.samples)});
-  const scenes::Scene scene = scenes::load_scene(o.scene, overrides, o.lang);
+  scenes::Scene scene = scenes::load_scene(o.scene, overrides, o.lang);
+  if (o.scale != 1) {  // the same figure, finer: the canvas and every size on it in pixels
+    if (!(o.scale >= 0.125 && o.scale <= 8)) throw InputError("--scale " + std::to_string(o.scale) + ": from 0.125 to 8");
+    const long w = std::lround(scene.width * o.scale), h = std::lround(scene.height * o.scale);
+    if (w < 1 || h < 1 || w > FrameSettings::kMaxSize || h > FrameSettings::kMaxSize)
+      throw InputError("--scale makes the canvas " + std::to_string(w) + "x" + std::to_string(h) + ", beyond 1 to " +
+                       std::to_string(FrameSettings::kMaxSize) + " on each side");
+    scene.width = int(w), scene.height = int(h), scene.pixel_scale = o.scale;
+  }
 
   std::pair<int, int> range{0, scene.frames};
   if (!o.frames.empty() && o.frame >= 0) throw InputError("--frames and --frame both choose frames: give one");
@@ -389,7 +397,8 @@ void run_render(const RenderOptions& o) {
   Json options = Json::object()
                      .set("size", Json::numbers(std::array{double(scene.width), double(scene.height)}))
                      .set("samples", scene.samples)
-                     .set("lang", scene.lang);
+                     .set("lang", scene.lang)
+                     .set("scale", scene.pixel_scale);
   Json sets = Json::array();
   for (const std::string& s : o.sets) sets.push(s);
   options.set("set", sets);
@@ -621,6 +630,8 @@ void add_render_command(CLI::App& app) {
   render->add_option("--compression", o->compression, "zlib level of the PNGs, 0 to 9")->check(whole_number(0, 9))->capture_default_str();
   render->add_option("--png-filter", o->filter, "libpng filter set: 8 none, 16 sub, 32 up, 64 average, 128 Paeth, their sum to let libpng choose, 0 its default")->check(whole_number(0, 248))->capture_default_str();
   render->add_option("--set", o->sets, "KEY=VALUE: override one scene value, checked like the file (repeatable)")->allow_extra_args(false);  // one a --set: it never takes the scene's name
+  render->add_option("--scale", o->scale, "Multiply the canvas and every size on it in pixels (text, lines, margins): 2 for print")
+      ->check(finite_number())->capture_default_str();
   render->add_option("--lang", o->lang, "The language of the scene's texts written per language: en, ja, ...")->capture_default_str();
   render->add_flag("--quiet", o->quiet, "No progress and no summary");
   render->add_flag("--resume", o->resume, "Skip the frames whose files already hold the pixels the manifest records");

@@ -27,6 +27,7 @@ struct RenderOptions {
   std::string scene, out, frames, still, size, video, lang = "en";
   // Chosen by measurement (README.md, "kaiten render"): libpng's sub filter at zlib level 2.
   int frame = -1, samples = 0, threads = 0, encoders = 0, compression = 2, filter = 16;
+  double scale = 1;  // the canvas and every pixel size in it, multiplied (2 for print)
   std::vector<std::string> sets;
   bool quiet = false, resume = false;
 };

@@ -42,6 +42,8 @@ struct FrameRenderer::Impl {
   std::vector<std::optional<Plot>> plots;                                 // a plot panel's whole curves
   std::map<const Overlay*, std::vector<std::pair<double, Vec3f>>> trails;  // a trail's whole path, with t
 
+  float px(float v) const { return float(v * scene.pixel_scale); }  // a size in pixels, at the scene's scale
+
   Impl(const Scene& s, int threads) : scene(s) {
     bare = s.panels.size() == 1 && s.panels[0].title.empty() && s.caption.empty();
     if (bare) {
@@ -50,7 +52,7 @@ struct FrameRenderer::Impl {
     } else {
       const bool titles = std::any_of(s.panels.begin(), s.panels.end(), [](const Panel& p) { return !p.title.empty(); });
       try {
-        layout = Layout::grid(s.width, s.height, s.rows, s.cols, 16, 16, titles ? 34 : 0, s.caption.empty() ? 0 : 44);
+        layout = Layout::grid(s.width, s.height, s.rows, s.cols, px(16), px(16), titles ? px(34) : 0, s.caption.empty() ? 0 : px(44));
       } catch (const std::invalid_argument& e) {
         throw SceneError(s.file.string() + ": " + e.what() + " (" + std::to_string(s.width) + "x" + std::to_string(s.height) + ")");
       }
@@ -58,7 +60,7 @@ struct FrameRenderer::Impl {
     if (bare && s.panels[0].kind != PanelKind::View) bare = false;  // plots and planes are drawn on a canvas
     if (!bare && layout.content.size() < s.panels.size()) {
       const bool titles = std::any_of(s.panels.begin(), s.panels.end(), [](const Panel& p) { return !p.title.empty(); });
-      layout = Layout::grid(s.width, s.height, s.rows, s.cols, 16, 16, titles ? 34 : 0, s.caption.empty() ? 0 : 44);
+      layout = Layout::grid(s.width, s.height, s.rows, s.cols, px(16), px(16), titles ? px(34) : 0, s.caption.empty() ? 0 : px(44));
     }
     for (std::size_t i = 0; i < s.panels.size(); ++i) {
       const Box& b = layout.content[i];
@@ -121,6 +123,7 @@ struct FrameRenderer::Impl {
     const int samples = std::clamp(scene.frames, 241, 4096);  // a curve is at most a few thousand pixels wide
     const double seconds = scene.seconds();
     Plot plot;
+    plot.font_size = px(15);
     plot.x_label = "t";
     plot.y_label = panel.quantity == Quantity::AngularSpeed ? "degrees a second" : "degrees";
     if (panel.quantity == Quantity::Deviation) plot.y_label = "degrees from slerp";
@@ -133,7 +136,7 @@ struct FrameRenderer::Impl {
       Series series;
       const Object& o = scene.objects[std::size_t(object)];
       series.label = o.label.empty() ? o.name : o.label, series.label_markup = !o.label.empty();  // a name is no markup; a label is text
-      series.stroke = solid_stroke(2.5f, colour_of(object, k));
+      series.stroke = solid_stroke(px(2.5f), colour_of(object, k));
       const Quatd first = world_orientation(scene, object, 0), last = world_orientation(scene, object, 1);
       Quatd previous = first;
       double travelled = 0;
@@ -199,7 +202,8 @@ struct FrameRenderer::Impl {
     return v;
   }
 
-  void draw_overlay(Canvas& canvas, const Overlay& ov, int frame, const std::vector<Mat4d>& world) {
+  void draw_overlay(Canvas& canvas, const Overlay& source, int frame, const std::vector<Mat4d>& world) {
+    const Overlay ov = scaled(source);
     const double t = scene.time(frame);
     const Mark3D mark = mark_3d(ov.stroke, ov.on_top ? DepthMode::OnTop : DepthMode::Tested, 0.15f);
     const Mat4d frame_of = ov.object >= 0 ? world[std::size_t(ov.object)] : Mat4d{};
@@ -222,7 +226,7 @@ struct FrameRenderer::Impl {
       return;
     }
     if (scene.panels[std::size_t(ov.panel)].kind == PanelKind::Plane) {
-      draw_plane_overlay(canvas, ov, frame, frame_of, style);
+      draw_plane_overlay(canvas, ov, source, frame, frame_of, style);
       return;
     }
     const View view = view_of(std::size_t(ov.panel));
@@ -231,7 +235,7 @@ struct FrameRenderer::Impl {
         // The point's path from t = 0 to now: the whole path is computed from the timeline
         // once (not carried from the frame before, so any frame renders alone), and each
         // frame draws it up to its t.
-        const std::vector<std::pair<double, Vec3f>>& path = trail_path(ov);
+        const std::vector<std::pair<double, Vec3f>>& path = trail_path(source);  // cached by the scene's own overlay
         if (ov.dots) {
           for (const auto& [ti, point] : path)
             if (ti <= t + 1e-12) point_3d(canvas, view, point, ov.dot, ov.stroke.paint, ov.on_top ? DepthMode::OnTop : DepthMode::Tested);
@@ -252,7 +256,7 @@ struct FrameRenderer::Impl {
                 ov.on_top ? DepthMode::OnTop : DepthMode::Tested, ov.object >= 0 ? Quatf(world_orientation(scene, ov.object, t)) : Quatf{});
         break;
       case OverlayKind::Arrow:
-        arrow_3d(canvas, view, to_f(transform_point(frame_of, ov.from)), to_f(transform_point(frame_of, ov.to)), mark);
+        arrow_3d(canvas, view, to_f(transform_point(frame_of, ov.from)), to_f(transform_point(frame_of, ov.to)), mark, px(12));
         break;
       case OverlayKind::Line: {
         const Vec3f ends[2] = {to_f(transform_point(frame_of, ov.from)), to_f(transform_point(frame_of, ov.to))};
@@ -289,19 +293,29 @@ struct FrameRenderer::Impl {
     }
   }
 
+  // An overlay's pixel sizes at the scene's scale (its points are in world or plane units).
+  Overlay scaled(const Overlay& o) const {
+    if (scene.pixel_scale == 1) return o;
+    Overlay s = o;
+    s.stroke.width = px(o.stroke.width), s.size = px(o.size), s.dot = px(o.dot);
+    for (float& d : s.stroke.dash) d = px(d);
+    s.offset = o.offset * px(1), s.at = o.at * px(1);
+    return s;
+  }
+
   // A plane panel's coordinate system on the canvas: its range fitted into the panel with
   // equal scales, inside a margin for the axis labels.
   Frame2D plane_frame(std::size_t p) const {
     const PlaneSpec& pl = scene.panels[p].plane;
     Box b = layout.content[p];
-    const float margin = std::min({28.0f, b.w / 8, b.h / 8});
+    const float margin = std::min({px(28), b.w / 8, b.h / 8});
     b.x += margin, b.y += margin, b.w -= 2 * margin, b.h -= 2 * margin;
     return {b, pl.x0, pl.x1, pl.y0, pl.y1, true};
   }
 
   // An overlay in a plane: its points are turned and moved by its object (if any), and seen
   // from +Z: x right, y up, z dropped.
-  void draw_plane_overlay(Canvas& canvas, const Overlay& ov, int frame, const Mat4d& frame_of, const TextStyle& style) {
+  void draw_plane_overlay(Canvas& canvas, const Overlay& ov, const Overlay& source, int frame, const Mat4d& frame_of, const TextStyle& style) {
     const Frame2D f = plane_frame(std::size_t(ov.panel));
     const auto at = [&](const Vec3d& p) {
       const Vec3d w = transform_point(frame_of, p);
@@ -311,7 +325,7 @@ struct FrameRenderer::Impl {
     switch (ov.kind) {
       case OverlayKind::Trail: {
         std::vector<Vec2f> points;
-        for (const auto& [ti, point] : trail_path(ov)) {
+        for (const auto& [ti, point] : trail_path(source)) {
           if (ti > scene.time(frame) + 1e-12) break;
           points.push_back(f.to_canvas(point.x, point.y));
         }
@@ -376,7 +390,9 @@ struct FrameRenderer::Impl {
     }
     Canvas canvas(scene.width, scene.height, scene.background);
     for (std::size_t p = 0; p < scene.panels.size(); ++p) {
-      draw_panel(canvas, text, layout.content[p], layout.title[p], scene.panels[p].title);
+      PanelStyle panel_style;
+      panel_style.title_size *= px(1), panel_style.border_width *= px(1);
+      draw_panel(canvas, text, layout.content[p], layout.title[p], scene.panels[p].title, panel_style);
       if (scene.panels[p].kind == PanelKind::Plot) {
         draw_plot_panel(canvas, p, t);
         continue;
@@ -386,7 +402,7 @@ struct FrameRenderer::Impl {
         const Box& b = layout.content[p];
         canvas.fill_rect(b.x, b.y, b.w, b.h, {scene.panels[p].background, 1});
         canvas.set_clip(int(std::lround(b.x)), int(std::lround(b.y)), int(std::lround(b.x + b.w)), int(std::lround(b.y + b.h)));  // the unit circle too
-        draw_axes_2d(canvas, text, plane_frame(p), {.x_label = pl.x_label, .y_label = pl.y_label, .grid = pl.grid, .ticks = pl.ticks, .axes = pl.axes, .unit_circle = pl.unit_circle});
+        draw_axes_2d(canvas, text, plane_frame(p), {.x_label = pl.x_label, .y_label = pl.y_label, .grid = pl.grid, .ticks = pl.ticks, .axes = pl.axes, .unit_circle = pl.unit_circle, .font_size = px(15)});
         canvas.reset_clip();
         continue;
       }
@@ -394,7 +410,7 @@ struct FrameRenderer::Impl {
       canvas.blit(panel_images[p], view.x, view.y, scene.encoding);
     }
     for (const Overlay& ov : scene.overlays) draw_overlay(canvas, ov, frame, world);
-    if (!scene.caption.empty()) draw_caption(canvas, text, layout.caption, expand_placeholders(scene.caption, scene, frame));
+    if (!scene.caption.empty()) draw_caption(canvas, text, layout.caption, expand_placeholders(scene.caption, scene, frame), px(17));
     return canvas.to_image(scene.encoding);
   }
 };

@@ -155,6 +155,10 @@ struct Scene {
   std::string lang = "en";     // the language its texts were taken in
   FigureInfo figure;           // title empty: no [figure] table
   int width = 1280, height = 720, samples = 4;
+  // Every size on the canvas in pixels (text, line widths, dots, offsets, margins) is
+  // multiplied by this: a figure rendered at twice the size for print (canvas.size doubled
+  // too) looks the same, only finer. 1 as the file says; `kaiten render --scale`.
+  double pixel_scale = 1;
   Encoding encoding = Encoding::Srgb;
   Vec3f background{1, 1, 1};
   int frames = 1;

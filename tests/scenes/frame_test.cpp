@@ -4,6 +4,7 @@
 #include "scenes/frame.h"
 
 #include "renderer/canvas.h"
+#include "renderer/image.h"
 #include "scenes/load.h"
 #include "test_support.h"
 
@@ -196,4 +197,48 @@ color = [1, 0, 0]
     const double a = radians(30.0 * k + 15);
     CHECK_FALSE(red(pixel(image, int(cx + r * std::cos(a)), int(cy - r * std::sin(a)))));
   }
+}
+
+TEST_CASE("frame: at pixel scale 2 a figure is the same, only finer", "[scenes][frame]") {
+  const char* text = R"(
+[canvas]
+size = [320, 200]
+samples = 4
+[layout]
+caption = "a caption"
+[[panel]]
+name = "p"
+title = "a title"
+kind = "plane"
+range = [-1.5, 1.5, -1, 1]
+grid = 0.5
+[[overlay]]
+kind = "arrow"
+panel = "p"
+from = [-1, -0.5]
+to = [1, 0.5]
+width = 4
+color = [1, 0, 0]
+[[overlay]]
+kind = "label"
+panel = "p"
+point = [0, 0.6]
+text = "label"
+size = 18
+)";
+  Scene one = parse_scene(text, "scale.toml"), two = parse_scene(text, "scale.toml");
+  two.width *= 2, two.height *= 2, two.pixel_scale = 2;
+  const Image small = FrameRenderer(one, 1).render(0);
+  const Image big = downscale(FrameRenderer(two, 1).render(0), one.width, one.height, Encoding::Srgb);
+  REQUIRE(big.width == small.width);
+  double diff = 0;
+  for (std::size_t i = 0; i < small.rgba.size(); ++i) diff += std::abs(int(small.rgba[i]) - int(big.rgba[i]));
+  CHECK(diff / double(small.rgba.size()) < 2.0);  // mean under 2 of 255: text, lines and margins scaled alike
+  // Without the scale, the same canvas doubled draws its text and lines half as big: far apart.
+  Scene plain = parse_scene(text, "scale.toml");
+  plain.width *= 2, plain.height *= 2;
+  const Image unscaled = downscale(FrameRenderer(plain, 1).render(0), one.width, one.height, Encoding::Srgb);
+  double other = 0;
+  for (std::size_t i = 0; i < small.rgba.size(); ++i) other += std::abs(int(small.rgba[i]) - int(unscaled.rgba[i]));
+  CHECK(other / double(small.rgba.size()) > 2 * diff / double(small.rgba.size()));
 }
