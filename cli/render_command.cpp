@@ -329,7 +329,11 @@ void run_render(const RenderOptions& o) {
   if (o.samples) overrides.push_back({"canvas.samples", std::to_string(o.samples), "--samples " + std::to_string(o.samples)});
   scenes::Scene scene = scenes::load_scene(o.scene, overrides, o.lang);
   if (o.scale != 1) {  // the same figure, finer: the canvas and every size on it in pixels
-    if (!(o.scale >= 0.125 && o.scale <= 8)) throw InputError("--scale " + std::to_string(o.scale) + ": from 0.125 to 8");
+    if (!(o.scale >= 0.125 && o.scale <= 8)) {
+      char given[32];
+      std::snprintf(given, sizeof given, "%g", o.scale);
+      throw InputError(std::string("--scale ") + given + ": from 0.125 to 8");
+    }
     const long w = std::lround(scene.width * o.scale), h = std::lround(scene.height * o.scale);
     if (w < 1 || h < 1 || w > FrameSettings::kMaxSize || h > FrameSettings::kMaxSize)
       throw InputError("--scale makes the canvas " + std::to_string(w) + "x" + std::to_string(h) + ", beyond 1 to " +

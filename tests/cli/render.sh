@@ -64,6 +64,7 @@ bad_input() {
   cmp -s o3/m_0001.png mesh.orig || fail "the OBJ was overwritten"
   # Numbers that would wrap are refused, not rendered with 1 sample.
   run 1 "canvas.samples must be 1, 4 or 8, got 4294967297" -- "$K" render "$SCENE" --set canvas.samples=4294967297 --out o4
+  run 64 "--scale 20: from 0.125 to 8" -- "$K" render "$SCENE" --scale 20 --out o4
   run 64 "--png-filter 5: a sum of 8" -- "$K" render "$SCENE" "${small[@]}" --png-filter 5 --out o4
 }
 
