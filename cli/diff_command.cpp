@@ -257,11 +257,8 @@ struct Input {
 std::vector<Input> scene_inputs(const fs::path& folder, const fs::path& golden_root, int threads, const std::string& lang) {
   if (path_kind(folder) != PathKind::Folder)
     throw InputError("verify: --scenes " + folder.string() + " is " + describe_path(folder) + ", not a folder of scene files");
-  std::vector<fs::path> files;
+  const std::vector<fs::path> files = scenes::scene_files(folder);
   std::error_code ec;
-  for (const auto& e : fs::directory_iterator(folder, ec))
-    if (e.is_regular_file() && e.path().extension() == ".toml") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
   if (files.empty()) throw InputError("verify: --scenes " + folder.string() + " holds no .toml scene files");
   std::vector<Input> inputs;
   for (const fs::path& file : files) {

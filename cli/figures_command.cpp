@@ -33,18 +33,6 @@ struct Figure {
   bool animation() const { return scene.frames > 1; }
 };
 
-// Every scene file directly in the folder, in name order (styles live in a subfolder).
-std::vector<fs::path> scene_files(const fs::path& folder) {
-  if (path_kind(folder) != PathKind::Folder) throw InputError(folder.string() + ": is " + describe_path(folder) + ", not a folder of scenes");
-  std::vector<fs::path> files;
-  std::error_code ec;
-  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec))
-    if (it->path().extension() == ".toml" && path_kind(it->path()) == PathKind::RegularFile) files.push_back(it->path());
-  if (ec) throw CommandError(1, folder.string() + ": cannot list the folder: " + ec.message());
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
 // The page: each figure's title, what it shows, the article's figures, the still or the
 // animation (the video playing when there is one, else its contact sheet), and its scene.
 std::string gallery(const std::vector<Figure>& figures, const fs::path& out, const FiguresOptions& o, bool videos) {
@@ -90,7 +78,8 @@ void run_figures(const FiguresOptions& o) {
   if (o.quick && o.print) throw InputError("--quick and --print choose two sizes: give one");
   // Every scene loads before anything is rendered: one bad scene stops the run at once.
   std::vector<Figure> figures;
-  for (const fs::path& file : scene_files(o.scenes)) {
+  if (path_kind(o.scenes) != PathKind::Folder) throw InputError(o.scenes + ": is " + describe_path(o.scenes) + ", not a folder of scenes");
+  for (const fs::path& file : scenes::scene_files(o.scenes)) {
     if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), file.stem().string()) == o.only.end()) continue;
     Figure f{file, scenes::load_scene(file, {}, o.lang)};
     if (f.scene.figure.title.empty()) throw CommandError(1, file.string() + ": has no [figure] table (title, summary, article) for the gallery");

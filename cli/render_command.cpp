@@ -64,32 +64,27 @@ struct FrameRecord {
   }
 };
 
-// The frames a folder's manifest records for this scene file and these options (none when
-// there is no manifest, it cannot be read, or it was written for something else).
-std::map<int, FrameRecord> recorded_frames(const fs::path& manifest, const std::string& scene_hash, const std::string& options_key,
-                                           int frames_total) {
+// The frames a manifest of this render (same_render) records.
+std::map<int, FrameRecord> recorded_frames(const Json& j, int frames_total) {
   std::map<int, FrameRecord> out;
-  if (path_kind(manifest) != PathKind::RegularFile) return out;
-  try {
-    const FileBytes old = read_file(manifest, "manifest", 256 << 20);
-    const Json j = Json::parse(std::string(old.bytes.begin(), old.bytes.end()));
-    const bool same = j.get("scene_hash") && j.get("scene_hash")->text() && *j.get("scene_hash")->text() == scene_hash &&
-                      j.get("options") && j.get("options")->dump() == options_key;
-    if (!same || !j.get("frames") || !j.get("frames")->items()) return out;
-    for (const Json& f : *j.get("frames")->items()) {
-      FrameRecord r;
-      r.index = int(f.get("index") && f.get("index")->number() ? *f.get("index")->number() : -1);
-      if (r.index < 0 || r.index >= frames_total) continue;
-      r.file = f.get("file") && f.get("file")->text() ? *f.get("file")->text() : "";
-      r.t = f.get("t") && f.get("t")->number() ? *f.get("t")->number() : 0;
-      r.pixels = f.get("pixels") && f.get("pixels")->text() ? *f.get("pixels")->text() : "";
-      if (const Json* q = f.get("orientations")) r.orientations = *q;
-      out[r.index] = r;
-    }
-  } catch (const std::exception&) {
-    out.clear();  // an unreadable manifest is rewritten from the frames this run knows
+  if (!j.get("frames") || !j.get("frames")->items()) return out;
+  for (const Json& f : *j.get("frames")->items()) {
+    FrameRecord r;
+    r.index = int(f.get("index") && f.get("index")->number() ? *f.get("index")->number() : -1);
+    if (r.index < 0 || r.index >= frames_total) continue;
+    r.file = f.get("file") && f.get("file")->text() ? *f.get("file")->text() : "";
+    r.t = f.get("t") && f.get("t")->number() ? *f.get("t")->number() : 0;
+    r.pixels = f.get("pixels") && f.get("pixels")->text() ? *f.get("pixels")->text() : "";
+    if (const Json* q = f.get("orientations")) r.orientations = *q;
+    out[r.index] = r;
   }
   return out;
+}
+
+// A manifest written for this scene file (its hash) and these options.
+bool same_render(const Json& j, const std::string& scene_hash, const std::string& options_key) {
+  return j.get("scene_hash") && j.get("scene_hash")->text() && *j.get("scene_hash")->text() == scene_hash && j.get("options") &&
+         j.get("options")->dump() == options_key;
 }
 
 // A frame file as kaiten writes it: a PNG of 8 bits a channel, RGB or RGBA (IHDR's bit depth
@@ -114,25 +109,28 @@ std::optional<std::uint64_t> available_memory() {
   return std::nullopt;
 }
 
-// A folder holds the frames of one scene: a manifest of another scene (or a manifest.json
-// that is not kaiten's) is refused, not replaced. The same scene at another version or with
-// other options is replaced: its frames are stale.
-void check_folder_manifest(const fs::path& manifest, const scenes::Scene& scene) {
-  if (path_kind(manifest) == PathKind::Missing) return;
-  std::optional<std::string> other;
+// A folder's manifest, read once (nothing when there is none). A folder holds the frames of
+// one scene: a manifest of another scene, or a manifest.json that is not kaiten's, is refused
+// (CommandError), not replaced. The same scene at another version or with other options is
+// the caller's to replace: its frames are stale.
+std::optional<Json> folder_manifest(const fs::path& manifest, const scenes::Scene& scene) {
+  if (path_kind(manifest) == PathKind::Missing) return std::nullopt;
+  std::optional<Json> j;
   try {
     const FileBytes f = read_file(manifest, "manifest", 256 << 20);
-    const Json j = Json::parse(std::string(f.bytes.begin(), f.bytes.end()));
-    const Json* of = j.get("scene");
-    if (!j.get("kaiten") || !of || !of->text()) throw std::runtime_error("not kaiten's");
-    if (fs::path(*of->text()).stem() == scene.name) return;
-    other = *of->text();
+    j = Json::parse(std::string(f.bytes.begin(), f.bytes.end()));
   } catch (const FileError& e) {
     throw CommandError(1, std::string(e.what()) + "; nothing was written");
   } catch (const std::exception&) {
-    throw CommandError(1, manifest.string() + ": is not a manifest kaiten wrote, so kaiten will not replace it; choose another --out");
+    j.reset();
   }
-  throw CommandError(1, manifest.string() + ": holds the frames of another scene (" + *other + "); one folder holds one scene's frames: choose another --out");
+  const Json* of = j ? j->get("scene") : nullptr;
+  if (!j || !j->get("kaiten") || !of || !of->text())
+    throw CommandError(1, manifest.string() + ": is not a manifest kaiten wrote, so kaiten will not replace it; choose another --out");
+  if (fs::path(*of->text()).stem() != scene.name)
+    throw CommandError(1, manifest.string() + ": holds the frames of another scene (" + *of->text() +
+                              "); one folder holds one scene's frames: choose another --out");
+  return j;
 }
 
 std::string gigabytes(std::uint64_t bytes) {
@@ -261,19 +259,6 @@ std::set<int> sheet_indices(int frames_total) {
 std::pair<int, int> thumb_size(const scenes::Scene& s) {
   const double scale = 240.0 / std::max(s.width, s.height);
   return {std::max(1, int(std::lround(s.width * scale))), std::max(1, int(std::lround(s.height * scale)))};
-}
-
-// A folder's manifest was written for this scene file and these options (or there is none).
-bool manifest_matches(const fs::path& manifest, const std::string& scene_hash, const std::string& options_key) {
-  if (path_kind(manifest) == PathKind::Missing) return true;
-  try {
-    const FileBytes f = read_file(manifest, "manifest", 256 << 20);
-    const Json j = Json::parse(std::string(f.bytes.begin(), f.bytes.end()));
-    return j.get("scene_hash") && j.get("scene_hash")->text() && *j.get("scene_hash")->text() == scene_hash && j.get("options") &&
-           j.get("options")->dump() == options_key;
-  } catch (const std::exception&) {
-    return false;
-  }
 }
 
 // The contact sheet: the sheet's frames that are recorded, each with its number and t.
@@ -423,7 +408,7 @@ void run_render(const RenderOptions& o) {
       throw InputError(std::string("--video ") + e.what());
     }
   }
-  if (kind == PathKind::Folder) check_folder_manifest(folder / "manifest.json", scene);
+  const std::optional<Json> found = kind == PathKind::Folder ? folder_manifest(folder / "manifest.json", scene) : std::nullopt;
   // The folders this run makes, deepest first: removed again if it stops before writing.
   std::vector<fs::path> made;
   for (fs::path p = folder; !p.empty() && path_kind(p) == PathKind::Missing; p = p.parent_path()) made.push_back(p);
@@ -438,7 +423,7 @@ void run_render(const RenderOptions& o) {
   std::vector<int> todo;
   std::map<int, FrameRecord> done;
   const std::map<int, FrameRecord> recorded =
-      o.resume ? recorded_frames(folder / "manifest.json", scene_hash, options_key, scene.frames) : std::map<int, FrameRecord>{};
+      o.resume && found && same_render(*found, scene_hash, options_key) ? recorded_frames(*found, scene.frames) : std::map<int, FrameRecord>{};
   for (int f = range.first; f < range.second; ++f) {
     const auto it = recorded.find(f);
     if (it != recorded.end() && it->second.file == frame_name(scene, f)) {
@@ -492,12 +477,13 @@ void run_render(const RenderOptions& o) {
     const FolderLock lock(folder);
     // Another render may have started in this folder since: of another scene, or of this one
     // with other options. Then this one stops rather than replace its manifest.
-    check_folder_manifest(manifest, scene);
-    if (manifest_written && !manifest_matches(manifest, scene_hash, options_key))
+    const std::optional<Json> current = folder_manifest(manifest, scene);  // read once, under the lock
+    const bool ours = current && same_render(*current, scene_hash, options_key);
+    if (manifest_written && current && !ours)
       throw CommandError(1, manifest.string() + ": another render of " + scene.name +
                                 ", with other options or another version of the scene, has taken over this folder; stopped");
     manifest_written = true;
-    std::map<int, FrameRecord> merged = recorded_frames(manifest, scene_hash, options_key, scene.frames);
+    std::map<int, FrameRecord> merged = ours ? recorded_frames(*current, scene.frames) : std::map<int, FrameRecord>{};
     for (const auto& [i, r] : done) merged[i] = r;
     {
       std::lock_guard records_lock(records_mutex);

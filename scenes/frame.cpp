@@ -203,7 +203,9 @@ struct FrameRenderer::Impl {
   }
 
   void draw_overlay(Canvas& canvas, const Overlay& source, int frame, const std::vector<Mat4d>& world) {
-    const Overlay ov = scaled(source);
+    std::optional<Overlay> resized;  // only at another scale: at 1 the scene's own overlay is drawn, uncopied
+    if (scene.pixel_scale != 1) resized = scaled(source);
+    const Overlay& ov = resized ? *resized : source;
     const double t = scene.time(frame);
     const Mark3D mark = mark_3d(ov.stroke, ov.on_top ? DepthMode::OnTop : DepthMode::Tested, 0.15f);
     const Mat4d frame_of = ov.object >= 0 ? world[std::size_t(ov.object)] : Mat4d{};
@@ -295,7 +297,6 @@ struct FrameRenderer::Impl {
 
   // An overlay's pixel sizes at the scene's scale (its points are in world or plane units).
   Overlay scaled(const Overlay& o) const {
-    if (scene.pixel_scale == 1) return o;
     Overlay s = o;
     s.stroke.width = px(o.stroke.width), s.size = px(o.size), s.dot = px(o.dot);
     for (float& d : s.stroke.dash) d = px(d);

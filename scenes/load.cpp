@@ -534,6 +534,15 @@ Override parse_override(const std::string& text) {
   return {text.substr(0, eq), text.substr(eq + 1), ""};
 }
 
+std::vector<fs::path> scene_files(const fs::path& folder) {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec))
+    if (it->path().extension() == ".toml" && path_kind(it->path()) == PathKind::RegularFile) files.push_back(it->path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
 Scene load_scene(const fs::path& file, const std::vector<Override>& overrides, const std::string& lang) {
   return parse_scene(read_text(file, "scene"), file, overrides, lang);
 }

@@ -33,6 +33,10 @@ Scene load_scene(const std::filesystem::path& file, const std::vector<Override>&
 Scene parse_scene(const std::string& text, const std::filesystem::path& file, const std::vector<Override>& overrides = {},
                   const std::string& lang = "en");
 
+// The scene files directly in a folder (regular *.toml files; styles live in subfolders), in
+// name order: what `kaiten verify --scenes` and `kaiten figures` take. Empty when there are none.
+std::vector<std::filesystem::path> scene_files(const std::filesystem::path& folder);
+
 // The placeholders of a text overlay, checked against the scene: {frame}, {frames}, {t},
 // {t:.3}, {quat:OBJECT}, {quat:OBJECT:.3}, {angle:OBJECT}, {axis:OBJECT},
 // {euler:OBJECT:CONVENTION}, {euler:OBJECT:CONVENTION:.1}, {matrix:OBJECT}; {{ and }} are braces.
