@@ -451,6 +451,16 @@ void run_render(const RenderOptions& o) {
       if (fs::is_symlink(p)) throw FileError(p.string() + ": is a link; kaiten render writes its frames, manifest and sheet itself");
     for (int f : todo) outputs.plan(folder / frame_name(scene, f), folder);
     outputs.plan(folder / "manifest.json", folder), outputs.plan(folder / "sheet.png", folder);
+    // A file already at a frame's name (or the sheet's) is replaced only in a folder whose
+    // manifest shows it is this scene's render folder (kaiten writes the manifest before its
+    // first frame): a folder of goldens, or of the user's files, is never written over.
+    if (!found) {
+      std::vector<std::string> mine{"sheet.png"};
+      for (int f : todo) mine.push_back(frame_name(scene, f));
+      for (const std::string& name : mine)
+        if (path_kind(folder / name) != PathKind::Missing)
+          throw FileError((folder / name).string() + ": is a file in a folder with no manifest of kaiten's (goldens, or yours?); kaiten will not replace it");
+    }
   } catch (const FileError& e) {
     unmake();
     throw CommandError(1, std::string(e.what()) + "; nothing was written");

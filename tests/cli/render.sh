@@ -157,6 +157,10 @@ folders() {
   wait $pid; rc=$?
   [[ $rc -eq 1 ]] || fail "a render whose folder another scene took over exited $rc"
   cmp -s bfolder/manifest.json takeover/manifest.json || fail "the other scene's manifest was replaced"
+  # A folder of goldens (frames under a scene's frame names, no manifest) is never rendered over.
+  mkdir golden; "$K" render a.toml --out tmp-a --quiet || fail "render for goldens"; cp tmp-a/a_0001.png golden/; cp golden/a_0001.png gold.orig
+  run 1 "golden/a_0001.png: is a file in a folder with no manifest of kaiten's \\(goldens, or yours\\?\\); kaiten will not replace it" -- "$K" render a.toml --out golden
+  cmp -s golden/a_0001.png gold.orig && [[ ! -e golden/manifest.json ]] || fail "a golden folder was written into"
   # kaiten's own names are never links, even to a file inside the folder.
   mkdir l; echo keep >l/keep.txt; ln -s keep.txt l/sheet.png
   run 1 "l/sheet.png: is a link; kaiten render writes its frames, manifest and sheet itself; nothing was written" -- "$K" render a.toml --out l
