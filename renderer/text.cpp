@@ -233,7 +233,8 @@ void Typesetter::draw(Canvas& canvas, Vec2f at, std::string_view utf8, const Tex
                    : style.valign == VAlign::Bottom ? e.descent
                                                     : (e.descent - e.ascent) / 2;
   // Lay the glyphs out in an upright coverage buffer, then place it (rotated if asked).
-  const int pad = 2;
+  const bool halo = style.halo > 0 && style.angle == 0;
+  const int pad = 2 + (halo ? int(std::ceil(style.halo)) + 1 : 0);
   const int bw = int(std::ceil(e.width)) + 2 * pad, bh = int(std::ceil(e.ascent + e.descent)) + 2 * pad;
   if (bw <= 2 * pad || bh <= 2 * pad) return;
   std::vector<float> cov(std::size_t(bw) * std::size_t(bh), 0.0f);
@@ -257,6 +258,22 @@ void Typesetter::draw(Canvas& canvas, Vec2f at, std::string_view utf8, const Tex
   const float ca = std::cos(style.angle), sa = std::sin(style.angle);
   if (style.angle == 0) {  // upright: place whole pixels, no resampling
     const int ox = int(std::lround(at.x - bx)), oy = int(std::lround(at.y - by));
+    if (halo) {  // the coverage dilated by a disc of radius halo, its rim antialiased
+      const float r = style.halo;
+      const int reach = int(std::ceil(r)) + 1;
+      for (int y = 0; y < bh; ++y)
+        for (int x = 0; x < bw; ++x) {
+          float h = 0;
+          for (int dy = -reach; dy <= reach && h < 1; ++dy)
+            for (int dx = -reach; dx <= reach; ++dx) {
+              const int sx = x + dx, sy = y + dy;
+              if (sx < 0 || sy < 0 || sx >= bw || sy >= bh) continue;
+              const float c = cov[std::size_t(sy) * std::size_t(bw) + std::size_t(sx)];
+              if (c > 0) h = std::max(h, c * std::clamp(r + 1 - std::hypot(float(dx), float(dy)), 0.0f, 1.0f));
+            }
+          canvas.blend_pixel(ox + x, oy + y, style.halo_color, h * style.paint.opacity);
+        }
+    }
     for (int y = 0; y < bh; ++y)
       for (int x = 0; x < bw; ++x)
         canvas.blend_pixel(ox + x, oy + y, style.paint.color, cov[std::size_t(y) * std::size_t(bw) + std::size_t(x)] * style.paint.opacity);

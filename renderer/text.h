@@ -62,6 +62,10 @@ struct TextStyle {
   VAlign valign = VAlign::Baseline;
   float angle = 0;  // radians, counter-clockwise as seen on the screen
   bool markup = true;
+  // A band of this colour, `halo` pixels wide, drawn round the glyphs first, so a label stays
+  // legible where it crosses a line or a mark (0: none; upright text only).
+  float halo = 0;
+  Vec3f halo_color{1, 1, 1};
 };
 
 struct TextExtent {

@@ -25,6 +25,14 @@ Vec3d transform_point(const Mat4d& m, const Vec3d& p) {
   return {v.x, v.y, v.z};
 }
 
+// A point of an overlay where its object puts it, then dropped onto the plane through the
+// object's origin with unit normal `onto` (zero: left where it is).
+Vec3d placed(const Mat4d& frame_of, const Vec3d& p, const Vec3d& onto) {
+  const Vec3d w = transform_point(frame_of, p);
+  if (onto == Vec3d{0, 0, 0}) return w;
+  return w - onto * dot(w - transform_point(frame_of, {0, 0, 0}), onto);
+}
+
 Camera camera_for(const CameraSpec& c, float aspect) {
   return c.orthographic ? Camera::orthographic(to_f(c.eye), to_f(c.target), to_f(c.up), float(c.half_height), aspect, float(c.near), float(c.far))
                         : Camera::perspective(to_f(c.eye), to_f(c.target), to_f(c.up), float(c.fov), aspect, float(c.near), float(c.far));
@@ -211,6 +219,8 @@ struct FrameRenderer::Impl {
     const Mat4d frame_of = ov.object >= 0 ? world[std::size_t(ov.object)] : Mat4d{};
     TextStyle style;
     style.size = ov.size, style.paint = ov.stroke.paint, style.halign = ov.halign;
+    if (ov.kind == OverlayKind::Label && ov.panel >= 0)  // a band of the panel's background round the letters
+      style.halo = px(ov.halo), style.halo_color = scene.panels[std::size_t(ov.panel)].background;
     // A panel's marks (and texts) stay in the panel; a text of the whole canvas goes anywhere.
     struct Unclip {
       Canvas& c;
@@ -258,15 +268,15 @@ struct FrameRenderer::Impl {
                 ov.on_top ? DepthMode::OnTop : DepthMode::Tested, ov.object >= 0 ? Quatf(world_orientation(scene, ov.object, t)) : Quatf{});
         break;
       case OverlayKind::Arrow:
-        arrow_3d(canvas, view, to_f(transform_point(frame_of, ov.from)), to_f(transform_point(frame_of, ov.to)), mark, px(12));
+        arrow_3d(canvas, view, to_f(placed(frame_of, ov.from, ov.from_onto)), to_f(placed(frame_of, ov.to, ov.to_onto)), mark, px(12));
         break;
       case OverlayKind::Line: {
-        const Vec3f ends[2] = {to_f(transform_point(frame_of, ov.from)), to_f(transform_point(frame_of, ov.to))};
+        const Vec3f ends[2] = {to_f(placed(frame_of, ov.from, ov.from_onto)), to_f(placed(frame_of, ov.to, ov.to_onto))};
         line_3d(canvas, view, ends, mark);
         break;
       }
       case OverlayKind::Point:
-        point_3d(canvas, view, to_f(transform_point(frame_of, ov.point)), ov.dot, ov.stroke.paint, ov.on_top ? DepthMode::OnTop : DepthMode::Tested);
+        point_3d(canvas, view, to_f(placed(frame_of, ov.point, ov.point_onto)), ov.dot, ov.stroke.paint, ov.on_top ? DepthMode::OnTop : DepthMode::Tested);
         break;
       case OverlayKind::Arc: {
         // From direction `from` to direction `to` (in the object's frame) around its origin.
@@ -289,7 +299,7 @@ struct FrameRenderer::Impl {
         break;
       }
       case OverlayKind::Label:
-        label_3d(canvas, view, text, to_f(transform_point(frame_of, ov.point)), expand_placeholders(ov.text, scene, frame), style, ov.offset);
+        label_3d(canvas, view, text, to_f(placed(frame_of, ov.point, ov.point_onto)), expand_placeholders(ov.text, scene, frame), style, ov.offset);
         break;
       case OverlayKind::Text: break;
     }
@@ -318,8 +328,8 @@ struct FrameRenderer::Impl {
   // from +Z: x right, y up, z dropped.
   void draw_plane_overlay(Canvas& canvas, const Overlay& ov, const Overlay& source, int frame, const Mat4d& frame_of, const TextStyle& style) {
     const Frame2D f = plane_frame(std::size_t(ov.panel));
-    const auto at = [&](const Vec3d& p) {
-      const Vec3d w = transform_point(frame_of, p);
+    const auto at = [&](const Vec3d& p, const Vec3d& onto = {0, 0, 0}) {
+      const Vec3d w = placed(frame_of, p, onto);
       return f.to_canvas(w.x, w.y);
     };
     const float head = 9 + 1.5f * ov.stroke.width;
@@ -338,13 +348,13 @@ struct FrameRenderer::Impl {
         canvas.stroke(points, ov.stroke);
         break;
       }
-      case OverlayKind::Arrow: arrow_2d(canvas, at(ov.from), at(ov.to), ov.stroke, head); break;
+      case OverlayKind::Arrow: arrow_2d(canvas, at(ov.from, ov.from_onto), at(ov.to, ov.to_onto), ov.stroke, head); break;
       case OverlayKind::Line: {
-        const Vec2f ends[2] = {at(ov.from), at(ov.to)};
+        const Vec2f ends[2] = {at(ov.from, ov.from_onto), at(ov.to, ov.to_onto)};
         canvas.stroke(ends, ov.stroke);
         break;
       }
-      case OverlayKind::Point: canvas.fill_circle(at(ov.point), ov.dot, ov.stroke.paint); break;
+      case OverlayKind::Point: canvas.fill_circle(at(ov.point, ov.point_onto), ov.dot, ov.stroke.paint); break;
       case OverlayKind::Arc: {
         // Around the object's origin, from direction `from` to `to` the shorter way, with a head.
         const Vec2f o = at({0, 0, 0}), a = at(ov.from) - o, b = at(ov.to) - o;
@@ -356,7 +366,7 @@ struct FrameRenderer::Impl {
       case OverlayKind::Label: {
         TextStyle centred = style;
         centred.valign = VAlign::Middle;
-        text.draw(canvas, at(ov.point) + ov.offset, expand_placeholders(ov.text, scene, frame), centred);
+        text.draw(canvas, at(ov.point, ov.point_onto) + ov.offset, expand_placeholders(ov.text, scene, frame), centred);
         break;
       }
       case OverlayKind::Axes: case OverlayKind::Gimbal: case OverlayKind::Text: break;  // refused by the loader; text is drawn before

@@ -907,7 +907,7 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
   for (const toml::table* t : top.tables("overlay")) {
     Fields f(*t, "overlay[" + std::to_string(s.overlays.size()) + "]", file);
     f.expect({"kind", "panel", "object", "point", "from", "to", "length", "radius", "convention", "color", "width", "opacity",
-              "on_top", "text", "at", "size", "align", "samples", "dash", "dot", "offset"});
+              "on_top", "text", "at", "size", "align", "samples", "dash", "dot", "offset", "point_onto", "from_onto", "to_onto", "halo"});
     Overlay ov;
     ov.at_source = where(t->source(), file);
     ov.kind = f.choice("kind", OverlayKind::Text,
@@ -930,12 +930,12 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
       static const std::map<OverlayKind, std::pair<const char*, std::set<std::string>>> kKeys = {
           {OverlayKind::Trail, {"trail", {"point", "samples", "dash", "width", "on_top", "dots", "dot"}}},
           {OverlayKind::Axes, {"axes", {"length", "width", "on_top"}}},
-          {OverlayKind::Arrow, {"arrow", {"from", "to", "dash", "width", "on_top"}}},
-          {OverlayKind::Line, {"line", {"from", "to", "dash", "width", "on_top"}}},
-          {OverlayKind::Point, {"point", {"point", "dot", "on_top"}}},
+          {OverlayKind::Arrow, {"arrow", {"from", "to", "from_onto", "to_onto", "dash", "width", "on_top"}}},
+          {OverlayKind::Line, {"line", {"from", "to", "from_onto", "to_onto", "dash", "width", "on_top"}}},
+          {OverlayKind::Point, {"point", {"point", "point_onto", "dot", "on_top"}}},
           {OverlayKind::Arc, {"arc", {"from", "to", "radius", "dash", "width", "on_top"}}},
           {OverlayKind::Gimbal, {"gimbal", {"convention", "radius", "width"}}},
-          {OverlayKind::Label, {"label", {"point", "text", "size", "align", "offset", "on_top"}}},
+          {OverlayKind::Label, {"label", {"point", "point_onto", "text", "size", "align", "offset", "halo", "on_top"}}},
           {OverlayKind::Text, {"text", {"text", "at", "size", "align"}}},
       };
       static const std::set<std::string> kCommon = {"kind", "panel", "object", "color", "opacity"};
@@ -946,7 +946,8 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
         std::string owners;
         for (const auto& [other, entry] : kKeys)
           if (entry.second.count(key)) owners += std::string(owners.empty() ? "" : ", ") + entry.first;
-        if (!owners.empty()) f.fail(v, f.name(key) + " belongs to " + owners + " overlays, not to a " + kind_name);
+        if (!owners.empty())
+          f.fail(v, f.name(key) + " belongs to " + owners + " overlays, not to " + (std::string("aeiou").find(kind_name[0]) != std::string::npos ? "an " : "a ") + kind_name);
       }
     }
     const bool plane = ov.panel >= 0 && s.panels[std::size_t(ov.panel)].kind == PanelKind::Plane;
@@ -977,6 +978,17 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
     ov.point = point("point", ov.point);
     ov.from = point("from", ov.from);
     ov.to = point("to", ov.to);
+    // The normal of the plane a point is dropped onto, made unit.
+    const auto onto = [&](const char* key) {
+      const toml::node* n = f.get(key);
+      if (!n) return Vec3d{0, 0, 0};
+      const Vec3d v = point(key, {0, 0, 0});
+      if (!(length(v) >= 1e-9)) f.fail(*n, f.name(key) + " is the normal of the plane the point is dropped onto: it must not be zero");
+      return normalize(v);
+    };
+    ov.point_onto = onto("point_onto");
+    ov.from_onto = onto("from_onto");
+    ov.to_onto = onto("to_onto");
     if (ov.kind == OverlayKind::Arc) {
       if (length(ov.from) == 0 || length(ov.to) == 0) f.fail_here(f.path() + ": an arc turns between two directions: from and to must not be zero");
       const double turn = angle_between(normalize(ov.from), normalize(ov.to));
@@ -984,7 +996,7 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
         f.fail_here(f.path() + ": from and to are " + (turn < 1e-6 ? "the same direction" : "opposite directions") +
                     ", so the arc between them " + (turn < 1e-6 ? "is empty" : "has no one shorter way"));
     }
-    if ((ov.kind == OverlayKind::Arrow || ov.kind == OverlayKind::Line) && ov.from == ov.to)
+    if ((ov.kind == OverlayKind::Arrow || ov.kind == OverlayKind::Line) && ov.from == ov.to && ov.from_onto == ov.to_onto)
       f.fail_here(f.path() + ": from and to are the same point, so there is nothing to draw");
     ov.length = f.number("length", ov.length, 1e-6, 1e6);
     const bool words = ov.kind == OverlayKind::Text || ov.kind == OverlayKind::Label;
@@ -1000,6 +1012,7 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
       ov.stroke.cap = Cap::Butt;
     }
     ov.dot = float(f.number("dot", ov.dot, 0.5, 200));
+    ov.halo = float(f.number("halo", ov.halo, 0, 20));
     ov.dots = f.boolean("dots", ov.dots);
     if (const toml::node* n = f.get("offset")) {
       const auto v = f.numbers(*n, "offset", 2, -1e4, 1e4);

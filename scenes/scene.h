@@ -126,6 +126,11 @@ struct Overlay {
   int object = -1;        // bound to this object's frame (Trail, Axes, Arrow, Label)
   Vec3d point{1, 0, 0};   // Trail: the point in the object's model space; Label: where
   Vec3d from{0, 0, 0}, to{1, 0, 0};  // Arrow, in the object's model space (or world)
+  // Arrow, Line, Point, Label: a point, once turned and moved with its object, dropped
+  // perpendicularly onto the plane through the object's origin with this unit normal (in the
+  // world, or its parent's frame): a rotating vector's component in that plane. Zero: not
+  // dropped. The components r⊥ cos θ and v sin θ of a turning vector are drawn so.
+  Vec3d point_onto{0, 0, 0}, from_onto{0, 0, 0}, to_onto{0, 0, 0};
   double length = 1.5;    // Axes
   double radius = 1.2;    // Arc, Gimbal
   EulerConvention convention;  // Gimbal: the rings of this decomposition
@@ -139,6 +144,7 @@ struct Overlay {
   float dot = 5;          // Point (and a dotted trail): radius in pixels
   bool dots = false;      // Trail: a dot at each sample instead of a line (where the samples fall)
   Vec2f offset{0, 0};     // Label: pixels from where the point lands (right, down)
+  float halo = 2.5f;      // Label: pixels of the panel's background round its letters, over the lines it crosses (0: none)
   std::string at_source;  // "file:line:col" of the overlay, for messages about its text
 };
 

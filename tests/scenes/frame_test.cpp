@@ -80,6 +80,129 @@ color = [0, 0, 1]
   CHECK(std::abs(b.y - r.y) < 1.0);
 }
 
+TEST_CASE("frame: a point dropped onto a plane is its turned point's component in it", "[scenes][frame]") {
+  // (0.5, 0) turned 60° about +Z is (0.25, 0.433); dropped onto the plane of normal y it is
+  // (0.25, 0) (r cos θ), onto the plane of normal x (0, 0.433) (r sin θ).
+  const Scene s = parse_scene(R"(
+[canvas]
+size = [240, 240]
+samples = 1
+[[panel]]
+name = "p"
+kind = "plane"
+range = [-1, 1, -1, 1]
+grid = 0
+axes = false
+[[object]]
+name = "rotor"
+panel = "p"
+shape = "none"
+rotation = { axis = [0, 0, 1], angle = 60 }
+[[overlay]]
+kind = "point"
+object = "rotor"
+point = [0.5, 0]
+point_onto = [0, 1]
+dot = 4
+color = [1, 0, 0]
+[[overlay]]
+kind = "point"
+object = "rotor"
+point = [0.5, 0]
+point_onto = [3, 0]
+dot = 4
+color = [0, 0, 1]
+)", "onto.toml");
+  FrameRenderer renderer(s, 1);
+  const Image image = renderer.render(0);
+  const Blob r = find(image, red), b = find(image, blue);
+  REQUIRE(r.count > 20);
+  REQUIRE(b.count > 20);
+  const double cx = 120, cy = 120;
+  CHECK(std::abs(r.y - cy) < 1.0);  // on the x axis
+  CHECK(std::abs(b.x - cx) < 1.0);  // on the y axis
+  // In units of the plane (pixels per unit from the centre out): x = 0.25, y = 0.433.
+  const double unit = (r.x - cx) / 0.25;
+  CHECK(std::abs((cy - b.y) / unit - 0.5 * std::sin(pi<double> / 3)) < 0.01);
+}
+
+TEST_CASE("frame: a dropped arrow in a view ends where its turned tip casts onto the plane", "[scenes][frame]") {
+  // Seen from +Z (orthographic): an arrow to (0.6, 0, 0) turned 90° about +Z points to
+  // (0, 0.6, 0); dropped onto the plane of normal y it has no length (a dot at the origin),
+  // onto the plane of normal z it is the whole turned arrow.
+  const auto render_with = [](const char* onto) {
+    const Scene s = parse_scene(std::string(R"(
+[canvas]
+size = [200, 200]
+samples = 1
+[[panel]]
+name = "v"
+camera = { eye = [0, 0, 5], target = [0, 0, 0], up = [0, 1, 0], projection = "orthographic", half_height = 1 }
+[[object]]
+name = "rotor"
+shape = "none"
+rotation = { axis = [0, 0, 1], angle = 90 }
+[[overlay]]
+kind = "arrow"
+object = "rotor"
+from = [0, 0, 0]
+to = [0.6, 0, 0]
+to_onto = )") + onto + R"(
+width = 4
+color = [1, 0, 0]
+)", "onto-view.toml");
+    FrameRenderer renderer(s, 1);
+    return find(renderer.render(0), red);
+  };
+  const Blob whole = render_with("[0, 0, 1]"), none = render_with("[0, 1, 0]");
+  REQUIRE(whole.count > 50);
+  CHECK(whole.y < 100 - 20);           // up the screen: (0, 0.6, 0)
+  CHECK(std::abs(whole.x - 100) < 2);
+  CHECK(none.count < whole.count / 4);  // a dot, not an arrow
+  CHECK(std::abs(none.y - 100) < 2);
+}
+
+TEST_CASE("frame: a label's halo clears the lines it crosses round its letters", "[scenes][frame]") {
+  // A red line under a black label: with the halo the red is gone near the letters, without it
+  // the red shows between them.
+  const auto red_left = [](double halo) {
+    const Scene s = parse_scene(R"(
+[canvas]
+size = [240, 120]
+samples = 1
+[[panel]]
+name = "p"
+kind = "plane"
+range = [-1, 1, -0.5, 0.5]
+grid = 0
+axes = false
+[[overlay]]
+kind = "line"
+panel = "p"
+from = [-1, 0]
+to = [1, 0]
+width = 2
+color = [1, 0, 0]
+[[overlay]]
+kind = "label"
+panel = "p"
+point = [0, 0]
+align = "center"
+text = "HHHH"
+size = 24
+color = [0, 0, 0]
+halo = )" + std::to_string(halo) + "\n", "halo.toml");
+    FrameRenderer renderer(s, 1);
+    const Image image = renderer.render(0);
+    int n = 0;
+    for (int x = 100; x < 140; ++x)
+      for (int y = 55; y < 65; ++y) n += red(pixel(image, x, y));
+    return n;
+  };
+  CHECK(red_left(0) > 10);
+  CHECK(red_left(3) == 0);
+}
+
 TEST_CASE("frame: a panel's marks stay in the panel", "[scenes][frame]") {
   const Scene s = parse_scene(R"(
 [canvas]
