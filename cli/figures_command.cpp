@@ -59,16 +59,18 @@ std::string gallery(const std::vector<Figure>& figures, const fs::path& out, con
       html += "<img src=\"" + html_escape(name) + ".png\" alt=\"" + html_escape(info.title) + "\">\n";
     } else if (videos) {
       html += "<video src=\"" + html_escape(name) + ".mp4\" poster=\"" + html_escape(name) +
-              "/sheet.png\" autoplay loop muted playsinline></video>\n";
+              ".png\" autoplay loop muted playsinline></video>\n";
     } else {
-      html += "<img src=\"" + html_escape(name) + "/sheet.png\" alt=\"" + html_escape(info.title) + "\">\n";
+      html += "<img src=\"" + html_escape(name) + ".png\" alt=\"" + html_escape(info.title) + "\">\n";
     }
     std::error_code ec;
     const fs::path relative = fs::relative(f.file, out, ec);
     const std::string link = ec || relative.empty() ? fs::absolute(f.file).string() : relative.string();
     html += "<p class=\"scene\">" + std::string(ja ? "シーン: " : "scene: ") + "<a href=\"" + html_escape(link) + "\">" +
             html_escape(f.file.filename().string()) + "</a>" + (f.animation() ? " · " + std::to_string(f.scene.frames) + (ja ? " フレーム" : " frames") +
-            " · <a href=\"" + html_escape(name) + "/\">" + (ja ? "フレーム" : "the frames") + "</a>" : std::string()) + "</p>\n</section>\n";
+            " · <a href=\"" + html_escape(name) + "/\">" + (ja ? "フレーム" : "the frames") + "</a> · <a href=\"" + html_escape(name) + "/sheet.png\">" +
+                (ja ? "一覧" : "contact sheet") + "</a> · <a href=\"" + html_escape(name) + ".png\">" + (ja ? "静止画" : "still") + "</a>"
+            : std::string()) + "</p>\n</section>\n";
   }
   return html + "</body></html>\n";
 }
@@ -128,6 +130,13 @@ void run_figures(const FiguresOptions& o) {
     const auto t0 = std::chrono::steady_clock::now();
     try {
       run_render(r);
+      if (f.animation()) {  // its still, for print and for the gallery before the video plays
+        RenderOptions still = r;
+        still.out.clear(), still.video.clear();
+        still.still = (out / (s.name + ".png")).string();
+        still.frame = s.figure.poster_frame(s.frames);
+        run_render(still);
+      }
     } catch (const InputError& e) {  // about a file this command chose, not an option the user gave
       std::string why = e.what();
       for (const char* option : {"--still ", "--video ", "--out "})
@@ -137,7 +146,7 @@ void run_figures(const FiguresOptions& o) {
     if (!o.quiet) {
       char line[256];
       std::snprintf(line, sizeof line, "[%zu/%zu] %s: %s in %.1f s", k + 1, figures.size(), s.name.c_str(),
-                    f.animation() ? (std::to_string(s.frames) + " frames" + (videos ? " and a video" : "")).c_str() : "a still",
+                    f.animation() ? (std::to_string(s.frames) + " frames, a still" + (videos ? " and a video" : "")).c_str() : "a still",
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       std::cerr << line << "\n";
     }

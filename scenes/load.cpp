@@ -573,11 +573,12 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
   s.lang = lang;
   if (const toml::table* t = top.table("figure")) {  // what a gallery says of the scene
     Fields f(*t, "figure", file);
-    f.expect({"title", "summary", "article"});
+    f.expect({"title", "summary", "article", "poster"});
     s.figure.title = f.text("title", "");
     if (s.figure.title.empty()) f.fail_here("figure.title is required: the figure's name in a gallery");
     s.figure.summary = f.text("summary", "");
     s.figure.article = f.text("article", "");
+    s.figure.poster = f.number("poster", s.figure.poster, 0, 1);
     f.done();
   }
 

@@ -149,9 +149,11 @@ struct Overlay {
 };
 
 // What a gallery says of a scene ([figure]): its title, a sentence on what it shows, and the
-// figures of the article it belongs to.
+// figures of the article it belongs to, and which frame of an animation stands for it.
 struct FigureInfo {
   std::string title, summary, article;
+  double poster = 1;  // an animation's still for print and the gallery: the frame nearest this t
+  int poster_frame(int frames) const { return int(std::lround(poster * double(frames - 1))); }
 };
 
 struct Scene {

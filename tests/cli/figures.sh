@@ -16,10 +16,12 @@ gallery() {
   local n=0
   for scene in "$TUTORIAL"/*.toml; do
     name=$(basename "$scene" .toml); n=$((n + 1))
-    if grep -q "<img src=\"$name.png\"" g/index.html; then  # a still (the scene has one frame)
+    if [[ ! -d g/$name ]]; then  # a still (the scene has one frame)
       [[ -s g/$name.png && ! -e g/$name ]] || fail "no still for $name"
     else
       [[ -s g/$name/sheet.png && -s g/$name/manifest.json && -s g/${name}/${name}_0000.png ]] || fail "no frames or sheet for $name"
+      [[ -s g/$name.png ]] || fail "no still for the animation $name"
+      grep -q "<img src=\"$name.png\"" g/index.html || fail "the gallery does not show $name's still"
     fi
     grep -q "<section id=\"$name\">" g/index.html || fail "the gallery does not show $name"
     grep -q "href=\"[^\"]*$name.toml\"" g/index.html || fail "the gallery does not link $name's scene"
@@ -28,6 +30,9 @@ gallery() {
   grep -q '<h2>Gimbal lock: the oscillating fan</h2>' g/index.html || fail "the gallery lacks a title"
   [[ -s g/05-quaternion-rules.png ]] || fail "the typeset still is missing"
   [[ -z $(find g -name '.kaiten-*') ]] || fail "temporaries left"
+  # An animation's still is its [figure] poster frame (default the last), the very pixels of that frame.
+  "$K" diff g/02-euler-vs-slerp.png g/02-euler-vs-slerp/02-euler-vs-slerp_0060.png >/dev/null || fail "02's still is not its last frame"
+  "$K" diff g/01-gimbal-lock.png g/01-gimbal-lock/01-gimbal-lock_0060.png >/dev/null || fail "01's still is not its poster frame (t = 0.75)"
   # --quick renders at half the scene's size.
   python3 -c "import json,sys; o=json.load(open('g/02-euler-vs-slerp/manifest.json'))['options']; sys.exit(o['size'] != [780, 280])" ||
     fail "--quick did not halve the size"
