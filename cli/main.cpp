@@ -26,6 +26,67 @@
 #error "KAITEN_VERSION is set by CMake"
 #endif
 
+namespace {
+
+// How far the words of a command line go down the verbs ("kaiten quat slerp"), and the first
+// word that names no verb where one is required ("kaiten quat inverse"), with the verbs there.
+struct CommandPath {
+  std::string path = "kaiten";
+  std::string unknown;
+  CLI::App* at = nullptr;
+};
+CommandPath command_path(CLI::App& app, const std::vector<std::string>& args) {
+  CommandPath c;
+  c.at = &app;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    const std::string& word = args[i];
+    if (word.empty() || word[0] == '-') break;
+    const auto subs = c.at->get_subcommands([](CLI::App*) { return true; });
+    if (subs.empty()) break;
+    CLI::App* next = nullptr;
+    for (CLI::App* s : subs)
+      if (s->get_name() == word) next = s;
+    if (!next) {
+      c.unknown = word;
+      break;
+    }
+    c.at = next;
+    c.path += " " + word;
+  }
+  return c;
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// "'inverse' is not a verb of kaiten quat; did you mean inv? The verbs: show, rotate, ..."
+std::string unknown_verb(const CommandPath& c) {
+  std::string verbs, nearest;
+  std::size_t best = 3;  // suggest only within two edits, or a verb the word starts with
+  for (CLI::App* s : c.at->get_subcommands([](CLI::App*) { return true; })) {
+    const std::string& name = s->get_name();
+    verbs += (verbs.empty() ? "" : ", ") + name;
+    const std::size_t d = c.unknown.rfind(name, 0) == 0 && name.size() >= 3 ? 1 : edit_distance(c.unknown, name);
+    if (d < best) best = d, nearest = name;
+  }
+  return "'" + c.unknown + "' is not a verb of " + c.path + (nearest.empty() ? "" : "; did you mean '" + nearest + "'?") +
+         " The verbs: " + verbs + " (see " + c.path + " --help)";
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace kaiten::cli;
   CLI::App app{"kaiten: render 3D rotation correctly, reproducibly and fast on a CPU", "kaiten"};
@@ -74,6 +135,8 @@ int main(int argc, char** argv) {
     if (a.size() > 2 && a[0] == '-' && a[1] != '-' && std::isalpha(static_cast<unsigned char>(a[1])))
       return fail("unknown option '" + a + "' (kaiten's options take two dashes: -" + a + ")", kUsage);
   }
+  const CommandPath command = command_path(app, args);
+  if (!command.unknown.empty()) return fail(unknown_verb(command), kUsage);
   std::vector<std::string> reversed(args.rbegin(), args.rend() - 1);  // CLI11 takes them last first
   try {
     app.parse(reversed);
@@ -84,7 +147,12 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    return fail(std::string(e.what()) + " (see kaiten --help)", kUsage);
+    if (std::string(e.what()).find("subcommand is required") != std::string::npos) {  // CLI11's words for a missing verb
+      std::string verbs;
+      for (CLI::App* s : command.at->get_subcommands([](CLI::App*) { return true; })) verbs += (verbs.empty() ? "" : ", ") + s->get_name();
+      return fail(command.path + " needs a verb: " + verbs + " (see " + command.path + " --help)", kUsage);
+    }
+    return fail(std::string(e.what()) + " (see " + command.path + " --help)", kUsage);
   } catch (const InputError& e) {
     return fail(e.what(), kUsage);
   } catch (const CommandError& e) {

@@ -7,64 +7,18 @@
 #include "../math/metrics.h"
 #include "arguments.h"
 #include "json.h"
+#include "quat_algebra.h"
+#include "quat_text.h"
 
 namespace kaiten::cli {
 
 namespace {
 
-// Numbers for people: six significant digits, and no "-0". Rounding noise below 5e-13 of
-// the scale prints as 0: a lone number's scale is 1, a tuple's is its largest component, so
-// q:1e-200,0,0,0 keeps its 1e-200 while cos 90° = 6e-17 prints as 0.
-std::string num(double v, double scale = 1) {
-  if (std::abs(v) < 5e-13 * scale) v = 0;
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-std::string deg(double radians_value) { return num(degrees(radians_value)) + "°"; }
-std::string tuple(std::initializer_list<double> values) {
-  double scale = 0;
-  for (double v : values) scale = std::max(scale, std::abs(v));
-  std::string s = "(";
-  for (double v : values) s += (s.size() > 1 ? ", " : "") + num(v, scale);
-  return s + ")";
-}
-std::string show(const Quatd& q) { return tuple({q.w, q.x, q.y, q.z}); }
-std::string show(const Vec3d& v) { return tuple({v.x, v.y, v.z}); }
-// The scalar/vector form of Fig. 6a: (w, <x, y, z>).
-std::string show_sv(const Quatd& q) { return "(" + num(q.w) + ", <" + num(q.x) + ", " + num(q.y) + ", " + num(q.z) + ">)"; }
-
-Json json_quat(const Quatd& q) { return Json::numbers(std::array{q.w, q.x, q.y, q.z}); }
-Json json_vec(const Vec3d& v) { return Json::numbers(std::array{v.x, v.y, v.z}); }
-Json json_mat(const Mat3d& m) {
-  Json rows = Json::array();
-  for (std::size_t r = 0; r < 3; ++r) rows.push(json_vec(m.row(r)));
-  return rows;
-}
-
-void print_matrix(std::ostream& out, const std::string& label, const Mat3d& m) {
-  std::array<std::string, 9> cells;
-  std::size_t width = 0;
-  for (std::size_t r = 0; r < 3; ++r)
-    for (std::size_t c = 0; c < 3; ++c) width = std::max(width, (cells[r * 3 + c] = num(m(r, c))).size());
-  for (std::size_t r = 0; r < 3; ++r) {
-    out << (r == 0 ? label : std::string(label.size(), ' ')) << "[";
-    for (std::size_t c = 0; c < 3; ++c)
-      out << " " << std::string(width - cells[r * 3 + c].size(), ' ') << cells[r * 3 + c];
-    out << " ]\n";
-  }
-}
-
-std::string label(const char* name) {
-  std::string s = name;
-  s.resize(std::max<std::size_t>(s.size() + 2, 12), ' ');
-  return s;
-}
-
 // The unit quaternion the calculator rotates with: a q:W,X,Y,Z token may be non-unit.
 Quatd unit(const RotationSpec& r) { return normalize(r.q); }
 
 Vec3d euler_radians(const Vec3d& d) { return {radians(d.x), radians(d.y), radians(d.z)}; }
+Vec3d euler_turn_radians(const Vec3d& d) { return {turn_radians(d.x), turn_radians(d.y), turn_radians(d.z)}; }
 
 std::string axis_name(Axis a) { return std::string(1, char('X' + static_cast<int>(a))); }
 
@@ -76,7 +30,7 @@ void print_construction_steps(const RotationSpec& r, std::ostream& out) {
       break;
     case RotationSpec::Kind::AxisAngle: {
       const Vec3d n = normalize(r.axis);
-      const double half = radians(r.angle_deg) / 2;
+      const double half = turn_radians(r.angle_deg) / 2;
       out << "  Fig. 10f: q = (cos θ/2, sin θ/2 n)\n"
           << "  n = " << show(n) << ",  θ = " << num(r.angle_deg) << "°,  θ/2 = " << num(r.angle_deg / 2) << "°\n"
           << "  cos θ/2 = " << num(std::cos(half)) << ",  sin θ/2 = " << num(std::sin(half)) << "\n"
@@ -85,7 +39,7 @@ void print_construction_steps(const RotationSpec& r, std::ostream& out) {
     }
     case RotationSpec::Kind::Euler: {
       const EulerConvention& c = r.convention;
-      const Vec3d a = euler_radians(r.euler_deg);
+      const Vec3d a = euler_turn_radians(r.euler_deg);
       std::array<Quatd, 3> parts;
       for (std::size_t i = 0; i < 3; ++i) {
         parts[i] = Quatd::from_axis_angle(unit_axis<double>(c.axes[i]), a[i]);
@@ -103,21 +57,73 @@ void print_construction_steps(const RotationSpec& r, std::ostream& out) {
       const double n = norm(r.q);
       out << "  Fig. 7a: |q| = sqrt(w² + x² + y² + z²) = " << num(n, 0) << "\n";
       if (std::abs(n - 1) > 1e-12)
-        out << "  Fig. 7b: normalize(q) = q / |q| = " << show(unit(r)) << "  (the rotation used)\n";
+        out << "  Fig. 7b: normalize(q) = q / |q| = " << show(unit(r)) << "  (q is not unit: the rotation is this one's)\n";
       break;
     }
   }
 }
 
+// Fig. 11d's entries from q as given. They are quadratic in q, so a non-unit q gives the
+// rotation matrix times |q|²: the raw entries are printed, then the entries divided by |q|²
+// (those of the unit q / |q|, the matrix shown).
 void print_matrix_steps(const Quatd& q, std::ostream& out) {
   const auto [w, x, y, z] = q;
-  out << "  Fig. 11d (u read as w): m00 = w² + x² - y² - z² = " << num(w * w + x * x - y * y - z * z)
-      << ",  m01 = 2(xy - wz) = " << num(2 * (x * y - w * z)) << ",  m02 = 2(xz + wy) = " << num(2 * (x * z + w * y))
-      << "\n";
-  out << "    m10 = 2(xy + wz) = " << num(2 * (x * y + w * z)) << ",  m11 = w² - x² + y² - z² = "
-      << num(w * w - x * x + y * y - z * z) << ",  m12 = 2(yz - wx) = " << num(2 * (y * z - w * x)) << "\n";
-  out << "    m20 = 2(xz - wy) = " << num(2 * (x * z - w * y)) << ",  m21 = 2(yz + wx) = " << num(2 * (y * z + w * x))
-      << ",  m22 = w² - x² - y² + z² = " << num(w * w - x * x - y * y + z * z) << "\n";
+  const double n2 = norm_squared(q);
+  const bool unit_q = std::abs(n2 - 1) <= 1e-12;
+  const double e[9] = {w * w + x * x - y * y - z * z, 2 * (x * y - w * z),           2 * (x * z + w * y),
+                       2 * (x * y + w * z),           w * w - x * x + y * y - z * z, 2 * (y * z - w * x),
+                       2 * (x * z - w * y),           2 * (y * z + w * x),           w * w - x * x - y * y + z * z};
+  const char* formula[9] = {"w² + x² - y² - z²", "2(xy - wz)", "2(xz + wy)", "2(xy + wz)", "w² - x² + y² - z²",
+                            "2(yz - wx)",        "2(xz - wy)", "2(yz + wx)", "w² - x² - y² + z²"};
+  out << "  Fig. 11d with q as " << (unit_q ? "given (unit)" : "given, not unit (|q|² = " + num(n2, 0) + ")") << ":\n";
+  for (int r = 0; r < 3; ++r) {
+    out << "   ";
+    for (int c = 0; c < 3; ++c) out << " m" << r << c << " = " << formula[r * 3 + c] << " = " << num(e[r * 3 + c], n2) << (c < 2 ? "," : "\n");
+  }
+  if (!unit_q) {
+    out << "  divided by |q|² = " << num(n2, 0) << " (the matrix of the unit q / |q|):\n   ";
+    for (int k = 0; k < 9; ++k) out << " m" << k / 3 << k % 3 << " = " << num(e[k] / n2) << (k < 8 ? "," : "\n");
+  }
+}
+
+// L(q) and R(q) (Fig. 11b, 11c): q p = L(q) p and p q = R(q) p, each column the product with
+// one of 1, i, j, k (computed, not typed), in the article's layout (x, y, z, w) and in
+// kaiten's (w, x, y, z); then Fig. 11d's 4 x 4 matrix L(q) R(q⁻¹), the rotation p -> q p q⁻¹,
+// which needs no normalization (q⁻¹ is the true inverse).
+void print_multiplication_matrices(const Quatd& q, std::ostream& out, Json* json) {
+  const Quatd basis[4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
+  Mat4d left_w, right_w;  // w-first: column c is q e_c (or e_c q) as (w, x, y, z)
+  for (std::size_t c = 0; c < 4; ++c) {
+    const Quatd l = q * basis[c], r = basis[c] * q;
+    left_w.cols[c] = {l.w, l.x, l.y, l.z};
+    right_w.cols[c] = {r.w, r.x, r.y, r.z};
+  }
+  // The article's layout: index 0-2 = x, y, z, index 3 = w.
+  const auto article = [](const Mat4d& m) {
+    const std::size_t from[4] = {1, 2, 3, 0};  // article index -> w-first index
+    Mat4d a;
+    for (std::size_t r = 0; r < 4; ++r)
+      for (std::size_t c = 0; c < 4; ++c) a(r, c) = m(from[r], from[c]);
+    return a;
+  };
+  Mat4d right_inv_w;
+  const Quatd qi = inverse(q);
+  for (std::size_t c = 0; c < 4; ++c) {
+    const Quatd r = basis[c] * qi;
+    right_inv_w.cols[c] = {r.w, r.x, r.y, r.z};
+  }
+  const Mat4d rotation = article(left_w * right_inv_w);
+  if (json) {
+    json->set("left_matrix_xyzw", json_rows(article(left_w), 4)).set("right_matrix_xyzw", json_rows(article(right_w), 4));
+    json->set("left_matrix_wxyz", json_rows(left_w, 4)).set("right_matrix_wxyz", json_rows(right_w, 4));
+    json->set("matrix4_xyzw", json_rows(rotation, 4));
+    return;
+  }
+  print_matrix(out, label("L(q)"), article(left_w), 4, "Fig. 11b, the article's layout (x, y, z, w): L(q) p = q p");
+  print_matrix(out, label("R(q)"), article(right_w), 4, "Fig. 11c, the article's layout (x, y, z, w): R(q) p = p q");
+  print_matrix(out, label("L(q)"), left_w, 4, "kaiten's layout (w, x, y, z)");
+  print_matrix(out, label("R(q)"), right_w, 4, "kaiten's layout (w, x, y, z)");
+  print_matrix(out, label("4x4"), rotation, 4, "Fig. 11d: L(q) R(q⁻¹), p -> q p q⁻¹, layout (x, y, z, w)");
 }
 
 // The calculator calls a rotation locked within 1e-9 rad (2e-7°) of lock: what a user types
@@ -164,54 +170,101 @@ void quat_show(const RotationSpec& rotation, const std::vector<EulerConvention>&
                  .set("unit_quaternion", json_quat(q))
                  .set("axis", json_vec(aa.axis))
                  .set("angle_deg", degrees(aa.angle))
-                 .set("matrix", json_mat(m))
+                 .set("matrix", json_rows(m, 3))
                  .set("euler", euler);
+    if (how.matrices) print_multiplication_matrices(rotation.q, out, &j);
     out << j.dump() << "\n";
     return;
   }
   out << label("rotation") << rotation.text << "\n";
   if (how.steps) print_construction_steps(rotation, out);
   out << label("quaternion") << "(w, x, y, z) = " << show(rotation.q) << "   |q| = " << num(norm(rotation.q), 0) << "\n";
+  if (std::abs(norm(rotation.q) - 1) > 1e-12)
+    out << label("unit") << "q / |q| = " << show(q) << "   (the rotation below is this one's)\n";
   out << label("axis-angle") << deg(aa.angle) << " about " << show(aa.axis) << "\n";
-  if (how.steps) print_matrix_steps(q, out);
-  print_matrix(out, label("matrix"), m);
+  if (how.steps) print_matrix_steps(rotation.q, out);
+  print_matrix(out, label("matrix"), m, 3);
+  if (how.matrices) print_multiplication_matrices(rotation.q, out, nullptr);
   for (const auto& c : conventions) print_euler(q, c, out);
   if (conventions.empty())
     out << label("euler") << "(name a convention: --euler intrinsic-ZYX, or --euler all)\n";
 }
 
+Json json_rotation(const RotationSpec& r) {
+  return Json::object().set("rotation", r.text).set("quaternion", json_quat(r.q)).set("unit_quaternion", json_quat(unit(r)));
+}
+
+// Said wherever a rotation token's quaternion is not unit: the rotation is its q / |q|.
+void print_normalized(const RotationSpec& r, std::ostream& out) {
+  const double n = norm(r.q);
+  if (std::abs(n - 1) > 1e-12)
+    out << "  " << r.text << " is not unit (|q| = " << num(n, 0) << "): its rotation is q / |q| = " << show(unit(r)) << "\n";
+}
+
 void quat_rotate(const RotationSpec& rotation, const Vec3d& r, const QuatOutput& how, std::ostream& out) {
-  const Quatd q = unit(rotation);
+  quat_rotate(std::vector<RotationSpec>{rotation}, r, how, out);
+}
+
+void quat_rotate(const std::vector<RotationSpec>& rotations, const Vec3d& r, const QuatOutput& how, std::ostream& out) {
+  Quatd q;  // first the first, then the next: q = qn ... q2 q1
+  for (const RotationSpec& spec : rotations) q = unit(spec) * q;
+  q = normalize(q);
   const Quatd p = Quatd::pure(r);                 // Fig. 10a: the vector as a pure quaternion
   const Quatd qp = q * p;
-  const Quatd qpq = qp * inverse(q);             // Fig. 10b: q p q^-1
+  const Quatd qi = inverse(q);                    // Fig. 7f
+  const Quatd qpq = qp * qi;                      // Fig. 10b: q p q^-1
   const Vec3d result = vector_part(qpq);
   const auto aa = to_axis_angle(q);
-  const Vec3d by_rodrigues = rotate_rodrigues(aa.axis, aa.angle, r);  // Fig. 9d
+  const Vec3d& n = aa.axis;
+  const Vec3d parallel = dot(n, r) * n, perpendicular = r - parallel, v = cross(n, r);  // Fig. 9a-b
+  const Vec3d by_parts = parallel + std::cos(aa.angle) * perpendicular + std::sin(aa.angle) * v;  // Fig. 9d
   const Vec3d by_matrix = to_mat3(q) * r;                              // Fig. 11d
-  const auto finite = [](const Vec3d& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
-  if (!finite(result) || !finite(vector_part(qp)) || !std::isfinite(qp.w) || !finite(by_rodrigues) || !finite(by_matrix))
+  const auto finite = [](const Vec3d& x) { return std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z); };
+  if (!finite(result) || !finite(vector_part(qp)) || !std::isfinite(qp.w) || !finite(by_parts) || !finite(by_matrix))
     throw InputError("rotate: turning " + show(r) + " overflows double precision (a component would pass ±1.8e308)");
+  std::string text;
+  for (const RotationSpec& spec : rotations) text += (text.empty() ? "" : " ") + spec.text;
   if (how.json) {
+    Json list = Json::array();
+    for (const RotationSpec& spec : rotations) list.push(json_rotation(spec));
     Json j = Json::object()
-                 .set("rotation", rotation.text)
-                 .set("quaternion", json_quat(q))
+                 .set("rotation", text)
+                 .set("rotations", list)
+                 .set("unit_quaternion", json_quat(q))
                  .set("vector", json_vec(r))
                  .set("rotated", json_vec(result));
     if (how.steps) {
-      j.set("p", json_quat(p)).set("qp", json_quat(qp)).set("qpq_inverse", json_quat(qpq));
-      j.set("rodrigues", json_vec(by_rodrigues)).set("matrix_times_vector", json_vec(by_matrix));
+      j.set("p", json_quat(p)).set("qp", json_quat(qp)).set("q_inverse", json_quat(qi)).set("qpq_inverse", json_quat(qpq));
+      j.set("axis", json_vec(n)).set("angle_deg", degrees(aa.angle));
+      j.set("r_parallel", json_vec(parallel)).set("r_perpendicular", json_vec(perpendicular)).set("v", json_vec(v));
+      j.set("by_parts", json_vec(by_parts)).set("matrix_times_vector", json_vec(by_matrix));
     }
     out << j.dump() << "\n";
     return;
   }
-  out << label("rotation") << rotation.text << "   q = " << show(q) << "\n";
+  if (rotations.size() == 1) {
+    out << label("rotation") << text << "   q = " << show(q) << "\n";
+  } else {
+    std::string order = "first " + rotations.front().text;
+    for (std::size_t i = 1; i < rotations.size(); ++i) order += ", then " + rotations[i].text;
+    std::string product = "q = ";
+    for (std::size_t i = rotations.size(); i > 0; --i) product += "q" + std::to_string(i) + (i > 1 ? " " : "");
+    out << label("rotation") << order << "   " << product << " = " << show(q) << "\n";
+  }
+  for (const RotationSpec& spec : rotations) print_normalized(spec, out);
   if (how.steps) {
-    print_construction_steps(rotation, out);
+    if (rotations.size() == 1) print_construction_steps(rotations.front(), out);
+    for (std::size_t i = 0; i < rotations.size() && rotations.size() > 1; ++i)
+      out << "  q" << i + 1 << " = " << show_sv(unit(rotations[i])) << "   (" << rotations[i].text << ")\n";
     out << "  Fig. 10a: p = (0, r) = " << show_sv(p) << "\n"
         << "  q p = " << show_sv(qp) << "\n"
-        << "  Fig. 10b: q p q^-1 = " << show_sv(qpq) << "   (scalar part 0: a pure quaternion again)\n"
-        << "  Fig. 9d (Rodrigues): r' = cos θ r + (1 - cos θ) n (n·r) + sin θ (n × r) = " << show(by_rodrigues) << "\n"
+        << "  Fig. 7f: q⁻¹ = q̄ / |q|² = " << show_sv(qi) << "\n"
+        << "  Fig. 10b: q p q⁻¹ = " << show_sv(qpq) << "   (scalar part 0: a pure quaternion again)\n"
+        << "  Fig. 9, with n = " << show(n) << " and θ = " << deg(aa.angle) << " (q's axis and angle):\n"
+        << "    r∥ = (n·r) n = " << show(parallel) << "\n"
+        << "    r⊥ = r - r∥ = " << show(perpendicular) << "\n"
+        << "    v = n × r = " << show(v) << "\n"
+        << "    r' = r∥ + cos θ r⊥ + sin θ v = " << show(by_parts) << "\n"
         << "  Fig. 11d: M r = " << show(by_matrix) << "\n";
   }
   out << label("r") << show(r) << "\n" << label("r'") << show(result) << "\n";
@@ -224,13 +277,15 @@ void quat_compose(const std::vector<RotationSpec>& rotations, const QuatOutput& 
   if (!how.json) out << "first " << rotations.front().text;
   for (std::size_t i = 1; i < rotations.size() && !how.json; ++i) out << ", then " << rotations[i].text;
   if (!how.json) out << "\n";
+  for (const RotationSpec& spec : rotations)
+    if (!how.json) print_normalized(spec, out);
   for (std::size_t i = 0; i < rotations.size(); ++i) {
     const Quatd q = unit(rotations[i]);
     const Quatd before = total;
     total = q * total;                 // Fig. 12a: "first q1, then q2" is q2 q1
     matrices = to_mat3(q) * matrices;  // the same order for matrices on column vectors
     if (how.json) {
-      steps.push(Json::object().set("rotation", rotations[i].text).set("quaternion", json_quat(q)).set("total", json_quat(total)));
+      steps.push(json_rotation(rotations[i]).set("total", json_quat(total)));
     } else if (how.steps) {
       out << "  q" << i + 1 << " = " << show_sv(q) << "   (" << rotations[i].text << ")\n";
       if (i > 0) {
@@ -246,10 +301,10 @@ void quat_compose(const std::vector<RotationSpec>& rotations, const QuatOutput& 
   if (how.json) {
     out << Json::object()
                .set("steps", steps)
-               .set("quaternion", json_quat(total))
+               .set("total", json_quat(total))
                .set("axis", json_vec(aa.axis))
                .set("angle_deg", degrees(aa.angle))
-               .set("matrix", json_mat(to_mat3(total)))
+               .set("matrix", json_rows(to_mat3(total), 3))
                .set("matrix_product_difference", mismatch)
                .dump()
         << "\n";
@@ -260,7 +315,7 @@ void quat_compose(const std::vector<RotationSpec>& rotations, const QuatOutput& 
   out << label("order") << order << "\n";
   out << label("quaternion") << "(w, x, y, z) = " << show(total) << "\n";
   out << label("axis-angle") << deg(aa.angle) << " about " << show(aa.axis) << "\n";
-  print_matrix(out, label("matrix"), to_mat3(total));
+  print_matrix(out, label("matrix"), to_mat3(total), 3);
   if (how.steps) out << "  the product of the rotation matrices in the same order differs by " << num(mismatch) << "\n";
 }
 
@@ -271,9 +326,18 @@ void quat_slerp(const RotationSpec& from, const RotationSpec& to, const std::vec
   const bool flipped = (cos_half < 0) == (arc == Arc::Shortest);
   const Quatd q2 = flipped ? -q2_given : q2_given;
   const double half = detail::unit_angle(norm(q1 - q2), norm(q1 + q2));  // Ω: half the rotation angle
+  // Past Ω = 90° (only the long way gets there) the weights sin(tΩ)/sin Ω grow without bound
+  // as Ω nears 180°: there kaiten uses p_t = cos(tΩ) p1 + sin(tΩ) u, u the unit direction of
+  // p2 - (p1·p2) p1. At q2 = -q1 (a rotation and itself, the long way) u is not determined
+  // by the ends: math/interpolate.h picks one, and the output says which.
+  const bool orthonormal = half > pi<double> / 2;
+  const Quatd u = orthonormal ? normalize(slerp(q1, q2_given, 0.5, arc) - std::cos(half / 2) * q1) : Quatd{};
+  const bool full_turn = orthonormal && norm(q1 + q2) <= 1e-12;
   Json samples = Json::array();
   if (!how.json) {
     out << "slerp from " << from.text << " to " << to.text << (arc == Arc::Longest ? " (the long way)" : "") << "\n";
+    print_normalized(from, out);
+    print_normalized(to, out);
     if (how.steps) {
       out << "  Fig. 13b with p1 = q1, p2 = q2 as 4-vectors: p_t = p1 sin((1-t)Ω)/sin Ω + p2 sin(tΩ)/sin Ω\n"
           << "  q1·q2 = " << num(cos_half)
@@ -282,6 +346,14 @@ void quat_slerp(const RotationSpec& from, const RotationSpec& to, const std::vec
                       : "\n")
           << "  Ω = 2 atan2(|q1 - q2|, |q1 + q2|) = " << deg(half) << "   (the rotation angle is 2Ω = " << deg(2 * half)
           << ")\n";
+      if (full_turn) {
+        const auto turn = to_axis_angle(slerp(q1, q2_given, 0.5, arc) * conjugate(q1));
+        out << "  the long way from a rotation to itself is a full turn: q2 = -q1, Ω = 180°, sin Ω = 0, so the weights are\n"
+            << "  undefined and the ends do not say about which axis; kaiten turns about " << show(turn.axis)
+            << " (in the world), through u = " << show_sv(u) << "\n";
+      }
+      if (orthonormal)
+        out << "  Ω > 90°: p_t = cos(tΩ) p1 + sin(tΩ) u, u = the unit direction of p2 - (p1·p2) p1 = " << show_sv(u) << "\n";
     }
   }
   for (double t : ts) {
@@ -291,7 +363,7 @@ void quat_slerp(const RotationSpec& from, const RotationSpec& to, const std::vec
     if (how.json) {
       samples.push(Json::object()
                        .set("t", t)
-                       .set("quaternion", json_quat(q))
+                       .set("q", json_quat(q))
                        .set("axis", json_vec(aa.axis))
                        .set("angle_deg", degrees(aa.angle))
                        .set("from_start_deg", degrees(travelled)));
@@ -300,8 +372,12 @@ void quat_slerp(const RotationSpec& from, const RotationSpec& to, const std::vec
     out << "  t = " << num(t) << "   q = " << show(q) << "   " << deg(aa.angle) << " about " << show(aa.axis)
         << "   turned " << deg(travelled) << " from the start\n";
     if (how.steps) {
-      const auto [c1, c2] = detail::slerp_weights(half, t);
-      out << "    sin((1-t)Ω)/sin Ω = " << num(c1) << ",  sin(tΩ)/sin Ω = " << num(c2) << "\n";
+      if (orthonormal) {
+        out << "    cos(tΩ) = " << num(std::cos(t * half)) << ",  sin(tΩ) = " << num(std::sin(t * half)) << "\n";
+      } else {
+        const auto [c1, c2] = detail::slerp_weights(half, t);
+        out << "    sin((1-t)Ω)/sin Ω = " << num(c1) << ",  sin(tΩ)/sin Ω = " << num(c2) << "\n";
+      }
     }
   }
   // Keys given as Euler angles in one convention: what interpolating the angles would do.
@@ -321,8 +397,8 @@ void quat_slerp(const RotationSpec& from, const RotationSpec& to, const std::vec
   }
   if (how.json) {
     Json j = Json::object()
-                 .set("from", json_quat(q1))
-                 .set("to", json_quat(q2_given))
+                 .set("from", json_rotation(from))
+                 .set("to", json_rotation(to))
                  .set("arc", arc == Arc::Shortest ? "shortest" : "longest")
                  .set("half_angle_deg", degrees(half))
                  .set("samples", samples);
@@ -333,6 +409,65 @@ void quat_slerp(const RotationSpec& from, const RotationSpec& to, const std::vec
   if (euler_keys)
     out << "  interpolating the Euler angles instead (" << from.convention.name() << ") turns " << deg(euler_arc)
         << " in all; slerp turns " << deg(slerp_arc) << "\n";
+}
+
+namespace {
+
+// A direction for slerp: X,Y or X,Y,Z, no colon (a rotation token always has one).
+bool is_direction(const std::string& text) {
+  const auto commas = std::count(text.begin(), text.end(), ',');
+  return text.find(':') == std::string::npos && (commas == 1 || commas == 2);
+}
+Vec3d parse_direction(const std::string& text, const char* which) {
+  const std::string what = std::string(which) + " '" + text + "'";
+  Vec3d v;
+  if (std::count(text.begin(), text.end(), ',') == 1) {
+    const std::size_t comma = text.find(',');
+    v = {parse_number(std::string_view(text).substr(0, comma), what), parse_number(std::string_view(text).substr(comma + 1), what), 0};
+  } else {
+    v = parse_vec3(text, what);
+  }
+  if (v == Vec3d{}) throw InputError(what + ": the zero vector has no direction");
+  if (!std::isfinite(length(v))) throw InputError(what + ": its length overflows double precision");
+  return v;
+}
+
+}  // namespace
+
+void quat_slerp_directions(const Vec3d& p1_in, const Vec3d& p2_in, const std::string& from, const std::string& to,
+                           const std::vector<double>& ts, const QuatOutput& how, std::ostream& out) {
+  const Vec3d p1 = normalize(p1_in), p2 = normalize(p2_in);
+  const double theta = detail::unit_angle(length(p1 - p2), length(p1 + p2));
+  Json samples = Json::array();
+  if (!how.json) {
+    out << "slerp from " << from << " to " << to << " (directions, Fig. 13)\n";
+    for (const auto& [text, given, used] : {std::tuple{from, p1_in, p1}, std::tuple{to, p2_in, p2}})
+      if (std::abs(length(given) - 1) > 1e-12)
+        out << "  " << text << " is not unit (|p| = " << num(length(given), 0) << "): slerp runs between directions, p / |p| = " << show(used) << "\n";
+    if (how.steps) {
+      out << "  Fig. 13b: p_t = p1 sin((1-t)θ)/sin θ + p2 sin(tθ)/sin θ\n"
+          << "  θ = 2 atan2(|p1 - p2|, |p1 + p2|) = " << deg(theta) << "\n";
+      if (theta > pi<double> - 1e-9)
+        out << "  p2 = -p1: every half circle between them is as short (sin θ = 0); kaiten turns about " << show(normalize(cross(p1, any_perpendicular(p1))))
+            << "\n";
+      else if (theta > pi<double> / 2)
+        out << "  θ > 90°: computed as p_t = cos(tθ) p1 + sin(tθ) u, u the unit direction of p2 - (p1·p2) p1 (the same path, better conditioned)\n";
+    }
+  }
+  for (double t : ts) {
+    const Vec3d p = slerp(p1, p2, t);
+    if (how.json) {
+      samples.push(Json::object().set("t", t).set("p", json_vec(p)));
+      continue;
+    }
+    out << "  t = " << num(t) << "   p = " << show(p) << "   " << deg(theta * t) << " from p1\n";
+    if (how.steps && theta <= pi<double> / 2) {
+      const auto [c1, c2] = detail::slerp_weights(theta, t);
+      out << "    sin((1-t)θ)/sin θ = " << num(c1) << ",  sin(tθ)/sin θ = " << num(c2) << "\n";
+    }
+  }
+  if (how.json)
+    out << Json::object().set("from", json_vec(p1_in)).set("to", json_vec(p2_in)).set("angle_deg", degrees(theta)).set("samples", samples).dump() << "\n";
 }
 
 namespace {
@@ -353,13 +488,15 @@ std::vector<EulerConvention> parse_conventions(const std::vector<std::string>& n
 }  // namespace
 
 void add_quat_command(CLI::App& app) {
-  auto* quat = app.add_subcommand("quat", "Quaternion calculator: build, show, rotate, compose, slerp");
+  auto* quat = app.add_subcommand("quat", "Quaternion calculator: rotations (show, rotate, compose, slerp, route) and numbers (mul, add, inv, ...)");
   quat->require_subcommand(1);
   quat->footer(
       "ROTATION is one token:\n"
       "  identity | x:DEG | y:DEG | z:DEG | axis:X,Y,Z:DEG | euler:CONVENTION:A,B,C | q:W,X,Y,Z\n"
       "CONVENTION is intrinsic-ABC or extrinsic-ABC (A, B, C from X, Y, Z), e.g. intrinsic-ZYX.\n"
-      "Angles are in degrees. Example: kaiten quat rotate axis:0,0,1:90 1,0,0 --steps");
+      "A quaternion as a number (mul, add, sub, scale, dot, conj, inv, norm, normalize, exp, log, pow):\n"
+      "  1 | i | j | k | -1 | -i | -j | -k | a number | W,X,Y,Z | a ROTATION (its unit quaternion)\n"
+      "Angles are in degrees. Examples: kaiten quat rotate axis:0,0,1:90 1,0,0 --steps;  kaiten quat mul i j");
 
   struct State {
     QuatOutput how;
@@ -378,17 +515,21 @@ void add_quat_command(CLI::App& app) {
   auto* show = quat->add_subcommand("show", "Print a rotation as quaternion, axis-angle, matrix and Euler angles");
   show->add_option("rotation", state->rotation, "The rotation (see below)")->required();
   show->add_option("--euler", state->conventions, "Also print Euler angles in CONVENTION (repeatable, or 'all')");
+  show->add_flag("--matrices", state->how.matrices, "Also print L(q), R(q) (Fig. 11b-c, both layouts) and the 4 x 4 matrix (Fig. 11d)");
   common(show);
   show->callback([state] {
-    quat_show(parse_rotation(state->rotation), parse_conventions(state->conventions), state->how, std::cout);
+    const RotationSpec r = parse_rotation(state->rotation);
+    quat_show(r, parse_conventions(state->conventions), state->how, std::cout);
   });
 
-  auto* rotate = quat->add_subcommand("rotate", "Rotate a vector: q p q^-1 with p = (0, r)");
-  rotate->add_option("rotation", state->rotation, "The rotation")->required();
-  rotate->add_option("vector", state->vector, "The vector r as X,Y,Z")->required();
+  auto* rotate = quat->add_subcommand("rotate", "Rotate a vector: q p q^-1 with p = (0, r); a chain of rotations turns first by the first");
+  rotate->add_option("rotations_and_vector", state->rotations, "One or more rotations, then the vector r as X,Y,Z")->required()->expected(2, -1);
   common(rotate);
   rotate->callback([state] {
-    quat_rotate(parse_rotation(state->rotation), parse_vec3(state->vector, "vector"), state->how, std::cout);
+    std::vector<RotationSpec> specs;
+    for (std::size_t i = 0; i + 1 < state->rotations.size(); ++i) specs.push_back(parse_rotation(state->rotations[i]));
+    const Vec3d r = parse_vec3(state->rotations.back(), "vector");
+    quat_rotate(specs, r, state->how, std::cout);
   });
 
   auto* compose = quat->add_subcommand("compose", "Compose rotations: first the first, then the next (q_tot = ... q2 q1)");
@@ -400,9 +541,9 @@ void add_quat_command(CLI::App& app) {
     quat_compose(specs, state->how, std::cout);
   });
 
-  auto* sl = quat->add_subcommand("slerp", "Spherical linear interpolation between two rotations");
-  sl->add_option("from", state->from, "The rotation at t = 0")->required();
-  sl->add_option("to", state->to, "The rotation at t = 1")->required();
+  auto* sl = quat->add_subcommand("slerp", "Spherical linear interpolation between two rotations, or two directions X,Y,Z (Fig. 13)");
+  sl->add_option("from", state->from, "The rotation (or direction) at t = 0")->required();
+  sl->add_option("to", state->to, "The rotation (or direction) at t = 1")->required();
   sl->add_option("--t", state->ts, "Parameter values (repeatable; outside [0, 1] extrapolates)")->check(finite_number());
   sl->add_option("--samples", state->samples, "N evenly spaced values of t from 0 to 1 (2 to 100000)")->check(whole_number(2, 100000));
   sl->add_flag("--long-way", state->long_way, "Take the long arc (past 180°) instead of the short one");
@@ -413,9 +554,26 @@ void add_quat_command(CLI::App& app) {
     if (ts.empty()) ts = {0.0, 0.25, 0.5, 0.75, 1.0};
     for (double t : ts)
       if (!std::isfinite(t)) throw InputError("--t: " + num(t) + " is not a finite number");
-    quat_slerp(parse_rotation(state->from), parse_rotation(state->to), ts,
-               state->long_way ? Arc::Longest : Arc::Shortest, state->how, std::cout);
+    std::sort(ts.begin(), ts.end());  // in ascending t, whatever order --t and --samples gave them in
+    ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+    // Two directions (Fig. 13's p1, p2) or two rotations; the first token is read first, so
+    // an error names it.
+    const bool from_vector = is_direction(state->from), to_vector = is_direction(state->to);
+    if (from_vector && to_vector) {
+      if (state->long_way) throw InputError("--long-way: between directions slerp takes the great circle's shorter arc; the long way is for rotations");
+      quat_slerp_directions(parse_direction(state->from, "from"), parse_direction(state->to, "to"), state->from, state->to, ts, state->how,
+                            std::cout);
+      return;
+    }
+    if (from_vector != to_vector)
+      throw InputError("slerp: '" + (from_vector ? state->from : state->to) + "' is a direction and '" + (from_vector ? state->to : state->from) +
+                       "' a rotation: give two directions (X,Y,Z) or two rotations");
+    const RotationSpec from = parse_rotation(state->from);
+    const RotationSpec to = parse_rotation(state->to);
+    quat_slerp(from, to, ts, state->long_way ? Arc::Longest : Arc::Shortest, state->how, std::cout);
   });
+
+  add_quat_algebra_verbs(*quat);
 }
 
 }  // namespace kaiten::cli

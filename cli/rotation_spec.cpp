@@ -32,6 +32,8 @@ std::vector<double> parse_list(std::string_view text, std::size_t count, std::st
 
 }  // namespace
 
+double turn_radians(double deg) { return radians(std::fmod(deg, 720.0)); }
+
 double parse_number(std::string_view text, std::string_view what) {
   double value = 0;
   const char* begin = text.data();
@@ -76,7 +78,7 @@ RotationSpec parse_rotation(std::string_view text) {
     spec.kind = RotationSpec::Kind::AxisAngle;
     spec.axis = unit_axis<double>(static_cast<Axis>(head[0] - 'x'));
     spec.angle_deg = parse_number(parts[1], what);
-    spec.q = Quatd::from_axis_angle(spec.axis, radians(spec.angle_deg));
+    spec.q = Quatd::from_axis_angle(spec.axis, turn_radians(spec.angle_deg));
     return spec;
   }
   if (head == "axis") {
@@ -85,7 +87,7 @@ RotationSpec parse_rotation(std::string_view text) {
     spec.axis = parse_vec3(parts[1], what + " axis");
     if (spec.axis == Vec3d{}) throw InputError(what + ": the axis is zero and has no direction");  // tiny is fine: normalize scales first
     spec.angle_deg = parse_number(parts[2], what);
-    spec.q = Quatd::from_axis_angle(spec.axis, radians(spec.angle_deg));
+    spec.q = Quatd::from_axis_angle(spec.axis, turn_radians(spec.angle_deg));
     return spec;
   }
   if (head == "euler") {
@@ -93,8 +95,8 @@ RotationSpec parse_rotation(std::string_view text) {
     spec.kind = RotationSpec::Kind::Euler;
     spec.convention = parse_convention(parts[1]);
     spec.euler_deg = parse_vec3(parts[2], what + " angles");
-    spec.q = from_euler(Vec3d{radians(spec.euler_deg.x), radians(spec.euler_deg.y),
-                              radians(spec.euler_deg.z)},
+    spec.q = from_euler(Vec3d{turn_radians(spec.euler_deg.x), turn_radians(spec.euler_deg.y),
+                              turn_radians(spec.euler_deg.z)},
                         spec.convention);
     return spec;
   }

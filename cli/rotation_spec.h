@@ -41,6 +41,11 @@ struct RotationSpec {
 
 RotationSpec parse_rotation(std::string_view text);
 
+// Degrees of a turn as radians, reduced exactly first: fmod is exact, so x:1e20 turns by
+// 1e20 mod 720 degrees, where radians(1e20) would have lost every digit of the angle.
+// Modulo 720, not 360: a quaternion's sign repeats only every 720° (x:360 is q = -1).
+double turn_radians(double deg);
+
 // A finite number; `what` names it in the error ("t", "rotation 'x:abc'").
 double parse_number(std::string_view text, std::string_view what);
 // N comma-separated finite numbers.

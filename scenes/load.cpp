@@ -698,7 +698,7 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
         if (c.has("eye")) c.fail(*on, c.name("orbit") + " and eye both place the camera: give one");
         const auto v = c.numbers(*on, "orbit", 3, -1e6, 1e6);
         if (v[0] <= 0) c.fail(*on, c.name("orbit") + " distance must be positive, got " + shown(v[0]));
-        const double az = radians(v[1]), el = radians(v[2]);
+        const double az = radians(std::fmod(v[1], 360.0)), el = radians(std::fmod(v[2], 360.0));  // exactly reduced first
         cam.eye = cam.target + Vec3d{std::sin(az) * std::cos(el), std::sin(el), std::cos(az) * std::cos(el)} * v[0];
       } else {
         cam.eye = c.vec3("eye", cam.eye);

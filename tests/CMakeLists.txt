@@ -22,6 +22,7 @@ add_executable(kaiten_tests
   scenes/frame_test.cpp
   cli/rotation_spec_test.cpp
   cli/quat_command_test.cpp
+  cli/quat_algebra_test.cpp
 )
 target_link_libraries(kaiten_tests PRIVATE kaiten::math kaiten::renderer kaiten::scenes kaiten::cli Catch2::Catch2 PkgConfig::OIIO PkgConfig::STB)
 target_include_directories(kaiten_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,484 @@
+#include "quat_algebra.h"
+
+#include <CLI/CLI.hpp>
+#include <cstring>
+#include <iostream>
+
+#include "../math/interpolate.h"
+#include "arguments.h"
+#include "quat_text.h"
+
+namespace kaiten::cli {
+
+namespace {
+
+std::string in_quotes(std::string_view s) { return "'" + std::string(s) + "'"; }
+
+std::size_t count_of(std::string_view s, char c) { return std::size_t(std::count(s.begin(), s.end(), c)); }
+
+// "(5 - 12 - 21 - 32)": the signed terms of one component of a product.
+std::string terms(std::initializer_list<double> values) {
+  const double scale = largest(values);
+  std::string s = "(";
+  bool first = true;
+  for (double v : values) {
+    const std::string n = num(std::abs(v), scale);
+    s += first ? (v < 0 && n != "0" ? "-" + n : n) : (v < 0 && n != "0" ? " - " : " + ") + n;
+    first = false;
+  }
+  return s + ")";
+}
+
+// How an operand reads in a formula: i, -1, 2.5 as they are; anything else in parentheses.
+std::string written(const Quatd& q) {
+  const std::string h = hamilton(q);
+  return h.find(' ') == std::string::npos ? h : "(" + h + ")";
+}
+std::string written(const Operand& o) { return written(o.q); }
+
+void print_result(std::ostream& out, const Quatd& q) {
+  out << "  = " << hamilton(q) << "\n  = " << show_sv(q) << "\n";
+}
+
+// What a rotation token stands for, when one was given: said, never done silently.
+void print_meanings(std::ostream& out, const std::vector<const Operand*>& operands) {
+  for (const Operand* o : operands) {
+    if (!o->rotation) continue;
+    out << "  " << o->text << " = " << show_sv(o->q) << ", the rotation's unit quaternion";
+    if (std::abs(o->given_norm - 1) > 1e-12) {
+      std::string bare = o->text.rfind("q:", 0) == 0 ? o->text.substr(2) : std::string();
+      out << " (as written |q| = " << num(o->given_norm, 0) << (bare.empty() ? "" : "; write " + bare + " for the number itself") << ")";
+    }
+    out << "\n";
+  }
+}
+
+Json json_operand(const Operand& o) {
+  // "quaternion" is what was written, in every verb; a rotation token also has the unit
+  // quaternion it stands for, the value used.
+  Json j = Json::object().set("text", o.text).set("quaternion", json_quat(o.rotation ? o.given : o.q));
+  if (o.rotation) j.set("unit_quaternion", json_quat(o.q));
+  return j;
+}
+
+void require_finite(const Quatd& q, const std::string& verb) {
+  if (!std::isfinite(q.w) || !std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
+    throw InputError(verb + ": the result overflows double precision (a component would pass ±1.8e308)");
+}
+
+// Fig. 5e term by term, then Fig. 6b's scalar/vector form, for one product a b.
+void print_product_steps(std::ostream& out, const Quatd& a, const Quatd& b, bool first) {
+  const auto [w1, x1, y1, z1] = a;
+  const auto [w2, x2, y2, z2] = b;
+  if (first)
+    out << "  Fig. 5e: (w1 + x1 i + y1 j + z1 k)(w2 + x2 i + y2 j + z2 k)\n"
+        << "    = (w1w2 - x1x2 - y1y2 - z1z2) + (w1x2 + x1w2 + y1z2 - z1y2)i\n"
+        << "      + (w1y2 - x1z2 + y1w2 + z1x2)j + (w1z2 + x1y2 - y1x2 + z1w2)k\n";
+  out << "    " << written(a) << " " << written(b) << "\n"
+      << "    = " << terms({w1 * w2, -x1 * x2, -y1 * y2, -z1 * z2}) << " + " << terms({w1 * x2, x1 * w2, y1 * z2, -z1 * y2}) << "i\n"
+      << "      + " << terms({w1 * y2, -x1 * z2, y1 * w2, z1 * x2}) << "j + " << terms({w1 * z2, x1 * y2, -y1 * x2, z1 * w2}) << "k\n"
+      << "    = " << hamilton(a * b) << "\n";
+  const Vec3d v1 = vector_part(a), v2 = vector_part(b);
+  if (first) out << "  Fig. 6b: (w1, v1)(w2, v2) = (w1 w2 - v1·v2, w1 v2 + w2 v1 + v1 × v2)\n";
+  out << "    w1 w2 - v1·v2 = " << num(w1 * w2) << " - " << num(dot(v1, v2)) << " = " << num(w1 * w2 - dot(v1, v2)) << "\n"
+      << "    w1 v2 + w2 v1 + v1 × v2 = " << show(w1 * v2) << " + " << show(w2 * v1) << " + " << show(cross(v1, v2)) << " = "
+      << show(w1 * v2 + w2 * v1 + cross(v1, v2)) << "\n";
+}
+
+}  // namespace
+
+Operand parse_operand(std::string_view text) {
+  Operand o;
+  o.text = std::string(text);
+  static const std::pair<const char*, Quatd> kUnits[] = {
+      {"1", {1, 0, 0, 0}},   {"i", {0, 1, 0, 0}},   {"j", {0, 0, 1, 0}},   {"k", {0, 0, 0, 1}},
+      {"-1", {-1, 0, 0, 0}}, {"-i", {0, -1, 0, 0}}, {"-j", {0, 0, -1, 0}}, {"-k", {0, 0, 0, -1}},
+  };
+  for (const auto& [name, q] : kUnits)
+    if (text == name) return o.q = q, o;
+  const std::string what = "quaternion " + in_quotes(text);
+  if (text.find(':') != std::string_view::npos || text == "identity") {
+    const RotationSpec r = parse_rotation(text);
+    o.rotation = true;
+    o.given = r.q;
+    o.given_norm = norm(r.q);
+    o.q = normalize(r.q);
+    return o;
+  }
+  const std::size_t commas = count_of(text, ',');
+  if (commas == 0) {
+    const char c = text.empty() ? '\0' : text[0];
+    if (text.empty() || !(std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '+' || c == '.'))
+      throw InputError(what + " is not one: write 1, i, j, k (or -1, -i, -j, -k), a number, W,X,Y,Z, or a rotation (x:DEG, "
+                              "axis:X,Y,Z:DEG, euler:CONVENTION:A,B,C, q:W,X,Y,Z)");
+    return o.q = {parse_number(text, what), 0, 0, 0}, o;
+  }
+  if (commas != 3)
+    throw InputError(what + " has " + std::to_string(commas + 1) + " numbers; a quaternion has 4, W,X,Y,Z (scalar first)" +
+                     (commas == 2 ? ": a vector r is the pure quaternion 0,X,Y,Z" : ""));
+  std::array<double, 4> v{};
+  std::size_t start = 0;
+  for (std::size_t n = 0; n < 4; ++n) {
+    const std::size_t at = text.find(',', start);
+    v[n] = parse_number(text.substr(start, at == std::string_view::npos ? std::string_view::npos : at - start), what);
+    start = at + 1;
+  }
+  o.q = {v[0], v[1], v[2], v[3]};
+  if (!std::isfinite(norm(o.q))) throw InputError(what + ": its norm overflows double precision");
+  return o;
+}
+
+void quat_arithmetic(const std::string& verb, const std::vector<Operand>& operands, const QuatOutput& how, std::ostream& out) {
+  Quatd result = operands.front().q;
+  std::vector<Quatd> partial{result};
+  for (std::size_t i = 1; i < operands.size(); ++i) {
+    const Quatd& b = operands[i].q;
+    result = verb == "mul" ? result * b : verb == "add" ? result + b : result - b;
+    partial.push_back(result);
+  }
+  require_finite(result, verb);
+  if (how.json) {
+    Json ops = Json::array();
+    for (const Operand& o : operands) ops.push(json_operand(o));
+    out << Json::object().set("verb", verb).set("operands", ops).set("result", json_quat(result)).dump() << "\n";
+    return;
+  }
+  const char* joint = verb == "mul" ? " " : verb == "add" ? " + " : " - ";
+  std::string formula;
+  for (const Operand& o : operands) formula += (formula.empty() ? "" : joint) + written(o);
+  out << formula << "\n";
+  std::vector<const Operand*> all;
+  for (const Operand& o : operands) all.push_back(&o);
+  print_meanings(out, all);
+  if (how.steps) {
+    for (std::size_t i = 1; i < operands.size(); ++i) {
+      const Quatd& a = partial[i - 1];
+      const Quatd& b = operands[i].q;
+      if (verb == "mul") {
+        print_product_steps(out, a, b, i == 1);
+      } else {  // Fig. 5b: component by component
+        const char* op = verb == "add" ? " + " : " - ";
+        if (i == 1) out << "  Fig. 5b: component by component\n";
+        out << "    = (" << num(a.w) << op << num(b.w) << ") + (" << num(a.x) << op << num(b.x) << ")i + (" << num(a.y) << op
+            << num(b.y) << ")j + (" << num(a.z) << op << num(b.z) << ")k = " << hamilton(partial[i]) << "\n";
+      }
+    }
+  }
+  print_result(out, result);
+}
+
+void quat_scale(double s, const Operand& q, const QuatOutput& how, std::ostream& out) {
+  const Quatd r = s * q.q;
+  require_finite(r, "scale");
+  if (how.json) {
+    out << Json::object().set("verb", "scale").set("scalar", s).set("operands", Json::array().push(json_operand(q))).set("result", json_quat(r)).dump()
+        << "\n";
+    return;
+  }
+  out << num(s) << " " << written(q) << "\n";
+  print_meanings(out, {&q});
+  if (how.steps)
+    out << "  Fig. 5c: s q = (s w, s x, s y, s z) = (" << num(s) << " × " << num(q.q.w) << ", " << num(s) << " × " << num(q.q.x) << ", "
+        << num(s) << " × " << num(q.q.y) << ", " << num(s) << " × " << num(q.q.z) << ")\n";
+  print_result(out, r);
+}
+
+void quat_dot(const Operand& a, const Operand& b, const QuatOutput& how, std::ostream& out) {
+  const double d = dot(a.q, b.q);
+  if (!std::isfinite(d)) throw InputError("dot: the result overflows double precision");
+  if (how.json) {
+    out << Json::object().set("verb", "dot").set("operands", Json::array().push(json_operand(a)).push(json_operand(b))).set("result", d).dump() << "\n";
+    return;
+  }
+  out << written(a) << " · " << written(b) << "\n";
+  print_meanings(out, {&a, &b});
+  if (how.steps) {
+    out << "  w1w2 + x1x2 + y1y2 + z1z2 = " << terms({a.q.w * b.q.w, a.q.x * b.q.x, a.q.y * b.q.y, a.q.z * b.q.z}) << "\n";
+    if (std::abs(norm(a.q) - 1) < 1e-12 && std::abs(norm(b.q) - 1) < 1e-12)
+      out << "  both are unit: the dot is cos Ω, Ω = " << deg(std::acos(std::clamp(d, -1.0, 1.0)))
+          << " the angle between them as 4-vectors (half the turn between the rotations)\n";
+  }
+  out << "  = " << num(d) << "\n";
+}
+
+void quat_unary(const std::string& verb, const Operand& q, const QuatOutput& how, std::ostream& out) {
+  const Quatd& a = q.q;
+  const double n2 = norm_squared(a), n = norm(a);
+  if ((verb == "inv" || verb == "normalize" || verb == "log") && n == 0)
+    throw InputError(verb + ": " + in_quotes(q.text) + " is 0, which has " +
+                     (verb == "inv" ? "no inverse (q̄ / |q|² divides by 0)" : verb == "log" ? "no logarithm" : "no direction to normalize to"));
+  const bool scalar = verb == "norm";
+  Quatd r;
+  if (verb == "conj") r = conjugate(a);
+  if (verb == "inv") r = inverse(a);
+  if (verb == "normalize") r = a / n;
+  if (verb == "exp") r = exp(a);
+  if (verb == "log") r = log(a);
+  if (!scalar) require_finite(r, verb);
+  if (how.json) {
+    Json j = Json::object().set("verb", verb).set("operands", Json::array().push(json_operand(q)));
+    if (scalar) j.set("result", n);
+    else j.set("result", json_quat(r));
+    out << j.dump() << "\n";
+    return;
+  }
+  const std::string x = written(q);
+  out << (verb == "conj" ? "conj " : verb == "inv" ? "inv " : verb == "norm" ? "|" : verb + " ") << x << (scalar ? "|" : "") << "\n";
+  print_meanings(out, {&q});
+  if (how.steps) {
+    const std::string squares = "sqrt(" + num(a.w) + "² + " + num(a.x) + "² + " + num(a.y) + "² + " + num(a.z) + "²)";
+    if (verb == "conj") out << "  Fig. 7c: q̄ = w - xi - yj - zk, the vector part negated\n";
+    if (verb == "norm") out << "  Fig. 7a: |q| = sqrt(w² + x² + y² + z²) = " << squares << " = sqrt(" << num(n2) << ")\n";
+    if (verb == "normalize")
+      out << "  Fig. 7a: |q| = " << squares << " = " << num(n) << "\n  Fig. 7b: q / |q| = " << show_sv(a) << " / " << num(n) << "\n";
+    if (verb == "inv")
+      out << "  Fig. 7c: q̄ = " << show_sv(conjugate(a)) << "\n"
+          << "  Fig. 7a: |q|² = w² + x² + y² + z² = " << num(n2) << "\n"
+          << "  Fig. 7f: q⁻¹ = q̄ / |q|² = " << show_sv(r) << "\n"
+          << "  check (Figs 7d-e): q q⁻¹ = " << hamilton(a * r) << ", q⁻¹ q = " << hamilton(r * a) << "\n";
+    if (verb == "exp") {
+      const double len = length(vector_part(a));
+      out << "  exp(w, v) = e^w (cos|v|, sin|v| v/|v|):  e^w = " << num(std::exp(a.w)) << ",  |v| = " << num(len) << "\n";
+    }
+    if (verb == "log")
+      out << "  log q = (ln|q|, θ v/|v|), θ = atan2(|v|, w):  ln|q| = " << num(std::log(n)) << ",  θ = "
+          << deg(std::atan2(length(vector_part(a)), a.w)) << "\n";
+  }
+  if (scalar) {
+    out << "  = " << num(n) << "\n";
+    return;
+  }
+  print_result(out, r);
+}
+
+void quat_pow(const Operand& q, double t, const QuatOutput& how, std::ostream& out) {
+  if (norm(q.q) == 0 && t <= 0) throw InputError("pow: 0^" + num(t) + " is not defined (0 has no logarithm, and no inverse)");
+  const Quatd r = norm(q.q) == 0 ? Quatd{0, 0, 0, 0} : pow(q.q, t);
+  require_finite(r, "pow");
+  if (how.json) {
+    out << Json::object().set("verb", "pow").set("exponent", t).set("operands", Json::array().push(json_operand(q))).set("result", json_quat(r)).dump()
+        << "\n";
+    return;
+  }
+  out << written(q) << "^" << num(t) << "\n";
+  print_meanings(out, {&q});
+  if (how.steps) {
+    const Quatd l = log(q.q);
+    out << "  q^t = exp(t log q):  log q = " << show_sv(l) << ",  t log q = " << show_sv(t * l) << "\n";
+    if (std::abs(norm(q.q) - 1) < 1e-12) {
+      const auto aa = to_axis_angle(q.q);
+      out << "  q is unit: q^t turns about the same axis by t times the angle, " << num(t) << " × " << deg(aa.angle) << "\n";
+    }
+  }
+  print_result(out, r);
+}
+
+void quat_table(const QuatOutput& how, std::ostream& out) {
+  const Quatd units[4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
+  const char* names[4] = {"1", "i", "j", "k"};
+  if (how.json) {
+    Json rows = Json::array();
+    for (const Quatd& a : units) {
+      Json row = Json::array();
+      for (const Quatd& b : units) row.push(hamilton(a * b));
+      rows.push(row);
+    }
+    out << Json::object().set("verb", "table").set("labels", Json::array().push("1").push("i").push("j").push("k")).set("rows", rows).dump() << "\n";
+    return;
+  }
+  out << "row × column (Fig. 4b), each product computed:\n\n     ";
+  for (const char* n : names) out << "   " << std::string(2 - std::strlen(n), ' ') << n;
+  out << "\n";
+  for (int r = 0; r < 4; ++r) {
+    out << "  " << std::string(2 - std::strlen(names[r]), ' ') << names[r] << " ";
+    for (int c = 0; c < 4; ++c) {
+      const std::string p = hamilton(units[r] * units[c]);
+      out << "   " << std::string(2 - std::min<std::size_t>(2, p.size()), ' ') << p;
+    }
+    out << "\n";
+  }
+  out << "\ni² = j² = k² = ijk = -1; ij = k but ji = -k: the product does not commute\n";
+}
+
+// ---- Routes on the globe ----
+
+Place parse_place(std::string_view text) {
+  Place p;
+  p.text = std::string(text);
+  const std::string what = "place " + in_quotes(text);
+  const std::size_t comma = text.find(',');
+  if (comma == std::string_view::npos || count_of(text, ',') != 1)
+    throw InputError(what + ": expected LAT,LON in degrees (north and east positive), e.g. 35.68,139.69 for Tokyo");
+  p.lat = parse_number(text.substr(0, comma), what + " latitude");
+  p.lon = parse_number(text.substr(comma + 1), what + " longitude");
+  if (p.lat < -90 || p.lat > 90) throw InputError(what + ": latitude " + num(p.lat) + " is not from -90 to 90");
+  p.lon = std::remainder(p.lon, 360.0);  // exact: any longitude names a meridian in (-180, 180]
+  if (p.lon == -180) p.lon = 180;
+  return p;
+}
+
+namespace {
+
+constexpr double kEarthRadiusKm = 6371.0;  // the mean radius (IUGG)
+
+Vec3d direction_of(double lat_deg, double lon_deg) {
+  const double lat = radians(lat_deg), lon = radians(lon_deg);
+  return {std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)};
+}
+std::pair<double, double> lat_lon_of(const Vec3d& p) {
+  const double lon = degrees(std::atan2(p.y, p.x));
+  return {degrees(std::atan2(p.z, std::hypot(p.x, p.y))), lon == -180 ? 180 : lon};
+}
+double arc_between(const Vec3d& a, const Vec3d& b) { return detail::unit_angle(length(a - b), length(a + b)); }
+
+}  // namespace
+
+void quat_route(const Place& from, const Place& to, int samples, const QuatOutput& how, std::ostream& out) {
+  const Vec3d a = direction_of(from.lat, from.lon), b = direction_of(to.lat, to.lon);
+  const double arc = arc_between(a, b);
+  // The straight line on the map: latitude and longitude each interpolated, longitude the
+  // shorter way round (across the 180° meridian when that is shorter), as a map draws it.
+  const double dlon = std::remainder(to.lon - from.lon, 360.0);
+  const auto map_point = [&](double t) { return direction_of(from.lat + t * (to.lat - from.lat), from.lon + t * dlon); };
+  constexpr int kSteps = 100000;
+  double map_arc = 0;
+  Vec3d prev = a;
+  for (int i = 1; i <= kSteps; ++i) {
+    const Vec3d p = map_point(double(i) / kSteps);
+    map_arc += arc_between(prev, p);
+    prev = p;
+  }
+  const auto km = [](double radians_value) { return radians_value * kEarthRadiusKm; };
+  struct Sample {
+    double t, gc_lat, gc_lon, map_lat, map_lon;
+  };
+  std::vector<Sample> table;
+  for (int i = 0; i < samples; ++i) {
+    const double t = samples == 1 ? 0 : double(i) / (samples - 1);
+    const auto [glat, glon] = lat_lon_of(slerp(a, b, t));
+    const auto [mlat, mlon] = lat_lon_of(map_point(t));
+    table.push_back({t, glat, glon, mlat, mlon});
+  }
+  if (how.json) {
+    Json rows = Json::array();
+    for (const Sample& s : table)
+      rows.push(Json::object()
+                    .set("t", s.t)
+                    .set("great_circle", Json::numbers(std::array{s.gc_lat, s.gc_lon}))
+                    .set("straight_on_map", Json::numbers(std::array{s.map_lat, s.map_lon})));
+    out << Json::object()
+               .set("from", Json::numbers(std::array{from.lat, from.lon}))
+               .set("to", Json::numbers(std::array{to.lat, to.lon}))
+               .set("earth_radius_km", kEarthRadiusKm)
+               .set("great_circle_deg", degrees(arc))
+               .set("great_circle_km", km(arc))
+               .set("straight_on_map_deg", degrees(map_arc))
+               .set("straight_on_map_km", km(map_arc))
+               .set("long_way_deg", 360 - degrees(arc))
+               .set("long_way_km", km(2 * pi<double> - arc))
+               .set("samples", rows)
+               .dump()
+        << "\n";
+    return;
+  }
+  const auto km_text = [&](double r) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.0f km", km(r));
+    return std::string(buf);
+  };
+  out << "route from " << num(from.lat) << "," << num(from.lon) << " to " << num(to.lat) << "," << num(to.lon)
+      << "   (latitude, longitude in degrees; the earth a sphere of radius 6371 km)\n";
+  if (how.steps)
+    out << "  p = (cos lat cos lon, cos lat sin lon, sin lat):  p1 = " << show(a) << ",  p2 = " << show(b) << "\n"
+        << "  Ω = 2 atan2(|p1 - p2|, |p1 + p2|) = " << deg(arc) << "; the great circle is slerp(p1, p2, t) (Fig. 13)\n";
+  out << "great circle  " << deg(arc) << " of arc = " << km_text(arc) << "   (slerp: the shortest way)\n";
+  char ratio[32];
+  std::snprintf(ratio, sizeof ratio, "%.3g", arc > 0 ? map_arc / arc : 1.0);
+  out << "on the map    " << deg(map_arc) << " = " << km_text(map_arc) << ", ×" << ratio
+      << " the great circle   (latitude and longitude each interpolated, the Euler-angle way)\n";
+  out << "long way      " << deg(2 * pi<double> - arc) << " = " << km_text(2 * pi<double> - arc) << "   (the rest of the same great circle)\n";
+  if (samples > 0) {
+    out << "  t        great circle (lat, lon)   on the map (lat, lon)\n";
+    for (const Sample& s : table) {
+      char line[160];
+      std::snprintf(line, sizeof line, "  %-8s (%8.3f, %8.3f)       (%8.3f, %8.3f)\n", num(s.t).c_str(), s.gc_lat, s.gc_lon, s.map_lat, s.map_lon);
+      out << line;
+    }
+  }
+}
+
+void add_quat_algebra_verbs(CLI::App& quat) {
+  struct State {
+    QuatOutput how;
+    std::vector<std::string> operands;
+    std::string a, b, scalar, exponent;
+    int samples = 0;
+  };
+  auto state = std::make_shared<State>();
+  const auto common = [state](CLI::App* verb) {
+    verb->add_flag("--json", state->how.json, "Print JSON instead of text");
+    verb->add_flag("--steps", state->how.steps, "Show the article's intermediate values");
+  };
+  const auto many = [&](const char* name, const char* what) {
+    auto* verb = quat.add_subcommand(name, what);
+    verb->add_option("operands", state->operands, "Two or more quaternions (1, i, j, k, -i, 2.5, W,X,Y,Z, or a rotation)")->required()->expected(2, -1);
+    common(verb);
+    verb->callback([state, n = std::string(name)] {
+      std::vector<Operand> ops;
+      for (const auto& t : state->operands) ops.push_back(parse_operand(t));
+      quat_arithmetic(n, ops, state->how, std::cout);
+    });
+  };
+  many("mul", "The product in written order: mul A B C = A B C (i j = k); no normalization");
+  many("add", "The sum (Fig. 5b)");
+  auto* sub = quat.add_subcommand("sub", "The difference A - B (Fig. 5b)");
+  sub->add_option("a", state->a, "A")->required();
+  sub->add_option("b", state->b, "B")->required();
+  common(sub);
+  sub->callback([state] { quat_arithmetic("sub", {parse_operand(state->a), parse_operand(state->b)}, state->how, std::cout); });
+
+  auto* scale = quat.add_subcommand("scale", "A number times a quaternion (Fig. 5c)");
+  scale->add_option("s", state->scalar, "The number S")->required();
+  scale->add_option("q", state->a, "The quaternion Q")->required();
+  common(scale);
+  scale->callback([state] { quat_scale(parse_number(state->scalar, "scale S"), parse_operand(state->a), state->how, std::cout); });
+
+  auto* dt = quat.add_subcommand("dot", "The dot product of two quaternions as 4-vectors");
+  dt->add_option("a", state->a, "A")->required();
+  dt->add_option("b", state->b, "B")->required();
+  common(dt);
+  dt->callback([state] { quat_dot(parse_operand(state->a), parse_operand(state->b), state->how, std::cout); });
+
+  const std::pair<const char*, const char*> unary[] = {
+      {"conj", "The conjugate q̄ = w - xi - yj - zk (Fig. 7c)"},
+      {"inv", "The inverse q⁻¹ = q̄ / |q|² of any non-zero quaternion (Fig. 7f)"},
+      {"norm", "The norm |q| (Fig. 7a)"},
+      {"normalize", "q / |q| (Fig. 7b)"},
+      {"exp", "The exponential exp(w, v) = e^w (cos|v|, sin|v| v/|v|)"},
+      {"log", "The logarithm (ln|q|, θ v/|v|)"},
+  };
+  for (const auto& [name, what] : unary) {
+    auto* verb = quat.add_subcommand(name, what);
+    verb->add_option("q", state->a, "The quaternion")->required();
+    common(verb);
+    verb->callback([state, n = std::string(name)] { quat_unary(n, parse_operand(state->a), state->how, std::cout); });
+  }
+  auto* pw = quat.add_subcommand("pow", "q^t = exp(t log q)");
+  pw->add_option("q", state->a, "The quaternion Q")->required();
+  pw->add_option("t", state->exponent, "The exponent T")->required();
+  common(pw);
+  pw->callback([state] { quat_pow(parse_operand(state->a), parse_number(state->exponent, "pow T"), state->how, std::cout); });
+
+  auto* table = quat.add_subcommand("table", "The multiplication table of 1, i, j, k (Fig. 4b), computed");
+  common(table);
+  table->callback([state] { quat_table(state->how, std::cout); });
+
+  auto* route = quat.add_subcommand("route", "The great circle between two places against the straight line on the map");
+  route->add_option("from", state->a, "LAT,LON in degrees (north and east positive)")->required();
+  route->add_option("to", state->b, "LAT,LON")->required();
+  route->add_option("--samples", state->samples, "Also list N points along both routes (2 to 10000)")->check(whole_number(2, 10000));
+  common(route);
+  route->callback([state] { quat_route(parse_place(state->a), parse_place(state->b), state->samples, state->how, std::cout); });
+}
+
+}  // namespace kaiten::cli

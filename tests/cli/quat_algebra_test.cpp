@@ -1,0 +1,132 @@
+// kaiten quat as the article's algebra (Figs 4-7, 11): quaternions as numbers, never
+// normalized behind the reader's back; and the rotation verbs' rough edges (issue 11).
+#include "cli/quat_algebra.h"
+
+#include <sstream>
+
+#include "cli/json.h"
+#include "test_support.h"
+
+using namespace kaiten;
+using namespace kaiten::cli;
+
+namespace {
+
+std::string run(const std::string& verb, std::initializer_list<const char*> operands, QuatOutput how = {}) {
+  std::vector<Operand> ops;
+  for (const char* o : operands) ops.push_back(parse_operand(o));
+  std::ostringstream out;
+  if (verb == "mul" || verb == "add" || verb == "sub") quat_arithmetic(verb, ops, how, out);
+  else quat_unary(verb, ops.front(), how, out);
+  return out.str();
+}
+
+// The result of a verb as --json gives it, all four components.
+Quatd result_of(const std::string& verb, std::initializer_list<const char*> operands) {
+  const Json j = Json::parse(run(verb, operands, {.json = true}));
+  const auto* r = j.get("result")->items();
+  REQUIRE(r);
+  REQUIRE(r->size() == 4);
+  return {*(*r)[0].number(), *(*r)[1].number(), *(*r)[2].number(), *(*r)[3].number()};
+}
+
+}  // namespace
+
+TEST_CASE("quat mul: the article's products, in written order", "[cli][quat][algebra][article]") {
+  CHECK(result_of("mul", {"i", "j"}) == Quatd{0, 0, 0, 1});
+  CHECK(result_of("mul", {"j", "i"}) == Quatd{0, 0, 0, -1});
+  CHECK(result_of("mul", {"i", "j", "k"}) == Quatd{-1, 0, 0, 0});
+  CHECK(result_of("mul", {"1,2,3,4", "5,6,7,8"}) == Quatd{-60, 12, 30, 24});
+  CHECK(result_of("mul", {"1,-2,-3,-4", "1,2,3,4"}) == Quatd{30, 0, 0, 0});  // Fig. 7d: q q̄ = |q|²
+  CHECK_THAT(run("mul", {"i", "j"}), Catch::Contains("i j\n  = k\n  = (0, <0, 0, 1>)"));
+  CHECK_THAT(run("mul", {"1,2,3,4", "5,6,7,8"}), Catch::Contains("= -60 + 12i + 30j + 24k\n  = (-60, <12, 30, 24>)"));
+  CHECK_THAT(run("mul", {"1,-2,-3,-4", "1,2,3,4"}), Catch::EndsWith("  = 30\n  = (30, <0, 0, 0>)\n"));
+}
+
+TEST_CASE("quat mul --steps: Fig. 5e term by term and Fig. 6b's scalar/vector form", "[cli][quat][algebra][article]") {
+  const std::string s = run("mul", {"1,2,3,4", "5,6,7,8"}, {.steps = true});
+  CHECK_THAT(s, Catch::Contains("= (5 - 12 - 21 - 32) + (6 + 10 + 24 - 28)i\n      + (7 - 16 + 15 + 24)j + (8 + 14 - 18 + 20)k"));
+  CHECK_THAT(s, Catch::Contains("w1 w2 - v1·v2 = 5 - 65 = -60"));
+  CHECK_THAT(s, Catch::Contains("w1 v2 + w2 v1 + v1 × v2 = (6, 7, 8) + (10, 15, 20) + (-4, 8, -4) = (12, 30, 24)"));
+}
+
+TEST_CASE("quat algebra: sum, difference, scale, dot, conjugate, norm, inverse", "[cli][quat][algebra][article]") {
+  CHECK(result_of("add", {"1,2,3,4", "5,6,7,8"}) == Quatd{6, 8, 10, 12});
+  CHECK(result_of("sub", {"1,2,3,4", "5,6,7,8"}) == Quatd{-4, -4, -4, -4});
+  CHECK(result_of("conj", {"1,2,3,4"}) == Quatd{1, -2, -3, -4});
+  const Quatd inv = result_of("inv", {"1,2,3,4"});  // Fig. 7f: q̄ / |q|² = (1, -2, -3, -4) / 30
+  CHECK(inv.w == Approx(1.0 / 30));
+  CHECK(inv.z == Approx(-4.0 / 30));
+  CHECK_THAT(run("inv", {"1,2,3,4"}, {.steps = true}),
+             Catch::Contains("Fig. 7a: |q|² = w² + x² + y² + z² = 30") && Catch::Contains("check (Figs 7d-e): q q⁻¹ = 1, q⁻¹ q = 1"));
+  CHECK_THAT(run("norm", {"1,2,3,4"}), Catch::EndsWith("  = 5.47723\n"));
+  CHECK(result_of("normalize", {"0,3,0,4"}) == Quatd{0, 0.6, 0, 0.8});
+  std::ostringstream scaled, dotted;
+  quat_scale(2, parse_operand("1,2,3,4"), {}, scaled);
+  CHECK_THAT(scaled.str(), Catch::Contains("= 2 + 4i + 6j + 8k"));
+  quat_dot(parse_operand("1,2,3,4"), parse_operand("5,6,7,8"), {}, dotted);
+  CHECK_THAT(dotted.str(), Catch::EndsWith("  = 70\n"));
+}
+
+TEST_CASE("quat algebra: exp, log and pow agree with the rotation they stand for", "[cli][quat][algebra]") {
+  const Quatd e = result_of("exp", {"0,1.5707963267948966,0,0"});  // exp(π/2 i) = i
+  CHECK(std::abs(e.w) < 1e-15);
+  CHECK(e.x == Approx(1));
+  const Quatd l = result_of("log", {"x:90"});  // log of the 90° turn: (0, 45° i)
+  CHECK(l.x == Approx(pi<double> / 4));
+  std::ostringstream half;
+  quat_pow(parse_operand("x:90"), 0.5, {}, half);
+  CHECK_THAT(half.str(), Catch::Contains("= 0.92388 + 0.382683i"));  // x:45
+  std::ostringstream zero;
+  quat_pow(parse_operand("0"), 2, {}, zero);
+  CHECK_THAT(zero.str(), Catch::EndsWith("  = 0\n  = (0, <0, 0, 0>)\n"));
+}
+
+TEST_CASE("quat operands: 1, i, -k, numbers, W,X,Y,Z and rotations; results printed clean", "[cli][quat][algebra]") {
+  CHECK(parse_operand("-k").q == Quatd{0, 0, 0, -1});
+  CHECK(parse_operand("2.5").q == Quatd{2.5, 0, 0, 0});
+  CHECK(parse_operand("1,2,3,4").q == Quatd{1, 2, 3, 4});  // a number: kept as written
+  const Operand r = parse_operand("q:1,2,3,4");             // a rotation: its unit quaternion, said
+  CHECK(r.rotation);
+  CHECK(norm(r.q) == Approx(1));
+  CHECK_THAT(run("mul", {"q:1,2,3,4", "1"}), Catch::Contains("the rotation's unit quaternion (as written |q| = 5.47723; write 1,2,3,4 for the number itself)"));
+  // x:90 x:90 = x:180 = i exactly on paper; cos 45° sin 45° leaves 2.2e-16 of noise in w, printed as 0.
+  CHECK_THAT(run("mul", {"x:90", "x:90"}), Catch::Contains("  = i\n  = (0, <1, 0, 0>)"));
+  CHECK(std::abs(result_of("mul", {"x:90", "x:90"}).w) > 0);  // --json keeps the full value
+}
+
+TEST_CASE("quat operands: bad ones name the word and what is wrong", "[cli][quat][algebra][errors]") {
+  CHECK_THROWS_WITH(parse_operand("foo"), Catch::StartsWith("quaternion 'foo' is not one: write 1, i, j, k"));
+  CHECK_THROWS_WITH(parse_operand("1,2,3"), Catch::Contains("has 3 numbers; a quaternion has 4") && Catch::Contains("pure quaternion 0,X,Y,Z"));
+  CHECK_THROWS_WITH(parse_operand("1,2,nan,4"), Catch::Contains("'nan' is not a finite number"));
+  CHECK_THROWS_WITH(parse_operand("x:abc"), Catch::Contains("rotation 'x:abc'"));
+  std::ostringstream out;
+  CHECK_THROWS_WITH(quat_unary("inv", parse_operand("0"), {}, out), Catch::Contains("is 0, which has no inverse"));
+  CHECK_THROWS_WITH(quat_unary("log", parse_operand("0,0,0,0"), {}, out), Catch::Contains("no logarithm"));
+  CHECK_THROWS_WITH(quat_arithmetic("mul", {parse_operand("1e300"), parse_operand("1e300")}, {}, out), Catch::Contains("overflows"));
+  CHECK(out.str().empty());
+}
+
+TEST_CASE("quat table: the multiplication table of 1, i, j, k, computed", "[cli][quat][algebra][article]") {
+  std::ostringstream out;
+  quat_table({}, out);
+  CHECK_THAT(out.str(), Catch::Contains("   i     i   -1    k   -j\n   j     j   -k   -1    i\n   k     k    j   -i   -1\n"));
+  std::ostringstream json;
+  quat_table({.json = true}, json);
+  const Json j = Json::parse(json.str());
+  CHECK(*(*(*j.get("rows")->items())[1].items())[2].text() == "k");  // i j
+  CHECK(*(*(*j.get("rows")->items())[2].items())[1].text() == "-k");  // j i
+}
+
+TEST_CASE("quat route: Tokyo to San Francisco, the great circle against the line on the map", "[cli][quat][route][article]") {
+  std::ostringstream out;
+  quat_route(parse_place("35.68,139.69"), parse_place("37.77,-122.42"), 0, {.json = true}, out);
+  const Json j = Json::parse(out.str());
+  // The haversine distance on a sphere of 6371 km: 8,272 km (74.39°).
+  CHECK(*j.get("great_circle_km")->number() == Approx(8272).margin(1));
+  CHECK(*j.get("great_circle_deg")->number() + *j.get("long_way_deg")->number() == Approx(360));
+  CHECK(*j.get("straight_on_map_km")->number() > *j.get("great_circle_km")->number() * 1.03);  // longer on the globe
+  CHECK_THROWS_WITH(parse_place("95,0"), Catch::Contains("latitude 95 is not from -90 to 90"));
+  CHECK_THROWS_WITH(parse_place("35"), Catch::Contains("expected LAT,LON"));
+  CHECK(parse_place("0,540").lon == 180);  // any longitude names a meridian
+}
