@@ -40,7 +40,7 @@ std::string gallery(const std::vector<Figure>& figures, const fs::path& out, con
   std::string html = "<!DOCTYPE html>\n<html lang=\"" + html_escape(o.lang) + "\"><head><meta charset=\"utf-8\">\n<title>" +
                      std::string(ja ? "回れクォータニオン: kaiten の図" : "kaiten: the tutorial's figures") + "</title>\n";
   html +=
-      "<style>body{font-family:'DejaVu Sans',sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;color:#222}"
+      "<style>body{font-family:'DejaVu Sans','IPAGothic','IPAexGothic','Noto Sans CJK JP',sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;color:#222}"
       "h1{font-weight:normal}section{margin:2.5em 0;border-top:1px solid #ccc;padding-top:1em}"
       "h2{margin:0 0 .2em;font-weight:normal}.article{color:#666;margin:0 0 .6em}"
       "img,video{max-width:100%;border:1px solid #ddd}.scene{font-size:90%;color:#666}</style></head><body>\n";

@@ -173,6 +173,8 @@ void draw_axes_2d(Canvas& canvas, const Typesetter& text, const Frame2D& f, cons
         if (step * s >= std::max(36.0f, room) || step > (hi - lo)) return step;
       }
   };
+  // Where the x axis's name begins: a tick number that would reach it is left out (the tick stays).
+  const float x_label_left = f.to_canvas(f.x1, ay).x - 2 - text.measure(axes.x_label, t).width;
   const auto ticks = [&](double lo, double hi, double cross, bool horizontal) {
     const double step = step_for(lo, hi, horizontal);
     for (double k = std::ceil(lo / step - 1e-9); k * step <= hi - step * 0.5; ++k) {
@@ -183,6 +185,7 @@ void draw_axes_2d(Canvas& canvas, const Typesetter& text, const Frame2D& f, cons
       const Vec2f l[2] = {p - along, p + along};
       canvas.stroke(l, solid_stroke(1.2f, ink));
       n.halign = horizontal ? HAlign::Center : HAlign::Right, n.valign = horizontal ? VAlign::Top : VAlign::Middle;
+      if (horizontal && !axes.x_label.empty() && p.x + text.measure(label(v, step), n).width / 2 + 6 > x_label_left) continue;
       text.draw(canvas, horizontal ? p + Vec2f{0, tick + 2} : p + Vec2f{-tick - 3, 0}, label(v, step), n);
     }
   };

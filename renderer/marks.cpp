@@ -283,6 +283,7 @@ void axes_3d(Canvas& canvas, const View& view, const Typesetter& text, const Vec
     s.size = 10 + 3 * width;
     s.paint = {colors[k], 1};
     s.halign = HAlign::Center, s.valign = VAlign::Middle;
+    s.halo = 2 + 0.5f * width, s.halo_color = {1, 1, 1};  // legible over a face of its own colour
     text.draw(canvas, tip->canvas + d * (s.size * 0.9f), names[k], s);
   }
 }
@@ -300,7 +301,9 @@ void wireframe_3d(Canvas& canvas, const View& view, const Mesh& mesh, const Mat4
 
 void gimbal_rings(Canvas& canvas, const View& view, const Vec3f& centre, const Quatf& outer, const Quatf& middle,
                   const Quatf& inner, Axis outer_axis, Axis middle_axis, Axis inner_axis, float radius, float width) {
-  const Vec3f colors[3] = {{0.85f, 0.20f, 0.15f}, {0.15f, 0.65f, 0.20f}, {0.15f, 0.35f, 0.90f}};
+  // Each ring in its axis's colour, as axes are drawn: X red, Y green, Z blue.
+  const Vec3f axis_colors[3] = {{0.85f, 0.20f, 0.15f}, {0.15f, 0.65f, 0.20f}, {0.15f, 0.35f, 0.90f}};
+  const Vec3f colors[3] = {axis_colors[int(outer_axis)], axis_colors[int(middle_axis)], axis_colors[int(inner_axis)]};
   const Quatf frames[3] = {outer, outer * middle, outer * middle * inner};
   const Axis axes[3] = {outer_axis, middle_axis, inner_axis};
   for (int k = 0; k < 3; ++k) {

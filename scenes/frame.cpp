@@ -133,7 +133,7 @@ struct FrameRenderer::Impl {
     Plot plot;
     plot.font_size = px(15);
     plot.x_label = "t";
-    plot.y_label = panel.quantity == Quantity::AngularSpeed ? "degrees a second" : "degrees";
+    plot.y_label = panel.quantity == Quantity::AngularSpeed ? "degrees per second" : "degrees";
     if (panel.quantity == Quantity::Deviation) plot.y_label = "degrees from slerp";
     if (!panel.plot_x_label.empty()) plot.x_label = panel.plot_x_label;
     if (!panel.plot_y_label.empty()) plot.y_label = panel.plot_y_label;
@@ -219,7 +219,7 @@ struct FrameRenderer::Impl {
     const Mat4d frame_of = ov.object >= 0 ? world[std::size_t(ov.object)] : Mat4d{};
     TextStyle style;
     style.size = ov.size, style.paint = ov.stroke.paint, style.halign = ov.halign;
-    if (ov.kind == OverlayKind::Label && ov.panel >= 0)  // a band of the panel's background round the letters
+    if ((ov.kind == OverlayKind::Label || ov.kind == OverlayKind::Text) && ov.panel >= 0)  // a band of the panel's background round the letters
       style.halo = px(ov.halo), style.halo_color = scene.panels[std::size_t(ov.panel)].background;
     // A panel's marks (and texts) stay in the panel; a text of the whole canvas goes anywhere.
     struct Unclip {
@@ -373,6 +373,16 @@ struct FrameRenderer::Impl {
     }
   }
 
+  // Marks first, then words: labels and texts go over every line and dot (their halos clear
+  // what they cross), each group in the order the scene gives.
+  void draw_overlays(Canvas& canvas, int frame, const std::vector<Mat4d>& world) {
+    const auto words = [](const Overlay& ov) { return ov.kind == OverlayKind::Label || ov.kind == OverlayKind::Text; };
+    for (const Overlay& ov : scene.overlays)
+      if (!words(ov)) draw_overlay(canvas, ov, frame, world);
+    for (const Overlay& ov : scene.overlays)
+      if (words(ov)) draw_overlay(canvas, ov, frame, world);
+  }
+
   // The panel's objects, rendered into panel_images[p].
   View render_panel(std::size_t p, const std::vector<Mat4d>& world) {
     std::vector<DrawItem> items;
@@ -396,7 +406,7 @@ struct FrameRenderer::Impl {
       // overlays draw (a frame with none is never decoded and encoded again).
       render_panel(0, world);
       Canvas canvas = Canvas::from_image(std::move(panel_images[0]), scene.encoding);
-      for (const Overlay& ov : scene.overlays) draw_overlay(canvas, ov, frame, world);
+      draw_overlays(canvas, frame, world);
       return canvas.release_image(scene.encoding);
     }
     Canvas canvas(scene.width, scene.height, scene.background);
@@ -420,7 +430,7 @@ struct FrameRenderer::Impl {
       const View view = render_panel(p, world);
       canvas.blit(panel_images[p], view.x, view.y, scene.encoding);
     }
-    for (const Overlay& ov : scene.overlays) draw_overlay(canvas, ov, frame, world);
+    draw_overlays(canvas, frame, world);
     if (!scene.caption.empty()) draw_caption(canvas, text, layout.caption, expand_placeholders(scene.caption, scene, frame), px(17));
     return canvas.to_image(scene.encoding);
   }

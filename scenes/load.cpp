@@ -418,7 +418,8 @@ Quatd rotation_of(Fields& f, std::optional<Vec3d>* euler = nullptr, std::optiona
     if (!f.has("axis")) f.fail_here(f.path() + ".axis is required with angle");
     const toml::node& n = f.require("angle");
     const double angle = f.number(n, "angle", -1e300, 1e300);
-    return Quatd::from_axis_angle(axis, radians(std::fmod(angle, 360.0)));  // fmod is exact: no drift for big angles
+    // fmod is exact: no drift for big angles; modulo 720, so q keeps the sign written (360° is q = -1)
+    return Quatd::from_axis_angle(axis, radians(std::fmod(angle, 720.0)));
   }
   const toml::node& en = f.require("euler");
   const auto v = f.numbers(en, "euler", 3, -1e6, 1e6);
@@ -429,7 +430,7 @@ Quatd rotation_of(Fields& f, std::optional<Vec3d>* euler = nullptr, std::optiona
   if (!c)
     f.fail(cn, f.name("convention") + " must be intrinsic-ABC or extrinsic-ABC (A, B, C from X, Y, Z, no axis twice in a row), got \"" +
                    f.string(cn, "convention") + "\"");
-  const Vec3d angles{radians(std::fmod(v[0], 360.0)), radians(std::fmod(v[1], 360.0)), radians(std::fmod(v[2], 360.0))};
+  const Vec3d angles{radians(std::fmod(v[0], 720.0)), radians(std::fmod(v[1], 720.0)), radians(std::fmod(v[2], 720.0))};
   // Keep the angles as written (not reduced): Euler interpolation runs through them.
   if (euler) *euler = Vec3d{radians(v[0]), radians(v[1]), radians(v[2])};
   if (convention) *convention = *c;
@@ -937,7 +938,7 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
           {OverlayKind::Arc, {"arc", {"from", "to", "radius", "dash", "width", "on_top"}}},
           {OverlayKind::Gimbal, {"gimbal", {"convention", "radius", "width"}}},
           {OverlayKind::Label, {"label", {"point", "point_onto", "text", "size", "align", "offset", "halo", "on_top"}}},
-          {OverlayKind::Text, {"text", {"text", "at", "size", "align"}}},
+          {OverlayKind::Text, {"text", {"text", "at", "size", "align", "halo"}}},
       };
       static const std::set<std::string> kCommon = {"kind", "panel", "object", "color", "opacity"};
       const auto& [kind_name, own] = kKeys.at(ov.kind);
@@ -1109,14 +1110,20 @@ Placeholder parse_placeholder(const std::string& body, const Scene& scene) {
     need(1, "{frame}, {frames}, {t} or {t:.3}");
     return p;
   }
-  if (p.what == "quat" || p.what == "angle" || p.what == "axis" || p.what == "euler" || p.what == "matrix" || p.what == "metric") {
+  if (p.what == "quat" || p.what == "angle" || p.what == "axis" || p.what == "euler" || p.what == "matrix" || p.what == "metric" ||
+      p.what == "turned") {
     if (p.what == "euler") need(3, "{euler:OBJECT:CONVENTION} or {euler:OBJECT:CONVENTION:.1}");
+    else if (p.what == "quat" && parts.size() == 3) {  // one component, {quat:OBJECT:w}
+      if (parts[2] != "w" && parts[2] != "x" && parts[2] != "y" && parts[2] != "z")
+        throw std::invalid_argument("{" + body + "}: a quaternion's components are w, x, y and z");
+      p.convention = parts[2];
+    }
     else if (p.what == "metric") need(3, "{metric:OBJECT:NAME}, NAME one of " + metric_names());
     else if (p.what == "matrix" && (parts.size() == 3 || parts.size() == 4)) {  // a row {matrix:OBJECT:2}, an entry {matrix:OBJECT:2:3}
       for (std::size_t k = 2; k < parts.size(); ++k)
         if (parts[k] != "1" && parts[k] != "2" && parts[k] != "3") throw std::invalid_argument("{" + body + "}: a matrix's rows and columns are 1, 2 or 3");
       p.convention = parts[2] + (parts.size() == 4 ? parts[3] : "");
-    } else need(2, "{quat:OBJECT}, {angle:OBJECT}, {axis:OBJECT}, {matrix:OBJECT}, {matrix:OBJECT:ROW} or {matrix:OBJECT:ROW:COLUMN}, with :.P for the precision");
+    } else need(2, "{quat:OBJECT}, {quat:OBJECT:w}, {angle:OBJECT}, {turned:OBJECT}, {axis:OBJECT}, {matrix:OBJECT}, {matrix:OBJECT:ROW} or {matrix:OBJECT:ROW:COLUMN}, with :.P for the precision");
     p.object = parts[1];
     if (std::none_of(scene.objects.begin(), scene.objects.end(), [&](const Object& o) { return o.name == p.object; }))
       throw std::invalid_argument("{" + body + "}: no object is named \"" + p.object + "\" (objects come before overlays)");
@@ -1131,7 +1138,7 @@ Placeholder parse_placeholder(const std::string& body, const Scene& scene) {
     }
     return p;
   }
-  throw std::invalid_argument("{" + body + "}: unknown placeholder (frame, frames, t, quat, angle, axis, euler, matrix, metric)");
+  throw std::invalid_argument("{" + body + "}: unknown placeholder (frame, frames, t, quat, angle, turned, axis, euler, matrix, metric)");
 }
 
 // Placeholders in a text, and the markup groups around them: a `{` right after `_` or `^`
@@ -1169,7 +1176,8 @@ std::string fixed(double v, int precision) {
   if (std::abs(v) < 0.5 * std::pow(10.0, -precision)) v = 0;  // no "-0.000"
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", precision, v);
-  return buf;
+  // Typeset: a negative number takes the minus sign (U+2212), not the hyphen.
+  return buf[0] == '-' ? "\u2212" + std::string(buf + 1) : std::string(buf);
 }
 
 }  // namespace
@@ -1214,6 +1222,21 @@ std::string expand_placeholders(const std::string& text, const Scene& scene, int
       for (std::size_t r = 0; r < 3; ++r)
         out += std::string(r ? "; " : "") + fixed(m(r, 0), prec) + " " + fixed(m(r, 1), prec) + " " + fixed(m(r, 2), prec);
       return out + "]";
+    }
+    if (p.what == "quat" && !p.convention.empty()) {
+      const char c = p.convention[0];
+      return fixed(c == 'w' ? q.w : c == 'x' ? q.x : c == 'y' ? q.y : q.z, prec);
+    }
+    if (p.what == "turned") {  // the angle turned along the path so far: 1,000 steps for the whole timeline
+      const int steps = std::max(1, int(std::ceil(t * 1000)));
+      double turned = 0;
+      Quatd prev = world_orientation(scene, index, 0);
+      for (int k = 1; k <= steps; ++k) {
+        const Quatd next = world_orientation(scene, index, t * double(k) / double(steps));
+        turned += angle_between(prev, next);
+        prev = next;
+      }
+      return fixed(degrees(turned), p.precision < 0 ? 1 : p.precision) + "\\circ";
     }
     if (p.what == "quat") return "(" + fixed(q.w, prec) + ", " + fixed(q.x, prec) + ", " + fixed(q.y, prec) + ", " + fixed(q.z, prec) + ")";
     const auto aa = to_axis_angle(q);

@@ -69,7 +69,7 @@ struct CameraSpec {
 
 // What a plot panel shows along the timeline, for each of its objects (degrees).
 enum class Quantity : std::uint8_t {
-  AngularSpeed,    // how fast the orientation turns, degrees a second
+  AngularSpeed,    // how fast the orientation turns, degrees per second
   AngleFromStart,  // the rotation angle from the orientation at t = 0
   AngleToEnd,      // the rotation angle still to go to the orientation at t = 1
   Deviation,       // the angle from slerp(orientation at 0, orientation at 1) at the same t

@@ -363,3 +363,25 @@ title = { en = "rings", ja = "リング" }
   CHECK_THAT(test::error_message<SceneError>([&] { parse_scene("[figure]\nsummary = \"x\"\n", "f.toml"); }),
              Catch::Contains("figure.title is required"));
 }
+
+TEST_CASE("scene: {turned} counts the whole way round, {quat:OBJ:w} one component, with a true minus", "[scenes][load][placeholders]") {
+  const Scene s = parse_scene(R"(
+[timeline]
+frames = 5
+[[track]]
+name = "spin"
+keys = [{ t = 0, axis = [0, 0, 1], angle = 0 }, { t = 0.25, axis = [0, 0, 1], angle = 90 }, { t = 0.5, axis = [0, 0, 1], angle = 180 },
+        { t = 0.75, axis = [0, 0, 1], angle = 270 }, { t = 1, axis = [0, 0, 1], angle = 360 }]
+[[object]]
+name = "cube"
+shape = "cube"
+track = "spin"
+)", "turned.toml");
+  CHECK(expand_placeholders("{turned:cube:.0}", s, 2) == "180\\circ");
+  CHECK(expand_placeholders("{turned:cube:.0}", s, 4) == "360\\circ");  // a full turn, where {angle} says 0
+  CHECK(expand_placeholders("{angle:cube:.0}", s, 4) == "0\\circ");
+  CHECK(expand_placeholders("{quat:cube:w:.3}", s, 2) == "0.000");             // cos 90°: no "-0.000"
+  CHECK(expand_placeholders("{quat:cube:w:.3}", s, 3) == "\u2212" "0.707");    // cos 135°, typeset minus
+  CHECK(expand_placeholders("{quat:cube:z:.3}", s, 3) == "0.707");
+  CHECK_THROWS_WITH(check_placeholders("{quat:cube:v}", s), Catch::Contains("a quaternion's components are w, x, y and z"));
+}
