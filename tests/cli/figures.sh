@@ -47,6 +47,19 @@ japanese() {
   [[ $(grep -c '<section' ja/index.html) -eq 1 ]] || fail "--only rendered more than one"
 }
 
+# The README's example of a new figure works as written, in both languages.
+def readme_example
+readme_example() {
+  mkdir -p r/style; cp "$TUTORIAL/style/tutorial.toml" r/style/
+  awk '/A figure is a scene with a `\[figure\]` table/{f=1} f && /^```toml/{g=1; next} g && /^```/{exit} g' "$SRC/README.md" >r/10-quarter-turn.toml
+  grep -q 'title = { en = "A quarter turn"' r/10-quarter-turn.toml || fail "the README's example was not found"
+  for lang in en ja; do
+    "$K" figures --scenes r --out "o-$lang" --lang "$lang" --quick --no-video --quiet || fail "the README's example does not render in $lang"
+    [[ -s o-$lang/10-quarter-turn.png && -s o-$lang/10-quarter-turn/sheet.png ]] || fail "no still or sheet from the README's example ($lang)"
+  done
+  grep -q '<h2>4 分の 1 回転</h2>' o-ja/index.html || fail "the example's Japanese title is not on the page"
+}
+
 # Bad input stops before anything is rendered.
 def bad_input
 bad_input() {
