@@ -47,6 +47,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 add_subdirectory(math)
 add_subdirectory(renderer)
+add_subdirectory(compare)
 add_subdirectory(scenes)
 add_subdirectory(cli)
 

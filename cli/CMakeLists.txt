@@ -2,7 +2,7 @@
 add_library(kaiten_cli STATIC arguments.cpp json.cpp rotation_spec.cpp quat_command.cpp quat_algebra.cpp bench_command.cpp diff_command.cpp report.cpp
             sheets.cpp render_command.cpp video.cpp figures_command.cpp)
 add_library(kaiten::cli ALIAS kaiten_cli)
-target_link_libraries(kaiten_cli PUBLIC kaiten::math kaiten::renderer kaiten::scenes CLI11::CLI11 PRIVATE PkgConfig::OIIO)
+target_link_libraries(kaiten_cli PUBLIC kaiten::math kaiten::renderer kaiten::compare kaiten::scenes CLI11::CLI11 PRIVATE PkgConfig::OIIO)
 target_compile_definitions(kaiten_cli PRIVATE KAITEN_VERSION="${PROJECT_VERSION}")
 
 add_executable(kaiten main.cpp)

@@ -1,4 +1,4 @@
-// `kaiten diff A B`: compare two images in idiff's language (see renderer/compare.h for
+// `kaiten diff A B`: compare two images in idiff's language (see compare/compare.h for
 // the rules), and `kaiten verify`: a folder of renders against a folder of goldens.
 //
 // Exit codes, as idiff's: 0 pass, 1 warning, 2 failure, 3 sizes or channel counts differ,
@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "renderer/compare.h"
+#include "compare/compare.h"
 
 namespace CLI {
 class App;

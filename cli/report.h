@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "renderer/compare.h"
+#include "compare/compare.h"
 
 namespace kaiten::cli {
 

@@ -1,5 +1,5 @@
 # renderer/: framebuffer, rasterizer, shading, meshes, textures, image I/O.
-add_library(kaiten_renderer STATIC files.cpp color.cpp image.cpp mesh.cpp texture.cpp raster.cpp compare.cpp canvas.cpp
+add_library(kaiten_renderer STATIC files.cpp color.cpp image.cpp mesh.cpp texture.cpp raster.cpp canvas.cpp
             text.cpp marks.cpp figure.cpp)
 add_library(kaiten::renderer ALIAS kaiten_renderer)
 target_link_libraries(kaiten_renderer

@@ -19,7 +19,7 @@
 #include <sstream>
 
 #include "cli/report.h"
-#include "renderer/compare.h"
+#include "compare/compare.h"
 #include "test_support.h"
 
 #include <OpenImageIO/oiioversion.h>

@@ -1,4 +1,4 @@
-// kaiten renderer: image comparison, the engine behind `kaiten diff`, `kaiten verify` and
+// kaiten compare: image comparison, the engine behind `kaiten diff`, `kaiten verify` and
 // the test suite's golden checks.
 //
 // It speaks idiff's language: values are compared per channel on [0, 1] (one 8-bit step is
@@ -32,7 +32,7 @@
 #include <string>
 #include <vector>
 
-#include "image.h"
+#include "../renderer/image.h"
 
 namespace kaiten {
 

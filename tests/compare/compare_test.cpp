@@ -1,7 +1,7 @@
 // kaiten's comparison: known pairs with known statistics, every rule of the table, the
 // anti-aliasing and shift tolerances, masks, and bad files.
 #include "golden_matcher.h"
-#include "render_support.h"
+#include "renderer/render_support.h"
 
 using namespace kaiten;
 

@@ -1,0 +1,6 @@
+# compare/: image comparison (idiff's rules and more), the engine of kaiten diff and verify and
+# of the tests' golden checks. It renders nothing; it reads images through the renderer's
+# one reader.
+add_library(kaiten_compare STATIC compare.cpp)
+add_library(kaiten::compare ALIAS kaiten_compare)
+target_link_libraries(kaiten_compare PUBLIC kaiten::renderer PRIVATE PkgConfig::OIIO)
