@@ -1,5 +1,7 @@
 #include "arguments.h"
 
+#include <set>
+
 #include <algorithm>
 
 #include <CLI/CLI.hpp>
@@ -75,14 +77,14 @@ CLI::Validator number_or_infinity() {
   }, "NUMBER or inf");
 }
 
-void reject_empty_arguments(const std::vector<std::string>& args) {
+void reject_empty_arguments(const std::vector<std::string>& args, const std::set<std::string>& flags) {
   for (std::size_t i = 1; i < args.size(); ++i) {
     const std::string& a = args[i];
     const auto eq = a.find('=');
     if (a.rfind("--", 0) == 0 && eq != std::string::npos && eq + 1 == a.size())
       throw InputError(a.substr(0, eq) + ": the value is empty");
     if (!a.empty()) continue;
-    if (i > 1 && args[i - 1].size() > 1 && args[i - 1][0] == '-')
+    if (i > 1 && args[i - 1].size() > 1 && args[i - 1][0] == '-' && !flags.count(args[i - 1]))
       throw InputError(args[i - 1] + ": the value is empty");
     throw InputError("argument " + std::to_string(i) + " is empty: an empty name is not a file, a number or a rotation");
   }

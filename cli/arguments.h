@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <set>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -36,6 +37,7 @@ CLI::Validator number_or_infinity();  // a finite number, or inf for "no limit"
 
 // Throws InputError for an empty argument (`--fail ''`, `--fail=`, or an empty path),
 // naming the flag it belongs to. Run on the whole command line before parsing.
-void reject_empty_arguments(const std::vector<std::string>& args);
+// `flags` are the options that take no value: an empty word after one is not its value.
+void reject_empty_arguments(const std::vector<std::string>& args, const std::set<std::string>& flags = {});
 
 }  // namespace kaiten::cli

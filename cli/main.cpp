@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <iostream>
 #include <new>
+#include <set>
 
 #include "arguments.h"
 #include "json.h"
@@ -34,6 +35,7 @@ struct CommandPath {
   std::string path = "kaiten";
   std::string unknown;
   CLI::App* at = nullptr;
+  std::size_t next = 1;  // the index of the first word after the verbs
 };
 CommandPath command_path(CLI::App& app, const std::vector<std::string>& args) {
   CommandPath c;
@@ -52,8 +54,50 @@ CommandPath command_path(CLI::App& app, const std::vector<std::string>& args) {
     }
     c.at = next;
     c.path += " " + word;
+    c.next = i + 1;
   }
   return c;
+}
+
+// The options of a command and its verbs that take no value (flags).
+void collect_flags(CLI::App& app, std::set<std::string>& flags) {
+  for (const CLI::Option* o : app.get_options()) {
+    if (o->get_type_size_max() != 0 && o->get_expected_max() != 0) continue;
+    for (const std::string& n : o->get_lnames()) flags.insert("--" + n);
+    for (const std::string& n : o->get_snames()) flags.insert("-" + n);
+  }
+  for (CLI::App* s : app.get_subcommands([](CLI::App*) { return true; })) collect_flags(*s, flags);
+}
+
+// A quaternion calculator's operands may begin with a dash (-i, -1, -0.5, -1,2,3,4): after
+// the verb, the words that are not its options go behind "--", so none is read as a flag.
+void operands_after_dashes(std::vector<std::string>& args, const CommandPath& c) {
+  if (c.path.rfind("kaiten quat ", 0) != 0) return;
+  std::vector<std::string> options, operands;
+  bool dashes = false;
+  for (std::size_t i = c.next; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (dashes) {
+      operands.push_back(a);
+      continue;
+    }
+    if (a == "--") {
+      dashes = true;
+      continue;
+    }
+    const std::string name = a.substr(0, a.find('='));
+    const CLI::Option* o = a.size() > 1 && a[0] == '-' ? c.at->get_option_no_throw(name) : nullptr;
+    if (!o) {
+      operands.push_back(a);
+      continue;
+    }
+    options.push_back(a);
+    if (o->get_type_size_max() != 0 && o->get_expected_max() != 0 && a.find('=') == std::string::npos && i + 1 < args.size()) options.push_back(args[++i]);
+  }
+  args.resize(c.next);
+  args.insert(args.end(), options.begin(), options.end());
+  args.push_back("--");
+  args.insert(args.end(), operands.begin(), operands.end());
 }
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
@@ -81,7 +125,8 @@ std::string unknown_verb(const CommandPath& c) {
     const std::size_t d = c.unknown.rfind(name, 0) == 0 && name.size() >= 3 ? 1 : edit_distance(c.unknown, name);
     if (d < best) best = d, nearest = name;
   }
-  return "'" + c.unknown + "' is not a verb of " + c.path + (nearest.empty() ? "" : "; did you mean '" + nearest + "'?") +
+  const std::string word = c.unknown.size() > 40 ? c.unknown.substr(0, 40) + "..." : c.unknown;
+  return "'" + word + "' is not a verb of " + c.path + (nearest.empty() ? "." : "; did you mean '" + nearest + "'?") +
          " The verbs: " + verbs + " (see " + c.path + " --help)";
 }
 
@@ -121,8 +166,10 @@ int main(int argc, char** argv) {
     if (json) std::cout << Json::object().set("error", message).set("exit_code", code).dump() << "\n";
     return code;
   };
+  std::set<std::string> flags;
+  collect_flags(app, flags);
   try {
-    reject_empty_arguments(args);
+    reject_empty_arguments(args, flags);
   } catch (const InputError& e) {
     return fail(e.what(), kUsage);
   }
@@ -130,13 +177,15 @@ int main(int argc, char** argv) {
   // CLI11 would read "-heatmap" as -h followed by more letters and print the help with exit
   // 0, which diff and verify mean as PASS. kaiten has no combined short flags: a single dash
   // and a word is an unknown option (idiff's own one-dash spellings are rewritten above).
+  const CommandPath command = command_path(app, args);
+  if (!command.unknown.empty()) return fail(unknown_verb(command), kUsage);
+  operands_after_dashes(args, command);
   for (std::size_t i = 1; i < args.size(); ++i) {
     const std::string& a = args[i];
+    if (a == "--") break;  // operands from here on
     if (a.size() > 2 && a[0] == '-' && a[1] != '-' && std::isalpha(static_cast<unsigned char>(a[1])))
       return fail("unknown option '" + a + "' (kaiten's options take two dashes: -" + a + ")", kUsage);
   }
-  const CommandPath command = command_path(app, args);
-  if (!command.unknown.empty()) return fail(unknown_verb(command), kUsage);
   std::vector<std::string> reversed(args.rbegin(), args.rend() - 1);  // CLI11 takes them last first
   try {
     app.parse(reversed);

@@ -12,7 +12,10 @@ namespace kaiten::cli {
 
 namespace {
 
-std::string in_quotes(std::string_view s) { return "'" + std::string(s) + "'"; }
+// A word as the messages quote it: long ones cut (a 100,000-character operand is not echoed).
+std::string in_quotes(std::string_view s) {
+  return "'" + (s.size() > 60 ? std::string(s.substr(0, 60)) + "...' (" + std::to_string(s.size()) + " characters)" : std::string(s) + "'");
+}
 
 std::size_t count_of(std::string_view s, char c) { return std::size_t(std::count(s.begin(), s.end(), c)); }
 
@@ -124,17 +127,46 @@ Operand parse_operand(std::string_view text) {
     start = at + 1;
   }
   o.q = {v[0], v[1], v[2], v[3]};
-  if (!std::isfinite(norm(o.q))) throw InputError(what + ": its norm overflows double precision");
   return o;
+}
+
+// q = m 2^e with the largest component of m in [0.5, 1): products of such stay near 1, so a
+// chain of them neither over- nor underflows before its end (1e200 1e200 1e-200 is 1e200).
+std::pair<Quatd, int> split_exponent(const Quatd& q) {
+  const double big = std::max({std::abs(q.w), std::abs(q.x), std::abs(q.y), std::abs(q.z)});
+  if (big == 0) return {q, 0};
+  int e = 0;
+  std::frexp(big, &e);
+  return {{std::ldexp(q.w, -e), std::ldexp(q.x, -e), std::ldexp(q.y, -e), std::ldexp(q.z, -e)}, e};
+}
+Quatd with_exponent(const Quatd& m, long e, const std::string& verb) {
+  const int k = int(std::clamp(e, -20000L, 20000L));
+  const Quatd q{std::ldexp(m.w, k), std::ldexp(m.x, k), std::ldexp(m.y, k), std::ldexp(m.z, k)};
+  require_finite(q, verb);
+  if (q == Quatd{0, 0, 0, 0} && m != Quatd{0, 0, 0, 0})
+    throw InputError(verb + ": the result underflows double precision (every component would be below 4.9e-324, and it is not 0)");
+  return q;
 }
 
 void quat_arithmetic(const std::string& verb, const std::vector<Operand>& operands, const QuatOutput& how, std::ostream& out) {
   Quatd result = operands.front().q;
   std::vector<Quatd> partial{result};
-  for (std::size_t i = 1; i < operands.size(); ++i) {
-    const Quatd& b = operands[i].q;
-    result = verb == "mul" ? result * b : verb == "add" ? result + b : result - b;
-    partial.push_back(result);
+  if (verb == "mul") {
+    auto [m, e] = split_exponent(result);
+    long exponent = e;
+    for (std::size_t i = 1; i < operands.size(); ++i) {
+      const auto [mb, eb] = split_exponent(operands[i].q);
+      const auto [mp, ep] = split_exponent(m * mb);
+      m = mp, exponent += eb + ep;
+      const int k = int(std::clamp(exponent, -20000L, 20000L));  // a step may lie beyond double; only the end must not
+      partial.push_back({std::ldexp(m.w, k), std::ldexp(m.x, k), std::ldexp(m.y, k), std::ldexp(m.z, k)});
+    }
+    result = operands.size() > 1 ? with_exponent(m, exponent, verb) : result;
+  } else {
+    for (std::size_t i = 1; i < operands.size(); ++i) {
+      result = verb == "add" ? result + operands[i].q : result - operands[i].q;
+      partial.push_back(result);
+    }
   }
   require_finite(result, verb);
   if (how.json) {
@@ -154,7 +186,10 @@ void quat_arithmetic(const std::string& verb, const std::vector<Operand>& operan
     for (std::size_t i = 1; i < operands.size(); ++i) {
       const Quatd& a = partial[i - 1];
       const Quatd& b = operands[i].q;
-      if (verb == "mul") {
+      const auto finite = [](const Quatd& q) { return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z); };
+      if (verb == "mul" && !(finite(a) && finite(b) && finite(a * b))) {
+        out << "  (step " << i << " passes beyond double precision: kaiten multiplies with the powers of two kept apart, so only the end must fit)\n";
+      } else if (verb == "mul") {
         print_product_steps(out, a, b, i == 1);
       } else {  // Fig. 5b: component by component
         const char* op = verb == "add" ? " + " : " - ";
@@ -168,8 +203,10 @@ void quat_arithmetic(const std::string& verb, const std::vector<Operand>& operan
 }
 
 void quat_scale(double s, const Operand& q, const QuatOutput& how, std::ostream& out) {
-  const Quatd r = s * q.q;
-  require_finite(r, "scale");
+  const auto [m, e] = split_exponent(q.q);
+  int es = 0;
+  const double ms = s == 0 ? 0 : std::frexp(s, &es);
+  const Quatd r = with_exponent(ms * m, long(e) + es, "scale");
   if (how.json) {
     out << Json::object().set("verb", "scale").set("scalar", s).set("operands", Json::array().push(json_operand(q))).set("result", json_quat(r)).dump()
         << "\n";
@@ -184,8 +221,12 @@ void quat_scale(double s, const Operand& q, const QuatOutput& how, std::ostream&
 }
 
 void quat_dot(const Operand& a, const Operand& b, const QuatOutput& how, std::ostream& out) {
-  const double d = dot(a.q, b.q);
+  const auto [ma, ea] = split_exponent(a.q);
+  const auto [mb, eb] = split_exponent(b.q);
+  const double md = dot(ma, mb);
+  const double d = md == 0 ? 0 : std::ldexp(md, int(std::clamp(long(ea) + eb, -20000L, 20000L)));
   if (!std::isfinite(d)) throw InputError("dot: the result overflows double precision");
+  if (d == 0 && md != 0) throw InputError("dot: the result underflows double precision (below 4.9e-324, and it is not 0)");
   if (how.json) {
     out << Json::object().set("verb", "dot").set("operands", Json::array().push(json_operand(a)).push(json_operand(b))).set("result", d).dump() << "\n";
     return;
@@ -211,10 +252,11 @@ void quat_unary(const std::string& verb, const Operand& q, const QuatOutput& how
   Quatd r;
   if (verb == "conj") r = conjugate(a);
   if (verb == "inv") r = inverse(a);
-  if (verb == "normalize") r = a / n;
+  if (verb == "normalize") r = normalize(a);
   if (verb == "exp") r = exp(a);
   if (verb == "log") r = log(a);
   if (!scalar) require_finite(r, verb);
+  if (scalar && !std::isfinite(n)) throw InputError("norm: |q| = " + norm_text(a) + " is beyond double precision (1.8e308)");
   if (how.json) {
     Json j = Json::object().set("verb", verb).set("operands", Json::array().push(json_operand(q)));
     if (scalar) j.set("result", n);
@@ -226,14 +268,16 @@ void quat_unary(const std::string& verb, const Operand& q, const QuatOutput& how
   out << (verb == "conj" ? "conj " : verb == "inv" ? "inv " : verb == "norm" ? "|" : verb + " ") << x << (scalar ? "|" : "") << "\n";
   print_meanings(out, {&q});
   if (how.steps) {
-    const std::string squares = "sqrt(" + num(a.w) + "² + " + num(a.x) + "² + " + num(a.y) + "² + " + num(a.z) + "²)";
+    const double big = std::max({std::abs(a.w), std::abs(a.x), std::abs(a.y), std::abs(a.z)});
+    const std::string squares = "sqrt(" + num(a.w, big) + "² + " + num(a.x, big) + "² + " + num(a.y, big) + "² + " + num(a.z, big) + "²)";
+    const std::string n2_text = norm_text(a, true);
     if (verb == "conj") out << "  Fig. 7c: q̄ = w - xi - yj - zk, the vector part negated\n";
-    if (verb == "norm") out << "  Fig. 7a: |q| = sqrt(w² + x² + y² + z²) = " << squares << " = sqrt(" << num(n2) << ")\n";
+    if (verb == "norm") out << "  Fig. 7a: |q| = sqrt(w² + x² + y² + z²) = " << squares << " = sqrt(" << n2_text << ")\n";
     if (verb == "normalize")
-      out << "  Fig. 7a: |q| = " << squares << " = " << num(n) << "\n  Fig. 7b: q / |q| = " << show_sv(a) << " / " << num(n) << "\n";
+      out << "  Fig. 7a: |q| = " << squares << " = " << norm_text(a) << "\n  Fig. 7b: q / |q| = " << show_sv(a) << " / " << norm_text(a) << "\n";
     if (verb == "inv")
       out << "  Fig. 7c: q̄ = " << show_sv(conjugate(a)) << "\n"
-          << "  Fig. 7a: |q|² = w² + x² + y² + z² = " << num(n2) << "\n"
+          << "  Fig. 7a: |q|² = w² + x² + y² + z² = " << n2_text << (squared_length_unreliable(n2) ? "   (beyond double: computed with q scaled by its largest component)" : "") << "\n"
           << "  Fig. 7f: q⁻¹ = q̄ / |q|² = " << show_sv(r) << "\n"
           << "  check (Figs 7d-e): q q⁻¹ = " << hamilton(a * r) << ", q⁻¹ q = " << hamilton(r * a) << "\n";
     if (verb == "exp") {
@@ -252,17 +296,23 @@ void quat_unary(const std::string& verb, const Operand& q, const QuatOutput& how
 }
 
 void quat_pow(const Operand& q, double t, const QuatOutput& how, std::ostream& out) {
-  if (norm(q.q) == 0 && t <= 0) throw InputError("pow: 0^" + num(t) + " is not defined (0 has no logarithm, and no inverse)");
-  const Quatd r = norm(q.q) == 0 ? Quatd{0, 0, 0, 0} : pow(q.q, t);
+  if (norm(q.q) == 0 && t <= 0) throw InputError("pow: 0^" + num(t, 0) + " is not defined (0 has no logarithm, and no inverse)");
+  const bool real = vector_part(q.q) == Vec3d{};
+  if (!real && std::abs(t) > 1e6)
+    throw InputError("pow: t = " + num(t, 0) + ": beyond ±1e6 the angle t θ keeps too few digits for a turn to mean anything");
+  Quatd r;
+  if (norm(q.q) == 0) r = {0, 0, 0, 0};
+  else if (real && q.q.w > 0) r = {std::pow(q.q.w, t), 0, 0, 0};  // a positive real: exactly as std::pow
+  else r = pow(q.q, t);
   require_finite(r, "pow");
   if (how.json) {
     out << Json::object().set("verb", "pow").set("exponent", t).set("operands", Json::array().push(json_operand(q))).set("result", json_quat(r)).dump()
         << "\n";
     return;
   }
-  out << written(q) << "^" << num(t) << "\n";
+  out << written(q) << "^" << num(t, 0) << "\n";
   print_meanings(out, {&q});
-  if (how.steps) {
+  if (how.steps && norm(q.q) != 0) {
     const Quatd l = log(q.q);
     out << "  q^t = exp(t log q):  log q = " << show_sv(l) << ",  t log q = " << show_sv(t * l) << "\n";
     if (std::abs(norm(q.q) - 1) < 1e-12) {
@@ -311,7 +361,11 @@ Place parse_place(std::string_view text) {
     throw InputError(what + ": expected LAT,LON in degrees (north and east positive), e.g. 35.68,139.69 for Tokyo");
   p.lat = parse_number(text.substr(0, comma), what + " latitude");
   p.lon = parse_number(text.substr(comma + 1), what + " longitude");
-  if (p.lat < -90 || p.lat > 90) throw InputError(what + ": latitude " + num(p.lat) + " is not from -90 to 90");
+  if (p.lat < -90 || p.lat > 90) {
+    char shown[40];
+    std::snprintf(shown, sizeof shown, "%.17g", p.lat);
+    throw InputError(what + ": latitude " + shown + " is not from -90 to 90");
+  }
   p.lon = std::remainder(p.lon, 360.0);  // exact: any longitude names a meridian in (-180, 180]
   if (p.lon == -180) p.lon = 180;
   return p;
@@ -335,7 +389,8 @@ double arc_between(const Vec3d& a, const Vec3d& b) { return detail::unit_angle(l
 
 void quat_route(const Place& from, const Place& to, int samples, const QuatOutput& how, std::ostream& out) {
   const Vec3d a = direction_of(from.lat, from.lon), b = direction_of(to.lat, to.lon);
-  const double arc = arc_between(a, b);
+  double arc = arc_between(a, b);
+  if (arc < 1e-12) arc = 0;  // one place (at a pole, every longitude is one place): rounding, not distance
   // The straight line on the map: latitude and longitude each interpolated, longitude the
   // shorter way round (across the 180° meridian when that is shorter), as a map draws it.
   const double dlon = std::remainder(to.lon - from.lon, 360.0);
@@ -348,6 +403,7 @@ void quat_route(const Place& from, const Place& to, int samples, const QuatOutpu
     map_arc += arc_between(prev, p);
     prev = p;
   }
+  if (map_arc < 1e-12) map_arc = 0;
   const auto km = [](double radians_value) { return radians_value * kEarthRadiusKm; };
   struct Sample {
     double t, gc_lat, gc_lon, map_lat, map_lon;
@@ -396,7 +452,8 @@ void quat_route(const Place& from, const Place& to, int samples, const QuatOutpu
   std::snprintf(ratio, sizeof ratio, "%.3g", arc > 0 ? map_arc / arc : 1.0);
   out << "on the map    " << deg(map_arc) << " = " << km_text(map_arc) << ", ×" << ratio
       << " the great circle   (latitude and longitude each interpolated, the Euler-angle way)\n";
-  out << "long way      " << deg(2 * pi<double> - arc) << " = " << km_text(2 * pi<double> - arc) << "   (the rest of the same great circle)\n";
+  if (arc > 0) out << "long way      " << deg(2 * pi<double> - arc) << " = " << km_text(2 * pi<double> - arc) << "   (the rest of the same great circle)\n";
+  else out << "long way      none: the two are one place\n";
   if (samples > 0) {
     out << "  t        great circle (lat, lon)   on the map (lat, lon)\n";
     for (const Sample& s : table) {

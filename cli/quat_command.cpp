@@ -55,7 +55,7 @@ void print_construction_steps(const RotationSpec& r, std::ostream& out) {
     }
     case RotationSpec::Kind::Components: {
       const double n = norm(r.q);
-      out << "  Fig. 7a: |q| = sqrt(w² + x² + y² + z²) = " << num(n, 0) << "\n";
+      out << "  Fig. 7a: |q| = sqrt(w² + x² + y² + z²) = " << norm_text(r.q) << "\n";
       if (std::abs(n - 1) > 1e-12)
         out << "  Fig. 7b: normalize(q) = q / |q| = " << show(unit(r)) << "  (q is not unit: the rotation is this one's)\n";
       break;
@@ -70,6 +70,16 @@ void print_matrix_steps(const Quatd& q, std::ostream& out) {
   const auto [w, x, y, z] = q;
   const double n2 = norm_squared(q);
   const bool unit_q = std::abs(n2 - 1) <= 1e-12;
+  if (squared_length_unreliable(n2)) {  // |q|² over- or underflows: the raw entries have no digits left
+    const Quatd u = normalize(q);
+    out << "  Fig. 11d: q as given is too " << (n2 > 1 ? "large" : "small") << " for its entries in double (|q|² = " << norm_text(q, true)
+        << "); from the unit q / |q|:\n   ";
+    const auto [w, x, y, z] = u;
+    const double e[9] = {w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y), 2 * (x * y + w * z), w * w - x * x + y * y - z * z,
+                         2 * (y * z - w * x), 2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z};
+    for (int k = 0; k < 9; ++k) out << " m" << k / 3 << k % 3 << " = " << num(e[k]) << (k < 8 ? "," : "\n");
+    return;
+  }
   const double e[9] = {w * w + x * x - y * y - z * z, 2 * (x * y - w * z),           2 * (x * z + w * y),
                        2 * (x * y + w * z),           w * w - x * x + y * y - z * z, 2 * (y * z - w * x),
                        2 * (x * z - w * y),           2 * (y * z + w * x),           w * w - x * x - y * y + z * z};
@@ -107,12 +117,17 @@ void print_multiplication_matrices(const Quatd& q, std::ostream& out, Json* json
     return a;
   };
   Mat4d right_inv_w;
-  const Quatd qi = inverse(q);
+  const Quatd qi = inverse(normalize(q));  // L(q) R(q⁻¹) = L(u) R(u⁻¹), u = q / |q|: no |q|² to over- or underflow
   for (std::size_t c = 0; c < 4; ++c) {
     const Quatd r = basis[c] * qi;
     right_inv_w.cols[c] = {r.w, r.x, r.y, r.z};
   }
-  const Mat4d rotation = article(left_w * right_inv_w);
+  Mat4d left_unit;
+  for (std::size_t c = 0; c < 4; ++c) {
+    const Quatd l = normalize(q) * basis[c];
+    left_unit.cols[c] = {l.w, l.x, l.y, l.z};
+  }
+  const Mat4d rotation = article(left_unit * right_inv_w);
   if (json) {
     json->set("left_matrix_xyzw", json_rows(article(left_w), 4)).set("right_matrix_xyzw", json_rows(article(right_w), 4));
     json->set("left_matrix_wxyz", json_rows(left_w, 4)).set("right_matrix_wxyz", json_rows(right_w, 4));
@@ -123,7 +138,7 @@ void print_multiplication_matrices(const Quatd& q, std::ostream& out, Json* json
   print_matrix(out, label("R(q)"), article(right_w), 4, "Fig. 11c, the article's layout (x, y, z, w): R(q) p = p q");
   print_matrix(out, label("L(q)"), left_w, 4, "kaiten's layout (w, x, y, z)");
   print_matrix(out, label("R(q)"), right_w, 4, "kaiten's layout (w, x, y, z)");
-  print_matrix(out, label("4x4"), rotation, 4, "Fig. 11d: L(q) R(q⁻¹), p -> q p q⁻¹, layout (x, y, z, w)");
+  print_matrix(out, label("4x4"), rotation, 4, "Fig. 11d: L(q) R(q⁻¹) = L(u) R(u⁻¹) with u = q / |q|, p -> q p q⁻¹, layout (x, y, z, w)");
 }
 
 // The calculator calls a rotation locked within 1e-9 rad (2e-7°) of lock: what a user types
@@ -178,7 +193,7 @@ void quat_show(const RotationSpec& rotation, const std::vector<EulerConvention>&
   }
   out << label("rotation") << rotation.text << "\n";
   if (how.steps) print_construction_steps(rotation, out);
-  out << label("quaternion") << "(w, x, y, z) = " << show(rotation.q) << "   |q| = " << num(norm(rotation.q), 0) << "\n";
+  out << label("quaternion") << "(w, x, y, z) = " << show(rotation.q) << "   |q| = " << norm_text(rotation.q) << "\n";
   if (std::abs(norm(rotation.q) - 1) > 1e-12)
     out << label("unit") << "q / |q| = " << show(q) << "   (the rotation below is this one's)\n";
   out << label("axis-angle") << deg(aa.angle) << " about " << show(aa.axis) << "\n";
@@ -198,30 +213,38 @@ Json json_rotation(const RotationSpec& r) {
 void print_normalized(const RotationSpec& r, std::ostream& out) {
   const double n = norm(r.q);
   if (std::abs(n - 1) > 1e-12)
-    out << "  " << r.text << " is not unit (|q| = " << num(n, 0) << "): its rotation is q / |q| = " << show(unit(r)) << "\n";
+    out << "  " << r.text << " is not unit (|q| = " << norm_text(r.q) << "): its rotation is q / |q| = " << show(unit(r)) << "\n";
 }
 
 void quat_rotate(const RotationSpec& rotation, const Vec3d& r, const QuatOutput& how, std::ostream& out) {
   quat_rotate(std::vector<RotationSpec>{rotation}, r, how, out);
 }
 
-void quat_rotate(const std::vector<RotationSpec>& rotations, const Vec3d& r, const QuatOutput& how, std::ostream& out) {
+void quat_rotate(const std::vector<RotationSpec>& rotations, const Vec3d& r_given, const QuatOutput& how, std::ostream& out) {
+  // Turned as r / 2^k and scaled back (exactly: a power of two), so a vector near the ends
+  // of the range turns as well as (1, 0, 0); only the answer must fit.
+  const double big = std::max({std::abs(r_given.x), std::abs(r_given.y), std::abs(r_given.z)});
+  int k = 0;
+  if (big > 0) std::frexp(big, &k);
+  const auto back = [k](const Vec3d& v) { return Vec3d{std::ldexp(v.x, k), std::ldexp(v.y, k), std::ldexp(v.z, k)}; };
+  const auto back_q = [k](const Quatd& v) { return Quatd{std::ldexp(v.w, k), std::ldexp(v.x, k), std::ldexp(v.y, k), std::ldexp(v.z, k)}; };
+  const Vec3d r{std::ldexp(r_given.x, -k), std::ldexp(r_given.y, -k), std::ldexp(r_given.z, -k)};
   Quatd q;  // first the first, then the next: q = qn ... q2 q1
   for (const RotationSpec& spec : rotations) q = unit(spec) * q;
   q = normalize(q);
-  const Quatd p = Quatd::pure(r);                 // Fig. 10a: the vector as a pure quaternion
-  const Quatd qp = q * p;
+  const Quatd p = back_q(Quatd::pure(r));         // Fig. 10a: the vector as a pure quaternion
+  const Quatd qp = back_q(q * Quatd::pure(r));
   const Quatd qi = inverse(q);                    // Fig. 7f
-  const Quatd qpq = qp * qi;                      // Fig. 10b: q p q^-1
+  const Quatd qpq = back_q(q * Quatd::pure(r) * qi);  // Fig. 10b: q p q^-1
   const Vec3d result = vector_part(qpq);
   const auto aa = to_axis_angle(q);
   const Vec3d& n = aa.axis;
-  const Vec3d parallel = dot(n, r) * n, perpendicular = r - parallel, v = cross(n, r);  // Fig. 9a-b
-  const Vec3d by_parts = parallel + std::cos(aa.angle) * perpendicular + std::sin(aa.angle) * v;  // Fig. 9d
-  const Vec3d by_matrix = to_mat3(q) * r;                              // Fig. 11d
+  const Vec3d parallel = back(dot(n, r) * n), perpendicular = back(r - dot(n, r) * n), v = back(cross(n, r));  // Fig. 9a-b
+  const Vec3d by_parts = back(dot(n, r) * n + std::cos(aa.angle) * (r - dot(n, r) * n) + std::sin(aa.angle) * cross(n, r));  // Fig. 9d
+  const Vec3d by_matrix = back(to_mat3(q) * r);                        // Fig. 11d
   const auto finite = [](const Vec3d& x) { return std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z); };
-  if (!finite(result) || !finite(vector_part(qp)) || !std::isfinite(qp.w) || !finite(by_parts) || !finite(by_matrix))
-    throw InputError("rotate: turning " + show(r) + " overflows double precision (a component would pass ±1.8e308)");
+  if (!finite(result))
+    throw InputError("rotate: turning " + show(r_given) + " overflows double precision (a component of r' would pass ±1.8e308)");
   std::string text;
   for (const RotationSpec& spec : rotations) text += (text.empty() ? "" : " ") + spec.text;
   if (how.json) {
@@ -231,7 +254,7 @@ void quat_rotate(const std::vector<RotationSpec>& rotations, const Vec3d& r, con
                  .set("rotation", text)
                  .set("rotations", list)
                  .set("unit_quaternion", json_quat(q))
-                 .set("vector", json_vec(r))
+                 .set("vector", json_vec(r_given))
                  .set("rotated", json_vec(result));
     if (how.steps) {
       j.set("p", json_quat(p)).set("qp", json_quat(qp)).set("q_inverse", json_quat(qi)).set("qpq_inverse", json_quat(qpq));
@@ -267,7 +290,7 @@ void quat_rotate(const std::vector<RotationSpec>& rotations, const Vec3d& r, con
         << "    r' = r∥ + cos θ r⊥ + sin θ v = " << show(by_parts) << "\n"
         << "  Fig. 11d: M r = " << show(by_matrix) << "\n";
   }
-  out << label("r") << show(r) << "\n" << label("r'") << show(result) << "\n";
+  out << label("r") << show(r_given) << "\n" << label("r'") << show(result) << "\n";
 }
 
 void quat_compose(const std::vector<RotationSpec>& rotations, const QuatOutput& how, std::ostream& out) {
@@ -338,6 +361,12 @@ void quat_slerp(const RotationSpec& from, const RotationSpec& to, const std::vec
     out << "slerp from " << from.text << " to " << to.text << (arc == Arc::Longest ? " (the long way)" : "") << "\n";
     print_normalized(from, out);
     print_normalized(to, out);
+    if (full_turn) {  // said always: the axis is kaiten's choice, not the input's
+      const auto turn = to_axis_angle(slerp(q1, q2_given, 0.5, arc) * conjugate(q1));
+      out << "  the long way from a rotation to itself is a full turn: q2 = -q1, Ω = 180°, sin Ω = 0, so the weights are\n"
+          << "  undefined and the ends do not say about which axis; kaiten turns about " << show(turn.axis)
+          << " (in the world), through u = " << show_sv(u) << "\n";
+    }
     if (how.steps) {
       out << "  Fig. 13b with p1 = q1, p2 = q2 as 4-vectors: p_t = p1 sin((1-t)Ω)/sin Ω + p2 sin(tΩ)/sin Ω\n"
           << "  q1·q2 = " << num(cos_half)
@@ -346,12 +375,6 @@ void quat_slerp(const RotationSpec& from, const RotationSpec& to, const std::vec
                       : "\n")
           << "  Ω = 2 atan2(|q1 - q2|, |q1 + q2|) = " << deg(half) << "   (the rotation angle is 2Ω = " << deg(2 * half)
           << ")\n";
-      if (full_turn) {
-        const auto turn = to_axis_angle(slerp(q1, q2_given, 0.5, arc) * conjugate(q1));
-        out << "  the long way from a rotation to itself is a full turn: q2 = -q1, Ω = 180°, sin Ω = 0, so the weights are\n"
-            << "  undefined and the ends do not say about which axis; kaiten turns about " << show(turn.axis)
-            << " (in the world), through u = " << show_sv(u) << "\n";
-      }
       if (orthonormal)
         out << "  Ω > 90°: p_t = cos(tΩ) p1 + sin(tΩ) u, u = the unit direction of p2 - (p1·p2) p1 = " << show_sv(u) << "\n";
     }
@@ -444,13 +467,13 @@ void quat_slerp_directions(const Vec3d& p1_in, const Vec3d& p2_in, const std::st
     for (const auto& [text, given, used] : {std::tuple{from, p1_in, p1}, std::tuple{to, p2_in, p2}})
       if (std::abs(length(given) - 1) > 1e-12)
         out << "  " << text << " is not unit (|p| = " << num(length(given), 0) << "): slerp runs between directions, p / |p| = " << show(used) << "\n";
+    if (theta > pi<double> - 1e-9)  // said always: the half circle is kaiten's choice
+      out << "  p2 = -p1: every half circle between them is as short (sin θ = 0); kaiten takes the one through "
+          << show(normalize(slerp(p1, p2, 0.5))) << "\n";
     if (how.steps) {
       out << "  Fig. 13b: p_t = p1 sin((1-t)θ)/sin θ + p2 sin(tθ)/sin θ\n"
           << "  θ = 2 atan2(|p1 - p2|, |p1 + p2|) = " << deg(theta) << "\n";
-      if (theta > pi<double> - 1e-9)
-        out << "  p2 = -p1: every half circle between them is as short (sin θ = 0); kaiten turns about " << show(normalize(cross(p1, any_perpendicular(p1))))
-            << "\n";
-      else if (theta > pi<double> / 2)
+      if (theta > pi<double> / 2)
         out << "  θ > 90°: computed as p_t = cos(tθ) p1 + sin(tθ) u, u the unit direction of p2 - (p1·p2) p1 (the same path, better conditioned)\n";
     }
   }
@@ -552,8 +575,10 @@ void add_quat_command(CLI::App& app) {
     std::vector<double> ts = state->ts;
     for (int i = 0; i < state->samples; ++i) ts.push_back(double(i) / (state->samples - 1));
     if (ts.empty()) ts = {0.0, 0.25, 0.5, 0.75, 1.0};
-    for (double t : ts)
+    for (double t : ts) {
       if (!std::isfinite(t)) throw InputError("--t: " + num(t) + " is not a finite number");
+      if (std::abs(t) > 1e6) throw InputError("--t: " + num(t, 0) + " is beyond ±1e6, where the angle t Ω keeps too few digits for the turn to mean anything");
+    }
     std::sort(ts.begin(), ts.end());  // in ascending t, whatever order --t and --samples gave them in
     ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
     // Two directions (Fig. 13's p1, p2) or two rotations; the first token is read first, so

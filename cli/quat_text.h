@@ -22,12 +22,30 @@ namespace kaiten::cli {
 constexpr double kCleanBelow = 5e-13;  // of the scale: rounding noise, printed as 0
 
 inline std::string num(double v, double scale = 1) {
-  if (std::abs(v) < kCleanBelow * scale) v = 0;
+  if (!std::isfinite(v)) return std::isnan(v) ? "(undefined)" : v > 0 ? "(beyond double)" : "-(beyond double)";
+  if (std::abs(v) < kCleanBelow * scale || v == 0) v = 0;  // and no "-0"
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
 }
 inline std::string deg(double radians_value) { return num(degrees(radians_value)) + "°"; }
+
+// A magnitude that may lie beyond double (|q|² of (1e300, ...) is 4e600): from its log10.
+inline std::string power_of_ten(double log10_value) {
+  const double e = std::floor(log10_value);
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.6ge%+.0f", std::pow(10.0, log10_value - e), e);
+  return buf;
+}
+// |q|, and |q|², as text whatever their size.
+inline std::string norm_text(const Quatd& q, bool squared = false) {
+  const double big = std::max({std::abs(q.w), std::abs(q.x), std::abs(q.y), std::abs(q.z)});
+  if (big == 0) return "0";
+  const Quatd unit_scale{q.w / big, q.x / big, q.y / big, q.z / big};
+  const double l = (squared ? 2 : 1) * (std::log10(big) + std::log10(norm(unit_scale)));
+  if (l > -300 && l < 308) return num(std::pow(10.0, l), 0);
+  return power_of_ten(l);
+}
 
 inline double largest(std::initializer_list<double> values) {
   double scale = 0;

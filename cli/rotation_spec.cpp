@@ -1,13 +1,17 @@
 #include "rotation_spec.h"
 
 #include <charconv>
+#include <cstdlib>
 #include <vector>
 
 namespace kaiten::cli {
 
 namespace {
 
-std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
+// A word as messages quote it; a long one is cut.
+std::string quoted(std::string_view s) {
+  return "'" + (s.size() > 60 ? std::string(s.substr(0, 60)) + "...' (" + std::to_string(s.size()) + " characters)" : std::string(s) + "'");
+}
 
 std::vector<std::string_view> split(std::string_view s, char sep) {
   std::vector<std::string_view> parts;
@@ -40,6 +44,9 @@ double parse_number(std::string_view text, std::string_view what) {
   const char* end = text.data() + text.size();
   if (!text.empty() && *begin == '+') ++begin;  // from_chars does not take a leading '+'
   const auto [ptr, ec] = std::from_chars(begin, end, value);
+  if (!text.empty() && ec == std::errc::result_out_of_range && ptr == end)
+    throw InputError(std::string(what) + ": " + quoted(text) + " is out of the range of double precision (" +
+                     (std::abs(std::strtod(std::string(text).c_str(), nullptr)) < 1 ? "below 4.9e-324, and not 0" : "beyond ±1.8e308") + ")");
   if (text.empty() || ec != std::errc() || ptr != end)
     throw InputError(std::string(what) + ": " + quoted(text) + " is not a number");
   if (!std::isfinite(value))
@@ -106,7 +113,6 @@ RotationSpec parse_rotation(std::string_view text) {
     const auto c = parse_list(parts[1], 4, what);
     spec.q = {c[0], c[1], c[2], c[3]};  // scalar first, as stored
     if (spec.q == Quatd{0, 0, 0, 0}) throw InputError(what + ": the zero quaternion is not a rotation");  // 1e-200 is not zero
-    if (!std::isfinite(norm(spec.q))) throw InputError(what + ": the norm |q| overflows double precision");
     return spec;
   }
   throw InputError(what + ": unknown form; use identity, x:DEG, y:DEG, z:DEG, axis:X,Y,Z:DEG, "

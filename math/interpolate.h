@@ -63,7 +63,10 @@ template <FixedVector V> V slerp(const V& p1, const V& p2, decltype(p1[0]) t) {
       u = V{-p1.y, p1.x, -p1.w, p1.z};  // a 4D direction perpendicular to p1
     }
   }
+  // Made perpendicular to p1 once more: for nearly opposite inputs u is short and its
+  // rounding is not (the path would leave the great circle and run unevenly).
   u = normalize(u);
+  u = normalize(u - p1 * dot(p1, u));
   return p1 * std::cos(t * theta) + u * std::sin(t * theta);
 }
 
@@ -91,6 +94,7 @@ template <class T> Quat<T> slerp_in(const Quat<T>& q1_in, const Quat<T>& q2_in, 
     u = u - dot(q1, u) * q1;
   }
   u = normalize(u);
+  u = normalize(u - dot(q1, u) * q1);  // perpendicular once more (see the vector slerp)
   return normalize(std::cos(t * theta) * q1 + std::sin(t * theta) * u);
 }
 

@@ -118,8 +118,19 @@ template <class T> Quat<T> normalize(const Quat<T>& q) {
 
 template <class T> constexpr Quat<T> conjugate(const Quat<T>& q) { return {q.w, -q.x, -q.y, -q.z}; }
 
-// q̄ / |q|^2 (Fig. 7f). Zero has no inverse: every component is then 0/0 = NaN.
-template <class T> constexpr Quat<T> inverse(const Quat<T>& q) { return conjugate(q) / norm_squared(q); }
+// q̄ / |q|^2 (Fig. 7f). Zero has no inverse: every component is then 0/0 = NaN. When |q|^2
+// over- or underflows (components past ~1e154 or under ~1e-146), q is scaled by its largest
+// component first: the inverse of (1e200, 0, 0, 0) is 1e-200, not 0.
+template <class T> Quat<T> inverse(const Quat<T>& q) {
+  const T squared = norm_squared(q);
+  if (squared_length_unreliable(squared)) [[unlikely]] {
+    const T largest = std::max({std::abs(q.w), std::abs(q.x), std::abs(q.y), std::abs(q.z)});
+    if (largest == 0 || !std::isfinite(largest)) return conjugate(q) / squared;
+    const Quat<T> s{q.w / largest, q.x / largest, q.y / largest, q.z / largest};
+    return conjugate(s) / norm_squared(s) / largest;
+  }
+  return conjugate(q) / squared;
+}
 
 template <class T> bool is_finite(const Quat<T>& q) {
   return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
@@ -235,15 +246,16 @@ template <class T> Quat<T> exp(const Quat<T>& q) {
   return Quat<T>::from_scalar_vector(e * std::cos(a), e * sinc(a) * v);
 }
 
-// log(q) = (ln|q|, θ v/|v|) with θ = atan2(|v|, w) the angle of q from the real axis;
-// v/|v| θ is computed as v / (|q| sinc θ), which stays exact as v -> 0. log(identity) is 0.
-// A negative real q (θ = pi) has every axis; this picks the x axis.
+// log(q) = (ln|q|, θ v/|v|) with θ = atan2(|v|, w) the angle of q from the real axis, in
+// [0, pi]. The direction v/|v| and θ are each computed apart (|v| and |q| scaled when their
+// squares would over- or underflow), so log stays exact for a vector part 1e-200 beside w,
+// near a negative real (θ -> pi, where sin θ has no digits left) and for components near
+// 1e300. log(identity) is 0; a negative real q (θ = pi) has every axis: this picks x.
 template <class T> Quat<T> log(const Quat<T>& q) {
   const Vec3<T> v = vector_part(q);
   const T n = norm(q), s = length(v);
-  const T theta = std::atan2(s, q.w);
-  if (s == T(0) && q.w < 0) return {std::log(n), pi<T>, 0, 0};
-  return Quat<T>::from_scalar_vector(std::log(n), v / (n * sinc(theta)));
+  if (s == T(0)) return {std::log(n), q.w < 0 ? pi<T> : T(0), 0, 0};
+  return Quat<T>::from_scalar_vector(std::log(n), (v / s) * std::atan2(s, q.w));
 }
 
 // q^t = exp(t log q): for a unit q, the rotation about the same axis by t times the angle.

@@ -85,7 +85,6 @@ template <FixedVector V> constexpr auto dot(const V& a, const V& b) {
   return s;
 }
 
-template <FixedVector V> auto length(const V& v) { return std::sqrt(dot(v, v)); }
 template <FixedVector V> constexpr auto length_squared(const V& v) { return dot(v, v); }
 
 // Whether a squared length has lost precision: it overflowed, or it is so small that its
@@ -94,6 +93,21 @@ template <FixedVector V> constexpr auto length_squared(const V& v) { return dot(
 template <class T> constexpr bool squared_length_unreliable(T squared) {
   return !(squared >= std::numeric_limits<T>::min() / std::numeric_limits<T>::epsilon() &&
            squared <= std::numeric_limits<T>::max());
+}
+
+// |v|, exact also near the ends of the range: (1e-200, 0, 0) has length 1e-200, not 0, and
+// (1e200, 1e200, 0) 1.41e200, not inf (scaled by the largest component when the squared
+// length is unreliable, as normalize does).
+template <FixedVector V> auto length(const V& v) {
+  const auto squared = dot(v, v);
+  if (squared_length_unreliable(squared)) [[unlikely]] {
+    auto largest = std::abs(v[0]);
+    for (std::size_t i = 1; i < dimension<V>; ++i) largest = std::max(largest, std::abs(v[i]));
+    if (largest == 0 || !std::isfinite(largest)) return std::sqrt(squared);
+    const V scaled = v / largest;
+    return largest * std::sqrt(dot(scaled, scaled));
+  }
+  return std::sqrt(squared);
 }
 
 // Unit vector along v; the zero vector stays zero (there is no direction to keep).

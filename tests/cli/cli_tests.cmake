@@ -37,6 +37,11 @@ kaiten_cli_test("unknown command" 64 stderr "'rendr' is not a verb of kaiten; di
 kaiten_cli_test("errors point to the verb's help" 64 stderr "\\(see kaiten quat slerp --help\\)" quat slerp x:0)
 kaiten_cli_test("slerp names the first bad token" 64 stderr "rotation 'x:abc'" quat slerp x:abc y:zz)
 kaiten_cli_test("slerp direction and rotation" 64 stderr "'1,0,0' is a direction and 'x:9' a rotation" quat slerp 1,0,0 x:9)
+kaiten_cli_test("quat operands with a dash" 0 stdout "^i -j\n  = -k\n" quat mul i -j)
+kaiten_cli_test("quat operands with a dash and flags" 0 stdout "\"result\": \\[0, 1, -1, 1\\]" quat add i -j --json k)
+kaiten_cli_test("quat negative exponent" 0 stdout "= 0.707107 \\+ 0.707107i" quat pow -i -0.5)
+kaiten_cli_test("out of double's range" 64 stderr "'1e400' is out of the range of double precision \\(beyond ±1.8e308\\)" quat show x:1e400)
+kaiten_cli_test("a long word is cut" 64 stderr "\\.\\.\\.' \\([0-9]+ characters\\) is not one" quat mul i aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa)
 
 # kaiten diff: each exit code, idiff's spellings, the rule idiff 2.4 skips.
 set(D ${CMAKE_CURRENT_SOURCE_DIR}/data/diff)

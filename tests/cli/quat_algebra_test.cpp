@@ -130,3 +130,45 @@ TEST_CASE("quat route: Tokyo to San Francisco, the great circle against the line
   CHECK_THROWS_WITH(parse_place("35"), Catch::Contains("expected LAT,LON"));
   CHECK(parse_place("0,540").lon == 180);  // any longitude names a meridian
 }
+
+TEST_CASE("quat algebra at the ends of the range: only the answer must fit, and underflow is said", "[cli][quat][algebra][accuracy]") {
+  CHECK(result_of("mul", {"1e200", "1e200", "1e-200"}) == Quatd{1e200, 0, 0, 0});  // 1e400 on the way
+  CHECK(result_of("inv", {"1e200"}) == Quatd{1e-200, 0, 0, 0});
+  CHECK(result_of("inv", {"1e-308"}).w == Approx(1e308));
+  const Quatd n = result_of("normalize", {"5e-324,0,0,5e-324"});
+  CHECK(n.w == Approx(std::sqrt(0.5)));
+  std::ostringstream out, d;
+  CHECK_THROWS_WITH(quat_arithmetic("mul", {parse_operand("1e-200"), parse_operand("1e-200")}, {}, out), Catch::Contains("underflows"));
+  CHECK_THROWS_WITH(quat_scale(1e-300, parse_operand("1e-300"), {}, out), Catch::Contains("underflows"));
+  quat_dot(parse_operand("1e160,1e160,1e160,1e160"), parse_operand("1e160,-1e160,1e160,-1e160"), {}, d);
+  CHECK_THAT(d.str(), Catch::EndsWith("  = 0\n"));
+  CHECK_THROWS_WITH(quat_unary("norm", parse_operand("1e308,1e308,1e308,1e308"), {}, out), Catch::Contains("|q| = 2e+308 is beyond double"));
+  // Steps never print inf or nan: a square past double is written from its logarithm.
+  const std::string steps = run("norm", {"1e300,1e300,1e300,1e300"}, {.steps = true});
+  CHECK_THAT(steps, Catch::Contains("= sqrt(4e+600)") && !Catch::Contains("inf") && !Catch::Contains("nan"));
+  CHECK_THAT(run("inv", {"1e308"}, {.steps = true}), !Catch::Contains("inf") && Catch::Contains("beyond double: computed with q scaled"));
+  CHECK_THAT(run("conj", {"0"}), Catch::Contains("  = 0\n  = (0, <0, 0, 0>)"));  // no -0
+  std::ostringstream p, huge;
+  quat_pow(parse_operand("2"), 1023, {}, p);
+  CHECK_THAT(p.str(), Catch::Contains("= 8.98847e+307"));  // a positive real: std::pow, exactly 2^1023
+  CHECK_THROWS_WITH(quat_pow(parse_operand("2"), 1024, {}, huge), Catch::Contains("overflows"));
+  CHECK_THROWS_WITH(quat_pow(parse_operand("x:90"), 1e16, {}, huge), Catch::Contains("beyond ±1e6"));
+}
+
+TEST_CASE("quat route: antipodes turn evenly, and one place at a pole is no distance", "[cli][quat][route]") {
+  std::ostringstream out, pole;
+  quat_route(parse_place("30,40"), parse_place("-30,-140"), 5, {.json = true}, out);
+  const Json j = Json::parse(out.str());
+  // Half way between antipodes is 90° from both (whichever great circle kaiten takes).
+  const auto direction = [&](std::size_t k) {
+    const auto& p = *(*j.get("samples")->items())[k].get("great_circle")->items();
+    const double lat = radians(*p[0].number()), lon = radians(*p[1].number());
+    return Vec3d{std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)};
+  };
+  CHECK(degrees(angle_between(direction(0), direction(2))) == Approx(90).epsilon(1e-9));
+  CHECK(degrees(angle_between(direction(0), direction(1))) == Approx(45).epsilon(1e-9));
+  CHECK(*j.get("great_circle_deg")->number() == Approx(180));
+  quat_route(parse_place("90,0"), parse_place("90,123"), 0, {}, pole);
+  CHECK_THAT(pole.str(), Catch::Contains("0° of arc = 0 km") && Catch::Contains("×1 the great circle") && Catch::Contains("none: the two are one place"));
+  CHECK_THROWS_WITH(parse_place("-90.0000001,0"), Catch::Contains("latitude -90.000000099999994 is not from -90 to 90"));
+}

@@ -1,4 +1,5 @@
 #include "cli/rotation_spec.h"
+#include "cli/arguments.h"
 
 #include "test_support.h"
 
@@ -32,7 +33,9 @@ TEST_CASE("rotation spec: bad input names the token and the problem", "[cli][spe
   CHECK_THAT(message("euler:XYZ:1,2,3"), Catch::Contains("Euler convention 'XYZ'"));
   CHECK_THAT(message("euler:intrinsic-XXZ:1,2,3"), Catch::Contains("no axis twice"));
   CHECK_THAT(message("q:0,0,0,0"), Catch::Contains("zero quaternion"));
-  CHECK_THAT(message("q:1e308,1e308,1e308,1e308"), Catch::Contains("overflows"));
+  CHECK(message("q:1e308,1e308,1e308,1e308") == "(no error)");  // |q| overflows, but its rotation does not
+  CHECK(normalize(parse_rotation("q:1e308,1e308,1e308,1e308").q) == Quatd{0.5, 0.5, 0.5, 0.5});
+  CHECK_THAT(message("x:1e400"), Catch::Contains("out of the range of double precision (beyond ±1.8e308)"));
   CHECK_THAT(message("w:10"), Catch::Contains("unknown form"));
   CHECK_THAT(message(""), Catch::Contains("unknown form"));
   CHECK_THAT(message("z:"), Catch::Contains("not a number"));
@@ -53,4 +56,12 @@ TEST_CASE("rotation spec: axes and quaternions near the ends of the double range
   CHECK(norm(small) == 1e-200);
   CHECK(normalize(small) == Quatd{});
   CHECK(normalize(Quatd{1e200, 1e200, 1e200, 1e200}) == Quatd{0.5, 0.5, 0.5, 0.5});
+}
+
+TEST_CASE("arguments: an empty word is the value of the option before it only if that option takes one", "[cli][errors]") {
+  CHECK_THROWS_WITH(reject_empty_arguments({"kaiten", "diff", "--fail", "", "a.png"}, {"--json"}), "--fail: the value is empty");
+  CHECK_THROWS_WITH(reject_empty_arguments({"kaiten", "quat", "mul", "--json", "", "i"}, {"--json"}),
+                    Catch::StartsWith("argument 4 is empty"));
+  CHECK_THROWS_WITH(reject_empty_arguments({"kaiten", "quat", "mul", "--t="}, {}), "--t: the value is empty");
+  CHECK_NOTHROW(reject_empty_arguments({"kaiten", "quat", "mul", "--json", "i", "j"}, {"--json"}));
 }

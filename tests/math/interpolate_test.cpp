@@ -181,3 +181,19 @@ TEST_CASE("squad: passes through the keys and is C1 at them", "[math][squad]") {
   }
   CHECK(Squad<double>(std::span<const Quatd>{})(0.5) == Quatd{});
 }
+
+TEST_CASE("slerp: directions that are antipodes up to rounding stay on one great circle at even speed", "[math][slerp][edge]") {
+  // (30°N, 40°E) and (30°S, 140°W) are antipodes on paper; in double they are 1e-16 off, so
+  // p2 - (p1·p2) p1 is all rounding. The path must still turn evenly: 45° a quarter.
+  const auto at = [](double lat, double lon) {
+    const double a = radians(lat), b = radians(lon);
+    return Vec3d{std::cos(a) * std::cos(b), std::cos(a) * std::sin(b), std::sin(a)};
+  };
+  for (const auto& [p1, p2] : {std::pair{at(30, 40), at(-30, -140)}, std::pair{at(20, 40), at(-20, -140)}}) {
+    for (double t : {0.25, 0.5, 0.75}) {
+      const Vec3d p = slerp(p1, p2, t);
+      CHECK(length(p) == Approx(1).epsilon(1e-15));
+      CHECK(degrees(angle_between(p1, p)) == Approx(180 * t).epsilon(1e-9));
+    }
+  }
+}

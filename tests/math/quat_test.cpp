@@ -312,3 +312,25 @@ TEST_CASE("quat: exp, log and pow", "[math][quat]") {
   // -1: every axis is a half turn; the result is still a valid logarithm.
   CHECK(max_abs_difference(exp(log(Quatd{-1, 0, 0, 0})), Quatd{-1, 0, 0, 0}) <= 1e-15);
 }
+
+TEST_CASE("quat: inverse, log and length at the ends of the double range", "[math][quat][accuracy]") {
+  // |q|² over- or underflows here; the answers do not.
+  CHECK(inverse(Quatd{1e200, 0, 0, 0}).w == Approx(1e-200));
+  CHECK(inverse(Quatd{1e-170, 0, 0, 0}).w == Approx(1e170));
+  CHECK(inverse(Quatd{1e-160, 0, 0, 0}).w == Approx(1e160).epsilon(1e-15));
+  const Quatd big = inverse(Quatd{1e300, 1e300, 1e300, 1e300});
+  CHECK(big.w == Approx(2.5e-301));
+  CHECK(big.x == Approx(-2.5e-301));
+  CHECK(length(Vec3d{1e-200, 0, 0}) == 1e-200);
+  CHECK(length(Vec3d{1e200, 1e200, 0}) == Approx(1.4142135623730951e200));
+  // log: near a negative real, a vector part 1e-200 beside w, components near 1e155.
+  CHECK(log(Quatd{-1, 0, 0, 1e-17}).z == Approx(pi<double>));
+  CHECK(log(Quatd{-1, 0, 0, 1e-10}).z == Approx(std::atan2(1e-10, -1)).epsilon(1e-15));
+  CHECK(log(Quatd{0, 1e-200, 0, 0}).x == Approx(pi<double> / 2));
+  CHECK(log(Quatd{1e-200, 1e-200, 0, 0}).x == Approx(pi<double> / 4));
+  CHECK(log(Quatd{1e155, 1e155, 1e155, 1e155}).x == Approx(std::atan2(std::sqrt(3.0), 1.0) / std::sqrt(3.0)));
+  const Quatd sideways = log(Quatd{-475.2535, 0, 1e-310, 0});  // the angle lies along j, where the vector part is
+  CHECK(sideways.x == 0);
+  CHECK(sideways.y == Approx(pi<double>));
+  CHECK(exp(Quatd{0, 1e155, 0, 0}).x == Approx(std::sin(1e155)));  // |v| no longer overflows
+}
