@@ -19,9 +19,12 @@ endif()
 add_library(kaiten_flags INTERFACE)
 add_library(kaiten::flags ALIAS kaiten_flags)
 target_compile_features(kaiten_flags INTERFACE cxx_std_20)
+# What a consumer of the installed headers keeps too: the math's reproducibility flags. The
+# warnings (and -Werror) are kaiten's own business: build interface only.
 # -Wno-restrict: GCC 12 reports std::string concatenations falsely (GCC bug 105329).
-target_compile_options(kaiten_flags INTERFACE -ffp-contract=off -fno-math-errno -Wall -Wextra -Wpedantic
-                       $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict> $<$<BOOL:${KAITEN_WERROR}>:-Werror>)
+target_compile_options(kaiten_flags INTERFACE -ffp-contract=off -fno-math-errno
+                       $<BUILD_INTERFACE:-Wall -Wextra -Wpedantic $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict> $<$<BOOL:${KAITEN_WERROR}>:-Werror>>)
+set_target_properties(kaiten_flags PROPERTIES EXPORT_NAME flags)
 if(KAITEN_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "KAITEN_FUZZ needs clang (libFuzzer): cmake --preset fuzz")
@@ -30,9 +33,9 @@ if(KAITEN_FUZZ)
   target_compile_options(kaiten_flags INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 if(KAITEN_SANITIZE)
-  target_compile_options(kaiten_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
-                         -fno-sanitize-recover=all)
-  target_link_options(kaiten_flags INTERFACE -fsanitize=address,undefined)
+  target_compile_options(kaiten_flags INTERFACE $<BUILD_INTERFACE:-fsanitize=address,undefined -fno-omit-frame-pointer
+                         -fno-sanitize-recover=all>)
+  target_link_options(kaiten_flags INTERFACE $<BUILD_INTERFACE:-fsanitize=address,undefined>)
 endif()
 set(CMAKE_CXX_EXTENSIONS OFF)
 
@@ -45,11 +48,14 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 # stb from Debian's libstb: the headers and the compiled implementations (stb_truetype).
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
+include(GNUInstallDirs)
 add_subdirectory(math)
 add_subdirectory(renderer)
 add_subdirectory(compare)
 add_subdirectory(scenes)
 add_subdirectory(cli)
+
+include(cmake/install.cmake)  # cmake --install, the CMake package, pkg-config, CPack
 
 if(BUILD_TESTING)
   add_subdirectory(tests)

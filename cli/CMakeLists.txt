@@ -8,3 +8,4 @@ target_compile_definitions(kaiten_cli PRIVATE KAITEN_VERSION="${PROJECT_VERSION}
 add_executable(kaiten main.cpp)
 target_compile_definitions(kaiten PRIVATE KAITEN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(kaiten PRIVATE kaiten::cli)
+set_target_properties(kaiten PROPERTIES EXPORT_NAME kaiten)

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <OpenImageIO/parallel.h>
 #include <algorithm>
+#include <cstdlib>
 #include <array>
 #include <cstdio>
 #include <functional>
@@ -255,9 +256,10 @@ struct Input {
 // (GOLDEN/<scene>/<scene>_NNNN.png); a scene with no goldens yet stands for its first,
 // middle and last frames. Frames are rendered in memory when the case is judged.
 std::vector<Input> scene_inputs(const fs::path& folder, const fs::path& golden_root, int threads, const std::string& lang) {
-  if (path_kind(folder) != PathKind::Folder)
-    throw InputError("verify: --scenes " + folder.string() + " is " + describe_path(folder) + ", not a folder of scene files");
-  const std::vector<fs::path> files = scenes::scene_files(folder);
+  const bool one = path_kind(folder) == PathKind::RegularFile && folder.extension() == ".toml";  // one scene file
+  if (path_kind(folder) != PathKind::Folder && !one)
+    throw InputError("verify: --scenes " + folder.string() + " is " + describe_path(folder) + ", not a folder of scene files (or one .toml)");
+  const std::vector<fs::path> files = one ? std::vector<fs::path>{folder} : scenes::scene_files(folder);
   std::error_code ec;
   if (files.empty()) throw InputError("verify: --scenes " + folder.string() + " holds no .toml scene files");
   std::vector<Input> inputs;
@@ -362,7 +364,7 @@ void add_verify_command(CLI::App& app, int& exit_code) {
   auto* verify = app.add_subcommand("verify", "Compare rendered images with golden images, matched by relative path");
   verify->add_option("--golden", st->golden, "The folder of golden images")->required();
   verify->add_option("images", st->inputs, "Rendered images, or folders of them");
-  verify->add_option("--scenes", st->scenes, "Instead of images: a folder of scene files, rendered frame by frame as the goldens name them");
+  verify->add_option("--scenes", st->scenes, "Instead of images: a folder of scene files (or one), rendered frame by frame as the goldens name them");
   verify->add_option("--lang", st->lang, "With --scenes: the language of the scenes' texts (en, ja)")->capture_default_str();
   verify->add_flag("--update", st->update, "Write the goldens that are new or failing, from renders that decode, and say which");
   verify->add_option("--report", st->report, "Write an HTML report: a .html file, or a folder for index.html");
@@ -373,6 +375,16 @@ void add_verify_command(CLI::App& app, int& exit_code) {
       "cannot be read. --update writes a golden only from a render that decoded, only inside the golden\n"
       "folder, once; a render that cannot be read never replaces a golden.");
   verify->callback([st, &exit_code] {
+    // The update workflow people know: KAITEN_UPDATE_GOLDENS=1 (as BLENDER_TEST_UPDATE) is
+    // --update, for a whole ctest run; in CI (CI=true, as GitHub, GitLab and Jenkins set it)
+    // goldens are never written, whichever asked.
+    const char* env_update = std::getenv("KAITEN_UPDATE_GOLDENS");
+    const bool env_asks = env_update && std::string(env_update) == "1";
+    if (env_asks) st->update = true;
+    const char* ci = std::getenv("CI");
+    if (st->update && ci && (std::string(ci) == "true" || std::string(ci) == "1"))
+      throw InputError(std::string("verify: ") + (env_asks ? "KAITEN_UPDATE_GOLDENS=1" : "--update") +
+                       " with CI=" + ci + ": goldens are never written in CI; update them where you can look at them, and commit them");
     const fs::path golden_root(st->golden);
     const PathKind golden_kind = path_kind(golden_root);
     if (golden_kind == PathKind::Missing && st->update) {
@@ -396,7 +408,9 @@ void add_verify_command(CLI::App& app, int& exit_code) {
     Outputs outputs;
     for (const Input& in : inputs)
       if (!in.path.empty()) outputs.add_input(in.path);
-    if (!st->scenes.empty())
+    const bool one_scene = !st->scenes.empty() && path_kind(st->scenes) == PathKind::RegularFile;
+    if (one_scene) outputs.add_input(st->scenes);
+    else if (!st->scenes.empty())
       for (const auto& e : fs::recursive_directory_iterator(st->scenes)) outputs.add_input(e.path());  // scenes, includes, OBJs
     const CompareOptions options = st->flags.options(outputs);
     const ImageLimits limits = st->flags.limits();
@@ -502,8 +516,11 @@ void add_verify_command(CLI::App& app, int& exit_code) {
       std::vector<std::string> seen;
       for (const Input& in : inputs) seen.push_back(in.rel);
       std::sort(seen.begin(), seen.end());
+      // One scene file answers for its own golden folder only.
+      const std::string only = one_scene ? fs::path(st->scenes).stem().string() + "/" : std::string();
       for (const Input& g : images_under(golden_root)) {
         if (std::binary_search(seen.begin(), seen.end(), g.rel)) continue;
+        if (!only.empty() && g.rel.rfind(only, 0) != 0) continue;
         ReportCase c{g.rel, "missing", "a golden image with no rendered image to compare", std::nullopt, {}, {}, {}};
         if (want_images) c.expected = read_or_empty(g.path);
         counts[c.status]++;

@@ -4,3 +4,4 @@
 add_library(kaiten_compare STATIC compare.cpp)
 add_library(kaiten::compare ALIAS kaiten_compare)
 target_link_libraries(kaiten_compare PUBLIC kaiten::renderer PRIVATE PkgConfig::OIIO)
+set_target_properties(kaiten_compare PROPERTIES EXPORT_NAME compare)

@@ -5,3 +5,4 @@ add_library(kaiten::renderer ALIAS kaiten_renderer)
 target_link_libraries(kaiten_renderer
   PUBLIC kaiten::math
   PRIVATE PkgConfig::OIIO PkgConfig::STB tinyobjloader::tinyobjloader)
+set_target_properties(kaiten_renderer PROPERTIES EXPORT_NAME renderer)

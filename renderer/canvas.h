@@ -18,7 +18,7 @@
 
 #include "color.h"
 #include "image.h"
-#include "math/vec.h"
+#include "../math/vec.h"
 
 namespace kaiten {
 

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "canvas.h"
-#include "math/euler.h"
+#include "../math/euler.h"
 #include "mesh.h"
 #include "raster.h"
 #include "text.h"

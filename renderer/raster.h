@@ -19,7 +19,7 @@
 
 #include "color.h"
 #include "image.h"
-#include "math/quat.h"
+#include "../math/quat.h"
 #include "mesh.h"
 #include "texture.h"
 

@@ -3,8 +3,8 @@
 
 #include <memory>
 
-#include "renderer/mesh.h"
-#include "renderer/texture.h"
+#include "../renderer/mesh.h"
+#include "../renderer/texture.h"
 
 namespace kaiten::scenes {
 

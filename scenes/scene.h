@@ -16,11 +16,11 @@
 #include <string>
 #include <vector>
 
-#include "math/interpolate.h"
-#include "renderer/figure.h"
-#include "renderer/mesh.h"
-#include "renderer/raster.h"
-#include "renderer/texture.h"
+#include "../math/interpolate.h"
+#include "../renderer/figure.h"
+#include "../renderer/mesh.h"
+#include "../renderer/raster.h"
+#include "../renderer/texture.h"
 
 namespace kaiten::scenes {
 

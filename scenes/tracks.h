@@ -9,7 +9,7 @@
 // key and after the last, the rotation holds.
 #pragma once
 
-#include "math/metrics.h"
+#include "../math/metrics.h"
 #include "scene.h"
 
 namespace kaiten::scenes {

@@ -32,3 +32,9 @@ catch_discover_tests(kaiten_tests)
 
 # The command as a user runs it: exit codes and one-line errors.
 include(cli/cli_tests.cmake)
+
+# The installed package, used by an out-of-tree project (tests/consumer/) as the README shows.
+add_test(NAME "package: install, then build and test tests/consumer against it"
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer_test.cmake)
+set_tests_properties("package: install, then build and test tests/consumer against it" PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)

@@ -3,6 +3,9 @@
 #   SCRIPT --list                 the case names (ctest registers one test each)
 #   SCRIPT KAITEN ARG WORK CASE   run one case in WORK/CASE, a fresh folder
 cases=()
+# These cases write goldens into their own scratch folders on purpose: a CI machine's CI=true
+# (which makes kaiten refuse to write goldens) is not theirs to obey.
+unset CI KAITEN_UPDATE_GOLDENS
 def() { cases+=("$1"); }
 fail() { echo "FAIL: $*" >&2; exit 1; }
 # skip WHY: the case cannot run here (a tool is missing); ctest reports it skipped, not passed.

@@ -1,0 +1,30 @@
+# cmake --install: the kaiten command, the public headers under include/kaiten/ (a consumer
+# writes #include <kaiten/math/quat.h>), the libraries, a CMake package
+# (find_package(kaiten 0.1 CONFIG REQUIRED) gives kaiten::math, kaiten::renderer,
+# kaiten::compare, kaiten::scenes and the command kaiten::kaiten, with kaiten_add_image_test
+# and kaiten_add_scene_tests), a pkg-config file, and CPack's Debian package.
+include(CMakePackageConfigHelpers)
+
+set(KAITEN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/kaiten)
+
+# Only the public headers: each library's folder of .h files (not its sources, scenes or data).
+foreach(folder math renderer compare scenes)
+  file(GLOB headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${folder}/*.h)
+  install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kaiten/${folder} COMPONENT development)
+endforeach()
+
+install(TARGETS kaiten_flags kaiten_math kaiten_renderer kaiten_compare kaiten_scenes EXPORT kaitenTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
+install(TARGETS kaiten EXPORT kaitenTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+install(EXPORT kaitenTargets NAMESPACE kaiten:: DESTINATION ${KAITEN_CMAKE_DIR} COMPONENT development)
+
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/kaitenConfig.cmake.in ${PROJECT_BINARY_DIR}/kaitenConfig.cmake
+                              INSTALL_DESTINATION ${KAITEN_CMAKE_DIR})
+# 0.x: a minor version may break the interface, so a consumer asking for 0.1 takes 0.1.*.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/kaitenConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/kaitenConfig.cmake ${PROJECT_BINARY_DIR}/kaitenConfigVersion.cmake
+              ${PROJECT_SOURCE_DIR}/cmake/KaitenImageTests.cmake ${PROJECT_SOURCE_DIR}/cmake/kaiten_image_test.cmake
+        DESTINATION ${KAITEN_CMAKE_DIR} COMPONENT development)
+
+configure_file(${PROJECT_SOURCE_DIR}/cmake/kaiten.pc.in ${PROJECT_BINARY_DIR}/kaiten.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/kaiten.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT development)

@@ -1,0 +1,26 @@
+# One golden-image test (see KaitenImageTests.cmake): run the command, then kaiten verify.
+#   cmake -DKAITEN=... [-DRUN=<the command>] [-DOUTPUT=...] [-DSCENE=...] -DGOLDEN=... [-DFLAGS=...] -P kaiten_image_test.cmake
+if(DEFINED RUN AND NOT RUN STREQUAL "")
+  # The command writes into OUTPUT (a folder, or a file in one): the folder is made first.
+  get_filename_component(ext "${OUTPUT}" LAST_EXT)
+  string(TOLOWER "${ext}" ext)
+  if(ext MATCHES "^\\.(png|exr|tif|tiff|jpg|jpeg|pfm|ppm|pgm|bmp|tga|hdr|webp|dpx)$")
+    get_filename_component(folder "${OUTPUT}" DIRECTORY)
+  else()
+    set(folder "${OUTPUT}")
+  endif()
+  file(MAKE_DIRECTORY "${folder}")
+  execute_process(COMMAND ${RUN} RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the command that writes ${OUTPUT} failed (${rc}): ${RUN}")
+  endif()
+endif()
+# KAITEN_UPDATE_GOLDENS=1 (and CI=true's refusal) reach kaiten verify through the environment.
+if(DEFINED SCENE AND NOT SCENE STREQUAL "")
+  execute_process(COMMAND ${KAITEN} verify --scenes "${SCENE}" --golden "${GOLDEN}" ${FLAGS} RESULT_VARIABLE rc)
+else()
+  execute_process(COMMAND ${KAITEN} verify "${OUTPUT}" --golden "${GOLDEN}" ${FLAGS} RESULT_VARIABLE rc)
+endif()
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "kaiten verify: ${rc} (0 pass, 2 a failure: see the lines above)")
+endif()

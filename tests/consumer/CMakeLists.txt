@@ -1,0 +1,20 @@
+# A project of your own that tests its images with kaiten: the README's example, as ctest
+# builds and runs it against kaiten's staged install on every run.
+cmake_minimum_required(VERSION 3.25)
+project(spin LANGUAGES CXX)
+
+find_package(kaiten 0.1 CONFIG REQUIRED)
+enable_testing()
+
+# A program that renders with kaiten::renderer and checks itself with kaiten::compare.
+add_executable(spin spin.cpp)
+target_link_libraries(spin PRIVATE kaiten::renderer kaiten::compare)
+set(GOLDEN ${CMAKE_CURRENT_SOURCE_DIR}/../golden/consumer)
+add_test(NAME spin-compares-itself COMMAND spin ${CMAKE_CURRENT_BINARY_DIR}/self.png ${GOLDEN}/images/spin.png)
+
+# The same image judged by kaiten verify: run the command, compare what it wrote.
+kaiten_add_image_test(NAME spin-golden COMMAND spin ${CMAKE_CURRENT_BINARY_DIR}/images/spin.png
+                      OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/images GOLDEN ${GOLDEN}/images)
+
+# Every scene file of a folder, each rendered in memory against its goldens.
+kaiten_add_scene_tests(DIRECTORY scenes GOLDEN ${GOLDEN}/scenes PREFIX scene- TOLERANCE portable)
