@@ -28,3 +28,28 @@ install(FILES ${PROJECT_BINARY_DIR}/kaitenConfig.cmake ${PROJECT_BINARY_DIR}/kai
 
 configure_file(${PROJECT_SOURCE_DIR}/cmake/kaiten.pc.in ${PROJECT_BINARY_DIR}/kaiten.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/kaiten.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT development)
+
+# Debian packages (cpack -G DEB in the release build): kaiten, the command, its runtime
+# libraries found by dpkg-shlibdeps and its fonts; kaiten-dev, the headers, the static
+# libraries and the CMake and pkg-config files, with the -dev packages a consumer links.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME kaiten)
+set(CPACK_PACKAGE_VENDOR "the kaiten developers")
+set(CPACK_PACKAGE_CONTACT "the kaiten developers <kaiten@invalid>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEB_COMPONENT_INSTALL ON)
+set(CPACK_COMPONENTS_ALL runtime development)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME kaiten)
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS "fonts-dejavu-core")
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_SUGGESTS "fonts-ipafont-gothic, ffmpeg")
+set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME kaiten-dev)
+set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
+set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS
+    "kaiten (= ${PROJECT_VERSION}), libopenimageio-dev, libstb-dev, libtomlplusplus-dev, libtinyobjloader-dev, pkg-config")
+set(CPACK_COMPONENT_RUNTIME_DESCRIPTION "the kaiten command: render 3D rotation, verify images against goldens")
+set(CPACK_COMPONENT_DEVELOPMENT_DESCRIPTION "kaiten's headers, libraries and CMake package, for image regression tests of your own")
+include(CPack)

@@ -38,3 +38,6 @@ add_test(NAME "package: install, then build and test tests/consumer against it"
          COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer_test.cmake)
 set_tests_properties("package: install, then build and test tests/consumer against it" PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+add_test(NAME "package: the Debian packages hold what they should and declare their dependencies"
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/deb -P ${CMAKE_CURRENT_SOURCE_DIR}/package/deb_test.cmake)
+set_tests_properties("package: the Debian packages hold what they should and declare their dependencies" PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
