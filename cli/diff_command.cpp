@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <OpenImageIO/parallel.h>
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <array>
 #include <cstdio>
@@ -355,7 +356,7 @@ Image read_or_empty(const fs::path& p) {
 
 void add_verify_command(CLI::App& app, int& exit_code) {
   struct State {
-    std::string golden, report, scenes, lang = "en";
+    std::string golden, report, junit, scenes, lang = "en";
     std::vector<std::string> inputs;
     bool update = false, json = false;
     CompareFlags flags;
@@ -364,6 +365,7 @@ void add_verify_command(CLI::App& app, int& exit_code) {
   auto* verify = app.add_subcommand("verify", "Compare rendered images with golden images, matched by relative path");
   verify->add_option("--golden", st->golden, "The folder of golden images")->required();
   verify->add_option("images", st->inputs, "Rendered images, or folders of them");
+  verify->add_option("--junit", st->junit, "Also write a JUnit XML report (GitLab, Jenkins, GitHub Actions): one test case per image");
   verify->add_option("--scenes", st->scenes, "Instead of images: a folder of scene files (or one), rendered frame by frame as the goldens name them");
   verify->add_option("--lang", st->lang, "With --scenes: the language of the scenes' texts (en, ja)")->capture_default_str();
   verify->add_flag("--update", st->update, "Write the goldens that are new or failing, from renders that decode, and say which");
@@ -375,6 +377,9 @@ void add_verify_command(CLI::App& app, int& exit_code) {
       "cannot be read. --update writes a golden only from a render that decoded, only inside the golden\n"
       "folder, once; a render that cannot be read never replaces a golden.");
   verify->callback([st, &exit_code] {
+    const auto started = std::chrono::steady_clock::now();
+    if (!st->junit.empty() && fs::path(st->junit).extension() != ".xml")
+      throw InputError("verify: --junit " + st->junit + ": give the name of a .xml file for the JUnit report");
     // The update workflow people know: KAITEN_UPDATE_GOLDENS=1 (as BLENDER_TEST_UPDATE) is
     // --update, for a whole ctest run; in CI (CI=true, as GitHub, GitLab and Jenkins set it)
     // goldens are never written, whichever asked.
@@ -426,6 +431,7 @@ void add_verify_command(CLI::App& app, int& exit_code) {
       for (const Input& in : inputs)
         if (!written.count(in.rel)) outputs.add_input(golden_root / in.rel);
       if (!st->report.empty()) report_file = plan_report(outputs, st->report);
+      if (!st->junit.empty()) outputs.plan(st->junit);
     } catch (const FileError& e) {
       throw CommandError(kUnreadable, std::string("verify: ") + e.what() + "; nothing was written");
     }
@@ -531,6 +537,15 @@ void add_verify_command(CLI::App& app, int& exit_code) {
     }
     // A new golden that was written is done; one that was not is work left.
     const int failed = counts["fail"] + counts["error"] + counts["missing"] + counts["new"] - counts["written"];
+    if (!st->junit.empty()) {
+      try {
+        outputs.write(st->junit, junit_xml(cases, "kaiten verify --golden " + st->golden, report_file,
+                                           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()));
+      } catch (const FileError& e) {
+        throw CommandError(kUnreadable, e.what());
+      }
+      if (!st->json) std::cout << "junit: " << st->junit << "\n";
+    }
     if (!report_file.empty()) {
       try {
         write_report(outputs, report_file, cases, options, "kaiten verify: " + st->golden);

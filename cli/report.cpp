@@ -116,7 +116,7 @@ void write_report(Outputs& outputs, const std::filesystem::path& file, std::vect
           "<i style=\"background:#ff00ff\"></i>NaN or infinity. "
           "Hover over (or click) the first image to see the actual one.</p>\n";
   for (const ReportCase& c : cases) {
-    html += "<section class=\"case " + c.status + "\"><h2><span class=\"badge\">" + escape(c.status) + "</span>" +
+    html += "<section id=\"" + escape(c.name) + "\" class=\"case " + c.status + "\"><h2><span class=\"badge\">" + escape(c.status) + "</span>" +
             escape(c.name) + "</h2>\n<div>" + escape(c.message) + "</div>\n<div class=\"images\">";
     if (c.expected.width && c.actual.width) {
       html += "<figure class=\"swap\" onclick=\"this.classList.toggle('flipped')\">" +
@@ -151,6 +151,70 @@ void write_report(Outputs& outputs, const std::filesystem::path& file, std::vect
   html += "</body></html>\n";
 
   outputs.write(file, html);
+}
+
+namespace {
+
+// Text for XML: the five characters escaped, and characters XML 1.0 cannot hold (controls
+// other than tab and newline) written as U+FFFD.
+std::string xml_escape(const std::string& s) {
+  std::string out;
+  for (unsigned char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default:
+        if (c < 0x20 && c != '\t' && c != '\n') out += "\xEF\xBF\xBD";
+        else out += char(c);
+    }
+  }
+  return out;
+}
+
+std::string statistics_text(const CompareStats& st) {
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "%dx%d, %d channels; %zu pixels over the fail threshold, %zu over the warn threshold; max error %.6g at (%d, %d); "
+                "mean error %.6g, RMS %.6g, PSNR %.4g dB",
+                st.width, st.height, st.channels, st.fail_pixels, st.warn_pixels, st.max_error, st.max_x, st.max_y, st.mean_error, st.rms_error,
+                st.psnr);
+  return buf;
+}
+
+}  // namespace
+
+std::string junit_xml(const std::vector<ReportCase>& cases, const std::string& suite, const std::filesystem::path& report, double seconds) {
+  int failures = 0, errors = 0;
+  for (const ReportCase& c : cases) {
+    if (c.status == "error") ++errors;
+    else if (c.status == "fail" || c.status == "new" || c.status == "missing") ++failures;
+  }
+  char time[32];
+  std::snprintf(time, sizeof time, "%.3f", seconds);
+  const std::string counts = " tests=\"" + std::to_string(cases.size()) + "\" failures=\"" + std::to_string(failures) + "\" errors=\"" +
+                             std::to_string(errors) + "\"";
+  std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"kaiten verify\"" + counts + " time=\"" + time + "\">\n";
+  xml += "  <testsuite name=\"" + xml_escape(suite) + "\"" + counts + " skipped=\"0\" time=\"" + time + "\">\n";
+  for (const ReportCase& c : cases) {
+    xml += "    <testcase classname=\"kaiten.verify\" name=\"" + xml_escape(c.name) + "\" time=\"0\"";
+    const bool failed = c.status == "fail" || c.status == "new" || c.status == "missing";
+    if (!failed && c.status != "error" && c.status != "warn") {
+      xml += "/>\n";
+      continue;
+    }
+    xml += ">\n";
+    std::string body = c.message;
+    if (c.stats) body += "\n" + statistics_text(*c.stats);
+    if (!report.empty()) body += std::string(c.stats ? "\nheat map: " : "\nreport: ") + report.string() + "#" + c.name;
+    if (c.status == "error") xml += "      <error type=\"unreadable\" message=\"" + xml_escape(c.message) + "\">" + xml_escape(body) + "</error>\n";
+    else if (failed) xml += "      <failure type=\"" + c.status + "\" message=\"" + xml_escape(c.message) + "\">" + xml_escape(body) + "</failure>\n";
+    else xml += "      <system-out>" + xml_escape("warning: " + body) + "</system-out>\n";
+    xml += "    </testcase>\n";
+  }
+  return xml + "  </testsuite>\n</testsuites>\n";
 }
 
 std::filesystem::path plan_report(Outputs& outputs, const std::filesystem::path& path) {

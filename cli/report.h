@@ -24,6 +24,13 @@ struct ReportCase {
   Image expected, actual, heat;  // empty where there is none
 };
 
+// A JUnit XML report (the format GitLab, Jenkins and GitHub Actions' test reporters read):
+// one <testcase> per image, a <failure> for a failing, new or missing one with the
+// statistics in its message, an <error> for one that cannot be read. `report` is the HTML
+// report's file (empty: none), which each failure points to for its heat map.
+std::string junit_xml(const std::vector<ReportCase>& cases, const std::string& suite, const std::filesystem::path& report,
+                      double seconds);
+
 // Plan the report's file before the work: `path` is a .html file, or a folder (made if
 // missing) that receives index.html. Returns the file. Throws FileError.
 std::filesystem::path plan_report(Outputs& outputs, const std::filesystem::path& path);
