@@ -356,7 +356,7 @@ Image read_or_empty(const fs::path& p) {
 
 void add_verify_command(CLI::App& app, int& exit_code) {
   struct State {
-    std::string golden, report, junit, scenes, lang = "en";
+    std::string golden, report, junit, scenes, lang = "en", tolerance = "exact";
     std::vector<std::string> inputs;
     bool update = false, json = false;
     CompareFlags flags;
@@ -365,6 +365,11 @@ void add_verify_command(CLI::App& app, int& exit_code) {
   auto* verify = app.add_subcommand("verify", "Compare rendered images with golden images, matched by relative path");
   verify->add_option("--golden", st->golden, "The folder of golden images")->required();
   verify->add_option("images", st->inputs, "Rendered images, or folders of them");
+  verify->add_option("--tolerance", st->tolerance,
+                     "exact (not one 8-bit step), portable (one step on 0.1% of the pixels, none past 1.5), or auto: exact when the "
+                     "goldens' FINGERPRINT matches this build, else portable; the threshold flags given override it")
+      ->check(CLI::IsMember({"exact", "portable", "auto"}))
+      ->capture_default_str();
   verify->add_option("--junit", st->junit, "Also write a JUnit XML report (GitLab, Jenkins, GitHub Actions): one test case per image");
   verify->add_option("--scenes", st->scenes, "Instead of images: a folder of scene files (or one), rendered frame by frame as the goldens name them");
   verify->add_option("--lang", st->lang, "With --scenes: the language of the scenes' texts (en, ja)")->capture_default_str();
@@ -376,7 +381,7 @@ void add_verify_command(CLI::App& app, int& exit_code) {
       "Exit code: 0 when every image passes (warnings included); 2 when any fails, is new, is missing or\n"
       "cannot be read. --update writes a golden only from a render that decoded, only inside the golden\n"
       "folder, once; a render that cannot be read never replaces a golden.");
-  verify->callback([st, &exit_code] {
+  verify->callback([st, verify, &exit_code] {
     const auto started = std::chrono::steady_clock::now();
     if (!st->junit.empty() && fs::path(st->junit).extension() != ".xml")
       throw InputError("verify: --junit " + st->junit + ": give the name of a .xml file for the JUnit report");
@@ -417,6 +422,40 @@ void add_verify_command(CLI::App& app, int& exit_code) {
     if (one_scene) outputs.add_input(st->scenes);
     else if (!st->scenes.empty())
       for (const auto& e : fs::recursive_directory_iterator(st->scenes)) outputs.add_input(e.path());  // scenes, includes, OBJs
+    // The tolerance: a preset for the thresholds the command line did not set.
+    std::string tolerance = st->tolerance;
+    fs::path fingerprint_file;  // the goldens' FINGERPRINT: in the golden folder or above it
+    for (fs::path d = fs::absolute(golden_root); !d.empty(); d = d.parent_path()) {
+      if (path_kind(d / "FINGERPRINT") == PathKind::RegularFile) {
+        fingerprint_file = d / "FINGERPRINT";
+        break;
+      }
+      if (d == d.parent_path()) break;
+    }
+    if (tolerance == "auto") {
+      std::string recorded;
+      if (!fingerprint_file.empty()) {
+        const FileBytes b = read_file(fingerprint_file, "the goldens' FINGERPRINT", 4096);
+        recorded.assign(b.bytes.begin(), b.bytes.end());
+      }
+      tolerance = recorded == build_fingerprint() ? "exact" : "portable";
+      if (!st->json)
+        std::cout << "tolerance: " << tolerance << " ("
+                  << (fingerprint_file.empty() ? "the goldens have no FINGERPRINT"
+                      : tolerance == "exact"   ? fingerprint_file.string() + " matches this build"
+                                               : fingerprint_file.string() + " is another build's")
+                  << ")\n";
+    }
+    if (tolerance == "portable") {
+      const auto unset = [&](const char* name) { return verify->get_option(name)->count() == 0; };
+      Thresholds& t = st->flags.thresholds;
+      if (unset("--fail")) t.fail = 0.002;
+      if (unset("--failpercent")) t.fail_percent = 0.1;
+      if (unset("--hardfail")) t.hard_fail = 0.006;
+      if (unset("--warn")) t.warn = 0.002;
+    }
+    // A first update of goldens no FINGERPRINT covers records this build's, for --tolerance auto.
+    const bool write_fingerprint = st->update && fingerprint_file.empty();
     const CompareOptions options = st->flags.options(outputs);
     const ImageLimits limits = st->flags.limits();
     fs::path report_file;
@@ -432,6 +471,7 @@ void add_verify_command(CLI::App& app, int& exit_code) {
         if (!written.count(in.rel)) outputs.add_input(golden_root / in.rel);
       if (!st->report.empty()) report_file = plan_report(outputs, st->report);
       if (!st->junit.empty()) outputs.plan(st->junit);
+      if (write_fingerprint) outputs.plan(golden_root / "FINGERPRINT", golden_root);
     } catch (const FileError& e) {
       throw CommandError(kUnreadable, std::string("verify: ") + e.what() + "; nothing was written");
     }
@@ -537,6 +577,13 @@ void add_verify_command(CLI::App& app, int& exit_code) {
     }
     // A new golden that was written is done; one that was not is work left.
     const int failed = counts["fail"] + counts["error"] + counts["missing"] + counts["new"] - counts["written"];
+    if (write_fingerprint && counts["updated"] + counts["written"] > 0) {
+      try {
+        outputs.write(golden_root / "FINGERPRINT", build_fingerprint());
+      } catch (const FileError& e) {
+        throw CommandError(kUnreadable, e.what());
+      }
+    }
     if (!st->junit.empty()) {
       try {
         outputs.write(st->junit, junit_xml(cases, "kaiten verify --golden " + st->golden, report_file,

@@ -4,10 +4,11 @@
 #                         OUTPUT <file or folder> GOLDEN <file or folder>
 #                         [TOLERANCE <preset> | TOLERANCE <kaiten verify flags>...])
 #     runs COMMAND (or, with SCENE alone, `kaiten render <file> --out <OUTPUT>`), then
-#     `kaiten verify OUTPUT --golden GOLDEN` with the tolerance. Presets: exact (not one
-#     8-bit step; the default), portable (one step on 0.1% of the pixels, at most 1.5 steps:
-#     goldens made on another machine's libm), or idiff-style flags (--fail 0.01
-#     --failpercent 1 ...).
+#     `kaiten verify OUTPUT --golden GOLDEN` with the tolerance: auto (the default: exact when
+#     the goldens' FINGERPRINT, in their folder or above, is this kaiten's build, portable
+#     when not), exact (not one 8-bit step), portable (one step on 0.1% of the pixels, none
+#     past 1.5: goldens made with another libm), or kaiten verify's idiff-style flags
+#     (--fail 0.01 --failpercent 1 ...).
 #   kaiten_add_scene_tests(DIRECTORY <folder of scene files> GOLDEN <folder> [TOLERANCE ...])
 #     one test per scene file, rendered in memory by `kaiten verify --scenes` against the
 #     golden folder's frames of that scene.
@@ -18,10 +19,10 @@ include_guard(GLOBAL)
 set(_KAITEN_IMAGE_TEST_SCRIPT "${CMAKE_CURRENT_LIST_DIR}/kaiten_image_test.cmake")
 
 function(_kaiten_tolerance out)
-  if(NOT ARGN OR ARGN STREQUAL "exact")
-    set(flags "")
-  elseif(ARGN STREQUAL "portable")
-    set(flags --fail 0.002 --failpercent 0.1 --hardfail 0.006)
+  if(NOT ARGN)
+    set(flags --tolerance auto)
+  elseif(ARGN STREQUAL "exact" OR ARGN STREQUAL "portable" OR ARGN STREQUAL "auto")
+    set(flags --tolerance ${ARGN})
   else()
     set(flags ${ARGN})
   endif()

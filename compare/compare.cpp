@@ -1,6 +1,8 @@
 #include "compare.h"
 
 #include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/oiioversion.h>
+#include <gnu/libc-version.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 #include <OpenImageIO/parallel.h>
@@ -346,6 +348,14 @@ Image heatmap(const FloatImage& expected, const FloatImage& actual, const Compar
       p[2] = std::uint8_t(std::lround(b * 255)), p[3] = 255;
     }
   return out;
+}
+
+}  // namespace kaiten
+
+namespace kaiten {
+
+std::string build_fingerprint() {
+  return std::string("compiler ") + __VERSION__ + "\nglibc " + gnu_get_libc_version() + "\nOpenImageIO " + OIIO_VERSION_STRING + "\n";
 }
 
 }  // namespace kaiten

@@ -93,6 +93,11 @@ struct SizeMismatch : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// What the bytes of a render can depend on, as tests/golden/FINGERPRINT records it: the
+// compiler, the C library and OpenImageIO ("compiler 12.2.0\nglibc 2.36\nOpenImageIO 2.4.7.1\n").
+// Goldens made under the same fingerprint are compared exactly; under another, portably.
+std::string build_fingerprint();
+
 CompareStats compare_images(const FloatImage& a, const FloatImage& b, const CompareOptions& options, int threads = 0);
 
 // idiff's difference image: a - b (or |a - b|) times scale, as floats.

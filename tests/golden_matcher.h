@@ -30,13 +30,6 @@ namespace kaiten::test {
 inline std::filesystem::path golden_dir() { return std::filesystem::path(KAITEN_TEST_DATA_DIR) / "golden"; }
 inline std::filesystem::path test_output_dir() { return std::filesystem::path(KAITEN_TEST_OUTPUT_DIR); }
 
-// What the bytes of a render can depend on.
-inline std::string build_fingerprint() {
-  std::ostringstream s;
-  s << "compiler " << __VERSION__ << "\nglibc " << gnu_get_libc_version() << "\nOpenImageIO " << OIIO_VERSION_STRING << "\n";
-  return s.str();
-}
-
 inline bool golden_made_here() {
   std::ifstream in(golden_dir() / "FINGERPRINT");
   std::stringstream s;

@@ -104,3 +104,21 @@ if(rc EQUAL 0)
   message(FATAL_ERROR "a broken JUnit report validated: the schema checks nothing")
 endif()
 run(64 --golden ${WORK}/junit/golden ${WORK}/junit/renders --junit ${WORK}/junit/report.txt)
+
+# --tolerance: portable lets one step through where exact does not; auto chooses by the
+# goldens' FINGERPRINT, which a first --update writes.
+file(MAKE_DIRECTORY ${WORK}/tol/renders)
+file(COPY_FILE ${DATA}/flat64.png ${WORK}/tol/renders/a.png)
+run(0 --golden ${WORK}/tol/golden ${WORK}/tol/renders --update)
+if(NOT EXISTS ${WORK}/tol/golden/FINGERPRINT)
+  message(FATAL_ERROR "a first --update did not record the build's FINGERPRINT")
+endif()
+file(COPY_FILE ${DATA}/onestep64.png ${WORK}/tol/renders/a.png)  # one pixel of 4,096 one 8-bit step off
+run(2 --golden ${WORK}/tol/golden ${WORK}/tol/renders --tolerance exact)
+run(0 --golden ${WORK}/tol/golden ${WORK}/tol/renders --tolerance portable)
+run(2 --golden ${WORK}/tol/golden ${WORK}/tol/renders --tolerance auto)
+expect("${out}" "tolerance: exact \\(.*FINGERPRINT matches this build\\)")
+file(WRITE ${WORK}/tol/golden/FINGERPRINT "compiler 1.0\nglibc 1.0\nOpenImageIO 1.0\n")
+run(0 --golden ${WORK}/tol/golden ${WORK}/tol/renders --tolerance auto)
+expect("${out}" "tolerance: portable \\(.*FINGERPRINT is another build's\\)")
+run(2 --golden ${WORK}/tol/golden ${WORK}/tol/renders --tolerance portable --failpercent 0)  # a flag given overrides the preset
