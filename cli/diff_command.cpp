@@ -277,8 +277,8 @@ std::vector<Input> scene_inputs(const fs::path& folder, const fs::path& golden_r
         if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
         const long f = std::stol(digits);
         if (f >= scene->frames)
-          throw InputError("verify: the golden " + e.path().string() + " names frame " + digits + ", but " + file.string() + " has " +
-                           std::to_string(scene->frames) + " frames");
+          throw CommandError(1, "verify: the golden " + e.path().string() + " names frame " + digits + ", but " + file.string() + " has " +
+                                    std::to_string(scene->frames) + " frames");
         frames.insert(int(f));
       }
     if (frames.empty()) frames = {0, (scene->frames - 1) / 2, scene->frames - 1};
@@ -379,22 +379,44 @@ void add_verify_command(CLI::App& app, int& exit_code) {
   add_compare_flags(*verify, st->flags);
   verify->footer(
       "Exit code: 0 when every image passes (warnings included); 2 when any fails, is new, is missing or\n"
-      "cannot be read. --update writes a golden only from a render that decoded, only inside the golden\n"
-      "folder, once; a render that cannot be read never replaces a golden.");
+      "cannot be read, or when nothing was compared; 1 or 4 when a file cannot be read or written; 64 for a\n"
+      "bad command line. --update writes a golden only from a render that decoded, only inside the golden\n"
+      "folder, once; a render that cannot be read never replaces a golden. KAITEN_UPDATE_GOLDENS=1 in the\n"
+      "environment is --update; with CI set (true, 1, yes: anything but 0, false, no) both are refused.");
   verify->callback([st, verify, &exit_code] {
     const auto started = std::chrono::steady_clock::now();
-    if (!st->junit.empty() && fs::path(st->junit).extension() != ".xml")
-      throw InputError("verify: --junit " + st->junit + ": give the name of a .xml file for the JUnit report");
+    if (!st->junit.empty()) {  // checked before any folder is made, so a refusal leaves nothing
+      const fs::path j(st->junit);
+      if (j.extension() != ".xml") throw InputError("verify: --junit " + st->junit + ": give the name of a .xml file for the JUnit report");
+      const fs::path parent = j.parent_path().empty() ? fs::path(".") : j.parent_path();
+      if (path_kind(parent) != PathKind::Folder)
+        throw InputError("verify: --junit " + st->junit + ": its folder " + parent.string() + " is " + describe_path(parent) + ", not a folder");
+      if (path_kind(j) == PathKind::Folder) throw InputError("verify: --junit " + st->junit + ": is a folder; give the name of the .xml file to write");
+      if (!st->report.empty() && fs::path(st->report).lexically_normal() == j.lexically_normal())
+        throw InputError("verify: --junit and --report name one file, " + st->junit);
+    }
     // The update workflow people know: KAITEN_UPDATE_GOLDENS=1 (as BLENDER_TEST_UPDATE) is
     // --update, for a whole ctest run; in CI (CI=true, as GitHub, GitLab and Jenkins set it)
     // goldens are never written, whichever asked.
-    const char* env_update = std::getenv("KAITEN_UPDATE_GOLDENS");
-    const bool env_asks = env_update && std::string(env_update) == "1";
+    // A yes or no in the environment, however it is spelled; "" is unset.
+    const auto word = [](const char* v) {
+      std::string w = v ? v : "";
+      w.erase(0, w.find_first_not_of(" \t"));
+      w.erase(w.find_last_not_of(" \t") + 1);
+      std::transform(w.begin(), w.end(), w.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+      return w;
+    };
+    const std::string env_update = word(std::getenv("KAITEN_UPDATE_GOLDENS"));
+    const bool env_asks = env_update == "1" || env_update == "true" || env_update == "yes" || env_update == "on";
+    if (!env_asks && !env_update.empty() && env_update != "0" && env_update != "false" && env_update != "no" && env_update != "off")
+      throw InputError("verify: KAITEN_UPDATE_GOLDENS=" + std::string(std::getenv("KAITEN_UPDATE_GOLDENS")) +
+                       ": give 1 to write the goldens that are new or failing (or 0, or unset it)");
     if (env_asks) st->update = true;
-    const char* ci = std::getenv("CI");
-    if (st->update && ci && (std::string(ci) == "true" || std::string(ci) == "1"))
-      throw InputError(std::string("verify: ") + (env_asks ? "KAITEN_UPDATE_GOLDENS=1" : "--update") +
-                       " with CI=" + ci + ": goldens are never written in CI; update them where you can look at them, and commit them");
+    // Any CI value but a no is CI: GitHub and GitLab set true, AppVeyor True, some 1 or yes.
+    const std::string ci = word(std::getenv("CI"));
+    if (st->update && !ci.empty() && ci != "0" && ci != "false" && ci != "no" && ci != "off")
+      throw InputError(std::string("verify: ") + (env_asks ? "KAITEN_UPDATE_GOLDENS=1" : "--update") + " with CI=" +
+                       std::getenv("CI") + ": goldens are never written in CI; update them where you can look at them, and commit them");
     const fs::path golden_root(st->golden);
     const PathKind golden_kind = path_kind(golden_root);
     if (golden_kind == PathKind::Missing && st->update) {
@@ -435,8 +457,10 @@ void add_verify_command(CLI::App& app, int& exit_code) {
     if (tolerance == "auto") {
       std::string recorded;
       if (!fingerprint_file.empty()) {
-        const FileBytes b = read_file(fingerprint_file, "the goldens' FINGERPRINT", 4096);
-        recorded.assign(b.bytes.begin(), b.bytes.end());
+        const FileBytes b = read_file(fingerprint_file, "FINGERPRINT file", 4096);
+        for (std::uint8_t c : b.bytes)
+          if (c != '\r') recorded += char(c);  // CRLF line ends, or none at the end, are the same record
+        if (!recorded.empty() && recorded.back() != '\n') recorded += '\n';
       }
       tolerance = recorded == build_fingerprint() ? "exact" : "portable";
       if (!st->json)
@@ -455,7 +479,9 @@ void add_verify_command(CLI::App& app, int& exit_code) {
       if (unset("--warn")) t.warn = 0.002;
     }
     // A first update of goldens no FINGERPRINT covers records this build's, for --tolerance auto.
-    const bool write_fingerprint = st->update && fingerprint_file.empty();
+    // Only for a golden folder this run fills from empty: goldens already there were made by
+    // some other build, which a FINGERPRINT written now would misstate.
+    const bool write_fingerprint = st->update && fingerprint_file.empty() && images_under(golden_root).empty();
     const CompareOptions options = st->flags.options(outputs);
     const ImageLimits limits = st->flags.limits();
     fs::path report_file;
@@ -575,6 +601,8 @@ void add_verify_command(CLI::App& app, int& exit_code) {
         cases.push_back(std::move(c));
       }
     }
+    if (cases.empty())  // a run that compared nothing proves nothing
+      throw CommandError(kFail, "verify: nothing to compare: no rendered images and no goldens in " + st->golden);
     // A new golden that was written is done; one that was not is work left.
     const int failed = counts["fail"] + counts["error"] + counts["missing"] + counts["new"] - counts["written"];
     if (write_fingerprint && counts["updated"] + counts["written"] > 0) {

@@ -28,9 +28,6 @@ std::string Json::dump() const {
   return out;
 }
 
-namespace {
-
-// The length of the valid UTF-8 sequence starting at s[i], or 0.
 std::size_t utf8_length(const std::string& s, std::size_t i) {
   const unsigned char c = static_cast<unsigned char>(s[i]);
   const std::size_t n = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
@@ -39,6 +36,8 @@ std::size_t utf8_length(const std::string& s, std::size_t i) {
     if ((static_cast<unsigned char>(s[i + k]) >> 6) != 2) return 0;
   return n;
 }
+
+namespace {
 
 void append_string(std::string& out, const std::string& text) {
   // JSON text is Unicode: a byte that is not valid UTF-8 (a file name in another

@@ -11,6 +11,9 @@
 
 namespace kaiten::cli {
 
+// The length of the valid UTF-8 sequence starting at s[i], or 0 (a byte of another encoding).
+std::size_t utf8_length(const std::string& s, std::size_t i);
+
 class Json {
  public:
   using Array = std::vector<Json>;

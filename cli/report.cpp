@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "json.h"
+
 namespace kaiten::cli {
 
 std::string html_escape(const std::string& s) {
@@ -155,21 +157,36 @@ void write_report(Outputs& outputs, const std::filesystem::path& file, std::vect
 
 namespace {
 
-// Text for XML: the five characters escaped, and characters XML 1.0 cannot hold (controls
-// other than tab and newline) written as U+FFFD.
+// Text for XML: the five characters escaped; tab, newline and carriage return as character
+// references (kept exactly, in attributes too); other control characters, which XML 1.0
+// cannot hold, and bytes that are not UTF-8 (a name in another encoding) as U+FFFD.
 std::string xml_escape(const std::string& s) {
   std::string out;
-  for (unsigned char c : s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    const std::size_t n = utf8_length(s, i);
+    if (n == 0) {
+      out += "\xEF\xBF\xBD";
+      ++i;
+      continue;
+    }
+    if (n > 1) {
+      out.append(s, i, n);
+      i += n;
+      continue;
+    }
     switch (c) {
       case '&': out += "&amp;"; break;
       case '<': out += "&lt;"; break;
       case '>': out += "&gt;"; break;
       case '"': out += "&quot;"; break;
       case '\'': out += "&apos;"; break;
-      default:
-        if (c < 0x20 && c != '\t' && c != '\n') out += "\xEF\xBF\xBD";
-        else out += char(c);
+      case '\t': out += "&#9;"; break;
+      case '\n': out += "&#10;"; break;
+      case '\r': out += "&#13;"; break;
+      default: out += c < 0x20 || c == 0x7f ? std::string("\xEF\xBF\xBD") : std::string(1, char(c));
     }
+    ++i;
   }
   return out;
 }
@@ -190,7 +207,7 @@ std::string junit_xml(const std::vector<ReportCase>& cases, const std::string& s
   int failures = 0, errors = 0;
   for (const ReportCase& c : cases) {
     if (c.status == "error") ++errors;
-    else if (c.status == "fail" || c.status == "new" || c.status == "missing") ++failures;
+    else if (c.status == "fail" || c.status == "missing" || (c.status == "new" && c.message.rfind("written", 0) != 0)) ++failures;
   }
   char time[32];
   std::snprintf(time, sizeof time, "%.3f", seconds);
@@ -200,7 +217,12 @@ std::string junit_xml(const std::vector<ReportCase>& cases, const std::string& s
   xml += "  <testsuite name=\"" + xml_escape(suite) + "\"" + counts + " skipped=\"0\" time=\"" + time + "\">\n";
   for (const ReportCase& c : cases) {
     xml += "    <testcase classname=\"kaiten.verify\" name=\"" + xml_escape(c.name) + "\" time=\"0\"";
-    const bool failed = c.status == "fail" || c.status == "new" || c.status == "missing";
+    const bool written = c.status == "new" && c.message.rfind("written", 0) == 0;  // an update wrote it: done
+    const bool failed = (c.status == "fail" || c.status == "new" || c.status == "missing") && !written;
+    if (written) {
+      xml += ">\n      <system-out>" + xml_escape(c.message) + "</system-out>\n    </testcase>\n";
+      continue;
+    }
     if (!failed && c.status != "error" && c.status != "warn") {
       xml += "/>\n";
       continue;

@@ -114,7 +114,7 @@ update_stays_in_the_golden_folder() {
   run 4 "work/golden/sub is a link to a missing folder.*nothing was written" -- "$K" verify --golden work/golden work/renders --update
   [[ ! -e nowhere ]] || fail "a folder was made through a dangling link"
   rm -r work/golden/sub work/renders/sub
-  run 0 "" -- "$K" verify --golden work/golden work/renders --update
+  run 2 "nothing to compare" -- "$K" verify --golden work/golden work/renders --update  # the link is not followed: no renders
   [[ -z $(find . -path ./work -prune -o -newer g.orig -name '*.png' -print | grep -v '^./other/l.png$') ]] ||
     fail "a file was written outside the golden folder: $(find . -newer g.orig -name '*.png')"
   [[ ! -e work/golden/linked ]] || fail "the folder link was followed into the goldens"
