@@ -35,7 +35,9 @@ endif()
 if(KAITEN_SANITIZE)
   target_compile_options(kaiten_flags INTERFACE $<BUILD_INTERFACE:-fsanitize=address,undefined -fno-omit-frame-pointer
                          -fno-sanitize-recover=all>)
-  target_link_options(kaiten_flags INTERFACE $<BUILD_INTERFACE:-fsanitize=address,undefined>)
+  # Installed from a sanitized build, the static libraries are instrumented: whoever links
+  # them links the sanitizers' runtimes too (the compile flags stay kaiten's own).
+  target_link_options(kaiten_flags INTERFACE -fsanitize=address,undefined)
 endif()
 set(CMAKE_CXX_EXTENSIONS OFF)
 
