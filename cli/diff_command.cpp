@@ -563,7 +563,7 @@ void add_verify_command(CLI::App& app, int& exit_code) {
           c.message = c.status == "new" ? "written as a new golden: " + golden.string()
                                         : "golden rewritten (it was: " + c.message + ")";
           c.status = c.status == "new" ? "new" : "updated";
-          if (c.status == "new") counts["written"]++;
+          if (c.status == "new") counts["written"]++, c.written = true;
         } catch (const FileError& e) {
           c.status = "error";
           c.message = std::string("the golden cannot be written: ") + e.what();

@@ -37,19 +37,21 @@ std::size_t utf8_length(const std::string& s, std::size_t i) {
   return n;
 }
 
-namespace {
-
-void append_string(std::string& out, const std::string& text) {
-  // JSON text is Unicode: a byte that is not valid UTF-8 (a file name in another
-  // encoding) becomes U+FFFD, so every output parses.
+std::string valid_utf8(const std::string& text) {
   std::string s;
   for (std::size_t i = 0; i < text.size();) {
     const std::size_t n = utf8_length(text, i);
     if (n == 0) s += "\xEF\xBF\xBD", ++i;
     else s.append(text, i, n), i += n;
   }
+  return s;
+}
+
+namespace {
+
+void append_string(std::string& out, const std::string& text) {
   out += '"';
-  for (unsigned char c : s) {
+  for (unsigned char c : valid_utf8(text)) {
     switch (c) {
       case '"': out += "\\\""; break;
       case '\\': out += "\\\\"; break;

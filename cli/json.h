@@ -13,6 +13,9 @@ namespace kaiten::cli {
 
 // The length of the valid UTF-8 sequence starting at s[i], or 0 (a byte of another encoding).
 std::size_t utf8_length(const std::string& s, std::size_t i);
+// `text` as valid UTF-8: each byte of another encoding (a file name) becomes U+FFFD, so JSON
+// and XML written from it always parse.
+std::string valid_utf8(const std::string& text);
 
 class Json {
  public:

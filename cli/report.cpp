@@ -160,21 +160,9 @@ namespace {
 // Text for XML: the five characters escaped; tab, newline and carriage return as character
 // references (kept exactly, in attributes too); other control characters, which XML 1.0
 // cannot hold, and bytes that are not UTF-8 (a name in another encoding) as U+FFFD.
-std::string xml_escape(const std::string& s) {
+std::string xml_escape(const std::string& text) {
   std::string out;
-  for (std::size_t i = 0; i < s.size();) {
-    const unsigned char c = static_cast<unsigned char>(s[i]);
-    const std::size_t n = utf8_length(s, i);
-    if (n == 0) {
-      out += "\xEF\xBF\xBD";
-      ++i;
-      continue;
-    }
-    if (n > 1) {
-      out.append(s, i, n);
-      i += n;
-      continue;
-    }
+  for (unsigned char c : valid_utf8(text)) {  // bytes of UTF-8 sequences (>= 0x80) pass as they are
     switch (c) {
       case '&': out += "&amp;"; break;
       case '<': out += "&lt;"; break;
@@ -186,7 +174,6 @@ std::string xml_escape(const std::string& s) {
       case '\r': out += "&#13;"; break;
       default: out += c < 0x20 || c == 0x7f ? std::string("\xEF\xBF\xBD") : std::string(1, char(c));
     }
-    ++i;
   }
   return out;
 }
@@ -207,7 +194,7 @@ std::string junit_xml(const std::vector<ReportCase>& cases, const std::string& s
   int failures = 0, errors = 0;
   for (const ReportCase& c : cases) {
     if (c.status == "error") ++errors;
-    else if (c.status == "fail" || c.status == "missing" || (c.status == "new" && c.message.rfind("written", 0) != 0)) ++failures;
+    else if (c.status == "fail" || c.status == "missing" || (c.status == "new" && !c.written)) ++failures;
   }
   char time[32];
   std::snprintf(time, sizeof time, "%.3f", seconds);
@@ -217,9 +204,8 @@ std::string junit_xml(const std::vector<ReportCase>& cases, const std::string& s
   xml += "  <testsuite name=\"" + xml_escape(suite) + "\"" + counts + " skipped=\"0\" time=\"" + time + "\">\n";
   for (const ReportCase& c : cases) {
     xml += "    <testcase classname=\"kaiten.verify\" name=\"" + xml_escape(c.name) + "\" time=\"0\"";
-    const bool written = c.status == "new" && c.message.rfind("written", 0) == 0;  // an update wrote it: done
-    const bool failed = (c.status == "fail" || c.status == "new" || c.status == "missing") && !written;
-    if (written) {
+    const bool failed = (c.status == "fail" || c.status == "new" || c.status == "missing") && !c.written;
+    if (c.written) {  // a new golden an update wrote: done
       xml += ">\n      <system-out>" + xml_escape(c.message) + "</system-out>\n    </testcase>\n";
       continue;
     }

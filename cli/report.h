@@ -22,6 +22,7 @@ struct ReportCase {
   std::string message;   // one line for people
   std::optional<CompareStats> stats;
   Image expected, actual, heat;  // empty where there is none
+  bool written = false;  // "new", and --update wrote it as a golden: done, not work left
 };
 
 // A JUnit XML report (the format GitLab, Jenkins and GitHub Actions' test reporters read):
