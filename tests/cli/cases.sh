@@ -27,3 +27,46 @@ run_cases() {
   "$CASE"
   echo "ok: $CASE"
 }
+
+# A render held still, on an event rather than a guess at the machine's speed: the render
+# starts its video after its first manifest and its video temporary are written, and a
+# pipe holds less than one frame of over 1 MiB (640 x 480 RGBA; 1 MiB is the most Linux
+# lets a pipe hold by default), so while the stand-in ffmpeg reads nothing the render
+# cannot get past its first frames.
+#   hold_ffmpeg DIR [REAL]  makes DIR/ffmpeg (put DIR first on PATH): it writes its pid to
+#                           DIR/held, waits for release_ffmpeg DIR, then reads the frames
+#                           and throws them away, or becomes the ffmpeg REAL.
+#   wait_held DIR PID       until the stand-in holds; fails if the render PID ended first.
+#   release_ffmpeg DIR      lets it go on; never blocks, even if it is gone.
+#   wait_gone PID           until the process PID (not a child of this shell) has ended;
+#                           false if it still runs after 120 s (it waits for no work).
+hold_ffmpeg() {
+  mkdir -p "$1" && mkfifo "$1/go" || fail "cannot make $1/go"
+  # The stand-in opens the FIFO read-write before it says it holds: the word sent by
+  # release_ffmpeg then waits in the FIFO however late it comes to read it.
+  cat >"$1/ffmpeg" <<SCRIPT
+#!/usr/bin/env bash
+exec {go}<>"$1/go"
+echo \$\$ >"$1/held.tmp" && mv "$1/held.tmp" "$1/held"
+read -r _ <&\$go
+exec {go}<&-
+${2:+exec "$2" "\$@"}
+exec cat >/dev/null
+SCRIPT
+  chmod +x "$1/ffmpeg"
+}
+wait_held() {
+  until [[ -e $1/held ]]; do
+    kill -0 "$2" 2>/dev/null || [[ -e $1/held ]] || fail "the render ended before its video began"
+    sleep 0.01
+  done
+}
+release_ffmpeg() { local fd; exec {fd}<>"$1/go"; echo go >&"$fd"; exec {fd}>&-; }
+wait_gone() {
+  local i
+  for ((i = 0; i < 12000; i++)); do  # gone, or a zombie nobody reaps (in a container whose init does not)
+    [[ -e /proc/$1 ]] && ! grep -qs ') Z' "/proc/$1/stat" || return 0
+    sleep 0.01
+  done
+  return 1
+}

@@ -191,8 +191,23 @@ signals_leave_nothing() {
     no_temporaries
     rm -f diff.bmp core core.*
   done
-  [[ $caught -ge 1 ]] || fail "no signal arrived while a temporary existed: the test did not test the cleanup"
-  echo "signals sent while a temporary existed: $caught of 3"
+  echo "diff: signals sent while a temporary existed: $caught of 3 (a race the machine's speed decides)"
+  # And for certain: a render held by a stand-in ffmpeg while its frames' folder and its
+  # video's temporary exist, then each signal.
+  printf '[timeline]\nframes = 8\n[canvas]\nsize = [640, 480]\nsamples = 1\n[[object]]\nname = "a"\nshape = "cube"\n' >held.toml
+  for sig in INT TERM HUP; do
+    hold_ffmpeg "$PWD/hold-$sig"
+    PATH="$PWD/hold-$sig:$PATH" "$K" render held.toml --quiet --out "r-$sig" --video "r-$sig.mp4" &  # job control is on
+    pid=$!
+    wait_held "hold-$sig" $pid
+    [[ -n $(find . -maxdepth 1 -name '.kaiten-*.mp4') ]] || fail "no temporary video while the render is held"
+    kill -$sig $pid
+    wait $pid; rc=$?
+    [[ $rc -gt 128 ]] || fail "kaiten render exited $rc after SIG$sig, not by the signal"
+    no_temporaries
+    release_ffmpeg "hold-$sig"
+    [[ ! -e r-$sig.mp4 ]] || fail "a video after SIG$sig"
+  done
 }
 
 # 6. Two renders for one golden are an error, and nothing is written.

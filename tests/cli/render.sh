@@ -102,7 +102,8 @@ resume() {
   "$K" render "$SCENE" "${slow[@]}" --out killed --quiet &
   pid=$!
   set +m
-  for ((i = 0; i < 3000; i++)); do grep -qs '"index"' killed/manifest.json && break; sleep 0.01; done  # a frame recorded
+  # A frame recorded (or the render over: then the resume below finds every frame done).
+  until grep -qs '"index"' killed/manifest.json || ! kill -0 $pid 2>/dev/null; do sleep 0.01; done
   kill -INT $pid 2>/dev/null
   wait $pid 2>/dev/null
   [[ -s killed/manifest.json ]] || fail "no manifest was written during the render"
@@ -135,28 +136,37 @@ folders() {
     [[ $out == *"rendered 1 frames"* ]] || fail "the 16-bit frame was kept: $out"
     cmp -s h/a_0001.png a1.png || fail "the frame rendered again differs"
   fi
-  # SIGKILL cannot be caught: its temporary stays, unlocked, and the next render into the
-  # folder removes it (one a minute old; a fresh one might be a living writer's).
-  local slow=(--size 1170x420 --samples 8 --set timeline.frames=48 --encoders 1 --threads 1)
-  "$K" render "$SCENE" "${slow[@]}" --quiet --out k &
-  pid=$!
-  for ((i = 0; i < 20000; i++)); do [[ -n $(find k -maxdepth 1 -name '.kaiten-*' -print -quit 2>/dev/null) ]] && break; done
-  kill -KILL $pid 2>/dev/null; wait $pid 2>/dev/null
-  local left; left=$(find k -maxdepth 1 -name '.kaiten-*' | head -1)
-  if [[ -n $left ]]; then
-    touch -d '1 minute ago' k/.kaiten-*
-    err=$("$K" render "$SCENE" "${slow[@]}" --out k --resume --frames 0:1 2>&1 >/dev/null) || fail "resume after SIGKILL"
-    [[ $err == *"removed $left, a temporary a killed render left"* ]] || fail "not swept: $err"
-  fi
+  # SIGKILL cannot be caught: its temporary stays, unlocked once nothing holds it open, and
+  # the next render into the folder removes it (one a minute old; a fresh one might be a
+  # living writer's). The render is killed while a stand-in ffmpeg holds it, its video's
+  # temporary in k/ for certain.
+  sed 's/size = \[64, 48\]/size = [640, 480]/; s/frames = 4/frames = 8/' a.toml >held.toml
+  hold_ffmpeg "$PWD/hold-k"
+  mkdir k
+  PATH="$PWD/hold-k:$PATH" "$K" render held.toml --quiet --out k --video k/held.mp4 & pid=$!
+  wait_held hold-k $pid
+  local left; left=$(find k -maxdepth 1 -name '.kaiten-*.mp4')
+  [[ -n $left ]] || fail "no temporary video while the render is held"
+  kill -KILL $pid; wait $pid 2>/dev/null
+  release_ffmpeg hold-k  # the stand-in held the temporary open, and with it its lock
+  wait_gone "$(cat hold-k/held)" || fail "the stand-in ffmpeg never saw the end of its input"
+  [[ -e $left ]] || fail "$left went with the killed render: the sweep below tests nothing"
+  touch -d '1 minute ago' k/.kaiten-*
+  err=$("$K" render held.toml --out k --resume 2>&1 >/dev/null) || fail "resume after SIGKILL"
+  [[ $err == *"removed $left, a temporary a killed render left"* ]] || fail "not swept: $err"
   [[ -z $(find k -name '.kaiten-*') ]] || fail "a temporary stayed"
-  # Another scene taking over the folder mid-render stops the render, not its manifest.
+  # Another scene taking over the folder mid-render stops the render, not its manifest: the
+  # render is held after its first manifest while the other scene's is put in its place.
   "$K" render b.toml --out bfolder --quiet || fail "render b"
-  "$K" render "$SCENE" "${slow[@]}" --set timeline.frames=400 --quiet --out takeover & pid=$!  # long enough to be caught mid-way
-  for ((i = 0; i < 3000; i++)); do grep -qs '"index"' takeover/manifest.json && break; sleep 0.01; done
-  cp bfolder/manifest.json takeover/manifest.json
+  hold_ffmpeg "$PWD/hold-t"
+  PATH="$PWD/hold-t:$PATH" "$K" render held.toml --quiet --out takeover --video takeover.mp4 & pid=$!
+  wait_held hold-t $pid
+  flock takeover cp bfolder/manifest.json takeover/manifest.json || fail "cannot take the folder over"
+  release_ffmpeg hold-t
   wait $pid; rc=$?
   [[ $rc -eq 1 ]] || fail "a render whose folder another scene took over exited $rc"
   cmp -s bfolder/manifest.json takeover/manifest.json || fail "the other scene's manifest was replaced"
+  [[ ! -e takeover.mp4 ]] || fail "the stopped render left a video"
   # A folder of goldens (frames under a scene's frame names, no manifest) is never rendered over.
   mkdir golden; "$K" render a.toml --out tmp-a --quiet || fail "render for goldens"; cp tmp-a/a_0001.png golden/; cp golden/a_0001.png gold.orig
   run 1 "golden/a_0001.png: is a file in a folder with no manifest of kaiten's \\(goldens, or yours\\?\\); kaiten will not replace it" -- "$K" render a.toml --out golden

@@ -172,35 +172,35 @@ ffmpeg_fails() {
 
 # Killed mid-video (SIGTERM, SIGINT): no temporary and no video, even after ffmpeg, left
 # reading end of file, has finished; --resume --video then makes the whole video, the same
-# as an uninterrupted render's.
+# as an uninterrupted render's. The render is killed while a stand-in holds the real ffmpeg
+# back, the video's temporary there for certain; it resumes a folder with frames done.
 def killed_mid_video
 killed_mid_video() {
   need_ffmpeg
-  local slow=(--size 1170x420 --samples 8 --set timeline.frames=72 --encoders 1 --threads 1)
-  "$K" render "$SCENE" "${slow[@]}" --quiet --out full --video full.mp4 || fail "full render"
+  local real; real=$(command -v ffmpeg)
+  local big=(--size 1170x420 --samples 1 --set timeline.frames=24)  # a frame of 1.9 MB: more than a pipe holds
+  "$K" render "$SCENE" "${big[@]}" --quiet --out full --video full.mp4 || fail "full render"
   for sig in TERM INT; do
-    # Job control on: a background job of a script otherwise starts with SIGINT ignored.
-    set -m
-    "$K" render "$SCENE" "${slow[@]}" --quiet --out "k-$sig" --video "k-$sig.mp4" &
+    "$K" render "$SCENE" "${big[@]}" --quiet --frames 0:8 --out "k-$sig" || fail "the first 8 frames"
+    hold_ffmpeg "$PWD/hold-$sig" "$real"
+    set -m  # job control: a background job of a script otherwise starts with SIGINT ignored
+    PATH="$PWD/hold-$sig:$PATH" "$K" render "$SCENE" "${big[@]}" --quiet --resume --out "k-$sig" --video "k-$sig.mp4" &
     pid=$!
     set +m
-    for ((i = 0; i < 3000; i++)); do grep -qs '"index"' k-$sig/manifest.json && break; sleep 0.01; done  # a frame recorded
+    wait_held "hold-$sig" $pid
     [[ -n $(find . -maxdepth 1 -name '.kaiten-*.mp4') ]] || fail "no temporary video during the render: the kill tests nothing"
-    ffmpeg_pid=$(pgrep -P $pid)
     kill -$sig $pid
     wait $pid; rc=$?
     [[ $rc -gt 128 ]] || fail "kaiten exited $rc after SIG$sig, not by the signal"
-    for ((i = 0; i < 500; i++)); do  # gone, or a zombie nobody reaps in a container
-      [[ -z $ffmpeg_pid || ! -e /proc/$ffmpeg_pid ]] || grep -q ') Z' "/proc/$ffmpeg_pid/stat" 2>/dev/null && break
-      sleep 0.01
-    done
-    [[ -z $ffmpeg_pid || ! -e /proc/$ffmpeg_pid ]] || grep -q ') Z' "/proc/$ffmpeg_pid/stat" 2>/dev/null || fail "ffmpeg still runs after SIG$sig"
+    no_temporaries  # kaiten removed its own, ffmpeg still held
+    release_ffmpeg "hold-$sig"
+    wait_gone "$(cat "hold-$sig/held")" || fail "ffmpeg still runs 120 s after SIG$sig: it never saw the end of its input"
     no_temporaries
     [[ ! -e k-$sig.mp4 ]] || fail "a partial video after SIG$sig"
   done
-  out=$("$K" render "$SCENE" "${slow[@]}" --out k-TERM --video resumed.mp4 --resume 2>/dev/null) || fail "resume"
-  [[ $out =~ resumed:\ ([0-9]+)\ frames && ${BASH_REMATCH[1]} -ge 1 ]] || fail "the resumed render redid everything: $out"
-  [[ $(probe resumed.mp4) == h264,1170,420,30/1,72 ]] || fail "resumed.mp4: $(probe resumed.mp4)"
+  out=$("$K" render "$SCENE" "${big[@]}" --out k-TERM --video resumed.mp4 --resume 2>/dev/null) || fail "resume"
+  [[ $out == *"resumed: 8 frames were done already"* ]] || fail "the resumed render did not keep the 8 frames done: $out"
+  [[ $(probe resumed.mp4) == h264,1170,420,30/1,24 ]] || fail "resumed.mp4: $(probe resumed.mp4)"
   cmp -s full.mp4 resumed.mp4 || fail "the resumed video differs from the uninterrupted one"
   no_temporaries
 }
