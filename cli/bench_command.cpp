@@ -11,8 +11,8 @@
 #include "arguments.h"
 #include "json.h"
 #include "math/interpolate.h"
-#include "renderer/marks.h"
-#include "renderer/raster.h"
+#include "renderer/draw/marks.h"
+#include "renderer/raster/raster.h"
 #include "rotation_spec.h"
 
 namespace kaiten::cli {

@@ -20,8 +20,8 @@
 #include "quat_command.h"
 #include "render_command.h"
 #include "sheets.h"
-#include "renderer/image.h"
-#include "renderer/mesh.h"
+#include "renderer/io/image.h"
+#include "renderer/raster/mesh.h"
 
 #ifndef KAITEN_VERSION
 #error "KAITEN_VERSION is set by CMake"

@@ -19,7 +19,7 @@
 
 #include "arguments.h"
 #include "json.h"
-#include "renderer/figure.h"
+#include "renderer/draw/figure.h"
 #include "scenes/frame.h"
 #include "scenes/load.h"
 #include "scenes/tracks.h"

@@ -4,8 +4,8 @@
 #include <iostream>
 
 #include "math/metrics.h"
-#include "renderer/figure.h"
-#include "renderer/marks.h"
+#include "renderer/draw/figure.h"
+#include "renderer/draw/marks.h"
 #include "rotation_spec.h"
 
 namespace kaiten::cli {

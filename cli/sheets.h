@@ -3,7 +3,7 @@
 // suite. `kaiten sheet marks|labels -o FILE.png` writes them.
 #pragma once
 
-#include "renderer/image.h"
+#include "renderer/io/image.h"
 
 namespace CLI {
 class App;

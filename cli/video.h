@@ -1,7 +1,7 @@
 // `kaiten render --video FILE`: the frames, as they are rendered, streamed raw to ffmpeg.
 //
 // ffmpeg runs as a child (posix_spawn, no shell) reading RGBA frames on a pipe (stdin) and
-// writing the staged temporary of the one writer (renderer/files.h, Outputs::stage), which is
+// writing the staged temporary of the one writer (renderer/io/files.h, Outputs::stage), which is
 // renamed over the target once ffmpeg has exited 0. The name's extension picks the format:
 //   .mp4    H.264 (libx264), yuv420p, CRF 18, BT.709, +faststart; odd sizes padded to even
 //           with the edge pixels (4:2:0 H.264 needs even sides)
@@ -20,8 +20,8 @@
 #include <filesystem>
 #include <string>
 
-#include "renderer/files.h"
-#include "renderer/image.h"
+#include "renderer/io/files.h"
+#include "renderer/io/image.h"
 
 namespace kaiten::cli {
 

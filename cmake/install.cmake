@@ -7,13 +7,14 @@ include(CMakePackageConfigHelpers)
 
 set(KAITEN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/kaiten)
 
-# Only the public headers: each library's folder of .h files (not its sources, scenes or data).
-foreach(folder math renderer compare scenes)
+# Only the public headers: each library's folder of .h files (not its sources, scenes or data),
+# in the tree's own folders, so a header's relative includes hold.
+foreach(folder math renderer/io renderer/raster renderer/draw scenes compare)
   file(GLOB headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${folder}/*.h)
   install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kaiten/${folder} COMPONENT development)
 endforeach()
 
-install(TARGETS kaiten_flags kaiten_math kaiten_renderer kaiten_compare kaiten_scenes EXPORT kaitenTargets
+install(TARGETS kaiten_flags kaiten_math kaiten_io kaiten_raster kaiten_draw kaiten_renderer kaiten_compare kaiten_scenes EXPORT kaitenTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
 install(TARGETS kaiten EXPORT kaitenTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 install(EXPORT kaitenTargets NAMESPACE kaiten:: DESTINATION ${KAITEN_CMAKE_DIR} COMPONENT development)

@@ -32,7 +32,7 @@
 #include <string>
 #include <vector>
 
-#include "../renderer/image.h"
+#include "../renderer/io/image.h"
 
 namespace kaiten {
 

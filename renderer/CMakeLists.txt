@@ -1,8 +1,24 @@
-# renderer/: framebuffer, rasterizer, shading, meshes, textures, image I/O.
-add_library(kaiten_renderer STATIC files.cpp color.cpp image.cpp mesh.cpp texture.cpp raster.cpp canvas.cpp
-            text.cpp marks.cpp figure.cpp)
+# renderer/: three libraries, one a folder, each depending only on the ones before it.
+#   io/      the one safe reader and writer, images and their codecs, colour encoding
+#   raster/  3D: meshes, textures and the rasterizer (transform, clip, bin, cover, shade, resolve)
+#   draw/    2D: the canvas, text, marks projected from 3D, figures (panels, diagrams, plots)
+# kaiten::renderer is all three.
+add_library(kaiten_io STATIC io/files.cpp io/color.cpp io/image.cpp)
+add_library(kaiten::io ALIAS kaiten_io)
+target_link_libraries(kaiten_io PUBLIC kaiten::math PRIVATE PkgConfig::OIIO)
+set_target_properties(kaiten_io PROPERTIES EXPORT_NAME io)
+
+add_library(kaiten_raster STATIC raster/mesh.cpp raster/texture.cpp raster/raster.cpp)
+add_library(kaiten::raster ALIAS kaiten_raster)
+target_link_libraries(kaiten_raster PUBLIC kaiten::io PRIVATE PkgConfig::OIIO tinyobjloader::tinyobjloader)
+set_target_properties(kaiten_raster PROPERTIES EXPORT_NAME raster)
+
+add_library(kaiten_draw STATIC draw/canvas.cpp draw/text.cpp draw/marks.cpp draw/figure.cpp)
+add_library(kaiten::draw ALIAS kaiten_draw)
+target_link_libraries(kaiten_draw PUBLIC kaiten::raster PRIVATE PkgConfig::STB)
+set_target_properties(kaiten_draw PROPERTIES EXPORT_NAME draw)
+
+add_library(kaiten_renderer INTERFACE)
 add_library(kaiten::renderer ALIAS kaiten_renderer)
-target_link_libraries(kaiten_renderer
-  PUBLIC kaiten::math
-  PRIVATE PkgConfig::OIIO PkgConfig::STB tinyobjloader::tinyobjloader)
+target_link_libraries(kaiten_renderer INTERFACE kaiten::io kaiten::raster kaiten::draw)
 set_target_properties(kaiten_renderer PROPERTIES EXPORT_NAME renderer)

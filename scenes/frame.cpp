@@ -5,8 +5,8 @@
 #include <optional>
 
 #include "load.h"
-#include "renderer/figure.h"
-#include "renderer/marks.h"
+#include "renderer/draw/figure.h"
+#include "renderer/draw/marks.h"
 #include "tracks.h"
 
 namespace kaiten::scenes {

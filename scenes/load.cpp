@@ -9,8 +9,8 @@
 #include <map>
 #include <set>
 
-#include "renderer/files.h"
-#include "renderer/text.h"
+#include "renderer/io/files.h"
+#include "renderer/draw/text.h"
 #include "models.h"
 #include "tracks.h"
 

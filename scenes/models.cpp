@@ -2,8 +2,8 @@
 
 #include <mutex>
 
-#include "renderer/canvas.h"
-#include "renderer/text.h"
+#include "renderer/draw/canvas.h"
+#include "renderer/draw/text.h"
 
 namespace kaiten::scenes {
 

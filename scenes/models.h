@@ -3,8 +3,8 @@
 
 #include <memory>
 
-#include "../renderer/mesh.h"
-#include "../renderer/texture.h"
+#include "../renderer/raster/mesh.h"
+#include "../renderer/raster/texture.h"
 
 namespace kaiten::scenes {
 

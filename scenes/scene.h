@@ -17,10 +17,10 @@
 #include <vector>
 
 #include "../math/interpolate.h"
-#include "../renderer/figure.h"
-#include "../renderer/mesh.h"
-#include "../renderer/raster.h"
-#include "../renderer/texture.h"
+#include "../renderer/draw/figure.h"
+#include "../renderer/raster/mesh.h"
+#include "../renderer/raster/raster.h"
+#include "../renderer/raster/texture.h"
 
 namespace kaiten::scenes {
 

@@ -9,14 +9,14 @@ add_executable(kaiten_tests
   math/euler_test.cpp
   math/interpolate_test.cpp
   math/metrics_test.cpp
-  renderer/raster_test.cpp
-  renderer/mesh_test.cpp
-  renderer/image_test.cpp
-  renderer/golden_test.cpp
-  renderer/shading_test.cpp
+  renderer/raster/raster_test.cpp
+  renderer/raster/mesh_test.cpp
+  renderer/io/image_test.cpp
+  renderer/raster/golden_test.cpp
+  renderer/raster/shading_test.cpp
   compare/compare_test.cpp
-  renderer/files_test.cpp
-  renderer/overlay_test.cpp
+  renderer/io/files_test.cpp
+  renderer/draw/overlay_test.cpp
   scenes/load_test.cpp
   scenes/tracks_test.cpp
   scenes/frame_test.cpp

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <cstdlib>
 
-#include "renderer/image.h"
+#include "renderer/io/image.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const char* const kNames[] = {"fuzz.png", "fuzz.exr", "fuzz.tif", "fuzz.jpg", "fuzz.pfm", "fuzz.bmp", "fuzz.tga", "fuzz.hdr"};

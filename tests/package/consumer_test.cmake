@@ -52,7 +52,7 @@ file(WRITE ${WORK}/pc.cpp "#include <kaiten/math/quat.h>\nint main() { return ka
 step("compile with pkg-config's flags" c++ ${cflags} ${WORK}/pc.cpp -o ${WORK}/pc)
 step("run it" ${WORK}/pc)
 step("pkg-config kaiten --libs" pkg-config --libs kaiten)
-if(NOT out MATCHES "-lkaiten_scenes -lkaiten_compare -lkaiten_renderer")
+if(NOT out MATCHES "-lkaiten_scenes -lkaiten_compare -lkaiten_draw -lkaiten_raster -lkaiten_io")
   message(FATAL_ERROR "pkg-config kaiten --libs gave: ${out}")
 endif()
 

@@ -2,7 +2,7 @@
 // screen, and small meshes built from pixel-space points.
 #pragma once
 
-#include "renderer/raster.h"
+#include "renderer/raster/raster.h"
 #include "test_support.h"
 
 namespace kaiten::test {

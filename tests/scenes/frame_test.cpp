@@ -3,8 +3,8 @@
 // of the scene before anything renders.
 #include "scenes/frame.h"
 
-#include "renderer/canvas.h"
-#include "renderer/image.h"
+#include "renderer/draw/canvas.h"
+#include "renderer/io/image.h"
 #include "scenes/load.h"
 #include "test_support.h"
 

@@ -11,9 +11,9 @@
 #include <string>
 
 #include "canvas.h"
-#include "../math/euler.h"
-#include "mesh.h"
-#include "raster.h"
+#include "../../math/euler.h"
+#include "../raster/mesh.h"
+#include "../raster/raster.h"
 #include "text.h"
 
 namespace kaiten {

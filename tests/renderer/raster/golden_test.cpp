@@ -1,7 +1,7 @@
 // A rendered torus against the committed golden image, through kaiten's comparison and
 // its tolerance policy (golden_matcher.h); KAITEN_UPDATE_GOLDEN=1 rewrites it.
 #include "golden_matcher.h"
-#include "render_support.h"
+#include "renderer/render_support.h"
 
 using namespace kaiten;
 

@@ -1,7 +1,7 @@
 #include <cstring>
 #include <fstream>
 
-#include "render_support.h"
+#include "renderer/render_support.h"
 
 using namespace kaiten;
 

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "files.h"
+#include "../io/files.h"
 #include "math/scalar.h"
 
 namespace kaiten {

@@ -11,7 +11,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "files.h"
+#include "../io/files.h"
 #include "math/scalar.h"
 
 namespace kaiten {

@@ -1,5 +1,5 @@
 #include <cstring>
-#include "render_support.h"
+#include "renderer/render_support.h"
 
 using namespace kaiten;
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "../math/vec.h"
+#include "../../math/vec.h"
 
 namespace kaiten {
 

@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <vector>
 
-#include "color.h"
-#include "image.h"
+#include "../io/color.h"
+#include "../io/image.h"
 
 namespace kaiten {
 

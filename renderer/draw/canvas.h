@@ -16,9 +16,9 @@
 #include <span>
 #include <vector>
 
-#include "color.h"
-#include "image.h"
-#include "../math/vec.h"
+#include "../io/color.h"
+#include "../io/image.h"
+#include "../../math/vec.h"
 
 namespace kaiten {
 

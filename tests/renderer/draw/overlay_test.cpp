@@ -6,9 +6,9 @@
 
 #include "cli/sheets.h"
 #include "golden_matcher.h"
-#include "render_support.h"
-#include "renderer/figure.h"
-#include "renderer/marks.h"
+#include "renderer/render_support.h"
+#include "renderer/draw/figure.h"
+#include "renderer/draw/marks.h"
 
 using namespace kaiten;
 

@@ -1,6 +1,6 @@
 // The rasterizer as a reference: watertight, top-left fill rule, MSAA coverage, clipping,
 // perspective-correct interpolation, depth, culling, determinism, and bad input.
-#include "render_support.h"
+#include "renderer/render_support.h"
 
 using namespace kaiten;
 using test::pixel_camera;

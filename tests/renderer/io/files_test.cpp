@@ -1,4 +1,4 @@
-// The one reader and the one writer (renderer/files.h): what they refuse, and that a
+// The one reader and the one writer (renderer/io/files.h): what they refuse, and that a
 // refusal or a failure leaves every file as it was.
 #include <fcntl.h>
 #include <sys/file.h>
@@ -8,9 +8,9 @@
 #include <ctime>
 #include <fstream>
 
-#include "render_support.h"
-#include "renderer/files.h"
-#include "renderer/image.h"
+#include "renderer/render_support.h"
+#include "renderer/io/files.h"
+#include "renderer/io/image.h"
 
 using namespace kaiten;
 namespace fs = std::filesystem;

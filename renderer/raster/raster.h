@@ -17,9 +17,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "color.h"
-#include "image.h"
-#include "../math/quat.h"
+#include "../io/color.h"
+#include "../io/image.h"
+#include "../../math/quat.h"
 #include "mesh.h"
 #include "texture.h"
 

@@ -1,6 +1,6 @@
 #include <fstream>
 
-#include "render_support.h"
+#include "renderer/render_support.h"
 
 using namespace kaiten;
 

@@ -9,7 +9,7 @@
 #include <array>
 #include <cstdint>
 
-#include "../math/vec.h"
+#include "../../math/vec.h"
 
 namespace kaiten {
 
