@@ -55,6 +55,7 @@ add_subdirectory(math)
 add_subdirectory(renderer)
 add_subdirectory(compare)
 add_subdirectory(scenes)
+add_subdirectory(sequence)
 add_subdirectory(cli)
 
 include(cmake/install.cmake)  # cmake --install, the CMake package, pkg-config, CPack

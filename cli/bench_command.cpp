@@ -9,7 +9,7 @@
 #include <thread>
 
 #include "arguments.h"
-#include "json.h"
+#include "renderer/io/json.h"
 #include "math/interpolate.h"
 #include "renderer/draw/marks.h"
 #include "renderer/raster/raster.h"

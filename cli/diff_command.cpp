@@ -13,7 +13,7 @@
 #include <set>
 
 #include "arguments.h"
-#include "json.h"
+#include "renderer/io/json.h"
 #include "report.h"
 #include "scenes/frame.h"
 #include "scenes/load.h"

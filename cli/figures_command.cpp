@@ -8,11 +8,11 @@
 #include <iostream>
 
 #include "arguments.h"
-#include "render_command.h"
 #include "report.h"
 #include "rotation_spec.h"
 #include "scenes/load.h"
-#include "video.h"
+#include "sequence/render.h"
+#include "sequence/video.h"
 
 namespace kaiten::cli {
 
@@ -93,7 +93,7 @@ void run_figures(const FiguresOptions& o) {
   if (figures.empty()) throw CommandError(1, o.scenes + ": holds no scene files");
   const bool videos = !o.no_video && [] {
     try {
-      find_ffmpeg();
+      sequence::find_ffmpeg();
       return true;
     } catch (const CommandError&) {
       return false;
@@ -118,24 +118,25 @@ void run_figures(const FiguresOptions& o) {
   for (std::size_t k = 0; k < figures.size(); ++k) {
     const Figure& f = figures[k];
     const scenes::Scene& s = f.scene;
-    RenderOptions r;
-    r.scene = f.file.string(), r.lang = o.lang, r.threads = o.threads, r.quiet = true;
+    sequence::RenderRequest r;
+    r.scene = f.file, r.lang = o.lang, r.threads = o.threads;
+    r.on_notice = [](const std::string& line) { std::cerr << "kaiten: " << line << "\n"; };
     r.scale = scale;  // the canvas and its text, lines and margins alike
     if (f.animation()) {
-      r.out = (out / s.name).string();
-      if (videos) r.video = (out / (s.name + ".mp4")).string();
+      r.out = out / s.name;
+      if (videos) r.video = out / (s.name + ".mp4");
     } else {
-      r.still = (out / (s.name + ".png")).string();
+      r.still = out / (s.name + ".png");
     }
     const auto t0 = std::chrono::steady_clock::now();
     try {
-      run_render(r);
+      sequence::render(r);
       if (f.animation()) {  // its still, for print and for the gallery before the video plays
-        RenderOptions still = r;
+        sequence::RenderRequest still = r;
         still.out.clear(), still.video.clear();
-        still.still = (out / (s.name + ".png")).string();
+        still.still = out / (s.name + ".png");
         still.frame = s.figure.poster_frame(s.frames);
-        run_render(still);
+        sequence::render(still);
       }
     } catch (const InputError& e) {  // about a file this command chose, not an option the user gave
       std::string why = e.what();

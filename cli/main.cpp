@@ -13,7 +13,7 @@
 #include <set>
 
 #include "arguments.h"
-#include "json.h"
+#include "renderer/io/json.h"
 #include "bench_command.h"
 #include "diff_command.h"
 #include "figures_command.h"
@@ -133,6 +133,7 @@ std::string unknown_verb(const CommandPath& c) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  using namespace kaiten;
   using namespace kaiten::cli;
   CLI::App app{"kaiten: render 3D rotation correctly, reproducibly and fast on a CPU", "kaiten"};
   app.set_version_flag("--version", "kaiten " KAITEN_VERSION);

@@ -6,7 +6,7 @@
 
 #include "../math/metrics.h"
 #include "arguments.h"
-#include "json.h"
+#include "renderer/io/json.h"
 #include "quat_algebra.h"
 #include "quat_text.h"
 

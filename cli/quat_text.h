@@ -15,7 +15,7 @@
 #include <string>
 
 #include "../math/quat.h"
-#include "json.h"
+#include "renderer/io/json.h"
 
 namespace kaiten::cli {
 

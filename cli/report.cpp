@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "json.h"
+#include "renderer/io/json.h"
 
 namespace kaiten::cli {
 

@@ -14,19 +14,9 @@
 #include <string_view>
 
 #include "../math/euler.h"
+#include "../renderer/io/errors.h"  // InputError, CommandError
 
 namespace kaiten::cli {
-
-// A problem with what the user typed; the message names the token and what is wrong.
-struct InputError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-// A failure with its own exit code (a file kaiten diff cannot read exits 4, as idiff's).
-struct CommandError : std::runtime_error {
-  CommandError(int code, const std::string& message) : std::runtime_error(message), exit_code(code) {}
-  int exit_code;
-};
 
 struct RotationSpec {
   enum class Kind { Identity, AxisAngle, Euler, Components };

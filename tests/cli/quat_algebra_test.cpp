@@ -4,7 +4,7 @@
 
 #include <sstream>
 
-#include "cli/json.h"
+#include "renderer/io/json.h"
 #include "test_support.h"
 
 using namespace kaiten;

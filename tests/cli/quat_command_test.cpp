@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "cli/json.h"
+#include "renderer/io/json.h"
 
 #include "test_support.h"
 

@@ -17,9 +17,9 @@
 #include <cstring>
 #include <vector>
 
-#include "rotation_spec.h"
+#include "renderer/io/errors.h"
 
-namespace kaiten::cli {
+namespace kaiten::sequence {
 
 namespace fs = std::filesystem;
 
@@ -223,4 +223,4 @@ std::string VideoWriter::wait_for_ffmpeg() {
   return how + ": " + last_words(stderr_);
 }
 
-}  // namespace kaiten::cli
+}  // namespace kaiten::sequence

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace kaiten::cli {
+namespace kaiten {
 
 Json& Json::set(const std::string& key, Json v) {
   auto* obj = std::get_if<Object>(&value_);
@@ -255,4 +255,4 @@ const Json* Json::get(const std::string& key) const {
   return nullptr;
 }
 
-}  // namespace kaiten::cli
+}  // namespace kaiten

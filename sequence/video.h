@@ -1,4 +1,4 @@
-// `kaiten render --video FILE`: the frames, as they are rendered, streamed raw to ffmpeg.
+// kaiten sequence: a video of the frames (`kaiten render --video FILE`), streamed raw to ffmpeg.
 //
 // ffmpeg runs as a child (posix_spawn, no shell) reading RGBA frames on a pipe (stdin) and
 // writing the staged temporary of the one writer (renderer/io/files.h, Outputs::stage), which is
@@ -20,10 +20,10 @@
 #include <filesystem>
 #include <string>
 
-#include "renderer/io/files.h"
-#include "renderer/io/image.h"
+#include "../renderer/io/files.h"
+#include "../renderer/io/image.h"
 
-namespace kaiten::cli {
+namespace kaiten::sequence {
 
 enum class VideoFormat { Mp4, Webm, Gif };
 
@@ -60,4 +60,4 @@ class VideoWriter {
   pid_t pid_ = -1;
 };
 
-}  // namespace kaiten::cli
+}  // namespace kaiten::sequence

@@ -1,5 +1,6 @@
-// A small ordered JSON value for the command line's --json output. Keys keep the order
-// they were set in, numbers print in their shortest round-trip form, so output is stable.
+// kaiten io: a small ordered JSON value, for manifests, reports and --json output. Keys
+// keep the order they were set in, numbers print in their shortest round-trip form, so
+// output is stable.
 #pragma once
 
 #include <optional>
@@ -9,7 +10,7 @@
 #include <variant>
 #include <vector>
 
-namespace kaiten::cli {
+namespace kaiten {
 
 // The length of the valid UTF-8 sequence starting at s[i], or 0 (a byte of another encoding).
 std::size_t utf8_length(const std::string& s, std::size_t i);
@@ -63,4 +64,4 @@ class Json {
   std::variant<std::nullptr_t, bool, double, std::string, Array, Object> value_ = nullptr;
 };
 
-}  // namespace kaiten::cli
+}  // namespace kaiten

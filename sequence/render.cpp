@@ -1,0 +1,567 @@
+#include "render.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <deque>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "manifest.h"
+#include "renderer/io/errors.h"
+#include "renderer/io/files.h"
+#include "renderer/io/image.h"
+#include "renderer/io/json.h"
+#include "scenes/frame.h"
+#include "scenes/load.h"
+#include "scenes/tracks.h"
+#include "sheet.h"
+#include "video.h"
+
+#ifndef KAITEN_VERSION
+#error "KAITEN_VERSION is set by CMake"
+#endif
+
+namespace kaiten::sequence {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+// A frame file as kaiten writes it: a PNG of 8 bits a channel, RGB or RGBA (IHDR's bit depth
+// and colour type). A 16-bit file whose high bytes match would decode to the same pixels, but
+// it is not the frame this run would write, so a resume renders it again.
+constexpr std::uint64_t kMaxFrameBytes = std::uint64_t(4) << 30;
+bool written_by_kaiten(const std::vector<std::uint8_t>& png) {
+  static constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  return png.size() > 26 && std::equal(std::begin(kSignature), std::end(kSignature), png.begin()) && png[24] == 8 &&
+         (png[25] == 2 || png[25] == 6);
+}
+
+// The memory this machine can give now (MemAvailable), or nothing when /proc does not say.
+std::optional<std::uint64_t> available_memory() {
+  std::ifstream in("/proc/meminfo");  // the kernel's, not a user's file: its size reads as 0
+  for (std::string key; in >> key;) {
+    std::uint64_t kb = 0;
+    if (!(in >> kb)) break;
+    if (key == "MemAvailable:") return kb * 1024;
+    in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+  }
+  return std::nullopt;
+}
+
+std::string gigabytes(std::uint64_t bytes) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f GB", double(bytes) / 1e9);
+  return buf;
+}
+
+int encoder_count(int asked) { return asked > 0 ? asked : int(std::max(1u, std::thread::hardware_concurrency())); }
+
+// A rendered frame, shared by the PNG encoder and the video.
+using Frame = std::shared_ptr<const Image>;
+
+// A bounded queue of rendered frames waiting for an encoder.
+class FrameQueue {
+ public:
+  explicit FrameQueue(std::size_t capacity) : capacity_(capacity) {}
+  void push(int index, Frame image) {
+    std::unique_lock lock(m_);
+    room_.wait(lock, [&] { return items_.size() < capacity_ || stopped_; });
+    if (stopped_) return;
+    items_.emplace_back(index, std::move(image));
+    ready_.notify_one();
+  }
+  std::optional<std::pair<int, Frame>> pop() {
+    std::unique_lock lock(m_);
+    ready_.wait(lock, [&] { return !items_.empty() || closed_ || stopped_; });
+    if (items_.empty() || stopped_) return std::nullopt;
+    auto item = std::move(items_.front());
+    items_.pop_front();
+    room_.notify_one();
+    return item;
+  }
+  void close() {
+    std::lock_guard lock(m_);
+    closed_ = true;
+    ready_.notify_all();
+  }
+  void stop() {  // an encoder failed: everyone stops
+    std::lock_guard lock(m_);
+    stopped_ = true;
+    ready_.notify_all(), room_.notify_all();
+  }
+  bool stopped() {
+    std::lock_guard lock(m_);
+    return stopped_;
+  }
+
+ private:
+  std::size_t capacity_;
+  std::mutex m_;
+  std::condition_variable ready_, room_;
+  std::deque<std::pair<int, Frame>> items_;
+  bool closed_ = false, stopped_ = false;
+};
+
+// The scene as the request changes it: overrides first (checked like the file), then the
+// scale, which multiplies the canvas and every pixel size on it.
+scenes::Scene load(const RenderRequest& r) {
+  std::vector<scenes::Override> overrides;
+  try {
+    for (const std::string& s : r.sets) overrides.push_back(scenes::parse_override(s));
+  } catch (const scenes::SceneError& e) {
+    throw InputError(e.what());
+  }
+  if (r.size) {
+    const std::string w = std::to_string(r.size->first), h = std::to_string(r.size->second);
+    overrides.push_back({"canvas.size", "[" + w + ", " + h + "]", "--size " + w + "x" + h});
+  }
+  if (r.samples) overrides.push_back({"canvas.samples", std::to_string(r.samples), "--samples " + std::to_string(r.samples)});
+  scenes::Scene scene = scenes::load_scene(r.scene, overrides, r.lang);
+  if (r.scale != 1) {
+    if (!(r.scale >= 0.125 && r.scale <= 8)) {
+      char given[32];
+      std::snprintf(given, sizeof given, "%g", r.scale);
+      throw InputError(std::string("--scale ") + given + ": from 0.125 to 8");
+    }
+    const long w = std::lround(scene.width * r.scale), h = std::lround(scene.height * r.scale);
+    if (w < 1 || h < 1 || w > FrameSettings::kMaxSize || h > FrameSettings::kMaxSize)
+      throw InputError("--scale makes the canvas " + std::to_string(w) + "x" + std::to_string(h) + ", beyond 1 to " +
+                       std::to_string(FrameSettings::kMaxSize) + " on each side");
+    scene.width = int(w), scene.height = int(h), scene.pixel_scale = r.scale;
+  }
+  return scene;
+}
+
+std::pair<int, int> frame_range(const RenderRequest& r, const scenes::Scene& scene) {
+  if (r.frames && r.frame >= 0) throw InputError("--frames and --frame both choose frames: give one");
+  if (r.frame >= 0) {
+    if (r.frame >= scene.frames)
+      throw InputError("--frame " + std::to_string(r.frame) + ": the scene has frames 0 to " + std::to_string(scene.frames - 1));
+    return {r.frame, r.frame + 1};
+  }
+  if (!r.frames) return {0, scene.frames};
+  const int a = r.frames->first, b = r.frames->end.value_or(scene.frames);
+  if (a < 0 || a >= b || b > scene.frames)
+    throw InputError("--frames " + r.frames->as_given + ": the scene has frames 0 to " + std::to_string(scene.frames - 1) +
+                     "; give A:B with A < B <= " + std::to_string(scene.frames));
+  return {a, b};
+}
+
+// A size the machine cannot hold is refused now, not by a failed allocation mid-way.
+void check_memory(const RenderRequest& r, const scenes::Scene& scene) {
+  const int encoders = r.still.empty() ? encoder_count(r.encoders) : 0;
+  const std::uint64_t frame = std::uint64_t(scene.width) * std::uint64_t(scene.height) * 4;
+  // One frame rendering, two a encoder waiting, one being encoded by each, two for the video.
+  const std::uint64_t need = scenes::FrameRenderer::bytes_per_frame(scene) + frame * std::uint64_t(3 * encoders + (r.video.empty() ? 0 : 2));
+  if (const auto have = available_memory(); have && need > *have)
+    throw CommandError(1, r.scene.string() + ": at " + std::to_string(scene.width) + "x" + std::to_string(scene.height) +
+                              " a render needs about " + gigabytes(need) + " of memory and this machine has " + gigabytes(*have) +
+                              " free; render smaller (--size) or with fewer --encoders; nothing was written");
+}
+
+PngOptions png_options(const RenderRequest& r) { return {.compression = r.compression, .filter = r.png_filter}; }
+
+RenderResult render_still(const RenderRequest& r, const scenes::Scene& scene, scenes::FrameRenderer& renderer, Outputs& outputs) {
+  if (!r.out.empty()) throw InputError("--still writes one file; --out names a folder for a sequence: give one");
+  if (r.frames || r.resume)
+    throw InputError(std::string("--still writes one frame (choose it with --frame N); ") + (r.resume ? "--resume" : "--frames") +
+                     " belongs to a sequence");
+  try {
+    outputs.plan(r.still), require_png_name(r.still);
+  } catch (const FileError& e) {
+    throw InputError(std::string("--still ") + e.what());
+  }
+  const int f = r.frame >= 0 ? r.frame : 0;
+  const auto t0 = Clock::now();
+  write_png(outputs, r.still, renderer.render(f), png_options(r));  // the bytes of the same frame in a sequence
+  RenderResult result;
+  result.scene_name = scene.name, result.width = scene.width, result.height = scene.height, result.fps = scene.fps;
+  result.first = f, result.end = f + 1, result.rendered = 1, result.render_s = seconds(Clock::now() - t0);
+  return result;
+}
+
+// What identifies this render in a manifest: the hash of every file the scene was read from
+// (includes and OBJs too, so a resume never keeps frames of an older style or mesh) and the
+// options that change its pixels.
+struct Identity {
+  std::string scene_hash;
+  Json options;
+  std::string options_key;  // options, dumped: compared as text
+};
+
+Identity identity(const RenderRequest& r, const scenes::Scene& scene) {
+  Identity id;
+  std::vector<std::uint8_t> all;
+  for (const fs::path& source : scene.sources) {
+    const FileBytes bytes = read_file(source, "scene", kMaxObjBytes);
+    all.insert(all.end(), bytes.bytes.begin(), bytes.bytes.end());
+    all.push_back(0);
+  }
+  id.scene_hash = fnv1a(all.data(), all.size());
+  Json sets = Json::array();
+  for (const std::string& s : r.sets) sets.push(s);
+  id.options = Json::object()
+                   .set("size", Json::numbers(std::array{double(scene.width), double(scene.height)}))
+                   .set("samples", scene.samples)
+                   .set("lang", scene.lang)
+                   .set("scale", scene.pixel_scale)
+                   .set("set", sets);
+  id.options_key = id.options.dump();
+  return id;
+}
+
+// The folder as the run finds it and what it will do there, decided before the first frame.
+struct FolderPlan {
+  fs::path folder;
+  std::optional<Json> found;           // its manifest, when it has one
+  std::vector<fs::path> made;          // the folders this run made, deepest first
+  std::vector<int> todo;               // the frames to render
+  std::map<int, FrameRecord> done;     // the frames a resume keeps
+  void unmake() const {
+    std::error_code ignored;
+    for (const fs::path& p : made) fs::remove(p, ignored);  // only empty folders go
+  }
+};
+
+// --resume: a frame whose file decodes to the pixels its manifest records is done.
+void find_done(const RenderRequest& r, const scenes::Scene& scene, const Identity& id, std::pair<int, int> range, Outputs& outputs,
+               FolderPlan& plan) {
+  const std::map<int, FrameRecord> recorded = r.resume && plan.found && same_render(*plan.found, id.scene_hash, id.options_key)
+                                                  ? recorded_frames(*plan.found, scene.frames)
+                                                  : std::map<int, FrameRecord>{};
+  for (int f = range.first; f < range.second; ++f) {
+    const auto it = recorded.find(f);
+    if (it != recorded.end() && it->second.file == frame_name(scene, f)) {
+      try {
+        const FileBytes bytes = read_file(plan.folder / it->second.file, "frame", kMaxFrameBytes);
+        const Image existing = decode_image(bytes);
+        if (written_by_kaiten(bytes.bytes) && fnv1a(existing.rgba.data(), existing.rgba.size()) == it->second.pixels) {
+          plan.done.emplace(f, it->second);
+          outputs.add_input(plan.folder / it->second.file);  // read to check it: never written by this run
+          continue;
+        }
+      } catch (const FileError&) {
+        // missing, truncated or not an image: rendered again
+      }
+    }
+    plan.todo.push_back(f);
+  }
+}
+
+// The frames, the manifest and the sheet are kaiten's own files: a link at one of their names
+// (which would be written through, over another frame or a file of the user's) is refused. A
+// file already at a frame's name (or the sheet's) is replaced only in a folder whose manifest
+// shows it is this scene's render folder (kaiten writes the manifest before its first frame):
+// a folder of goldens, or of the user's files, is never written over.
+void plan_files(const scenes::Scene& scene, std::pair<int, int> range, Outputs& outputs, const FolderPlan& plan) {
+  const fs::path& folder = plan.folder;
+  std::vector<fs::path> own{folder / "manifest.json", folder / "sheet.png"};
+  for (int f = range.first; f < range.second; ++f) own.push_back(folder / frame_name(scene, f));
+  for (const fs::path& p : own)
+    if (fs::is_symlink(p)) throw FileError(p.string() + ": is a link; kaiten render writes its frames, manifest and sheet itself");
+  for (int f : plan.todo) outputs.plan(folder / frame_name(scene, f), folder);
+  outputs.plan(folder / "manifest.json", folder), outputs.plan(folder / "sheet.png", folder);
+  if (plan.found) return;
+  std::vector<std::string> mine{"sheet.png"};
+  for (int f : plan.todo) mine.push_back(frame_name(scene, f));
+  for (const std::string& name : mine)
+    if (path_kind(folder / name) != PathKind::Missing)
+      throw FileError((folder / name).string() + ": is a file in a folder with no manifest of kaiten's (goldens, or yours?); kaiten will not replace it");
+}
+
+// The folder, every frame file, the manifest and the sheet: checked before the first frame.
+FolderPlan plan_folder(const RenderRequest& r, const scenes::Scene& scene, const Identity& id, std::pair<int, int> range,
+                       Outputs& outputs) {
+  FolderPlan plan;
+  plan.folder = r.out.empty() ? fs::path("out") / scene.name : r.out;
+  const fs::path& folder = plan.folder;
+  const PathKind kind = path_kind(folder);
+  if (kind != PathKind::Folder && kind != PathKind::Missing)
+    throw InputError("--out " + folder.string() + ": is " + describe_path(folder) + ", not a folder");
+  if (const std::size_t n = frame_name(scene, 0).size(); n > 255)
+    throw CommandError(1, r.scene.string() + ": the scene's name makes frame names of " + std::to_string(n) +
+                              " bytes, more than a file name may have (255); rename the scene file");
+  if (!r.video.empty()) {  // before any folder is made
+    try {
+      outputs.plan(r.video);  // its own folder, which must exist, like a still's
+    } catch (const FileError& e) {
+      throw InputError(std::string("--video ") + e.what());
+    }
+  }
+  if (kind == PathKind::Folder) plan.found = folder_manifest(folder / "manifest.json", scene);
+  for (fs::path p = folder; !p.empty() && path_kind(p) == PathKind::Missing; p = p.parent_path()) plan.made.push_back(p);
+  std::error_code ec;
+  if (kind == PathKind::Missing && !fs::create_directories(folder, ec) && ec)
+    throw CommandError(1, folder.string() + ": cannot create the folder: " + ec.message());
+  find_done(r, scene, id, range, outputs, plan);
+  try {
+    plan_files(scene, range, outputs, plan);
+  } catch (const FileError& e) {
+    plan.unmake();
+    throw CommandError(1, std::string(e.what()) + "; nothing was written");
+  }
+  return plan;
+}
+
+// The frames of this run as their files come into place, and the manifest: what is recorded
+// already, the frames found done, and this run's frames; written now and then during the run
+// (so a killed render loses nothing to a resume) and at the end with the sheet.
+class Recorder {
+ public:
+  Recorder(const RenderRequest& r, const scenes::Scene& scene, const Identity& id, const FolderPlan& plan, Outputs& outputs)
+      : request_(r), scene_(scene), id_(id), plan_(plan), outputs_(outputs), records_(plan.todo.size()),
+        on_sheet_(sheet_indices(scene.frames)) {}
+
+  // A frame whose file is in place (thread-safe), with its thumbnail if the sheet shows it.
+  void frame_done(FrameRecord record, const Image& image) {
+    if (on_sheet_.count(record.index)) {  // thumbnails only of the sheet's frames: memory stays bounded
+      const auto [tw, th] = thumb_size(scene_);
+      Image thumb = downscale(image, tw, th, scene_.encoding);
+      std::lock_guard lock(m_);
+      thumbs_.emplace(record.index, std::move(thumb));
+    }
+    std::lock_guard lock(m_);
+    const auto slot = std::lower_bound(plan_.todo.begin(), plan_.todo.end(), record.index) - plan_.todo.begin();
+    records_[std::size_t(slot)] = std::move(record);
+  }
+
+  // Under the folder's lock. Another render may have started in this folder since: of another
+  // scene, or of this one with other options. Then this one stops rather than replace its
+  // manifest. Called from one thread at a time.
+  void write(bool with_sheet) {
+    const fs::path manifest = plan_.folder / "manifest.json";
+    const FolderLock lock(plan_.folder);
+    const std::optional<Json> current = folder_manifest(manifest, scene_);  // read once, under the lock
+    const bool ours = current && same_render(*current, id_.scene_hash, id_.options_key);
+    if (written_ && current && !ours)
+      throw CommandError(1, manifest.string() + ": another render of " + scene_.name +
+                                ", with other options or another version of the scene, has taken over this folder; stopped");
+    written_ = true;
+    std::map<int, FrameRecord> merged = ours ? recorded_frames(*current, scene_.frames) : std::map<int, FrameRecord>{};
+    for (const auto& [i, r] : plan_.done) merged[i] = r;
+    {
+      std::lock_guard records_lock(m_);
+      for (const FrameRecord& r : records_)
+        if (r.index >= 0) merged[r.index] = r;
+    }
+    Json frames = Json::array();
+    for (const auto& [i, r] : merged) frames.push(r.to_json());
+    const Json j = Json::object()
+                       .set("kaiten", KAITEN_VERSION)
+                       .set("scene", request_.scene.string())
+                       .set("scene_hash", id_.scene_hash)
+                       .set("options", id_.options)
+                       .set("frames_total", scene_.frames)
+                       .set("fps", scene_.fps)
+                       .set("frames", frames);
+    outputs_.write(manifest, j.dump() + "\n", Durability::Synced);
+    if (with_sheet) {
+      std::lock_guard thumbs_lock(m_);
+      write_png(outputs_, plan_.folder / "sheet.png", contact_sheet(scene_, merged, plan_.folder, thumbs_));
+    }
+  }
+
+ private:
+  const RenderRequest& request_;
+  const scenes::Scene& scene_;
+  const Identity& id_;
+  const FolderPlan& plan_;
+  Outputs& outputs_;
+  std::mutex m_;
+  std::vector<FrameRecord> records_;  // one slot per frame to render, in plan_.todo's order
+  std::map<int, Image> thumbs_;
+  const std::set<int> on_sheet_;
+  bool written_ = false;
+};
+
+// A frame's manifest entry: its file, t, pixel hash and every object's world orientation.
+FrameRecord record_of(const scenes::Scene& scene, int index, const Image& image) {
+  FrameRecord r;
+  r.index = index, r.file = frame_name(scene, index), r.t = scene.time(index);
+  r.pixels = fnv1a(image.rgba.data(), image.rgba.size());
+  const std::vector<Quatd> world = scenes::world_orientations(scene, r.t);  // one pass, however deep the parents
+  for (std::size_t i = 0; i < scene.objects.size(); ++i)
+    r.orientations.set(scene.objects[i].name, Json::numbers(std::array{world[i].w, world[i].x, world[i].y, world[i].z}));
+  return r;
+}
+
+// The pipeline (render.h): frames rendered here, PNGs encoded by `encoders` threads, the
+// video fed in order by one more. The first failure anywhere stops every thread.
+class Pipeline {
+ public:
+  Pipeline(const RenderRequest& r, const scenes::Scene& scene, scenes::FrameRenderer& renderer, const FolderPlan& plan,
+           Recorder& recorder, Outputs& outputs, std::optional<VideoWriter>& video, Clock::time_point start)
+      : r_(r), scene_(scene), renderer_(renderer), plan_(plan), recorder_(recorder), outputs_(outputs), video_(video), start_(start),
+        encoders_(encoder_count(r.encoders)), queue_(std::size_t(encoders_) * 2) {}
+
+  // Renders the range; returns the seconds spent rendering. Throws the first failure.
+  double run(std::pair<int, int> range) {
+    start_threads();
+    double render_s = 0;
+    auto last_manifest = Clock::now();
+    try {
+      for (int f = range.first; f < range.second; ++f) {
+        if (r_.cancel && r_.cancel->load()) {
+          cancelled_ = true;
+          break;
+        }
+        // A resume keeps a frame's file, but the video needs its pixels: rendered again (a
+        // frame depends only on its index), its file left alone.
+        const bool png = !plan_.done.count(f);
+        if (!png && !video_) continue;
+        if (queue_.stopped()) break;
+        const auto t0 = Clock::now();
+        const Frame image = std::make_shared<const Image>(renderer_.render(f));
+        render_s += seconds(Clock::now() - t0);
+        if (video_) to_video_.push(f, image);
+        if (png) queue_.push(f, image);
+        if (Clock::now() - last_manifest > std::chrono::seconds(1)) recorder_.write(false), last_manifest = Clock::now();
+      }
+    } catch (...) {
+      stop_all();
+      join_all();
+      throw;
+    }
+    queue_.close(), to_video_.close();
+    join_all();
+    if (failure_) std::rethrow_exception(failure_);
+    return render_s;
+  }
+  bool cancelled() const { return cancelled_; }
+  int encoders() const { return encoders_; }
+  double encode_s() const { return double(encode_ns_.load()) * 1e-9; }
+
+ private:
+  void stop_all() { queue_.stop(), to_video_.stop(); }
+  void record_failure() {
+    std::lock_guard lock(failure_mutex_);
+    if (!failure_) failure_ = std::current_exception();
+    stop_all();
+  }
+  void start_threads() {
+    if (video_)
+      video_thread_ = std::thread([this] {
+        while (auto item = to_video_.pop()) {
+          try {
+            video_->write(*item->second);
+          } catch (...) {
+            record_failure();
+          }
+        }
+      });
+    for (int w = 0; w < encoders_; ++w)
+      workers_.emplace_back([this] {
+        while (auto item = queue_.pop()) {
+          try {
+            encode(item->first, *item->second);
+          } catch (...) {
+            record_failure();
+          }
+        }
+      });
+  }
+  void encode(int index, const Image& image) {
+    const auto t0 = Clock::now();
+    FrameRecord record = record_of(scene_, index, image);
+    outputs_.write(plan_.folder / record.file, encode_png(image, png_options(r_)));
+    recorder_.frame_done(std::move(record), image);  // recorded only once the file is in place
+    encode_ns_ += std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0).count();
+    std::lock_guard lock(progress_mutex_);
+    ++done_;
+    if (r_.on_progress) r_.on_progress({done_, int(plan_.todo.size()), seconds(Clock::now() - start_)});
+  }
+  void join_all() {
+    for (auto& t : workers_) t.join();
+    workers_.clear();
+    if (video_thread_.joinable()) video_thread_.join();
+  }
+
+  const RenderRequest& r_;
+  const scenes::Scene& scene_;
+  scenes::FrameRenderer& renderer_;
+  const FolderPlan& plan_;
+  Recorder& recorder_;
+  Outputs& outputs_;
+  std::optional<VideoWriter>& video_;
+  const Clock::time_point start_;
+  const int encoders_;
+  FrameQueue queue_, to_video_{2};
+  std::vector<std::thread> workers_;
+  std::thread video_thread_;
+  std::exception_ptr failure_;
+  std::mutex failure_mutex_, progress_mutex_;
+  std::atomic<long long> encode_ns_{0};
+  int done_ = 0;
+  bool cancelled_ = false;
+};
+
+}  // namespace
+
+RenderResult render(const RenderRequest& r) {
+  const auto t_start = Clock::now();
+  const scenes::Scene scene = load(r);
+  const std::pair<int, int> range = frame_range(r, scene);
+  std::optional<fs::path> ffmpeg;  // with a video: found before any work
+  if (!r.video.empty()) {
+    if (!r.still.empty()) throw InputError("--still writes one PNG; --video encodes a sequence: give one");
+    video_format(r.video);  // throws for a name that asks for no format kaiten writes
+    ffmpeg = find_ffmpeg();
+  }
+  Outputs outputs;
+  for (const fs::path& source : scene.sources) outputs.add_input(source);  // the scene, its includes, its OBJs
+  if (r.png_filter != 0 && (r.png_filter % 8 != 0 || r.png_filter < 8))
+    throw InputError("--png-filter " + std::to_string(r.png_filter) +
+                     ": a sum of 8 (none), 16 (sub), 32 (up), 64 (average), 128 (Paeth), or 0");
+  check_memory(r, scene);
+  scenes::FrameRenderer renderer(scene, r.threads);
+  if (!r.still.empty()) {
+    RenderResult still = render_still(r, scene, renderer, outputs);
+    still.total_s = seconds(Clock::now() - t_start);
+    return still;
+  }
+
+  const Identity id = identity(r, scene);
+  const FolderPlan plan = plan_folder(r, scene, id, range, outputs);
+  // The run goes ahead: temporaries a killed render (SIGKILL) left here are removed.
+  for (const fs::path& dir : {plan.folder, ffmpeg ? r.video.parent_path() : plan.folder})
+    for (const fs::path& p : sweep_temporaries(dir.empty() ? fs::path(".") : dir))
+      if (r.on_notice) r.on_notice("removed " + p.string() + ", a temporary a killed render left");
+
+  Recorder recorder(r, scene, id, plan, outputs);
+  recorder.write(false);  // now, before any frame: a manifest that cannot be replaced stops the run before its frames
+  std::optional<VideoWriter> video;
+  if (ffmpeg) video.emplace(*ffmpeg, outputs, r.video, scene.width, scene.height, scene.fps);
+  Pipeline pipeline(r, scene, renderer, plan, recorder, outputs, video, t_start);
+  RenderResult result;
+  result.render_s = pipeline.run(range);
+  if (pipeline.cancelled()) {
+    recorder.write(false);  // the frames done, for a resume
+    throw Cancelled("the render of " + scene.name + " was cancelled; the frames done are in " + plan.folder.string() +
+                    "'s manifest, for a resume");
+  }
+  recorder.write(true);
+  if (video) video->finish();  // after the manifest and the sheet: a failing ffmpeg costs only the video
+
+  result.scene_name = scene.name, result.folder = plan.folder;
+  result.width = scene.width, result.height = scene.height, result.fps = scene.fps;
+  result.first = range.first, result.end = range.second;
+  result.rendered = int(plan.todo.size()), result.resumed = int(plan.done.size());
+  result.encoders = pipeline.encoders(), result.encode_s = pipeline.encode_s();
+  result.video_frames = video ? video->frames() : 0;
+  result.total_s = seconds(Clock::now() - t_start);
+  return result;
+}
+
+}  // namespace kaiten::sequence

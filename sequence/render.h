@@ -1,0 +1,88 @@
+// kaiten sequence: a scene file rendered into a folder of PNG frames, a manifest and a
+// contact sheet (and a video, or one still) — the job behind `kaiten render` and `kaiten
+// figures`, for any program to call.
+//
+// The pipeline: frames render in order on the calling thread (the rasterizer spreads each
+// over the cores) while encoder threads turn finished frames into PNGs and write them,
+// through a queue of a few frames, so memory stays bounded whatever the length. Frame
+// files are named by their index in the whole animation (manifest.h), so any range on any
+// machine with any thread count gives the same file with the same bytes. With a video the
+// same frames also go, in order, to ffmpeg (video.h) through a queue of their own.
+//
+// Everything is checked before the first frame (the scene, the range, the memory, the
+// folder and every file to be written): a refused job writes nothing. Every file goes
+// through the one writer (renderer/io/files.h). Errors: InputError (a value of the
+// request), CommandError, FileError, scenes::SceneError; Cancelled when asked to stop.
+#pragma once
+
+#include <atomic>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace kaiten::sequence {
+
+// A half-open range of the scene's frames; an end of nothing is the scene's last frame + 1.
+// `as_given` is the range as its writer wrote it ("0:30"), named in errors.
+struct FrameRange {
+  int first = 0;
+  std::optional<int> end;
+  std::string as_given;
+};
+
+struct Progress {
+  int done = 0, total = 0;  // frames of this run whose files are in place
+  double elapsed_s = 0;     // since the job began
+};
+
+struct RenderRequest {
+  std::filesystem::path scene;               // the scene file (TOML; scenes/README.md)
+  std::vector<std::string> sets;             // KEY=VALUE overrides, each checked like the file
+  std::optional<std::pair<int, int>> size;   // instead of canvas.size
+  int samples = 0;                           // 1, 4 or 8 instead of canvas.samples; 0: the scene's
+  double scale = 1;                          // the canvas and every pixel size on it (2 for print)
+  std::string lang = "en";                   // the language of the scene's texts
+  std::optional<FrameRange> frames;          // a sequence of these frames (default all)
+  int frame = -1;                            // or one frame (the still's, or a range of one)
+  std::filesystem::path out;                 // the folder (default out/<scene name>/)
+  std::filesystem::path video;               // also a video of the frames: .mp4, .webm or .gif
+  std::filesystem::path still;               // instead of a sequence: one frame to this .png
+  int threads = 0, encoders = 0;             // rasterizer and PNG encoder threads; 0: one per core
+  // Chosen by measurement (README.md, "kaiten render"): libpng's sub filter at zlib level 2.
+  int compression = 2, png_filter = 16;
+  bool resume = false;                       // keep the frames whose files hold the recorded pixels
+  // Called after each frame's file is in place, one call at a time, from any thread.
+  std::function<void(const Progress&)> on_progress;
+  // What the job did besides its frames, a line each (a killed render's temporary removed).
+  std::function<void(const std::string&)> on_notice;
+  // Set it (from any thread or a signal handler): the job stops after the frames in hand,
+  // writes the manifest of those done (so a resume keeps them) and throws Cancelled.
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+struct RenderResult {
+  std::string scene_name;
+  std::filesystem::path folder;        // the frames' folder (empty for a still)
+  int width = 0, height = 0;           // of each frame
+  double fps = 0;
+  int first = 0, end = 0;              // the range rendered ([frame, frame + 1) for a still)
+  int rendered = 0;                    // frames written by this job
+  int resumed = 0;                     // frames kept, their files holding the recorded pixels
+  int encoders = 0;
+  int video_frames = 0;                // with a video
+  double render_s = 0, encode_s = 0, total_s = 0;
+};
+
+struct Cancelled : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Runs the whole job. Throws as the header says; on any throw, no file is half-written and
+// no temporary is left, and a folder the job made for nothing is removed.
+RenderResult render(const RenderRequest& request);
+
+}  // namespace kaiten::sequence

@@ -1,0 +1,63 @@
+#include "sheet.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <vector>
+
+#include "renderer/draw/canvas.h"
+#include "renderer/draw/text.h"
+#include "renderer/io/files.h"
+
+namespace kaiten::sequence {
+
+std::set<int> sheet_indices(int frames_total) {
+  std::set<int> out;
+  const int most = 48;
+  for (int k = 0; k < std::min(frames_total, most); ++k)
+    out.insert(frames_total <= most ? k : int((std::int64_t(k) * (frames_total - 1) + (most - 1) / 2) / (most - 1)));
+  return out;
+}
+
+std::pair<int, int> thumb_size(const scenes::Scene& s) {
+  const double scale = 240.0 / std::max(s.width, s.height);
+  return {std::max(1, int(std::lround(s.width * scale))), std::max(1, int(std::lround(s.height * scale)))};
+}
+
+Image contact_sheet(const scenes::Scene& s, const std::map<int, FrameRecord>& frames, const std::filesystem::path& folder,
+                    const std::map<int, Image>& thumbs) {
+  std::vector<const FrameRecord*> chosen;
+  for (int i : sheet_indices(s.frames))
+    if (const auto it = frames.find(i); it != frames.end()) chosen.push_back(&it->second);
+  if (chosen.empty()) return Image(1, 1);
+  const int cols = int(std::min<std::size_t>(chosen.size(), 6)), rows = int((chosen.size() + std::size_t(cols) - 1) / std::size_t(cols));
+  const auto [tw, th] = thumb_size(s);
+  const int label = 24, gap = 12, cell = std::max(tw, 130);  // room for the caption under a narrow frame
+  const int width = cols * cell + (cols + 1) * gap, height = rows * (th + label) + (rows + 1) * gap;
+  Canvas canvas(width, height, {1, 1, 1});
+  const Typesetter text = Typesetter::standard();
+  TextStyle style;
+  style.size = 14, style.halign = HAlign::Center, style.valign = VAlign::Middle;
+  for (std::size_t k = 0; k < chosen.size(); ++k) {
+    const int x = gap + int(k % std::size_t(cols)) * (cell + gap) + (cell - tw) / 2, y = gap + int(k / std::size_t(cols)) * (th + label + gap);
+    const auto it = thumbs.find(chosen[k]->index);
+    Image thumb;
+    if (it != thumbs.end()) {
+      thumb = it->second;  // rendered by this run
+    } else {  // rendered by another process into this folder
+      try {
+        thumb = downscale(read_image(folder / chosen[k]->file), tw, th, Encoding::Srgb);
+      } catch (const FileError&) {
+        continue;  // a frame another process has not written yet: its cell stays empty
+      }
+    }
+    canvas.blit(thumb, x, y, Encoding::Srgb);
+    char caption[64];
+    std::snprintf(caption, sizeof caption, "%d   t = %.3f", chosen[k]->index, chosen[k]->t);
+    text.draw(canvas, {float(x + tw / 2), float(y + th + label / 2)}, caption, style);
+  }
+  return canvas.to_image(Encoding::Srgb);
+}
+
+}  // namespace kaiten::sequence
