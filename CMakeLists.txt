@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(kaiten VERSION 0.1.0 DESCRIPTION "CPU software rasterizer for quaternion tutorials" LANGUAGES CXX)
+project(kaiten VERSION 0.2.0 DESCRIPTION "CPU software rasterizer for quaternion tutorials" LANGUAGES CXX)
 
 include(CTest)  # defines BUILD_TESTING (ON by default)
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "compare/compare.h"
+#include "renderer/io/json.h"
 
 namespace CLI {
 class App;
@@ -42,6 +43,9 @@ void add_compare_flags(CLI::App& cmd, CompareFlags& flags);
 // idiff spells its long options with one dash (-fail 0.01); CLI11 takes two. Rewrites the
 // arguments of `kaiten diff` and `kaiten verify` so both spellings work.
 void accept_idiff_spelling(std::vector<std::string>& args);
+
+// A comparison's statistics as `--json` prints them (diff, and each case of verify).
+Json stats_json(const CompareStats& stats);
 
 void add_diff_command(CLI::App& app, int& exit_code);
 void add_verify_command(CLI::App& app, int& exit_code);

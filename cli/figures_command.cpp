@@ -8,7 +8,7 @@
 #include <iostream>
 
 #include "arguments.h"
-#include "report.h"
+#include "compare/report.h"
 #include "rotation_spec.h"
 #include "scenes/load.h"
 #include "sequence/render.h"

@@ -358,4 +358,17 @@ std::string build_fingerprint() {
   return std::string("compiler ") + __VERSION__ + "\nglibc " + gnu_get_libc_version() + "\nOpenImageIO " + OIIO_VERSION_STRING + "\n";
 }
 
+std::array<std::exception_ptr, 2> both_at_once(const std::function<void()>& first, const std::function<void()>& second) {
+  std::array<std::exception_ptr, 2> errors;
+  const std::function<void()>* work[2] = {&first, &second};
+  OIIO::parallel_for(0, 2, [&](int i) {
+    try {
+      (*work[i])();
+    } catch (...) {
+      errors[std::size_t(i)] = std::current_exception();
+    }
+  }, OIIO::paropt(0, OIIO::paropt::SplitDir::Y, 1));  // minitems 1, or two items would run in turn
+  return errors;
+}
+
 }  // namespace kaiten

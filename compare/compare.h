@@ -25,7 +25,10 @@
 // --shift), and are left out of the error statistics, which then come from kaiten.
 #pragma once
 
+#include <array>
+#include <exception>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -107,5 +110,9 @@ FloatImage difference_image(const FloatImage& a, const FloatImage& b, bool absol
 // pixels from yellow (small) to red (large) on a log scale, anti-aliasing excuses in
 // cyan, shift excuses in blue, ignored regions in a violet tint, non-finite values magenta.
 Image heatmap(const FloatImage& expected, const FloatImage& actual, const CompareOptions& options);
+
+// Runs both at once (decoding a PNG is one thread's work: a golden and a render decode side by
+// side); each side's exception is kept, not thrown.
+std::array<std::exception_ptr, 2> both_at_once(const std::function<void()>& first, const std::function<void()>& second);
 
 }  // namespace kaiten

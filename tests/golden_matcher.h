@@ -18,7 +18,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "cli/report.h"
+#include "compare/report.h"
 #include "compare/compare.h"
 #include "test_support.h"
 
@@ -92,8 +92,8 @@ class MatchesGolden : public Catch::MatcherBase<Image> {
     Outputs outputs;
     write_png(outputs, out / "actual.png", img);
     write_png(outputs, out / "heatmap.png", heat);
-    const auto report = cli::plan_report(outputs, out / "report.html");
-    cli::write_report(outputs, report, {{name_, "fail", "", stats_, expected8, img, heat}}, options_, "golden test: " + name_);
+    const auto report = plan_report(outputs, out / "report.html");
+    write_report(outputs, report, {{name_, "fail", "", stats_, expected8, img, heat}}, options_, "golden test: " + name_);
     std::ostringstream d;
     d << "max error " << stats_.max_error * 255 << " steps at (" << stats_.max_x << ", " << stats_.max_y << "), "
       << stats_.fail_pixels << " of " << stats_.pixels << " pixels over the fail threshold, mean " << stats_.mean_error

@@ -3,7 +3,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(spin LANGUAGES CXX)
 
-find_package(kaiten 0.1 CONFIG REQUIRED)
+find_package(kaiten 0.2 CONFIG REQUIRED)
 enable_testing()
 
 # A program that renders with kaiten::renderer and checks itself with kaiten::compare.
@@ -18,3 +18,11 @@ kaiten_add_image_test(NAME spin-golden COMMAND spin ${CMAKE_CURRENT_BINARY_DIR}/
 
 # Every scene file of a folder, each rendered in memory against its goldens.
 kaiten_add_scene_tests(DIRECTORY scenes GOLDEN ${GOLDEN}/scenes PREFIX scene- TOLERANCE portable)
+
+# The render job and verification through the C++ API, no kaiten process: the scene's frames
+# rendered into a folder, then verified against its goldens.
+add_executable(sequence_check sequence_check.cpp)
+target_link_libraries(sequence_check PRIVATE kaiten::sequence kaiten::compare)
+add_test(NAME sequence-renders-and-verifies
+         COMMAND sequence_check ${CMAKE_CURRENT_SOURCE_DIR}/scenes/quarter-turn.toml ${CMAKE_CURRENT_BINARY_DIR}/frames/quarter-turn
+                 ${GOLDEN}/scenes/quarter-turn)

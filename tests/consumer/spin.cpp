@@ -3,9 +3,9 @@
 //   spin OUT.png [GOLDEN.png]
 #include <kaiten/compare/compare.h>
 #include <kaiten/math/quat.h>
-#include <kaiten/renderer/image.h>
-#include <kaiten/renderer/mesh.h>
-#include <kaiten/renderer/raster.h>
+#include <kaiten/renderer/io/image.h>
+#include <kaiten/renderer/raster/mesh.h>
+#include <kaiten/renderer/raster/raster.h>
 
 #include <cstdio>
 #include <exception>

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "compare/compare.h"
+#include "compare.h"
 
-namespace kaiten::cli {
+namespace kaiten {
 
 // Text for HTML: & < > " written as entities.
 std::string html_escape(const std::string& text);
@@ -39,4 +39,4 @@ std::filesystem::path plan_report(Outputs& outputs, const std::filesystem::path&
 void write_report(Outputs& outputs, const std::filesystem::path& file, std::vector<ReportCase> cases,
                   const CompareOptions& options, const std::string& title);
 
-}  // namespace kaiten::cli
+}  // namespace kaiten

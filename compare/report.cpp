@@ -5,7 +5,7 @@
 
 #include "renderer/io/json.h"
 
-namespace kaiten::cli {
+namespace kaiten {
 
 std::string html_escape(const std::string& s) {
   std::string out;
@@ -238,4 +238,4 @@ std::filesystem::path plan_report(Outputs& outputs, const std::filesystem::path&
   return file;
 }
 
-}  // namespace kaiten::cli
+}  // namespace kaiten

@@ -1,0 +1,170 @@
+// `kaiten verify`: the command line of kaiten::verify (compare/verify.h), with the update
+// workflow people know from the environment: KAITEN_UPDATE_GOLDENS=1 is --update, and in CI
+// goldens are never written.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+
+#include "arguments.h"
+#include "compare/verify.h"
+#include "diff_command.h"
+#include "scenes/scene.h"
+#include "sequence/scene_goldens.h"
+
+namespace kaiten::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct VerifyOptions {
+  std::string golden, report, junit, scenes, lang = "en", tolerance = "exact";
+  std::vector<std::string> inputs;
+  bool update = false, json = false;
+  CompareFlags flags;
+};
+
+// A yes or no in the environment, however it is spelled; "" is unset.
+std::string env_word(const char* name) {
+  const char* v = std::getenv(name);
+  std::string w = v ? v : "";
+  w.erase(0, w.find_first_not_of(" \t"));
+  w.erase(w.find_last_not_of(" \t") + 1);
+  std::transform(w.begin(), w.end(), w.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return w;
+}
+bool is_no(const std::string& w) { return w == "0" || w == "false" || w == "no" || w == "off"; }
+
+// KAITEN_UPDATE_GOLDENS=1 (as BLENDER_TEST_UPDATE) is --update, for a whole ctest run; in CI
+// (CI=true, as GitHub, GitLab and Jenkins set it; any value but a no) goldens are never
+// written, whichever asked.
+bool wants_update(bool flag) {
+  const std::string env_update = env_word("KAITEN_UPDATE_GOLDENS");
+  const bool env_asks = env_update == "1" || env_update == "true" || env_update == "yes" || env_update == "on";
+  if (!env_asks && !env_update.empty() && !is_no(env_update))
+    throw InputError("verify: KAITEN_UPDATE_GOLDENS=" + std::string(std::getenv("KAITEN_UPDATE_GOLDENS")) +
+                     ": give 1 to write the goldens that are new or failing (or 0, or unset it)");
+  const bool update = flag || env_asks;
+  const std::string ci = env_word("CI");
+  if (update && !ci.empty() && !is_no(ci))
+    throw InputError(std::string("verify: ") + (env_asks ? "KAITEN_UPDATE_GOLDENS=1" : "--update") + " with CI=" + std::getenv("CI") +
+                     ": goldens are never written in CI; update them where you can look at them, and commit them");
+  return update;
+}
+
+// Checked before any folder is made, so a refusal leaves nothing.
+void check_junit(const VerifyOptions& o) {
+  if (o.junit.empty()) return;
+  const fs::path j(o.junit);
+  if (j.extension() != ".xml") throw InputError("verify: --junit " + o.junit + ": give the name of a .xml file for the JUnit report");
+  const fs::path parent = j.parent_path().empty() ? fs::path(".") : j.parent_path();
+  if (path_kind(parent) != PathKind::Folder)
+    throw InputError("verify: --junit " + o.junit + ": its folder " + parent.string() + " is " + describe_path(parent) + ", not a folder");
+  if (path_kind(j) == PathKind::Folder) throw InputError("verify: --junit " + o.junit + ": is a folder; give the name of the .xml file to write");
+  if (!o.report.empty() && fs::path(o.report).lexically_normal() == j.lexically_normal())
+    throw InputError("verify: --junit and --report name one file, " + o.junit);
+}
+
+// The golden folder: made by an update if missing, else it must be there.
+void check_golden(const VerifyOptions& o, bool update) {
+  const fs::path golden_root(o.golden);
+  const PathKind kind = path_kind(golden_root);
+  if (kind == PathKind::Missing && update) {
+    std::error_code ec;
+    fs::create_directories(golden_root, ec);
+    if (ec) throw CommandError(kUnreadable, "verify: cannot create the golden folder '" + o.golden + "': " + ec.message());
+  } else if (kind == PathKind::Missing) {
+    throw InputError("verify: the golden folder '" + o.golden + "' does not exist (use --update to create it)");
+  } else if (kind != PathKind::Folder) {
+    throw InputError("verify: the golden folder '" + o.golden + "' is " + describe_path(golden_root) + ", not a folder");
+  }
+}
+
+// What to compare: images and folders, or scenes rendered in memory (their files, includes
+// and OBJs are inputs the job never writes).
+void add_inputs(const VerifyOptions& o, VerifyRequest& r) {
+  if (o.inputs.empty() == o.scenes.empty()) throw InputError("verify: give rendered images (or folders), or --scenes FOLDER: one of them");
+  if (o.scenes.empty()) {
+    r.inputs = verify_inputs(std::vector<fs::path>(o.inputs.begin(), o.inputs.end()), r.report_missing);
+    return;
+  }
+  try {
+    r.inputs = sequence::scene_inputs(o.scenes, o.golden, o.flags.threads, o.lang);
+  } catch (const scenes::SceneError& e) {
+    throw CommandError(1, e.what());
+  }
+  r.report_missing = true;  // a golden no scene frame stands for is missing work
+  if (path_kind(o.scenes) == PathKind::RegularFile) {
+    r.also_inputs.push_back(o.scenes);
+    r.missing_under = fs::path(o.scenes).stem().string() + "/";  // one scene file answers for its own golden folder only
+  } else {
+    for (const auto& e : fs::recursive_directory_iterator(o.scenes)) r.also_inputs.push_back(e.path());
+  }
+}
+
+void run_verify(VerifyOptions& o, const CLI::App& command, int& exit_code) {
+  check_junit(o);
+  const bool update = wants_update(o.update);
+  check_golden(o, update);
+  VerifyRequest r;
+  r.golden = o.golden, r.update = update, r.report = o.report, r.junit = o.junit, r.threads = o.flags.threads;
+  add_inputs(o, r);
+  r.tolerance = o.tolerance == "auto" ? Tolerance::Auto : o.tolerance == "portable" ? Tolerance::Portable : Tolerance::Exact;
+  const auto set = [&](const char* name) { return command.get_option(name)->count() > 0; };
+  r.fail_set = set("--fail"), r.failpercent_set = set("--failpercent"), r.hardfail_set = set("--hardfail"), r.warn_set = set("--warn");
+  Outputs mask_reader;  // the mask is read here; the job learns it as an input
+  r.options = o.flags.options(mask_reader);
+  if (!o.flags.mask.empty()) r.also_inputs.push_back(o.flags.mask);
+  r.limits = o.flags.limits();
+  r.title = "kaiten verify: " + o.golden, r.junit_suite = "kaiten verify --golden " + o.golden;
+  Json json_cases = Json::array();
+  r.on_case = [&](const ReportCase& c) {
+    if (!o.json) std::cout << c.status << "  " << c.name << "  " << c.message << "\n";
+    Json jc = Json::object().set("image", c.name).set("status", c.status).set("message", c.message);
+    if (c.stats) jc.set("statistics", stats_json(*c.stats));
+    json_cases.push(jc);
+  };
+  if (!o.json) r.on_notice = [](const std::string& line) { std::cout << line << "\n"; };
+  const VerifyResult result = kaiten::verify(r);
+  if (o.json) {
+    std::cout << Json::object().set("golden", o.golden).set("cases", json_cases).set("summary", result.summary).set("failed", result.failed).dump()
+              << "\n";
+  } else {
+    if (!o.junit.empty()) std::cout << "junit: " << o.junit << "\n";
+    if (!result.report_file.empty()) std::cout << "report: " << result.report_file.string() << "\n";
+    std::cout << result.summary << "\n";
+  }
+  exit_code = result.failed > 0 ? kFail : kPass;
+}
+
+}  // namespace
+
+void add_verify_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<VerifyOptions>();
+  auto* verify = app.add_subcommand("verify", "Compare rendered images with golden images, matched by relative path");
+  verify->add_option("--golden", o->golden, "The folder of golden images")->required();
+  verify->add_option("images", o->inputs, "Rendered images, or folders of them");
+  verify->add_option("--tolerance", o->tolerance,
+                     "exact (not one 8-bit step), portable (one step on 0.1% of the pixels, none past 1.5), or auto: exact when the "
+                     "goldens' FINGERPRINT matches this build, else portable; the threshold flags given override it")
+      ->check(CLI::IsMember({"exact", "portable", "auto"}))
+      ->capture_default_str();
+  verify->add_option("--junit", o->junit, "Also write a JUnit XML report (GitLab, Jenkins, GitHub Actions): one test case per image");
+  verify->add_option("--scenes", o->scenes, "Instead of images: a folder of scene files (or one), rendered frame by frame as the goldens name them");
+  verify->add_option("--lang", o->lang, "With --scenes: the language of the scenes' texts (en, ja)")->capture_default_str();
+  verify->add_flag("--update", o->update, "Write the goldens that are new or failing, from renders that decode, and say which");
+  verify->add_option("--report", o->report, "Write an HTML report: a .html file, or a folder for index.html");
+  verify->add_flag("--json", o->json, "Print one JSON object with every case (errors too)");
+  add_compare_flags(*verify, o->flags);
+  verify->footer(
+      "Exit code: 0 when every image passes (warnings included); 2 when any fails, is new, is missing or\n"
+      "cannot be read, or when nothing was compared; 1 or 4 when a file cannot be read or written; 64 for a\n"
+      "bad command line. --update writes a golden only from a render that decoded, only inside the golden\n"
+      "folder, once; a render that cannot be read never replaces a golden. KAITEN_UPDATE_GOLDENS=1 in the\n"
+      "environment is --update; with CI set (true, 1, yes: anything but 0, false, no) both are refused.");
+  verify->callback([o, verify, &exit_code] { run_verify(*o, *verify, exit_code); });
+}
+
+}  // namespace kaiten::cli
