@@ -15,6 +15,8 @@ add_executable(kaiten_tests
   renderer/raster/golden_test.cpp
   renderer/raster/shading_test.cpp
   compare/compare_test.cpp
+  compare/verify_test.cpp
+  sequence/render_test.cpp
   renderer/io/files_test.cpp
   renderer/draw/overlay_test.cpp
   scenes/load_test.cpp
@@ -24,7 +26,7 @@ add_executable(kaiten_tests
   cli/quat_command_test.cpp
   cli/quat_algebra_test.cpp
 )
-target_link_libraries(kaiten_tests PRIVATE kaiten::math kaiten::renderer kaiten::compare kaiten::scenes kaiten::cli Catch2::Catch2 PkgConfig::OIIO PkgConfig::STB)
+target_link_libraries(kaiten_tests PRIVATE kaiten::math kaiten::renderer kaiten::compare kaiten::scenes kaiten::sequence kaiten::cli Catch2::Catch2 PkgConfig::OIIO PkgConfig::STB)
 target_include_directories(kaiten_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(kaiten_tests PRIVATE KAITEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
                                              KAITEN_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")

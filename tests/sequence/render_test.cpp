@@ -1,0 +1,138 @@
+// The render job as a library call (sequence/render.h): the frames, manifest and sheet it
+// writes, progress, resume, cancellation, and what it refuses before writing anything.
+#include <atomic>
+#include <fstream>
+
+#include "golden_matcher.h"
+#include "renderer/io/errors.h"
+#include "renderer/io/files.h"
+#include "renderer/io/json.h"
+#include "sequence/manifest.h"
+#include "sequence/render.h"
+#include "test_support.h"
+
+using namespace kaiten;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A fresh folder for one test, with a small scene of `frames` frames in it.
+fs::path scratch_with_scene(const std::string& name, int frames) {
+  const fs::path dir = test::test_output_dir() / "sequence" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "cube.toml") << "[timeline]\nframes = " << frames
+                                   << "\n[canvas]\nsize = [64, 48]\nsamples = 1\n[[track]]\nname = \"turn\"\n"
+                                      "keys = [{ t = 0, quat = [1, 0, 0, 0] }, { t = 1, axis = [0, 0, 1], angle = 90 }]\n"
+                                      "[[object]]\nname = \"cube\"\nshape = \"cube\"\ntrack = \"turn\"\n";
+  return dir;
+}
+
+Json manifest_of(const fs::path& folder) {
+  const FileBytes f = read_file(folder / "manifest.json", "manifest", 1 << 20);
+  return Json::parse(std::string(f.bytes.begin(), f.bytes.end()));
+}
+
+std::vector<std::uint8_t> bytes_of(const fs::path& p) { return read_file(p, "frame", 1 << 24).bytes; }
+
+}  // namespace
+
+TEST_CASE("render: a scene into a folder of frames, a manifest of each and a sheet", "[sequence][render]") {
+  const fs::path dir = scratch_with_scene("folder", 5);
+  sequence::RenderRequest r;
+  r.scene = dir / "cube.toml", r.out = dir / "frames", r.threads = 1, r.encoders = 2;
+  std::vector<int> seen;
+  r.on_progress = [&](const sequence::Progress& p) {
+    seen.push_back(p.done);
+    CHECK(p.total == 5);
+  };
+  const sequence::RenderResult result = sequence::render(r);
+  CHECK(result.rendered == 5);
+  CHECK(result.resumed == 0);
+  CHECK(result.first == 0);
+  CHECK(result.end == 5);
+  CHECK(result.width == 64);
+  CHECK(seen == std::vector<int>{1, 2, 3, 4, 5});  // one call a frame, one at a time
+  for (int i = 0; i < 5; ++i) CHECK(path_kind(dir / "frames" / ("cube_000" + std::to_string(i) + ".png")) == PathKind::RegularFile);
+  CHECK(path_kind(dir / "frames" / "sheet.png") == PathKind::RegularFile);
+  const Json m = manifest_of(dir / "frames");
+  REQUIRE(m.get("frames"));
+  REQUIRE(m.get("frames")->items()->size() == 5);
+  const Json& last = m.get("frames")->items()->back();
+  CHECK(*last.get("file")->text() == "cube_0004.png");
+  const Image frame = read_image(dir / "frames" / "cube_0004.png");
+  CHECK(*last.get("pixels")->text() == sequence::fnv1a(frame.rgba.data(), frame.rgba.size()));
+}
+
+TEST_CASE("render: any split and thread count give the same bytes; a resume keeps what is done", "[sequence][render]") {
+  const fs::path dir = scratch_with_scene("split", 6);
+  sequence::RenderRequest whole;
+  whole.scene = dir / "cube.toml", whole.out = dir / "whole", whole.threads = 1, whole.encoders = 1;
+  sequence::render(whole);
+  sequence::RenderRequest part = whole;
+  part.out = dir / "parts", part.threads = 3, part.encoders = 2;
+  part.frames = sequence::FrameRange{0, 2, "0:2"};
+  CHECK(sequence::render(part).rendered == 2);
+  part.frames.reset(), part.resume = true;
+  const sequence::RenderResult rest = sequence::render(part);
+  CHECK(rest.resumed == 2);
+  CHECK(rest.rendered == 4);
+  for (int i = 0; i < 6; ++i) {
+    const std::string name = "cube_000" + std::to_string(i) + ".png";
+    CAPTURE(name);
+    CHECK(bytes_of(dir / "whole" / name) == bytes_of(dir / "parts" / name));
+  }
+}
+
+TEST_CASE("render: cancelled, it stops, keeps the frames done in its manifest, and a resume finishes", "[sequence][render]") {
+  const fs::path dir = scratch_with_scene("cancel", 12);
+  std::atomic<bool> cancel{false};
+  sequence::RenderRequest r;
+  r.scene = dir / "cube.toml", r.out = dir / "frames", r.threads = 1, r.encoders = 1;
+  r.on_progress = [&](const sequence::Progress& p) {
+    if (p.done == 3) cancel = true;  // from the encoder thread, as a signal handler or a GUI would
+  };
+  r.cancel = &cancel;
+  CHECK_THROWS_AS(sequence::render(r), sequence::Cancelled);
+  const std::size_t recorded = manifest_of(dir / "frames").get("frames")->items()->size();
+  CHECK(recorded >= 3);
+  CHECK(recorded < 12);  // the queue holds a few frames, never the whole animation
+  for (const auto& e : fs::directory_iterator(dir / "frames")) CHECK(e.path().filename().string().rfind(".kaiten-", 0) != 0);
+  cancel = false, r.resume = true, r.on_progress = nullptr;
+  const sequence::RenderResult rest = sequence::render(r);
+  CHECK(rest.resumed == int(recorded));
+  CHECK(rest.rendered == 12 - int(recorded));
+}
+
+TEST_CASE("render: a refused request writes nothing and names the problem", "[sequence][render]") {
+  const fs::path dir = scratch_with_scene("refused", 4);
+  sequence::RenderRequest r;
+  r.scene = dir / "cube.toml", r.out = dir / "frames";
+  r.frames = sequence::FrameRange{2, 9, "2:9"};
+  CHECK(test::error_message<InputError>([&] { sequence::render(r); }) ==
+        "--frames 2:9: the scene has frames 0 to 3; give A:B with A < B <= 4");
+  r.frames.reset(), r.frame = 1, r.still = dir / "still.png";
+  CHECK_THAT(test::error_message<InputError>([&] { sequence::render(r); }), Catch::Contains("--still writes one file"));
+  r.out.clear(), r.video = dir / "v.avi";
+  CHECK_THAT(test::error_message<InputError>([&] { sequence::render(r); }), Catch::Contains("--video encodes a sequence"));
+  CHECK(path_kind(dir / "frames") == PathKind::Missing);
+  CHECK(path_kind(dir / "still.png") == PathKind::Missing);
+  // A folder of another scene's frames is never written into.
+  sequence::RenderRequest other;
+  other.scene = dir / "cube.toml", other.out = dir / "theirs";
+  fs::create_directories(dir / "theirs");
+  std::ofstream(dir / "theirs" / "manifest.json") << R"({"kaiten": "0.1.0", "scene": "sphere.toml"})";
+  CHECK_THAT(test::error_message<CommandError>([&] { sequence::render(other); }), Catch::Contains("holds the frames of another scene"));
+}
+
+TEST_CASE("render: a still is the very frame of the sequence", "[sequence][render]") {
+  const fs::path dir = scratch_with_scene("still", 4);
+  sequence::RenderRequest seq;
+  seq.scene = dir / "cube.toml", seq.out = dir / "frames", seq.threads = 1;
+  sequence::render(seq);
+  sequence::RenderRequest still;
+  still.scene = dir / "cube.toml", still.still = dir / "two.png", still.frame = 2;
+  const sequence::RenderResult one = sequence::render(still);
+  CHECK(one.first == 2);
+  CHECK(bytes_of(dir / "two.png") == bytes_of(dir / "frames" / "cube_0002.png"));
+}
