@@ -68,12 +68,12 @@ CLI::Validator one_of_counts(std::vector<std::uint64_t> allowed) {
 }
 
 CLI::Validator finite_number() {
-  return validator([](const std::string& v) { parse_number(v, "value"); }, "NUMBER");
+  return validator([](const std::string& v) { calc::parse_number(v, "value"); }, "NUMBER");
 }
 
 CLI::Validator number_or_infinity() {
   return validator([](const std::string& v) {
-    if (v != "inf") parse_number(v, "value");
+    if (v != "inf") calc::parse_number(v, "value");
   }, "NUMBER or inf");
 }
 

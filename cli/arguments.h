@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "rotation_spec.h"
+#include "calc/rotation_spec.h"
 
 namespace CLI {
 class Validator;

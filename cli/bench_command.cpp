@@ -13,7 +13,7 @@
 #include "math/interpolate.h"
 #include "renderer/draw/marks.h"
 #include "renderer/raster/raster.h"
-#include "rotation_spec.h"
+#include "renderer/io/errors.h"
 
 namespace kaiten::cli {
 

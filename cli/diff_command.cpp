@@ -8,7 +8,7 @@
 #include <iostream>
 
 #include "arguments.h"
-#include "rotation_spec.h"
+#include "renderer/io/errors.h"
 
 namespace kaiten::cli {
 

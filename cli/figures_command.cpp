@@ -9,7 +9,7 @@
 
 #include "arguments.h"
 #include "compare/report.h"
-#include "rotation_spec.h"
+#include "renderer/io/errors.h"
 #include "scenes/load.h"
 #include "sequence/render.h"
 #include "sequence/video.h"

@@ -19,7 +19,7 @@
 #include "figures_command.h"
 #include "quat_command.h"
 #include "render_command.h"
-#include "sheets.h"
+#include "sheet_command.h"
 #include "renderer/io/image.h"
 #include "renderer/raster/mesh.h"
 

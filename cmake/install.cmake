@@ -1,6 +1,6 @@
 # cmake --install: the kaiten command, the public headers under include/kaiten/ (a consumer
 # writes #include <kaiten/math/quat.h>), the libraries, a CMake package
-# (find_package(kaiten 0.2 CONFIG REQUIRED) gives kaiten::math, kaiten::io, kaiten::raster,
+# (find_package(kaiten 0.2 CONFIG REQUIRED) gives kaiten::math, kaiten::calc, kaiten::io, kaiten::raster,
 # kaiten::draw, kaiten::renderer, kaiten::compare, kaiten::scenes, kaiten::sequence and the
 # command kaiten::kaiten, with kaiten_add_image_test
 # and kaiten_add_scene_tests), a pkg-config file, and CPack's Debian package.
@@ -10,12 +10,12 @@ set(KAITEN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/kaiten)
 
 # Only the public headers: each library's folder of .h files (not its sources, scenes or data),
 # in the tree's own folders, so a header's relative includes hold.
-foreach(folder math renderer/io renderer/raster renderer/draw scenes compare sequence)
+foreach(folder math calc renderer/io renderer/raster renderer/draw scenes compare sequence)
   file(GLOB headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${folder}/*.h)
   install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kaiten/${folder} COMPONENT development)
 endforeach()
 
-install(TARGETS kaiten_flags kaiten_math kaiten_io kaiten_raster kaiten_draw kaiten_renderer kaiten_compare kaiten_scenes kaiten_sequence EXPORT kaitenTargets
+install(TARGETS kaiten_flags kaiten_math kaiten_calc kaiten_io kaiten_raster kaiten_draw kaiten_renderer kaiten_compare kaiten_scenes kaiten_sequence EXPORT kaitenTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
 install(TARGETS kaiten EXPORT kaitenTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 install(EXPORT kaitenTargets NAMESPACE kaiten:: DESTINATION ${KAITEN_CMAKE_DIR} COMPONENT development)

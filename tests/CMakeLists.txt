@@ -22,9 +22,10 @@ add_executable(kaiten_tests
   scenes/load_test.cpp
   scenes/tracks_test.cpp
   scenes/frame_test.cpp
-  cli/rotation_spec_test.cpp
-  cli/quat_command_test.cpp
-  cli/quat_algebra_test.cpp
+  calc/rotation_spec_test.cpp
+  cli/arguments_test.cpp
+  calc/quat_verbs_test.cpp
+  calc/quat_algebra_test.cpp
 )
 target_link_libraries(kaiten_tests PRIVATE kaiten::math kaiten::renderer kaiten::compare kaiten::scenes kaiten::sequence kaiten::cli Catch2::Catch2 PkgConfig::OIIO PkgConfig::STB)
 target_include_directories(kaiten_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -64,7 +64,7 @@ foreach(h ${headers})
   step("${h} compiles alone" c++ ${cflags} -fsyntax-only ${WORK}/alone/${id}.cpp)
 endforeach()
 step("pkg-config kaiten --libs" pkg-config --libs kaiten)
-if(NOT out MATCHES "-lkaiten_sequence -lkaiten_scenes -lkaiten_compare -lkaiten_draw -lkaiten_raster -lkaiten_io")
+if(NOT out MATCHES "-lkaiten_sequence -lkaiten_scenes -lkaiten_compare -lkaiten_draw -lkaiten_raster -lkaiten_calc -lkaiten_io")
   message(FATAL_ERROR "pkg-config kaiten --libs gave: ${out}")
 endif()
 

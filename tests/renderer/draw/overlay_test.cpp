@@ -4,7 +4,7 @@
 
 #include <fstream>
 
-#include "cli/sheets.h"
+#include "renderer/draw/sheets.h"
 #include "golden_matcher.h"
 #include "renderer/render_support.h"
 #include "renderer/draw/figure.h"
@@ -270,7 +270,7 @@ TEST_CASE("figure: layout, ticks", "[figure]") {
 }
 
 TEST_CASE("golden: the mark sheet", "[golden][marks]") {
-  CHECK_THAT(cli::mark_sheet(), test::MatchesGolden("marks.png"));
+  CHECK_THAT(mark_sheet(), test::MatchesGolden("marks.png"));
 }
 
 TEST_CASE("golden: the label sheet", "[golden][text]") {
@@ -278,5 +278,5 @@ TEST_CASE("golden: the label sheet", "[golden][text]") {
     WARN("fonts-ipafont-gothic is not installed: the label sheet golden (with Japanese) is not checked");
     return;
   }
-  CHECK_THAT(cli::label_sheet(), test::MatchesGolden("labels.png"));
+  CHECK_THAT(label_sheet(), test::MatchesGolden("labels.png"));
 }

@@ -1,12 +1,11 @@
-#include "cli/rotation_spec.h"
-#include "cli/arguments.h"
+#include "calc/rotation_spec.h"
 
 #include "test_support.h"
 
 using namespace kaiten;
-using namespace kaiten::cli;
+using namespace kaiten::calc;
 
-TEST_CASE("rotation spec: every form", "[cli][spec]") {
+TEST_CASE("rotation spec: every form", "[calc][spec]") {
   CHECK(parse_rotation("identity").q == Quatd{});
   const auto z = parse_rotation("z:90");
   CHECK(z.kind == RotationSpec::Kind::AxisAngle);
@@ -22,7 +21,7 @@ TEST_CASE("rotation spec: every form", "[cli][spec]") {
   CHECK(parse_rotation("y:-1e1").angle_deg == -10);
 }
 
-TEST_CASE("rotation spec: bad input names the token and the problem", "[cli][spec][errors]") {
+TEST_CASE("rotation spec: bad input names the token and the problem", "[calc][spec][errors]") {
   const auto message = [](const char* text) { return test::error_message<InputError>([&] { parse_rotation(text); }); };
   CHECK_THAT(message("z:abc"), Catch::Contains("'z:abc'") && Catch::Contains("not a number"));
   CHECK_THAT(message("z:nan"), Catch::Contains("not a finite number"));
@@ -41,7 +40,7 @@ TEST_CASE("rotation spec: bad input names the token and the problem", "[cli][spe
   CHECK_THAT(message("z:"), Catch::Contains("not a number"));
 }
 
-TEST_CASE("rotation spec: axes and quaternions near the ends of the double range are exact", "[cli][spec][accuracy]") {
+TEST_CASE("rotation spec: axes and quaternions near the ends of the double range are exact", "[calc][spec][accuracy]") {
   // The squared length of (1e-200, 1e-200, 1e-200) underflows to 0, and of 1e-160 to a
   // subnormal: normalize scales by the largest component first.
   const double h = std::sqrt(0.5);
@@ -56,12 +55,4 @@ TEST_CASE("rotation spec: axes and quaternions near the ends of the double range
   CHECK(norm(small) == 1e-200);
   CHECK(normalize(small) == Quatd{});
   CHECK(normalize(Quatd{1e200, 1e200, 1e200, 1e200}) == Quatd{0.5, 0.5, 0.5, 0.5});
-}
-
-TEST_CASE("arguments: an empty word is the value of the option before it only if that option takes one", "[cli][errors]") {
-  CHECK_THROWS_WITH(reject_empty_arguments({"kaiten", "diff", "--fail", "", "a.png"}, {"--json"}), "--fail: the value is empty");
-  CHECK_THROWS_WITH(reject_empty_arguments({"kaiten", "quat", "mul", "--json", "", "i"}, {"--json"}),
-                    Catch::StartsWith("argument 4 is empty"));
-  CHECK_THROWS_WITH(reject_empty_arguments({"kaiten", "quat", "mul", "--t="}, {}), "--t: the value is empty");
-  CHECK_NOTHROW(reject_empty_arguments({"kaiten", "quat", "mul", "--json", "i", "j"}, {"--json"}));
 }

@@ -1,6 +1,6 @@
 // kaiten quat as the article's algebra (Figs 4-7, 11): quaternions as numbers, never
 // normalized behind the reader's back; and the rotation verbs' rough edges (issue 11).
-#include "cli/quat_algebra.h"
+#include "calc/quat_algebra.h"
 
 #include <sstream>
 
@@ -8,7 +8,7 @@
 #include "test_support.h"
 
 using namespace kaiten;
-using namespace kaiten::cli;
+using namespace kaiten::calc;
 
 namespace {
 
@@ -32,7 +32,7 @@ Quatd result_of(const std::string& verb, std::initializer_list<const char*> oper
 
 }  // namespace
 
-TEST_CASE("quat mul: the article's products, in written order", "[cli][quat][algebra][article]") {
+TEST_CASE("quat mul: the article's products, in written order", "[calc][quat][algebra][article]") {
   CHECK(result_of("mul", {"i", "j"}) == Quatd{0, 0, 0, 1});
   CHECK(result_of("mul", {"j", "i"}) == Quatd{0, 0, 0, -1});
   CHECK(result_of("mul", {"i", "j", "k"}) == Quatd{-1, 0, 0, 0});
@@ -43,14 +43,14 @@ TEST_CASE("quat mul: the article's products, in written order", "[cli][quat][alg
   CHECK_THAT(run("mul", {"1,-2,-3,-4", "1,2,3,4"}), Catch::EndsWith("  = 30\n  = (30, <0, 0, 0>)\n"));
 }
 
-TEST_CASE("quat mul --steps: Fig. 5e term by term and Fig. 6b's scalar/vector form", "[cli][quat][algebra][article]") {
+TEST_CASE("quat mul --steps: Fig. 5e term by term and Fig. 6b's scalar/vector form", "[calc][quat][algebra][article]") {
   const std::string s = run("mul", {"1,2,3,4", "5,6,7,8"}, {.steps = true});
   CHECK_THAT(s, Catch::Contains("= (5 - 12 - 21 - 32) + (6 + 10 + 24 - 28)i\n      + (7 - 16 + 15 + 24)j + (8 + 14 - 18 + 20)k"));
   CHECK_THAT(s, Catch::Contains("w1 w2 - v1·v2 = 5 - 65 = -60"));
   CHECK_THAT(s, Catch::Contains("w1 v2 + w2 v1 + v1 × v2 = (6, 7, 8) + (10, 15, 20) + (-4, 8, -4) = (12, 30, 24)"));
 }
 
-TEST_CASE("quat algebra: sum, difference, scale, dot, conjugate, norm, inverse", "[cli][quat][algebra][article]") {
+TEST_CASE("quat algebra: sum, difference, scale, dot, conjugate, norm, inverse", "[calc][quat][algebra][article]") {
   CHECK(result_of("add", {"1,2,3,4", "5,6,7,8"}) == Quatd{6, 8, 10, 12});
   CHECK(result_of("sub", {"1,2,3,4", "5,6,7,8"}) == Quatd{-4, -4, -4, -4});
   CHECK(result_of("conj", {"1,2,3,4"}) == Quatd{1, -2, -3, -4});
@@ -68,7 +68,7 @@ TEST_CASE("quat algebra: sum, difference, scale, dot, conjugate, norm, inverse",
   CHECK_THAT(dotted.str(), Catch::EndsWith("  = 70\n"));
 }
 
-TEST_CASE("quat algebra: exp, log and pow agree with the rotation they stand for", "[cli][quat][algebra]") {
+TEST_CASE("quat algebra: exp, log and pow agree with the rotation they stand for", "[calc][quat][algebra]") {
   const Quatd e = result_of("exp", {"0,1.5707963267948966,0,0"});  // exp(π/2 i) = i
   CHECK(std::abs(e.w) < 1e-15);
   CHECK(e.x == Approx(1));
@@ -82,7 +82,7 @@ TEST_CASE("quat algebra: exp, log and pow agree with the rotation they stand for
   CHECK_THAT(zero.str(), Catch::EndsWith("  = 0\n  = (0, <0, 0, 0>)\n"));
 }
 
-TEST_CASE("quat operands: 1, i, -k, numbers, W,X,Y,Z and rotations; results printed clean", "[cli][quat][algebra]") {
+TEST_CASE("quat operands: 1, i, -k, numbers, W,X,Y,Z and rotations; results printed clean", "[calc][quat][algebra]") {
   CHECK(parse_operand("-k").q == Quatd{0, 0, 0, -1});
   CHECK(parse_operand("2.5").q == Quatd{2.5, 0, 0, 0});
   CHECK(parse_operand("1,2,3,4").q == Quatd{1, 2, 3, 4});  // a number: kept as written
@@ -95,7 +95,7 @@ TEST_CASE("quat operands: 1, i, -k, numbers, W,X,Y,Z and rotations; results prin
   CHECK(std::abs(result_of("mul", {"x:90", "x:90"}).w) > 0);  // --json keeps the full value
 }
 
-TEST_CASE("quat operands: bad ones name the word and what is wrong", "[cli][quat][algebra][errors]") {
+TEST_CASE("quat operands: bad ones name the word and what is wrong", "[calc][quat][algebra][errors]") {
   CHECK_THROWS_WITH(parse_operand("foo"), Catch::StartsWith("quaternion 'foo' is not one: write 1, i, j, k"));
   CHECK_THROWS_WITH(parse_operand("1,2,3"), Catch::Contains("has 3 numbers; a quaternion has 4") && Catch::Contains("pure quaternion 0,X,Y,Z"));
   CHECK_THROWS_WITH(parse_operand("1,2,nan,4"), Catch::Contains("'nan' is not a finite number"));
@@ -107,7 +107,7 @@ TEST_CASE("quat operands: bad ones name the word and what is wrong", "[cli][quat
   CHECK(out.str().empty());
 }
 
-TEST_CASE("quat table: the multiplication table of 1, i, j, k, computed", "[cli][quat][algebra][article]") {
+TEST_CASE("quat table: the multiplication table of 1, i, j, k, computed", "[calc][quat][algebra][article]") {
   std::ostringstream out;
   quat_table({}, out);
   CHECK_THAT(out.str(), Catch::Contains("   i     i   -1    k   -j\n   j     j   -k   -1    i\n   k     k    j   -i   -1\n"));
@@ -118,7 +118,7 @@ TEST_CASE("quat table: the multiplication table of 1, i, j, k, computed", "[cli]
   CHECK(*(*(*j.get("rows")->items())[2].items())[1].text() == "-k");  // j i
 }
 
-TEST_CASE("quat route: Tokyo to San Francisco, the great circle against the line on the map", "[cli][quat][route][article]") {
+TEST_CASE("quat route: Tokyo to San Francisco, the great circle against the line on the map", "[calc][quat][route][article]") {
   std::ostringstream out;
   quat_route(parse_place("35.68,139.69"), parse_place("37.77,-122.42"), 0, {.json = true}, out);
   const Json j = Json::parse(out.str());
@@ -131,7 +131,7 @@ TEST_CASE("quat route: Tokyo to San Francisco, the great circle against the line
   CHECK(parse_place("0,540").lon == 180);  // any longitude names a meridian
 }
 
-TEST_CASE("quat algebra at the ends of the range: only the answer must fit, and underflow is said", "[cli][quat][algebra][accuracy]") {
+TEST_CASE("quat algebra at the ends of the range: only the answer must fit, and underflow is said", "[calc][quat][algebra][accuracy]") {
   CHECK(result_of("mul", {"1e200", "1e200", "1e-200"}) == Quatd{1e200, 0, 0, 0});  // 1e400 on the way
   CHECK(result_of("inv", {"1e200"}) == Quatd{1e-200, 0, 0, 0});
   CHECK(result_of("inv", {"1e-308"}).w == Approx(1e308));
@@ -155,7 +155,7 @@ TEST_CASE("quat algebra at the ends of the range: only the answer must fit, and 
   CHECK_THROWS_WITH(quat_pow(parse_operand("x:90"), 1e16, {}, huge), Catch::Contains("beyond ±1e6"));
 }
 
-TEST_CASE("quat route: antipodes turn evenly, and one place at a pole is no distance", "[cli][quat][route]") {
+TEST_CASE("quat route: antipodes turn evenly, and one place at a pole is no distance", "[calc][quat][route]") {
   std::ostringstream out, pole;
   quat_route(parse_place("30,40"), parse_place("-30,-140"), 5, {.json = true}, out);
   const Json j = Json::parse(out.str());

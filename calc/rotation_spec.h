@@ -16,7 +16,7 @@
 #include "../math/euler.h"
 #include "../renderer/io/errors.h"  // InputError, CommandError
 
-namespace kaiten::cli {
+namespace kaiten::calc {
 
 struct RotationSpec {
   enum class Kind { Identity, AxisAngle, Euler, Components };
@@ -42,4 +42,4 @@ double parse_number(std::string_view text, std::string_view what);
 Vec3d parse_vec3(std::string_view text, std::string_view what);
 EulerConvention parse_convention(std::string_view text);
 
-}  // namespace kaiten::cli
+}  // namespace kaiten::calc

@@ -15,9 +15,9 @@
 #include <string>
 
 #include "../math/quat.h"
-#include "renderer/io/json.h"
+#include "../renderer/io/json.h"
 
-namespace kaiten::cli {
+namespace kaiten::calc {
 
 constexpr double kCleanBelow = 5e-13;  // of the scale: rounding noise, printed as 0
 
@@ -122,4 +122,4 @@ inline std::string label(const char* name) {
   return s;
 }
 
-}  // namespace kaiten::cli
+}  // namespace kaiten::calc

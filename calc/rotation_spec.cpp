@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <vector>
 
-namespace kaiten::cli {
+namespace kaiten::calc {
 
 namespace {
 
@@ -119,4 +119,4 @@ RotationSpec parse_rotation(std::string_view text) {
                           "euler:CONVENTION:A,B,C or q:W,X,Y,Z");
 }
 
-}  // namespace kaiten::cli
+}  // namespace kaiten::calc

@@ -1,14 +1,15 @@
 #include "quat_algebra.h"
 
-#include <CLI/CLI.hpp>
 #include <cstring>
+#include <algorithm>
 #include <iostream>
+#include <tuple>
+#include <vector>
 
 #include "../math/interpolate.h"
-#include "arguments.h"
 #include "quat_text.h"
 
-namespace kaiten::cli {
+namespace kaiten::calc {
 
 namespace {
 
@@ -464,78 +465,4 @@ void quat_route(const Place& from, const Place& to, int samples, const QuatOutpu
   }
 }
 
-void add_quat_algebra_verbs(CLI::App& quat) {
-  struct State {
-    QuatOutput how;
-    std::vector<std::string> operands;
-    std::string a, b, scalar, exponent;
-    int samples = 0;
-  };
-  auto state = std::make_shared<State>();
-  const auto common = [state](CLI::App* verb) {
-    verb->add_flag("--json", state->how.json, "Print JSON instead of text");
-    verb->add_flag("--steps", state->how.steps, "Show the article's intermediate values");
-  };
-  const auto many = [&](const char* name, const char* what) {
-    auto* verb = quat.add_subcommand(name, what);
-    verb->add_option("operands", state->operands, "Two or more quaternions (1, i, j, k, -i, 2.5, W,X,Y,Z, or a rotation)")->required()->expected(2, -1);
-    common(verb);
-    verb->callback([state, n = std::string(name)] {
-      std::vector<Operand> ops;
-      for (const auto& t : state->operands) ops.push_back(parse_operand(t));
-      quat_arithmetic(n, ops, state->how, std::cout);
-    });
-  };
-  many("mul", "The product in written order: mul A B C = A B C (i j = k); no normalization");
-  many("add", "The sum (Fig. 5b)");
-  auto* sub = quat.add_subcommand("sub", "The difference A - B (Fig. 5b)");
-  sub->add_option("a", state->a, "A")->required();
-  sub->add_option("b", state->b, "B")->required();
-  common(sub);
-  sub->callback([state] { quat_arithmetic("sub", {parse_operand(state->a), parse_operand(state->b)}, state->how, std::cout); });
-
-  auto* scale = quat.add_subcommand("scale", "A number times a quaternion (Fig. 5c)");
-  scale->add_option("s", state->scalar, "The number S")->required();
-  scale->add_option("q", state->a, "The quaternion Q")->required();
-  common(scale);
-  scale->callback([state] { quat_scale(parse_number(state->scalar, "scale S"), parse_operand(state->a), state->how, std::cout); });
-
-  auto* dt = quat.add_subcommand("dot", "The dot product of two quaternions as 4-vectors");
-  dt->add_option("a", state->a, "A")->required();
-  dt->add_option("b", state->b, "B")->required();
-  common(dt);
-  dt->callback([state] { quat_dot(parse_operand(state->a), parse_operand(state->b), state->how, std::cout); });
-
-  const std::pair<const char*, const char*> unary[] = {
-      {"conj", "The conjugate q̄ = w - xi - yj - zk (Fig. 7c)"},
-      {"inv", "The inverse q⁻¹ = q̄ / |q|² of any non-zero quaternion (Fig. 7f)"},
-      {"norm", "The norm |q| (Fig. 7a)"},
-      {"normalize", "q / |q| (Fig. 7b)"},
-      {"exp", "The exponential exp(w, v) = e^w (cos|v|, sin|v| v/|v|)"},
-      {"log", "The logarithm (ln|q|, θ v/|v|)"},
-  };
-  for (const auto& [name, what] : unary) {
-    auto* verb = quat.add_subcommand(name, what);
-    verb->add_option("q", state->a, "The quaternion")->required();
-    common(verb);
-    verb->callback([state, n = std::string(name)] { quat_unary(n, parse_operand(state->a), state->how, std::cout); });
-  }
-  auto* pw = quat.add_subcommand("pow", "q^t = exp(t log q)");
-  pw->add_option("q", state->a, "The quaternion Q")->required();
-  pw->add_option("t", state->exponent, "The exponent T")->required();
-  common(pw);
-  pw->callback([state] { quat_pow(parse_operand(state->a), parse_number(state->exponent, "pow T"), state->how, std::cout); });
-
-  auto* table = quat.add_subcommand("table", "The multiplication table of 1, i, j, k (Fig. 4b), computed");
-  common(table);
-  table->callback([state] { quat_table(state->how, std::cout); });
-
-  auto* route = quat.add_subcommand("route", "The great circle between two places against the straight line on the map");
-  route->add_option("from", state->a, "LAT,LON in degrees (north and east positive)")->required();
-  route->add_option("to", state->b, "LAT,LON")->required();
-  route->add_option("--samples", state->samples, "Also list N points along both routes (2 to 10000)")->check(whole_number(2, 10000));
-  common(route);
-  route->callback([state] { quat_route(parse_place(state->a), parse_place(state->b), state->samples, state->how, std::cout); });
-}
-
-}  // namespace kaiten::cli
+}  // namespace kaiten::calc

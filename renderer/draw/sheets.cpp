@@ -1,14 +1,11 @@
 #include "sheets.h"
 
-#include <CLI/CLI.hpp>
-#include <iostream>
 
+#include "figure.h"
+#include "marks.h"
 #include "math/metrics.h"
-#include "renderer/draw/figure.h"
-#include "renderer/draw/marks.h"
-#include "rotation_spec.h"
 
-namespace kaiten::cli {
+namespace kaiten {
 
 namespace {
 
@@ -263,25 +260,4 @@ Image label_sheet(bool japanese) {
   return c.to_image(Encoding::Srgb);
 }
 
-void add_sheet_command(CLI::App& app) {
-  auto which = std::make_shared<std::string>();
-  auto output = std::make_shared<std::string>();
-  auto* sheet = app.add_subcommand("sheet", "Draw a reference sheet of every mark or every text style");
-  sheet->add_option("which", *which, "marks or labels")->required()->check(CLI::IsMember({"marks", "labels"}));
-  sheet->add_option("-o,--output", *output, "The PNG to write (its folder must exist)")->required();
-  sheet->callback([which, output] {
-    const std::filesystem::path out(*output);
-    Outputs outputs;  // checked before drawing
-    try {
-      outputs.plan(out);
-      require_png_name(out);
-    } catch (const FileError& e) {
-      throw InputError(std::string("-o ") + e.what());
-    }
-    const Image img = *which == "marks" ? mark_sheet() : label_sheet();
-    write_png(outputs, out, img);
-    std::cout << "wrote " << out.string() << " (" << img.width << "x" << img.height << ")\n";
-  });
-}
-
-}  // namespace kaiten::cli
+}  // namespace kaiten

@@ -1,4 +1,4 @@
-// `kaiten quat`'s algebra half: quaternions as numbers (the article's Figs 4-7), never
+// kaiten calc, the algebra half of `kaiten quat`: quaternions as numbers (the article's Figs 4-7), never
 // normalized unless asked (`normalize`), and the globe's routes.
 //
 //   kaiten quat mul A B [C ...]     the product in written order: mul i j = k
@@ -17,13 +17,9 @@
 #include <string_view>
 #include <vector>
 
-#include "quat_command.h"
+#include "quat_verbs.h"
 
-namespace CLI {
-class App;
-}
-
-namespace kaiten::cli {
+namespace kaiten::calc {
 
 struct Operand {
   std::string text;   // as written
@@ -52,6 +48,4 @@ Place parse_place(std::string_view text);
 // The great circle between two places against the straight line in latitude and longitude.
 void quat_route(const Place& from, const Place& to, int samples, const QuatOutput& how, std::ostream& out);
 
-void add_quat_algebra_verbs(CLI::App& quat);
-
-}  // namespace kaiten::cli
+}  // namespace kaiten::calc
