@@ -548,193 +548,292 @@ Scene load_scene(const fs::path& file, const std::vector<Override>& overrides, c
   return parse_scene(read_text(file, "scene"), file, overrides, lang);
 }
 
-Scene parse_scene(const std::string& text, const fs::path& file, const std::vector<Override>& overrides, const std::string& lang) {
-  if (lang.size() != 2 || !std::islower(static_cast<unsigned char>(lang[0])) || !std::islower(static_cast<unsigned char>(lang[1])))
-    throw SceneError("language \"" + lang + "\": expected a two-letter code such as en or ja");
-  struct Language {  // the texts of this scene in `lang`, whatever the thread read before
-    std::string before = Fields::scene_language;
-    explicit Language(const std::string& l) { Fields::scene_language = l; }
-    ~Language() { Fields::scene_language = before; }
-  } language(lang);
-  std::vector<fs::path> chain;
-  std::error_code ec;
-  chain.push_back(fs::weakly_canonical(file, ec));
-  Scene s;
-  s.sources.push_back(file);
-  toml::table root = with_includes(parse_toml(text, file), file, chain, s.sources);
-  for (const Override& o : overrides) apply_override(root, o);
+namespace {
 
-  s.file = file;
-  s.name = file.stem().string();
-  // Frames are named after the scene: a name that is not a plain word would put them elsewhere.
-  if (s.name.empty() || s.name == "." || s.name == ".." || s.name.rfind(".kaiten-", 0) == 0)
-    throw SceneError(file.string() + ": the file's name \"" + s.name + "\" cannot name frames; rename the scene file");
-  Fields top(root, "", file);
-  top.expect({"include", "figure", "canvas", "timeline", "layout", "panel", "light", "material", "object", "track", "overlay"});
-  s.lang = lang;
-  if (const toml::table* t = top.table("figure")) {  // what a gallery says of the scene
-    Fields f(*t, "figure", file);
-    f.expect({"title", "summary", "article", "poster"});
-    s.figure.title = f.text("title", "");
-    if (s.figure.title.empty()) f.fail_here("figure.title is required: the figure's name in a gallery");
-    s.figure.summary = f.text("summary", "");
-    s.figure.article = f.text("article", "");
-    s.figure.poster = f.number("poster", s.figure.poster, 0, 1);
-    f.done();
+// A scene file read table by table (scenes/README.md has the format): one function a table,
+// all through the one field reader (Fields), each taking the names the tables before it
+// defined (panels, materials, tracks, objects). Members are the scene being filled, its file
+// and its top-level table, and those names.
+class SceneReader {
+ public:
+  SceneReader(Scene& scene, const toml::table& root, const fs::path& scene_file) : s(scene), file(scene_file), top(root, "", scene_file) {}
+  void read() {
+    top.expect({"include", "figure", "canvas", "timeline", "layout", "panel", "light", "material", "object", "track", "overlay"});
+    if (const toml::table* t = top.table("figure")) read_figure(*t);
+    if (const toml::table* t = top.table("canvas")) read_canvas(*t);
+    if (const toml::table* t = top.table("timeline")) read_timeline(*t);
+    if (const toml::table* t = top.table("layout")) read_layout(*t);
+    read_panels();
+    read_lights();
+    read_materials();
+    read_tracks();
+    read_objects();
+    for (const toml::table* t : top.tables("overlay")) read_overlay(*t);
+    top.done();
   }
 
-  if (const toml::table* t = top.table("canvas")) {
-    Fields f(*t, "canvas", file);
-    f.expect({"size", "background", "samples", "encoding"});
-    if (const toml::node* n = f.get("size")) {
-      const auto v = f.numbers(*n, "size", 2, 1, FrameSettings::kMaxSize);
-      if (v[0] != std::floor(v[0]) || v[1] != std::floor(v[1])) f.fail(*n, "canvas.size must be whole pixels");
-      s.size_at = where(n->source(), file);
-      s.width = int(v[0]), s.height = int(v[1]);
-    }
-    s.background = f.color("background", s.background);
-    if (const toml::node* n = f.get("samples")) {
-      const auto* i = n->as_integer();
-      if (!i) f.fail(*n, "canvas.samples must be a whole number, got " + type_name(*n));
-      const std::int64_t v = i->get();  // compared whole: 4294967297 is not 1
-      if (v != 1 && v != 4 && v != 8) f.fail(*n, "canvas.samples must be 1, 4 or 8, got " + std::to_string(v));
-      s.samples = int(v);
-    }
-    s.encoding = f.choice("encoding", s.encoding, {{"srgb", Encoding::Srgb}, {"raw", Encoding::Raw}});
-    f.done();
-  }
-  if (const toml::table* t = top.table("timeline")) {
-    Fields f(*t, "timeline", file);
-    f.expect({"frames", "fps", "duration"});
-    s.fps = f.number("fps", s.fps, 1e-3, 1000);
-    if (f.has("frames") && f.has("duration")) f.fail_here("timeline takes frames or duration, not both");
-    s.frames = f.integer("frames", 1, 1, kMaxFrames);
-    if (const toml::node* n = f.get("duration")) {
-      const double d = f.number(*n, "duration", 1e-6, 1e6);
-      const double frames = std::round(d * s.fps) + 1;  // both ends: 2 s at 30 fps is frames 0..60
-      if (frames > kMaxFrames) f.fail(*n, "timeline.duration gives " + shown(frames) + " frames, more than " + std::to_string(kMaxFrames));
-      s.frames = int(frames);
-    }
-    f.done();
-  }
-  if (const toml::table* t = top.table("layout")) {
-    Fields f(*t, "layout", file);
-    f.expect({"rows", "cols", "caption"});
-    s.rows = f.integer("rows", 1, 1, 16), s.cols = f.integer("cols", 1, 1, 16);
-    s.caption = f.text("caption", "");
-    if (const toml::node* n = f.get("caption")) s.caption_at = where(n->source(), file);
-    f.done();
-  }
-
-  // Panels: a 3D view each, with its camera, or a plot. None: one panel filling the canvas.
-  std::map<std::string, int> panel_index;
+ private:
   struct PlotObject {
     int panel;
     std::string name, at;  // resolved once the objects are read
   };
+  void read_figure(const toml::table& t);
+  void read_canvas(const toml::table& t);
+  void read_timeline(const toml::table& t);
+  void read_layout(const toml::table& t);
+  void read_panels();
+  void read_panel(const toml::table& t);
+  void read_plane(Fields& f, PlaneSpec& pl);
+  CameraSpec camera_of(const toml::table& t, const std::string& path, CameraSpec cam);
+  int find_panel(Fields& f);
+  void read_lights();
+  void read_materials();
+  void read_tracks();
+  void read_objects();
+  void read_object(const toml::table& t);
+  void check_shape_keys(Fields& f, const toml::table& t);
+  void read_object_material(Fields& f, Object& o);
+  void read_motion(Fields& f, Motion& m);
+  void read_overlay(const toml::table& t);
+  void read_overlay_text(Fields& f, Overlay& ov);
+
+  Scene& s;
+  const fs::path& file;
+  Fields top;
+  std::map<std::string, int> panel_index, track_index, object_index;
   std::vector<PlotObject> plot_objects;
-  for (const toml::table* t : top.tables("panel")) {
-    Fields f(*t, "panel[" + std::to_string(s.panels.size()) + "]", file);
-    f.expect({"name", "title", "background", "camera", "kind", "quantity", "objects", "range", "grid", "ticks", "axes", "x_label", "y_label", "unit_circle"});
-    Panel p;
-    p.name = f.string(f.require("name"), "name");
-    if (panel_index.count(p.name)) f.fail(*f.get("name"), "a panel named \"" + p.name + "\" exists already");
-    p.title = f.text("title", "");
-    if (const toml::node* n = f.get("title")) p.title_at = where(n->source(), file);
-    p.background = f.color("background", p.background);
-    p.kind = f.choice("kind", PanelKind::View, {{"view", PanelKind::View}, {"plot", PanelKind::Plot}, {"plane", PanelKind::Plane}});
-    const auto only_for = [&](PanelKind kind, std::initializer_list<const char*> keys, const char* what) {
-      if (p.kind == kind) return;
-      for (const char* k : keys)
-        if (const toml::node* n = f.get(k)) f.fail(*n, f.name(k) + " belongs to a " + what);
-    };
-    only_for(PanelKind::Plot, {"quantity", "objects"}, "plot panel (kind = \"plot\")");
-    only_for(PanelKind::Plane, {"range", "grid", "ticks", "axes", "unit_circle"}, "plane panel (kind = \"plane\")");
-    if (p.kind == PanelKind::View)
-      for (const char* k : {"x_label", "y_label"})
-        if (const toml::node* n = f.get(k)) f.fail(*n, f.name(k) + " belongs to a plot or a plane panel");
-    if (p.kind != PanelKind::View && f.has("camera"))
-      f.fail(*f.get("camera"), f.name("camera") + ": only a view has a camera");
-    if (p.kind == PanelKind::Plot) {
-      p.quantity = f.choice("quantity", Quantity::AngularSpeed,
-                            {{"angular_speed", Quantity::AngularSpeed}, {"angle_from_start", Quantity::AngleFromStart},
-                             {"angle_to_end", Quantity::AngleToEnd}, {"deviation", Quantity::Deviation}, {"travelled", Quantity::Travelled}});
-      const toml::node& on = f.require("objects");
-      const auto* list = on.as_array();
-      if (!list || list->empty()) f.fail(on, f.name("objects") + " must be an array of object names, at least one");
-      for (const toml::node& e : *list) plot_objects.push_back({int(s.panels.size()), f.string(e, "objects"), where(e.source(), file)});
-      p.plot_x_label = f.text("x_label", "");
-      p.plot_y_label = f.text("y_label", "");
-    }
-    if (p.kind == PanelKind::Plane) {
-      PlaneSpec& pl = p.plane;
-      if (const toml::node* n = f.get("range")) {
-        const auto v = f.numbers(*n, "range", 4, -1e6, 1e6);
-        if (!(v[1] > v[0]) || !(v[3] > v[2])) f.fail(*n, f.name("range") + " must be [x_min, x_max, y_min, y_max] with each max above its min");
-        if (v[1] - v[0] < 1e-6 || v[3] - v[2] < 1e-6) f.fail(*n, f.name("range") + " must span at least 1e-6 on each axis");
-        pl.x0 = v[0], pl.x1 = v[1], pl.y0 = v[2], pl.y1 = v[3];
-      }
-      const double span = std::max(pl.x1 - pl.x0, pl.y1 - pl.y0);
-      if (const toml::node* n = f.get("grid")) {
-        pl.grid = f.number(*n, "grid", 0, 1e6);
-        if (pl.grid > 0 && span / pl.grid > 200)
-          f.fail(*n, f.name("grid") + " of " + shown(pl.grid) + " draws more than 200 lines across the range; make it larger (or 0 for none)");
-      } else {  // a round step, 1, 2 or 5 times a power of ten, for 5 to 10 lines across
-        const double raw = span / 10, mag = std::pow(10.0, std::floor(std::log10(raw)));
-        pl.grid = mag * (raw <= mag ? 1 : raw <= 2 * mag ? 2 : raw <= 5 * mag ? 5 : 10);
-      }
-      pl.x_label = f.text("x_label", pl.x_label);
-      pl.y_label = f.text("y_label", pl.y_label);
-      pl.unit_circle = f.boolean("unit_circle", pl.unit_circle);
-      pl.ticks = f.boolean("ticks", pl.ticks);
-      pl.axes = f.boolean("axes", pl.axes);
-    }
-    if (const toml::table* ct = f.table("camera")) {
-      Fields c(*ct, f.path() + ".camera", file);
-      c.expect({"projection", "eye", "target", "up", "fov", "half_height", "near", "far", "orbit"});
-      CameraSpec& cam = p.camera;
-      cam.orthographic = c.choice("projection", false, {{"perspective", false}, {"orthographic", true}});
-      cam.target = c.vec3("target", cam.target);
-      if (const toml::node* on = c.get("orbit")) {  // [distance, azimuth°, elevation°] around the target
-        if (c.has("eye")) c.fail(*on, c.name("orbit") + " and eye both place the camera: give one");
-        const auto v = c.numbers(*on, "orbit", 3, -1e6, 1e6);
-        if (v[0] <= 0) c.fail(*on, c.name("orbit") + " distance must be positive, got " + shown(v[0]));
-        const double az = radians(std::fmod(v[1], 360.0)), el = radians(std::fmod(v[2], 360.0));  // exactly reduced first
-        cam.eye = cam.target + Vec3d{std::sin(az) * std::cos(el), std::sin(el), std::cos(az) * std::cos(el)} * v[0];
-      } else {
-        cam.eye = c.vec3("eye", cam.eye);
-      }
-      cam.up = c.direction("up", cam.up);
-      cam.fov = radians(c.number("fov", degrees(cam.fov), 1, 179));
-      cam.half_height = c.number("half_height", cam.half_height, 1e-6, 1e6);
-      cam.near = c.number("near", cam.near, 1e-6, 1e6);
-      cam.far = c.number("far", cam.far, 1e-6, 1e9);
-      if (cam.far <= cam.near) c.fail_here(c.path() + ".far must be beyond near");
-      // The camera is built in float: nearer than 1e-6, the direction rounds to nothing.
-      if (length(cam.target - cam.eye) < 1e-6)
-        c.fail_here(c.path() + ": the eye is at the target (less than 1e-6 apart), so there is no view direction");
-      if (length(cross(normalize(cam.target - cam.eye), normalize(cam.up))) < 1e-6)
-        c.fail_here(c.path() + ": up is parallel to the view direction");
-      c.done();
-    }
-    f.done();
-    panel_index[p.name] = int(s.panels.size());
-    s.panels.push_back(p);
+  std::map<std::string, Material> materials;
+  std::size_t triangles = 0;  // of every object so far, against kMaxSceneTriangles
+};
+
+// Each kind of mark takes its own keys: another kind's key is an error, not silently unused.
+void check_overlay_keys(Fields& f, const toml::table& t, OverlayKind kind) {
+  static const std::map<OverlayKind, std::pair<const char*, std::set<std::string>>> kKeys = {
+      {OverlayKind::Trail, {"trail", {"point", "samples", "dash", "width", "on_top", "dots", "dot"}}},
+      {OverlayKind::Axes, {"axes", {"length", "width", "on_top"}}},
+      {OverlayKind::Arrow, {"arrow", {"from", "to", "from_onto", "to_onto", "dash", "width", "on_top"}}},
+      {OverlayKind::Line, {"line", {"from", "to", "from_onto", "to_onto", "dash", "width", "on_top"}}},
+      {OverlayKind::Point, {"point", {"point", "point_onto", "dot", "on_top"}}},
+      {OverlayKind::Arc, {"arc", {"from", "to", "radius", "dash", "width", "on_top"}}},
+      {OverlayKind::Gimbal, {"gimbal", {"convention", "radius", "width"}}},
+      {OverlayKind::Label, {"label", {"point", "point_onto", "text", "size", "align", "offset", "halo", "on_top"}}},
+      {OverlayKind::Text, {"text", {"text", "at", "size", "align", "halo"}}},
+  };
+  static const std::set<std::string> kCommon = {"kind", "panel", "object", "color", "opacity"};
+  const auto& [kind_name, own] = kKeys.at(kind);
+  for (auto&& [k, v] : t) {
+    const std::string key(k.str());
+    if (kCommon.count(key) || own.count(key)) continue;
+    std::string owners;
+    for (const auto& [other, entry] : kKeys)
+      if (entry.second.count(key)) owners += std::string(owners.empty() ? "" : ", ") + entry.first;
+    if (!owners.empty())
+      f.fail(v, f.name(key) + " belongs to " + owners + " overlays, not to " + (std::string("aeiou").find(kind_name[0]) != std::string::npos ? "an " : "a ") + kind_name);
   }
+}
+
+// A mark's look: its length, colour (ink for text), width, opacity, dashes, dots, halo, offset.
+void read_overlay_look(Fields& f, Overlay& ov) {
+ov.length = f.number("length", ov.length, 1e-6, 1e6);
+const bool words = ov.kind == OverlayKind::Text || ov.kind == OverlayKind::Label;
+ov.stroke.paint.color = f.color("color", words ? Vec3f{0.02f, 0.02f, 0.025f} : ov.stroke.paint.color);  // text: ink
+ov.stroke.width = float(f.number("width", ov.stroke.width, 0.1, 100));
+ov.stroke.paint.opacity = float(f.number("opacity", 1, 0, 1));
+ov.on_top = f.boolean("on_top", ov.on_top);
+if (const toml::node* n = f.get("dash")) {
+  const auto* a = n->as_array();
+  if (!a || a->size() != 2) f.fail(*n, f.name("dash") + " must be [on, off] in pixels");
+  const auto v = f.numbers(*n, "dash", 2, 0.5, 1000);
+  ov.stroke.dash = {float(v[0]), float(v[1])};
+  ov.stroke.cap = Cap::Butt;
+}
+ov.dot = float(f.number("dot", ov.dot, 0.5, 200));
+ov.halo = float(f.number("halo", ov.halo, 0, 20));
+ov.dots = f.boolean("dots", ov.dots);
+if (const toml::node* n = f.get("offset")) {
+  const auto v = f.numbers(*n, "offset", 2, -1e4, 1e4);
+  ov.offset = {float(v[0]), float(v[1])};
+}
+}
+
+// [figure]: what a gallery says of the scene.
+void SceneReader::read_figure(const toml::table& t) {
+// what a gallery says of the scene
+  Fields f(t, "figure", file);
+  f.expect({"title", "summary", "article", "poster"});
+  s.figure.title = f.text("title", "");
+  if (s.figure.title.empty()) f.fail_here("figure.title is required: the figure's name in a gallery");
+  s.figure.summary = f.text("summary", "");
+  s.figure.article = f.text("article", "");
+  s.figure.poster = f.number("poster", s.figure.poster, 0, 1);
+  f.done();
+}
+
+// [canvas]: size, background, samples, encoding.
+void SceneReader::read_canvas(const toml::table& t) {
+  Fields f(t, "canvas", file);
+  f.expect({"size", "background", "samples", "encoding"});
+  if (const toml::node* n = f.get("size")) {
+    const auto v = f.numbers(*n, "size", 2, 1, FrameSettings::kMaxSize);
+    if (v[0] != std::floor(v[0]) || v[1] != std::floor(v[1])) f.fail(*n, "canvas.size must be whole pixels");
+    s.size_at = where(n->source(), file);
+    s.width = int(v[0]), s.height = int(v[1]);
+  }
+  s.background = f.color("background", s.background);
+  if (const toml::node* n = f.get("samples")) {
+    const auto* i = n->as_integer();
+    if (!i) f.fail(*n, "canvas.samples must be a whole number, got " + type_name(*n));
+    const std::int64_t v = i->get();  // compared whole: 4294967297 is not 1
+    if (v != 1 && v != 4 && v != 8) f.fail(*n, "canvas.samples must be 1, 4 or 8, got " + std::to_string(v));
+    s.samples = int(v);
+  }
+  s.encoding = f.choice("encoding", s.encoding, {{"srgb", Encoding::Srgb}, {"raw", Encoding::Raw}});
+  f.done();
+}
+
+// [timeline]: frames or duration, and fps.
+void SceneReader::read_timeline(const toml::table& t) {
+  Fields f(t, "timeline", file);
+  f.expect({"frames", "fps", "duration"});
+  s.fps = f.number("fps", s.fps, 1e-3, 1000);
+  if (f.has("frames") && f.has("duration")) f.fail_here("timeline takes frames or duration, not both");
+  s.frames = f.integer("frames", 1, 1, kMaxFrames);
+  if (const toml::node* n = f.get("duration")) {
+    const double d = f.number(*n, "duration", 1e-6, 1e6);
+    const double frames = std::round(d * s.fps) + 1;  // both ends: 2 s at 30 fps is frames 0..60
+    if (frames > kMaxFrames) f.fail(*n, "timeline.duration gives " + shown(frames) + " frames, more than " + std::to_string(kMaxFrames));
+    s.frames = int(frames);
+  }
+  f.done();
+}
+
+// [layout]: the grid of panels and the caption under them.
+void SceneReader::read_layout(const toml::table& t) {
+  Fields f(t, "layout", file);
+  f.expect({"rows", "cols", "caption"});
+  s.rows = f.integer("rows", 1, 1, 16), s.cols = f.integer("cols", 1, 1, 16);
+  s.caption = f.text("caption", "");
+  if (const toml::node* n = f.get("caption")) s.caption_at = where(n->source(), file);
+  f.done();
+}
+
+// [[panel]]: a 3D view each, with its camera, or a plot. None: one panel filling the canvas.
+void SceneReader::read_panels() {
+  for (const toml::table* t : top.tables("panel")) read_panel(*t);
   if (s.panels.empty()) s.panels.push_back({});
   if (int(s.panels.size()) > s.rows * s.cols)
     throw SceneError(where(top.tables("panel").back()->source(), file) + ": " + std::to_string(s.panels.size()) + " panels do not fit a layout of " + std::to_string(s.rows) + " x " +
                   std::to_string(s.cols) + " (set layout.rows and layout.cols)");
-  const auto find_panel = [&](Fields& f) -> int {
-    const toml::node* n = f.get("panel");
-    if (!n) return 0;
-    const std::string name = f.string(*n, "panel");
-    const auto it = panel_index.find(name);
-    if (it == panel_index.end()) f.fail(*n, f.name("panel") + ": no panel is named \"" + name + "\"");
-    if (s.panels[std::size_t(it->second)].plot()) f.fail(*n, f.name("panel") + ": \"" + name + "\" is a plot panel; objects and marks go in a view or a plane");
-    return it->second;
-  };
+}
 
+// One [[panel]]: a 3D view with its camera, a plot of objects' paths, or a 2D plane.
+void SceneReader::read_panel(const toml::table& t) {
+  Fields f(t, "panel[" + std::to_string(s.panels.size()) + "]", file);
+  f.expect({"name", "title", "background", "camera", "kind", "quantity", "objects", "range", "grid", "ticks", "axes", "x_label", "y_label", "unit_circle"});
+  Panel p;
+  p.name = f.string(f.require("name"), "name");
+  if (panel_index.count(p.name)) f.fail(*f.get("name"), "a panel named \"" + p.name + "\" exists already");
+  p.title = f.text("title", "");
+  if (const toml::node* n = f.get("title")) p.title_at = where(n->source(), file);
+  p.background = f.color("background", p.background);
+  p.kind = f.choice("kind", PanelKind::View, {{"view", PanelKind::View}, {"plot", PanelKind::Plot}, {"plane", PanelKind::Plane}});
+  const auto only_for = [&](PanelKind kind, std::initializer_list<const char*> keys, const char* what) {
+    if (p.kind == kind) return;
+    for (const char* k : keys)
+      if (const toml::node* n = f.get(k)) f.fail(*n, f.name(k) + " belongs to a " + what);
+  };
+  only_for(PanelKind::Plot, {"quantity", "objects"}, "plot panel (kind = \"plot\")");
+  only_for(PanelKind::Plane, {"range", "grid", "ticks", "axes", "unit_circle"}, "plane panel (kind = \"plane\")");
+  if (p.kind == PanelKind::View)
+    for (const char* k : {"x_label", "y_label"})
+      if (const toml::node* n = f.get(k)) f.fail(*n, f.name(k) + " belongs to a plot or a plane panel");
+  if (p.kind != PanelKind::View && f.has("camera"))
+    f.fail(*f.get("camera"), f.name("camera") + ": only a view has a camera");
+  if (p.kind == PanelKind::Plot) {
+    p.quantity = f.choice("quantity", Quantity::AngularSpeed,
+                          {{"angular_speed", Quantity::AngularSpeed}, {"angle_from_start", Quantity::AngleFromStart},
+                           {"angle_to_end", Quantity::AngleToEnd}, {"deviation", Quantity::Deviation}, {"travelled", Quantity::Travelled}});
+    const toml::node& on = f.require("objects");
+    const auto* list = on.as_array();
+    if (!list || list->empty()) f.fail(on, f.name("objects") + " must be an array of object names, at least one");
+    for (const toml::node& e : *list) plot_objects.push_back({int(s.panels.size()), f.string(e, "objects"), where(e.source(), file)});
+    p.plot_x_label = f.text("x_label", "");
+    p.plot_y_label = f.text("y_label", "");
+  }
+  if (p.kind == PanelKind::Plane) read_plane(f, p.plane);
+  if (const toml::table* ct = f.table("camera")) p.camera = camera_of(*ct, f.path() + ".camera", p.camera);
+  f.done();
+  panel_index[p.name] = int(s.panels.size());
+  s.panels.push_back(p);
+}
+
+// A plane panel's keys: its range, grid (a round step unless given), labels and marks.
+void SceneReader::read_plane(Fields& f, PlaneSpec& pl) {
+  if (const toml::node* n = f.get("range")) {
+    const auto v = f.numbers(*n, "range", 4, -1e6, 1e6);
+    if (!(v[1] > v[0]) || !(v[3] > v[2])) f.fail(*n, f.name("range") + " must be [x_min, x_max, y_min, y_max] with each max above its min");
+    if (v[1] - v[0] < 1e-6 || v[3] - v[2] < 1e-6) f.fail(*n, f.name("range") + " must span at least 1e-6 on each axis");
+    pl.x0 = v[0], pl.x1 = v[1], pl.y0 = v[2], pl.y1 = v[3];
+  }
+  const double span = std::max(pl.x1 - pl.x0, pl.y1 - pl.y0);
+  if (const toml::node* n = f.get("grid")) {
+    pl.grid = f.number(*n, "grid", 0, 1e6);
+    if (pl.grid > 0 && span / pl.grid > 200)
+      f.fail(*n, f.name("grid") + " of " + shown(pl.grid) + " draws more than 200 lines across the range; make it larger (or 0 for none)");
+  } else {  // a round step, 1, 2 or 5 times a power of ten, for 5 to 10 lines across
+    const double raw = span / 10, mag = std::pow(10.0, std::floor(std::log10(raw)));
+    pl.grid = mag * (raw <= mag ? 1 : raw <= 2 * mag ? 2 : raw <= 5 * mag ? 5 : 10);
+  }
+  pl.x_label = f.text("x_label", pl.x_label);
+  pl.y_label = f.text("y_label", pl.y_label);
+  pl.unit_circle = f.boolean("unit_circle", pl.unit_circle);
+  pl.ticks = f.boolean("ticks", pl.ticks);
+  pl.axes = f.boolean("axes", pl.axes);
+}
+
+// [panel.camera]: a perspective or orthographic camera, placed by eye or by orbit.
+CameraSpec SceneReader::camera_of(const toml::table& t, const std::string& path, CameraSpec cam) {
+  Fields c(t, path, file);
+  c.expect({"projection", "eye", "target", "up", "fov", "half_height", "near", "far", "orbit"});
+  cam.orthographic = c.choice("projection", false, {{"perspective", false}, {"orthographic", true}});
+  cam.target = c.vec3("target", cam.target);
+  if (const toml::node* on = c.get("orbit")) {  // [distance, azimuth°, elevation°] around the target
+    if (c.has("eye")) c.fail(*on, c.name("orbit") + " and eye both place the camera: give one");
+    const auto v = c.numbers(*on, "orbit", 3, -1e6, 1e6);
+    if (v[0] <= 0) c.fail(*on, c.name("orbit") + " distance must be positive, got " + shown(v[0]));
+    const double az = radians(std::fmod(v[1], 360.0)), el = radians(std::fmod(v[2], 360.0));  // exactly reduced first
+    cam.eye = cam.target + Vec3d{std::sin(az) * std::cos(el), std::sin(el), std::cos(az) * std::cos(el)} * v[0];
+  } else {
+    cam.eye = c.vec3("eye", cam.eye);
+  }
+  cam.up = c.direction("up", cam.up);
+  cam.fov = radians(c.number("fov", degrees(cam.fov), 1, 179));
+  cam.half_height = c.number("half_height", cam.half_height, 1e-6, 1e6);
+  cam.near = c.number("near", cam.near, 1e-6, 1e6);
+  cam.far = c.number("far", cam.far, 1e-6, 1e9);
+  if (cam.far <= cam.near) c.fail_here(c.path() + ".far must be beyond near");
+  // The camera is built in float: nearer than 1e-6, the direction rounds to nothing.
+  if (length(cam.target - cam.eye) < 1e-6)
+    c.fail_here(c.path() + ": the eye is at the target (less than 1e-6 apart), so there is no view direction");
+  if (length(cross(normalize(cam.target - cam.eye), normalize(cam.up))) < 1e-6)
+    c.fail_here(c.path() + ": up is parallel to the view direction");
+  c.done();
+  return cam;
+}
+
+// An object's or a mark's panel, by name (default the first); a plot panel takes neither.
+int SceneReader::find_panel(Fields& f) {
+  const toml::node* n = f.get("panel");
+  if (!n) return 0;
+  const std::string name = f.string(*n, "panel");
+  const auto it = panel_index.find(name);
+  if (it == panel_index.end()) f.fail(*n, f.name("panel") + ": no panel is named \"" + name + "\"");
+  if (s.panels[std::size_t(it->second)].plot()) f.fail(*n, f.name("panel") + ": \"" + name + "\" is a plot panel; objects and marks go in a view or a plane");
+  return it->second;
+}
+
+// [[light]]: directional or point lights; none gives one directional light.
+void SceneReader::read_lights() {
   for (const toml::table* t : top.tables("light")) {
     Fields f(*t, "light[" + std::to_string(s.lights.size()) + "]", file);
     f.expect({"kind", "direction", "position", "color"});
@@ -748,15 +847,20 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
   }
   if (s.lights.empty()) s.lights.push_back({});
 
-  std::map<std::string, Material> materials;
+}
+
+// [material]: named materials objects refer to.
+void SceneReader::read_materials() {
   if (const toml::table* t = top.table("material"))
     for (auto&& [k, v] : *t) {
       if (!v.is_table()) throw SceneError(where(v.source(), file) + ": material." + std::string(k.str()) + " must be a table, got " + type_name(v));
       Fields f(*v.as_table(), "material." + std::string(k.str()), file);
       materials[std::string(k.str())] = material_of(f);
     }
+}
 
-  std::map<std::string, int> track_index;
+// [[track]]: keyed orientations, each key later than the one before.
+void SceneReader::read_tracks() {
   for (const toml::table* t : top.tables("track")) {
     Fields f(*t, "track[" + std::to_string(s.tracks.size()) + "]", file);
     f.expect({"name", "keys"});
@@ -780,269 +884,278 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
     track_index[tr.name] = int(s.tracks.size());
     s.tracks.push_back(std::move(tr));
   }
+}
 
-  std::map<std::string, int> object_index;
-  std::size_t triangles = 0;
-  for (const toml::table* t : top.tables("object")) {
-    Fields f(*t, "object[" + std::to_string(s.objects.size()) + "]", file);
-    f.expect({"name", "shape", "file", "size", "radius", "tube", "height", "segments", "length", "shaft_radius", "head_radius",
-              "head_length", "cells", "panel", "position", "scale", "material", "cull", "parent", "track", "interpolation",
-              "convention", "arc", "easing", "rotation", "label"});
-    Object o;
-    o.name = f.string(f.require("name"), "name");
-    if (object_index.count(o.name)) f.fail(*f.get("name"), "an object named \"" + o.name + "\" exists already");
-    if (const toml::node* sn = f.get("shape"); sn && sn->is_string()) {  // each shape takes its own keys
-      static const std::map<std::string, std::set<std::string>> kKeys = {
-          {"cube", {"size"}}, {"axis_cube", {"size"}}, {"sphere", {"radius", "segments"}}, {"torus", {"radius", "tube", "segments"}},
-          {"cylinder", {"radius", "height", "segments"}}, {"cone", {"radius", "height", "segments"}},
-          {"arrow", {"length", "shaft_radius", "head_radius", "head_length", "segments"}}, {"plane", {"size", "cells"}},
-          {"obj", {"file"}}, {"none", {}},
-      };
-      static const std::set<std::string> kShapeKeys = {"file", "size", "radius", "tube", "height", "segments", "length", "shaft_radius",
-                                                       "head_radius", "head_length", "cells"};
-      const std::string shape = sn->as_string()->get();
-      if (const auto it = kKeys.find(shape); it != kKeys.end())
-        for (auto&& [k, v] : *t) {
-          const std::string key(k.str());
-          if ((kShapeKeys.count(key) && !it->second.count(key)) || (shape == "none" && (key == "material" || key == "cull")))
-            f.fail(v, f.name(key) + (shape == "none" ? " means nothing for shape \"none\", which draws nothing"
-                                                      : " is not a key of shape \"" + shape + "\""));
-        }
-    }
-    o.panel = find_panel(f);
-    const bool plane = s.panels[std::size_t(o.panel)].kind == PanelKind::Plane;
-    if (const toml::node* n = f.get("shape"); n && n->is_string() && n->as_string()->get() == "none") {
-      // A frame only: it carries children and overlays and draws nothing.
-    } else if (plane) {
-      f.fail(f.require("shape"), f.name("shape") + ": panel " + s.panels[std::size_t(o.panel)].name +
-                                     " is a plane, which draws no meshes; give its objects shape = \"none\" and draw them with overlays");
-    } else if (n && n->is_string() && n->as_string()->get() == "axis_cube") {
-      o.mesh = std::make_shared<const Mesh>(make_axis_cube(float(f.number("size", 1, 1e-6, 1e6)) / 2));
-      try {
-        o.texture = axis_cube_labels();
-      } catch (const FontError& e) {
-        f.fail(*n, f.name("shape") + ": the axis cube's labels: " + e.what());
-      }
-    } else {
-      o.mesh = mesh_of(f, s.sources, kMaxSceneTriangles - triangles);
-    }
-    if (o.mesh) triangles += o.mesh->triangle_count();
-    if (triangles > kMaxSceneTriangles)
-      f.fail_here("the scene's objects have " + std::to_string(triangles) + " triangles so far, more than kaiten renders (" +
-                  std::to_string(kMaxSceneTriangles) + ")");
-    o.label = f.text("label", "");
-    o.position = f.vec3("position", o.position);
-    if (const toml::node* n = f.get("scale")) {
-      if (n->is_array()) {
-        const auto v = f.numbers(*n, "scale", 3, 1e-6, 1e6);
-        o.scale = {v[0], v[1], v[2]};
-      } else {
-        const double v = f.number(*n, "scale", 1e-6, 1e6);
-        o.scale = {v, v, v};
-      }
-    }
-    if (const toml::node* n = f.get("material")) {
-      if (const auto* name = n->as_string()) {
-        const auto it = materials.find(name->get());
-        if (it == materials.end()) f.fail(*n, f.name("material") + ": no material is named \"" + name->get() + "\"");
-        o.material = it->second;
-      } else if (const auto* mt = n->as_table()) {
-        Fields mf(*mt, f.path() + ".material", file);
-        o.material = material_of(mf);
-      } else {
-        f.fail(*n, f.name("material") + " must be a material's name or a table, got " + type_name(*n));
-      }
-    } else if (o.texture) {
-      o.material.base_color = {1, 1, 1};  // the labels' own colours, and a highlight that leaves them legible
-      o.material.specular = 0.12f;
-    }
-    o.material.texture = o.texture.get();
-    o.cull = f.choice("cull", o.cull, {{"back", Cull::Back}, {"front", Cull::Front}, {"none", Cull::None}});
-    if (const toml::node* n = f.get("parent")) {
-      const std::string parent = f.string(*n, "parent");
-      if (parent == o.name) f.fail(*n, f.name("parent") + ": an object cannot be its own parent");
-      const auto it = object_index.find(parent);
-      if (it == object_index.end())
-        f.fail(*n, f.name("parent") + ": no earlier object is named \"" + parent + "\" (a parent comes before its children, so there are no cycles)");
-      o.parent = it->second;
-    }
-    Motion& m = o.motion;
-    if (const toml::table* rt = f.table("rotation")) {
-      if (f.has("track")) f.fail_here(f.path() + " takes a track or a fixed rotation, not both");
-      Fields rf(*rt, f.path() + ".rotation", file);
-      rf.expect({"quat", "axis", "angle", "euler", "convention"});
-      m.fixed = rotation_of(rf);
-      rf.done();
-    }
-    if (const toml::node* n = f.get("track")) {
-      const std::string name = f.string(*n, "track");
-      const auto it = track_index.find(name);
-      if (it == track_index.end()) f.fail(*n, f.name("track") + ": no track is named \"" + name + "\"");
-      m.track = it->second;
-      m.interpolation = f.choice("interpolation", Interpolation::Slerp,
-                                 {{"slerp", Interpolation::Slerp}, {"nlerp", Interpolation::Nlerp}, {"squad", Interpolation::Squad},
-                                  {"euler", Interpolation::Euler}});
-      if (m.interpolation == Interpolation::Euler) {
-        if (!f.has("convention"))
-          f.fail_here(f.path() + ".convention is required with interpolation = \"euler\" (e.g. \"intrinsic-ZYX\"; there is no default order)");
-        const toml::node& cn = f.require("convention");
-        const auto c = EulerConvention::parse(f.string(cn, "convention"));
-        if (!c) f.fail(cn, f.name("convention") + " must be intrinsic-ABC or extrinsic-ABC, got \"" + f.string(cn, "convention") + "\"");
-        m.convention = *c;
-      }
-      m.arc = f.choice("arc", Arc::Shortest, {{"short", Arc::Shortest}, {"long", Arc::Longest}});
-      m.easing = f.choice("easing", Easing::Linear, {{"linear", Easing::Linear}, {"in", Easing::EaseIn}, {"out", Easing::EaseOut}, {"in-out", Easing::EaseInOut}});
-    } else {
-      for (const char* k : {"interpolation", "convention", "arc", "easing"})
-        if (const toml::node* n = f.get(k)) f.fail(*n, f.name(k) + " needs a track to act on");
-    }
-    f.done();
-    object_index[o.name] = int(s.objects.size());
-    s.objects.push_back(std::move(o));
-  }
-
+void SceneReader::read_objects() {
+  for (const toml::table* t : top.tables("object")) read_object(*t);
   for (const PlotObject& po : plot_objects) {
     const auto it = object_index.find(po.name);
     if (it == object_index.end()) throw SceneError(po.at + ": panel " + s.panels[std::size_t(po.panel)].name + ": no object is named \"" + po.name + "\"");
     s.panels[std::size_t(po.panel)].series.push_back(it->second);
   }
-  for (const toml::table* t : top.tables("overlay")) {
-    Fields f(*t, "overlay[" + std::to_string(s.overlays.size()) + "]", file);
-    f.expect({"kind", "panel", "object", "point", "from", "to", "length", "radius", "convention", "color", "width", "opacity",
-              "on_top", "text", "at", "size", "align", "samples", "dash", "dot", "offset", "point_onto", "from_onto", "to_onto", "halo"});
-    Overlay ov;
-    ov.at_source = where(t->source(), file);
-    ov.kind = f.choice("kind", OverlayKind::Text,
-                       {{"trail", OverlayKind::Trail}, {"axes", OverlayKind::Axes}, {"arrow", OverlayKind::Arrow}, {"line", OverlayKind::Line},
-                        {"point", OverlayKind::Point}, {"label", OverlayKind::Label}, {"text", OverlayKind::Text}, {"arc", OverlayKind::Arc},
-                        {"gimbal", OverlayKind::Gimbal}});
-    if (!f.has("kind")) f.fail_here(f.path() + ".kind is required: trail, axes, arrow, line, point, arc, gimbal, label or text");
-    ov.panel = f.has("panel") ? find_panel(f) : (ov.kind == OverlayKind::Text ? -1 : 0);
-    if (const toml::node* n = f.get("object")) {
-      const std::string name = f.string(*n, "object");
-      const auto it = object_index.find(name);
-      if (it == object_index.end()) f.fail(*n, f.name("object") + ": no object is named \"" + name + "\"");
-      ov.object = it->second;
-      if (!f.has("panel")) ov.panel = s.objects[std::size_t(ov.object)].panel;
-    } else if (ov.kind == OverlayKind::Trail || ov.kind == OverlayKind::Gimbal) {
-      f.fail_here(f.path() + ".object is required: a " + (ov.kind == OverlayKind::Trail ? "trail follows a point" : "gimbal shows the rings") +
-                  " of an object");
+}
+
+// One [[object]]: its shape or mesh, panel, placement, material, parent and motion.
+void SceneReader::read_object(const toml::table& t) {
+  Fields f(t, "object[" + std::to_string(s.objects.size()) + "]", file);
+  f.expect({"name", "shape", "file", "size", "radius", "tube", "height", "segments", "length", "shaft_radius", "head_radius",
+            "head_length", "cells", "panel", "position", "scale", "material", "cull", "parent", "track", "interpolation",
+            "convention", "arc", "easing", "rotation", "label"});
+  Object o;
+  o.name = f.string(f.require("name"), "name");
+  if (object_index.count(o.name)) f.fail(*f.get("name"), "an object named \"" + o.name + "\" exists already");
+  check_shape_keys(f, t);
+  o.panel = find_panel(f);
+  const bool plane = s.panels[std::size_t(o.panel)].kind == PanelKind::Plane;
+  if (const toml::node* n = f.get("shape"); n && n->is_string() && n->as_string()->get() == "none") {
+    // A frame only: it carries children and overlays and draws nothing.
+  } else if (plane) {
+    f.fail(f.require("shape"), f.name("shape") + ": panel " + s.panels[std::size_t(o.panel)].name +
+                                   " is a plane, which draws no meshes; give its objects shape = \"none\" and draw them with overlays");
+  } else if (n && n->is_string() && n->as_string()->get() == "axis_cube") {
+    o.mesh = std::make_shared<const Mesh>(make_axis_cube(float(f.number("size", 1, 1e-6, 1e6)) / 2));
+    try {
+      o.texture = axis_cube_labels();
+    } catch (const FontError& e) {
+      f.fail(*n, f.name("shape") + ": the axis cube's labels: " + e.what());
     }
-    {  // each kind takes its own keys: another kind's key is an error, not silently unused
-      static const std::map<OverlayKind, std::pair<const char*, std::set<std::string>>> kKeys = {
-          {OverlayKind::Trail, {"trail", {"point", "samples", "dash", "width", "on_top", "dots", "dot"}}},
-          {OverlayKind::Axes, {"axes", {"length", "width", "on_top"}}},
-          {OverlayKind::Arrow, {"arrow", {"from", "to", "from_onto", "to_onto", "dash", "width", "on_top"}}},
-          {OverlayKind::Line, {"line", {"from", "to", "from_onto", "to_onto", "dash", "width", "on_top"}}},
-          {OverlayKind::Point, {"point", {"point", "point_onto", "dot", "on_top"}}},
-          {OverlayKind::Arc, {"arc", {"from", "to", "radius", "dash", "width", "on_top"}}},
-          {OverlayKind::Gimbal, {"gimbal", {"convention", "radius", "width"}}},
-          {OverlayKind::Label, {"label", {"point", "point_onto", "text", "size", "align", "offset", "halo", "on_top"}}},
-          {OverlayKind::Text, {"text", {"text", "at", "size", "align", "halo"}}},
-      };
-      static const std::set<std::string> kCommon = {"kind", "panel", "object", "color", "opacity"};
-      const auto& [kind_name, own] = kKeys.at(ov.kind);
-      for (auto&& [k, v] : *t) {
-        const std::string key(k.str());
-        if (kCommon.count(key) || own.count(key)) continue;
-        std::string owners;
-        for (const auto& [other, entry] : kKeys)
-          if (entry.second.count(key)) owners += std::string(owners.empty() ? "" : ", ") + entry.first;
-        if (!owners.empty())
-          f.fail(v, f.name(key) + " belongs to " + owners + " overlays, not to " + (std::string("aeiou").find(kind_name[0]) != std::string::npos ? "an " : "a ") + kind_name);
-      }
-    }
-    const bool plane = ov.panel >= 0 && s.panels[std::size_t(ov.panel)].kind == PanelKind::Plane;
-    if (plane && (ov.kind == OverlayKind::Axes || ov.kind == OverlayKind::Gimbal))
-      f.fail(*f.get("kind"), f.name("kind") + ": panel " + s.panels[std::size_t(ov.panel)].name + " is a plane, which has its own axes; " +
-                                 (ov.kind == OverlayKind::Axes ? "axes" : "a gimbal") + " goes in a view");
-    ov.radius = f.number("radius", ov.radius, 1e-6, 1e6);
-    if (ov.kind == OverlayKind::Gimbal) {
-      if (!f.has("convention")) f.fail_here(f.path() + ".convention is required for a gimbal: the Euler sequence its rings turn in");
-      const toml::node& cn = f.require("convention");
-      const auto c = EulerConvention::parse(f.string(cn, "convention"));
-      if (!c) f.fail(cn, f.name("convention") + " must be intrinsic-ABC or extrinsic-ABC, got \"" + f.string(cn, "convention") + "\"");
-      ov.convention = *c;
-    }
-    // A plane's points are [x, y] (z = 0), or [x, y, z] turned by the object and seen from +Z.
-    const auto point = [&](const char* key, Vec3d fallback) {
-      const toml::node* n = f.get(key);
-      if (!n) return fallback;
-      const auto* a = n->as_array();
-      if (plane && a && a->size() == 2) {
-        const auto v = f.numbers(*n, key, 2, -1e9, 1e9);
-        return Vec3d{v[0], v[1], 0};
-      }
-      if (plane && (!a || a->size() != 3)) f.fail(*n, f.name(key) + " must be [x, y] (or [x, y, z]) in a plane");
-      const auto v = f.numbers(*n, key, 3, -1e9, 1e9);
-      return Vec3d{v[0], v[1], v[2]};
-    };
-    ov.point = point("point", ov.point);
-    ov.from = point("from", ov.from);
-    ov.to = point("to", ov.to);
-    // The normal of the plane a point is dropped onto, made unit.
-    const auto onto = [&](const char* key) {
-      const toml::node* n = f.get(key);
-      if (!n) return Vec3d{0, 0, 0};
-      const Vec3d v = point(key, {0, 0, 0});
-      if (!(length(v) >= 1e-9)) f.fail(*n, f.name(key) + " is the normal of the plane the point is dropped onto: it must not be zero");
-      return normalize(v);
-    };
-    ov.point_onto = onto("point_onto");
-    ov.from_onto = onto("from_onto");
-    ov.to_onto = onto("to_onto");
-    if (ov.kind == OverlayKind::Arc) {
-      if (length(ov.from) == 0 || length(ov.to) == 0) f.fail_here(f.path() + ": an arc turns between two directions: from and to must not be zero");
-      const double turn = angle_between(normalize(ov.from), normalize(ov.to));
-      if (turn < 1e-6 || turn > pi<double> - 1e-6)
-        f.fail_here(f.path() + ": from and to are " + (turn < 1e-6 ? "the same direction" : "opposite directions") +
-                    ", so the arc between them " + (turn < 1e-6 ? "is empty" : "has no one shorter way"));
-    }
-    if ((ov.kind == OverlayKind::Arrow || ov.kind == OverlayKind::Line) && ov.from == ov.to && ov.from_onto == ov.to_onto)
-      f.fail_here(f.path() + ": from and to are the same point, so there is nothing to draw");
-    ov.length = f.number("length", ov.length, 1e-6, 1e6);
-    const bool words = ov.kind == OverlayKind::Text || ov.kind == OverlayKind::Label;
-    ov.stroke.paint.color = f.color("color", words ? Vec3f{0.02f, 0.02f, 0.025f} : ov.stroke.paint.color);  // text: ink
-    ov.stroke.width = float(f.number("width", ov.stroke.width, 0.1, 100));
-    ov.stroke.paint.opacity = float(f.number("opacity", 1, 0, 1));
-    ov.on_top = f.boolean("on_top", ov.on_top);
-    if (const toml::node* n = f.get("dash")) {
-      const auto* a = n->as_array();
-      if (!a || a->size() != 2) f.fail(*n, f.name("dash") + " must be [on, off] in pixels");
-      const auto v = f.numbers(*n, "dash", 2, 0.5, 1000);
-      ov.stroke.dash = {float(v[0]), float(v[1])};
-      ov.stroke.cap = Cap::Butt;
-    }
-    ov.dot = float(f.number("dot", ov.dot, 0.5, 200));
-    ov.halo = float(f.number("halo", ov.halo, 0, 20));
-    ov.dots = f.boolean("dots", ov.dots);
-    if (const toml::node* n = f.get("offset")) {
-      const auto v = f.numbers(*n, "offset", 2, -1e4, 1e4);
-      ov.offset = {float(v[0]), float(v[1])};
-    }
-    ov.text = f.text("text", "");
-    if (const toml::node* n = f.get("text")) ov.at_source = where(n->source(), file);
-    if (ov.text.size() > 4096) f.fail(*f.get("text"), f.name("text") + " is " + std::to_string(ov.text.size()) + " bytes; a text overlay holds at most 4096");
-    if ((ov.kind == OverlayKind::Text || ov.kind == OverlayKind::Label) && !f.has("text"))
-      f.fail_here(f.path() + ".text is required for a " + (ov.kind == OverlayKind::Text ? "text" : "label"));
-    if (const toml::node* n = f.get("text")) {
-      try {
-        check_placeholders(ov.text, s);
-      } catch (const std::invalid_argument& e) {
-        f.fail(*n, f.name("text") + ": " + e.what());
-      }
-    }
-    if (const toml::node* n = f.get("at")) {
-      const auto v = f.numbers(*n, "at", 2, -1e5, 1e5);
-      ov.at = {float(v[0]), float(v[1])};
-    }
-    ov.size = float(f.number("size", ov.size, 4, 400));
-    ov.halign = f.choice("align", ov.halign, {{"left", HAlign::Left}, {"center", HAlign::Center}, {"right", HAlign::Right}});
-    ov.samples = f.integer("samples", 0, 2, 100000);  // 0: one a frame
-    f.done();
-    s.overlays.push_back(std::move(ov));
+  } else {
+    o.mesh = mesh_of(f, s.sources, kMaxSceneTriangles - triangles);
   }
-  top.done();
+  if (o.mesh) triangles += o.mesh->triangle_count();
+  if (triangles > kMaxSceneTriangles)
+    f.fail_here("the scene's objects have " + std::to_string(triangles) + " triangles so far, more than kaiten renders (" +
+                std::to_string(kMaxSceneTriangles) + ")");
+  o.label = f.text("label", "");
+  o.position = f.vec3("position", o.position);
+  if (const toml::node* n = f.get("scale")) {
+    if (n->is_array()) {
+      const auto v = f.numbers(*n, "scale", 3, 1e-6, 1e6);
+      o.scale = {v[0], v[1], v[2]};
+    } else {
+      const double v = f.number(*n, "scale", 1e-6, 1e6);
+      o.scale = {v, v, v};
+    }
+  }
+  read_object_material(f, o);
+  o.material.texture = o.texture.get();
+  o.cull = f.choice("cull", o.cull, {{"back", Cull::Back}, {"front", Cull::Front}, {"none", Cull::None}});
+  if (const toml::node* n = f.get("parent")) {
+    const std::string parent = f.string(*n, "parent");
+    if (parent == o.name) f.fail(*n, f.name("parent") + ": an object cannot be its own parent");
+    const auto it = object_index.find(parent);
+    if (it == object_index.end())
+      f.fail(*n, f.name("parent") + ": no earlier object is named \"" + parent + "\" (a parent comes before its children, so there are no cycles)");
+    o.parent = it->second;
+  }
+  read_motion(f, o.motion);
+  f.done();
+  object_index[o.name] = int(s.objects.size());
+  s.objects.push_back(std::move(o));
+}
+
+// Each shape takes its own keys: another shape's key is an error, not silently unused.
+void SceneReader::check_shape_keys(Fields& f, const toml::table& t) {
+  const toml::node* sn = f.get("shape");
+  if (!sn || !sn->is_string()) return;
+  static const std::map<std::string, std::set<std::string>> kKeys = {
+      {"cube", {"size"}}, {"axis_cube", {"size"}}, {"sphere", {"radius", "segments"}}, {"torus", {"radius", "tube", "segments"}},
+      {"cylinder", {"radius", "height", "segments"}}, {"cone", {"radius", "height", "segments"}},
+      {"arrow", {"length", "shaft_radius", "head_radius", "head_length", "segments"}}, {"plane", {"size", "cells"}},
+      {"obj", {"file"}}, {"none", {}},
+  };
+  static const std::set<std::string> kShapeKeys = {"file", "size", "radius", "tube", "height", "segments", "length", "shaft_radius",
+                                                   "head_radius", "head_length", "cells"};
+  const std::string shape = sn->as_string()->get();
+  if (const auto it = kKeys.find(shape); it != kKeys.end())
+    for (auto&& [k, v] : t) {
+      const std::string key(k.str());
+      if ((kShapeKeys.count(key) && !it->second.count(key)) || (shape == "none" && (key == "material" || key == "cull")))
+        f.fail(v, f.name(key) + (shape == "none" ? " means nothing for shape \"none\", which draws nothing"
+                                                  : " is not a key of shape \"" + shape + "\""));
+    }
+}
+
+// An object's material: a [material] name, a table of its own, or (for the axis cube) the
+// labels' own colours.
+void SceneReader::read_object_material(Fields& f, Object& o) {
+if (const toml::node* n = f.get("material")) {
+  if (const auto* name = n->as_string()) {
+    const auto it = materials.find(name->get());
+    if (it == materials.end()) f.fail(*n, f.name("material") + ": no material is named \"" + name->get() + "\"");
+    o.material = it->second;
+  } else if (const auto* mt = n->as_table()) {
+    Fields mf(*mt, f.path() + ".material", file);
+    o.material = material_of(mf);
+  } else {
+    f.fail(*n, f.name("material") + " must be a material's name or a table, got " + type_name(*n));
+  }
+} else if (o.texture) {
+  o.material.base_color = {1, 1, 1};  // the labels' own colours, and a highlight that leaves them legible
+  o.material.specular = 0.12f;
+}
+}
+
+// How an object turns: a fixed rotation, or a track with its interpolation, arc and easing.
+void SceneReader::read_motion(Fields& f, Motion& m) {
+if (const toml::table* rt = f.table("rotation")) {
+  if (f.has("track")) f.fail_here(f.path() + " takes a track or a fixed rotation, not both");
+  Fields rf(*rt, f.path() + ".rotation", file);
+  rf.expect({"quat", "axis", "angle", "euler", "convention"});
+  m.fixed = rotation_of(rf);
+  rf.done();
+}
+if (const toml::node* n = f.get("track")) {
+  const std::string name = f.string(*n, "track");
+  const auto it = track_index.find(name);
+  if (it == track_index.end()) f.fail(*n, f.name("track") + ": no track is named \"" + name + "\"");
+  m.track = it->second;
+  m.interpolation = f.choice("interpolation", Interpolation::Slerp,
+                             {{"slerp", Interpolation::Slerp}, {"nlerp", Interpolation::Nlerp}, {"squad", Interpolation::Squad},
+                              {"euler", Interpolation::Euler}});
+  if (m.interpolation == Interpolation::Euler) {
+    if (!f.has("convention"))
+      f.fail_here(f.path() + ".convention is required with interpolation = \"euler\" (e.g. \"intrinsic-ZYX\"; there is no default order)");
+    const toml::node& cn = f.require("convention");
+    const auto c = EulerConvention::parse(f.string(cn, "convention"));
+    if (!c) f.fail(cn, f.name("convention") + " must be intrinsic-ABC or extrinsic-ABC, got \"" + f.string(cn, "convention") + "\"");
+    m.convention = *c;
+  }
+  m.arc = f.choice("arc", Arc::Shortest, {{"short", Arc::Shortest}, {"long", Arc::Longest}});
+  m.easing = f.choice("easing", Easing::Linear, {{"linear", Easing::Linear}, {"in", Easing::EaseIn}, {"out", Easing::EaseOut}, {"in-out", Easing::EaseInOut}});
+} else {
+  for (const char* k : {"interpolation", "convention", "arc", "easing"})
+    if (const toml::node* n = f.get(k)) f.fail(*n, f.name(k) + " needs a track to act on");
+}
+}
+
+// One [[overlay]]: a mark drawn over a panel (trail, axes, arrow, line, point, arc, gimbal,
+// label) or a text on the canvas.
+void SceneReader::read_overlay(const toml::table& t) {
+  Fields f(t, "overlay[" + std::to_string(s.overlays.size()) + "]", file);
+  f.expect({"kind", "panel", "object", "point", "from", "to", "length", "radius", "convention", "color", "width", "opacity",
+            "on_top", "text", "at", "size", "align", "samples", "dash", "dot", "offset", "point_onto", "from_onto", "to_onto", "halo"});
+  Overlay ov;
+  ov.at_source = where(t.source(), file);
+  ov.kind = f.choice("kind", OverlayKind::Text,
+                     {{"trail", OverlayKind::Trail}, {"axes", OverlayKind::Axes}, {"arrow", OverlayKind::Arrow}, {"line", OverlayKind::Line},
+                      {"point", OverlayKind::Point}, {"label", OverlayKind::Label}, {"text", OverlayKind::Text}, {"arc", OverlayKind::Arc},
+                      {"gimbal", OverlayKind::Gimbal}});
+  if (!f.has("kind")) f.fail_here(f.path() + ".kind is required: trail, axes, arrow, line, point, arc, gimbal, label or text");
+  ov.panel = f.has("panel") ? find_panel(f) : (ov.kind == OverlayKind::Text ? -1 : 0);
+  if (const toml::node* n = f.get("object")) {
+    const std::string name = f.string(*n, "object");
+    const auto it = object_index.find(name);
+    if (it == object_index.end()) f.fail(*n, f.name("object") + ": no object is named \"" + name + "\"");
+    ov.object = it->second;
+    if (!f.has("panel")) ov.panel = s.objects[std::size_t(ov.object)].panel;
+  } else if (ov.kind == OverlayKind::Trail || ov.kind == OverlayKind::Gimbal) {
+    f.fail_here(f.path() + ".object is required: a " + (ov.kind == OverlayKind::Trail ? "trail follows a point" : "gimbal shows the rings") +
+                " of an object");
+  }
+  check_overlay_keys(f, t, ov.kind);
+  const bool plane = ov.panel >= 0 && s.panels[std::size_t(ov.panel)].kind == PanelKind::Plane;
+  if (plane && (ov.kind == OverlayKind::Axes || ov.kind == OverlayKind::Gimbal))
+    f.fail(*f.get("kind"), f.name("kind") + ": panel " + s.panels[std::size_t(ov.panel)].name + " is a plane, which has its own axes; " +
+                               (ov.kind == OverlayKind::Axes ? "axes" : "a gimbal") + " goes in a view");
+  ov.radius = f.number("radius", ov.radius, 1e-6, 1e6);
+  if (ov.kind == OverlayKind::Gimbal) {
+    if (!f.has("convention")) f.fail_here(f.path() + ".convention is required for a gimbal: the Euler sequence its rings turn in");
+    const toml::node& cn = f.require("convention");
+    const auto c = EulerConvention::parse(f.string(cn, "convention"));
+    if (!c) f.fail(cn, f.name("convention") + " must be intrinsic-ABC or extrinsic-ABC, got \"" + f.string(cn, "convention") + "\"");
+    ov.convention = *c;
+  }
+  // A plane's points are [x, y] (z = 0), or [x, y, z] turned by the object and seen from +Z.
+  const auto point = [&](const char* key, Vec3d fallback) {
+    const toml::node* n = f.get(key);
+    if (!n) return fallback;
+    const auto* a = n->as_array();
+    if (plane && a && a->size() == 2) {
+      const auto v = f.numbers(*n, key, 2, -1e9, 1e9);
+      return Vec3d{v[0], v[1], 0};
+    }
+    if (plane && (!a || a->size() != 3)) f.fail(*n, f.name(key) + " must be [x, y] (or [x, y, z]) in a plane");
+    const auto v = f.numbers(*n, key, 3, -1e9, 1e9);
+    return Vec3d{v[0], v[1], v[2]};
+  };
+  ov.point = point("point", ov.point);
+  ov.from = point("from", ov.from);
+  ov.to = point("to", ov.to);
+  // The normal of the plane a point is dropped onto, made unit.
+  const auto onto = [&](const char* key) {
+    const toml::node* n = f.get(key);
+    if (!n) return Vec3d{0, 0, 0};
+    const Vec3d v = point(key, {0, 0, 0});
+    if (!(length(v) >= 1e-9)) f.fail(*n, f.name(key) + " is the normal of the plane the point is dropped onto: it must not be zero");
+    return normalize(v);
+  };
+  ov.point_onto = onto("point_onto");
+  ov.from_onto = onto("from_onto");
+  ov.to_onto = onto("to_onto");
+  if (ov.kind == OverlayKind::Arc) {
+    if (length(ov.from) == 0 || length(ov.to) == 0) f.fail_here(f.path() + ": an arc turns between two directions: from and to must not be zero");
+    const double turn = angle_between(normalize(ov.from), normalize(ov.to));
+    if (turn < 1e-6 || turn > pi<double> - 1e-6)
+      f.fail_here(f.path() + ": from and to are " + (turn < 1e-6 ? "the same direction" : "opposite directions") +
+                  ", so the arc between them " + (turn < 1e-6 ? "is empty" : "has no one shorter way"));
+  }
+  if ((ov.kind == OverlayKind::Arrow || ov.kind == OverlayKind::Line) && ov.from == ov.to && ov.from_onto == ov.to_onto)
+    f.fail_here(f.path() + ": from and to are the same point, so there is nothing to draw");
+  read_overlay_look(f, ov);
+  read_overlay_text(f, ov);
+  ov.samples = f.integer("samples", 0, 2, 100000);  // 0: one a frame
+  f.done();
+  s.overlays.push_back(std::move(ov));
+}
+
+// A label's or a text's words (their placeholders checked against the scene), place, size, alignment.
+void SceneReader::read_overlay_text(Fields& f, Overlay& ov) {
+ov.text = f.text("text", "");
+if (const toml::node* n = f.get("text")) ov.at_source = where(n->source(), file);
+if (ov.text.size() > 4096) f.fail(*f.get("text"), f.name("text") + " is " + std::to_string(ov.text.size()) + " bytes; a text overlay holds at most 4096");
+if ((ov.kind == OverlayKind::Text || ov.kind == OverlayKind::Label) && !f.has("text"))
+  f.fail_here(f.path() + ".text is required for a " + (ov.kind == OverlayKind::Text ? "text" : "label"));
+if (const toml::node* n = f.get("text")) {
+  try {
+    check_placeholders(ov.text, s);
+  } catch (const std::invalid_argument& e) {
+    f.fail(*n, f.name("text") + ": " + e.what());
+  }
+}
+if (const toml::node* n = f.get("at")) {
+  const auto v = f.numbers(*n, "at", 2, -1e5, 1e5);
+  ov.at = {float(v[0]), float(v[1])};
+}
+ov.size = float(f.number("size", ov.size, 4, 400));
+ov.halign = f.choice("align", ov.halign, {{"left", HAlign::Left}, {"center", HAlign::Center}, {"right", HAlign::Right}});
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& text, const fs::path& file, const std::vector<Override>& overrides, const std::string& lang) {
+  if (lang.size() != 2 || !std::islower(static_cast<unsigned char>(lang[0])) || !std::islower(static_cast<unsigned char>(lang[1])))
+    throw SceneError("language \"" + lang + "\": expected a two-letter code such as en or ja");
+  struct Language {  // the texts of this scene in `lang`, whatever the thread read before
+    std::string before = Fields::scene_language;
+    explicit Language(const std::string& l) { Fields::scene_language = l; }
+    ~Language() { Fields::scene_language = before; }
+  } language(lang);
+  std::vector<fs::path> chain;
+  std::error_code ec;
+  chain.push_back(fs::weakly_canonical(file, ec));
+  Scene s;
+  s.sources.push_back(file);
+  toml::table root = with_includes(parse_toml(text, file), file, chain, s.sources);
+  for (const Override& o : overrides) apply_override(root, o);
+
+  s.file = file;
+  s.name = file.stem().string();
+  // Frames are named after the scene: a name that is not a plain word would put them elsewhere.
+  if (s.name.empty() || s.name == "." || s.name == ".." || s.name.rfind(".kaiten-", 0) == 0)
+    throw SceneError(file.string() + ": the file's name \"" + s.name + "\" cannot name frames; rename the scene file");
+  s.lang = lang;
+  SceneReader(s, root, file).read();
   try {
     check_placeholders(s.caption, s);
   } catch (const std::invalid_argument& e) {
