@@ -8,7 +8,8 @@ add_library(kaiten::io ALIAS kaiten_io)
 target_link_libraries(kaiten_io PUBLIC kaiten::math PRIVATE PkgConfig::OIIO)
 set_target_properties(kaiten_io PROPERTIES EXPORT_NAME io)
 
-add_library(kaiten_raster STATIC raster/mesh.cpp raster/texture.cpp raster/raster.cpp)
+add_library(kaiten_raster STATIC raster/mesh.cpp raster/texture.cpp raster/raster.cpp raster/transform.cpp raster/setup.cpp
+            raster/tile.cpp raster/resolve.cpp)
 add_library(kaiten::raster ALIAS kaiten_raster)
 target_link_libraries(kaiten_raster PUBLIC kaiten::io PRIVATE PkgConfig::OIIO tinyobjloader::tinyobjloader)
 set_target_properties(kaiten_raster PROPERTIES EXPORT_NAME raster)

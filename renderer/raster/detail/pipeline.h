@@ -1,0 +1,217 @@
+// kaiten renderer, inside the rasterizer: the state of a frame and the declarations of its
+// stages, each stage in a file of its own (raster.h has the pipeline as a whole):
+//
+//   transform.cpp   the vertex stage: model -> world -> clip space, Gouraud lighting
+//   setup.cpp       the primitive stage: clip in homogeneous space, snap to fixed point,
+//                   cull, set up edge functions and the depth plane, bin to 64x64 tiles
+//   coverage.h      a triangle's covered samples inside a tile (integer edge functions)
+//   tile.cpp        a tile: depth test, shading in structure-of-arrays batches
+//   resolve.cpp     a tile's samples box-filtered into the image
+//
+// Internal: not installed, included only by the rasterizer's own files.
+#pragma once
+
+#include <OpenImageIO/parallel.h>
+#include <OpenImageIO/thread.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <deque>
+#include <span>
+#include <thread>
+#include <vector>
+
+#include "../raster.h"
+
+namespace kaiten {
+
+namespace pipeline {
+
+constexpr int kSubpixelBits = 8;
+constexpr std::int64_t kOne = 1 << kSubpixelBits;  // one pixel in fixed point
+constexpr int kTile = 64;                           // tile side in pixels
+constexpr double kGuardPixels = 16384;              // half-width of the guard band
+constexpr int kMaxSamples = 8;
+
+// What shading needs at a vertex, in world space.
+struct ShadeVertex {
+  Vec3f world;
+  Vec3f normal;
+  Vec2f uv;
+  Vec3f color;           // per-vertex colour (white when the mesh has none)
+  Vec3f lit_diffuse;     // Gouraud only: ambient + diffuse light reaching the vertex
+  Vec3f lit_specular;    // Gouraud only: specular light
+};
+
+struct ClipVertex {
+  Vec4f clip;
+  const ShadeVertex* shade;  // for clipped vertices, into the chunk's pool
+};
+
+// A triangle ready for the tiles. Edge i is opposite vertex i; its function
+// E_i(X, Y) = a_i X + b_i Y + c_i (X, Y in 1/256 pixel) is positive inside, and c_i already
+// carries the top-left bias, so a sample is covered when all three are >= 0.
+struct SetupTriangle {
+  std::array<std::int64_t, 3> c;
+  std::array<std::int32_t, 3> a, b;
+  std::array<std::int32_t, 3> bias;  // 1 on edges that are not top-left: E_true = E + bias
+  std::int32_t x0, y0, x1, y1;       // pixel bounding box, inclusive, on screen
+  std::int64_t X0, Y0;               // vertex 0 in fixed point (depth plane origin)
+  float inv_area;
+  float z0, dzdx, dzdy;              // window depth plane, per fixed-point unit
+  std::array<float, 3> inv_w;
+  std::array<const ShadeVertex*, 3> v;
+  Vec3f face_normal;                 // world space, facing the viewer's side
+  std::uint32_t item;
+  bool back_facing;
+};
+
+struct Chunk {
+  std::vector<SetupTriangle> triangles;
+  std::deque<ShadeVertex> pool;                // vertices made by clipping (stable addresses)
+  std::vector<std::vector<std::uint32_t>> bins; // per tile: indices into triangles
+  RenderStats stats;
+};
+
+struct FrameLight {
+  bool point;
+  Vec3f vector;  // unit direction towards the light, or position
+  Vec3f color;
+};
+
+inline std::int64_t floor_div(std::int64_t a, std::int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+// x^n for the integer exponents materials use (by squaring: exact to a few ulps and far
+// faster than pow), pow otherwise.
+inline float power(float x, float n) {
+  if (n == std::floor(n) && n >= 0 && n <= 1024) {
+    auto k = unsigned(n);
+    float r = 1, b = x;
+    while (k) {
+      if (k & 1) r *= b;
+      b *= b;
+      k >>= 1;
+    }
+    return r;
+  }
+  return std::pow(x, n);
+}
+
+// One channel, linear value written as is: what OpenGL's float-to-unorm conversion does.
+inline std::uint8_t encode_raw(float c) {
+  return c > 0.0f ? (c < 1.0f ? std::uint8_t(c * 255.0f + 0.5f) : std::uint8_t(255)) : std::uint8_t(0);
+}
+
+// The order of two clip vertices used to make clipping symmetric: an edge shared by two
+// triangles is cut at the same point whichever way round it is walked.
+inline bool before(const Vec4f& p, const Vec4f& q) {
+  if (p.x != q.x) return p.x < q.x;
+  if (p.y != q.y) return p.y < q.y;
+  if (p.z != q.z) return p.z < q.z;
+  return p.w < q.w;
+}
+
+// Fragments of one triangle in one tile, shaded together as structure-of-arrays so the
+// loops below compile to SIMD (exact IEEE operations only: the bytes do not depend on
+// the vector width).
+struct Batch {
+  static constexpr int kSize = 256;
+  int n = 0;
+  alignas(32) float l1[kSize], l2[kSize];  // screen-space barycentrics of vertices 1, 2
+  std::uint16_t x[kSize], y[kSize];        // in the tile
+  std::uint8_t mask[kSize];                // samples that passed the depth test
+};
+
+}  // namespace pipeline
+
+struct Renderer::Impl {
+  using ShadeVertex = pipeline::ShadeVertex;
+  using ClipVertex = pipeline::ClipVertex;
+  using SetupTriangle = pipeline::SetupTriangle;
+  using Chunk = pipeline::Chunk;
+  using FrameLight = pipeline::FrameLight;
+  using Batch = pipeline::Batch;
+  static constexpr int kTile = pipeline::kTile;
+  static constexpr std::int64_t kOne = pipeline::kOne;
+  static constexpr int kMaxSamples = pipeline::kMaxSamples;
+  static constexpr double kGuardPixels = pipeline::kGuardPixels;
+
+  FrameSettings settings;
+  std::vector<std::array<int, 2>> samples;  // fixed-point offsets from the pixel centre
+  int tiles_x = 0, tiles_y = 0;
+  double guard_x = 0, guard_y = 0;  // guard band in NDC units
+  RenderStats stats;
+
+  // Per frame.
+  std::vector<Vec4f> clip;
+  std::vector<ShadeVertex> shade;
+  std::vector<std::size_t> item_vertex_base, item_triangle_base;
+  std::vector<Chunk> chunks;
+  std::vector<FrameLight> lights;
+  mutable std::vector<float> pixel_depth;  // resolved: the nearest sample of each pixel (each tile writes its own)
+  Vec3f eye;
+  std::span<const DrawItem> items;
+
+  explicit Impl(const FrameSettings& s) : settings(s) {
+    settings.validate();
+    for (const auto& p : sample_pattern(settings.samples)) samples.push_back({p[0] * 16, p[1] * 16});
+    tiles_x = (settings.width + kTile - 1) / kTile;
+    tiles_y = (settings.height + kTile - 1) / kTile;
+    guard_x = kGuardPixels / (settings.width * 0.5);
+    guard_y = kGuardPixels / (settings.height * 0.5);
+  }
+
+  int thread_count() const {
+    const int hw = int(std::max(1u, std::thread::hardware_concurrency()));
+    return settings.threads > 0 ? settings.threads : hw;
+  }
+
+  // Run f(i) for i in [0, n) on the pool, one index per task.
+  template <class F> void parallel(std::int64_t n, F&& f) {
+    const int threads = thread_count();
+    if (threads <= 1 || n <= 1) {
+      for (std::int64_t i = 0; i < n; ++i) f(i);
+      return;
+    }
+    OIIO::thread_pool* pool = OIIO::default_thread_pool();
+    if (pool->size() < threads - 1) pool->resize(threads - 1);
+    OIIO::parallel_for_chunked(0, n, 1, [&](std::int64_t b, std::int64_t e) {
+      for (std::int64_t i = b; i < e; ++i) f(i);
+    }, OIIO::paropt(threads, OIIO::paropt::SplitDir::Y, 1));  // minitems 1: every index may be its own task
+  }
+
+  // Call f with the sample count as a compile-time constant.
+  template <class F> void with_sample_count(F&& f) const {
+    switch (samples.size()) {
+      case 1: return f(std::integral_constant<int, 1>{});
+      case 4: return f(std::integral_constant<int, 4>{});
+      default: return f(std::integral_constant<int, 8>{});
+    }
+  }
+
+
+  // The stages, in the order a frame runs them.
+  void set_lights(std::span<const Light> in);                              // transform.cpp
+  void transform(const Camera& camera, std::span<const DrawItem> draw);    // transform.cpp
+  void setup_all(bool honour_culling);                                     // setup.cpp
+  void submit(Chunk& chunk, const std::array<ClipVertex, 3>& v, std::uint32_t item, Cull cull);
+  ClipVertex intersect(Chunk& chunk, ClipVertex a, ClipVertex b, int plane);
+  void setup(Chunk& chunk, std::array<ClipVertex, 3> v, std::uint32_t item, Cull cull);
+  // The signed distances of a clip-space point to the clipping planes; inside when >= 0.
+  // 0 near, 1 far, 2-5 the guard band (left, right, bottom, top).
+  std::array<float, 6> plane_distances(const Vec4f& p) const {
+    const float gx = float(guard_x) * p.w, gy = float(guard_y) * p.w;
+    return {p.z + p.w, p.w - p.z, p.x + gx, gx - p.x, p.y + gy, gy - p.y};
+  }
+
+  template <int NS, class Sink>                                             // coverage.h
+  void raster(const SetupTriangle& t, int tx0, int ty0, int tx1, int ty1, Sink&& sink) const;
+  void render_tile(int tile, Image& out) const;                            // tile.cpp
+  template <int NS> void render_tile_n(int tile, Image& out) const;
+  void shade_batch(const SetupTriangle& t, Batch& batch, std::uint32_t* color) const;
+  void resolve(const std::uint32_t* color, int tx0, int ty0, int tx1, int ty1, Image& out) const;  // resolve.cpp
+};
+
+}  // namespace kaiten

@@ -1,0 +1,155 @@
+// kaiten rasterizer, the primitive stage: each triangle clipped against the near and far planes
+// and a guard band in homogeneous space, snapped to 8 sub-pixel bits, culled, set up (edge
+// functions with the top-left rule, the depth plane) and binned to 64x64 tiles, in chunks
+// of 2048 triangles spread over the threads.
+#include "detail/pipeline.h"
+
+namespace kaiten {
+
+using namespace pipeline;
+
+void Renderer::Impl::setup_all(bool honour_culling) {
+  const std::size_t total = item_triangle_base.back();
+  const std::size_t per_chunk = 2048;
+  const std::size_t nchunks = std::max<std::size_t>(1, (total + per_chunk - 1) / per_chunk);
+  chunks.resize(nchunks);
+  const std::size_t ntiles = std::size_t(tiles_x) * std::size_t(tiles_y);
+  parallel(std::int64_t(nchunks), [&](std::int64_t ci) {
+    Chunk& chunk = chunks[std::size_t(ci)];
+    chunk.triangles.clear();
+    chunk.pool.clear();
+    chunk.stats = {};
+    chunk.bins.resize(ntiles);
+    for (auto& bin : chunk.bins) bin.clear();
+    const std::size_t begin = std::size_t(ci) * per_chunk, end = std::min(total, begin + per_chunk);
+    std::size_t item = std::size_t(std::upper_bound(item_triangle_base.begin(), item_triangle_base.end(), begin) -
+                                   item_triangle_base.begin()) - 1;
+    for (std::size_t t = begin; t < end; ++t) {
+      while (t >= item_triangle_base[item + 1]) ++item;
+      const auto& tri = items[item].mesh->triangles[t - item_triangle_base[item]];
+      const std::size_t vb = item_vertex_base[item];
+      std::array<ClipVertex, 3> v;
+      for (int k = 0; k < 3; ++k) v[k] = {clip[vb + tri[k]], &shade[vb + tri[k]]};
+      chunk.stats.triangles++;
+      submit(chunk, v, std::uint32_t(item), honour_culling ? items[item].cull : Cull::None);
+    }
+  });
+  stats = {};
+  for (const Chunk& c : chunks) stats += c.stats;
+}
+
+
+void Renderer::Impl::submit(Chunk& chunk, const std::array<ClipVertex, 3>& v, std::uint32_t item, Cull cull) {
+  for (const auto& cv : v)
+    if (!is_finite(cv.clip)) return void(chunk.stats.rejected++);  // NaN/Inf: nothing to draw
+  // Trivial reject: all three outside one side of the view frustum.
+  const auto outside = [&](auto&& f) { return f(v[0].clip) && f(v[1].clip) && f(v[2].clip); };
+  if (outside([](const Vec4f& p) { return p.x > p.w; }) || outside([](const Vec4f& p) { return p.x < -p.w; }) ||
+      outside([](const Vec4f& p) { return p.y > p.w; }) || outside([](const Vec4f& p) { return p.y < -p.w; }) ||
+      outside([](const Vec4f& p) { return p.z > p.w; }) || outside([](const Vec4f& p) { return p.z < -p.w; }))
+    return void(chunk.stats.rejected++);
+  std::array<std::array<float, 6>, 3> d{plane_distances(v[0].clip), plane_distances(v[1].clip),
+                                        plane_distances(v[2].clip)};
+  unsigned crossing = 0;
+  for (int p = 0; p < 6; ++p)
+    if (d[0][p] < 0 || d[1][p] < 0 || d[2][p] < 0) crossing |= 1u << p;
+  if (!crossing) return setup(chunk, v, item, cull);
+  chunk.stats.clipped++;
+  // Sutherland-Hodgman against each crossed plane, in homogeneous space (before the
+  // divide, where attributes are still linear).
+  std::vector<ClipVertex> poly(v.begin(), v.end()), next;
+  for (int p = 0; p < 6 && poly.size() >= 3; ++p) {
+    if (!(crossing & (1u << p))) continue;
+    next.clear();
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const ClipVertex& a = poly[i];
+      const ClipVertex& b = poly[(i + 1) % poly.size()];
+      const float da = plane_distances(a.clip)[std::size_t(p)], db = plane_distances(b.clip)[std::size_t(p)];
+      if (da >= 0) next.push_back(a);
+      if ((da >= 0) != (db >= 0)) next.push_back(intersect(chunk, a, b, p));
+    }
+    poly.swap(next);
+  }
+  for (std::size_t i = 1; i + 1 < poly.size(); ++i) setup(chunk, {poly[0], poly[i], poly[i + 1]}, item, cull);
+}
+
+
+Renderer::Impl::ClipVertex Renderer::Impl::intersect(Chunk& chunk, ClipVertex a, ClipVertex b, int plane) {
+  if (before(b.clip, a.clip)) std::swap(a, b);  // canonical order: see before()
+  const float da = plane_distances(a.clip)[std::size_t(plane)], db = plane_distances(b.clip)[std::size_t(plane)];
+  const float t = da / (da - db);
+  const ShadeVertex& sa = *a.shade;
+  const ShadeVertex& sb = *b.shade;
+  chunk.pool.push_back({lerp(sa.world, sb.world, t), normalize(lerp(sa.normal, sb.normal, t)), lerp(sa.uv, sb.uv, t),
+                        lerp(sa.color, sb.color, t), lerp(sa.lit_diffuse, sb.lit_diffuse, t),
+                        lerp(sa.lit_specular, sb.lit_specular, t)});
+  return {lerp(a.clip, b.clip, t), &chunk.pool.back()};
+}
+
+
+void Renderer::Impl::setup(Chunk& chunk, std::array<ClipVertex, 3> v, std::uint32_t item, Cull cull) {
+  const FrameSettings& s = settings;
+  std::array<std::int64_t, 3> X, Y;
+  std::array<float, 3> z, inv_w;
+  for (int k = 0; k < 3; ++k) {
+    const Vec4f& p = v[k].clip;
+    const double iw = 1.0 / double(p.w);
+    // Viewport transform in double, then snap to 1/256 pixel (round to nearest even).
+    X[k] = std::llrint((double(p.x) * iw * 0.5 + 0.5) * s.width * double(kOne));
+    Y[k] = std::llrint((0.5 - double(p.y) * iw * 0.5) * s.height * double(kOne));
+    z[k] = float(double(p.z) * iw * 0.5 + 0.5);  // window depth in [0, 1]
+    inv_w[k] = float(iw);
+  }
+  // Twice the signed area, positive when the triangle runs counter-clockwise in NDC
+  // (y up; on the y-down screen the same triangle runs clockwise).
+  std::int64_t area = (X[2] - X[0]) * (Y[1] - Y[0]) - (Y[2] - Y[0]) * (X[1] - X[0]);
+  if (area == 0) return void(chunk.stats.culled++);  // zero area covers no sample
+  const bool back = area < 0;  // counter-clockwise in NDC is the front
+  if ((cull == Cull::Back && back) || (cull == Cull::Front && !back)) return void(chunk.stats.culled++);
+  if (area < 0) {  // make the edge functions positive inside
+    std::swap(X[1], X[2]), std::swap(Y[1], Y[2]), std::swap(z[1], z[2]), std::swap(inv_w[1], inv_w[2]);
+    std::swap(v[1], v[2]);
+    area = -area;
+  }
+  SetupTriangle t;
+  const std::int64_t minx = std::min({X[0], X[1], X[2]}), maxx = std::max({X[0], X[1], X[2]});
+  const std::int64_t miny = std::min({Y[0], Y[1], Y[2]}), maxy = std::max({Y[0], Y[1], Y[2]});
+  // Pixels whose square the box touches (every sample of a pixel lies inside its square).
+  t.x0 = std::int32_t(std::max<std::int64_t>(0, floor_div(minx, kOne)));
+  t.y0 = std::int32_t(std::max<std::int64_t>(0, floor_div(miny, kOne)));
+  t.x1 = std::int32_t(std::min<std::int64_t>(s.width - 1, floor_div(maxx, kOne)));
+  t.y1 = std::int32_t(std::min<std::int64_t>(s.height - 1, floor_div(maxy, kOne)));
+  if (t.x0 > t.x1 || t.y0 > t.y1) return void(chunk.stats.rejected++);
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;  // edge j -> k is opposite vertex i
+    const std::int64_t dx = X[k] - X[j], dy = Y[k] - Y[j];
+    // E(P) = (P.x - Xj) dy - (P.y - Yj) dx, positive inside for our orientation.
+    t.a[i] = std::int32_t(dy);
+    t.b[i] = std::int32_t(-dx);
+    // Top-left rule (y down): a left edge runs downwards, a top edge runs left along y.
+    const bool top_left = dy > 0 || (dy == 0 && dx < 0);
+    t.bias[i] = top_left ? 0 : 1;
+    t.c[i] = -X[j] * dy + Y[j] * dx - t.bias[i];
+  }
+  t.X0 = X[0], t.Y0 = Y[0];
+  t.inv_area = float(1.0 / double(area));
+  // Depth is affine in screen space: the plane through the three snapped vertices.
+  const double za = (double(z[0]) * t.a[0] + double(z[1]) * t.a[1] + double(z[2]) * t.a[2]) / double(area);
+  const double zb = (double(z[0]) * t.b[0] + double(z[1]) * t.b[1] + double(z[2]) * t.b[2]) / double(area);
+  t.z0 = z[0], t.dzdx = float(za), t.dzdy = float(zb);
+  t.inv_w = inv_w;
+  t.v = {v[0].shade, v[1].shade, v[2].shade};
+  t.item = item;
+  t.back_facing = back;
+  // Flat shading's normal, turned to the side of the triangle the eye sees.
+  Vec3f fn = normalize(cross(v[1].shade->world - v[0].shade->world, v[2].shade->world - v[0].shade->world));
+  if (dot(fn, eye - v[0].shade->world) < 0) fn = -fn;
+  t.face_normal = fn;
+  const auto index = std::uint32_t(chunk.triangles.size());
+  chunk.triangles.push_back(t);
+  chunk.stats.rasterized++;
+  for (int ty = t.y0 / kTile; ty <= t.y1 / kTile; ++ty)
+    for (int tx = t.x0 / kTile; tx <= t.x1 / kTile; ++tx) chunk.bins[std::size_t(ty * tiles_x + tx)].push_back(index);
+}
+
+}  // namespace kaiten
