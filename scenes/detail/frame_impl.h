@@ -1,0 +1,83 @@
+// kaiten scenes, inside FrameRenderer: the state a scene's frames share (layout, a rasterizer a
+// panel, plots' and trails' whole curves) and its parts, one file each:
+//
+//   frame.cpp      the layout, the texts checked, a frame: panels rendered and pasted, titles, caption
+//   plots.cpp      a plot panel's curves, drawn up to the frame's t
+//   overlays.cpp   marks and texts over the panels: in 3D, depth-tested, or in a plane
+//
+// Internal: not installed, included only by those files.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "../frame.h"
+#include "../load.h"
+#include "renderer/draw/figure.h"
+#include "renderer/draw/marks.h"
+
+namespace kaiten::scenes {
+
+namespace detail {
+
+inline Vec3f to_f(const Vec3d& v) { return {float(v.x), float(v.y), float(v.z)}; }
+inline Mat4f to_f(const Mat4d& m) {
+  Mat4f f;
+  for (std::size_t c = 0; c < 4; ++c)
+    for (std::size_t r = 0; r < 4; ++r) f.cols[c][r] = float(m.cols[c][r]);
+  return f;
+}
+inline Vec3d transform_point(const Mat4d& m, const Vec3d& p) {
+  const Vec4d v = m * Vec4d{p.x, p.y, p.z, 1};
+  return {v.x, v.y, v.z};
+}
+
+// A point of an overlay where its object puts it, then dropped onto the plane through the
+// object's origin with unit normal `onto` (zero: left where it is).
+inline Vec3d placed(const Mat4d& frame_of, const Vec3d& p, const Vec3d& onto) {
+  const Vec3d w = transform_point(frame_of, p);
+  if (onto == Vec3d{0, 0, 0}) return w;
+  return w - onto * dot(w - transform_point(frame_of, {0, 0, 0}), onto);
+}
+
+inline Camera camera_for(const CameraSpec& c, float aspect) {
+  return c.orthographic ? Camera::orthographic(to_f(c.eye), to_f(c.target), to_f(c.up), float(c.half_height), aspect, float(c.near), float(c.far))
+                        : Camera::perspective(to_f(c.eye), to_f(c.target), to_f(c.up), float(c.fov), aspect, float(c.near), float(c.far));
+}
+
+}  // namespace detail
+
+struct FrameRenderer::Impl {
+  const Scene& scene;
+  Layout layout;
+  bool bare = false;  // one untitled panel, no caption: it fills the canvas
+  Typesetter text = Typesetter::standard();
+  std::vector<Renderer> renderers;  // one a panel, sized to it
+  std::vector<Image> panel_images;
+  std::vector<std::optional<Plot>> plots;                                 // a plot panel's whole curves
+  std::map<const Overlay*, std::vector<std::pair<double, Vec3f>>> trails;  // a trail's whole path, with t
+
+  float px(float v) const { return float(v * scene.pixel_scale); }  // a size in pixels, at the scene's scale
+
+  Impl(const Scene& s, int threads);  // the layout, a rasterizer a panel, the texts checked
+  Image render(int frame);
+
+  // frame.cpp
+  void check_text() const;
+  View view_of(std::size_t panel) const;
+  View render_panel(std::size_t p, const std::vector<Mat4d>& world);
+  // plots.cpp
+  const Plot& full_plot(std::size_t p);
+  void draw_plot_panel(Canvas& canvas, std::size_t p, double t);
+  // overlays.cpp
+  void draw_overlays(Canvas& canvas, int frame, const std::vector<Mat4d>& world);
+  void draw_overlay(Canvas& canvas, const Overlay& source, int frame, const std::vector<Mat4d>& world);
+  void draw_plane_overlay(Canvas& canvas, const Overlay& ov, const Overlay& source, int frame, const Mat4d& frame_of, const TextStyle& style);
+  const std::vector<std::pair<double, Vec3f>>& trail_path(const Overlay& ov);
+  Overlay scaled(const Overlay& o) const;
+  Frame2D plane_frame(std::size_t p) const;
+};
+
+}  // namespace kaiten::scenes

@@ -1,0 +1,196 @@
+// kaiten scenes, overlays: marks (trails, axes, arrows, lines, points, arcs, gimbals) and
+// words (labels, texts with live values) over a frame's panels, marks first, then words.
+#include "detail/frame_impl.h"
+#include <cmath>
+
+#include "tracks.h"
+
+namespace kaiten::scenes {
+
+using namespace detail;
+
+const std::vector<std::pair<double, Vec3f>>& FrameRenderer::Impl::trail_path(const Overlay& ov) {
+  auto& path = trails[&ov];
+  if (!path.empty()) return path;
+  const int samples = ov.samples > 0 ? ov.samples : std::min(scene.frames, 10000);  // one a frame, up to 10,000
+  for (int i = 0; i < samples; ++i) {
+    const double ti = samples > 1 ? double(i) / double(samples - 1) : 0.0;
+    path.emplace_back(ti, to_f(transform_point(world_matrices(scene, ti)[std::size_t(ov.object)], ov.point)));
+  }
+  return path;
+}
+
+void FrameRenderer::Impl::draw_overlay(Canvas& canvas, const Overlay& source, int frame, const std::vector<Mat4d>& world) {
+  std::optional<Overlay> resized;  // only at another scale: at 1 the scene's own overlay is drawn, uncopied
+  if (scene.pixel_scale != 1) resized = scaled(source);
+  const Overlay& ov = resized ? *resized : source;
+  const double t = scene.time(frame);
+  const Mark3D mark = mark_3d(ov.stroke, ov.on_top ? DepthMode::OnTop : DepthMode::Tested, 0.15f);
+  const Mat4d frame_of = ov.object >= 0 ? world[std::size_t(ov.object)] : Mat4d{};
+  TextStyle style;
+  style.size = ov.size, style.paint = ov.stroke.paint, style.halign = ov.halign;
+  if ((ov.kind == OverlayKind::Label || ov.kind == OverlayKind::Text) && ov.panel >= 0)  // a band of the panel's background round the letters
+    style.halo = px(ov.halo), style.halo_color = scene.panels[std::size_t(ov.panel)].background;
+  // A panel's marks (and texts) stay in the panel; a text of the whole canvas goes anywhere.
+  struct Unclip {
+    Canvas& c;
+    ~Unclip() { c.reset_clip(); }
+  } unclip{canvas};
+  if (ov.panel >= 0) {
+    const Box& b = layout.content[std::size_t(ov.panel)];
+    canvas.set_clip(int(std::lround(b.x)), int(std::lround(b.y)), int(std::lround(b.x + b.w)), int(std::lround(b.y + b.h)));
+  }
+  if (ov.kind == OverlayKind::Text) {
+    const std::string line = expand_placeholders(ov.text, scene, frame);
+    Vec2f at = ov.at;
+    if (ov.panel >= 0) at = at + Vec2f{layout.content[std::size_t(ov.panel)].x, layout.content[std::size_t(ov.panel)].y};
+    text.draw(canvas, at, line, style);
+    return;
+  }
+  if (scene.panels[std::size_t(ov.panel)].kind == PanelKind::Plane) {
+    draw_plane_overlay(canvas, ov, source, frame, frame_of, style);
+    return;
+  }
+  const View view = view_of(std::size_t(ov.panel));
+  switch (ov.kind) {
+    case OverlayKind::Trail: {
+      // The point's path from t = 0 to now: the whole path is computed from the timeline
+      // once (not carried from the frame before, so any frame renders alone), and each
+      // frame draws it up to its t.
+      const std::vector<std::pair<double, Vec3f>>& path = trail_path(source);  // cached by the scene's own overlay
+      if (ov.dots) {
+        for (const auto& [ti, point] : path)
+          if (ti <= t + 1e-12) point_3d(canvas, view, point, ov.dot, ov.stroke.paint, ov.on_top ? DepthMode::OnTop : DepthMode::Tested);
+        break;
+      }
+      Trail trail(path.size() + 1);
+      for (const auto& [ti, point] : path) {
+        if (ti > t) break;
+        trail.add(point);
+      }
+      trail.add(to_f(transform_point(frame_of, ov.point)));
+      trail.draw(canvas, view, mark, 0.25f);
+      break;
+    }
+    case OverlayKind::Axes:
+      // The object's own axes (turned with it), or the world's.
+      axes_3d(canvas, view, text, to_f(transform_point(frame_of, {0, 0, 0})), float(ov.length), 0, ov.stroke.width,
+              ov.on_top ? DepthMode::OnTop : DepthMode::Tested, ov.object >= 0 ? Quatf(world_orientation(scene, ov.object, t)) : Quatf{});
+      break;
+    case OverlayKind::Arrow:
+      arrow_3d(canvas, view, to_f(placed(frame_of, ov.from, ov.from_onto)), to_f(placed(frame_of, ov.to, ov.to_onto)), mark, px(12));
+      break;
+    case OverlayKind::Line: {
+      const Vec3f ends[2] = {to_f(placed(frame_of, ov.from, ov.from_onto)), to_f(placed(frame_of, ov.to, ov.to_onto))};
+      line_3d(canvas, view, ends, mark);
+      break;
+    }
+    case OverlayKind::Point:
+      point_3d(canvas, view, to_f(placed(frame_of, ov.point, ov.point_onto)), ov.dot, ov.stroke.paint, ov.on_top ? DepthMode::OnTop : DepthMode::Tested);
+      break;
+    case OverlayKind::Arc: {
+      // From direction `from` to direction `to` (in the object's frame) around its origin.
+      const Vec3d origin = transform_point(frame_of, {0, 0, 0});
+      arc_3d(canvas, view, to_f(origin), to_f(transform_point(frame_of, ov.from) - origin), to_f(transform_point(frame_of, ov.to) - origin),
+             float(ov.radius), mark, 12);
+      break;
+    }
+    case OverlayKind::Gimbal: {
+      // The three rings of the object's orientation decomposed in the convention: an
+      // extrinsic ABC is the intrinsic CBA with the angles reversed.
+      const EulerConvention& c = ov.convention;
+      const auto e = to_euler(world_orientation(scene, ov.object, t), c).angles;
+      const bool intrinsic = c.frame == EulerFrame::Intrinsic;
+      const Axis a0 = intrinsic ? c.axes[0] : c.axes[2], a1 = c.axes[1], a2 = intrinsic ? c.axes[2] : c.axes[0];
+      const double g0 = intrinsic ? e.x : e.z, g1 = e.y, g2 = intrinsic ? e.z : e.x;
+      const auto turn = [](Axis a, double angle) { return Quatf(Quatd::from_axis_angle(unit_axis<double>(a), angle)); };
+      gimbal_rings(canvas, view, to_f(transform_point(frame_of, {0, 0, 0})), turn(a0, g0), turn(a1, g1), turn(a2, g2), a0, a1, a2,
+                   float(ov.radius), ov.stroke.width);
+      break;
+    }
+    case OverlayKind::Label:
+      label_3d(canvas, view, text, to_f(placed(frame_of, ov.point, ov.point_onto)), expand_placeholders(ov.text, scene, frame), style, ov.offset);
+      break;
+    case OverlayKind::Text: break;
+  }
+}
+
+// An overlay's pixel sizes at the scene's scale (its points are in world or plane units).
+Overlay FrameRenderer::Impl::scaled(const Overlay& o) const {
+  Overlay s = o;
+  s.stroke.width = px(o.stroke.width), s.size = px(o.size), s.dot = px(o.dot);
+  for (float& d : s.stroke.dash) d = px(d);
+  s.offset = o.offset * px(1), s.at = o.at * px(1);
+  return s;
+}
+
+// A plane panel's coordinate system on the canvas: its range fitted into the panel with
+// equal scales, inside a margin for the axis labels.
+Frame2D FrameRenderer::Impl::plane_frame(std::size_t p) const {
+  const PlaneSpec& pl = scene.panels[p].plane;
+  Box b = layout.content[p];
+  const float margin = std::min({px(28), b.w / 8, b.h / 8});
+  b.x += margin, b.y += margin, b.w -= 2 * margin, b.h -= 2 * margin;
+  return {b, pl.x0, pl.x1, pl.y0, pl.y1, true};
+}
+
+// An overlay in a plane: its points are turned and moved by its object (if any), and seen
+// from +Z: x right, y up, z dropped.
+void FrameRenderer::Impl::draw_plane_overlay(Canvas& canvas, const Overlay& ov, const Overlay& source, int frame, const Mat4d& frame_of, const TextStyle& style) {
+  const Frame2D f = plane_frame(std::size_t(ov.panel));
+  const auto at = [&](const Vec3d& p, const Vec3d& onto = {0, 0, 0}) {
+    const Vec3d w = placed(frame_of, p, onto);
+    return f.to_canvas(w.x, w.y);
+  };
+  const float head = 9 + 1.5f * ov.stroke.width;
+  switch (ov.kind) {
+    case OverlayKind::Trail: {
+      std::vector<Vec2f> points;
+      for (const auto& [ti, point] : trail_path(source)) {
+        if (ti > scene.time(frame) + 1e-12) break;
+        points.push_back(f.to_canvas(point.x, point.y));
+      }
+      if (ov.dots) {  // where the samples fall: even steps of t, uneven along the path when the speed varies
+        for (const Vec2f& p : points) canvas.fill_circle(p, ov.dot, ov.stroke.paint);
+        break;
+      }
+      points.push_back(at(ov.point));
+      canvas.stroke(points, ov.stroke);
+      break;
+    }
+    case OverlayKind::Arrow: arrow_2d(canvas, at(ov.from, ov.from_onto), at(ov.to, ov.to_onto), ov.stroke, head); break;
+    case OverlayKind::Line: {
+      const Vec2f ends[2] = {at(ov.from, ov.from_onto), at(ov.to, ov.to_onto)};
+      canvas.stroke(ends, ov.stroke);
+      break;
+    }
+    case OverlayKind::Point: canvas.fill_circle(at(ov.point, ov.point_onto), ov.dot, ov.stroke.paint); break;
+    case OverlayKind::Arc: {
+      // Around the object's origin, from direction `from` to `to` the shorter way, with a head.
+      const Vec2f o = at({0, 0, 0}), a = at(ov.from) - o, b = at(ov.to) - o;
+      const float a0 = std::atan2(-a.y, a.x);  // canvas y is down: counter-clockwise as seen
+      const float turn = std::remainder(std::atan2(-b.y, b.x) - a0, 2 * pi<float>);
+      arc_2d(canvas, o, float(ov.radius) * f.scale(), a0, a0 + turn, ov.stroke, head);
+      break;
+    }
+    case OverlayKind::Label: {
+      TextStyle centred = style;
+      centred.valign = VAlign::Middle;
+      text.draw(canvas, at(ov.point, ov.point_onto) + ov.offset, expand_placeholders(ov.text, scene, frame), centred);
+      break;
+    }
+    case OverlayKind::Axes: case OverlayKind::Gimbal: case OverlayKind::Text: break;  // refused by the loader; text is drawn before
+  }
+}
+
+// Marks first, then words: labels and texts go over every line and dot (their halos clear
+// what they cross), each group in the order the scene gives.
+void FrameRenderer::Impl::draw_overlays(Canvas& canvas, int frame, const std::vector<Mat4d>& world) {
+  const auto words = [](const Overlay& ov) { return ov.kind == OverlayKind::Label || ov.kind == OverlayKind::Text; };
+  for (const Overlay& ov : scene.overlays)
+    if (!words(ov)) draw_overlay(canvas, ov, frame, world);
+  for (const Overlay& ov : scene.overlays)
+    if (words(ov)) draw_overlay(canvas, ov, frame, world);
+}
+
+}  // namespace kaiten::scenes

@@ -1,0 +1,209 @@
+// kaiten scenes: the placeholders of a text ({frame}, {t}, {quat:OBJ}, {euler:OBJ:CONV}, the
+// path metrics of an object...), checked against the scene when it loads and expanded at
+// each frame (load.h).
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+#include "load.h"
+#include "math/metrics.h"
+#include "tracks.h"
+
+namespace kaiten::scenes {
+
+namespace {
+
+struct Placeholder {
+  std::string what, object, convention;
+  int precision = -1;
+};
+
+// The path metrics of math/metrics.h an object's text can show, over its whole timeline.
+enum class Unit : std::uint8_t { Degrees, DegreesPerSecond, Ratio, T };
+struct MetricName {
+  const char* name;
+  Unit unit;
+  double PathMetrics<double>::*field;
+};
+constexpr MetricName kMetrics[] = {
+    {"arc_length", Unit::Degrees, &PathMetrics<double>::arc_length},
+    {"geodesic", Unit::Degrees, &PathMetrics<double>::geodesic},
+    {"length_ratio", Unit::Ratio, &PathMetrics<double>::length_ratio},
+    {"speed_min", Unit::DegreesPerSecond, &PathMetrics<double>::speed_min},
+    {"speed_max", Unit::DegreesPerSecond, &PathMetrics<double>::speed_max},
+    {"speed_mean", Unit::DegreesPerSecond, &PathMetrics<double>::speed_mean},
+    {"speed_ratio", Unit::Ratio, &PathMetrics<double>::speed_ratio},
+    {"speed_cv", Unit::Ratio, &PathMetrics<double>::speed_cv},
+    {"max_deviation", Unit::Degrees, &PathMetrics<double>::max_deviation},
+    {"max_deviation_t", Unit::T, &PathMetrics<double>::max_deviation_t},
+};
+std::string metric_names() {
+  std::string s;
+  for (const MetricName& m : kMetrics) s += (s.empty() ? "" : ", ") + std::string(m.name);
+  return s;
+}
+
+// Parse "{...}" contents: NAME[:OBJECT][:CONVENTION][:.P].
+Placeholder parse_placeholder(const std::string& body, const Scene& scene) {
+  std::vector<std::string> parts;
+  for (std::size_t start = 0;;) {
+    const auto colon = body.find(':', start);
+    parts.push_back(body.substr(start, colon == std::string::npos ? std::string::npos : colon - start));
+    if (colon == std::string::npos) break;
+    start = colon + 1;
+  }
+  Placeholder p;
+  if (parts.size() > 1 && parts.back().size() >= 2 && parts.back()[0] == '.' &&
+      parts.back().find_first_not_of("0123456789", 1) == std::string::npos) {
+    if (parts.back().size() > 3) throw std::invalid_argument("{" + body + "}: a precision of at most 12 digits");
+    p.precision = std::stoi(parts.back().substr(1));
+    if (p.precision > 12) throw std::invalid_argument("{" + body + "}: a precision of at most 12 digits");
+    parts.pop_back();
+  }
+  p.what = parts[0];
+  const auto need = [&](std::size_t n, const std::string& form) {
+    if (parts.size() != n) throw std::invalid_argument("{" + body + "}: expected " + form);
+  };
+  if (p.what == "frame" || p.what == "frames" || p.what == "t") {
+    need(1, "{frame}, {frames}, {t} or {t:.3}");
+    return p;
+  }
+  if (p.what == "quat" || p.what == "angle" || p.what == "axis" || p.what == "euler" || p.what == "matrix" || p.what == "metric" ||
+      p.what == "turned") {
+    if (p.what == "euler") need(3, "{euler:OBJECT:CONVENTION} or {euler:OBJECT:CONVENTION:.1}");
+    else if (p.what == "quat" && parts.size() == 3) {  // one component, {quat:OBJECT:w}
+      if (parts[2] != "w" && parts[2] != "x" && parts[2] != "y" && parts[2] != "z")
+        throw std::invalid_argument("{" + body + "}: a quaternion's components are w, x, y and z");
+      p.convention = parts[2];
+    }
+    else if (p.what == "metric") need(3, "{metric:OBJECT:NAME}, NAME one of " + metric_names());
+    else if (p.what == "matrix" && (parts.size() == 3 || parts.size() == 4)) {  // a row {matrix:OBJECT:2}, an entry {matrix:OBJECT:2:3}
+      for (std::size_t k = 2; k < parts.size(); ++k)
+        if (parts[k] != "1" && parts[k] != "2" && parts[k] != "3") throw std::invalid_argument("{" + body + "}: a matrix's rows and columns are 1, 2 or 3");
+      p.convention = parts[2] + (parts.size() == 4 ? parts[3] : "");
+    } else need(2, "{quat:OBJECT}, {quat:OBJECT:w}, {angle:OBJECT}, {turned:OBJECT}, {axis:OBJECT}, {matrix:OBJECT}, {matrix:OBJECT:ROW} or {matrix:OBJECT:ROW:COLUMN}, with :.P for the precision");
+    p.object = parts[1];
+    if (std::none_of(scene.objects.begin(), scene.objects.end(), [&](const Object& o) { return o.name == p.object; }))
+      throw std::invalid_argument("{" + body + "}: no object is named \"" + p.object + "\" (objects come before overlays)");
+    if (p.what == "euler") {
+      p.convention = parts[2];
+      if (!EulerConvention::parse(p.convention)) throw std::invalid_argument("{" + body + "}: unknown Euler convention \"" + p.convention + "\"");
+    }
+    if (p.what == "metric") {
+      p.convention = parts[2];  // the metric's name
+      if (std::none_of(std::begin(kMetrics), std::end(kMetrics), [&](const MetricName& m) { return p.convention == m.name; }))
+        throw std::invalid_argument("{" + body + "}: unknown metric \"" + p.convention + "\" (" + metric_names() + ")");
+    }
+    return p;
+  }
+  throw std::invalid_argument("{" + body + "}: unknown placeholder (frame, frames, t, quat, angle, turned, axis, euler, matrix, metric)");
+}
+
+// Placeholders in a text, and the markup groups around them: a `{` right after `_` or `^`
+// opens a group (q_{1}, x^{2}, q_{{frame}}) that the next `}` closes; inside and outside,
+// {NAME...} is a placeholder, {{ and }} are braces.
+template <class F> std::string walk_template(const std::string& text, F&& on_placeholder) {
+  std::string out;
+  bool group = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '{' && i > 0 && (text[i - 1] == '_' || text[i - 1] == '^')) {
+      if (group) throw std::invalid_argument("markup groups do not nest: x^{2} is one, x^{a^{b}} is not");
+      group = true, out += '{';
+    } else if (text[i] == '}' && group) {
+      group = false, out += '}';
+    } else if (text.compare(i, 2, "{{") == 0) {
+      out += '{', ++i;
+    } else if (text.compare(i, 2, "}}") == 0) {
+      out += '}', ++i;
+    } else if (text[i] == '{') {
+      const auto end = text.find('}', i);
+      if (end == std::string::npos) throw std::invalid_argument("an unclosed { (write {{ for a brace)");
+      out += on_placeholder(text.substr(i + 1, end - i - 1));
+      i = end;
+    } else if (text[i] == '}') {
+      throw std::invalid_argument("a } with no { (write }} for a brace)");
+    } else {
+      out += text[i];
+    }
+  }
+  if (group) throw std::invalid_argument("an unclosed { of a markup group (q_{1}, x^{2})");
+  return out;
+}
+
+std::string fixed(double v, int precision) {
+  if (std::abs(v) < 0.5 * std::pow(10.0, -precision)) v = 0;  // no "-0.000"
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", precision, v);
+  // Typeset: a negative number takes the minus sign (U+2212), not the hyphen.
+  return buf[0] == '-' ? "\u2212" + std::string(buf + 1) : std::string(buf);
+}
+
+}  // namespace
+
+void check_placeholders(const std::string& text, const Scene& scene) {
+  walk_template(text, [&](const std::string& body) {
+    parse_placeholder(body, scene);
+    return std::string();
+  });
+}
+
+std::string expand_placeholders(const std::string& text, const Scene& scene, int frame) {
+  const double t = scene.time(frame);
+  return walk_template(text, [&](const std::string& body) -> std::string {
+    const Placeholder p = parse_placeholder(body, scene);
+    if (p.what == "frame") return std::to_string(frame);
+    if (p.what == "frames") return std::to_string(scene.frames);
+    if (p.what == "t") return fixed(t, p.precision < 0 ? 2 : p.precision);
+    int index = 0;
+    while (scene.objects[std::size_t(index)].name != p.object) ++index;
+    if (p.what == "metric") {
+      const MetricName& m = *std::find_if(std::begin(kMetrics), std::end(kMetrics), [&](const MetricName& k) { return p.convention == k.name; });
+      const double v = object_path_metrics(scene, index).*m.field;
+      const int prec = p.precision < 0 ? (m.unit == Unit::Ratio || m.unit == Unit::T ? 2 : 1) : p.precision;
+      if (!std::isfinite(v)) return "\\infty";
+      switch (m.unit) {
+        case Unit::Degrees: return fixed(degrees(v), prec) + "\\circ";
+        case Unit::DegreesPerSecond: return fixed(degrees(v) / scene.seconds(), prec) + "\\circ/s";
+        case Unit::Ratio: case Unit::T: return fixed(v, prec);
+      }
+    }
+    const Quatd q = world_orientation(scene, index, t);
+    const int prec = p.precision < 0 ? (p.what == "quat" || p.what == "matrix" ? 3 : 1) : p.precision;
+    if (p.what == "matrix") {  // the rotation matrix built from q (Fig. 11d), row by row
+      const Mat3d m = to_mat3(q);
+      if (p.convention.size() == 2) return fixed(m(std::size_t(p.convention[0] - '1'), std::size_t(p.convention[1] - '1')), prec);
+      if (!p.convention.empty()) {  // one row, its entries apart
+        const std::size_t r = std::size_t(p.convention[0] - '1');
+        return fixed(m(r, 0), prec) + "   " + fixed(m(r, 1), prec) + "   " + fixed(m(r, 2), prec);
+      }
+      std::string out = "[";
+      for (std::size_t r = 0; r < 3; ++r)
+        out += std::string(r ? "; " : "") + fixed(m(r, 0), prec) + " " + fixed(m(r, 1), prec) + " " + fixed(m(r, 2), prec);
+      return out + "]";
+    }
+    if (p.what == "quat" && !p.convention.empty()) {
+      const char c = p.convention[0];
+      return fixed(c == 'w' ? q.w : c == 'x' ? q.x : c == 'y' ? q.y : q.z, prec);
+    }
+    if (p.what == "turned") {  // the angle turned along the path so far: 1,000 steps for the whole timeline
+      const int steps = std::max(1, int(std::ceil(t * 1000)));
+      double turned = 0;
+      Quatd prev = world_orientation(scene, index, 0);
+      for (int k = 1; k <= steps; ++k) {
+        const Quatd next = world_orientation(scene, index, t * double(k) / double(steps));
+        turned += angle_between(prev, next);
+        prev = next;
+      }
+      return fixed(degrees(turned), p.precision < 0 ? 1 : p.precision) + "\\circ";
+    }
+    if (p.what == "quat") return "(" + fixed(q.w, prec) + ", " + fixed(q.x, prec) + ", " + fixed(q.y, prec) + ", " + fixed(q.z, prec) + ")";
+    const auto aa = to_axis_angle(q);
+    if (p.what == "angle") return fixed(degrees(aa.angle), prec) + "\\circ";
+    if (p.what == "axis") return "(" + fixed(aa.axis.x, prec) + ", " + fixed(aa.axis.y, prec) + ", " + fixed(aa.axis.z, prec) + ")";
+    const auto e = to_euler(q, *EulerConvention::parse(p.convention)).angles;
+    return "(" + fixed(degrees(e.x), prec) + "\\circ, " + fixed(degrees(e.y), prec) + "\\circ, " + fixed(degrees(e.z), prec) + "\\circ)";
+  });
+}
+
+}  // namespace kaiten::scenes
