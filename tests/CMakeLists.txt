@@ -33,6 +33,10 @@ target_compile_definitions(kaiten_tests PRIVATE KAITEN_TEST_DATA_DIR="${CMAKE_CU
                                              KAITEN_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
 catch_discover_tests(kaiten_tests)
 
+# The house: each library includes only the ones below it (README, "How the code is laid out").
+add_test(NAME "layout: each library includes only itself and the libraries below it"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layout.sh ${PROJECT_SOURCE_DIR})
+
 # The command as a user runs it: exit codes and one-line errors.
 include(cli/cli_tests.cmake)
 

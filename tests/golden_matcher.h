@@ -29,6 +29,13 @@ namespace kaiten::test {
 
 inline std::filesystem::path golden_dir() { return std::filesystem::path(KAITEN_TEST_DATA_DIR) / "golden"; }
 inline std::filesystem::path test_output_dir() { return std::filesystem::path(KAITEN_TEST_OUTPUT_DIR); }
+// A fresh, empty folder for one test case under the tests' output folder: `group/name`.
+inline std::filesystem::path fresh_dir(const std::string& group, const std::string& name) {
+  const auto d = test_output_dir() / group / name;
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
 
 inline bool golden_made_here() {
   std::ifstream in(golden_dir() / "FINGERPRINT");

@@ -13,8 +13,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = test::test_output_dir() / "verify" / name;
-  fs::remove_all(dir);
+  const fs::path dir = test::fresh_dir("verify", name);
   fs::create_directories(dir / "renders");
   fs::create_directories(dir / "golden");
   return dir;

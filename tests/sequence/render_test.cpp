@@ -18,9 +18,7 @@ namespace {
 
 // A fresh folder for one test, with a small scene of `frames` frames in it.
 fs::path scratch_with_scene(const std::string& name, int frames) {
-  const fs::path dir = test::test_output_dir() / "sequence" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test::fresh_dir("sequence", name);
   std::ofstream(dir / "cube.toml") << "[timeline]\nframes = " << frames
                                    << "\n[canvas]\nsize = [64, 48]\nsamples = 1\n[[track]]\nname = \"turn\"\n"
                                       "keys = [{ t = 0, quat = [1, 0, 0, 0] }, { t = 1, axis = [0, 0, 1], angle = 90 }]\n"
