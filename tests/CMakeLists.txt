@@ -27,10 +27,16 @@ add_executable(kaiten_tests
   calc/quat_verbs_test.cpp
   calc/quat_algebra_test.cpp
 )
+# The writer under signals, for files_test.cpp: a program of its own, so its handlers are kaiten's.
+add_executable(temporaries_stress renderer/io/temporaries_stress.cpp)
+target_link_libraries(temporaries_stress PRIVATE kaiten::io)
+
 target_link_libraries(kaiten_tests PRIVATE kaiten::math kaiten::renderer kaiten::compare kaiten::scenes kaiten::sequence kaiten::cli Catch2::Catch2 PkgConfig::OIIO PkgConfig::STB)
 target_include_directories(kaiten_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(kaiten_tests PRIVATE KAITEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+                                             KAITEN_TEMPORARIES_STRESS="$<TARGET_FILE:temporaries_stress>"
                                              KAITEN_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+add_dependencies(kaiten_tests temporaries_stress)
 catch_discover_tests(kaiten_tests)
 
 # The house: each library includes only the ones below it (README, "How the code is laid out").

@@ -52,10 +52,15 @@ FileId id_of(const struct stat& st) { return {st.st_dev, st.st_ino}; }
 //
 // Slots are claimed with a compare-exchange and published with a release store, so the
 // handler (which may run on any thread, at any moment) sees only complete names. Signals
-// are blocked in the writing thread while it creates, registers, renames and unregisters a
-// temporary, so no temporary exists unregistered.
+// are blocked in the writing thread while it registers, creates, renames and unregisters a
+// temporary, so the handler never runs there mid-way; but the other threads go on while it
+// runs. So a slot is claimed before its file is created (kCreating) and goes live once it
+// is, and the handler first says it is stopping: a writer that has claimed a slot either
+// sees that and creates nothing, or the handler sees its slot and waits out the creation
+// (both sides store, then load, sequentially consistent: one of them sees the other).
 constexpr int kSlots = 64;
-enum SlotState : int { kFree = 0, kFilling = 1, kLive = 2 };
+enum SlotState : int { kFree = 0, kFilling = 1, kCreating = 2, kLive = 3 };
+std::atomic<bool> stopping{false};  // a handled signal is ending the process: no new temporaries
 struct Slot {
   std::atomic<int> state{kFree};
   char path[PATH_MAX];
@@ -68,8 +73,12 @@ struct sigaction previous_action[NSIG];
 
 extern "C" void remove_temporaries_and_reraise(int sig) {
   const int saved_errno = errno;
-  for (Slot& s : slots)
-    if (s.state.load(std::memory_order_acquire) == kLive) ::unlink(s.path);  // async-signal-safe
+  stopping.store(true, std::memory_order_seq_cst);
+  for (Slot& s : slots) {
+    int state = s.state.load(std::memory_order_seq_cst);
+    while (state == kFilling || state == kCreating) state = s.state.load(std::memory_order_acquire);  // another thread's open(), in flight
+    if (state == kLive) ::unlink(s.path);  // async-signal-safe
+  }
   ::sigaction(sig, &previous_action[sig], nullptr);
   ::raise(sig);  // pending until this handler returns; then the previous action (by default: terminate)
   errno = saved_errno;
@@ -114,7 +123,7 @@ int claim_slot(const std::string& path) {
       int expected = kFree;
       if (slots[i].state.compare_exchange_strong(expected, kFilling, std::memory_order_acq_rel)) {
         std::memcpy(slots[i].path, path.c_str(), path.size() + 1);
-        slots[i].state.store(kLive, std::memory_order_release);
+        slots[i].state.store(kCreating, std::memory_order_seq_cst);  // live once the file exists
         return i;
       }
     }
@@ -144,9 +153,15 @@ class Temporary {
       path_ = folder / (".kaiten-" + random_suffix() + ext);
       if (path_.native().size() >= PATH_MAX) throw FileError(shown.string() + ": the folder's path is too long to write in");
       const SignalsHeld held;
+      const int slot = claim_slot(path_.native());  // before the file: a handler on another thread waits for it
+      if (stopping.load(std::memory_order_seq_cst)) {
+        slots[slot].state.store(kFree, std::memory_order_release);
+        throw FileError(shown.string() + ": not written: a signal is ending kaiten");
+      }
       fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0666);
+      slots[slot].state.store(fd_ >= 0 ? kLive : kFree, std::memory_order_release);
       if (fd_ >= 0) {
-        slot_ = claim_slot(path_.native());
+        slot_ = slot;
         // Held until the temporary is renamed or removed, and dropped by the kernel when the
         // process dies, even by SIGKILL: sweep_temporaries() removes only unlocked ones.
         lock_fd_ = ::fcntl(fd_, F_DUPFD_CLOEXEC, 0);

@@ -22,6 +22,9 @@
 // power cut (goldens, manifests), and the temporary is renamed over the target. A
 // temporary is removed when anything fails and on SIGINT, SIGTERM and SIGHUP: a fixed
 // table of live temporaries is cleaned by a signal handler, which then re-raises the signal.
+// The handler may run on any thread while others write: it waits out a temporary being
+// created, and from then on no new one is made (write() throws FileError "not written: a
+// signal is ending kaiten"), so none appears after it has looked.
 //
 // Another program's output (ffmpeg writing a video) goes the same way: stage() checks the
 // target and makes the registered temporary, the program writes it, commit() checks the

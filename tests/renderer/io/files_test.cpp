@@ -3,9 +3,12 @@
 #include <fcntl.h>
 #include <sys/file.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <ctime>
+#include <thread>
 #include <fstream>
 
 #include "renderer/render_support.h"
@@ -272,4 +275,37 @@ TEST_CASE("files: temporaries a killed kaiten left are swept, live ones never", 
   const auto second = sweep_temporaries(d);  // the held one, now let go, goes; the staged one stays
   CHECK(second == std::vector<fs::path>{d / ".kaiten-held0000.png"});
   CHECK(fs::exists(staged.path()));
+}
+
+// A signal handled on one thread while others are creating temporaries: the handler waits
+// out a creation in flight (its open() between the slot claimed and the file made) instead
+// of missing that file. Each round runs tests/renderer/io/temporaries_stress, whose writer
+// threads make and commit temporaries as fast as they can while its main thread, which
+// blocks no signal, takes SIGTERM at a moment spread over the round; nothing may be left.
+TEST_CASE("files: a signal taken on another thread leaves none of the temporaries being made", "[files][writer][signals]") {
+  const fs::path d = scratch("signal-threads");
+  int leaks = 0;
+  for (int round = 0; round < 40; ++round) {
+    int ready[2];
+    REQUIRE(::pipe(ready) == 0);
+    const pid_t child = ::fork();
+    REQUIRE(child >= 0);
+    if (child == 0) {  // a fresh program: none of this process's signal handlers
+      ::dup2(ready[1], 1);
+      ::execl(KAITEN_TEMPORARIES_STRESS, "temporaries_stress", d.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    ::close(ready[1]);
+    char byte = 0;
+    REQUIRE(::read(ready[0], &byte, 1) == 1);  // its writers are running
+    ::close(ready[0]);
+    ::usleep(useconds_t(997 * round % 3000));  // a moment spread over the rounds
+    ::kill(child, SIGTERM);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    CHECK(WIFSIGNALED(status));
+    for (const auto& e : fs::directory_iterator(d))
+      if (e.path().filename().string().rfind(".kaiten-", 0) == 0) ++leaks, fs::remove(e.path());
+  }
+  CHECK(leaks == 0);
 }
