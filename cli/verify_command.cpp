@@ -67,21 +67,6 @@ void check_junit(const VerifyOptions& o) {
     throw InputError("verify: --junit and --report name one file, " + o.junit);
 }
 
-// The golden folder: made by an update if missing, else it must be there.
-void check_golden(const VerifyOptions& o, bool update) {
-  const fs::path golden_root(o.golden);
-  const PathKind kind = path_kind(golden_root);
-  if (kind == PathKind::Missing && update) {
-    std::error_code ec;
-    fs::create_directories(golden_root, ec);
-    if (ec) throw CommandError(kUnreadable, "verify: cannot create the golden folder '" + o.golden + "': " + ec.message());
-  } else if (kind == PathKind::Missing) {
-    throw InputError("verify: the golden folder '" + o.golden + "' does not exist (use --update to create it)");
-  } else if (kind != PathKind::Folder) {
-    throw InputError("verify: the golden folder '" + o.golden + "' is " + describe_path(golden_root) + ", not a folder");
-  }
-}
-
 // What to compare: images and folders, or scenes rendered in memory (their files, includes
 // and OBJs are inputs the job never writes).
 void add_inputs(const VerifyOptions& o, VerifyRequest& r) {
@@ -107,7 +92,7 @@ void add_inputs(const VerifyOptions& o, VerifyRequest& r) {
 void run_verify(VerifyOptions& o, const CLI::App& command, int& exit_code) {
   check_junit(o);
   const bool update = wants_update(o.update);
-  check_golden(o, update);
+  prepare_golden_folder(o.golden, update);  // before the scenes look for their goldens in it
   VerifyRequest r;
   r.golden = o.golden, r.update = update, r.report = o.report, r.junit = o.junit, r.threads = o.flags.threads;
   add_inputs(o, r);

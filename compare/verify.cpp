@@ -230,8 +230,28 @@ std::vector<VerifyInput> verify_inputs(const std::vector<fs::path>& paths, bool&
   return inputs;
 }
 
+void prepare_golden_folder(const fs::path& golden, bool update) {
+  const PathKind kind = path_kind(golden);
+  if (kind == PathKind::Missing && update) {
+    std::error_code ec;
+    fs::create_directories(golden, ec);
+    if (ec) throw CommandError(kUnreadable, "verify: cannot create the golden folder '" + golden.string() + "': " + ec.message());
+  } else if (kind == PathKind::Missing) {
+    throw InputError("verify: the golden folder '" + golden.string() + "' does not exist (use --update to create it)");
+  } else if (kind != PathKind::Folder) {
+    throw InputError("verify: the golden folder '" + golden.string() + "' is " + describe_path(golden) + ", not a folder");
+  }
+}
+
 VerifyResult verify(const VerifyRequest& r) {
   const auto started = std::chrono::steady_clock::now();
+  prepare_golden_folder(r.golden, r.update);
+  if (r.threads < 0 || r.threads > 256) throw InputError("verify: --threads " + std::to_string(r.threads) + ": from 0 to 256");
+  try {
+    r.options.thresholds.validate();
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
   Outputs outputs;
   for (const VerifyInput& in : r.inputs)
     if (!in.path.empty()) outputs.add_input(in.path);

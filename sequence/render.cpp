@@ -114,6 +114,26 @@ class FrameQueue {
   bool closed_ = false, stopped_ = false;
 };
 
+// The request's own numbers, checked as the command line checks its flags (a program calling
+// the library gets the same one-line refusals): before the scene is read.
+void check_request(const RenderRequest& r) {
+  const auto within = [](int v, int lo, int hi, const char* what) {
+    if (v < lo || v > hi)
+      throw InputError(std::string(what) + " " + std::to_string(v) + ": from " + std::to_string(lo) + " to " + std::to_string(hi));
+  };
+  within(r.threads, 0, 256, "--threads");
+  within(r.encoders, 0, 64, "--encoders");
+  within(r.compression, 0, 9, "--compression");
+  within(r.png_filter, 0, 248, "--png-filter");
+  if (r.samples != 0 && r.samples != 1 && r.samples != 4 && r.samples != 8)
+    throw InputError("--samples " + std::to_string(r.samples) + ": must be 1, 4 or 8");
+  if (r.frame < -1) throw InputError("--frame " + std::to_string(r.frame) + ": a frame is 0 or more");
+  if (r.size && (r.size->first < 1 || r.size->second < 1 || r.size->first > FrameSettings::kMaxSize || r.size->second > FrameSettings::kMaxSize))
+    throw InputError("--size " + std::to_string(r.size->first) + "x" + std::to_string(r.size->second) + ": each side from 1 to " +
+                     std::to_string(FrameSettings::kMaxSize));
+  if (r.scene.empty()) throw InputError("no scene file given");
+}
+
 // The scene as the request changes it: overrides first (checked like the file), then the
 // scale, which multiplies the canvas and every pixel size on it.
 scenes::Scene load(const RenderRequest& r) {
@@ -511,6 +531,7 @@ class Pipeline {
 
 RenderResult render(const RenderRequest& r) {
   const auto t_start = Clock::now();
+  check_request(r);
   const scenes::Scene scene = load(r);
   const std::pair<int, int> range = frame_range(r, scene);
   std::optional<fs::path> ffmpeg;  // with a video: found before any work

@@ -125,6 +125,13 @@ TEST_CASE("verify: the reports are written beside the comparison, and refused be
   over.junit = dir / "junit.xml";
   CHECK_THAT(test::error_message<CommandError>([&] { verify(over); }), Catch::Contains("nothing was written"));
   CHECK(path_kind(dir / "junit.xml") == PathKind::Missing);
+  // A golden folder that is not there is made only by an update; a caller's numbers are checked.
+  VerifyRequest absent = request(dir);
+  absent.golden = dir / "no-such-folder";
+  CHECK_THAT(test::error_message<InputError>([&] { verify(absent); }), Catch::Contains("does not exist (use --update to create it)"));
+  VerifyRequest bad = request(dir);
+  bad.options.thresholds.fail = -1;
+  CHECK(test::error_message<InputError>([&] { verify(bad); }) == "--fail must be a non-negative number, not -1");
   // Nothing to compare proves nothing.
   const fs::path empty = scratch("empty");
   CHECK_THAT(test::error_message<CommandError>([&] { verify(request(empty)); }), Catch::Contains("nothing to compare"));

@@ -115,6 +115,22 @@ TEST_CASE("render: a refused request writes nothing and names the problem", "[se
   CHECK_THAT(test::error_message<InputError>([&] { sequence::render(r); }), Catch::Contains("--video encodes a sequence"));
   CHECK(path_kind(dir / "frames") == PathKind::Missing);
   CHECK(path_kind(dir / "still.png") == PathKind::Missing);
+  // A program's numbers are checked as the command line's flags are, before anything is read.
+  sequence::RenderRequest numbers;
+  numbers.scene = dir / "cube.toml", numbers.out = dir / "numbers";
+  const auto refusal = [&](auto change) {
+    sequence::RenderRequest bad = numbers;
+    change(bad);
+    return test::error_message<InputError>([&] { sequence::render(bad); });
+  };
+  CHECK(refusal([](auto& b) { b.encoders = 100000; }) == "--encoders 100000: from 0 to 64");
+  CHECK(refusal([](auto& b) { b.threads = -1; }) == "--threads -1: from 0 to 256");
+  CHECK(refusal([](auto& b) { b.compression = 12; }) == "--compression 12: from 0 to 9");
+  CHECK(refusal([](auto& b) { b.samples = 2; }) == "--samples 2: must be 1, 4 or 8");
+  CHECK(refusal([](auto& b) { b.frame = -7; }) == "--frame -7: a frame is 0 or more");
+  CHECK(refusal([](auto& b) { b.size = std::pair{0, 10}; }) == "--size 0x10: each side from 1 to 16384");
+  CHECK(refusal([](auto& b) { b.scene.clear(); }) == "no scene file given");
+  CHECK(path_kind(dir / "numbers") == PathKind::Missing);
   // A folder of another scene's frames is never written into.
   sequence::RenderRequest other;
   other.scene = dir / "cube.toml", other.out = dir / "theirs";
