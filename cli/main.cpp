@@ -146,6 +146,7 @@ int main(int argc, char** argv) {
   add_sheet_command(app);
   add_render_command(app);
   add_figures_command(app);
+  add_check_layout_command(app);
 
   std::vector<std::string> args(argv, argv + argc);
   // With --json, every outcome is a JSON object on stdout, errors too, so scripts can

@@ -26,18 +26,6 @@ struct RenderOptions {
   bool quiet = false, resume = false;
 };
 
-// --frames A:B, a half-open range (A: and :B too): its syntax; the job checks it against the scene.
-sequence::FrameRange parse_range(const std::string& text) {
-  const auto colon = text.find(':');
-  if (colon == std::string::npos || text.find(':', colon + 1) != std::string::npos)
-    throw InputError("--frames " + text + ": expected A:B with one colon, a half-open range such as 0:30 (A: and :B too)");
-  sequence::FrameRange range;
-  range.as_given = text;
-  range.first = colon == 0 ? 0 : int(parse_count(text.substr(0, colon), "--frames start", 0, 1000000000));
-  if (colon + 1 != text.size()) range.end = int(parse_count(text.substr(colon + 1), "--frames end", 0, 1000000000));
-  return range;
-}
-
 // Frames done of all, frames a second, elapsed and ETA: redrawn in place on a terminal, a
 // line every few seconds otherwise.
 class ProgressLine {
@@ -91,6 +79,18 @@ void print_summary(const RenderOptions& o, const sequence::RenderResult& s) {
 }
 
 }  // namespace
+
+sequence::FrameRange parse_range(const std::string& text) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos || text.find(':', colon + 1) != std::string::npos)
+    throw InputError("--frames " + text + ": expected A:B with one colon, a half-open range such as 0:30 (A: and :B too)");
+  sequence::FrameRange range;
+  range.as_given = text;
+  range.first = colon == 0 ? 0 : int(parse_count(text.substr(0, colon), "--frames start", 0, 1000000000));
+  if (colon + 1 != text.size()) range.end = int(parse_count(text.substr(colon + 1), "--frames end", 0, 1000000000));
+  return range;
+}
+
 
 void add_render_command(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();

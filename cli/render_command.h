@@ -7,8 +7,18 @@ namespace CLI {
 class App;
 }
 
+#include <string>
+
+#include "sequence/render.h"
+
 namespace kaiten::cli {
 
 void add_render_command(CLI::App& app);
+// `kaiten check-layout SCENE...`: every frame rendered and written nowhere; every text printed
+// over another or cut by its panel's edge, a line each (sequence::check_layout).
+void add_check_layout_command(CLI::App& app);
+
+// --frames A:B, a half-open range (A: and :B too): its syntax; the job checks it against the scene.
+sequence::FrameRange parse_range(const std::string& text);
 
 }  // namespace kaiten::cli

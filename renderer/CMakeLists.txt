@@ -14,7 +14,7 @@ add_library(kaiten::raster ALIAS kaiten_raster)
 target_link_libraries(kaiten_raster PUBLIC kaiten::io PRIVATE PkgConfig::OIIO tinyobjloader::tinyobjloader)
 set_target_properties(kaiten_raster PROPERTIES EXPORT_NAME raster)
 
-add_library(kaiten_draw STATIC draw/canvas.cpp draw/text.cpp draw/marks.cpp draw/figure.cpp draw/sheets.cpp)
+add_library(kaiten_draw STATIC draw/canvas.cpp draw/text.cpp draw/layout.cpp draw/marks.cpp draw/figure.cpp draw/sheets.cpp)
 add_library(kaiten::draw ALIAS kaiten_draw)
 target_link_libraries(kaiten_draw PUBLIC kaiten::raster PRIVATE PkgConfig::STB)
 set_target_properties(kaiten_draw PROPERTIES EXPORT_NAME draw)

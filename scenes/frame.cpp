@@ -1,10 +1,12 @@
 #include "frame.h"
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <optional>
 
 #include "detail/frame_impl.h"
+#include "renderer/draw/layout.h"
 #include "tracks.h"
 
 namespace kaiten::scenes {
@@ -105,6 +107,7 @@ Image FrameRenderer::Impl::render(int frame) {
     render_panel(0, world);
     Canvas canvas = Canvas::from_image(std::move(panel_images[0]), scene.encoding);
     draw_overlays(canvas, frame, world);
+    last_texts = canvas.texts();
     return canvas.release_image(scene.encoding);
   }
   Canvas canvas(scene.width, scene.height, scene.background);
@@ -130,7 +133,36 @@ Image FrameRenderer::Impl::render(int frame) {
   }
   draw_overlays(canvas, frame, world);
   if (!scene.caption.empty()) draw_caption(canvas, text, layout.caption, expand_placeholders(scene.caption, scene, frame), px(17));
+  last_texts = canvas.texts();
   return canvas.to_image(scene.encoding);
+}
+
+// Which part of the figure a text is in: a panel, a panel's title strip, the caption.
+std::string FrameRenderer::Impl::where(const TextRecord& r) const {
+  const float cx = (r.x0 + r.x1) / 2, cy = (r.y0 + r.y1) / 2;
+  const auto inside = [&](const Box& b) { return cx >= b.x && cx < b.x + b.w && cy >= b.y && cy < b.y + b.h; };
+  for (std::size_t p = 0; p < scene.panels.size() && p < layout.content.size(); ++p) {
+    if (inside(layout.content[p])) return "panel '" + scene.panels[p].name + "'";
+    if (inside(layout.title[p])) return "the title of panel '" + scene.panels[p].name + "'";
+  }
+  if (layout.caption.h > 0 && inside(layout.caption)) return "the caption";
+  return "the canvas";
+}
+
+std::vector<std::string> FrameRenderer::text_problems() const {
+  std::vector<std::string> lines;
+  const std::vector<TextRecord>& texts = impl_->last_texts;
+  for (const TextProblem& p : kaiten::text_problems(texts)) {
+    const TextRecord& a = texts[p.first];
+    char px[32];
+    std::snprintf(px, sizeof px, "%.0f px", double(p.amount));
+    if (p.kind == TextProblem::Kind::Clipped)
+      lines.push_back(impl_->where(a) + ": \"" + a.text + "\" is cut by its edge (" + px + " past it)");
+    else
+      lines.push_back(impl_->where(texts[p.second]) + ": \"" + texts[p.second].text + "\" prints over \"" + a.text + "\"" +
+                      (impl_->where(a) != impl_->where(texts[p.second]) ? " (in " + impl_->where(a) + ")" : "") + " (" + px + ")");
+  }
+  return lines;
 }
 
 std::uint64_t FrameRenderer::bytes_per_frame(const Scene& s) {

@@ -10,6 +10,8 @@
 #pragma once
 
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "scene.h"
 
@@ -25,6 +27,11 @@ class FrameRenderer {
   FrameRenderer& operator=(const FrameRenderer&) = delete;
 
   Image render(int frame);
+
+  // The texts of the frame rendered last printed over one another or cut by their panel's
+  // edge (renderer/draw/layout.h), a line each naming the texts, where they are and by how
+  // many pixels: "panel 'slerp': label "p_{t}" prints over "p_{2}" (6 px)". Empty: clean.
+  std::vector<std::string> text_problems() const;
 
   // About how many bytes of memory rendering one frame of the scene takes (panel images and
   // depth, the canvas, the scene's meshes as the rasterizer holds them), for refusing a

@@ -3,6 +3,7 @@
 #include "detail/frame_impl.h"
 #include <cmath>
 
+#include "renderer/draw/layout.h"
 #include "tracks.h"
 
 namespace kaiten::scenes {
@@ -109,7 +110,8 @@ void FrameRenderer::Impl::draw_overlay(Canvas& canvas, const Overlay& source, in
       break;
     }
     case OverlayKind::Label:
-      label_3d(canvas, view, text, to_f(placed(frame_of, ov.point, ov.point_onto)), expand_placeholders(ov.text, scene, frame), style, ov.offset);
+      if (const auto p = view.project(to_f(placed(frame_of, ov.point, ov.point_onto))))
+        draw_label(canvas, std::size_t(ov.panel), p->canvas, expand_placeholders(ov.text, scene, frame), style, ov.offset);
       break;
     case OverlayKind::Text: break;
   }
@@ -176,21 +178,30 @@ void FrameRenderer::Impl::draw_plane_overlay(Canvas& canvas, const Overlay& ov, 
     case OverlayKind::Label: {
       TextStyle centred = style;
       centred.valign = VAlign::Middle;
-      text.draw(canvas, at(ov.point, ov.point_onto) + ov.offset, expand_placeholders(ov.text, scene, frame), centred);
+      draw_label(canvas, std::size_t(ov.panel), at(ov.point, ov.point_onto), expand_placeholders(ov.text, scene, frame), centred, ov.offset);
       break;
     }
     case OverlayKind::Axes: case OverlayKind::Gimbal: case OverlayKind::Text: break;  // refused by the loader; text is drawn before
   }
 }
 
-// Marks first, then words: labels and texts go over every line and dot (their halos clear
-// what they cross), each group in the order the scene gives.
+// A label near its anchor: where the author put it unless that prints over a text already
+// drawn, leaves the panel or covers marks, else the best place round the anchor (layout.h).
+void FrameRenderer::Impl::draw_label(Canvas& canvas, std::size_t panel, Vec2f anchor, const std::string& words, const TextStyle& style, Vec2f offset) {
+  const LabelPlace p = place_label(canvas, text, {words, style, anchor, offset}, scene.panels[panel].background);
+  TextStyle placed_style = style;
+  placed_style.halign = p.halign, placed_style.valign = p.valign;
+  text.draw(canvas, p.at, words, placed_style);
+}
+
+// Marks first, then words: texts at their fixed places, then labels placed round them (their
+// halos clear the lines they cross), each group in the order the scene gives.
 void FrameRenderer::Impl::draw_overlays(Canvas& canvas, int frame, const std::vector<Mat4d>& world) {
-  const auto words = [](const Overlay& ov) { return ov.kind == OverlayKind::Label || ov.kind == OverlayKind::Text; };
-  for (const Overlay& ov : scene.overlays)
-    if (!words(ov)) draw_overlay(canvas, ov, frame, world);
-  for (const Overlay& ov : scene.overlays)
-    if (words(ov)) draw_overlay(canvas, ov, frame, world);
+  for (const OverlayKind group : {OverlayKind::Trail, OverlayKind::Text, OverlayKind::Label})
+    for (const Overlay& ov : scene.overlays) {
+      const OverlayKind k = ov.kind == OverlayKind::Text || ov.kind == OverlayKind::Label ? ov.kind : OverlayKind::Trail;
+      if (k == group) draw_overlay(canvas, ov, frame, world);
+    }
 }
 
 }  // namespace kaiten::scenes

@@ -585,4 +585,23 @@ RenderResult render(const RenderRequest& r) {
   return result;
 }
 
+LayoutResult check_layout(const RenderRequest& r) {
+  check_request(r);
+  if (!r.out.empty() || !r.video.empty() || !r.still.empty() || r.resume)
+    throw InputError("a layout check writes nothing: --out, --video, --still and --resume belong to a render");
+  const scenes::Scene scene = load(r);
+  const auto [first, end] = frame_range(r, scene);
+  check_memory(r, scene);
+  scenes::FrameRenderer renderer(scene, r.threads);
+  LayoutResult result{scene.name, first, end, {}};
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = first; i < end; ++i) {
+    if (r.cancel && r.cancel->load()) throw Cancelled("the layout check was stopped at frame " + std::to_string(i));
+    renderer.render(i);
+    for (std::string& line : renderer.text_problems()) result.problems.push_back({i, std::move(line)});
+    if (r.on_progress) r.on_progress({i - first + 1, end - first, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
+  }
+  return result;
+}
+
 }  // namespace kaiten::sequence

@@ -85,4 +85,19 @@ struct Cancelled : std::runtime_error {
 // no temporary is left, and a folder the job made for nothing is removed.
 RenderResult render(const RenderRequest& request);
 
+// The layout check of `kaiten check-layout`: the request's frames (all by default; its scene,
+// sets, size, samples, scale, lang, frames or frame and threads) rendered exactly as `render`
+// would, and written nowhere; for each frame, every text printed over another or cut by its
+// panel's edge (scenes::FrameRenderer::text_problems). Throws as render does.
+struct LayoutProblem {
+  int frame = 0;
+  std::string what;
+};
+struct LayoutResult {
+  std::string scene_name;
+  int first = 0, end = 0;  // the frames checked
+  std::vector<LayoutProblem> problems;
+};
+LayoutResult check_layout(const RenderRequest& request);
+
 }  // namespace kaiten::sequence

@@ -19,6 +19,7 @@ add_executable(kaiten_tests
   sequence/render_test.cpp
   renderer/io/files_test.cpp
   renderer/draw/overlay_test.cpp
+  renderer/draw/layout_test.cpp
   scenes/load_test.cpp
   scenes/tracks_test.cpp
   scenes/frame_test.cpp

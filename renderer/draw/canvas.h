@@ -14,6 +14,7 @@
 #pragma once
 
 #include <span>
+#include <string>
 #include <vector>
 
 #include "../io/color.h"
@@ -92,6 +93,17 @@ StrokePieces stroke_pieces(std::span<const Vec2f> polyline, const Stroke& stroke
 // A circle as a polygon fine enough that its area is within 1e-4 of the true one.
 std::vector<Vec2f> circle_polygon(Vec2f centre, float radius);
 
+// A text as drawn on a canvas: the bounds of its ink (the pixels its glyphs cover), how far
+// its halo reaches past them, and the clip it was drawn under, kept so a layout can be
+// checked and labels placed clear of what is already written (renderer/draw/layout.h).
+struct TextRecord {
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // ink bounds, pixels; empty (x1 <= x0) for blank text
+  float halo = 0;
+  int clip_x0 = 0, clip_y0 = 0, clip_x1 = 0, clip_y1 = 0;
+  std::string text;  // as written, markup included
+  bool empty() const { return !(x1 > x0 && y1 > y0); }
+};
+
 class Canvas {
  public:
   Canvas(int width, int height, Vec3f background = {1, 1, 1});
@@ -117,6 +129,14 @@ class Canvas {
   // a panel's marks stay in the panel. blit() ignores it.
   void set_clip(int x0, int y0, int x1, int y1);
   void reset_clip() { set_clip(0, 0, w_, h_); }
+  struct Clip {
+    int x0, y0, x1, y1;
+  };
+  Clip clip() const { return {clip_x0_, clip_y0_, clip_x1_, clip_y1_}; }
+
+  // Every text drawn on the canvas, in order (Typesetter::draw notes each).
+  void note_text(TextRecord record) { texts_.push_back(std::move(record)); }
+  const std::vector<TextRecord>& texts() const { return texts_; }
 
   // The 8-bit image. A canvas made from an image decodes it lazily, block by block, where
   // marks are drawn; untouched blocks are copied back as they were (in the same encoding),
@@ -136,6 +156,7 @@ class Canvas {
   Image source_;                                    // the image a canvas was made from, if any
   Encoding source_encoding_ = Encoding::Srgb;
   bool source_opaque_ = true;
+  std::vector<TextRecord> texts_;
 };
 
 // The bounding box of points, grown by `pad` and cut to the canvas: the coverage a mark needs.

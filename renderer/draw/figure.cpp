@@ -38,7 +38,12 @@ void draw_panel(Canvas& canvas, const Typesetter& text, const Box& content, cons
     TextStyle s;
     s.size = style.title_size, s.paint = {style.title_color, 1};
     s.halign = HAlign::Center, s.valign = VAlign::Middle;
+    while (s.size > 8 && text.measure(title, s).width > title_box.w - 8) s.size -= 1;  // shrink to fit
+    const Canvas::Clip outer = canvas.clip();
+    canvas.set_clip(int(std::floor(title_box.x)), int(std::floor(title_box.y)), int(std::ceil(title_box.x + title_box.w)),
+                    int(std::ceil(title_box.y + title_box.h)));  // a title stays in its strip
     text.draw(canvas, title_box.centre(), title, s);
+    canvas.set_clip(outer.x0, outer.y0, outer.x1, outer.y1);
   }
 }
 
@@ -48,7 +53,10 @@ void draw_caption(Canvas& canvas, const Typesetter& text, const Box& box, std::s
   s.size = size, s.paint = {{0.15f, 0.15f, 0.17f}, 1};
   s.halign = HAlign::Center, s.valign = VAlign::Middle;
   while (s.size > 8 && text.measure(caption, s).width > box.w) s.size -= 1;  // shrink to fit
+  const Canvas::Clip outer = canvas.clip();
+  canvas.set_clip(int(std::floor(box.x)), int(std::floor(box.y)), int(std::ceil(box.x + box.w)), int(std::ceil(box.y + box.h)));
   text.draw(canvas, box.centre(), caption, s);
+  canvas.set_clip(outer.x0, outer.y0, outer.x1, outer.y1);
 }
 
 Vec2f Frame2D::to_canvas(double x, double y) const {

@@ -223,24 +223,34 @@ TextExtent Typesetter::extent(const std::vector<Run>& runs) const {
   return e;
 }
 
-void Typesetter::draw(Canvas& canvas, Vec2f at, std::string_view utf8, const TextStyle& style) const {
+// The glyphs of a text laid out in an upright coverage buffer, with the buffer point that
+// sits on the anchor and the bounds of the ink in the buffer.
+struct Typesetter::Inked {
+  std::vector<float> cov;
+  int bw = 0, bh = 0, pad = 0;
+  float bx = 0, by = 0;                // the anchor, in buffer pixels
+  int ix0 = 0, iy0 = 0, ix1 = 0, iy1 = 0;  // ink bounds (coverage above kInk), empty when ix1 <= ix0
+  static constexpr float kInk = 0.1f;  // fainter antialiased fringes are no ink a reader sees
+};
+
+Typesetter::Inked Typesetter::ink(std::string_view utf8, const TextStyle& style) const {
   const std::vector<Run> runs = layout(utf8, style);  // laid out once, measured and drawn
   const TextExtent e = extent(runs);
+  Inked k;
   // The anchor's offset from the start of the baseline, in the text's own frame.
   const float ax = style.halign == HAlign::Left ? 0 : (style.halign == HAlign::Center ? e.width / 2 : e.width);
   const float ay = style.valign == VAlign::Baseline ? 0
                    : style.valign == VAlign::Top    ? -e.ascent
                    : style.valign == VAlign::Bottom ? e.descent
                                                     : (e.descent - e.ascent) / 2;
-  // Lay the glyphs out in an upright coverage buffer, then place it (rotated if asked).
   const bool halo = style.halo > 0 && style.angle == 0;
-  const int pad = 2 + (halo ? int(std::ceil(style.halo)) + 1 : 0);
-  const int bw = int(std::ceil(e.width)) + 2 * pad, bh = int(std::ceil(e.ascent + e.descent)) + 2 * pad;
-  if (bw <= 2 * pad || bh <= 2 * pad) return;
-  std::vector<float> cov(std::size_t(bw) * std::size_t(bh), 0.0f);
-  const float baseline = float(pad) + std::ceil(e.ascent);
+  k.pad = 2 + (halo ? int(std::ceil(style.halo)) + 1 : 0);
+  k.bw = int(std::ceil(e.width)) + 2 * k.pad, k.bh = int(std::ceil(e.ascent + e.descent)) + 2 * k.pad;
+  if (k.bw <= 2 * k.pad || k.bh <= 2 * k.pad) return k;
+  k.cov.assign(std::size_t(k.bw) * std::size_t(k.bh), 0.0f);
+  const float baseline = float(k.pad) + std::ceil(e.ascent);
   walk(runs, [&](const Font::Impl& fi, int g, float x, const Run& r) {
-    const float pen = float(pad) + x;
+    const float pen = float(k.pad) + x;
     const float origin = std::floor(pen);
     const int phase = std::clamp(int(std::lround((pen - origin) * 4)), 0, 3);  // quarter-pixel positions
     const auto& glyph = fi.glyph(g, r.size, phase);
@@ -248,13 +258,62 @@ void Typesetter::draw(Canvas& canvas, Vec2f at, std::string_view utf8, const Tex
     for (int y = 0; y < glyph.h; ++y)
       for (int xx = 0; xx < glyph.w; ++xx) {
         const int px = gx + xx, py = gy + y;
-        if (px < 0 || py < 0 || px >= bw || py >= bh) continue;
-        float& dst = cov[std::size_t(py) * std::size_t(bw) + std::size_t(px)];
+        if (px < 0 || py < 0 || px >= k.bw || py >= k.bh) continue;
+        float& dst = k.cov[std::size_t(py) * std::size_t(k.bw) + std::size_t(px)];
         dst = std::min(1.0f, dst + glyph.alpha[std::size_t(y) * std::size_t(glyph.w) + std::size_t(xx)] / 255.0f);
       }
   });
-  // The buffer point that sits on the anchor.
-  const float bx = float(pad) + ax, by = baseline + ay;
+  k.ix0 = k.bw, k.iy0 = k.bh;
+  for (int y = 0; y < k.bh; ++y)
+    for (int x = 0; x < k.bw; ++x)
+      if (k.cov[std::size_t(y) * std::size_t(k.bw) + std::size_t(x)] > Inked::kInk)
+        k.ix0 = std::min(k.ix0, x), k.iy0 = std::min(k.iy0, y), k.ix1 = std::max(k.ix1, x + 1), k.iy1 = std::max(k.iy1, y + 1);
+  k.bx = float(k.pad) + ax, k.by = baseline + ay;
+  return k;
+}
+
+// Where a laid-out text's ink lands on the canvas with its anchor at `at`: upright, whole
+// pixels; rotated, the bounds of the turned ink rectangle.
+static TextRecord ink_record(const Typesetter::Inked& k, Vec2f at, const TextStyle& style) {
+  TextRecord r;
+  if (k.ix1 <= k.ix0) return r;
+  if (style.angle == 0) {
+    const int ox = int(std::lround(at.x - k.bx)), oy = int(std::lround(at.y - k.by));
+    r.x0 = float(ox + k.ix0), r.y0 = float(oy + k.iy0), r.x1 = float(ox + k.ix1), r.y1 = float(oy + k.iy1);
+    r.halo = style.halo;
+    return r;
+  }
+  const float ca = std::cos(style.angle), sa = std::sin(style.angle);
+  r.x0 = r.y0 = 1e30f, r.x1 = r.y1 = -1e30f;
+  for (const auto& [u, v] : {std::pair{k.ix0, k.iy0}, {k.ix1, k.iy0}, {k.ix0, k.iy1}, {k.ix1, k.iy1}}) {
+    // The inverse of the sampling below: buffer (u, v) to canvas.
+    const float du = float(u) - k.bx, dv = float(v) - k.by;
+    const float x = at.x + ca * du + sa * dv, y = at.y - sa * du + ca * dv;
+    r.x0 = std::min(r.x0, x), r.y0 = std::min(r.y0, y), r.x1 = std::max(r.x1, x), r.y1 = std::max(r.y1, y);
+  }
+  return r;
+}
+
+TextRecord Typesetter::ink_box(Vec2f at, std::string_view utf8, const TextStyle& style) const {
+  TextRecord r = ink_record(ink(utf8, style), at, style);
+  r.text = std::string(utf8);
+  return r;
+}
+
+void Typesetter::draw(Canvas& canvas, Vec2f at, std::string_view utf8, const TextStyle& style) const {
+  const Inked k = ink(utf8, style);
+  if (k.cov.empty()) return;
+  {
+    TextRecord record = ink_record(k, at, style);
+    const Canvas::Clip c = canvas.clip();
+    record.clip_x0 = c.x0, record.clip_y0 = c.y0, record.clip_x1 = c.x1, record.clip_y1 = c.y1;
+    record.text = std::string(utf8);
+    canvas.note_text(std::move(record));
+  }
+  const int bw = k.bw, bh = k.bh;
+  const std::vector<float>& cov = k.cov;
+  const float bx = k.bx, by = k.by;
+  const bool halo = style.halo > 0 && style.angle == 0;
   const float ca = std::cos(style.angle), sa = std::sin(style.angle);
   if (style.angle == 0) {  // upright: place whole pixels, no resampling
     const int ox = int(std::lround(at.x - bx)), oy = int(std::lround(at.y - by));

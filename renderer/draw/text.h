@@ -85,12 +85,18 @@ class Typesetter {
   TextExtent measure(std::string_view utf8, const TextStyle& style) const;
   // Draw with the anchor at `at` (canvas pixels). Throws FontError when a character is in
   // neither font (for Japanese without IPA Gothic, naming the package to install).
+  // The canvas notes it (Canvas::texts) with its ink bounds.
   void draw(Canvas& canvas, Vec2f at, std::string_view utf8, const TextStyle& style) const;
+  // Where draw() would put the text's ink (its clip left empty): for placing labels.
+  TextRecord ink_box(Vec2f at, std::string_view utf8, const TextStyle& style) const;
+
+  struct Inked;  // a text's glyphs in an upright coverage buffer
 
   struct Run;  // a stretch of text at one size and baseline offset
 
  private:
   std::vector<Run> layout(std::string_view utf8, const TextStyle& style) const;
+  Inked ink(std::string_view utf8, const TextStyle& style) const;
   TextExtent extent(const std::vector<Run>& runs) const;
   // The font that draws c: the primary, else the fallback; throws FontError when neither has it.
   const Font& font_for(char32_t c) const;

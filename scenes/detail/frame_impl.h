@@ -56,6 +56,7 @@ struct FrameRenderer::Impl {
   Typesetter text = Typesetter::standard();
   std::vector<Renderer> renderers;  // one a panel, sized to it
   std::vector<Image> panel_images;
+  std::vector<TextRecord> last_texts;  // what the frame rendered last wrote, for its layout check
   std::vector<std::optional<Plot>> plots;                                 // a plot panel's whole curves
   std::map<const Overlay*, std::vector<std::pair<double, Vec3f>>> trails;  // a trail's whole path, with t
 
@@ -66,6 +67,7 @@ struct FrameRenderer::Impl {
 
   // frame.cpp
   void check_text() const;
+  std::string where(const TextRecord& r) const;
   View view_of(std::size_t panel) const;
   View render_panel(std::size_t p, const std::vector<Mat4d>& world);
   // plots.cpp
@@ -77,6 +79,7 @@ struct FrameRenderer::Impl {
   void draw_plane_overlay(Canvas& canvas, const Overlay& ov, const Overlay& source, int frame, const Mat4d& frame_of, const TextStyle& style);
   const std::vector<std::pair<double, Vec3f>>& trail_path(const Overlay& ov);
   Overlay scaled(const Overlay& o) const;
+  void draw_label(Canvas& canvas, std::size_t panel, Vec2f anchor, const std::string& words, const TextStyle& style, Vec2f offset);
   Frame2D plane_frame(std::size_t p) const;
 };
 

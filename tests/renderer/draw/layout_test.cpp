@@ -1,0 +1,145 @@
+// The layout of texts (renderer/draw/layout.h): what a canvas notes of each text, the check
+// that finds overlaps and clips, and labels placed clear of them.
+#include <catch2/catch.hpp>
+
+#include "renderer/draw/layout.h"
+
+using namespace kaiten;
+
+namespace {
+
+TextStyle style_of(float size, float halo = 0) {
+  TextStyle s;
+  s.size = size, s.halo = halo;
+  return s;
+}
+
+// Does any pixel of the rectangle differ from white? (where the ink of a text went)
+bool inked(const Canvas& c, int x0, int y0, int x1, int y1) {
+  for (int y = std::max(0, y0); y < std::min(c.height(), y1); ++y)
+    for (int x = std::max(0, x0); x < std::min(c.width(), x1); ++x)
+      if (c.pixel(x, y).x < 0.9f) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("layout: a drawn text is noted with the bounds of its ink", "[layout][text]") {
+  const Typesetter text = Typesetter::standard();
+  Canvas c(300, 100);
+  text.draw(c, {20, 60}, "Hxg", style_of(30));
+  REQUIRE(c.texts().size() == 1);
+  const TextRecord& r = c.texts()[0];
+  CHECK(r.text == "Hxg");
+  // Every inked pixel lies inside the bounds, and each side of the bounds touches ink.
+  const int x0 = int(r.x0), y0 = int(r.y0), x1 = int(r.x1), y1 = int(r.y1);
+  CHECK_FALSE(inked(c, 0, 0, 300, y0));
+  CHECK_FALSE(inked(c, 0, y1, 300, 100));
+  CHECK_FALSE(inked(c, 0, 0, x0, 100));
+  CHECK_FALSE(inked(c, x1, 0, 300, 100));
+  CHECK(inked(c, x0, y0, x0 + 1, y1));
+  CHECK(inked(c, x1 - 1, y0, x1, y1));
+  // The g descends below the baseline; the H rises about 0.73 em above it.
+  CHECK(r.y1 > 62);
+  CHECK(r.y0 == Approx(60 - 0.73 * 30).margin(2));
+  // ink_box says the same without drawing.
+  const TextRecord k = text.ink_box({20, 60}, "Hxg", style_of(30));
+  CHECK(k.x0 == r.x0);
+  CHECK(k.y1 == r.y1);
+  // The clip it was drawn under.
+  CHECK(r.clip_x1 == 300);
+  CHECK(r.clip_y1 == 100);
+}
+
+TEST_CASE("layout: a rotated text's bounds hold its turned ink", "[layout][text]") {
+  const Typesetter text = Typesetter::standard();
+  Canvas c(200, 200);
+  TextStyle s = style_of(24);
+  s.angle = pi<float> / 2;  // reading upwards
+  text.draw(c, {100, 150}, "axis", s);
+  const TextRecord& r = c.texts().at(0);
+  CHECK(r.y1 - r.y0 > 1.8f * (r.x1 - r.x0));  // tall and narrow
+  CHECK_FALSE(inked(c, 0, 0, int(r.x0) - 1, 200));
+  CHECK_FALSE(inked(c, int(r.x1) + 1, 0, 200, 200));
+  CHECK_FALSE(inked(c, 0, 0, 200, int(r.y0) - 1));
+}
+
+TEST_CASE("layout: overlaps and clips are found, and only they", "[layout]") {
+  const Typesetter text = Typesetter::standard();
+  Canvas c(400, 200);
+  text.draw(c, {20, 50}, "first", style_of(20));
+  text.draw(c, {50, 55}, "over it", style_of(20));     // across "first"
+  text.draw(c, {20, 150}, "clear", style_of(20));      // alone
+  c.set_clip(0, 0, 300, 200);
+  text.draw(c, {280, 150}, "past the clip", style_of(20));
+  c.reset_clip();
+  const auto problems = text_problems(c.texts());
+  REQUIRE(problems.size() == 2);
+  CHECK(problems[0].kind == TextProblem::Kind::Overlap);
+  CHECK(problems[0].first == 0);
+  CHECK(problems[0].second == 1);
+  CHECK(problems[1].kind == TextProblem::Kind::Clipped);
+  CHECK(problems[1].first == 3);
+  CHECK(problems[1].amount > 50);
+}
+
+TEST_CASE("layout: a halo that covers another text's letters is an overlap; apart, none", "[layout]") {
+  const Typesetter text = Typesetter::standard();
+  const TextRecord a = text.ink_box({20, 50}, "left", style_of(20));
+  // Placed so its ink starts 2 px after a's ends: no overlap without a halo, one with a halo of 4.
+  TextRecord b = text.ink_box({0, 50}, "right", style_of(20));
+  const float shift = a.x1 + 2 - b.x0;
+  b.x0 += shift, b.x1 += shift;
+  CHECK(overlap(a, b) == 0);
+  b.halo = 4;
+  CHECK(overlap(a, b) > 0);
+  // Side by side in a column, one line below the other at the usual spacing: apart.
+  const TextRecord top = text.ink_box({20, 50}, "line one", style_of(16));
+  const TextRecord below = text.ink_box({20, 50 + 1.5f * 16}, "line two", style_of(16));
+  CHECK(overlap(top, below) == 0);
+}
+
+TEST_CASE("layout: a label moves off a text already there, and stays where it was asked when clear", "[layout][labels]") {
+  const Typesetter text = Typesetter::standard();
+  Canvas c(400, 300);
+  const Vec3f white{1, 1, 1};
+  LabelRequest label{"p_{2}", style_of(20), {200, 150}, {12, 0}};
+  label.style.valign = VAlign::Middle;
+  // Clear: where asked.
+  const LabelPlace free = place_label(c, text, label, white);
+  CHECK(free.at.x == 212);
+  CHECK(free.at.y == 150);
+  // A readout right of the anchor: the label goes elsewhere, and touches it nowhere.
+  text.draw(c, {205, 155}, "q = (0.454, 0.389)", style_of(16));
+  const LabelPlace moved = place_label(c, text, label, white);
+  TextStyle s = label.style;
+  s.halign = moved.halign, s.valign = moved.valign;
+  const TextRecord r = text.ink_box(moved.at, label.text, s);
+  CHECK(overlap(r, c.texts()[0]) == 0);
+  CHECK(std::hypot(moved.at.x - 200, moved.at.y - 150) < 60);  // still beside its anchor
+  // Near the right edge of a clip: it goes left of its anchor, inside.
+  Canvas edge(400, 300);
+  edge.set_clip(0, 0, 215, 300);
+  const LabelPlace inside = place_label(edge, text, label, white);
+  s.halign = inside.halign, s.valign = inside.valign;
+  TextRecord k = text.ink_box(inside.at, label.text, s);
+  k.clip_x1 = 215, k.clip_y1 = 300;
+  CHECK(clipped_by(k) == 0);
+  // A label the author fixed stays, whatever it covers.
+  label.movable = false;
+  CHECK(place_label(c, text, label, white).at.x == 212);
+}
+
+TEST_CASE("layout: a label moves off heavy marks when room allows", "[layout][labels]") {
+  const Typesetter text = Typesetter::standard();
+  Canvas c(400, 300);
+  c.fill_rect(205, 130, 80, 40, {{0.1f, 0.2f, 0.6f}, 1});  // a solid block right of the anchor
+  LabelRequest label{"n", style_of(20), {200, 150}, {14, 0}};
+  label.style.valign = VAlign::Middle;
+  const LabelPlace p = place_label(c, text, label, {1, 1, 1});
+  TextStyle s = label.style;
+  s.halign = p.halign, s.valign = p.valign;
+  const TextRecord r = text.ink_box(p.at, "n", s);
+  CHECK(ink_under(c, r.x0, r.y0, r.x1, r.y1, {1, 1, 1}) < 0.2f);
+  CHECK(ink_under(c, 205, 130, 285, 170, {1, 1, 1}) == Approx(1));
+}
