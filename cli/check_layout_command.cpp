@@ -82,7 +82,7 @@ void add_check_layout_command(CLI::App& app) {
       }
     }
     if (!o->quiet)
-      std::cout << "checked " << frames << " frames of " << o->scenes.size() << (o->scenes.size() == 1 ? " scene" : " scenes") << ": "
+      std::cout << "checked " << frames << (frames == 1 ? " frame of " : " frames of ") << o->scenes.size() << (o->scenes.size() == 1 ? " scene" : " scenes") << ": "
                 << (problems ? std::to_string(problems) + (problems == 1 ? " text problem" : " text problems") : "no text overlaps or is cut") << "\n";
     if (problems) throw CommandError(1, std::to_string(problems) + (problems == 1 ? " text problem" : " text problems") + " (listed above)");
   });

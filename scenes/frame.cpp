@@ -98,7 +98,7 @@ View FrameRenderer::Impl::render_panel(std::size_t p, const std::vector<Mat4d>& 
   return view;
 }
 
-Image FrameRenderer::Impl::render(int frame) {
+Image FrameRenderer::Impl::render(int frame, bool as_image) {
   const double t = scene.time(frame);
   const std::vector<Mat4d> world = world_matrices(scene, t);
   if (bare) {
@@ -108,12 +108,14 @@ Image FrameRenderer::Impl::render(int frame) {
     Canvas canvas = Canvas::from_image(std::move(panel_images[0]), scene.encoding);
     draw_overlays(canvas, frame, world);
     last_texts = canvas.texts();
-    return canvas.release_image(scene.encoding);
+    return as_image ? canvas.release_image(scene.encoding) : Image{};
   }
   Canvas canvas(scene.width, scene.height, scene.background);
   for (std::size_t p = 0; p < scene.panels.size(); ++p) {
     PanelStyle panel_style;
     panel_style.title_size *= px(1), panel_style.border_width *= px(1);
+    panel_style.fill = scene.panels[p].kind != PanelKind::View;  // a view's render covers it whole
+    if (scene.panels[p].kind == PanelKind::Plane) panel_style.background = scene.panels[p].background;
     draw_panel(canvas, text, layout.content[p], layout.title[p], scene.panels[p].title, panel_style);
     if (scene.panels[p].kind == PanelKind::Plot) {
       draw_plot_panel(canvas, p, t);
@@ -122,7 +124,6 @@ Image FrameRenderer::Impl::render(int frame) {
     if (scene.panels[p].kind == PanelKind::Plane) {
       const PlaneSpec& pl = scene.panels[p].plane;
       const Box& b = layout.content[p];
-      canvas.fill_rect(b.x, b.y, b.w, b.h, {scene.panels[p].background, 1});
       canvas.set_clip(int(std::lround(b.x)), int(std::lround(b.y)), int(std::lround(b.x + b.w)), int(std::lround(b.y + b.h)));  // the unit circle too
       draw_axes_2d(canvas, text, plane_frame(p), {.x_label = pl.x_label, .y_label = pl.y_label, .grid = pl.grid, .ticks = pl.ticks, .axes = pl.axes, .unit_circle = pl.unit_circle, .font_size = px(15)});
       canvas.reset_clip();
@@ -134,7 +135,7 @@ Image FrameRenderer::Impl::render(int frame) {
   draw_overlays(canvas, frame, world);
   if (!scene.caption.empty()) draw_caption(canvas, text, layout.caption, expand_placeholders(scene.caption, scene, frame), px(17));
   last_texts = canvas.texts();
-  return canvas.to_image(scene.encoding);
+  return as_image ? canvas.to_image(scene.encoding) : Image{};
 }
 
 // Which part of the figure a text is in: a panel, a panel's title strip, the caption.
@@ -181,5 +182,6 @@ std::uint64_t FrameRenderer::bytes_per_frame(const Scene& s) {
 FrameRenderer::FrameRenderer(const Scene& scene, int threads) : impl_(std::make_unique<Impl>(scene, threads)) {}
 FrameRenderer::~FrameRenderer() = default;
 Image FrameRenderer::render(int frame) { return impl_->render(frame); }
+void FrameRenderer::draw(int frame) { impl_->render(frame, false); }
 
 }  // namespace kaiten::scenes

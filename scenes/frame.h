@@ -27,6 +27,9 @@ class FrameRenderer {
   FrameRenderer& operator=(const FrameRenderer&) = delete;
 
   Image render(int frame);
+  // The frame drawn as render() draws it, its texts noted, but not made an image: what a
+  // layout check needs.
+  void draw(int frame);
 
   // The texts of the frame rendered last printed over one another or cut by their panel's
   // edge (renderer/draw/layout.h), a line each naming the texts, where they are and by how

@@ -597,7 +597,7 @@ LayoutResult check_layout(const RenderRequest& r) {
   const auto start = std::chrono::steady_clock::now();
   for (int i = first; i < end; ++i) {
     if (r.cancel && r.cancel->load()) throw Cancelled("the layout check was stopped at frame " + std::to_string(i));
-    renderer.render(i);
+    renderer.draw(i);
     for (std::string& line : renderer.text_problems()) result.problems.push_back({i, std::move(line)});
     if (r.on_progress) r.on_progress({i - first + 1, end - first, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
   }

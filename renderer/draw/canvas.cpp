@@ -284,8 +284,8 @@ Canvas::Canvas(int width, int height, Vec3f background) : w_(width), h_(height),
     throw std::invalid_argument("canvas size " + std::to_string(width) + "x" + std::to_string(height) +
                                 " must be 1 to 16384 on each side");
   blocks_x_ = (w_ + kBlock - 1) / kBlock;
-  blocks_.assign(std::size_t(blocks_x_) * std::size_t((h_ + kBlock - 1) / kBlock),
-                 std::vector<Vec3f>(std::size_t(kBlock) * kBlock, background));
+  blocks_.assign(std::size_t(blocks_x_) * std::size_t((h_ + kBlock - 1) / kBlock), {});  // filled on first touch
+  background_ = background;
 }
 
 Canvas Canvas::from_image(Image image, Encoding encoding) {
@@ -304,6 +304,10 @@ Canvas Canvas::from_image(Image image, Encoding encoding) {
 std::vector<Vec3f>& Canvas::block(int bx, int by) const {
   std::vector<Vec3f>& b = blocks_[std::size_t(by) * std::size_t(blocks_x_) + std::size_t(bx)];
   if (!b.empty()) return b;
+  if (source_.width == 0) {  // a canvas of one colour until drawn on
+    b.assign(std::size_t(kBlock) * kBlock, background_);
+    return b;
+  }
   b.resize(std::size_t(kBlock) * kBlock);
   const float* lut = decode_table(source_encoding_);
   for (int y = by * kBlock; y < std::min(h_, (by + 1) * kBlock); ++y)
@@ -364,9 +368,18 @@ void Canvas::fill_polygon(std::span<const Vec2f> points, const Paint& paint) {
   this->paint(cov, paint);
 }
 
+// An upright rectangle's coverage of a pixel is the product of its overlaps along x and y:
+// exact, and without the polygon accumulation (a panel's background is a million pixels).
 void Canvas::fill_rect(float x, float y, float width, float height, const Paint& paint) {
-  const Vec2f pts[4] = {{x, y}, {x + width, y}, {x + width, y + height}, {x, y + height}};
-  fill_polygon(pts, paint);
+  const float x0 = std::min(x, x + width), x1 = std::max(x, x + width), y0 = std::min(y, y + height), y1 = std::max(y, y + height);
+  if (!(x1 > x0 && y1 > y0)) return;
+  const int xa = std::max(clip_x0_, int(std::floor(x0))), xb = std::min(clip_x1_, int(std::ceil(x1)));
+  const int ya = std::max(clip_y0_, int(std::floor(y0))), yb = std::min(clip_y1_, int(std::ceil(y1)));
+  const auto part = [](int i, float lo, float hi) { return std::clamp(std::min(float(i + 1), hi) - std::max(float(i), lo), 0.0f, 1.0f); };
+  for (int py = ya; py < yb; ++py) {
+    const float cy = part(py, y0, y1);
+    for (int px = xa; px < xb; ++px) blend_pixel(px, py, paint.color, cy * part(px, x0, x1) * paint.opacity);
+  }
 }
 
 void Canvas::fill_circle(Vec2f centre, float radius, const Paint& paint) {
@@ -394,10 +407,20 @@ void Canvas::blit(const Image& image, int x0, int y0, Encoding encoding) {
 }
 
 void Canvas::encode_into(Image& out, Encoding encoding, bool keep_untouched) const {
+  const std::uint8_t plain[3] = {encode_channel(background_.x, encoding), encode_channel(background_.y, encoding), encode_channel(background_.z, encoding)};
   for (int by = 0; by * kBlock < h_; ++by)
     for (int bx = 0; bx < blocks_x_; ++bx) {
+      const bool untouched = blocks_[std::size_t(by) * std::size_t(blocks_x_) + std::size_t(bx)].empty();
       // Untouched blocks of an opaque source keep its bytes, when the encoding is the same.
-      if (keep_untouched && blocks_[std::size_t(by) * std::size_t(blocks_x_) + std::size_t(bx)].empty()) continue;
+      if (keep_untouched && untouched) continue;
+      if (untouched && source_.width == 0) {  // the background, encoded once
+        for (int y = by * kBlock; y < std::min(h_, (by + 1) * kBlock); ++y)
+          for (int x = bx * kBlock; x < std::min(w_, (bx + 1) * kBlock); ++x) {
+            std::uint8_t* p = out.pixel(x, y);
+            p[0] = plain[0], p[1] = plain[1], p[2] = plain[2], p[3] = 255;
+          }
+        continue;
+      }
       const std::vector<Vec3f>& b = block(bx, by);
       for (int y = by * kBlock; y < std::min(h_, (by + 1) * kBlock); ++y)
         for (int x = bx * kBlock; x < std::min(w_, (bx + 1) * kBlock); ++x) {

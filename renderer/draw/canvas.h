@@ -154,6 +154,7 @@ class Canvas {
   int clip_x0_ = 0, clip_y0_ = 0, clip_x1_, clip_y1_;  // the whole canvas unless set
   mutable std::vector<std::vector<Vec3f>> blocks_;  // kBlock x kBlock each; empty until decoded
   Image source_;                                    // the image a canvas was made from, if any
+  Vec3f background_{1, 1, 1};                       // without one: the colour of untouched blocks
   Encoding source_encoding_ = Encoding::Srgb;
   bool source_opaque_ = true;
   std::vector<TextRecord> texts_;

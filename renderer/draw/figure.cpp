@@ -28,7 +28,7 @@ Layout Layout::grid(int width, int height, int rows, int cols, float margin, flo
 
 void draw_panel(Canvas& canvas, const Typesetter& text, const Box& content, const Box& title_box, std::string_view title,
                 const PanelStyle& style) {
-  canvas.fill_rect(content.x, content.y, content.w, content.h, {style.background, 1});
+  if (style.fill) canvas.fill_rect(content.x, content.y, content.w, content.h, {style.background, 1});
   const Vec2f frame[4] = {{content.x, content.y}, {content.x + content.w, content.y},
                           {content.x + content.w, content.y + content.h}, {content.x, content.y + content.h}};
   Stroke border = solid_stroke(style.border_width, style.border);

@@ -25,6 +25,7 @@ struct PanelStyle {
   float border_width = 1.5f;
   float title_size = 18;
   Vec3f title_color{0.1f, 0.1f, 0.12f};
+  bool fill = true;  // false: the content is pasted over it whole (a rendered 3D view)
 };
 
 // A canvas split into rows x cols panels, each with a title strip above its content, and

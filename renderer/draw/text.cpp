@@ -319,17 +319,22 @@ void Typesetter::draw(Canvas& canvas, Vec2f at, std::string_view utf8, const Tex
     const int ox = int(std::lround(at.x - bx)), oy = int(std::lround(at.y - by));
     if (halo) {  // the coverage dilated by a disc of radius halo, its rim antialiased
       const float r = style.halo;
-      const int reach = int(std::ceil(r)) + 1;
+      const int reach = int(std::ceil(r)) + 1, side = 2 * reach + 1;
+      std::vector<float> disc(std::size_t(side) * std::size_t(side));  // the disc's weight at each offset, once
+      for (int dy = -reach; dy <= reach; ++dy)
+        for (int dx = -reach; dx <= reach; ++dx)
+          disc[std::size_t(dy + reach) * std::size_t(side) + std::size_t(dx + reach)] = std::clamp(r + 1 - std::hypot(float(dx), float(dy)), 0.0f, 1.0f);
       for (int y = 0; y < bh; ++y)
         for (int x = 0; x < bw; ++x) {
           float h = 0;
-          for (int dy = -reach; dy <= reach && h < 1; ++dy)
-            for (int dx = -reach; dx <= reach; ++dx) {
-              const int sx = x + dx, sy = y + dy;
-              if (sx < 0 || sy < 0 || sx >= bw || sy >= bh) continue;
-              const float c = cov[std::size_t(sy) * std::size_t(bw) + std::size_t(sx)];
-              if (c > 0) h = std::max(h, c * std::clamp(r + 1 - std::hypot(float(dx), float(dy)), 0.0f, 1.0f));
-            }
+          for (int dy = -reach; dy <= reach && h < 1; ++dy) {
+            const int sy = y + dy;
+            if (sy < 0 || sy >= bh) continue;
+            const float* row = &cov[std::size_t(sy) * std::size_t(bw)];
+            const float* weight = &disc[std::size_t(dy + reach) * std::size_t(side)];
+            for (int dx = std::max(-reach, -x); dx <= std::min(reach, bw - 1 - x); ++dx)
+              if (const float c = row[x + dx]; c > 0) h = std::max(h, c * weight[dx + reach]);
+          }
           canvas.blend_pixel(ox + x, oy + y, style.halo_color, h * style.paint.opacity);
         }
     }

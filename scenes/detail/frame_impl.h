@@ -63,7 +63,8 @@ struct FrameRenderer::Impl {
   float px(float v) const { return float(v * scene.pixel_scale); }  // a size in pixels, at the scene's scale
 
   Impl(const Scene& s, int threads);  // the layout, a rasterizer a panel, the texts checked
-  Image render(int frame);
+  // The frame; with as_image false only drawn (its texts noted), and an empty Image returned.
+  Image render(int frame, bool as_image = true);
 
   // frame.cpp
   void check_text() const;

@@ -12,7 +12,7 @@ kaiten_cli_test("quat show all conventions" 0 stdout "extrinsic-ZYZ" quat show z
 kaiten_cli_test("quat rotate steps" 0 stdout "q p q⁻¹" quat rotate z:90 1,0,0 --steps)
 kaiten_cli_test("quat compose" 0 stdout "q_tot = q3 q2 q1" quat compose x:90 y:90 z:90)
 kaiten_cli_test("quat slerp json" 0 stdout "\"samples\"" quat slerp x:0 x:90 --samples 3 --json)
-kaiten_cli_test("no verb" 64 stderr "^kaiten: error: kaiten needs a verb: quat, bench, diff, verify, sheet, render, figures \\(see kaiten --help\\)")
+kaiten_cli_test("no verb" 64 stderr "^kaiten: error: kaiten needs a verb: quat, bench, diff, verify, sheet, render, figures, check-layout \\(see kaiten --help\\)")
 kaiten_cli_test("unknown verb" 64 stderr "^kaiten: error: " frobnicate)
 kaiten_cli_test("bad rotation" 64 stderr "^kaiten: error: rotation 'axis:0,0,0:90': the axis is zero" quat show axis:0,0,0:90)
 kaiten_cli_test("nan angle" 64 stderr "not a finite number" quat rotate x:nan 1,0,0)
@@ -108,5 +108,24 @@ foreach(lang en ja)
                   verify --scenes ${PROJECT_SOURCE_DIR}/scenes/tutorial --golden ${CMAKE_CURRENT_SOURCE_DIR}/golden/tutorial/${lang} --lang ${lang}
                   --fail 0.002 --failpercent 0.1 --hardfail 0.006)
 endforeach()
+# Every frame of every tutorial and example scene, in both languages and at the three sizes
+# kaiten figures makes (--quick, the default, --print): no text printed over text, none cut
+# by its panel's edge (issue 19).
+file(GLOB layout_scenes ${PROJECT_SOURCE_DIR}/scenes/tutorial/*.toml ${PROJECT_SOURCE_DIR}/scenes/examples/*.toml)
+foreach(lang en ja)
+  foreach(size quick default print)
+    set(size_flag)
+    if(NOT size STREQUAL "default")
+      set(size_flag --${size})
+    endif()
+    kaiten_cli_test("layout of every frame (${lang}, ${size})" 0 stdout "frames of [0-9]+ scenes: no text overlaps or is cut"
+                    check-layout ${layout_scenes} --lang ${lang} ${size_flag})
+    set_tests_properties("cli: layout of every frame (${lang}, ${size})" PROPERTIES TIMEOUT 600)
+  endforeach()
+endforeach()
+kaiten_cli_test("check-layout finds text over text" 1 stdout "frame 0: panel 'p': \"second\" prints over \"first\" \\([0-9]+ px\\)"
+                check-layout ${CMAKE_CURRENT_SOURCE_DIR}/data/layout/text-over-text.toml)
+kaiten_cli_test("check-layout finds text cut by its panel" 1 stdout "panel 'p': \"a text far too long for its panel.*\" is cut by its edge"
+                check-layout ${CMAKE_CURRENT_SOURCE_DIR}/data/layout/text-cut.toml)
 kaiten_cli_test("verify scenes needs a folder" 64 stderr "--scenes .*tetra.obj is a regular file, not a folder of scene files"
                 verify --scenes ${CMAKE_CURRENT_SOURCE_DIR}/data/mesh/tetra.obj --golden ${CMAKE_CURRENT_SOURCE_DIR}/golden/scenes)
