@@ -14,14 +14,16 @@ namespace kaiten::scenes {
 using namespace detail;
 
 FrameRenderer::Impl::Impl(const Scene& s, int threads) : scene(s) {
-  bare = s.panels.size() == 1 && s.panels[0].title.empty() && s.caption.empty();
+  bare = s.panels.size() == 1 && s.panels[0].title.empty() && s.caption.empty() && s.figure.takeaway.empty();
+  // The strip under the panels: the caption's line, then the takeaway's.
+  const float caption_h = (s.caption.empty() ? 0 : px(44)) + (s.figure.takeaway.empty() ? 0 : px(36));
   if (bare) {
     layout.content = {{0, 0, float(s.width), float(s.height)}};
     layout.title = {{0, 0, 0, 0}};
   } else {
     const bool titles = std::any_of(s.panels.begin(), s.panels.end(), [](const Panel& p) { return !p.title.empty(); });
     try {
-      layout = Layout::grid(s.width, s.height, s.rows, s.cols, px(16), px(16), titles ? px(34) : 0, s.caption.empty() ? 0 : px(44));
+      layout = Layout::grid(s.width, s.height, s.rows, s.cols, px(16), px(16), titles ? px(34) : 0, caption_h);
     } catch (const std::invalid_argument& e) {
       throw SceneError(s.file.string() + ": " + e.what() + " (" + std::to_string(s.width) + "x" + std::to_string(s.height) + ")");
     }
@@ -29,7 +31,7 @@ FrameRenderer::Impl::Impl(const Scene& s, int threads) : scene(s) {
   if (bare && s.panels[0].kind != PanelKind::View) bare = false;  // plots and planes are drawn on a canvas
   if (!bare && layout.content.size() < s.panels.size()) {
     const bool titles = std::any_of(s.panels.begin(), s.panels.end(), [](const Panel& p) { return !p.title.empty(); });
-    layout = Layout::grid(s.width, s.height, s.rows, s.cols, px(16), px(16), titles ? px(34) : 0, s.caption.empty() ? 0 : px(44));
+    layout = Layout::grid(s.width, s.height, s.rows, s.cols, px(16), px(16), titles ? px(34) : 0, caption_h);
   }
   for (std::size_t i = 0; i < s.panels.size(); ++i) {
     const Box& b = layout.content[i];
@@ -70,6 +72,7 @@ void FrameRenderer::Impl::check_text() const {
     if (p.plot()) check(p.title_at, "panel " + p.name + ": x_label", p.plot_x_label), check(p.title_at, "panel " + p.name + ": y_label", p.plot_y_label);
   }
   check(scene.caption_at, "layout.caption", expand_placeholders(scene.caption, scene, 0));
+  check(scene.figure.takeaway_at, "figure.takeaway", expand_placeholders(scene.figure.takeaway, scene, 0));
   for (const Overlay& ov : scene.overlays) check(ov.at_source, "overlay text", expand_placeholders(ov.text, scene, 0));
 }
 
@@ -133,7 +136,19 @@ Image FrameRenderer::Impl::render(int frame, bool as_image) {
     canvas.blit(panel_images[p], view.x, view.y, scene.encoding);
   }
   draw_overlays(canvas, frame, world);
-  if (!scene.caption.empty()) draw_caption(canvas, text, layout.caption, expand_placeholders(scene.caption, scene, frame), px(17));
+  Box caption = layout.caption;
+  if (!scene.figure.takeaway.empty()) {
+    // The figure's point, after the article's figure number, on the strip's last line.
+    Box point = caption;
+    point.h = px(36), point.y = caption.y + caption.h - point.h;
+    caption.h -= point.h;
+    const bool ja = scene.lang == "ja";
+    const std::string line = (scene.figure.article.empty() ? "" : scene.figure.article + (ja ? "　" : " · ")) +
+                             expand_placeholders(scene.figure.takeaway, scene, frame);
+    canvas.fill_rect(point.x, point.y + px(2), point.w, point.h - px(2), {{0.90f, 0.93f, 0.97f}, 1});
+    draw_caption(canvas, text, point, line, px(18), {0.03f, 0.12f, 0.30f});
+  }
+  if (!scene.caption.empty()) draw_caption(canvas, text, caption, expand_placeholders(scene.caption, scene, frame), px(17));
   last_texts = canvas.texts();
   return as_image ? canvas.to_image(scene.encoding) : Image{};
 }
@@ -171,7 +186,7 @@ std::uint64_t FrameRenderer::bytes_per_frame(const Scene& s) {
   // The panels together cover at most the canvas: an RGBA8 image and a float depth each.
   std::uint64_t bytes = pixels * (4 + 4);
   // The canvas of linear-light pixels (12 bytes), unless one bare view is the frame itself.
-  const bool bare = s.panels.size() == 1 && s.panels[0].title.empty() && s.caption.empty() && s.panels[0].kind == PanelKind::View;
+  const bool bare = s.panels.size() == 1 && s.panels[0].title.empty() && s.caption.empty() && s.figure.takeaway.empty() && s.panels[0].kind == PanelKind::View;
   if (!bare || !s.overlays.empty()) bytes += pixels * 12;
   // Vertices transformed and binned: about 64 bytes a triangle.
   for (const Object& o : s.objects)

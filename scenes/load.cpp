@@ -609,14 +609,14 @@ class SceneReader {
 // Each kind of mark takes its own keys: another kind's key is an error, not silently unused.
 void check_overlay_keys(Fields& f, const toml::table& t, OverlayKind kind) {
   static const std::map<OverlayKind, std::pair<const char*, std::set<std::string>>> kKeys = {
-      {OverlayKind::Trail, {"trail", {"point", "samples", "dash", "width", "on_top", "dots", "dot"}}},
-      {OverlayKind::Axes, {"axes", {"length", "width", "on_top"}}},
-      {OverlayKind::Arrow, {"arrow", {"from", "to", "from_onto", "to_onto", "dash", "width", "on_top"}}},
-      {OverlayKind::Line, {"line", {"from", "to", "from_onto", "to_onto", "dash", "width", "on_top"}}},
-      {OverlayKind::Point, {"point", {"point", "point_onto", "dot", "on_top"}}},
-      {OverlayKind::Arc, {"arc", {"from", "to", "radius", "dash", "width", "on_top"}}},
-      {OverlayKind::Gimbal, {"gimbal", {"convention", "radius", "width"}}},
-      {OverlayKind::Label, {"label", {"point", "point_onto", "text", "size", "align", "offset", "halo", "on_top"}}},
+      {OverlayKind::Trail, {"trail", {"point", "samples", "dash", "width", "on_top", "dots", "dot", "hidden", "quaternion", "spokes"}}},
+      {OverlayKind::Axes, {"axes", {"length", "width", "on_top", "hidden"}}},
+      {OverlayKind::Arrow, {"arrow", {"from", "to", "from_onto", "to_onto", "dash", "width", "on_top", "hidden", "quaternion"}}},
+      {OverlayKind::Line, {"line", {"from", "to", "from_onto", "to_onto", "dash", "width", "on_top", "hidden", "quaternion", "marks", "dot"}}},
+      {OverlayKind::Point, {"point", {"point", "point_onto", "dot", "on_top", "hidden", "quaternion"}}},
+      {OverlayKind::Arc, {"arc", {"from", "to", "radius", "dash", "width", "on_top", "hidden"}}},
+      {OverlayKind::Gimbal, {"gimbal", {"convention", "radius", "width", "hidden"}}},
+      {OverlayKind::Label, {"label", {"point", "point_onto", "text", "size", "align", "offset", "halo", "on_top", "hidden", "quaternion"}}},
       {OverlayKind::Text, {"text", {"text", "at", "size", "align", "halo"}}},
   };
   static const std::set<std::string> kCommon = {"kind", "panel", "object", "color", "opacity"};
@@ -658,14 +658,15 @@ if (const toml::node* n = f.get("offset")) {
 
 // [figure]: what a gallery says of the scene.
 void SceneReader::read_figure(const toml::table& t) {
-// what a gallery says of the scene
   Fields f(t, "figure", file);
-  f.expect({"title", "summary", "article", "poster"});
+  f.expect({"title", "summary", "article", "poster", "takeaway"});
   s.figure.title = f.text("title", "");
   if (s.figure.title.empty()) f.fail_here("figure.title is required: the figure's name in a gallery");
   s.figure.summary = f.text("summary", "");
   s.figure.article = f.text("article", "");
   s.figure.poster = f.number("poster", s.figure.poster, 0, 1);
+  s.figure.takeaway = f.text("takeaway", "");
+  if (const toml::node* n = f.get("takeaway")) s.figure.takeaway_at = where(n->source(), file);
   f.done();
 }
 
@@ -1034,7 +1035,7 @@ if (const toml::node* n = f.get("track")) {
 void SceneReader::read_overlay(const toml::table& t) {
   Fields f(t, "overlay[" + std::to_string(s.overlays.size()) + "]", file);
   f.expect({"kind", "panel", "object", "point", "from", "to", "length", "radius", "convention", "color", "width", "opacity",
-            "on_top", "text", "at", "size", "align", "samples", "dash", "dot", "offset", "point_onto", "from_onto", "to_onto", "halo"});
+            "on_top", "text", "at", "size", "align", "samples", "dash", "dot", "offset", "point_onto", "from_onto", "to_onto", "halo", "hidden", "quaternion", "marks", "spokes"});
   Overlay ov;
   ov.at_source = where(t.source(), file);
   ov.kind = f.choice("kind", OverlayKind::Text,
@@ -1059,6 +1060,20 @@ void SceneReader::read_overlay(const toml::table& t) {
     f.fail(*f.get("kind"), f.name("kind") + ": panel " + s.panels[std::size_t(ov.panel)].name + " is a plane, which has its own axes; " +
                                (ov.kind == OverlayKind::Axes ? "axes" : "a gimbal") + " goes in a view");
   ov.radius = f.number("radius", ov.radius, 1e-6, 1e6);
+  // What of a mark in a view the scene hides: dashed (lines; points and labels faded), faded, or not drawn.
+  if (plane && f.has("hidden"))
+    f.fail(*f.get("hidden"), f.name("hidden") + ": panel " + s.panels[std::size_t(ov.panel)].name + " is a plane, where nothing hides a mark");
+  ov.hidden = f.choice("hidden", Hidden::Dashed, {{"dashed", Hidden::Dashed}, {"faded", Hidden::Faded}, {"hidden", Hidden::Dropped}});
+  if (const toml::node* n = f.get("quaternion")) {
+    if (!plane || ov.object < 0)
+      f.fail(*n, f.name("quaternion") + " draws an object's quaternion as a point of a plane: it needs a plane panel and an object");
+    ov.quaternion = f.choice("quaternion", 0, {{"wx", 1}, {"wy", 2}, {"wz", 3}});
+  }
+  ov.marks = f.integer("marks", 0, 2, 10000);
+  if (const toml::node* n = f.get("spokes")) {
+    ov.spokes = f.boolean("spokes", false);
+    if (ov.spokes && !f.boolean("dots", false)) f.fail(*n, f.name("spokes") + " joins a trail's dots to its object's origin: it needs dots = true");
+  }
   if (ov.kind == OverlayKind::Gimbal) {
     if (!f.has("convention")) f.fail_here(f.path() + ".convention is required for a gimbal: the Euler sequence its rings turn in");
     const toml::node& cn = f.require("convention");

@@ -10,13 +10,37 @@ namespace kaiten::scenes {
 
 using namespace detail;
 
+// How much of a point in a view shows: all in front of the scene; behind it, faded (dashed
+// or faded marks) or nothing.
+static float seen_at(const View& view, const Vec3f& at, Hidden hidden) {
+  const auto p = view.project(at);
+  if (!p) return 0;
+  if (view.visible(int(p->canvas.x), int(p->canvas.y), p->depth)) return 1;
+  return hidden == Hidden::Dropped ? 0.0f : 0.3f;
+}
+
+// An overlay's frame at t: its object's world matrix, or with `quaternion`, multiplication by
+// the object's orientation quaternion read as the complex number w + (one component) i,
+// about the object's origin (scene.h).
+Mat4d FrameRenderer::Impl::frame_at(const Overlay& ov, double t, const std::vector<Mat4d>& world) const {
+  if (ov.object < 0) return Mat4d{};
+  const Mat4d& own = world[std::size_t(ov.object)];
+  if (ov.quaternion == 0) return own;
+  const Quatd q = world_orientation(scene, ov.object, t);
+  const double re = q.w, im = ov.quaternion == 1 ? q.x : ov.quaternion == 2 ? q.y : q.z;
+  Mat4d m;  // identity
+  m.cols[0][0] = re, m.cols[0][1] = im, m.cols[1][0] = -im, m.cols[1][1] = re;
+  m.cols[3] = own.cols[3];  // about the object's origin
+  return m;
+}
+
 const std::vector<std::pair<double, Vec3f>>& FrameRenderer::Impl::trail_path(const Overlay& ov) {
   auto& path = trails[&ov];
   if (!path.empty()) return path;
   const int samples = ov.samples > 0 ? ov.samples : std::min(scene.frames, 10000);  // one a frame, up to 10,000
   for (int i = 0; i < samples; ++i) {
     const double ti = samples > 1 ? double(i) / double(samples - 1) : 0.0;
-    path.emplace_back(ti, to_f(transform_point(world_matrices(scene, ti)[std::size_t(ov.object)], ov.point)));
+    path.emplace_back(ti, to_f(transform_point(frame_at(ov, ti, world_matrices(scene, ti)), ov.point)));
   }
   return path;
 }
@@ -26,8 +50,10 @@ void FrameRenderer::Impl::draw_overlay(Canvas& canvas, const Overlay& source, in
   if (scene.pixel_scale != 1) resized = scaled(source);
   const Overlay& ov = resized ? *resized : source;
   const double t = scene.time(frame);
-  const Mark3D mark = mark_3d(ov.stroke, ov.on_top ? DepthMode::OnTop : DepthMode::Tested, 0.15f);
-  const Mat4d frame_of = ov.object >= 0 ? world[std::size_t(ov.object)] : Mat4d{};
+  Mark3D mark = mark_3d(ov.stroke, ov.on_top ? DepthMode::OnTop : DepthMode::Tested, ov.hidden == Hidden::Faded ? 0.2f : 0.0f);
+  if (ov.hidden == Hidden::Dashed) mark.hidden_dash = px(5);
+  const float hidden_dash = mark.hidden_dash;
+  const Mat4d frame_of = frame_at(ov, t, world);
   TextStyle style;
   style.size = ov.size, style.paint = ov.stroke.paint, style.halign = ov.halign;
   if ((ov.kind == OverlayKind::Label || ov.kind == OverlayKind::Text) && ov.panel >= 0)  // a band of the panel's background round the letters
@@ -60,8 +86,10 @@ void FrameRenderer::Impl::draw_overlay(Canvas& canvas, const Overlay& source, in
       // frame draws it up to its t.
       const std::vector<std::pair<double, Vec3f>>& path = trail_path(source);  // cached by the scene's own overlay
       if (ov.dots) {
-        for (const auto& [ti, point] : path)
-          if (ti <= t + 1e-12) point_3d(canvas, view, point, ov.dot, ov.stroke.paint, ov.on_top ? DepthMode::OnTop : DepthMode::Tested);
+        for (const auto& [ti, point] : path) {
+          const float seen = ov.on_top ? 1.0f : seen_at(view, point, ov.hidden);
+          if (ti <= t + 1e-12 && seen > 0) point_3d(canvas, view, point, ov.dot, {ov.stroke.paint.color, ov.stroke.paint.opacity * seen}, DepthMode::OnTop);
+        }
         break;
       }
       Trail trail(path.size() + 1);
@@ -76,7 +104,8 @@ void FrameRenderer::Impl::draw_overlay(Canvas& canvas, const Overlay& source, in
     case OverlayKind::Axes:
       // The object's own axes (turned with it), or the world's.
       axes_3d(canvas, view, text, to_f(transform_point(frame_of, {0, 0, 0})), float(ov.length), 0, ov.stroke.width,
-              ov.on_top ? DepthMode::OnTop : DepthMode::Tested, ov.object >= 0 ? Quatf(world_orientation(scene, ov.object, t)) : Quatf{});
+              ov.on_top ? DepthMode::OnTop : DepthMode::Tested, ov.object >= 0 ? Quatf(world_orientation(scene, ov.object, t)) : Quatf{},
+              hidden_dash);
       break;
     case OverlayKind::Arrow:
       arrow_3d(canvas, view, to_f(placed(frame_of, ov.from, ov.from_onto)), to_f(placed(frame_of, ov.to, ov.to_onto)), mark, px(12));
@@ -84,11 +113,19 @@ void FrameRenderer::Impl::draw_overlay(Canvas& canvas, const Overlay& source, in
     case OverlayKind::Line: {
       const Vec3f ends[2] = {to_f(placed(frame_of, ov.from, ov.from_onto)), to_f(placed(frame_of, ov.to, ov.to_onto))};
       line_3d(canvas, view, ends, mark);
+      for (int i = 0; i < ov.marks; ++i) {
+        const Vec3f p = lerp(ends[0], ends[1], float(i) / float(ov.marks - 1));
+        if (const float seen = ov.on_top ? 1.0f : seen_at(view, p, ov.hidden); seen > 0)
+          point_3d(canvas, view, p, ov.dot, {ov.stroke.paint.color, ov.stroke.paint.opacity * seen}, DepthMode::OnTop);
+      }
       break;
     }
-    case OverlayKind::Point:
-      point_3d(canvas, view, to_f(placed(frame_of, ov.point, ov.point_onto)), ov.dot, ov.stroke.paint, ov.on_top ? DepthMode::OnTop : DepthMode::Tested);
+    case OverlayKind::Point: {
+      const Vec3f at = to_f(placed(frame_of, ov.point, ov.point_onto));
+      const float seen = ov.on_top ? 1.0f : seen_at(view, at, ov.hidden);
+      if (seen > 0) point_3d(canvas, view, at, ov.dot, {ov.stroke.paint.color, ov.stroke.paint.opacity * seen}, DepthMode::OnTop);
       break;
+    }
     case OverlayKind::Arc: {
       // From direction `from` to direction `to` (in the object's frame) around its origin.
       const Vec3d origin = transform_point(frame_of, {0, 0, 0});
@@ -106,13 +143,19 @@ void FrameRenderer::Impl::draw_overlay(Canvas& canvas, const Overlay& source, in
       const double g0 = intrinsic ? e.x : e.z, g1 = e.y, g2 = intrinsic ? e.z : e.x;
       const auto turn = [](Axis a, double angle) { return Quatf(Quatd::from_axis_angle(unit_axis<double>(a), angle)); };
       gimbal_rings(canvas, view, to_f(transform_point(frame_of, {0, 0, 0})), turn(a0, g0), turn(a1, g1), turn(a2, g2), a0, a1, a2,
-                   float(ov.radius), ov.stroke.width);
+                   float(ov.radius), ov.stroke.width, mark.hidden_opacity, hidden_dash);
       break;
     }
-    case OverlayKind::Label:
-      if (const auto p = view.project(to_f(placed(frame_of, ov.point, ov.point_onto))))
-        draw_label(canvas, std::size_t(ov.panel), p->canvas, expand_placeholders(ov.text, scene, frame), style, ov.offset);
+    case OverlayKind::Label: {
+      // A label whose point is hidden follows its mark's rule: faded, or not drawn.
+      const Vec3f at = to_f(placed(frame_of, ov.point, ov.point_onto));
+      const float seen = ov.on_top ? 1.0f : seen_at(view, at, ov.hidden);
+      TextStyle faded = style;
+      faded.paint.opacity *= seen;
+      if (const auto p = view.project(at); p && seen > 0)
+        draw_label(canvas, std::size_t(ov.panel), p->canvas, expand_placeholders(ov.text, scene, frame), faded, ov.offset);
       break;
+    }
     case OverlayKind::Text: break;
   }
 }
@@ -153,6 +196,11 @@ void FrameRenderer::Impl::draw_plane_overlay(Canvas& canvas, const Overlay& ov, 
         points.push_back(f.to_canvas(point.x, point.y));
       }
       if (ov.dots) {  // where the samples fall: even steps of t, uneven along the path when the speed varies
+        if (ov.spokes)  // each joined to the origin, thin and faint
+          for (const Vec2f& p : points) {
+            const Vec2f spoke[2] = {at({0, 0, 0}), p};
+            canvas.stroke(spoke, solid_stroke(std::max(1.0f, ov.stroke.width * 0.4f), ov.stroke.paint.color, 0.45f));
+          }
         for (const Vec2f& p : points) canvas.fill_circle(p, ov.dot, ov.stroke.paint);
         break;
       }
@@ -164,6 +212,8 @@ void FrameRenderer::Impl::draw_plane_overlay(Canvas& canvas, const Overlay& ov, 
     case OverlayKind::Line: {
       const Vec2f ends[2] = {at(ov.from, ov.from_onto), at(ov.to, ov.to_onto)};
       canvas.stroke(ends, ov.stroke);
+      for (int i = 0; i < ov.marks; ++i)  // the line's own even steps: linear interpolation from `from` to `to`
+        canvas.fill_circle(lerp(ends[0], ends[1], float(i) / float(ov.marks - 1)), ov.dot, ov.stroke.paint);
       break;
     }
     case OverlayKind::Point: canvas.fill_circle(at(ov.point, ov.point_onto), ov.dot, ov.stroke.paint); break;

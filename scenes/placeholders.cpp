@@ -1,4 +1,4 @@
-// kaiten scenes: the placeholders of a text ({frame}, {t}, {quat:OBJ}, {euler:OBJ:CONV}, the
+// kaiten scenes: the placeholders of a text ({frame}, {t}, {quat:OBJ}, {euler:OBJ:CONV}, {theta:OBJ}, the
 // path metrics of an object...), checked against the scene when it loads and expanded at
 // each frame (load.h).
 #include <cmath>
@@ -70,7 +70,7 @@ Placeholder parse_placeholder(const std::string& body, const Scene& scene) {
     return p;
   }
   if (p.what == "quat" || p.what == "angle" || p.what == "axis" || p.what == "euler" || p.what == "matrix" || p.what == "metric" ||
-      p.what == "turned") {
+      p.what == "turned" || p.what == "theta") {
     if (p.what == "euler") need(3, "{euler:OBJECT:CONVENTION} or {euler:OBJECT:CONVENTION:.1}");
     else if (p.what == "quat" && parts.size() == 3) {  // one component, {quat:OBJECT:w}
       if (parts[2] != "w" && parts[2] != "x" && parts[2] != "y" && parts[2] != "z")
@@ -82,7 +82,7 @@ Placeholder parse_placeholder(const std::string& body, const Scene& scene) {
       for (std::size_t k = 2; k < parts.size(); ++k)
         if (parts[k] != "1" && parts[k] != "2" && parts[k] != "3") throw std::invalid_argument("{" + body + "}: a matrix's rows and columns are 1, 2 or 3");
       p.convention = parts[2] + (parts.size() == 4 ? parts[3] : "");
-    } else need(2, "{quat:OBJECT}, {quat:OBJECT:w}, {angle:OBJECT}, {turned:OBJECT}, {axis:OBJECT}, {matrix:OBJECT}, {matrix:OBJECT:ROW} or {matrix:OBJECT:ROW:COLUMN}, with :.P for the precision");
+    } else need(2, "{quat:OBJECT}, {quat:OBJECT:w}, {angle:OBJECT}, {turned:OBJECT}, {theta:OBJECT}, {axis:OBJECT}, {matrix:OBJECT}, {matrix:OBJECT:ROW} or {matrix:OBJECT:ROW:COLUMN}, with :.P for the precision");
     p.object = parts[1];
     if (std::none_of(scene.objects.begin(), scene.objects.end(), [&](const Object& o) { return o.name == p.object; }))
       throw std::invalid_argument("{" + body + "}: no object is named \"" + p.object + "\" (objects come before overlays)");
@@ -97,7 +97,7 @@ Placeholder parse_placeholder(const std::string& body, const Scene& scene) {
     }
     return p;
   }
-  throw std::invalid_argument("{" + body + "}: unknown placeholder (frame, frames, t, quat, angle, turned, axis, euler, matrix, metric)");
+  throw std::invalid_argument("{" + body + "}: unknown placeholder (frame, frames, t, quat, angle, turned, theta, axis, euler, matrix, metric)");
 }
 
 // Placeholders in a text, and the markup groups around them: a `{` right after `_` or `^`
@@ -196,6 +196,10 @@ std::string expand_placeholders(const std::string& text, const Scene& scene, int
         prev = next;
       }
       return fixed(degrees(turned), p.precision < 0 ? 1 : p.precision) + "\\circ";
+    }
+    if (p.what == "theta") {  // Fig 13b's θ: the angle between the first and the last quaternion as 4D unit vectors
+      const Quatd a = world_orientation(scene, index, 0), b = world_orientation(scene, index, 1);
+      return fixed(degrees(2 * std::atan2(norm(a - b), norm(a + b))), p.precision < 0 ? 0 : p.precision) + "\\circ";
     }
     if (p.what == "quat") return "(" + fixed(q.w, prec) + ", " + fixed(q.x, prec) + ", " + fixed(q.y, prec) + ", " + fixed(q.z, prec) + ")";
     const auto aa = to_axis_angle(q);

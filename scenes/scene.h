@@ -120,6 +120,13 @@ struct Object {
 
 enum class OverlayKind : std::uint8_t { Trail, Axes, Arrow, Line, Point, Label, Text, Arc, Gimbal };
 
+// How the part of a mark in a view that lies behind the scene's objects is drawn.
+enum class Hidden : std::uint8_t {
+  Dashed,   // lines in dashes, as technical drawings draw hidden edges; points and labels faded
+  Faded,    // faint
+  Dropped,  // not at all
+};
+
 struct Overlay {
   OverlayKind kind = OverlayKind::Text;
   int panel = 0;          // Text: -1 = the whole canvas
@@ -136,6 +143,15 @@ struct Overlay {
   EulerConvention convention;  // Gimbal: the rings of this decomposition
   Stroke stroke = solid_stroke(3, {0.1f, 0.3f, 0.8f});
   bool on_top = false;    // drawn over the scene instead of depth-tested
+  Hidden hidden = Hidden::Dashed;  // depth-tested: what shows of the part behind the scene
+  // In a plane, with an object: its orientation quaternion as a point of the plane of 1 and
+  // one of i, j, k (1 = the component of that axis: "wz" is 3). The object's frame there is
+  // multiplication by the complex number w + (that component) i: [1, 0] lands on (w, z),
+  // [0, 1] on (-z, w). A turn about z by φ is then the point at φ/2, and slerp and nlerp of
+  // quaternions are those of 2D unit vectors (the article's Fig 13). 0: the object's own frame.
+  int quaternion = 0;
+  int marks = 0;          // Line: this many evenly spaced points along it, its ends included (0: none)
+  bool spokes = false;    // Trail with dots: a thin line from the object's origin to each dot
   std::string text;       // Label, Text: with {placeholders}
   Vec2f at{0, 0};         // Text: pixels from the panel's (or canvas's) top-left
   float size = 16;
@@ -152,6 +168,9 @@ struct Overlay {
 // figures of the article it belongs to, and which frame of an animation stands for it.
 struct FigureInfo {
   std::string title, summary, article;
+  // The figure's point in one sentence, printed in the image under the caption after the
+  // article's figure number ("Fig 13 · ..."), with {placeholders}; empty: none.
+  std::string takeaway, takeaway_at;
   double poster = 1;  // an animation's still for print and the gallery: the frame nearest this t
   int poster_frame(int frames) const { return int(std::lround(poster * double(frames - 1))); }
 };

@@ -23,6 +23,7 @@ add_executable(kaiten_tests
   scenes/load_test.cpp
   scenes/tracks_test.cpp
   scenes/frame_test.cpp
+  scenes/figures_test.cpp
   calc/rotation_spec_test.cpp
   cli/arguments_test.cpp
   calc/quat_verbs_test.cpp

@@ -47,12 +47,12 @@ void draw_panel(Canvas& canvas, const Typesetter& text, const Box& content, cons
   }
 }
 
-void draw_caption(Canvas& canvas, const Typesetter& text, const Box& box, std::string_view caption, float size) {
+void draw_caption(Canvas& canvas, const Typesetter& text, const Box& box, std::string_view caption, float size, Vec3f color) {
   if (caption.empty() || box.h <= 0) return;
   TextStyle s;
-  s.size = size, s.paint = {{0.15f, 0.15f, 0.17f}, 1};
+  s.size = size, s.paint = {color, 1};
   s.halign = HAlign::Center, s.valign = VAlign::Middle;
-  while (s.size > 8 && text.measure(caption, s).width > box.w) s.size -= 1;  // shrink to fit
+  while (s.size > 8 && text.measure(caption, s).width > box.w - 8) s.size -= 1;  // shrink to fit
   const Canvas::Clip outer = canvas.clip();
   canvas.set_clip(int(std::floor(box.x)), int(std::floor(box.y)), int(std::ceil(box.x + box.w)), int(std::ceil(box.y + box.h)));
   text.draw(canvas, box.centre(), caption, s);

@@ -42,7 +42,8 @@ struct Layout {
 void draw_panel(Canvas& canvas, const Typesetter& text, const Box& content, const Box& title_box, std::string_view title,
                 const PanelStyle& style = {});
 // A caption, centred in its strip, in a size that fits.
-void draw_caption(Canvas& canvas, const Typesetter& text, const Box& box, std::string_view caption, float size = 17);
+void draw_caption(Canvas& canvas, const Typesetter& text, const Box& box, std::string_view caption, float size = 17,
+                  Vec3f color = {0.15f, 0.15f, 0.17f});
 
 // A panel's 2D coordinate system: data (x right, y up) mapped into a box, with equal
 // scales on both axes when asked (circles stay round).

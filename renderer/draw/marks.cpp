@@ -102,16 +102,24 @@ void stroke_run(Canvas& canvas, const View& view, const Run& run, const Mark3D& 
   if (cov.empty()) return;
   const bool tested = mark.depth == DepthMode::Tested && view.depth && !view.depth->empty();
   const std::size_t n = run.pts.size();
-  const auto vis = [&](int px, int py, float d) { return view.visible(px, py, d) ? 1.0f : mark.hidden_opacity; };
+  // A hidden pixel: faded to hidden_opacity, or with hidden_dash, drawn in dashes of that
+  // length (and gaps as long) along the line's length on screen, as technical drawings draw
+  // hidden edges.
+  const float dash = mark.hidden_dash;
+  const auto vis = [&](int px, int py, std::pair<float, float> at) {
+    if (view.visible(px, py, at.first)) return 1.0f;
+    if (dash > 0) return std::fmod(at.second, 2 * dash) < dash ? 1.0f : 0.0f;
+    return mark.hidden_opacity;
+  };
   // One piece into the mark's coverage: weighted, and when depth-tested, each pixel by
-  // its visibility at the depth `depth_at(x, y)` gives.
-  const auto add = [&](std::span<const Vec2f> piece, float w, Coverage::Combine how, auto&& depth_at) {
+  // its visibility at the depth (and length along the line) `at(x, y)` gives.
+  const auto add = [&](std::span<const Vec2f> piece, float w, Coverage::Combine how, auto&& at) {
     if (!tested) return cov.add_polygon(piece, w, how);
     Coverage one = coverage_in(view, piece, 1, canvas);
     one.add_polygon(piece, w);
     for (int y = one.y0(); y < one.y0() + one.height(); ++y)
       for (int x = one.x0(); x < one.x0() + one.width(); ++x)
-        if (const float c = one.at(x, y); c > 0) one.at(x, y) = c * vis(x, y, depth_at(x, y));
+        if (const float c = one.at(x, y); c > 0) one.at(x, y) = c * vis(x, y, at(x, y));
     cov.combine(one, how);
   };
   // Dashes and single points go through the 2D stroker at the run's mean depth: fine for
@@ -122,7 +130,7 @@ void stroke_run(Canvas& canvas, const View& view, const Run& run, const Mark3D& 
     d /= float(n), w /= float(n);
     const float pad = s.width * 2 + 2;
     const auto pieces = stroke_pieces(run.pts, s, closed, {-pad, -pad, float(canvas.width()) + pad, float(canvas.height()) + pad});
-    const auto flat = [d](int, int) { return d; };
+    const auto flat = [d](int, int) { return std::pair{d, 0.0f}; };
     for (const auto& b : pieces.bodies) add(b, w, Coverage::Combine::Add, flat);
     for (const auto& e : pieces.extras) add(e, w, Coverage::Combine::Max, flat);
     canvas.paint(cov, s.paint);
@@ -130,6 +138,8 @@ void stroke_run(Canvas& canvas, const View& view, const Run& run, const Mark3D& 
   }
   const float h = s.width / 2;
   const std::size_t segments = closed ? n : n - 1;
+  std::vector<float> along(n + 1, 0.0f);  // the length on screen up to each point
+  for (std::size_t i = 0; i < segments; ++i) along[i + 1] = along[i] + length(run.pts[(i + 1) % n] - run.pts[i]);
   // Two passes: every segment's rectangle first (segments abut: their coverage adds), then
   // the ends, each the line's cap where the polyline really ends or else a disc
   // (overlapping: the larger coverage wins). Lines in 3D join round, whatever the turn.
@@ -140,11 +150,12 @@ void stroke_run(Canvas& canvas, const View& view, const Run& run, const Mark3D& 
       const Vec2f ab = b - a;
       const float len2 = dot(ab, ab);
       const Vec2f d = len2 > 1e-12f ? normalize(ab) : Vec2f{1, 0};
-      // Depth along the segment at a pixel: window depth is affine along a projected line.
+      // Depth along the segment at a pixel (window depth is affine along a projected line),
+      // and the length along the line there.
       const auto depth_at = [&](int x, int y) {
         const Vec2f p{float(x) + 0.5f, float(y) + 0.5f};
         const float t = len2 > 0 ? std::clamp(dot(p - a, ab) / len2, 0.0f, 1.0f) : 0.0f;
-        return run.depth[i] + (run.depth[j] - run.depth[i]) * t;
+        return std::pair{run.depth[i] + (run.depth[j] - run.depth[i]) * t, along[i] + (along[i + 1] - along[i]) * t};
       };
       const float w = std::max(run.weight[i], run.weight[j]);
       const Vec2f nrm{-d.y * h, d.x * h};
@@ -220,7 +231,7 @@ void arrow_3d(Canvas& canvas, const View& view, const Vec3f& from, const Vec3f& 
   if (mark.depth == DepthMode::Tested && view.depth)
     for (int y = cov.y0(); y < cov.y0() + cov.height(); ++y)
       for (int x = cov.x0(); x < cov.x0() + cov.width(); ++x)
-        if (!view.visible(x, y, b->depth)) cov.at(x, y) *= mark.hidden_opacity;
+        if (!view.visible(x, y, b->depth)) cov.at(x, y) *= mark.hidden_dash > 0 ? 0.0f : mark.hidden_opacity;
   canvas.paint(cov, mark.stroke.paint);
 }
 
@@ -262,11 +273,12 @@ Vec3f arc_3d(Canvas& canvas, const View& view, const Vec3f& centre, const Vec3f&
 }
 
 void axes_3d(Canvas& canvas, const View& view, const Typesetter& text, const Vec3f& origin, float length, int ticks,
-             float width, DepthMode depth, const Quatf& frame) {
+             float width, DepthMode depth, const Quatf& frame, float hidden_dash) {
   const Vec3f colors[3] = {{0.80f, 0.08f, 0.06f}, {0.06f, 0.55f, 0.10f}, {0.08f, 0.22f, 0.85f}};
   const char* names[3] = {"X", "Y", "Z"};
   for (int k = 0; k < 3; ++k) {
-    const Mark3D m = mark_3d(solid_stroke(width, colors[k]), depth, 0.25f);
+    Mark3D m = mark_3d(solid_stroke(width, colors[k]), depth, 0.25f);
+    m.hidden_dash = hidden_dash;
     const Vec3f axis = rotate(frame, unit_of(Axis(k)));
     arrow_3d(canvas, view, origin, origin + axis * length, m, 4 * width + 6);
     const auto o = view.project(origin), tip = view.project(origin + axis * length);
@@ -300,7 +312,8 @@ void wireframe_3d(Canvas& canvas, const View& view, const Mesh& mesh, const Mat4
 }
 
 void gimbal_rings(Canvas& canvas, const View& view, const Vec3f& centre, const Quatf& outer, const Quatf& middle,
-                  const Quatf& inner, Axis outer_axis, Axis middle_axis, Axis inner_axis, float radius, float width) {
+                  const Quatf& inner, Axis outer_axis, Axis middle_axis, Axis inner_axis, float radius, float width,
+                  float hidden_opacity, float hidden_dash) {
   // Each ring in its axis's colour, as axes are drawn: X red, Y green, Z blue.
   const Vec3f axis_colors[3] = {{0.85f, 0.20f, 0.15f}, {0.15f, 0.65f, 0.20f}, {0.15f, 0.35f, 0.90f}};
   const Vec3f colors[3] = {axis_colors[int(outer_axis)], axis_colors[int(middle_axis)], axis_colors[int(inner_axis)]};
@@ -309,8 +322,9 @@ void gimbal_rings(Canvas& canvas, const View& view, const Vec3f& centre, const Q
   for (int k = 0; k < 3; ++k) {
     // A ring turns about its own axis, so it lies in the plane perpendicular to that axis.
     const Vec3f normal = rotate(frames[k], unit_of(axes[k]));
-    circle_3d(canvas, view, centre, normal, radius * (1.0f - 0.14f * float(k)),
-              mark_3d(solid_stroke(width, colors[k]), DepthMode::Tested, 0.3f));
+    Mark3D ring = mark_3d(solid_stroke(width, colors[k]), DepthMode::Tested, hidden_opacity);
+    ring.hidden_dash = hidden_dash;
+    circle_3d(canvas, view, centre, normal, radius * (1.0f - 0.14f * float(k)), ring);
   }
 }
 

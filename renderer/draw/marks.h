@@ -2,7 +2,8 @@
 // gimbal rings, trails and ghosts — projected through a panel's camera onto the canvas.
 //
 // A mark is depth-tested against the scene rendered in the same panel (hidden parts
-// dropped, or drawn faint with `hidden_opacity`), or drawn on top. Lines crossing the
+// dropped, drawn faint with `hidden_opacity`, or dashed with `hidden_dash`, as technical
+// drawings draw hidden edges), or drawn on top. Lines crossing the
 // near plane are cut there. Widths and head sizes are in pixels, whatever the depth.
 #pragma once
 
@@ -42,6 +43,7 @@ struct Mark3D {
   Stroke stroke;
   DepthMode depth = DepthMode::Tested;
   float hidden_opacity = 0;  // with Tested: how strongly hidden parts still show (0 = not at all)
+  float hidden_dash = 0;     // with Tested, > 0: hidden parts of lines in dashes this long (and gaps as long), pixels
 };
 inline Mark3D mark_3d(const Stroke& stroke, DepthMode depth = DepthMode::Tested, float hidden_opacity = 0) {
   Mark3D m;
@@ -71,14 +73,15 @@ inline void great_circle(Canvas& c, const View& v, const Vec3f& centre, float ra
 // marks per axis and the letters at the tips: the world's, or a frame turned by `frame`
 // (an object's own axes).
 void axes_3d(Canvas& canvas, const View& view, const Typesetter& text, const Vec3f& origin, float length, int ticks,
-             float width = 2.5f, DepthMode depth = DepthMode::OnTop, const Quatf& frame = {});
+             float width = 2.5f, DepthMode depth = DepthMode::OnTop, const Quatf& frame = {}, float hidden_dash = 0);
 // The edges of a mesh (each once) under a model matrix.
 void wireframe_3d(Canvas& canvas, const View& view, const Mesh& mesh, const Mat4f& world_from_model, const Mark3D& mark);
 // Three gimbal rings: the outer one turned by `outer`, the middle by outer * middle, the
 // inner by outer * middle * inner (an intrinsic Euler sequence), each a circle about the
 // axis it turns on.
 void gimbal_rings(Canvas& canvas, const View& view, const Vec3f& centre, const Quatf& outer, const Quatf& middle,
-                  const Quatf& inner, Axis outer_axis, Axis middle_axis, Axis inner_axis, float radius, float width = 5);
+                  const Quatf& inner, Axis outer_axis, Axis middle_axis, Axis inner_axis, float radius, float width = 5,
+                  float hidden_opacity = 0.3f, float hidden_dash = 0);
 // A text label at a world point, offset in pixels.
 void label_3d(Canvas& canvas, const View& view, const Typesetter& text, const Vec3f& at, std::string_view utf8,
               TextStyle style, Vec2f offset = {0, 0});

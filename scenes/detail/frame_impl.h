@@ -79,6 +79,7 @@ struct FrameRenderer::Impl {
   void draw_overlay(Canvas& canvas, const Overlay& source, int frame, const std::vector<Mat4d>& world);
   void draw_plane_overlay(Canvas& canvas, const Overlay& ov, const Overlay& source, int frame, const Mat4d& frame_of, const TextStyle& style);
   const std::vector<std::pair<double, Vec3f>>& trail_path(const Overlay& ov);
+  Mat4d frame_at(const Overlay& ov, double t, const std::vector<Mat4d>& world) const;
   Overlay scaled(const Overlay& o) const;
   void draw_label(Canvas& canvas, std::size_t panel, Vec2f anchor, const std::string& words, const TextStyle& style, Vec2f offset);
   Frame2D plane_frame(std::size_t p) const;

@@ -1,0 +1,67 @@
+// The tutorial's figures say numbers and claims; each is recomputed here independently of
+// the scene's own machinery (from the article's formulas, the cities' coordinates, ...), so
+// a figure whose text and picture disagree fails (issue 19).
+#include <filesystem>
+
+#include "math/interpolate.h"
+#include "scenes/load.h"
+#include "scenes/tracks.h"
+#include "test_support.h"
+
+using namespace kaiten;
+using namespace kaiten::scenes;
+
+namespace {
+
+const std::filesystem::path kTutorial = std::filesystem::path(KAITEN_TEST_DATA_DIR) / ".." / "scenes" / "tutorial";
+
+int object(const Scene& s, const std::string& name) {
+  for (std::size_t i = 0; i < s.objects.size(); ++i)
+    if (s.objects[i].name == name) return int(i);
+  FAIL("no object " << name);
+  return -1;
+}
+
+// An object's quaternion read in the plane of 1 and k: the 2D point the figure draws.
+Vec2d wz(const Scene& s, int obj, double t) {
+  const Quatd q = world_orientation(s, obj, t);
+  return {q.w, q.z};
+}
+
+double stated(const Scene& s, const std::string& placeholder) { return std::stod(expand_placeholders(placeholder, s, 0)); }
+
+}  // namespace
+
+TEST_CASE("figures: Fig 13 draws the article's vectors, slerp and nlerp of p1 and p2", "[figures][fig13]") {
+  const Scene s = load_scene(kTutorial / "13-slerp-circle.toml");
+  const Vec2d p1{1, 0}, p2{std::cos(radians(150.0)), std::sin(radians(150.0))};
+  const int slerp = object(s, "slerp"), nlerp = object(s, "nlerp");
+  for (int i = 0; i <= 10; ++i) {
+    const double t = i / 10.0;
+    CAPTURE(t);
+    // Fig 13b, written out: p_t = p1 sin((1-t)θ)/sin θ + p2 sin(tθ)/sin θ.
+    const double theta = radians(150.0);
+    const Vec2d formula = p1 * (std::sin((1 - t) * theta) / std::sin(theta)) + p2 * (std::sin(t * theta) / std::sin(theta));
+    CHECK(length(wz(s, slerp, t) - formula) < 1e-9);
+    // nlerp of the drawn vectors: the chord's point pushed back onto the circle.
+    const Vec2d chord = p1 * (1 - t) + p2 * t;
+    CHECK(length(wz(s, nlerp, t) - chord / length(chord)) < 1e-9);
+  }
+  // The stated speed ratio is nlerp's of vectors Ω = 150° apart: 1/cos²(Ω/2) (the speed of
+  // the chord's point seen from the centre is largest in the middle, where the chord is nearest).
+  const double expected = 1 / std::pow(std::cos(radians(75.0)), 2);
+  CHECK(stated(s, "{metric:nlerp:speed_ratio:.4}") == Approx(expected).epsilon(0.003));
+  CHECK(expected == Approx(14.93).margin(0.01));
+  CHECK(stated(s, "{metric:slerp:speed_ratio:.4}") == Approx(1).margin(1e-3));
+  CHECK(expand_placeholders("{theta:slerp}", s, 0) == "150\\circ");
+  // 4° apart: 1/cos²(2°), and θ is 4°.
+  CHECK(stated(s, "{metric:nlerp-small:speed_ratio:.6}") == Approx(1 / std::pow(std::cos(radians(2.0)), 2)).epsilon(1e-4));
+  CHECK(expand_placeholders("{theta:slerp-small}", s, 0) == "4\\circ");
+  // 180° apart: sin θ = 0 and sinc π = 0, so the weights have no value, and kaiten's half is
+  // the counter-clockwise one (through +90°, the point (0, 1)).
+  CHECK(expand_placeholders("{theta:slerp-half}", s, 0) == "180\\circ");
+  CHECK(std::abs(sinc(pi<double>)) < 1e-15);
+  const Vec2d middle = wz(s, object(s, "slerp-half"), 0.5);
+  CHECK(middle.x == Approx(0).margin(1e-9));
+  CHECK(middle.y == Approx(1).margin(1e-9));
+}
