@@ -308,20 +308,20 @@ void draw_plot(Canvas& canvas, const Typesetter& text, const Box& box, const Plo
   for (double x : xt) {
     const Vec2f a = f.to_canvas(x, ylo), b = f.to_canvas(x, yhi);
     if (plot.grid) { const Vec2f l[2] = {a, b}; canvas.stroke(l, gridline); }
-    const Vec2f t[2] = {a, a + Vec2f{0, 6}};
+    const Vec2f t[2] = {a, a + Vec2f{0, fs * 0.4f}};  // ticks and their gaps in proportion to the text
     canvas.stroke(t, tick);
     TextStyle s = label;
     s.halign = HAlign::Center, s.valign = VAlign::Top, s.size = fs * 0.85f;
-    text.draw(canvas, a + Vec2f{0, 9}, tick_label(x, xstep), s);
+    text.draw(canvas, a + Vec2f{0, fs * 0.6f}, tick_label(x, xstep), s);
   }
   for (double y : yt) {
     const Vec2f a = f.to_canvas(xlo, y), b = f.to_canvas(xhi, y);
     if (plot.grid) { const Vec2f l[2] = {a, b}; canvas.stroke(l, gridline); }
-    const Vec2f t[2] = {a, a - Vec2f{6, 0}};
+    const Vec2f t[2] = {a, a - Vec2f{fs * 0.4f, 0}};
     canvas.stroke(t, tick);
     TextStyle s = label;
     s.halign = HAlign::Right, s.valign = VAlign::Middle, s.size = fs * 0.85f;
-    text.draw(canvas, a - Vec2f{9, 0}, tick_label(y, ystep), s);
+    text.draw(canvas, a - Vec2f{fs * 0.6f, 0}, tick_label(y, ystep), s);
   }
   // The series; values beyond the y range are held at its edge.
   for (const Series& s : plot.series) {

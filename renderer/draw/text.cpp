@@ -190,12 +190,32 @@ const Font& Typesetter::font_for(char32_t c) const {
   throw FontError(std::string("no font has the character ") + buf);
 }
 
+namespace {
+
+// Kana and kanji (和字 in JIS X 4051), not Japanese punctuation, which carries its own space.
+bool wa(char32_t c) {
+  return (c >= 0x3041 && c <= 0x30FF && c != 0x30FB) || (c >= 0x3400 && c <= 0x4DBF) || (c >= 0x4E00 && c <= 0x9FFF) ||
+         c == 0x3005 || (c >= 0xFF66 && c <= 0xFF9F);
+}
+// Latin letters, digits, Greek and the signs that stand in formulas (欧字).
+bool latin(char32_t c) {
+  return (c >= '0' && c <= '9') || (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= 0xC0 && c <= 0x24F && c != 0xD7 && c != 0xF7) ||
+         (c >= 0x391 && c <= 0x3C9) || c == 0xB0 || c == 0xD7 || c == 0x2212 || c == 0x2032 || c == 0x2016 || c == 0x22A5 || c == '|';
+}
+
+}  // namespace
+
+// Between Japanese and Latin text a quarter em of space, as JIS X 4051 sets 和欧文間 (the
+// scene writes no space there): "4°離れた" is set "4° 離れた" with a quarter em, not a word space.
 template <class F> float Typesetter::walk(const std::vector<Run>& runs, F&& f) const {
   float pen = 0;
+  char32_t before = 0;  // the previous character, across runs
   for (const Run& r : runs) {
     int prev = -1;
     const Font* prev_font = nullptr;
     for (char32_t c : r.text) {
+      if (before && ((wa(before) && latin(c)) || (latin(before) && wa(c)))) pen += 0.25f * r.size;
+      before = c;
       const Font& font = font_for(c);
       const auto& fi = *font.impl_;
       const int g = stbtt_FindGlyphIndex(&fi.info, int(c));
