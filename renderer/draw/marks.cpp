@@ -5,6 +5,7 @@
 #include <functional>
 #include <set>
 
+#include "layout.h"
 #include "math/interpolate.h"
 
 namespace kaiten {
@@ -296,7 +297,10 @@ void axes_3d(Canvas& canvas, const View& view, const Typesetter& text, const Vec
     s.paint = {colors[k], 1};
     s.halign = HAlign::Center, s.valign = VAlign::Middle;
     s.halo = 2 + 0.5f * width, s.halo_color = {1, 1, 1};  // legible over a face of its own colour
-    text.draw(canvas, tip->canvas + d * (s.size * 0.9f), names[k], s);
+    // Beyond the tip, or where the layout finds room when that is taken or cut (layout.h).
+    const LabelPlace place = place_label(canvas, text, {names[k], s, tip->canvas + d * (s.size * 0.9f), {0, 0}}, {1, 1, 1});
+    s.halign = place.halign, s.valign = place.valign;
+    text.draw(canvas, place.at, names[k], s);
   }
 }
 

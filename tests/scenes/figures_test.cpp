@@ -65,3 +65,27 @@ TEST_CASE("figures: Fig 13 draws the article's vectors, slerp and nlerp of p1 an
   CHECK(middle.x == Approx(0).margin(1e-9));
   CHECK(middle.y == Approx(1).margin(1e-9));
 }
+
+TEST_CASE("figures: Fig 12b's q_tot is q3 q2 q1 of its three angles, and the cube reaches it", "[figures][fig12]") {
+  const Scene s = load_scene(kTutorial / "12-quaternion-from-angles.toml");
+  // The article's formulas, from the angles alone: (cos θ/2, sin θ/2 · axis), X first.
+  const auto turn = [](Vec3d axis, double deg) {
+    const double h = radians(deg) / 2;
+    return Quatd{std::cos(h), axis.x * std::sin(h), axis.y * std::sin(h), axis.z * std::sin(h)};
+  };
+  const Quatd q1 = turn({1, 0, 0}, 30), q2 = turn({0, 1, 0}, 90), q3 = turn({0, 0, 1}, 45);
+  const Quatd q_tot = q3 * q2 * q1;
+  const auto same = [](const Quatd& a, const Quatd& b) { return std::abs(dot(a, b)) > 1 - 1e-12; };
+  CHECK(same(world_orientation(s, object(s, "qx"), 0), q1));
+  CHECK(same(world_orientation(s, object(s, "qy"), 0), q2));
+  CHECK(same(world_orientation(s, object(s, "qz"), 0), q3));
+  CHECK(same(world_orientation(s, object(s, "q-tot"), 0), q_tot));
+  CHECK(same(world_orientation(s, object(s, "cube"), 1), q_tot));
+  // The figure's stated q_tot, to its three decimals.
+  CHECK(expand_placeholders("{quat:q-tot:.3}", s, 0) == "(0.701, \u22120.092, 0.701, 0.092)");
+  CHECK(q_tot.w == Approx(0.701).margin(5e-4));
+  // The order matters: q1 q2 q3 is another rotation.
+  CHECK_FALSE(same(q1 * q2 * q3, q_tot));
+  // And the turn to it has no lock: slerp's speed is even, where Euler angles at θy = 90° lock.
+  CHECK(stated(s, "{metric:cube:speed_ratio:.4}") == Approx(1).margin(1e-3));
+}
