@@ -32,11 +32,11 @@ gallery() {
   [[ -z $(find g -name '.kaiten-*') ]] || fail "temporaries left"
   # An animation's still is its [figure] poster frame (default the last), the very pixels of that frame.
   "$K" diff g/02-euler-vs-slerp.png g/02-euler-vs-slerp/02-euler-vs-slerp_0060.png >/dev/null || fail "02's still is not its last frame"
-  "$K" diff g/01-gimbal-lock.png g/01-gimbal-lock/01-gimbal-lock_0060.png >/dev/null || fail "01's still is not its poster frame (t = 0.75)"
-  # --quick renders at half the scene's size (1560 x 560): the frames' PNG header says 780 x 280.
+  "$K" diff g/01-gimbal-lock.png g/01-gimbal-lock/01-gimbal-lock_0070.png >/dev/null || fail "01's still is not its poster frame (t = 0.875)"
+  # --quick renders at half the scene's size (1560 x 596): the frames' PNG header says 780 x 298.
   size=$(od -An -tu4 --endian=big -j16 -N8 g/02-euler-vs-slerp/02-euler-vs-slerp_0000.png | xargs)
-  [[ $size == "780 280" ]] || fail "--quick did not halve the size: the frames are ${size/ / x }"
-  grep -q '"size": \[780, 280\]' g/02-euler-vs-slerp/manifest.json || fail "the manifest does not record the size --quick gave"
+  [[ $size == "780 298" ]] || fail "--quick did not halve the size: the frames are ${size/ / x }"
+  grep -q '"size": \[780, 298\]' g/02-euler-vs-slerp/manifest.json || fail "the manifest does not record the size --quick gave"
 }
 
 # The same figures in Japanese: the texts the scenes give in ja, the page in Japanese.
