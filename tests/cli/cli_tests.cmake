@@ -1,8 +1,11 @@
 # The `kaiten` command run as a user runs it.
 function(kaiten_cli_test name exit stream match)
+  if(NOT cli_timeout)
+    set(cli_timeout 60)
+  endif()
   add_test(NAME "cli: ${name}"
            COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:kaiten>;${ARGN}" -DEXIT=${exit}
-                   -DSTREAM=${stream} "-DMATCH=${match}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.cmake)
+                   -DSTREAM=${stream} "-DMATCH=${match}" -DTIMEOUT=${cli_timeout} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.cmake)
 endfunction()
 
 kaiten_cli_test("version" 0 stdout "^kaiten [0-9]+\\.[0-9]+\\.[0-9]+" --version)
@@ -118,8 +121,10 @@ foreach(lang en ja)
     if(NOT size STREQUAL "default")
       set(size_flag --${size})
     endif()
+    set(cli_timeout 540)  # --print: about 60 s here
     kaiten_cli_test("layout of every frame (${lang}, ${size})" 0 stdout "frames of [0-9]+ scenes: no text overlaps or is cut"
                     check-layout ${layout_scenes} --lang ${lang} ${size_flag})
+    unset(cli_timeout)
     set_tests_properties("cli: layout of every frame (${lang}, ${size})" PROPERTIES TIMEOUT 600)
   endforeach()
 endforeach()

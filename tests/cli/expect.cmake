@@ -1,9 +1,12 @@
 # Runs one command and checks its exit code and output, for the CLI tests:
-#   cmake -DCOMMAND=<;-list> -DEXIT=<code> -DMATCH=<regex> [-DSTREAM=stdout|stderr] -P expect.cmake
+#   cmake -DCOMMAND=<;-list> -DEXIT=<code> -DMATCH=<regex> [-DSTREAM=stdout|stderr] [-DTIMEOUT=seconds] -P expect.cmake
 # A command that must fail must also say why, in one line on stderr.
 unset(ENV{CI})  # the tests' own scratch goldens; CI=true's refusal has its own test
 unset(ENV{KAITEN_UPDATE_GOLDENS})
-execute_process(COMMAND ${COMMAND} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
+if(NOT TIMEOUT)
+  set(TIMEOUT 60)  # seconds; a long check says how long it may take
+endif()
+execute_process(COMMAND ${COMMAND} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT ${TIMEOUT})
 if(NOT STREAM)
   set(STREAM stdout)
 endif()

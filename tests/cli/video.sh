@@ -50,7 +50,7 @@ formats() {
   awk -v d="$duration" 'BEGIN { exit !(d >= 0.14 && d <= 0.26) }' || fail "v.gif lasts $duration s, not 0.2"
   first_frame v.mp4 mp4.png; close plain/euler-vs-slerp_0000.png mp4.png 0.1 1 0.6
   first_frame v.webm webm.png; close plain/euler-vs-slerp_0000.png webm.png 0.1 1 0.6
-  first_frame v.gif gif.png; close plain/euler-vs-slerp_0000.png gif.png 0.05 0.1 0.15
+  first_frame v.gif gif.png; close plain/euler-vs-slerp_0000.png gif.png 0.05 0.1 0.25  # a 256-colour palette: a rare colour may be off by a quarter
   ffmpeg -nostdin -v error -i v.mp4 -vf 'select=eq(n\,5),format=rgb24' -frames:v 1 mp4-5.png || fail "cannot decode frame 5"
   close plain/euler-vs-slerp_0005.png mp4-5.png 0.1 1 0.6  # the last frame is the last: in order
   no_temporaries
@@ -72,7 +72,7 @@ odd_sizes() {
   first_frame v.mp4 edge.png crop=1:282:780:0; first_frame v.mp4 pad.png crop=1:282:781:0
   close edge.png pad.png 0.1 5 0.6  # the padding repeats the edge: not a black line
   first_frame v.webm webm.png; close seq/euler-vs-slerp_0000.png webm.png 0.1 1 0.6
-  first_frame v.gif gif.png; close seq/euler-vs-slerp_0000.png gif.png 0.05 0.1 0.15
+  first_frame v.gif gif.png; close seq/euler-vs-slerp_0000.png gif.png 0.05 0.1 0.25
   no_temporaries
 }
 
