@@ -609,13 +609,14 @@ class SceneReader {
 // Each kind of mark takes its own keys: another kind's key is an error, not silently unused.
 void check_overlay_keys(Fields& f, const toml::table& t, OverlayKind kind) {
   static const std::map<OverlayKind, std::pair<const char*, std::set<std::string>>> kKeys = {
-      {OverlayKind::Trail, {"trail", {"point", "samples", "dash", "width", "on_top", "dots", "dot", "hidden", "quaternion", "spokes"}}},
+      {OverlayKind::Trail, {"trail", {"point", "samples", "dash", "width", "on_top", "dots", "dot", "hidden", "quaternion", "spokes", "head"}}},
       {OverlayKind::Axes, {"axes", {"length", "width", "on_top", "hidden"}}},
       {OverlayKind::Arrow, {"arrow", {"from", "to", "from_onto", "to_onto", "dash", "width", "on_top", "hidden", "quaternion"}}},
       {OverlayKind::Line, {"line", {"from", "to", "from_onto", "to_onto", "dash", "width", "on_top", "hidden", "quaternion", "marks", "dot"}}},
       {OverlayKind::Point, {"point", {"point", "point_onto", "dot", "on_top", "hidden", "quaternion"}}},
       {OverlayKind::Arc, {"arc", {"from", "to", "radius", "dash", "width", "on_top", "hidden"}}},
       {OverlayKind::Gimbal, {"gimbal", {"convention", "radius", "width", "hidden"}}},
+      {OverlayKind::Ghost, {"ghost", {"t", "shift"}}},
       {OverlayKind::Label, {"label", {"point", "point_onto", "text", "size", "align", "offset", "halo", "on_top", "hidden", "quaternion"}}},
       {OverlayKind::Text, {"text", {"text", "at", "size", "align", "halo"}}},
   };
@@ -1035,14 +1036,14 @@ if (const toml::node* n = f.get("track")) {
 void SceneReader::read_overlay(const toml::table& t) {
   Fields f(t, "overlay[" + std::to_string(s.overlays.size()) + "]", file);
   f.expect({"kind", "panel", "object", "point", "from", "to", "length", "radius", "convention", "color", "width", "opacity",
-            "on_top", "text", "at", "size", "align", "samples", "dash", "dot", "offset", "point_onto", "from_onto", "to_onto", "halo", "hidden", "quaternion", "marks", "spokes"});
+            "on_top", "text", "at", "size", "align", "samples", "dash", "dot", "offset", "point_onto", "from_onto", "to_onto", "halo", "hidden", "quaternion", "marks", "spokes", "head", "t", "shift"});
   Overlay ov;
   ov.at_source = where(t.source(), file);
   ov.kind = f.choice("kind", OverlayKind::Text,
                      {{"trail", OverlayKind::Trail}, {"axes", OverlayKind::Axes}, {"arrow", OverlayKind::Arrow}, {"line", OverlayKind::Line},
                       {"point", OverlayKind::Point}, {"label", OverlayKind::Label}, {"text", OverlayKind::Text}, {"arc", OverlayKind::Arc},
-                      {"gimbal", OverlayKind::Gimbal}});
-  if (!f.has("kind")) f.fail_here(f.path() + ".kind is required: trail, axes, arrow, line, point, arc, gimbal, label or text");
+                      {"gimbal", OverlayKind::Gimbal}, {"ghost", OverlayKind::Ghost}});
+  if (!f.has("kind")) f.fail_here(f.path() + ".kind is required: trail, axes, arrow, line, point, arc, gimbal, ghost, label or text");
   ov.panel = f.has("panel") ? find_panel(f) : (ov.kind == OverlayKind::Text ? -1 : 0);
   if (const toml::node* n = f.get("object")) {
     const std::string name = f.string(*n, "object");
@@ -1050,15 +1051,16 @@ void SceneReader::read_overlay(const toml::table& t) {
     if (it == object_index.end()) f.fail(*n, f.name("object") + ": no object is named \"" + name + "\"");
     ov.object = it->second;
     if (!f.has("panel")) ov.panel = s.objects[std::size_t(ov.object)].panel;
-  } else if (ov.kind == OverlayKind::Trail || ov.kind == OverlayKind::Gimbal) {
-    f.fail_here(f.path() + ".object is required: a " + (ov.kind == OverlayKind::Trail ? "trail follows a point" : "gimbal shows the rings") +
+  } else if (ov.kind == OverlayKind::Trail || ov.kind == OverlayKind::Gimbal || ov.kind == OverlayKind::Ghost) {
+    f.fail_here(f.path() + ".object is required: a " +
+                (ov.kind == OverlayKind::Trail ? "trail follows a point" : ov.kind == OverlayKind::Gimbal ? "gimbal shows the rings" : "ghost shows a pose") +
                 " of an object");
   }
   check_overlay_keys(f, t, ov.kind);
   const bool plane = ov.panel >= 0 && s.panels[std::size_t(ov.panel)].kind == PanelKind::Plane;
-  if (plane && (ov.kind == OverlayKind::Axes || ov.kind == OverlayKind::Gimbal))
+  if (plane && (ov.kind == OverlayKind::Axes || ov.kind == OverlayKind::Gimbal || ov.kind == OverlayKind::Ghost))
     f.fail(*f.get("kind"), f.name("kind") + ": panel " + s.panels[std::size_t(ov.panel)].name + " is a plane, which has its own axes; " +
-                               (ov.kind == OverlayKind::Axes ? "axes" : "a gimbal") + " goes in a view");
+                               (ov.kind == OverlayKind::Axes ? "axes" : ov.kind == OverlayKind::Gimbal ? "a gimbal" : "a ghost") + " goes in a view");
   ov.radius = f.number("radius", ov.radius, 1e-6, 1e6);
   // What of a mark in a view the scene hides: dashed (lines; points and labels faded), faded, or not drawn.
   if (plane && f.has("hidden"))
@@ -1070,6 +1072,8 @@ void SceneReader::read_overlay(const toml::table& t) {
     ov.quaternion = f.choice("quaternion", 0, {{"wx", 1}, {"wy", 2}, {"wz", 3}});
   }
   ov.marks = f.integer("marks", 0, 2, 10000);
+  ov.head = f.boolean("head", false);
+  ov.when = f.number("t", 0, 0, 1);
   if (const toml::node* n = f.get("spokes")) {
     ov.spokes = f.boolean("spokes", false);
     if (ov.spokes && !f.boolean("dots", false)) f.fail(*n, f.name("spokes") + " joins a trail's dots to its object's origin: it needs dots = true");
@@ -1097,6 +1101,7 @@ void SceneReader::read_overlay(const toml::table& t) {
   ov.point = point("point", ov.point);
   ov.from = point("from", ov.from);
   ov.to = point("to", ov.to);
+  ov.shift = point("shift", {0, 0, 0});
   // The normal of the plane a point is dropped onto, made unit.
   const auto onto = [&](const char* key) {
     const toml::node* n = f.get(key);
@@ -1118,6 +1123,7 @@ void SceneReader::read_overlay(const toml::table& t) {
   if ((ov.kind == OverlayKind::Arrow || ov.kind == OverlayKind::Line) && ov.from == ov.to && ov.from_onto == ov.to_onto)
     f.fail_here(f.path() + ": from and to are the same point, so there is nothing to draw");
   read_overlay_look(f, ov);
+  if (ov.kind == OverlayKind::Ghost && !f.has("opacity")) ov.stroke.paint.opacity = 0.35f;  // a ghost is faint unless asked
   read_overlay_text(f, ov);
   ov.samples = f.integer("samples", 0, 2, 100000);  // 0: one a frame
   f.done();

@@ -99,6 +99,11 @@ void FrameRenderer::Impl::draw_overlay(Canvas& canvas, const Overlay& source, in
       }
       trail.add(to_f(transform_point(frame_of, ov.point)));
       trail.draw(canvas, view, mark, 0.25f);
+      if (ov.head && trail.size() >= 2) {  // the way it moves: a head on its last stretch
+        const auto& pts = trail.points();
+        const std::size_t back = std::min<std::size_t>(pts.size() - 1, std::max<std::size_t>(2, pts.size() / 20));
+        arrow_3d(canvas, view, pts[pts.size() - 1 - back], pts.back(), mark, px(9) + 1.5f * ov.stroke.width);
+      }
       break;
     }
     case OverlayKind::Axes:
@@ -146,6 +151,7 @@ void FrameRenderer::Impl::draw_overlay(Canvas& canvas, const Overlay& source, in
                    float(ov.radius), ov.stroke.width, mark.hidden_opacity, hidden_dash);
       break;
     }
+    case OverlayKind::Ghost: break;  // drawn with its panel (frame.cpp), under every mark
     case OverlayKind::Label: {
       // A label whose point is hidden follows its mark's rule: faded, or not drawn.
       const Vec3f at = to_f(placed(frame_of, ov.point, ov.point_onto));
@@ -206,6 +212,10 @@ void FrameRenderer::Impl::draw_plane_overlay(Canvas& canvas, const Overlay& ov, 
       }
       points.push_back(at(ov.point));
       canvas.stroke(points, ov.stroke);
+      if (ov.head && points.size() >= 3) {  // the way it moves: a head on its last stretch
+        const std::size_t back = std::min<std::size_t>(points.size() - 1, std::max<std::size_t>(2, points.size() / 20));
+        arrow_2d(canvas, points[points.size() - 1 - back], points.back(), ov.stroke, head);
+      }
       break;
     }
     case OverlayKind::Arrow: arrow_2d(canvas, at(ov.from, ov.from_onto), at(ov.to, ov.to_onto), ov.stroke, head); break;
@@ -231,7 +241,7 @@ void FrameRenderer::Impl::draw_plane_overlay(Canvas& canvas, const Overlay& ov, 
       draw_label(canvas, std::size_t(ov.panel), at(ov.point, ov.point_onto), expand_placeholders(ov.text, scene, frame), centred, ov.offset);
       break;
     }
-    case OverlayKind::Axes: case OverlayKind::Gimbal: case OverlayKind::Text: break;  // refused by the loader; text is drawn before
+    case OverlayKind::Axes: case OverlayKind::Gimbal: case OverlayKind::Ghost: case OverlayKind::Text: break;  // refused by the loader; text is drawn before
   }
 }
 

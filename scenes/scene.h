@@ -118,7 +118,7 @@ struct Object {
   Motion motion;
 };
 
-enum class OverlayKind : std::uint8_t { Trail, Axes, Arrow, Line, Point, Label, Text, Arc, Gimbal };
+enum class OverlayKind : std::uint8_t { Trail, Axes, Arrow, Line, Point, Label, Text, Arc, Gimbal, Ghost };
 
 // How the part of a mark in a view that lies behind the scene's objects is drawn.
 enum class Hidden : std::uint8_t {
@@ -152,6 +152,10 @@ struct Overlay {
   int quaternion = 0;
   int marks = 0;          // Line: this many evenly spaced points along it, its ends included (0: none)
   bool spokes = false;    // Trail with dots: a thin line from the object's origin to each dot
+  bool head = false;      // Trail: an arrowhead at its newest point, the way it moves
+  double when = 0;        // Ghost: the t of the pose shown (its object and the objects under it,
+                          // faded by `opacity`, hidden where the scene at this t is in front)
+  Vec3d shift{0, 0, 0};   // Ghost: moved this far in the world, to stand beside the object rather than in it
   std::string text;       // Label, Text: with {placeholders}
   Vec2f at{0, 0};         // Text: pixels from the panel's (or canvas's) top-left
   float size = 16;

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -71,6 +72,8 @@ struct FrameRenderer::Impl {
   std::string where(const TextRecord& r) const;
   View view_of(std::size_t panel) const;
   View render_panel(std::size_t p, const std::vector<Mat4d>& world);
+  std::vector<std::unique_ptr<Renderer>> ghost_renderers;  // a panel's, made when it first shows a ghost
+  void draw_ghosts(Canvas& canvas, std::size_t p, const View& view);
   // plots.cpp
   const Plot& full_plot(std::size_t p);
   void draw_plot_panel(Canvas& canvas, std::size_t p, double t);

@@ -365,3 +365,50 @@ size = 18
   for (std::size_t i = 0; i < small.rgba.size(); ++i) other += std::abs(int(small.rgba[i]) - int(unscaled.rgba[i]));
   CHECK(other / double(small.rgba.size()) > 2 * diff / double(small.rgba.size()));
 }
+
+TEST_CASE("frame: a ring passing behind a cube is hidden by it, dashed or not drawn as asked", "[scenes][frame][depth]") {
+  // A ring round the cube in the XZ plane, seen from the front and above: its back half
+  // passes behind the cube.
+  const auto render = [](const std::string& ring) {
+    Scene s = parse_scene(R"(
+[canvas]
+size = [320, 240]
+samples = 1
+[[panel]]
+name = "v"
+camera = { orbit = [5, 0, 15], fov = 40 }
+[[object]]
+name = "cube"
+shape = "cube"
+size = 1.4
+material = { color = [0.2, 0.6, 0.2], shading = "flat" }
+[[object]]
+name = "frame"
+shape = "none"
+)" + ring, "depth.toml");
+    return FrameRenderer(s, 1).render(0);
+  };
+  const std::string gimbal = "[[overlay]]\nkind = \"arc\"\nobject = \"frame\"\nfrom = [1, 0, 0]\nto = [-1, 0, -0.0001]\nradius = 1.3\nwidth = 4\ncolor = [1, 0, 0]\n";
+  const Image plain = render(""), hidden = render(gimbal + "hidden = \"hidden\"\n"), dashed = render(gimbal + "hidden = \"dashed\"\n"),
+              faded = render(gimbal + "hidden = \"faded\"\n");
+  const Vec3f background = pixel(plain, 2, 2);
+  int cube = 0, shown = 0, dashes = 0, faint = 0;
+  for (int y = 0; y < plain.height; ++y)
+    for (int x = 0; x < plain.width; ++x) {
+      const bool on_cube = length(pixel(plain, x, y) - background) > 0.05f;
+      const bool marked = pixel(hidden, x, y) != pixel(plain, x, y);
+      if (on_cube) {
+        ++cube;
+        CAPTURE(x, y);
+        CHECK_FALSE(marked);  // behind the cube: the cube's own pixels
+        dashes += pixel(dashed, x, y) != pixel(plain, x, y);
+        faint += pixel(faded, x, y) != pixel(plain, x, y);
+      } else {
+        shown += marked;
+      }
+    }
+  CHECK(cube > 2000);
+  CHECK(shown > 300);   // the front half, in front of the background
+  CHECK(dashes > 40);   // dashed: some of the hidden half shows, in dashes
+  CHECK(faint > dashes);  // faded: all of it, faintly
+}
