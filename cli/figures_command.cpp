@@ -2,10 +2,12 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <iostream>
+#include <map>
 
 #include "arguments.h"
 #include "compare/report.h"
@@ -33,6 +35,44 @@ struct Figure {
   bool animation() const { return scene.frames > 1; }
 };
 
+// kaiten's text markup as HTML: q_{1} and x^{2} as sub- and superscripts, \theta and its kin
+// as their characters (renderer/draw/text.h).
+std::string markup_html(const std::string& text) {
+  static const std::map<std::string, std::string> kSymbols = {
+      {"theta", "θ"}, {"phi", "φ"}, {"pi", "π"}, {"Omega", "Ω"}, {"omega", "ω"}, {"circ", "°"}, {"times", "×"}, {"cdot", "·"},
+      {"perp", "⊥"}, {"parallel", "∥"}, {"to", "→"}, {"sqrt", "√"}, {"infty", "∞"}, {"alpha", "α"}, {"beta", "β"}};
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if ((c == '_' || c == '^') && i + 1 < text.size()) {
+      std::string inner;
+      if (text[i + 1] == '{') {
+        const std::size_t end = text.find('}', i + 2);
+        inner = text.substr(i + 2, end == std::string::npos ? std::string::npos : end - i - 2);
+        i = end == std::string::npos ? text.size() : end;
+      } else {
+        inner = text.substr(i + 1, 1), ++i;
+      }
+      const char* tag = c == '_' ? "sub" : "sup";
+      out += std::string("<") + tag + ">" + markup_html(inner) + "</" + tag + ">";
+    } else if (c == '\\' && i + 1 < text.size()) {
+      std::size_t k = i + 1;
+      while (k < text.size() && std::isalpha(static_cast<unsigned char>(text[k]))) ++k;
+      const std::string name = text.substr(i + 1, k - i - 1);
+      if (name.empty()) {
+        out += html_escape(text.substr(i + 1, 1)), ++i;
+        continue;
+      }
+      const auto it = kSymbols.find(name);
+      out += it == kSymbols.end() ? html_escape(name) : it->second;
+      i = k - 1;
+    } else {
+      out += html_escape(std::string(1, c));
+    }
+  }
+  return out;
+}
+
 // The page: each figure's title, what it shows, the article's figures, the still or the
 // animation (the video playing when there is one, else its contact sheet), and its scene.
 std::string gallery(const std::vector<Figure>& figures, const fs::path& out, const FiguresOptions& o, bool videos) {
@@ -42,7 +82,7 @@ std::string gallery(const std::vector<Figure>& figures, const fs::path& out, con
   html +=
       "<style>body{font-family:'DejaVu Sans','IPAGothic','IPAexGothic','Noto Sans CJK JP',sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;color:#222}"
       "h1{font-weight:normal}section{margin:2.5em 0;border-top:1px solid #ccc;padding-top:1em}"
-      "h2{margin:0 0 .2em;font-weight:normal}.article{color:#666;margin:0 0 .6em}"
+      "h2{margin:0 0 .2em;font-weight:normal}.article{color:#666;margin:0 0 .6em}.takeaway{color:#0b2a55;background:#e6edf7;padding:.3em .6em}"
       "img,video{max-width:100%;border:1px solid #ddd}.scene{font-size:90%;color:#666}</style></head><body>\n";
   html += std::string("<h1>") + (ja ? "回れクォータニオン: 記事の図を kaiten で" : "The tutorial's figures, rendered by kaiten") + "</h1>\n";
   html += std::string("<p>") +
@@ -54,6 +94,9 @@ std::string gallery(const std::vector<Figure>& figures, const fs::path& out, con
     const std::string name = f.scene.name;
     html += "<section id=\"" + html_escape(name) + "\">\n<h2>" + html_escape(info.title) + "</h2>\n";
     if (!info.article.empty()) html += "<p class=\"article\">" + html_escape(info.article) + "</p>\n";
+    if (!info.takeaway.empty())  // its point, with the numbers of its still
+      html += "<p class=\"takeaway\">" +
+              markup_html(scenes::expand_placeholders(info.takeaway, f.scene, f.animation() ? info.poster_frame(f.scene.frames) : 0)) + "</p>\n";
     if (!info.summary.empty()) html += "<p>" + html_escape(info.summary) + "</p>\n";
     if (!f.animation()) {
       html += "<img src=\"" + html_escape(name) + ".png\" alt=\"" + html_escape(info.title) + "\">\n";

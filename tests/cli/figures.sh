@@ -28,6 +28,8 @@ gallery() {
   done
   [[ $(grep -c '<section' g/index.html) -eq $n ]] || fail "the gallery shows other than the $n scenes"
   grep -q '<h2>Gimbal lock: the oscillating fan</h2>' g/index.html || fail "the gallery lacks a title"
+  [[ $(grep -c '<p class="takeaway">' g/index.html) -eq $n ]] || fail "the gallery does not give every figure's takeaway"
+  grep -q 'nlerp.s even steps along the chord crowd at the ends (×14.9)' g/index.html || fail "the takeaway's placeholder is not its number"
   [[ -s g/05-quaternion-rules.png ]] || fail "the typeset still is missing"
   [[ -z $(find g -name '.kaiten-*') ]] || fail "temporaries left"
   # An animation's still is its [figure] poster frame (default the last), the very pixels of that frame.

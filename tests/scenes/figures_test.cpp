@@ -89,3 +89,39 @@ TEST_CASE("figures: Fig 12b's q_tot is q3 q2 q1 of its three angles, and the cub
   // And the turn to it has no lock: slerp's speed is even, where Euler angles at θy = 90° lock.
   CHECK(stated(s, "{metric:cube:speed_ratio:.4}") == Approx(1).margin(1e-3));
 }
+
+TEST_CASE("figures: the routes' angles come from the cities' coordinates", "[figures][routes]") {
+  const Scene s = load_scene(kTutorial / "03-flight-routes.toml");
+  // Tokyo 35.7° N 139.7° E, San Francisco 37.8° N 122.4° W, as the scene's lat-long keys say.
+  const auto on_globe = [](double lat, double lon) {
+    return Vec3d{std::cos(radians(lat)) * std::cos(radians(lon)), std::cos(radians(lat)) * std::sin(radians(lon)), std::sin(radians(lat))};
+  };
+  const double great = degrees(std::acos(dot(on_globe(35.7, 139.7), on_globe(37.8, -122.4))));
+  CHECK(great == Approx(74.37).margin(0.02));
+  const auto metric = [&](const std::string& obj, const std::string& name) {
+    return std::stod(expand_placeholders("{metric:" + obj + ":" + name + ":.4}", s, 0));
+  };
+  CHECK(metric("slerp", "arc_length") == Approx(great).margin(0.02));
+  CHECK(metric("long", "arc_length") == Approx(360 - great).margin(0.02));
+  CHECK(metric("euler", "arc_length") > great + 1);  // straight on the map is longer on the globe
+}
+
+TEST_CASE("figures: the double cover's 100° and 260°, and Euler angles' 340° against slerp's 20°", "[figures]") {
+  const Scene cover = load_scene(kTutorial / "11-double-cover.toml");
+  const double short_way = std::stod(expand_placeholders("{metric:short:arc_length:.4}", cover, 0));
+  const double long_way = std::stod(expand_placeholders("{metric:long:arc_length:.4}", cover, 0));
+  CHECK(short_way == Approx(100).margin(0.01));
+  CHECK(short_way + long_way == Approx(360).margin(0.01));  // the two arcs of one great circle
+  // The keys as written have q1·q2 = cos 50° > 0: the short way ends at q2 itself, the long way
+  // at −q2 (the rule the takeaway states, from the other side), and both are one rotation.
+  const Key& k1 = cover.tracks.at(0).keys.front();
+  const Key& k2 = cover.tracks.at(0).keys.back();
+  CHECK(dot(k1.rotation, k2.rotation) == Approx(std::cos(radians(50.0))).margin(1e-12));
+  const Quatd end_short = world_orientation(cover, object(cover, "short"), 1), end_long = world_orientation(cover, object(cover, "long"), 1);
+  CHECK(dot(end_short, k2.rotation) == Approx(1).margin(1e-9));
+  CHECK(dot(end_long, k2.rotation) == Approx(-1).margin(1e-9));
+  CHECK(angle_between(end_short, end_long) == Approx(0).margin(1e-9));  // q2 and −q2: the same rotation
+  const Scene euler = load_scene(kTutorial / "02-euler-vs-slerp.toml");
+  CHECK(std::stod(expand_placeholders("{metric:euler-body:arc_length:.4}", euler, 0)) == Approx(340).margin(0.05));
+  CHECK(std::stod(expand_placeholders("{metric:slerp-body:geodesic:.4}", euler, 0)) == Approx(20).margin(0.01));
+}
