@@ -635,26 +635,26 @@ void check_overlay_keys(Fields& f, const toml::table& t, OverlayKind kind) {
 
 // A mark's look: its length, colour (ink for text), width, opacity, dashes, dots, halo, offset.
 void read_overlay_look(Fields& f, Overlay& ov) {
-ov.length = f.number("length", ov.length, 1e-6, 1e6);
-const bool words = ov.kind == OverlayKind::Text || ov.kind == OverlayKind::Label;
-ov.stroke.paint.color = f.color("color", words ? Vec3f{0.02f, 0.02f, 0.025f} : ov.stroke.paint.color);  // text: ink
-ov.stroke.width = float(f.number("width", ov.stroke.width, 0.1, 100));
-ov.stroke.paint.opacity = float(f.number("opacity", 1, 0, 1));
-ov.on_top = f.boolean("on_top", ov.on_top);
-if (const toml::node* n = f.get("dash")) {
-  const auto* a = n->as_array();
-  if (!a || a->size() != 2) f.fail(*n, f.name("dash") + " must be [on, off] in pixels");
-  const auto v = f.numbers(*n, "dash", 2, 0.5, 1000);
-  ov.stroke.dash = {float(v[0]), float(v[1])};
-  ov.stroke.cap = Cap::Butt;
-}
-ov.dot = float(f.number("dot", ov.dot, 0.5, 200));
-ov.halo = float(f.number("halo", ov.halo, 0, 20));
-ov.dots = f.boolean("dots", ov.dots);
-if (const toml::node* n = f.get("offset")) {
-  const auto v = f.numbers(*n, "offset", 2, -1e4, 1e4);
-  ov.offset = {float(v[0]), float(v[1])};
-}
+  ov.length = f.number("length", ov.length, 1e-6, 1e6);
+  const bool words = ov.kind == OverlayKind::Text || ov.kind == OverlayKind::Label;
+  ov.stroke.paint.color = f.color("color", words ? Vec3f{0.02f, 0.02f, 0.025f} : ov.stroke.paint.color);  // text: ink
+  ov.stroke.width = float(f.number("width", ov.stroke.width, 0.1, 100));
+  ov.stroke.paint.opacity = float(f.number("opacity", 1, 0, 1));
+  ov.on_top = f.boolean("on_top", ov.on_top);
+  if (const toml::node* n = f.get("dash")) {
+    const auto* a = n->as_array();
+    if (!a || a->size() != 2) f.fail(*n, f.name("dash") + " must be [on, off] in pixels");
+    const auto v = f.numbers(*n, "dash", 2, 0.5, 1000);
+    ov.stroke.dash = {float(v[0]), float(v[1])};
+    ov.stroke.cap = Cap::Butt;
+  }
+  ov.dot = float(f.number("dot", ov.dot, 0.5, 200));
+  ov.halo = float(f.number("halo", ov.halo, 0, 20));
+  ov.dots = f.boolean("dots", ov.dots);
+  if (const toml::node* n = f.get("offset")) {
+    const auto v = f.numbers(*n, "offset", 2, -1e4, 1e4);
+    ov.offset = {float(v[0]), float(v[1])};
+  }
 }
 
 // [figure]: what a gallery says of the scene.
@@ -1132,24 +1132,24 @@ void SceneReader::read_overlay(const toml::table& t) {
 
 // A label's or a text's words (their placeholders checked against the scene), place, size, alignment.
 void SceneReader::read_overlay_text(Fields& f, Overlay& ov) {
-ov.text = f.text("text", "");
-if (const toml::node* n = f.get("text")) ov.at_source = where(n->source(), file);
-if (ov.text.size() > 4096) f.fail(*f.get("text"), f.name("text") + " is " + std::to_string(ov.text.size()) + " bytes; a text overlay holds at most 4096");
-if ((ov.kind == OverlayKind::Text || ov.kind == OverlayKind::Label) && !f.has("text"))
-  f.fail_here(f.path() + ".text is required for a " + (ov.kind == OverlayKind::Text ? "text" : "label"));
-if (const toml::node* n = f.get("text")) {
-  try {
-    check_placeholders(ov.text, s);
-  } catch (const std::invalid_argument& e) {
-    f.fail(*n, f.name("text") + ": " + e.what());
+  ov.text = f.text("text", "");
+  if (const toml::node* n = f.get("text")) ov.at_source = where(n->source(), file);
+  if (ov.text.size() > 4096) f.fail(*f.get("text"), f.name("text") + " is " + std::to_string(ov.text.size()) + " bytes; a text overlay holds at most 4096");
+  if ((ov.kind == OverlayKind::Text || ov.kind == OverlayKind::Label) && !f.has("text"))
+    f.fail_here(f.path() + ".text is required for a " + (ov.kind == OverlayKind::Text ? "text" : "label"));
+  if (const toml::node* n = f.get("text")) {
+    try {
+      check_placeholders(ov.text, s);
+    } catch (const std::invalid_argument& e) {
+      f.fail(*n, f.name("text") + ": " + e.what());
+    }
   }
-}
-if (const toml::node* n = f.get("at")) {
-  const auto v = f.numbers(*n, "at", 2, -1e5, 1e5);
-  ov.at = {float(v[0]), float(v[1])};
-}
-ov.size = float(f.number("size", ov.size, 4, 400));
-ov.halign = f.choice("align", ov.halign, {{"left", HAlign::Left}, {"center", HAlign::Center}, {"right", HAlign::Right}});
+  if (const toml::node* n = f.get("at")) {
+    const auto v = f.numbers(*n, "at", 2, -1e5, 1e5);
+    ov.at = {float(v[0]), float(v[1])};
+  }
+  ov.size = float(f.number("size", ov.size, 4, 400));
+  ov.halign = f.choice("align", ov.halign, {{"left", HAlign::Left}, {"center", HAlign::Center}, {"right", HAlign::Right}});
 }
 
 }  // namespace
