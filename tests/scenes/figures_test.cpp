@@ -106,7 +106,7 @@ TEST_CASE("figures: the routes' angles come from the cities' coordinates", "[fig
   CHECK(metric("euler", "arc_length") > great + 1);  // straight on the map is longer on the globe
 }
 
-TEST_CASE("figures: the double cover's 100° and 260°, and Euler angles' 340° against slerp's 20°", "[figures]") {
+TEST_CASE("figures: the double cover's 100° and 260°, and which of ±q2 each way ends at", "[figures]") {
   const Scene cover = load_scene(kTutorial / "11-double-cover.toml");
   const double short_way = std::stod(expand_placeholders("{metric:short:arc_length:.4}", cover, 0));
   const double long_way = std::stod(expand_placeholders("{metric:long:arc_length:.4}", cover, 0));
@@ -121,7 +121,30 @@ TEST_CASE("figures: the double cover's 100° and 260°, and Euler angles' 340° 
   CHECK(dot(end_short, k2.rotation) == Approx(1).margin(1e-9));
   CHECK(dot(end_long, k2.rotation) == Approx(-1).margin(1e-9));
   CHECK(angle_between(end_short, end_long) == Approx(0).margin(1e-9));  // q2 and −q2: the same rotation
-  const Scene euler = load_scene(kTutorial / "02-euler-vs-slerp.toml");
-  CHECK(std::stod(expand_placeholders("{metric:euler-body:arc_length:.4}", euler, 0)) == Approx(340).margin(0.05));
-  CHECK(std::stod(expand_placeholders("{metric:slerp-body:geodesic:.4}", euler, 0)) == Approx(20).margin(0.01));
+}
+
+TEST_CASE("figures: 02's Euler angles wrap nowhere, yet travel ×4.3 the arc slerp takes", "[figures]") {
+  const Scene s = load_scene(kTutorial / "02-euler-vs-slerp.toml");
+  // Intrinsic ZYX (a, b, c) built by hand: first about Z by a, then the turned Y by b, then X by c.
+  const auto zyx = [](double a, double b, double c) {
+    const auto turn = [](Vec3d axis, double deg) { return Quatd::from_axis_angle(axis, radians(deg)); };
+    return turn({0, 0, 1}, a) * turn({0, 1, 0}, b) * turn({1, 0, 0}, c);
+  };
+  const Quatd q1 = zyx(-80, -60, -80), q2 = zyx(80, -60, 80);
+  double path = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const double u = i / 2000.0, v = (i + 1) / 2000.0;
+    path += degrees(angle_between(zyx(-80 + 160 * u, -60, -80 + 160 * u), zyx(-80 + 160 * v, -60, -80 + 160 * v)));
+  }
+  const double arc = degrees(angle_between(q1, q2));
+  CHECK(arc == Approx(71.9).margin(0.05));
+  CHECK(path == Approx(309.1).margin(0.1));
+  CHECK(std::stod(expand_placeholders("{metric:euler-body:arc_length:.4}", s, 0)) == Approx(path).margin(0.2));
+  CHECK(std::stod(expand_placeholders("{metric:slerp-body:geodesic:.4}", s, 0)) == Approx(arc).margin(0.01));
+  CHECK(std::stod(expand_placeholders("{metric:euler-body:length_ratio:.4}", s, 0)) == Approx(path / arc).margin(0.01));
+  // No angle wraps round: every key angle within ±90°, each change under 180°.
+  for (const Key& k : s.tracks.at(0).keys) {
+    REQUIRE(k.euler);
+    for (double a : {k.euler->x, k.euler->y, k.euler->z}) CHECK(std::abs(degrees(a)) <= 90);
+  }
 }
