@@ -148,3 +148,32 @@ TEST_CASE("figures: 02's Euler angles wrap nowhere, yet travel ×4.3 the arc sle
     for (double a : {k.euler->x, k.euler->y, k.euler->z}) CHECK(std::abs(degrees(a)) <= 90);
   }
 }
+
+TEST_CASE("figures: the remarks — pure quaternions multiply as −dot + cross; Tokyo to the North Pole is 54° or 306°", "[figures]") {
+  // (0, a)(0, b) = (−a·b, a × b), against kaiten's Hamilton product, for random a and b.
+  test::Rng rng;
+  for (int i = 0; i < 100; ++i) {
+    const Vec3d a = rng.unit_vector() * rng.uniform(0.1, 3), b = rng.unit_vector() * rng.uniform(0.1, 3);
+    const Quatd p = Quatd::pure(a) * Quatd::pure(b);
+    CHECK(p.w == Approx(-dot(a, b)).margin(1e-12));
+    CHECK(length(vector_part(p) - cross(a, b)) < 1e-12);
+  }
+  const Quatd i = Quatd::pure({1, 0, 0}), j = Quatd::pure({0, 1, 0}), k = Quatd::pure({0, 0, 1});
+  CHECK(i * j == k);
+  CHECK(j * i == -k);
+  CHECK(i * i == Quatd{-1, 0, 0, 0});
+  // The globe: Tokyo as in figure 03, the North Pole +Y.
+  const Scene s = load_scene(kTutorial / "14-remarks.toml");
+  const Vec3d tokyo{0.53155, 0.59054, -0.62678}, north{0, 1, 0};
+  const double apart = degrees(std::acos(dot(normalize(tokyo), north)));
+  CHECK(apart == Approx(54.30).margin(0.005));  // Tokyo is drawn 1.2 % above the surface: its direction counts
+  CHECK(std::stod(expand_placeholders("{metric:north:arc_length:.4}", s, 0)) == Approx(apart).margin(0.05));
+  CHECK(std::stod(expand_placeholders("{metric:south:arc_length:.4}", s, 0)) == Approx(360 - apart).margin(0.05));
+  // Both routes end at the pole, one each way round.
+  const Vec3d end_north = rotate(world_orientation(s, object(s, "north"), 1), tokyo);
+  const Vec3d end_south = rotate(world_orientation(s, object(s, "south"), 1), tokyo);
+  CHECK(length(normalize(end_north) - north) < 1e-4);
+  CHECK(length(normalize(end_south) - north) < 1e-4);
+  const Vec3d half_south = rotate(world_orientation(s, object(s, "south"), 0.5), tokyo);
+  CHECK(half_south.y < -0.5);  // the long way passes the southern hemisphere
+}
