@@ -1073,6 +1073,7 @@ void SceneReader::read_overlay(const toml::table& t) {
   }
   ov.marks = f.integer("marks", 0, 2, 10000);
   ov.head = f.boolean("head", false);
+  ov.one_color = ov.kind == OverlayKind::Axes && f.has("color");
   ov.when = f.number("t", 0, 0, 1);
   if (const toml::node* n = f.get("spokes")) {
     ov.spokes = f.boolean("spokes", false);

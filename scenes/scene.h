@@ -153,6 +153,7 @@ struct Overlay {
   int marks = 0;          // Line: this many evenly spaced points along it, its ends included (0: none)
   bool spokes = false;    // Trail with dots: a thin line from the object's origin to each dot
   bool head = false;      // Trail: an arrowhead at its newest point, the way it moves
+  bool one_color = false; // Axes: all three in the overlay's colour (the scene gave one), not X red, Y green, Z blue
   double when = 0;        // Ghost: the t of the pose shown (its object and the objects under it,
                           // faded by `opacity`, hidden where the scene at this t is in front)
   Vec3d shift{0, 0, 0};   // Ghost: moved this far in the world, to stand beside the object rather than in it

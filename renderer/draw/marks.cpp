@@ -274,8 +274,9 @@ Vec3f arc_3d(Canvas& canvas, const View& view, const Vec3f& centre, const Vec3f&
 }
 
 void axes_3d(Canvas& canvas, const View& view, const Typesetter& text, const Vec3f& origin, float length, int ticks,
-             float width, DepthMode depth, const Quatf& frame, float hidden_dash) {
-  const Vec3f colors[3] = {{0.80f, 0.08f, 0.06f}, {0.06f, 0.55f, 0.10f}, {0.08f, 0.22f, 0.85f}};
+             float width, DepthMode depth, const Quatf& frame, float hidden_dash, const std::optional<Vec3f>& one_color) {
+  Vec3f colors[3] = {{0.80f, 0.08f, 0.06f}, {0.06f, 0.55f, 0.10f}, {0.08f, 0.22f, 0.85f}};
+  if (one_color) colors[0] = colors[1] = colors[2] = *one_color;
   const char* names[3] = {"X", "Y", "Z"};
   for (int k = 0; k < 3; ++k) {
     Mark3D m = mark_3d(solid_stroke(width, colors[k]), depth, 0.25f);

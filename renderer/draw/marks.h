@@ -73,7 +73,8 @@ inline void great_circle(Canvas& c, const View& v, const Vec3f& centre, float ra
 // marks per axis and the letters at the tips: the world's, or a frame turned by `frame`
 // (an object's own axes).
 void axes_3d(Canvas& canvas, const View& view, const Typesetter& text, const Vec3f& origin, float length, int ticks,
-             float width = 2.5f, DepthMode depth = DepthMode::OnTop, const Quatf& frame = {}, float hidden_dash = 0);
+             float width = 2.5f, DepthMode depth = DepthMode::OnTop, const Quatf& frame = {}, float hidden_dash = 0,
+             const std::optional<Vec3f>& one_color = std::nullopt);  // all three in one colour (fixed axes beside turned ones)
 // The edges of a mesh (each once) under a model matrix.
 void wireframe_3d(Canvas& canvas, const View& view, const Mesh& mesh, const Mat4f& world_from_model, const Mark3D& mark);
 // Three gimbal rings: the outer one turned by `outer`, the middle by outer * middle, the
