@@ -86,7 +86,10 @@ TEST_CASE("figures: Fig 12b's q_tot is q3 q2 q1 of its three angles, and the cub
   CHECK(q_tot.w == Approx(0.701).margin(5e-4));
   // The order matters: q1 q2 q3 is another rotation.
   CHECK_FALSE(same(q1 * q2 * q3, q_tot));
-  // And the turn to it has no lock: slerp's speed is even, where Euler angles at θy = 90° lock.
+  // The angles still lock (what the figure says): at θy = 90°, Rz(c) Ry(90°) Rx(a) = Rz(c − a) Ry(90°),
+  // so adding the same to θx and θz changes nothing.
+  for (double d : {-40.0, 10.0, 75.0}) CHECK(same(turn({0, 0, 1}, 45 + d) * q2 * turn({1, 0, 0}, 30 + d), q_tot));
+  // And the turn to q_tot has none: one slerp, at an even speed.
   CHECK(stated(s, "{metric:cube:speed_ratio:.4}") == Approx(1).margin(1e-3));
 }
 
