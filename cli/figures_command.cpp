@@ -7,10 +7,10 @@
 #include <cmath>
 #include <cstring>
 #include <iostream>
-#include <map>
 
 #include "arguments.h"
 #include "compare/report.h"
+#include "renderer/draw/text.h"
 #include "renderer/io/errors.h"
 #include "scenes/load.h"
 #include "sequence/render.h"
@@ -36,11 +36,8 @@ struct Figure {
 };
 
 // kaiten's text markup as HTML: q_{1} and x^{2} as sub- and superscripts, \theta and its kin
-// as their characters (renderer/draw/text.h).
+// as the characters the typesetter draws for them (renderer/draw/text.h).
 std::string markup_html(const std::string& text) {
-  static const std::map<std::string, std::string> kSymbols = {
-      {"theta", "θ"}, {"phi", "φ"}, {"pi", "π"}, {"Omega", "Ω"}, {"omega", "ω"}, {"circ", "°"}, {"times", "×"}, {"cdot", "·"},
-      {"perp", "⊥"}, {"parallel", "∥"}, {"to", "→"}, {"sqrt", "√"}, {"infty", "∞"}, {"alpha", "α"}, {"beta", "β"}};
   std::string out;
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
@@ -63,8 +60,8 @@ std::string markup_html(const std::string& text) {
         out += html_escape(text.substr(i + 1, 1)), ++i;
         continue;
       }
-      const auto it = kSymbols.find(name);
-      out += it == kSymbols.end() ? html_escape(name) : it->second;
+      const std::string symbol = markup_symbol(name);  // the typesetter's own table
+      out += symbol.empty() ? html_escape(name) : symbol;
       i = k - 1;
     } else {
       out += html_escape(std::string(1, c));

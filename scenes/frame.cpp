@@ -101,39 +101,43 @@ View FrameRenderer::Impl::render_panel(std::size_t p, const std::vector<Mat4d>& 
   return view;
 }
 
-// Onion skins: each ghost of the panel, its object (and the objects under it) at the ghost's t,
-// rendered on its own and laid over the panel faded, where it is in front of the scene now.
+// A ghost: its object (and the objects under it) at the ghost's t, moved by its shift, rendered
+// alone with the panel's camera on a transparent background, once.
+const FrameRenderer::Impl::Ghost& FrameRenderer::Impl::ghost_of(const Overlay& ov, std::size_t p, const View& view) {
+  if (const auto it = ghosts.find(&ov); it != ghosts.end()) return it->second;
+  FrameSettings fs = renderers[p].settings();
+  fs.transparent = true, fs.keep_depth = true;
+  Renderer renderer(fs);
+  const std::vector<Mat4d> then = world_matrices(scene, ov.when);
+  std::vector<DrawItem> items;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    bool under = false;  // the ghost's object or one of its descendants (parents come first)
+    for (int k = int(i); k >= 0 && !under; k = scene.objects[std::size_t(k)].parent) under = k == ov.object;
+    const Object& o = scene.objects[i];
+    if (!under || !o.mesh) continue;
+    Mat4d moved = then[i];
+    moved.cols[3] = moved.cols[3] + Vec4d{ov.shift.x, ov.shift.y, ov.shift.z, 0};
+    DrawItem item;
+    item.mesh = o.mesh.get(), item.world_from_model = to_f(moved), item.material = o.material, item.cull = o.cull;
+    items.push_back(item);
+  }
+  Ghost g;
+  renderer.render(view.camera, scene.lights, items, g.image);
+  g.depth = renderer.depth();
+  return ghosts.emplace(&ov, std::move(g)).first->second;
+}
+
+// Onion skins: each ghost of the panel laid over it faded, where it is in front of the scene now.
 void FrameRenderer::Impl::draw_ghosts(Canvas& canvas, std::size_t p, const View& view) {
   for (const Overlay& ov : scene.overlays) {
     if (ov.kind != OverlayKind::Ghost || ov.panel != int(p)) continue;
-    if (ghost_renderers.size() <= p) ghost_renderers.resize(scene.panels.size());
-    if (!ghost_renderers[p]) {
-      FrameSettings fs = renderers[p].settings();
-      fs.transparent = true, fs.keep_depth = true;
-      ghost_renderers[p] = std::make_unique<Renderer>(fs);
-    }
-    const std::vector<Mat4d> then = world_matrices(scene, ov.when);
-    std::vector<DrawItem> items;
-    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-      bool under = false;  // the ghost's object or one of its descendants (parents come first)
-      for (int k = int(i); k >= 0 && !under; k = scene.objects[std::size_t(k)].parent) under = k == ov.object;
-      const Object& o = scene.objects[i];
-      if (!under || !o.mesh) continue;
-      DrawItem item;
-      Mat4d moved = then[i];
-      moved.cols[3] = moved.cols[3] + Vec4d{ov.shift.x, ov.shift.y, ov.shift.z, 0};
-      item.mesh = o.mesh.get(), item.world_from_model = to_f(moved), item.material = o.material, item.cull = o.cull;
-      items.push_back(item);
-    }
-    Image ghost;
-    ghost_renderers[p]->render(view.camera, scene.lights, items, ghost);
-    const std::vector<float>& ghost_depth = ghost_renderers[p]->depth();
+    const Ghost& ghost = ghost_of(ov, p, view);
     const std::vector<float>& now = renderers[p].depth();
-    for (int y = 0; y < ghost.height; ++y)
-      for (int x = 0; x < ghost.width; ++x) {
-        const std::uint8_t* px = ghost.pixel(x, y);
-        const std::size_t i = std::size_t(y) * std::size_t(ghost.width) + std::size_t(x);
-        if (!px[3] || (i < now.size() && now[i] < 1.0f && !(ghost_depth[i] < now[i]))) continue;  // behind the scene of this frame
+    for (int y = 0; y < ghost.image.height; ++y)
+      for (int x = 0; x < ghost.image.width; ++x) {
+        const std::uint8_t* px = ghost.image.pixel(x, y);
+        const std::size_t i = std::size_t(y) * std::size_t(ghost.image.width) + std::size_t(x);
+        if (!px[3] || (i < now.size() && now[i] < 1.0f && !(ghost.depth[i] < now[i]))) continue;  // behind the scene of this frame
         const Vec3f c{decode_channel(px[0], scene.encoding), decode_channel(px[1], scene.encoding), decode_channel(px[2], scene.encoding)};
         canvas.blend_pixel(view.x + x, view.y + y, c, ov.stroke.paint.opacity * px[3] / 255.0f);
       }

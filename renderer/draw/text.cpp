@@ -110,6 +110,19 @@ const std::map<std::string, char32_t>& symbols() {
 
 }  // namespace
 
+std::string markup_symbol(std::string_view name) {
+  const auto it = symbols().find(std::string(name));
+  if (it == symbols().end()) return {};
+  const char32_t c = it->second;  // all in the Basic Multilingual Plane: two or three bytes
+  std::string out;
+  if (c < 0x800) {
+    out += char(0xC0 | (c >> 6)), out += char(0x80 | (c & 0x3F));
+  } else {
+    out += char(0xE0 | (c >> 12)), out += char(0x80 | ((c >> 6) & 0x3F)), out += char(0x80 | (c & 0x3F));
+  }
+  return out;
+}
+
 Typesetter::Typesetter(std::shared_ptr<const Font> primary, std::shared_ptr<const Font> fallback)
     : primary_(std::move(primary)), fallback_(std::move(fallback)) {
   if (!primary_) throw FontError("a typesetter needs a font");

@@ -109,4 +109,8 @@ class Typesetter {
 // UTF-8 to code points; throws FontError on malformed input.
 std::u32string decode_utf8(std::string_view text);
 
+// The character a markup symbol stands for, as UTF-8 ("theta" gives "θ"); empty when the
+// markup has no such symbol. For writing the same texts elsewhere (the gallery's HTML).
+std::string markup_symbol(std::string_view name);
+
 }  // namespace kaiten

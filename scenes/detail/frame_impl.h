@@ -72,7 +72,13 @@ struct FrameRenderer::Impl {
   std::string where(const TextRecord& r) const;
   View view_of(std::size_t panel) const;
   View render_panel(std::size_t p, const std::vector<Mat4d>& world);
-  std::vector<std::unique_ptr<Renderer>> ghost_renderers;  // a panel's, made when it first shows a ghost
+  // A ghost's pose is fixed and so is its panel's camera: rendered once, with its depth.
+  struct Ghost {
+    Image image;
+    std::vector<float> depth;
+  };
+  std::map<const Overlay*, Ghost> ghosts;
+  const Ghost& ghost_of(const Overlay& ov, std::size_t p, const View& view);
   void draw_ghosts(Canvas& canvas, std::size_t p, const View& view);
   // plots.cpp
   const Plot& full_plot(std::size_t p);
