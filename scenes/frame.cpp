@@ -72,6 +72,11 @@ void FrameRenderer::Impl::check_text() const {
     if (p.plot()) check(p.title_at, "panel " + p.name + ": x_label", p.plot_x_label), check(p.title_at, "panel " + p.name + ": y_label", p.plot_y_label);
   }
   check(scene.caption_at, "layout.caption", expand_placeholders(scene.caption, scene, 0));
+  try {  // read before the objects it names, so its placeholders are checked here
+    check_placeholders(scene.figure.takeaway, scene);
+  } catch (const std::invalid_argument& e) {
+    throw SceneError((scene.figure.takeaway_at.empty() ? scene.file.string() : scene.figure.takeaway_at) + ": figure.takeaway: " + e.what());
+  }
   check(scene.figure.takeaway_at, "figure.takeaway", expand_placeholders(scene.figure.takeaway, scene, 0));
   for (const Overlay& ov : scene.overlays) check(ov.at_source, "overlay text", expand_placeholders(ov.text, scene, 0));
 }

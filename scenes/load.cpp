@@ -1059,8 +1059,10 @@ void SceneReader::read_overlay(const toml::table& t) {
   check_overlay_keys(f, t, ov.kind);
   const bool plane = ov.panel >= 0 && s.panels[std::size_t(ov.panel)].kind == PanelKind::Plane;
   if (plane && (ov.kind == OverlayKind::Axes || ov.kind == OverlayKind::Gimbal || ov.kind == OverlayKind::Ghost))
-    f.fail(*f.get("kind"), f.name("kind") + ": panel " + s.panels[std::size_t(ov.panel)].name + " is a plane, which has its own axes; " +
-                               (ov.kind == OverlayKind::Axes ? "axes" : ov.kind == OverlayKind::Gimbal ? "a gimbal" : "a ghost") + " goes in a view");
+    f.fail(*f.get("kind"), f.name("kind") + ": panel " + s.panels[std::size_t(ov.panel)].name + " is a plane" +
+                               (ov.kind == OverlayKind::Axes ? ", which has its own axes; axes go"
+                                : ov.kind == OverlayKind::Gimbal ? ", which has its own axes; a gimbal goes"
+                                                                 : ", which shows no objects; a ghost goes") + " in a view");
   ov.radius = f.number("radius", ov.radius, 1e-6, 1e6);
   // What of a mark in a view the scene hides: dashed (lines; points and labels faded), faded, or not drawn.
   if (plane && f.has("hidden"))

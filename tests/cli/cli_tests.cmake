@@ -130,6 +130,8 @@ foreach(lang en ja)
 endforeach()
 kaiten_cli_test("check-layout finds text over text" 1 stdout "frame 0: panel 'p': \"second\" prints over \"first\" \\([0-9]+ px\\)"
                 check-layout ${CMAKE_CURRENT_SOURCE_DIR}/data/layout/text-over-text.toml)
+kaiten_cli_test("a takeaway's placeholders are checked where it is written" 1 stderr "bad-takeaway.toml:4:12: figure.takeaway: .*no object is named \"nobody\""
+                check-layout ${CMAKE_CURRENT_SOURCE_DIR}/data/layout/bad-takeaway.toml)
 kaiten_cli_test("check-layout finds text cut by its panel" 1 stdout "panel 'p': \"a text far too long for its panel.*\" is cut by its edge"
                 check-layout ${CMAKE_CURRENT_SOURCE_DIR}/data/layout/text-cut.toml)
 kaiten_cli_test("verify scenes needs a folder" 64 stderr "--scenes .*tetra.obj is a regular file, not a folder of scene files"
