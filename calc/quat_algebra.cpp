@@ -149,9 +149,10 @@ Quatd with_exponent(const Quatd& m, long e, const std::string& verb) {
   return q;
 }
 
-void quat_arithmetic(const std::string& verb, const std::vector<Operand>& operands, const QuatOutput& how, std::ostream& out) {
+// The value of mul, add or sub, with each partial result (partial[i]: the first i + 1 operands).
+Quatd combine(const std::string& verb, const std::vector<Operand>& operands, std::vector<Quatd>& partial) {
   Quatd result = operands.front().q;
-  std::vector<Quatd> partial{result};
+  partial = {result};
   if (verb == "mul") {
     auto [m, e] = split_exponent(result);
     long exponent = e;
@@ -170,6 +171,29 @@ void quat_arithmetic(const std::string& verb, const std::vector<Operand>& operan
     }
   }
   require_finite(result, verb);
+  return result;
+}
+
+Quatd scaled(double s, const Quatd& q) {
+  const auto [m, e] = split_exponent(q);
+  int es = 0;
+  const double ms = s == 0 ? 0 : std::frexp(s, &es);
+  return with_exponent(ms * m, long(e) + es, "scale");
+}
+
+double dotted(const Quatd& a, const Quatd& b) {
+  const auto [ma, ea] = split_exponent(a);
+  const auto [mb, eb] = split_exponent(b);
+  const double md = dot(ma, mb);
+  const double d = md == 0 ? 0 : std::ldexp(md, int(std::clamp(long(ea) + eb, -20000L, 20000L)));
+  if (!std::isfinite(d)) throw InputError("dot: the result overflows double precision");
+  if (d == 0 && md != 0) throw InputError("dot: the result underflows double precision (below 4.9e-324, and it is not 0)");
+  return d;
+}
+
+void quat_arithmetic(const std::string& verb, const std::vector<Operand>& operands, const QuatOutput& how, std::ostream& out) {
+  std::vector<Quatd> partial;
+  const Quatd result = combine(verb, operands, partial);
   if (how.json) {
     Json ops = Json::array();
     for (const Operand& o : operands) ops.push(json_operand(o));
@@ -204,10 +228,7 @@ void quat_arithmetic(const std::string& verb, const std::vector<Operand>& operan
 }
 
 void quat_scale(double s, const Operand& q, const QuatOutput& how, std::ostream& out) {
-  const auto [m, e] = split_exponent(q.q);
-  int es = 0;
-  const double ms = s == 0 ? 0 : std::frexp(s, &es);
-  const Quatd r = with_exponent(ms * m, long(e) + es, "scale");
+  const Quatd r = scaled(s, q.q);
   if (how.json) {
     out << Json::object().set("verb", "scale").set("scalar", s).set("operands", Json::array().push(json_operand(q))).set("result", json_quat(r)).dump()
         << "\n";
@@ -222,12 +243,7 @@ void quat_scale(double s, const Operand& q, const QuatOutput& how, std::ostream&
 }
 
 void quat_dot(const Operand& a, const Operand& b, const QuatOutput& how, std::ostream& out) {
-  const auto [ma, ea] = split_exponent(a.q);
-  const auto [mb, eb] = split_exponent(b.q);
-  const double md = dot(ma, mb);
-  const double d = md == 0 ? 0 : std::ldexp(md, int(std::clamp(long(ea) + eb, -20000L, 20000L)));
-  if (!std::isfinite(d)) throw InputError("dot: the result overflows double precision");
-  if (d == 0 && md != 0) throw InputError("dot: the result underflows double precision (below 4.9e-324, and it is not 0)");
+  const double d = dotted(a.q, b.q);
   if (how.json) {
     out << Json::object().set("verb", "dot").set("operands", Json::array().push(json_operand(a)).push(json_operand(b))).set("result", d).dump() << "\n";
     return;
@@ -243,20 +259,27 @@ void quat_dot(const Operand& a, const Operand& b, const QuatOutput& how, std::os
   out << "  = " << num(d) << "\n";
 }
 
-void quat_unary(const std::string& verb, const Operand& q, const QuatOutput& how, std::ostream& out) {
+// conj, inv, normalize, exp or log of one operand (norm is a number: |q| as the real quaternion).
+Quatd unary(const std::string& verb, const Operand& q) {
   const Quatd& a = q.q;
-  const double n2 = norm_squared(a), n = norm(a);
-  if ((verb == "inv" || verb == "normalize" || verb == "log") && n == 0)
+  if ((verb == "inv" || verb == "normalize" || verb == "log") && norm(a) == 0)
     throw InputError(verb + ": " + in_quotes(q.text) + " is 0, which has " +
                      (verb == "inv" ? "no inverse (q̄ / |q|² divides by 0)" : verb == "log" ? "no logarithm" : "no direction to normalize to"));
-  const bool scalar = verb == "norm";
-  Quatd r;
+  Quatd r{norm(a), 0, 0, 0};
   if (verb == "conj") r = conjugate(a);
   if (verb == "inv") r = inverse(a);
   if (verb == "normalize") r = normalize(a);
   if (verb == "exp") r = exp(a);
   if (verb == "log") r = log(a);
-  if (!scalar) require_finite(r, verb);
+  require_finite(r, verb);
+  return r;
+}
+
+void quat_unary(const std::string& verb, const Operand& q, const QuatOutput& how, std::ostream& out) {
+  const Quatd& a = q.q;
+  const double n2 = norm_squared(a), n = norm(a);
+  const bool scalar = verb == "norm";
+  const Quatd r = scalar ? Quatd{n, 0, 0, 0} : unary(verb, q);
   if (scalar && !std::isfinite(n)) throw InputError("norm: |q| = " + norm_text(a) + " is beyond double precision (1.8e308)");
   if (how.json) {
     Json j = Json::object().set("verb", verb).set("operands", Json::array().push(json_operand(q)));
@@ -463,6 +486,47 @@ void quat_route(const Place& from, const Place& to, int samples, const QuatOutpu
       out << line;
     }
   }
+}
+
+Value evaluate(std::string_view expression) {
+  std::vector<std::string> words;
+  for (std::size_t at = 0; at < expression.size();) {
+    const std::size_t start = expression.find_first_not_of(' ', at);
+    if (start == std::string_view::npos) break;
+    const std::size_t end = std::min(expression.find(' ', start), expression.size());
+    words.emplace_back(expression.substr(start, end - start));
+    at = end;
+  }
+  const std::string form = "mul, add or sub A B [C ...], scale S Q, dot A B, or conj, inv, norm or normalize Q";
+  if (words.empty()) throw InputError("an empty calculation: write " + form);
+  const std::string verb = words.front();
+  std::vector<Operand> operands;
+  const std::size_t first = verb == "scale" ? 2 : 1;
+  for (std::size_t i = first; i < words.size(); ++i) operands.push_back(parse_operand(words[i]));
+  const auto need = [&](bool ok, const std::string& what) {
+    if (!ok) throw InputError("'" + std::string(expression) + "': " + verb + " takes " + what);
+  };
+  if (verb == "mul" || verb == "add" || verb == "sub") {
+    need(operands.size() >= 2, "two or more quaternions");
+    std::vector<Quatd> partial;
+    return {false, 0, combine(verb, operands, partial)};
+  }
+  if (verb == "scale") {
+    need(words.size() == 3, "a number and a quaternion, scale S Q");
+    const Operand s = parse_operand(words[1]);
+    need(!s.rotation && vector_part(s.q) == Vec3d{}, "a number first, scale S Q");
+    return {false, 0, scaled(s.q.w, operands.front().q)};
+  }
+  if (verb == "dot") {
+    need(operands.size() == 2, "two quaternions");
+    return {true, dotted(operands[0].q, operands[1].q), {}};
+  }
+  if (verb == "conj" || verb == "inv" || verb == "norm" || verb == "normalize") {
+    need(operands.size() == 1, "one quaternion");
+    const Quatd r = unary(verb, operands.front());
+    return {verb == "norm", r.w, r};
+  }
+  throw InputError("'" + std::string(expression) + "': unknown calculation '" + verb + "' (" + form + ")");
 }
 
 }  // namespace kaiten::calc

@@ -40,6 +40,16 @@ void quat_unary(const std::string& verb, const Operand& q, const QuatOutput& how
 void quat_pow(const Operand& q, double t, const QuatOutput& how, std::ostream& out);
 void quat_table(const QuatOutput& how, std::ostream& out);
 
+// One calculation's value, for a figure's text ({calc:mul 1,2,3,4 5,6,7,8} in a scene): mul,
+// add or sub of two or more operands, scale S Q, dot A B, conj, inv, norm or normalize Q, the
+// operands as the command takes them. Throws InputError naming the calculation.
+struct Value {
+  bool is_number = false;  // norm and dot: `number`; the others: `q`
+  double number = 0;
+  Quatd q;
+};
+Value evaluate(std::string_view expression);
+
 struct Place {
   std::string text;
   double lat = 0, lon = 0;  // degrees

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "calc/quat_algebra.h"
 #include "load.h"
 #include "math/metrics.h"
 #include "tracks.h"
@@ -44,8 +45,27 @@ std::string metric_names() {
   return s;
 }
 
-// Parse "{...}" contents: NAME[:OBJECT][:CONVENTION][:.P].
+// Parse "{...}" contents: NAME[:OBJECT][:CONVENTION][:.P], or calc:EXPRESSION[:.P] (the
+// expression may hold colons of its own: x:90).
 Placeholder parse_placeholder(const std::string& body, const Scene& scene) {
+  if (body.rfind("calc:", 0) == 0) {
+    Placeholder p;
+    p.what = "calc";
+    p.object = body.substr(5);
+    const auto colon = p.object.rfind(':');
+    const std::string last = colon == std::string::npos ? "" : p.object.substr(colon + 1);
+    if (last.size() >= 2 && last[0] == '.' && last.find_first_not_of("0123456789", 1) == std::string::npos) {  // :.P
+      if (last.size() > 3 || std::stoi(last.substr(1)) > 12) throw std::invalid_argument("{" + body + "}: a precision of at most 12 digits");
+      p.precision = std::stoi(last.substr(1));
+      p.object.erase(colon);
+    }
+    try {
+      calc::evaluate(p.object);
+    } catch (const std::exception& e) {
+      throw std::invalid_argument("{" + body + "}: " + e.what());
+    }
+    return p;
+  }
   std::vector<std::string> parts;
   for (std::size_t start = 0;;) {
     const auto colon = body.find(':', start);
@@ -97,7 +117,7 @@ Placeholder parse_placeholder(const std::string& body, const Scene& scene) {
     }
     return p;
   }
-  throw std::invalid_argument("{" + body + "}: unknown placeholder (frame, frames, t, quat, angle, turned, theta, axis, euler, matrix, metric)");
+  throw std::invalid_argument("{" + body + "}: unknown placeholder (frame, frames, t, quat, angle, turned, theta, axis, euler, matrix, metric, calc)");
 }
 
 // Placeholders in a text, and the markup groups around them: a `{` right after `_` or `^`
@@ -139,6 +159,29 @@ std::string fixed(double v, int precision) {
   return buf[0] == '-' ? "\u2212" + std::string(buf + 1) : std::string(buf);
 }
 
+// A calculation's value as a figure writes it: whole numbers as they are, others with
+// `precision` decimals (3 unless given); a quaternion in the article's w + xi + yj + zk, its
+// zero terms left out and ±1 written as ±i.
+std::string typeset_value(const calc::Value& v, int precision) {
+  const auto whole = [](double c) { return std::abs(c) < 1e15 && std::abs(c - std::round(c)) < 1e-9; };
+  const auto number = [&](double c, bool all_whole) { return all_whole ? fixed(std::round(c), 0) : fixed(c, precision < 0 ? 3 : precision); };
+  if (v.is_number) return number(v.number, whole(v.number) && precision < 0);
+  const double c[4] = {v.q.w, v.q.x, v.q.y, v.q.z};
+  const bool all_whole = precision < 0 && std::all_of(std::begin(c), std::end(c), whole);
+  const char* unit[4] = {"", "i", "j", "k"};
+  std::string out;
+  for (int k = 0; k < 4; ++k) {
+    std::string n = number(c[k], all_whole);
+    if (n.find_first_not_of("0.") == std::string::npos) continue;  // 0 at this precision
+    const bool negative = n.rfind("\u2212", 0) == 0;
+    if (negative) n.erase(0, std::string("−").size());
+    if (k > 0 && n == "1") n.clear();
+    out += out.empty() ? (negative ? "−" : "") : (negative ? " − " : " + ");
+    out += n + unit[k];
+  }
+  return out.empty() ? "0" : out;
+}
+
 }  // namespace
 
 void check_placeholders(const std::string& text, const Scene& scene) {
@@ -155,6 +198,7 @@ std::string expand_placeholders(const std::string& text, const Scene& scene, int
     if (p.what == "frame") return std::to_string(frame);
     if (p.what == "frames") return std::to_string(scene.frames);
     if (p.what == "t") return fixed(t, p.precision < 0 ? 2 : p.precision);
+    if (p.what == "calc") return typeset_value(calc::evaluate(p.object), p.precision);
     int index = 0;
     while (scene.objects[std::size_t(index)].name != p.object) ++index;
     if (p.what == "metric") {

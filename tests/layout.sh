@@ -10,9 +10,9 @@ declare -A may=(
   [renderer/raster]="math renderer/io renderer/raster"
   [renderer/draw]="math renderer/io renderer/raster renderer/draw"
   [calc]="math renderer/io calc"
-  [scenes]="math renderer/io renderer/raster renderer/draw scenes"
+  [scenes]="math renderer/io renderer/raster renderer/draw calc scenes"
   [compare]="math renderer/io compare"
-  [sequence]="math renderer/io renderer/raster renderer/draw scenes compare sequence"
+  [sequence]="math renderer/io renderer/raster renderer/draw calc scenes compare sequence"
   [cli]="math renderer/io renderer/raster renderer/draw calc scenes compare sequence cli"
 )
 library_of() {  # the library a path of the tree belongs to (empty: none)

@@ -172,3 +172,33 @@ TEST_CASE("quat route: antipodes turn evenly, and one place at a pole is no dist
   CHECK_THAT(pole.str(), Catch::Contains("0° of arc = 0 km") && Catch::Contains("×1 the great circle") && Catch::Contains("none: the two are one place"));
   CHECK_THROWS_WITH(parse_place("-90.0000001,0"), Catch::Contains("latitude -90.000000099999994 is not from -90 to 90"));
 }
+
+TEST_CASE("quat evaluate: a calculation's value for a figure's text, as the verbs compute it", "[calc][quat][algebra][article]") {
+  CHECK(evaluate("mul 1,2,3,4 5,6,7,8").q == result_of("mul", {"1,2,3,4", "5,6,7,8"}));
+  CHECK(evaluate("mul 1,2,3,4 5,6,7,8").q == Quatd{-60, 12, 30, 24});
+  CHECK(evaluate("mul i j k").q == Quatd{-1, 0, 0, 0});
+  CHECK(evaluate("add  1,2,3,4   5,6,7,8").q == Quatd{6, 8, 10, 12});  // words apart by any spaces
+  CHECK(evaluate("sub 1,2,3,4 5,6,7,8").q == Quatd{-4, -4, -4, -4});
+  CHECK(evaluate("scale 2 1,2,3,4").q == Quatd{2, 4, 6, 8});
+  CHECK(evaluate("conj 1,2,3,4").q == Quatd{1, -2, -3, -4});
+  CHECK(evaluate("inv 1,2,3,4").q == result_of("inv", {"1,2,3,4"}));
+  CHECK(evaluate("normalize 1,2,3,4").q == result_of("normalize", {"1,2,3,4"}));
+  const Value n = evaluate("norm 1,2,3,4");
+  CHECK(n.is_number);
+  CHECK(n.number == Approx(std::sqrt(30.0)).epsilon(1e-15));
+  const Value d = evaluate("dot 1,2,3,4 5,6,7,8");
+  CHECK(d.is_number);
+  CHECK(d.number == 70);
+  // A rotation token is its unit quaternion: z:80 i z:-80 is i turned 80° about k.
+  const Quatd turned = evaluate("mul z:80 i z:-80").q;
+  CHECK(turned.w == Approx(0).margin(1e-15));
+  CHECK(turned.x == Approx(std::cos(radians(80.0))).epsilon(1e-14));
+  CHECK(turned.y == Approx(std::sin(radians(80.0))).epsilon(1e-14));
+  CHECK_THROWS_WITH(evaluate(""), Catch::Contains("an empty calculation"));
+  CHECK_THROWS_WITH(evaluate("mul 1,2,3,4"), Catch::Contains("mul takes two or more quaternions"));
+  CHECK_THROWS_WITH(evaluate("scale i 1,2,3,4"), Catch::Contains("a number first"));
+  CHECK_THROWS_WITH(evaluate("norm 1,2,3,4 1"), Catch::Contains("norm takes one quaternion"));
+  CHECK_THROWS_WITH(evaluate("inv 0"), Catch::Contains("is 0, which has no inverse"));
+  CHECK_THROWS_WITH(evaluate("root 4"), Catch::Contains("unknown calculation 'root'"));
+  CHECK_THROWS_WITH(evaluate("add 1,2,3 i"), Catch::Contains("has 3 numbers"));
+}

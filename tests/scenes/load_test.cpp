@@ -390,3 +390,21 @@ track = "spin"
   CHECK(expand_placeholders("{quat:cube:z:.3}", s, 3) == "0.707");
   CHECK_THROWS_WITH(check_placeholders("{quat:cube:v}", s), Catch::Contains("a quaternion's components are w, x, y and z"));
 }
+
+TEST_CASE("scene: {calc:...} typesets the calculator's value, and a bad calculation is the scene's error", "[scenes][load][placeholders]") {
+  const Scene s = parse_scene("[[object]]\nname = \"cube\"\nshape = \"cube\"\n", "calc.toml");
+  CHECK(expand_placeholders("{calc:mul 1,2,3,4 5,6,7,8}", s, 0) == "\u2212" "60 + 12i + 30j + 24k");
+  CHECK(expand_placeholders("{calc:mul 5,6,7,8 1,2,3,4}", s, 0) == "\u2212" "60 + 20i + 14j + 32k");
+  CHECK(expand_placeholders("{calc:mul i j}", s, 0) == "k");                 // a lone unit, no "1k"
+  CHECK(expand_placeholders("{calc:mul j i}", s, 0) == "\u2212" "k");
+  CHECK(expand_placeholders("{calc:conj 1,2,3,4}", s, 0) == "1 \u2212 2i \u2212 3j \u2212 4k");
+  CHECK(expand_placeholders("{calc:mul 1,2,3,4 1,-2,-3,-4}", s, 0) == "30");  // q q̄ = |q|²: the zero terms left out
+  CHECK(expand_placeholders("{calc:norm 1,2,3,4}", s, 0) == "5.477");
+  CHECK(expand_placeholders("{calc:normalize 1,2,3,4:.2}", s, 0) == "0.18 + 0.37i + 0.55j + 0.73k");
+  CHECK(expand_placeholders("{calc:inv 1,2,3,4:.4}", s, 0) == "0.0333 \u2212 0.0667i \u2212 0.1000j \u2212 0.1333k");
+  CHECK(expand_placeholders("{calc:mul z:80 i z:-80}", s, 0) == "0.174i + 0.985j");  // colons of its own, and w = 0 left out
+  CHECK(expand_placeholders("{calc:mul x:90 x:-90}", s, 0) == "1");
+  CHECK_THROWS_WITH(check_placeholders("{calc:mul 1,2,3}", s), Catch::Contains("{calc:mul 1,2,3}: ") && Catch::Contains("has 3 numbers"));
+  CHECK_THROWS_WITH(check_placeholders("{calc:cube 1}", s), Catch::Contains("unknown calculation 'cube'"));
+  CHECK_THROWS_WITH(check_placeholders("{calc:norm 1:.13}", s), Catch::Contains("a precision of at most 12 digits"));
+}
