@@ -212,9 +212,11 @@ void FrameRenderer::Impl::draw_plane_overlay(Canvas& canvas, const Overlay& ov, 
       }
       points.push_back(at(ov.point));
       canvas.stroke(points, ov.stroke);
-      if (ov.head && points.size() >= 3) {  // the way it moves: a head on its last stretch
-        const std::size_t back = std::min<std::size_t>(points.size() - 1, std::max<std::size_t>(2, points.size() / 20));
-        arrow_2d(canvas, points[points.size() - 1 - back], points.back(), ov.stroke, head);
+      if (ov.head && points.size() >= 2) {  // the way it moves: a head on its last stretch, at least 1.5 heads long
+        std::size_t back = points.size() - 1;
+        while (back > 0 && length(points.back() - points[back - 1]) < 1.5f * head) --back;
+        if (back > 0) --back;
+        arrow_2d(canvas, points[back], points.back(), ov.stroke, head);
       }
       break;
     }

@@ -90,7 +90,7 @@ Placeholder parse_placeholder(const std::string& body, const Scene& scene) {
     return p;
   }
   if (p.what == "quat" || p.what == "angle" || p.what == "axis" || p.what == "euler" || p.what == "matrix" || p.what == "metric" ||
-      p.what == "turned" || p.what == "theta") {
+      p.what == "turned" || p.what == "theta" || p.what == "phi") {
     if (p.what == "euler") need(3, "{euler:OBJECT:CONVENTION} or {euler:OBJECT:CONVENTION:.1}");
     else if (p.what == "quat" && parts.size() == 3) {  // one component, {quat:OBJECT:w}
       if (parts[2] != "w" && parts[2] != "x" && parts[2] != "y" && parts[2] != "z")
@@ -102,7 +102,7 @@ Placeholder parse_placeholder(const std::string& body, const Scene& scene) {
       for (std::size_t k = 2; k < parts.size(); ++k)
         if (parts[k] != "1" && parts[k] != "2" && parts[k] != "3") throw std::invalid_argument("{" + body + "}: a matrix's rows and columns are 1, 2 or 3");
       p.convention = parts[2] + (parts.size() == 4 ? parts[3] : "");
-    } else need(2, "{quat:OBJECT}, {quat:OBJECT:w}, {angle:OBJECT}, {turned:OBJECT}, {theta:OBJECT}, {axis:OBJECT}, {matrix:OBJECT}, {matrix:OBJECT:ROW} or {matrix:OBJECT:ROW:COLUMN}, with :.P for the precision");
+    } else need(2, "{quat:OBJECT}, {quat:OBJECT:w}, {angle:OBJECT}, {phi:OBJECT}, {turned:OBJECT}, {theta:OBJECT}, {axis:OBJECT}, {matrix:OBJECT}, {matrix:OBJECT:ROW} or {matrix:OBJECT:ROW:COLUMN}, with :.P for the precision");
     p.object = parts[1];
     if (std::none_of(scene.objects.begin(), scene.objects.end(), [&](const Object& o) { return o.name == p.object; }))
       throw std::invalid_argument("{" + body + "}: no object is named \"" + p.object + "\" (objects come before overlays)");
@@ -117,7 +117,7 @@ Placeholder parse_placeholder(const std::string& body, const Scene& scene) {
     }
     return p;
   }
-  throw std::invalid_argument("{" + body + "}: unknown placeholder (frame, frames, t, quat, angle, turned, theta, axis, euler, matrix, metric, calc)");
+  throw std::invalid_argument("{" + body + "}: unknown placeholder (frame, frames, t, quat, angle, phi, turned, theta, axis, euler, matrix, metric, calc)");
 }
 
 // Placeholders in a text, and the markup groups around them: a `{` right after `_` or `^`
@@ -248,6 +248,7 @@ std::string expand_placeholders(const std::string& text, const Scene& scene, int
     if (p.what == "quat") return "(" + fixed(q.w, prec) + ", " + fixed(q.x, prec) + ", " + fixed(q.y, prec) + ", " + fixed(q.z, prec) + ")";
     const auto aa = to_axis_angle(q);
     if (p.what == "angle") return fixed(degrees(aa.angle), prec) + "\\circ";
+    if (p.what == "phi") return fixed(degrees(aa.angle) / 2, prec) + "\\circ";  // Fig 10d: q = (cos φ, sin φ n), the angle halved
     if (p.what == "axis") return "(" + fixed(aa.axis.x, prec) + ", " + fixed(aa.axis.y, prec) + ", " + fixed(aa.axis.z, prec) + ")";
     const auto e = to_euler(q, *EulerConvention::parse(p.convention)).angles;
     return "(" + fixed(degrees(e.x), prec) + "\\circ, " + fixed(degrees(e.y), prec) + "\\circ, " + fixed(degrees(e.z), prec) + "\\circ)";

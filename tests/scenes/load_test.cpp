@@ -385,6 +385,8 @@ track = "spin"
   CHECK(expand_placeholders("{turned:cube:.0}", s, 2) == "180\\circ");
   CHECK(expand_placeholders("{turned:cube:.0}", s, 4) == "360\\circ");  // a full turn, where {angle} says 0
   CHECK(expand_placeholders("{angle:cube:.0}", s, 4) == "0\\circ");
+  CHECK(expand_placeholders("{phi:cube:.1}", s, 1) == "45.0\\circ");   // Fig 10d's φ: half the 90° turn
+  CHECK(expand_placeholders("{phi:cube:.1}", s, 2) == "90.0\\circ");
   CHECK(expand_placeholders("{quat:cube:w:.3}", s, 2) == "0.000");             // cos 90°: no "-0.000"
   CHECK(expand_placeholders("{quat:cube:w:.3}", s, 3) == "\u2212" "0.707");    // cos 135°, typeset minus
   CHECK(expand_placeholders("{quat:cube:z:.3}", s, 3) == "0.707");
