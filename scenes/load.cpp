@@ -613,11 +613,11 @@ void check_overlay_keys(Fields& f, const toml::table& t, OverlayKind kind) {
       {OverlayKind::Axes, {"axes", {"length", "width", "on_top", "hidden"}}},
       {OverlayKind::Arrow, {"arrow", {"from", "to", "from_onto", "to_onto", "dash", "width", "on_top", "hidden", "quaternion"}}},
       {OverlayKind::Line, {"line", {"from", "to", "from_onto", "to_onto", "dash", "width", "on_top", "hidden", "quaternion", "marks", "dot"}}},
-      {OverlayKind::Point, {"point", {"point", "point_onto", "dot", "on_top", "hidden", "quaternion"}}},
+      {OverlayKind::Point, {"point", {"point", "point_onto", "dot", "on_top", "hidden", "quaternion", "t"}}},
       {OverlayKind::Arc, {"arc", {"from", "to", "radius", "dash", "width", "on_top", "hidden"}}},
       {OverlayKind::Gimbal, {"gimbal", {"convention", "radius", "width", "hidden"}}},
       {OverlayKind::Ghost, {"ghost", {"t", "shift"}}},
-      {OverlayKind::Label, {"label", {"point", "point_onto", "text", "size", "align", "offset", "halo", "on_top", "hidden", "quaternion"}}},
+      {OverlayKind::Label, {"label", {"point", "point_onto", "text", "size", "align", "offset", "halo", "on_top", "hidden", "quaternion", "t"}}},
       {OverlayKind::Text, {"text", {"text", "at", "size", "align", "halo"}}},
   };
   static const std::set<std::string> kCommon = {"kind", "panel", "object", "color", "opacity"};
@@ -1077,6 +1077,10 @@ void SceneReader::read_overlay(const toml::table& t) {
   ov.head = f.boolean("head", false);
   ov.one_color = ov.kind == OverlayKind::Axes && f.has("color");
   ov.when = f.number("t", 0, 0, 1);
+  if (const toml::node* n = f.get("t"); n && ov.kind != OverlayKind::Ghost) {
+    if (ov.object < 0) f.fail(*n, f.name("t") + " places a mark where its object is at that time: it needs an object");
+    ov.pinned = true;
+  }
   if (const toml::node* n = f.get("spokes")) {
     ov.spokes = f.boolean("spokes", false);
     if (ov.spokes && !f.boolean("dots", false)) f.fail(*n, f.name("spokes") + " joins a trail's dots to its object's origin: it needs dots = true");

@@ -53,7 +53,7 @@ void FrameRenderer::Impl::draw_overlay(Canvas& canvas, const Overlay& source, in
   Mark3D mark = mark_3d(ov.stroke, ov.on_top ? DepthMode::OnTop : DepthMode::Tested, ov.hidden == Hidden::Faded ? 0.2f : 0.0f);
   if (ov.hidden == Hidden::Dashed) mark.hidden_dash = px(5);
   const float hidden_dash = mark.hidden_dash;
-  const Mat4d frame_of = frame_at(ov, t, world);
+  const Mat4d frame_of = ov.pinned ? frame_at(ov, ov.when, world_matrices(scene, ov.when)) : frame_at(ov, t, world);
   TextStyle style;
   style.size = ov.size, style.paint = ov.stroke.paint, style.halign = ov.halign;
   if ((ov.kind == OverlayKind::Label || ov.kind == OverlayKind::Text) && ov.panel >= 0)  // a band of the panel's background round the letters

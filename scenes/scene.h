@@ -155,7 +155,9 @@ struct Overlay {
   bool head = false;      // Trail: an arrowhead at its newest point, the way it moves
   bool one_color = false; // Axes: all three in the overlay's colour (the scene gave one), not X red, Y green, Z blue
   double when = 0;        // Ghost: the t of the pose shown (its object and the objects under it,
-                          // faded by `opacity`, hidden where the scene at this t is in front)
+                          // faded by `opacity`, hidden where the scene at this t is in front);
+                          // a pinned label or point: the t whose pose of its object places it
+  bool pinned = false;    // Label, Point with a `t`: placed by its object at `when`, not at the frame's t
   Vec3d shift{0, 0, 0};   // Ghost: moved this far in the world, to stand beside the object rather than in it
   std::string text;       // Label, Text: with {placeholders}
   Vec2f at{0, 0};         // Text: pixels from the panel's (or canvas's) top-left

@@ -30,21 +30,21 @@ gallery() {
   grep -q '<h2>Gimbal lock: the oscillating fan</h2>' g/index.html || fail "the gallery lacks a title"
   [[ $(grep -c '<p class="takeaway">' g/index.html) -eq $n ]] || fail "the gallery does not give every figure's takeaway"
   grep -q 'nlerp.s even steps along the chord crowd at the ends (×14.9)' g/index.html || fail "the takeaway's placeholder is not its number"
-  [[ -s g/05-quaternion-rules.png ]] || fail "the typeset still is missing"
+  [[ -s g/fig04-multiplication-table.png ]] || fail "the typeset still is missing"
   [[ -z $(find g -name '.kaiten-*') ]] || fail "temporaries left"
   # An animation's still is its [figure] poster frame (default the last), the very pixels of that frame.
-  "$K" diff g/02-euler-vs-slerp.png g/02-euler-vs-slerp/02-euler-vs-slerp_0060.png >/dev/null || fail "02's still is not its last frame"
-  "$K" diff g/01-gimbal-lock.png g/01-gimbal-lock/01-gimbal-lock_0070.png >/dev/null || fail "01's still is not its poster frame (t = 0.875)"
+  "$K" diff g/intro-euler-vs-slerp.png g/intro-euler-vs-slerp/intro-euler-vs-slerp_0060.png >/dev/null || fail "02's still is not its last frame"
+  "$K" diff g/intro-fan-gimbal-lock.png g/intro-fan-gimbal-lock/intro-fan-gimbal-lock_0070.png >/dev/null || fail "01's still is not its poster frame (t = 0.875)"
   # --quick renders at half the scene's size (1560 x 596): the frames' PNG header says 780 x 298.
-  size=$(od -An -tu4 --endian=big -j16 -N8 g/02-euler-vs-slerp/02-euler-vs-slerp_0000.png | xargs)
+  size=$(od -An -tu4 --endian=big -j16 -N8 g/intro-euler-vs-slerp/intro-euler-vs-slerp_0000.png | xargs)
   [[ $size == "780 298" ]] || fail "--quick did not halve the size: the frames are ${size/ / x }"
-  grep -q '"size": \[780, 298\]' g/02-euler-vs-slerp/manifest.json || fail "the manifest does not record the size --quick gave"
+  grep -q '"size": \[780, 298\]' g/intro-euler-vs-slerp/manifest.json || fail "the manifest does not record the size --quick gave"
 }
 
 # The same figures in Japanese: the texts the scenes give in ja, the page in Japanese.
 def japanese
 japanese() {
-  "$K" figures --scenes "$TUTORIAL" --out ja --lang ja --quick --no-video --quiet --only 04-complex-plane || fail "figures --lang ja"
+  "$K" figures --scenes "$TUTORIAL" --out ja --lang ja --quick --no-video --quiet --only fig01-03-complex-plane || fail "figures --lang ja"
   grep -q '<html lang="ja">' ja/index.html || fail "the page is not Japanese"
   grep -q '<h2>複素平面</h2>' ja/index.html || fail "the title is not Japanese"
   [[ $(grep -c '<section' ja/index.html) -eq 1 ]] || fail "--only rendered more than one"
@@ -74,10 +74,10 @@ bad_input() {
   run 1 "s/nofigure.toml:2:9: figure.title has no \"ja\" text \\(it has en\\)" -- "$K" figures --scenes s --lang ja --out o1
   [[ ! -e o1 ]] || fail "a refused run wrote something"
   # A link at a figure's name out of the folder is refused, and named as the figure's, not as an option.
-  mkdir l; ln -s "$TUTORIAL/05-quaternion-rules.toml" l/05-quaternion-rules.png
-  run 1 "05-quaternion-rules: l/05-quaternion-rules.png: is a link to .*, which is outside the folder" -- \
-    "$K" figures --scenes "$TUTORIAL" --only 05-quaternion-rules --out l --no-video
-  [[ -L l/05-quaternion-rules.png ]] || fail "the link was replaced"
+  mkdir l; ln -s "$TUTORIAL/fig04-multiplication-table.toml" l/fig04-multiplication-table.png
+  run 1 "fig04-multiplication-table: l/fig04-multiplication-table.png: is a link to .*, which is outside the folder" -- \
+    "$K" figures --scenes "$TUTORIAL" --only fig04-multiplication-table --out l --no-video
+  [[ -L l/fig04-multiplication-table.png ]] || fail "the link was replaced"
 }
 
 run_cases "$@"

@@ -33,7 +33,7 @@ double stated(const Scene& s, const std::string& placeholder) { return std::stod
 }  // namespace
 
 TEST_CASE("figures: Fig 13 draws the article's vectors, slerp and nlerp of p1 and p2", "[figures][fig13]") {
-  const Scene s = load_scene(kTutorial / "13-slerp-circle.toml");
+  const Scene s = load_scene(kTutorial / "fig13-slerp-circle.toml");
   const Vec2d p1{1, 0}, p2{std::cos(radians(150.0)), std::sin(radians(150.0))};
   const int slerp = object(s, "slerp"), nlerp = object(s, "nlerp");
   for (int i = 0; i <= 10; ++i) {
@@ -67,7 +67,7 @@ TEST_CASE("figures: Fig 13 draws the article's vectors, slerp and nlerp of p1 an
 }
 
 TEST_CASE("figures: Fig 12b's q_tot is q3 q2 q1 of its three angles, and the cube reaches it", "[figures][fig12]") {
-  const Scene s = load_scene(kTutorial / "12-quaternion-from-angles.toml");
+  const Scene s = load_scene(kTutorial / "fig12b-quaternion-from-angles.toml");
   // The article's formulas, from the angles alone: (cos θ/2, sin θ/2 · axis), X first.
   const auto turn = [](Vec3d axis, double deg) {
     const double h = radians(deg) / 2;
@@ -94,7 +94,7 @@ TEST_CASE("figures: Fig 12b's q_tot is q3 q2 q1 of its three angles, and the cub
 }
 
 TEST_CASE("figures: the routes' angles come from the cities' coordinates", "[figures][routes]") {
-  const Scene s = load_scene(kTutorial / "03-flight-routes.toml");
+  const Scene s = load_scene(kTutorial / "intro-flight-routes.toml");
   // Tokyo 35.7° N 139.7° E, San Francisco 37.8° N 122.4° W, as the scene's lat-long keys say.
   const auto on_globe = [](double lat, double lon) {
     return Vec3d{std::cos(radians(lat)) * std::cos(radians(lon)), std::cos(radians(lat)) * std::sin(radians(lon)), std::sin(radians(lat))};
@@ -110,7 +110,7 @@ TEST_CASE("figures: the routes' angles come from the cities' coordinates", "[fig
 }
 
 TEST_CASE("figures: the double cover's 100° and 260°, and which of ±q2 each way ends at", "[figures]") {
-  const Scene cover = load_scene(kTutorial / "11-double-cover.toml");
+  const Scene cover = load_scene(kTutorial / "extra-double-cover.toml");
   const double short_way = std::stod(expand_placeholders("{metric:short:arc_length:.4}", cover, 0));
   const double long_way = std::stod(expand_placeholders("{metric:long:arc_length:.4}", cover, 0));
   CHECK(short_way == Approx(100).margin(0.01));
@@ -127,7 +127,7 @@ TEST_CASE("figures: the double cover's 100° and 260°, and which of ±q2 each w
 }
 
 TEST_CASE("figures: 02's Euler angles wrap nowhere, yet travel ×4.3 the arc slerp takes", "[figures]") {
-  const Scene s = load_scene(kTutorial / "02-euler-vs-slerp.toml");
+  const Scene s = load_scene(kTutorial / "intro-euler-vs-slerp.toml");
   // Intrinsic ZYX (a, b, c) built by hand: first about Z by a, then the turned Y by b, then X by c.
   const auto zyx = [](double a, double b, double c) {
     const auto turn = [](Vec3d axis, double deg) { return Quatd::from_axis_angle(axis, radians(deg)); };
@@ -166,7 +166,7 @@ TEST_CASE("figures: the remarks — pure quaternions multiply as −dot + cross;
   CHECK(j * i == -k);
   CHECK(i * i == Quatd{-1, 0, 0, 0});
   // The globe: Tokyo as in figure 03, the North Pole +Y.
-  const Scene s = load_scene(kTutorial / "14-remarks.toml");
+  const Scene s = load_scene(kTutorial / "extra-remarks.toml");
   const Vec3d tokyo{0.53155, 0.59054, -0.62678}, north{0, 1, 0};
   const double apart = degrees(std::acos(dot(normalize(tokyo), north)));
   CHECK(apart == Approx(54.30).margin(0.005));  // Tokyo is drawn 1.2 % above the surface: its direction counts
@@ -182,7 +182,7 @@ TEST_CASE("figures: the remarks — pure quaternions multiply as −dot + cross;
 }
 
 TEST_CASE("figures: Fig 10's θ and θ/2 — p turns by θ while the angle inside q is half of it", "[figures]") {
-  const Scene s = load_scene(kTutorial / "07-q-p-q-inverse.toml");
+  const Scene s = load_scene(kTutorial / "fig10-q-p-q-inverse.toml");
   const int cube = object(s, "cube-q"), half = object(s, "half-q"), minus = object(s, "cube-minus-q");
   for (int i = 0; i <= 20; ++i) {
     const double t = i / 20.0;
@@ -193,4 +193,136 @@ TEST_CASE("figures: Fig 10's θ and θ/2 — p turns by θ while the angle insid
     CHECK(degrees(to_axis_angle(world_orientation(s, half, t)).angle) == Approx(180 * t).margin(1e-6));  // the drawn θ/2
     CHECK(angle_between(q, world_orientation(s, minus, t)) == Approx(0).margin(1e-9));  // −q: the same rotation
   }
+}
+
+namespace {
+
+// The article's Fig 5e, written out independently of math/quat.h: (w, x, y, z) scalar first.
+Quatd hamilton_5e(const Quatd& a, const Quatd& b) {
+  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + b.w * a.x + a.y * b.z - a.z * b.y,
+          a.w * b.y + b.w * a.y + a.z * b.x - a.x * b.z, a.w * b.z + b.w * a.z + a.x * b.y - a.y * b.x};
+}
+
+// The worked example that starts with `start` (a text holding a {calc:...}), expanded.
+std::string text_starting(const Scene& s, const std::string& start) {
+  for (const Overlay& o : s.overlays)
+    if (o.text.rfind(start, 0) == 0 && o.text.find("{calc:") != std::string::npos) return expand_placeholders(o.text, s, 0);
+  FAIL("no text starts with " << start);
+  return {};
+}
+
+// "−60 + 12i + 30j + 24k" (a figure's typeset quaternion) back to numbers.
+Quatd read_quaternion(std::string text) {
+  for (std::size_t at; (at = text.find("\u2212")) != std::string::npos;) text.replace(at, 3, "-");
+  Quatd q{0, 0, 0, 0};
+  std::string term;
+  double sign = 1;
+  const auto flush = [&] {
+    if (term.empty()) return;
+    const char unit = term.back();
+    const bool named = unit == 'i' || unit == 'j' || unit == 'k';
+    const std::string number = named ? term.substr(0, term.size() - 1) : term;
+    const double v = sign * (number.empty() ? 1.0 : std::stod(number));
+    (unit == 'i' ? q.x : unit == 'j' ? q.y : unit == 'k' ? q.z : q.w) = v;
+    term.clear();
+  };
+  for (char c : text) {
+    if (c == ' ') continue;
+    if (c == '+' || c == '-') {
+      flush();
+      sign = c == '-' ? -1 : 1;
+      continue;
+    }
+    term += c;
+  }
+  flush();
+  return q;
+}
+
+}  // namespace
+
+TEST_CASE("figures: Figs 5-7's worked values agree with the article's own formulas", "[figures][fig5]") {
+  const Scene s = load_scene(kTutorial / "fig05-07-arithmetic.toml");
+  const Quatd q1{1, 2, 3, 4}, q2{5, 6, 7, 8};
+  const auto value = [&](const std::string& start) { return read_quaternion(text_starting(s, start).substr(text_starting(s, start).find("= ") + 2)); };
+  CHECK(value("q_{1} + q_{2} =") == Quatd{6, 8, 10, 12});
+  CHECK(value("q_{1} − q_{2} =") == Quatd{-4, -4, -4, -4});
+  CHECK(value("2q_{1} =") == Quatd{2, 4, 6, 8});
+  CHECK(value("q_{1}q_{2} =") == hamilton_5e(q1, q2));
+  CHECK(value("q_{2}q_{1} =") == hamilton_5e(q2, q1));
+  CHECK(hamilton_5e(q1, q2) != hamilton_5e(q2, q1));
+  // Fig 6b's vector form of the pure parts: (0, v1)(0, v2) = (−v1·v2, v1 × v2).
+  const Vec3d v1{2, 3, 4}, v2{6, 7, 8}, c = cross(v1, v2);
+  CHECK(value("(0, v_{1})(0, v_{2}) =") == Quatd{-dot(v1, v2), c.x, c.y, c.z});
+  CHECK(text_starting(s, "|q_{1}| =") == "|q_{1}| = " + std::string("5.477"));  // √30
+  CHECK(std::sqrt(30.0) == Approx(5.4772).margin(1e-4));
+  const Quatd unit = value("q_{1} / |q_{1}| =");
+  CHECK(std::sqrt(unit.w * unit.w + unit.x * unit.x + unit.y * unit.y + unit.z * unit.z) == Approx(1).margin(2e-3));  // 3 decimals
+  CHECK(value("q̄_{1} =") == Quatd{1, -2, -3, -4});
+  CHECK(value("q_{1}q̄_{1} =") == Quatd{30, 0, 0, 0});  // Fig 7d: |q|² = 1 + 4 + 9 + 16
+  const Quatd inverse = value("q_{1}^{−1} =");
+  const Quatd one = hamilton_5e(q1, inverse);  // Fig 7e: q q⁻¹ = 1, to the 3 decimals shown
+  CHECK(one.w == Approx(1).margin(5e-3));
+  CHECK(std::abs(one.x) + std::abs(one.y) + std::abs(one.z) < 5e-3);
+}
+
+TEST_CASE("figures: Fig 10c-e's φ is half the turn r′ = q r q̄ makes, both drawn from the scene", "[figures][fig10]") {
+  const Scene s = load_scene(kTutorial / "fig10c-e-angle-doubles.toml");
+  const int q = object(s, "q");
+  for (int frame = 0; frame < s.frames; frame += 6) {
+    const double t = s.time(frame);
+    CAPTURE(t);
+    const Quatd r = world_orientation(s, q, t);
+    // r′ = q r q̄ for r = i, by Fig 5e twice: its angle from i is the turn drawn.
+    const Quatd turned = hamilton_5e(hamilton_5e(r, {0, 1, 0, 0}), conjugate(r));
+    const double two_phi = std::atan2(turned.y, turned.x);
+    // q's own (w, z): the φ the figure draws (quaternion = "wz") and states.
+    const double phi = std::atan2(r.z, r.w);
+    CHECK(two_phi == Approx(2 * phi).margin(1e-9));
+    CHECK(std::stod(expand_placeholders("{phi:q:.4}", s, frame)) == Approx(degrees(phi)).margin(1e-3));
+    CHECK(std::stod(expand_placeholders("{angle:q:.4}", s, frame)) == Approx(degrees(two_phi)).margin(1e-3));
+  }
+  CHECK(expand_placeholders("{phi:q:.0}", s, s.figure.poster_frame(s.frames)) == "40\\circ");  // the still: φ = 40°, 2φ = 80°
+}
+
+TEST_CASE("figures: Fig 11a-c's matrices, as drawn, multiply as quaternions do", "[figures][fig11]") {
+  const Scene s = load_scene(kTutorial / "fig11a-c-product-matrices.toml");
+  // The 16 cells of each panel's matrix, read off the figure: labels of one letter (w, x, y, z,
+  // with a minus or not) at size 22, row by row from the top.
+  const auto cells = [&](int panel) {
+    std::vector<const Overlay*> m;
+    for (const Overlay& o : s.overlays)
+      if (o.panel == panel && o.kind == OverlayKind::Label && o.size == 22 && o.text.find('_') == std::string::npos &&
+          o.text.find("(q)") == std::string::npos)
+        m.push_back(&o);
+    std::sort(m.begin(), m.end(), [](const Overlay* a, const Overlay* b) {
+      return a->point.y != b->point.y ? a->point.y > b->point.y : a->point.x < b->point.x;
+    });
+    return m;
+  };
+  const auto entry = [](const std::string& text, const Quatd& q) {
+    const bool minus = text.rfind("\u2212", 0) == 0;
+    const char c = text.back();
+    const double v = c == 'w' ? q.w : c == 'x' ? q.x : c == 'y' ? q.y : q.z;
+    return minus ? -v : v;
+  };
+  // The article's layout: (x, y, z, w).
+  const auto xyzw = [](const Quatd& q) { return std::array<double, 4>{q.x, q.y, q.z, q.w}; };
+  const auto times = [&](const std::vector<const Overlay*>& m, const Quatd& of, const Quatd& by) {
+    REQUIRE(m.size() == 16);
+    const auto v = xyzw(by);
+    std::array<double, 4> r{};
+    for (std::size_t row = 0; row < 4; ++row)
+      for (std::size_t col = 0; col < 4; ++col) r[row] += entry(m[row * 4 + col]->text, of) * v[col];
+    return Quatd{r[3], r[0], r[1], r[2]};
+  };
+  const auto left = cells(0), right = cells(1);
+  for (const auto& [a, b] : {std::pair<Quatd, Quatd>{{1, 2, 3, 4}, {5, 6, 7, 8}}, {{0.3, -0.5, 0.7, 0.2}, {-1.1, 0.4, 0.9, -0.6}}}) {
+    CAPTURE(a, b);
+    const Quatd product = hamilton_5e(a, b);
+    const Quatd l = times(left, a, b), r = times(right, b, a);  // L(q1) q2 and R(q2) q1
+    CHECK(length(Vec3d{l.x, l.y, l.z} - Vec3d{product.x, product.y, product.z}) + std::abs(l.w - product.w) < 1e-12);
+    CHECK(length(Vec3d{r.x, r.y, r.z} - Vec3d{product.x, product.y, product.z}) + std::abs(r.w - product.w) < 1e-12);
+  }
+  CHECK(read_quaternion(text_starting(s, "L(q_{1}) q_{2} =").substr(std::string("L(q_{1}) q_{2} = ").size())) == hamilton_5e({1, 2, 3, 4}, {5, 6, 7, 8}));
 }

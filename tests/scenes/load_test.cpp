@@ -177,6 +177,8 @@ TEST_CASE("scene: malformed scenes say where and what", "[scenes][load][errors]"
       {"[[panel]]\nname = \"p\"\nkind = \"plane\"\n[[overlay]]\nkind = \"line\"\nto = [1, 0]\nhidden = \"dashed\"\n", "panel p is a plane, where nothing hides a mark"},
       {"[[panel]]\nname = \"p\"\nkind = \"plane\"\n[[object]]\nname = \"c\"\nshape = \"none\"\n[[overlay]]\nkind = \"ghost\"\nobject = \"c\"\n", "panel p is a plane, which shows no objects; a ghost goes in a view"},
       {"[[object]]\nname = \"c\"\nshape = \"cube\"\n[[overlay]]\nkind = \"ghost\"\nobject = \"c\"\nt = 2\n", "overlay[0].t must be from 0 to 1"},
+      {"[[overlay]]\nkind = \"label\"\ntext = \"a\"\nt = 0.5\n", "bad.toml:4:5: overlay[0].t places a mark where its object is at that time: it needs an object"},
+      {"[[object]]\nname = \"c\"\nshape = \"cube\"\n[[overlay]]\nkind = \"arrow\"\nobject = \"c\"\nt = 0.5\n", "bad.toml:7:5: overlay[0].t belongs to point, label, ghost overlays, not to an arrow"},
       {"[[overlay]]\nkind = \"arrow\"\nto = [1, 0, 0]\nto_onto = [0, 0, 0]\n", "bad.toml:4:11: overlay[0].to_onto is the normal of the plane the point is dropped onto: it must not be zero"},
       {"[[overlay]]\nkind = \"arc\"\nfrom = [1, 0, 0]\nto = [0, 1, 0]\nto_onto = [0, 0, 1]\n", "overlay[0].to_onto belongs to arrow, line overlays, not to an arc"},
       {"[[overlay]]\nkind = \"arrow\"\nfrom = [1, 0, 0]\nto = [1, 0, 0]\n", "overlay[0]: from and to are the same point, so there is nothing to draw"},
