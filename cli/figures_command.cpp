@@ -131,11 +131,11 @@ void run_figures(const FiguresOptions& o) {
     if (std::none_of(figures.begin(), figures.end(), [&](const Figure& f) { return f.scene.name == name; }))
       throw InputError("--only " + name + ": no scene of that name in " + o.scenes);
   if (figures.empty()) throw CommandError(1, o.scenes + ": holds no scene files");
-  // The article's reading order: its introduction (intro-*), its figures by number (fig*),
+  // The article's reading order: its introduction (intro1-*, intro2-*, ...), its figures by number (fig*),
   // then what goes beyond it (extra-*), then any other scene; by name within each.
   const auto part = [](const Figure& f) {
     const std::string& n = f.scene.name;
-    return n.rfind("intro-", 0) == 0 ? 0 : n.rfind("fig", 0) == 0 ? 1 : n.rfind("extra-", 0) == 0 ? 2 : 3;
+    return n.rfind("intro", 0) == 0 ? 0 : n.rfind("fig", 0) == 0 ? 1 : n.rfind("extra-", 0) == 0 ? 2 : 3;
   };
   std::stable_sort(figures.begin(), figures.end(), [&](const Figure& a, const Figure& b) { return part(a) < part(b); });
   const bool videos = !o.no_video && [] {

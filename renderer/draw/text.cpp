@@ -210,10 +210,13 @@ bool wa(char32_t c) {
   return (c >= 0x3041 && c <= 0x30FF && c != 0x30FB) || (c >= 0x3400 && c <= 0x4DBF) || (c >= 0x4E00 && c <= 0x9FFF) ||
          c == 0x3005 || (c >= 0xFF66 && c <= 0xFF9F);
 }
-// Latin letters, digits, Greek and the signs that stand in formulas (欧字).
+// Latin letters, digits, Greek and the signs that stand in formulas (欧字): with their
+// superscript and subscript digits (|q|², q₁), combining accents (q̄) and ASCII brackets (L(q)).
 bool latin(char32_t c) {
   return (c >= '0' && c <= '9') || (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= 0xC0 && c <= 0x24F && c != 0xD7 && c != 0xF7) ||
-         (c >= 0x391 && c <= 0x3C9) || c == 0xB0 || c == 0xD7 || c == 0x2212 || c == 0x2032 || c == 0x2016 || c == 0x22A5 || c == '|';
+         (c >= 0x391 && c <= 0x3C9) || c == 0xB0 || c == 0xD7 || c == 0x2212 || c == 0x2032 || c == 0x2016 || c == 0x22A5 || c == '|' ||
+         c == 0xB2 || c == 0xB3 || c == 0xB9 || (c >= 0x2070 && c <= 0x209F) || (c >= 0x300 && c <= 0x36F) || c == '(' || c == ')' ||
+         c == '[' || c == ']' || c == 0x27E9 || c == 0x2225;
 }
 
 }  // namespace

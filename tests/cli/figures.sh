@@ -33,12 +33,12 @@ gallery() {
   [[ -s g/fig04-multiplication-table.png ]] || fail "the typeset still is missing"
   [[ -z $(find g -name '.kaiten-*') ]] || fail "temporaries left"
   # An animation's still is its [figure] poster frame (default the last), the very pixels of that frame.
-  "$K" diff g/intro-euler-vs-slerp.png g/intro-euler-vs-slerp/intro-euler-vs-slerp_0060.png >/dev/null || fail "02's still is not its last frame"
-  "$K" diff g/intro-fan-gimbal-lock.png g/intro-fan-gimbal-lock/intro-fan-gimbal-lock_0070.png >/dev/null || fail "01's still is not its poster frame (t = 0.875)"
+  "$K" diff g/intro3-euler-vs-slerp.png g/intro3-euler-vs-slerp/intro3-euler-vs-slerp_0060.png >/dev/null || fail "02's still is not its last frame"
+  "$K" diff g/intro1-fan-gimbal-lock.png g/intro1-fan-gimbal-lock/intro1-fan-gimbal-lock_0070.png >/dev/null || fail "01's still is not its poster frame (t = 0.875)"
   # --quick renders at half the scene's size (1560 x 596): the frames' PNG header says 780 x 298.
-  size=$(od -An -tu4 --endian=big -j16 -N8 g/intro-euler-vs-slerp/intro-euler-vs-slerp_0000.png | xargs)
+  size=$(od -An -tu4 --endian=big -j16 -N8 g/intro3-euler-vs-slerp/intro3-euler-vs-slerp_0000.png | xargs)
   [[ $size == "780 298" ]] || fail "--quick did not halve the size: the frames are ${size/ / x }"
-  grep -q '"size": \[780, 298\]' g/intro-euler-vs-slerp/manifest.json || fail "the manifest does not record the size --quick gave"
+  grep -q '"size": \[780, 298\]' g/intro3-euler-vs-slerp/manifest.json || fail "the manifest does not record the size --quick gave"
 }
 
 # The same figures in Japanese: the texts the scenes give in ja, the page in Japanese.

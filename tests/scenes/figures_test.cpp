@@ -94,7 +94,7 @@ TEST_CASE("figures: Fig 12b's q_tot is q3 q2 q1 of its three angles, and the cub
 }
 
 TEST_CASE("figures: the routes' angles come from the cities' coordinates", "[figures][routes]") {
-  const Scene s = load_scene(kTutorial / "intro-flight-routes.toml");
+  const Scene s = load_scene(kTutorial / "intro2-flight-routes.toml");
   // Tokyo 35.7° N 139.7° E, San Francisco 37.8° N 122.4° W, as the scene's lat-long keys say.
   const auto on_globe = [](double lat, double lon) {
     return Vec3d{std::cos(radians(lat)) * std::cos(radians(lon)), std::cos(radians(lat)) * std::sin(radians(lon)), std::sin(radians(lat))};
@@ -127,7 +127,7 @@ TEST_CASE("figures: the double cover's 100° and 260°, and which of ±q2 each w
 }
 
 TEST_CASE("figures: 02's Euler angles wrap nowhere, yet travel ×4.3 the arc slerp takes", "[figures]") {
-  const Scene s = load_scene(kTutorial / "intro-euler-vs-slerp.toml");
+  const Scene s = load_scene(kTutorial / "intro3-euler-vs-slerp.toml");
   // Intrinsic ZYX (a, b, c) built by hand: first about Z by a, then the turned Y by b, then X by c.
   const auto zyx = [](double a, double b, double c) {
     const auto turn = [](Vec3d axis, double deg) { return Quatd::from_axis_angle(axis, radians(deg)); };
@@ -288,13 +288,16 @@ TEST_CASE("figures: Fig 10c-e's φ is half the turn r′ = q r q̄ makes, both d
 TEST_CASE("figures: Fig 11a-c's matrices, as drawn, multiply as quaternions do", "[figures][fig11]") {
   const Scene s = load_scene(kTutorial / "fig11a-c-product-matrices.toml");
   // The 16 cells of each panel's matrix, read off the figure: labels of one letter (w, x, y, z,
-  // with a minus or not) at size 22, row by row from the top.
-  const auto cells = [&](int panel) {
+  // with a minus or not) of the matrix's quaternion (subscript 1 in L(q1), 2 in R(q2)), row
+  // by row from the top.
+  const auto cells = [&](int panel, const std::string& subscript) {
     std::vector<const Overlay*> m;
-    for (const Overlay& o : s.overlays)
-      if (o.panel == panel && o.kind == OverlayKind::Label && o.size == 22 && o.text.find('_') == std::string::npos &&
-          o.text.find("(q)") == std::string::npos)
+    for (const Overlay& o : s.overlays) {
+      const std::string bare = o.text.size() > subscript.size() ? o.text.substr(0, o.text.size() - subscript.size()) : "";
+      if (o.panel == panel && o.kind == OverlayKind::Label && o.text.ends_with(subscript) &&
+          (bare.size() == 1 || (bare.size() == 4 && bare.rfind("\u2212", 0) == 0)))
         m.push_back(&o);
+    }
     std::sort(m.begin(), m.end(), [](const Overlay* a, const Overlay* b) {
       return a->point.y != b->point.y ? a->point.y > b->point.y : a->point.x < b->point.x;
     });
@@ -302,7 +305,7 @@ TEST_CASE("figures: Fig 11a-c's matrices, as drawn, multiply as quaternions do",
   };
   const auto entry = [](const std::string& text, const Quatd& q) {
     const bool minus = text.rfind("\u2212", 0) == 0;
-    const char c = text.back();
+    const char c = text[minus ? 3 : 0];
     const double v = c == 'w' ? q.w : c == 'x' ? q.x : c == 'y' ? q.y : q.z;
     return minus ? -v : v;
   };
@@ -316,7 +319,7 @@ TEST_CASE("figures: Fig 11a-c's matrices, as drawn, multiply as quaternions do",
       for (std::size_t col = 0; col < 4; ++col) r[row] += entry(m[row * 4 + col]->text, of) * v[col];
     return Quatd{r[3], r[0], r[1], r[2]};
   };
-  const auto left = cells(0), right = cells(1);
+  const auto left = cells(0, "_{1}"), right = cells(1, "_{2}");
   for (const auto& [a, b] : {std::pair<Quatd, Quatd>{{1, 2, 3, 4}, {5, 6, 7, 8}}, {{0.3, -0.5, 0.7, 0.2}, {-1.1, 0.4, 0.9, -0.6}}}) {
     CAPTURE(a, b);
     const Quatd product = hamilton_5e(a, b);

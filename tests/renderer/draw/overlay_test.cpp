@@ -255,6 +255,24 @@ TEST_CASE("text: Japanese needs the CJK font, and says which package", "[text][j
   CHECK(inked);
 }
 
+TEST_CASE("text: a quarter em between Japanese and Latin, formulas' superscripts, accents and brackets included", "[text][japanese]") {
+  if (japanese_font_path().empty()) {
+    WARN("fonts-ipafont-gothic is not installed: Japanese spacing not checked");
+    return;
+  }
+  const Typesetter& text = Typesetter::standard();
+  const TextStyle s{20, {}, HAlign::Left, VAlign::Baseline, 0, true};  // with markup: x^{2}
+  for (const auto& [latin, japanese] : {std::pair<const char*, const char*>{"4°", "離れた"}, {"|q|²", "だから"}, {"q̄", "を"},
+                                        {"L(q)", "と"}, {"q₁", "は"}, {"x^{2}", "の"}}) {
+    CAPTURE(latin, japanese);
+    const float apart = text.measure(latin, s).width + text.measure(japanese, s).width;
+    CHECK(text.measure(std::string(latin) + japanese, s).width == Approx(apart + 0.25f * 20).margin(0.01));
+    CHECK(text.measure(std::string(japanese) + latin, s).width == Approx(apart + 0.25f * 20).margin(0.01));
+  }
+  // Japanese punctuation carries its own space: none is added.
+  CHECK(text.measure("q、", s).width == Approx(text.measure("q", s).width + text.measure("、", s).width).margin(0.01));
+}
+
 TEST_CASE("figure: layout, ticks", "[figure]") {
   const Layout l = Layout::grid(1000, 600, 1, 2, 10, 20, 30, 40);
   REQUIRE(l.content.size() == 2);
