@@ -5,13 +5,14 @@
 #include <gnu/libc-version.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
-#include <OpenImageIO/parallel.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
 #include <queue>
+
+#include "../renderer/io/parallel.h"
 
 namespace kaiten {
 
@@ -153,7 +154,7 @@ std::vector<PixelClass> classify(const FloatImage& a, const FloatImage& b, const
   bands.assign(std::size_t(nbands), Band{});
   std::vector<PixelClass> classes(std::size_t(a.width) * std::size_t(a.height), PixelClass::Same);
   const Thresholds& t = o.thresholds;
-  OIIO::parallel_for(0, nbands, [&](int band) {
+  parallel_for(nbands, threads, [&](std::int64_t band) {
     Band& r = bands[std::size_t(band)];
     const auto push_error = [&](double e) {
       if (keep == 0) return;
@@ -166,7 +167,7 @@ std::vector<PixelClass> classify(const FloatImage& a, const FloatImage& b, const
         std::push_heap(r.largest.begin(), r.largest.end(), std::greater<>{});
       }
     };
-    for (int y = band * kRows; y < std::min(a.height, (band + 1) * kRows); ++y)
+    for (int y = int(band) * kRows; y < std::min(a.height, (int(band) + 1) * kRows); ++y)
       for (int x = 0; x < a.width; ++x) {
         PixelClass& cls = classes[std::size_t(y) * std::size_t(a.width) + std::size_t(x)];
         bool ignored = o.mask && o.mask->at(x, y, 0) >= 0.5f;
@@ -210,7 +211,7 @@ std::vector<PixelClass> classify(const FloatImage& a, const FloatImage& b, const
         r.warn += warn, r.fail += fail;
         push_error(e);
       }
-  }, OIIO::paropt(threads, OIIO::paropt::SplitDir::Y, 1));  // minitems 1: a band is a task
+  });  // a band is a task
   return classes;
 }
 
@@ -361,13 +362,13 @@ std::string build_fingerprint() {
 std::array<std::exception_ptr, 2> both_at_once(const std::function<void()>& first, const std::function<void()>& second) {
   std::array<std::exception_ptr, 2> errors;
   const std::function<void()>* work[2] = {&first, &second};
-  OIIO::parallel_for(0, 2, [&](int i) {
+  parallel_for(2, 2, [&](std::int64_t i) {
     try {
       (*work[i])();
     } catch (...) {
       errors[std::size_t(i)] = std::current_exception();
     }
-  }, OIIO::paropt(0, OIIO::paropt::SplitDir::Y, 1));  // minitems 1, or two items would run in turn
+  });
   return errors;
 }
 

@@ -3,7 +3,7 @@
 #   raster/  3D: meshes, textures and the rasterizer (transform, clip, bin, cover, shade, resolve)
 #   draw/    2D: the canvas, text, marks projected from 3D, figures (panels, diagrams, plots)
 # kaiten::renderer is all three.
-add_library(kaiten_io STATIC io/files.cpp io/color.cpp io/image.cpp io/json.cpp)
+add_library(kaiten_io STATIC io/files.cpp io/color.cpp io/image.cpp io/json.cpp io/parallel.cpp)
 add_library(kaiten::io ALIAS kaiten_io)
 target_link_libraries(kaiten_io PUBLIC kaiten::math PRIVATE PkgConfig::OIIO)
 set_target_properties(kaiten_io PROPERTIES EXPORT_NAME io)
@@ -11,7 +11,7 @@ set_target_properties(kaiten_io PROPERTIES EXPORT_NAME io)
 add_library(kaiten_raster STATIC raster/mesh.cpp raster/texture.cpp raster/raster.cpp raster/transform.cpp raster/setup.cpp
             raster/tile.cpp raster/resolve.cpp)
 add_library(kaiten::raster ALIAS kaiten_raster)
-target_link_libraries(kaiten_raster PUBLIC kaiten::io PRIVATE PkgConfig::OIIO tinyobjloader::tinyobjloader)
+target_link_libraries(kaiten_raster PUBLIC kaiten::io PRIVATE tinyobjloader::tinyobjloader)
 set_target_properties(kaiten_raster PROPERTIES EXPORT_NAME raster)
 
 add_library(kaiten_draw STATIC draw/canvas.cpp draw/text.cpp draw/layout.cpp draw/marks.cpp draw/figure.cpp draw/sheets.cpp)

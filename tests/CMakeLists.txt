@@ -18,6 +18,7 @@ add_executable(kaiten_tests
   compare/verify_test.cpp
   sequence/render_test.cpp
   renderer/io/files_test.cpp
+  renderer/io/parallel_test.cpp
   renderer/draw/overlay_test.cpp
   renderer/draw/layout_test.cpp
   scenes/load_test.cpp

@@ -11,8 +11,6 @@
 // Internal: not installed, included only by the rasterizer's own files.
 #pragma once
 
-#include <OpenImageIO/parallel.h>
-#include <OpenImageIO/thread.h>
 
 #include <algorithm>
 #include <array>
@@ -24,6 +22,7 @@
 #include <vector>
 
 #include "../raster.h"
+#include "../../io/parallel.h"
 
 namespace kaiten {
 
@@ -163,23 +162,16 @@ struct Renderer::Impl {
     guard_y = kGuardPixels / (settings.height * 0.5);
   }
 
-  int thread_count() const {
-    const int hw = int(std::max(1u, std::thread::hardware_concurrency()));
-    return settings.threads > 0 ? settings.threads : hw;
-  }
+  int thread_count() const { return kaiten::thread_count(settings.threads); }
 
-  // Run f(i) for i in [0, n) on the pool, one index per task.
+  // Run f(i) for i in [0, n) on kaiten's pool (io/parallel.h), one index per task.
   template <class F> void parallel(std::int64_t n, F&& f) {
     const int threads = thread_count();
     if (threads <= 1 || n <= 1) {
       for (std::int64_t i = 0; i < n; ++i) f(i);
       return;
     }
-    OIIO::thread_pool* pool = OIIO::default_thread_pool();
-    if (pool->size() < threads - 1) pool->resize(threads - 1);
-    OIIO::parallel_for_chunked(0, n, 1, [&](std::int64_t b, std::int64_t e) {
-      for (std::int64_t i = b; i < e; ++i) f(i);
-    }, OIIO::paropt(threads, OIIO::paropt::SplitDir::Y, 1));  // minitems 1: every index may be its own task
+    kaiten::parallel_for(n, threads, [&](std::int64_t i) { f(i); });
   }
 
   // Call f with the sample count as a compile-time constant.
