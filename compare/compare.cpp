@@ -1,10 +1,7 @@
 #include "compare.h"
 
-#include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/oiioversion.h>
 #include <gnu/libc-version.h>
-#include <OpenImageIO/imagebufalgo.h>
-#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cmath>
@@ -228,12 +225,11 @@ CompareStats compare_images(const FloatImage& a, const FloatImage& b, const Comp
 
   CompareStats s;
   s.width = a.width, s.height = a.height, s.channels = a.channels;
-  // With no tolerance beyond the thresholds, OpenImageIO's single pass has every number
-  // needed (its counts follow the same definition); otherwise kaiten classifies each pixel.
+  // Every pixel classified: its errors summed in bands merged in order, so the numbers do not
+  // depend on the thread count; the counts follow idiff's definitions (compare.h).
   const bool finite = !any_non_finite(a) && !any_non_finite(b);
-  const bool plain = finite && !o.antialias && o.shift == 0 && o.ignore.empty() && !o.mask && t.allow_failures == 0;
   std::vector<Band> bands;
-  if (!plain) classify(a, b, o, bands, threads, t.allow_failures + 1);
+  classify(a, b, o, bands, threads, t.allow_failures + 1);
   Band total;
   std::vector<double> largest;
   for (const Band& r : bands) {
@@ -250,33 +246,13 @@ CompareStats compare_images(const FloatImage& a, const FloatImage& b, const Comp
   // excused: the (N+1)-th largest.
   s.hard_error = largest.size() > t.allow_failures ? largest[t.allow_failures] : 0.0;
 
-  if (total.ignored == 0 && finite) {
-    // The statistics as OpenImageIO computes them (idiff's numbers), over views of our data.
-    OIIO::ImageSpec spec(a.width, a.height, a.channels, OIIO::TypeDesc::FLOAT);
-    OIIO::ImageBuf A(spec, const_cast<float*>(a.data.data())), B(spec, const_cast<float*>(b.data.data()));
-    const auto r = OIIO::ImageBufAlgo::compare(A, B, float(t.fail), float(t.warn), float(t.fail_relative),
-                                              float(t.warn_relative), {}, threads);
-    // CompareResults::error is not an error flag in OpenImageIO 2.4.7: it is set whenever
-    // a pixel exceeds the fail threshold. Errors show on the buffers instead.
-    if (A.has_error() || B.has_error())
-      throw std::runtime_error("OpenImageIO could not compare the images: " + first_line(A.geterror()) + first_line(B.geterror()));
-    s.mean_error = r.meanerror, s.rms_error = r.rms_error, s.psnr = r.PSNR, s.max_error = r.maxerror;
-    s.max_x = r.maxx, s.max_y = r.maxy, s.max_c = r.maxc;
-    s.statistics_source = "OpenImageIO";
-    if (plain) {
-      s.pixels = std::size_t(a.width) * std::size_t(a.height);
-      s.warn_pixels = std::size_t(r.nwarn), s.fail_pixels = std::size_t(r.nfail);
-      s.hard_error = r.maxerror;
-    }
-  } else {
-    const double values = double(total.pixels) * a.channels;
-    s.mean_error = values > 0 ? total.sum / values : 0;
-    s.rms_error = values > 0 ? std::sqrt(total.sum_sq / values) : 0;
-    s.psnr = s.rms_error > 0 ? 20 * std::log10(1 / s.rms_error) : std::numeric_limits<double>::infinity();
-    s.max_error = std::max(0.0, total.max_error);
-    s.max_x = total.max_x, s.max_y = total.max_y, s.max_c = total.max_c;
-    s.statistics_source = finite ? "kaiten (ignored pixels left out)" : "kaiten (non-finite values left out)";
-  }
+  const double values = double(total.pixels) * a.channels;
+  s.mean_error = values > 0 ? total.sum / values : 0;
+  s.rms_error = values > 0 ? std::sqrt(total.sum_sq / values) : 0;
+  s.psnr = s.rms_error > 0 ? 20 * std::log10(1 / s.rms_error) : std::numeric_limits<double>::infinity();
+  s.max_error = std::max(0.0, total.max_error);
+  s.max_x = total.max_x, s.max_y = total.max_y, s.max_c = total.max_c;
+  s.statistics_source = !finite ? "kaiten (non-finite values left out)" : total.ignored > 0 ? "kaiten (ignored pixels left out)" : "kaiten";
   for (int c = 0; c < a.channels; ++c) {
     s.max_a.push_back(a.at(s.max_x, s.max_y, c));
     s.max_b.push_back(b.at(s.max_x, s.max_y, c));

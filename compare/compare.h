@@ -22,7 +22,7 @@
 // not finite in either image fails, whatever the thresholds, unless both images hold the
 // same non-finite value there (both NaN, both +inf or both -inf). Such pixels are counted
 // and reported apart ("non-finite values"), are excused by nothing (--allowfailures, --aa,
-// --shift), and are left out of the error statistics, which then come from kaiten.
+// --shift), and are left out of the error statistics.
 #pragma once
 
 #include <array>
@@ -87,7 +87,7 @@ struct CompareStats {
   double hard_error = 0;             // the error the hard limits judge (see allow_failures)
   Verdict verdict = Verdict::Pass;
   std::vector<RuleOutcome> rules;
-  std::string statistics_source;     // "OpenImageIO" or "kaiten" (with masks)
+  std::string statistics_source;     // "kaiten", or what was left out: "kaiten (ignored pixels left out)", "kaiten (non-finite values left out)"
 };
 
 // Images of different sizes or channel counts are not compared: this throws

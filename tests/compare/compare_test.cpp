@@ -47,7 +47,7 @@ TEST_CASE("compare: identical images pass with zero error", "[compare]") {
   CHECK(s.mean_error == 0);
   CHECK(std::isinf(s.psnr));
   CHECK(s.pixels == 256);
-  CHECK(s.statistics_source == "OpenImageIO");
+  CHECK(s.statistics_source == "kaiten");
   // An image in memory and the same image read from its file give the same floats.
   CHECK(to_float_image(read_image(data("rgba.png"))).data == read_float_image(data("rgba.png")).data);
 }
@@ -202,7 +202,7 @@ TEST_CASE("compare: ignore rectangles and masks leave pixels out", "[compare][ma
   CHECK(s.ignored == 9);
   CHECK(s.pixels == 256 - 9);
   CHECK(s.max_error == 0);  // statistics leave ignored pixels out too
-  CHECK(s.statistics_source != "OpenImageIO");
+  CHECK(s.statistics_source == "kaiten (ignored pixels left out)");
   CompareOptions m = thresholds(0, 0);
   m.mask = solid(16, 16, 1, 0.0f);
   at(*m.mask, 5, 5, 0) = 1.0f;
