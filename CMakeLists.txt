@@ -47,6 +47,8 @@ find_package(tinyobjloader CONFIG REQUIRED)
 # /usr/include/opencv4, which is absent unless OpenCV is installed.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# PNG, the format kaiten renders to, read and written through libpng directly.
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 # stb from Debian's libstb: the headers and the compiled implementations (stb_truetype).
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 

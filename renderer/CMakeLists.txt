@@ -3,9 +3,9 @@
 #   raster/  3D: meshes, textures and the rasterizer (transform, clip, bin, cover, shade, resolve)
 #   draw/    2D: the canvas, text, marks projected from 3D, figures (panels, diagrams, plots)
 # kaiten::renderer is all three.
-add_library(kaiten_io STATIC io/files.cpp io/color.cpp io/image.cpp io/json.cpp io/parallel.cpp)
+add_library(kaiten_io STATIC io/files.cpp io/color.cpp io/image.cpp io/png.cpp io/json.cpp io/parallel.cpp)
 add_library(kaiten::io ALIAS kaiten_io)
-target_link_libraries(kaiten_io PUBLIC kaiten::math PRIVATE PkgConfig::OIIO)
+target_link_libraries(kaiten_io PUBLIC kaiten::math PRIVATE PkgConfig::PNG PkgConfig::OIIO)
 set_target_properties(kaiten_io PROPERTIES EXPORT_NAME io)
 
 add_library(kaiten_raster STATIC raster/mesh.cpp raster/texture.cpp raster/raster.cpp raster/transform.cpp raster/setup.cpp

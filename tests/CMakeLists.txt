@@ -1,4 +1,5 @@
 find_package(Catch2 2.13 REQUIRED)
+find_package(ZLIB REQUIRED)  # png_test inflates what the encoder wrote (zlib1g-dev, which libpng-dev brings)
 include(Catch)
 
 add_executable(kaiten_tests
@@ -19,6 +20,7 @@ add_executable(kaiten_tests
   sequence/render_test.cpp
   renderer/io/files_test.cpp
   renderer/io/parallel_test.cpp
+  renderer/io/png_test.cpp
   renderer/draw/overlay_test.cpp
   renderer/draw/layout_test.cpp
   scenes/load_test.cpp
@@ -34,7 +36,7 @@ add_executable(kaiten_tests
 add_executable(temporaries_stress renderer/io/temporaries_stress.cpp)
 target_link_libraries(temporaries_stress PRIVATE kaiten::io)
 
-target_link_libraries(kaiten_tests PRIVATE kaiten::math kaiten::renderer kaiten::compare kaiten::scenes kaiten::sequence kaiten::cli Catch2::Catch2 PkgConfig::OIIO PkgConfig::STB)
+target_link_libraries(kaiten_tests PRIVATE kaiten::math kaiten::renderer kaiten::compare kaiten::scenes kaiten::sequence kaiten::cli Catch2::Catch2 PkgConfig::OIIO PkgConfig::PNG PkgConfig::STB ZLIB::ZLIB)
 target_include_directories(kaiten_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(kaiten_tests PRIVATE KAITEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
                                              KAITEN_TEMPORARIES_STRESS="$<TARGET_FILE:temporaries_stress>"

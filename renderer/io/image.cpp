@@ -1,6 +1,7 @@
 #include "image.h"
 
 #include "color.h"
+#include "png.h"
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
@@ -11,6 +12,7 @@
 #include <cctype>
 #include <cstdio>
 #include <mutex>
+#include <type_traits>
 
 namespace kaiten {
 
@@ -51,20 +53,12 @@ std::string sniff_format(const std::vector<std::uint8_t>& b, const std::filesyst
   return "";
 }
 
-// deflate (RFC 1951) expands at most 1032:1: a 258-byte match costs at least 2 bits.
-constexpr std::uint64_t kDeflateRatio = 1032;
-
 template <class T> struct Raster {
   int width = 0, height = 0, channels = 0;
   std::vector<std::string> channel_names;
   std::vector<T> data;
 };
 
-std::string mebibytes(std::uint64_t bytes) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f MiB", double(bytes) / (1024.0 * 1024.0));
-  return buf;
-}
 
 // OpenEXR 3.1 believes the sizes in a header: a 263-byte file whose attribute declares 2 GB
 // makes it allocate 2 GB (3.8 GB resident, 1.5 s) before it notices the end of the file. So
@@ -106,6 +100,28 @@ void check_exr_header(const std::vector<std::uint8_t>& b, const std::string& nam
   }
 }
 
+// PNG's samples as T: floats on [0, 1] (v / 255 or v / 65535, as OpenImageIO converts), or
+// 8 bits (16-bit samples rounded to the nearest of 255 steps).
+template <class T> Raster<T> from_png(PngPixels p) {
+  Raster<T> r;
+  r.width = p.width, r.height = p.height, r.channels = p.channels, r.channel_names = std::move(p.channel_names);
+  if constexpr (std::is_same_v<T, std::uint8_t>) {
+    if (p.bits == 8) {
+      r.data = std::move(p.data8);
+    } else {
+      r.data.resize(p.data16.size());
+      for (std::size_t i = 0; i < p.data16.size(); ++i) r.data[i] = std::uint8_t((std::uint32_t(p.data16[i]) * 255 + 32767) / 65535);
+    }
+  } else {
+    r.data.resize(p.bits == 8 ? p.data8.size() : p.data16.size());
+    if (p.bits == 8)
+      for (std::size_t i = 0; i < p.data8.size(); ++i) r.data[i] = float(p.data8[i]) * (1.0f / 255.0f);
+    else
+      for (std::size_t i = 0; i < p.data16.size(); ++i) r.data[i] = float(p.data16[i]) * (1.0f / 65535.0f);
+  }
+  return r;
+}
+
 template <class T> Raster<T> decode(const FileBytes& file, const ImageLimits& limits, OIIO::TypeDesc type) {
   const std::string name = file.path.string();
   if (file.bytes.empty()) throw ImageError(name + ": is empty (0 bytes), not an image");
@@ -122,6 +138,7 @@ template <class T> Raster<T> decode(const FileBytes& file, const ImageLimits& li
   const std::string unreachable = "/nonexistent/kaiten-in-memory/image" + lower_extension(file.path);
   const std::string format = sniff_format(file.bytes, file.path);
   if (format.empty()) throw ImageError(name + ": cannot read image: not a file of a format kaiten reads (" + kReadableList + ")");
+  if (format == "png") return from_png<T>(decode_png(file, limits));
   auto in = OIIO::ImageInput::create(format, false, nullptr, &proxy);
   if (!in) throw ImageError(name + ": cannot read image: OpenImageIO has no " + format + " reader: " + first_line(OIIO::geterror()));
   OIIO::ImageSpec opened;
@@ -144,16 +161,6 @@ template <class T> Raster<T> decode(const FileBytes& file, const ImageLimits& li
       std::uint64_t(spec.tile_width) * std::uint64_t(spec.tile_height) * std::uint64_t(std::max(spec.tile_depth, 1)) > limits.max_pixels)
     throw ImageError(name + ": declares tiles of " + std::to_string(spec.tile_width) + "x" + std::to_string(spec.tile_height) +
                      " pixels, more than the limit of " + std::to_string(limits.max_pixels));
-  if (format == "png") {
-    // The smallest stream these rows can be: one sample a pixel at the file's bit depth,
-    // and a filter byte a row.
-    // The bit depth as IHDR states it (byte 24): OpenImageIO reports 1-bit files as 8-bit.
-    const std::uint64_t bits = file.bytes.size() > 24 && file.bytes[24] >= 1 && file.bytes[24] <= 16 ? file.bytes[24] : 8;
-    const std::uint64_t least = std::uint64_t(spec.height) * (1 + (std::uint64_t(spec.width) * bits + 7) / 8);
-    if (least > kDeflateRatio * file.bytes.size())
-      throw ImageError(name + ": declares " + dims + " pixels (at least " + mebibytes(least) + " of data) but holds " +
-                       std::to_string(file.bytes.size()) + " bytes, more than deflate can compress (1032:1): truncated or a decompression bomb");
-  }
   Raster<T> r;
   r.width = spec.width, r.height = spec.height, r.channels = spec.nchannels;
   r.channel_names.assign(spec.channelnames.begin(), spec.channelnames.end());
@@ -176,20 +183,6 @@ template <class T> Raster<T> decode(const FileBytes& file, const ImageLimits& li
   }
   in->close();
   return r;
-}
-
-OIIO::ImageSpec png_spec(const Image& image, const PngOptions& options) {
-  if (image.width <= 0 || image.height <= 0 ||
-      image.rgba.size() != std::size_t(image.width) * std::size_t(image.height) * 4)
-    throw ImageError("cannot write an image of " + std::to_string(image.width) + "x" + std::to_string(image.height) +
-                     " pixels holding " + std::to_string(image.rgba.size()) + " bytes");
-  if (options.compression < 0 || options.compression > 9)
-    throw ImageError("PNG compression level " + std::to_string(options.compression) + " is not in 0..9");
-  OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::UINT8);
-  spec.attribute("png:compressionLevel", options.compression);
-  if (options.filter) spec.attribute("png:filter", options.filter);
-  spec.attribute("oiio:UnassociatedAlpha", 1);  // our alpha is straight: write it untouched
-  return spec;
 }
 
 // Encode through an OpenImageIO writer into memory.
@@ -267,20 +260,15 @@ FloatImage to_float_image(const Image& rgba8) {
 }
 
 std::vector<std::uint8_t> encode_png(const Image& image, const PngOptions& options) {
-  OIIO::ImageSpec spec = png_spec(image, options);
-  auto out = OIIO::ImageOutput::create("png");
-  if (!out) throw ImageError("OpenImageIO has no PNG writer: " + first_line(OIIO::geterror()));
+  if (image.width <= 0 || image.height <= 0 || image.rgba.size() != std::size_t(image.width) * std::size_t(image.height) * 4)
+    throw ImageError("cannot write an image of " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                     " pixels holding " + std::to_string(image.rgba.size()) + " bytes");
+  if (options.compression < 0 || options.compression > 9)
+    throw ImageError("PNG compression level " + std::to_string(options.compression) + " is not in 0..9");
+  // An opaque picture as RGB: a quarter less to compress, and what viewers expect of it.
   bool opaque = options.opaque_as_rgb;
   for (std::size_t i = 3; opaque && i < image.rgba.size(); i += 4) opaque = image.rgba[i] == 255;
-  if (!opaque) return encode_with(*out, "PNG", spec, OIIO::TypeDesc::UINT8, image.rgba.data());
-  // A quarter less to compress, and what viewers expect of an opaque picture.
-  spec.nchannels = 3;
-  spec.channelnames = {"R", "G", "B"};
-  spec.alpha_channel = -1;
-  std::vector<std::uint8_t> rgb(std::size_t(image.width) * std::size_t(image.height) * 3);
-  for (std::size_t i = 0, n = std::size_t(image.width) * std::size_t(image.height); i < n; ++i)
-    std::copy_n(image.rgba.data() + i * 4, 3, rgb.data() + i * 3);
-  return encode_with(*out, "PNG", spec, OIIO::TypeDesc::UINT8, rgb.data());
+  return encode_png_pixels(image, opaque, options);
 }
 
 Image downscale(const Image& image, int width, int height, Encoding encoding) {

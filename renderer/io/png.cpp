@@ -1,0 +1,217 @@
+#include "png.h"
+
+#include <png.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <new>
+
+#include "image.h"
+
+namespace kaiten {
+
+namespace {
+
+// libpng reports errors by longjmp. Each function below that calls into libpng sets its own
+// jump point and holds no object with a destructor, so the jump skips nothing; it returns
+// false and the error's text is in Errors.
+struct Errors {
+  char text[240] = "";
+};
+
+[[noreturn]] void on_error(png_structp png, png_const_charp message) {
+  auto* e = static_cast<Errors*>(png_get_error_ptr(png));
+  std::snprintf(e->text, sizeof e->text, "%s", message);
+  png_longjmp(png, 1);
+}
+void on_warning(png_structp, png_const_charp) {}  // a bad ancillary chunk is skipped, as libpng decides
+
+struct Source {
+  const std::uint8_t* data;
+  std::size_t size, at;
+};
+void read_bytes(png_structp png, png_bytep out, png_size_t n) {
+  auto* s = static_cast<Source*>(png_get_io_ptr(png));
+  if (n > s->size - s->at) png_error(png, "the file ends before the image does (truncated)");
+  std::memcpy(out, s->data + s->at, n);
+  s->at += n;
+}
+
+struct Header {
+  png_uint_32 width = 0, height = 0;
+  int bits = 0, color = 0, interlace = 0, channels = 0, passes = 1;
+};
+
+bool read_header(png_structp png, png_infop info, Header& h) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_read_info(png, info);
+  png_get_IHDR(png, info, &h.width, &h.height, &h.bits, &h.color, &h.interlace, nullptr, nullptr);
+  return true;
+}
+
+// Palette and grey below 8 bits to 8 bits, tRNS to alpha, 16 bits in the machine's order;
+// then the channels and depth the rows will have.
+bool set_transforms(png_structp png, png_infop info, Header& h) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  if (h.color == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+  if (h.color == PNG_COLOR_TYPE_GRAY && h.bits < 8) png_set_expand_gray_1_2_4_to_8(png);
+  if (png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
+  if (h.bits == 16) {
+    const std::uint16_t probe = 1;
+    std::uint8_t first = 0;
+    std::memcpy(&first, &probe, 1);
+    if (first == 1) png_set_swap(png);  // PNG is big-endian; this machine is not
+  }
+  h.passes = png_set_interlace_handling(png);
+  png_read_update_info(png, info);
+  h.channels = png_get_channels(png, info);
+  h.bits = png_get_bit_depth(png, info);
+  return true;
+}
+
+bool read_rows(png_structp png, png_bytepp rows, png_uint_32 count) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_read_rows(png, rows, nullptr, count);
+  return true;
+}
+
+bool read_image(png_structp png, png_bytepp rows) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_read_image(png, rows);
+  return true;
+}
+
+bool read_end(png_structp png) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_read_end(png, nullptr);
+  return true;
+}
+
+struct ReadStructs {
+  png_structp png = nullptr;
+  png_infop info = nullptr;
+  ~ReadStructs() { png_destroy_read_struct(&png, info ? &info : nullptr, nullptr); }
+};
+
+std::string mebibytes(std::uint64_t bytes) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f MiB", double(bytes) / (1024.0 * 1024.0));
+  return buf;
+}
+
+constexpr std::uint64_t kDeflateRatio = 1032;  // deflate (RFC 1951) expands at most 1032:1
+
+// --- writing ---
+
+struct Sink {
+  std::vector<std::uint8_t>* bytes;
+};
+void write_bytes(png_structp png, png_bytep data, png_size_t n) {
+  auto* s = static_cast<Sink*>(png_get_io_ptr(png));
+  try {
+    s->bytes->insert(s->bytes->end(), data, data + n);
+  } catch (const std::bad_alloc&) {
+    png_error(png, "not enough memory for the encoded image");
+  }
+}
+void flush_bytes(png_structp) {}
+
+bool write_all(png_structp png, png_infop info, const Image& image, bool rgb, const PngOptions& o, png_bytepp rows) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), 8, rgb ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGB_ALPHA,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
+  png_set_compression_level(png, o.compression);
+  if (o.filter) png_set_filter(png, PNG_FILTER_TYPE_BASE, o.filter);
+  png_write_info(png, info);
+  if (rgb) png_set_filler(png, 0, PNG_FILLER_AFTER);  // the rows hold RGBA: the 4th byte is left out
+  png_write_image(png, rows);
+  png_write_end(png, nullptr);
+  return true;
+}
+
+struct WriteStructs {
+  png_structp png = nullptr;
+  png_infop info = nullptr;
+  ~WriteStructs() { png_destroy_write_struct(&png, info ? &info : nullptr); }
+};
+
+}  // namespace
+
+bool is_png(const std::vector<std::uint8_t>& bytes) { return bytes.size() >= 8 && png_sig_cmp(bytes.data(), 0, 8) == 0; }
+
+PngPixels decode_png(const FileBytes& file, const ImageLimits& limits) {
+  const std::string name = file.path.string();
+  Errors errors;
+  ReadStructs s;
+  s.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &errors, on_error, on_warning);
+  if (s.png) s.info = png_create_info_struct(s.png);
+  if (!s.png || !s.info) throw ImageError(name + ": cannot read image: libpng could not start (out of memory)");
+  const auto fail = [&] { throw ImageError(name + ": cannot read image: " + errors.text); };
+  Source source{file.bytes.data(), file.bytes.size(), 0};
+  png_set_read_fn(s.png, &source, read_bytes);
+  Header h;
+  if (!read_header(s.png, s.info, h)) fail();
+  const std::uint64_t pixels = std::uint64_t(h.width) * h.height;
+  const std::string dims = std::to_string(h.width) + "x" + std::to_string(h.height);
+  if (pixels > limits.max_pixels)
+    throw ImageError(name + ": declares " + dims + " = " + std::to_string(pixels) + " pixels, more than the limit of " +
+                     std::to_string(limits.max_pixels) + " (raise it with --max-pixels)");
+  // The smallest stream these rows can be: one sample a pixel at the file's bit depth, and a
+  // filter byte a row.
+  const std::uint64_t least = std::uint64_t(h.height) * (1 + (std::uint64_t(h.width) * std::uint64_t(h.bits) + 7) / 8);
+  if (least > kDeflateRatio * file.bytes.size())
+    throw ImageError(name + ": declares " + dims + " pixels (at least " + mebibytes(least) + " of data) but holds " +
+                     std::to_string(file.bytes.size()) + " bytes, more than deflate can compress (1032:1): truncated or a decompression bomb");
+  if (!set_transforms(s.png, s.info, h)) fail();
+
+  PngPixels p;
+  p.width = int(h.width), p.height = int(h.height), p.channels = h.channels, p.bits = h.bits;
+  static const std::vector<std::string> kNames[5] = {{}, {"Y"}, {"Y", "A"}, {"R", "G", "B"}, {"R", "G", "B", "A"}};
+  p.channel_names = kNames[std::clamp(h.channels, 0, 4)];
+  const std::size_t samples_per_row = std::size_t(h.width) * std::size_t(h.channels);
+  const std::size_t row_bytes = samples_per_row * (h.bits == 16 ? 2 : 1);
+  const auto row_at = [&](std::size_t y) -> png_bytep {
+    return h.bits == 16 ? reinterpret_cast<png_bytep>(p.data16.data() + y * samples_per_row) : p.data8.data() + y * samples_per_row;
+  };
+  const auto grow_to = [&](std::size_t rows) {
+    if (h.bits == 16) p.data16.resize(rows * samples_per_row);
+    else p.data8.resize(rows * samples_per_row);
+  };
+  std::vector<png_bytep> rows;
+  if (h.passes > 1) {  // interlaced: every pass touches every row, so the image is read whole
+    grow_to(h.height);
+    for (std::size_t y = 0; y < h.height; ++y) rows.push_back(row_at(y));
+    if (!read_image(s.png, rows.data())) fail();
+  } else {
+    // In strips of about 4 MiB, so memory grows only with what the file really holds.
+    const std::size_t strip = std::clamp<std::size_t>((std::size_t(4) << 20) / std::max<std::size_t>(row_bytes, 1), 1, 64);
+    for (std::size_t y = 0; y < h.height; y += strip) {
+      const std::size_t count = std::min<std::size_t>(strip, h.height - y);
+      grow_to(y + count);
+      rows.clear();
+      for (std::size_t k = 0; k < count; ++k) rows.push_back(row_at(y + k));
+      if (!read_rows(s.png, rows.data(), png_uint_32(count))) fail();
+    }
+  }
+  if (!read_end(s.png)) fail();
+  return p;
+}
+
+std::vector<std::uint8_t> encode_png_pixels(const Image& image, bool rgb, const PngOptions& options) {
+  Errors errors;
+  WriteStructs s;
+  s.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &errors, on_error, on_warning);
+  if (s.png) s.info = png_create_info_struct(s.png);
+  if (!s.png || !s.info) throw ImageError("PNG: cannot encode the image: libpng could not start (out of memory)");
+  std::vector<std::uint8_t> bytes;
+  bytes.reserve(std::size_t(image.width) * std::size_t(image.height) / 2 + 1024);
+  Sink sink{&bytes};
+  png_set_write_fn(s.png, &sink, write_bytes, flush_bytes);
+  std::vector<png_bytep> rows(std::size_t(image.height));
+  for (int y = 0; y < image.height; ++y) rows[std::size_t(y)] = const_cast<png_bytep>(image.pixel(0, y));
+  if (!write_all(s.png, s.info, image, rgb, options, rows.data())) throw ImageError(std::string("PNG: cannot encode the image: ") + errors.text);
+  return bytes;
+}
+
+}  // namespace kaiten
