@@ -3,7 +3,7 @@
 add_library(kaiten_cli STATIC arguments.cpp quat_command.cpp bench_command.cpp diff_command.cpp verify_command.cpp sheet_command.cpp
             render_command.cpp check_layout_command.cpp figures_command.cpp)
 add_library(kaiten::cli ALIAS kaiten_cli)
-target_link_libraries(kaiten_cli PUBLIC kaiten::math kaiten::calc kaiten::renderer kaiten::compare kaiten::scenes kaiten::sequence CLI11::CLI11 PRIVATE PkgConfig::OIIO)
+target_link_libraries(kaiten_cli PUBLIC kaiten::math kaiten::calc kaiten::renderer kaiten::compare kaiten::scenes kaiten::sequence CLI11::CLI11)
 target_compile_definitions(kaiten_cli PRIVATE KAITEN_VERSION="${PROJECT_VERSION}")
 
 add_executable(kaiten main.cpp)

@@ -5,8 +5,17 @@
 # kaiten::renderer is all three.
 add_library(kaiten_io STATIC io/files.cpp io/color.cpp io/image.cpp io/png.cpp io/json.cpp io/parallel.cpp)
 add_library(kaiten::io ALIAS kaiten_io)
-target_link_libraries(kaiten_io PUBLIC kaiten::math PRIVATE PkgConfig::PNG PkgConfig::OIIO)
+target_link_libraries(kaiten_io PUBLIC kaiten::math PRIVATE PkgConfig::PNG ${CMAKE_DL_LIBS})
 set_target_properties(kaiten_io PROPERTIES EXPORT_NAME io)
+# The formats other than PNG: OpenImageIO in a module image.cpp opens on first use
+# (io/oiio_module.h), so a command that meets only PNG never loads it. Found beside an
+# installed kaiten (LIBDIR/kaiten/), else where this build made it, else where it installs.
+add_library(kaiten_oiio MODULE io/oiio_module.cpp)
+target_link_libraries(kaiten_oiio PRIVATE kaiten_flags PkgConfig::OIIO)
+set_target_properties(kaiten_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+add_dependencies(kaiten_io kaiten_oiio)
+target_compile_definitions(kaiten_io PRIVATE KAITEN_LIBDIR="${CMAKE_INSTALL_LIBDIR}" KAITEN_OIIO_MODULE_BUILT="$<TARGET_FILE:kaiten_oiio>"
+                           KAITEN_OIIO_MODULE_INSTALLED="${CMAKE_INSTALL_FULL_LIBDIR}/kaiten/$<TARGET_FILE_NAME:kaiten_oiio>")
 
 add_library(kaiten_raster STATIC raster/mesh.cpp raster/texture.cpp raster/raster.cpp raster/transform.cpp raster/setup.cpp
             raster/tile.cpp raster/resolve.cpp)

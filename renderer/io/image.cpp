@@ -1,15 +1,17 @@
 #include "image.h"
 
 #include "color.h"
+#include "oiio_module.h"
 #include "png.h"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
+#include <dlfcn.h>
 #include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <mutex>
 #include <type_traits>
@@ -122,93 +124,81 @@ template <class T> Raster<T> from_png(PngPixels p) {
   return r;
 }
 
-template <class T> Raster<T> decode(const FileBytes& file, const ImageLimits& limits, OIIO::TypeDesc type) {
+// Where the module is: KAITEN_OIIO_MODULE alone when it is set; else beside an installed
+// kaiten (PREFIX/bin/kaiten -> PREFIX/LIBDIR/kaiten/), then where this build made it, then
+// where it installs.
+std::vector<std::string> module_places() {
+  if (const char* env = std::getenv("KAITEN_OIIO_MODULE"); env && *env) return {env};
+  std::vector<std::string> places;
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) places.push_back((exe.parent_path().parent_path() / KAITEN_LIBDIR / "kaiten" / oiio_module::kFile).string());
+  places.emplace_back(KAITEN_OIIO_MODULE_BUILT);
+  places.emplace_back(KAITEN_OIIO_MODULE_INSTALLED);
+  return places;
+}
+
+// The module, opened once (the first file that is not PNG), or why it could not be.
+struct Loaded {
+  const oiio_module::Codec* codec = nullptr;
+  std::string problem;
+};
+const Loaded& loaded() {
+  static const Loaded module = [] {
+    Loaded l;
+    std::string tried;
+    for (const std::string& place : module_places()) {
+      if (place.empty()) continue;
+      void* handle = ::dlopen(place.c_str(), RTLD_NOW | RTLD_LOCAL);
+      if (!handle) {
+        const bool named = std::getenv("KAITEN_OIIO_MODULE") != nullptr;
+        if (std::filesystem::exists(place)) tried += (tried.empty() ? "" : "; ") + first_line(::dlerror());
+        else if (named) tried += "KAITEN_OIIO_MODULE=" + place + ": no such file";
+        continue;
+      }
+      using Entry = const oiio_module::Codec* (*)();
+      const auto entry = reinterpret_cast<Entry>(::dlsym(handle, oiio_module::kEntry));
+      const oiio_module::Codec* codec = entry ? entry() : nullptr;
+      if (codec && codec->version == oiio_module::kVersion) return l.codec = codec, l;
+      tried += (tried.empty() ? "" : "; ") + place + " is another version of kaiten's";
+    }
+    l.problem = std::string("these files are read and written through OpenImageIO, in kaiten's module ") + oiio_module::kFile +
+                ", which did not load (" + (tried.empty() ? "not found; KAITEN_OIIO_MODULE=PATH names it" : tried) + ")";
+    return l;
+  }();
+  return module;
+}
+const oiio_module::Codec& codec(const std::string& name) {
+  const Loaded& l = loaded();
+  if (!l.codec) throw ImageError(name + ": " + l.problem);
+  return *l.codec;
+}
+
+template <class T> Raster<T> decode(const FileBytes& file, const ImageLimits& limits) {
   const std::string name = file.path.string();
   if (file.bytes.empty()) throw ImageError(name + ": is empty (0 bytes), not an image");
   const std::uint8_t kExrMagic[4] = {0x76, 0x2f, 0x31, 0x01};
   if (file.bytes.size() >= 8 && std::equal(kExrMagic, kExrMagic + 4, file.bytes.begin())) check_exr_header(file.bytes, name, limits);
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);  // keep straight alpha as stored, no premultiply
-  OIIO::Filesystem::IOMemReader proxy(file.bytes.data(), file.bytes.size());
-  const QuietStderr quiet;
-  // OpenImageIO 2.4 opens the file by its name as well as through the proxy (to guess the
-  // format), so a file swapped between kaiten's read and the decode would be decoded in
-  // place of the bytes read. It gets a name that exists nowhere, keeping the extension that
-  // says the format: only the proxy, the bytes kaiten read, can be decoded.
-  const std::string unreachable = "/nonexistent/kaiten-in-memory/image" + lower_extension(file.path);
   const std::string format = sniff_format(file.bytes, file.path);
   if (format.empty()) throw ImageError(name + ": cannot read image: not a file of a format kaiten reads (" + kReadableList + ")");
   if (format == "png") return from_png<T>(decode_png(file, limits));
-  auto in = OIIO::ImageInput::create(format, false, nullptr, &proxy);
-  if (!in) throw ImageError(name + ": cannot read image: OpenImageIO has no " + format + " reader: " + first_line(OIIO::geterror()));
-  OIIO::ImageSpec opened;
-  in->set_ioproxy(&proxy);
-  if (!in->open(unreachable, opened, config)) throw ImageError(name + ": cannot read image: " + first_line(in->geterror()));
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.deep) throw ImageError(name + ": is a deep image (several samples a pixel); kaiten reads flat images");
-  if (spec.width <= 0 || spec.height <= 0 || spec.depth > 1 || spec.nchannels <= 0)
-    throw ImageError(name + ": the image has no pixels (" + std::to_string(spec.width) + "x" + std::to_string(spec.height) + ")");
-  if (spec.nchannels > 64) throw ImageError(name + ": has " + std::to_string(spec.nchannels) + " channels; kaiten reads at most 64");
-  const std::uint64_t pixels = std::uint64_t(spec.width) * std::uint64_t(spec.height);
-  const std::string dims = std::to_string(spec.width) + "x" + std::to_string(spec.height);
-  if (pixels > limits.max_pixels)
-    throw ImageError(name + ": declares " + dims + " = " + std::to_string(pixels) + " pixels, more than the limit of " +
-                     std::to_string(limits.max_pixels) + " (raise it with --max-pixels)");
-  if (pixels * std::uint64_t(spec.nchannels) > limits.max_pixels * 4)
-    throw ImageError(name + ": declares " + dims + " pixels of " + std::to_string(spec.nchannels) + " channels, more values than the limit allows (" +
-                     std::to_string(limits.max_pixels) + " pixels of 4 channels; raise it with --max-pixels)");
-  if (spec.tile_width > 0 &&
-      std::uint64_t(spec.tile_width) * std::uint64_t(spec.tile_height) * std::uint64_t(std::max(spec.tile_depth, 1)) > limits.max_pixels)
-    throw ImageError(name + ": declares tiles of " + std::to_string(spec.tile_width) + "x" + std::to_string(spec.tile_height) +
-                     " pixels, more than the limit of " + std::to_string(limits.max_pixels));
+  constexpr bool eight_bit = std::is_same_v<T, std::uint8_t>;
+  oiio_module::Decoded d;
+  const oiio_module::Codec& oiio = codec(name);
+  const QuietStderr quiet;  // the format's own library may print its complaint before OpenImageIO reports it
+  const std::string problem = oiio.decode(file.bytes, lower_extension(file.path), format, limits.max_pixels, eight_bit, d);
+  if (!problem.empty()) throw ImageError(name + ": " + problem);
   Raster<T> r;
-  r.width = spec.width, r.height = spec.height, r.channels = spec.nchannels;
-  r.channel_names.assign(spec.channelnames.begin(), spec.channelnames.end());
-  const std::size_t row = std::size_t(spec.width) * std::size_t(spec.nchannels);
-  const auto fail = [&] { throw ImageError(name + ": cannot read image: " + first_line(in->geterror())); };
-  if (spec.tile_width > 0) {
-    r.data.resize(row * std::size_t(spec.height));  // tiled: read whole, within the pixel limit
-    if (!in->read_image(0, 0, 0, spec.nchannels, type, r.data.data())) fail();
-  } else {
-    // In strips of about 4 MiB, so memory grows only with what the file really holds.
-    const std::size_t row_bytes = row * sizeof(T);
-    const int strip = int(std::clamp<std::size_t>((std::size_t(4) << 20) / std::max<std::size_t>(row_bytes, 1), 1, 64));
-    for (int y = 0; y < spec.height; y += strip) {
-      const int rows = std::min(strip, spec.height - y);
-      r.data.resize(row * std::size_t(y + rows));
-      if (!in->read_scanlines(0, 0, spec.y + y, spec.y + y + rows, spec.z, 0, spec.nchannels, type,
-                              r.data.data() + row * std::size_t(y)))
-        fail();
-    }
-  }
-  in->close();
+  r.width = d.width, r.height = d.height, r.channels = d.channels, r.channel_names = std::move(d.names);
+  if constexpr (eight_bit) r.data = std::move(d.bytes);
+  else r.data = std::move(d.floats);
   return r;
 }
 
-// Encode through an OpenImageIO writer into memory.
-std::vector<std::uint8_t> encode_with(OIIO::ImageOutput& out, const std::string& shown, const OIIO::ImageSpec& spec,
-                                      OIIO::TypeDesc type, const void* pixels) {
-  std::vector<unsigned char> bytes;
-  OIIO::Filesystem::IOVecOutput proxy(bytes);
-  out.set_ioproxy(&proxy);
-  if (!out.open("memory", spec) || !out.write_image(type, pixels) || !out.close())
-    throw ImageError(shown + ": cannot encode the image: " + first_line(out.geterror()));
-  return {bytes.begin(), bytes.end()};
-}
-
-// An OpenImageIO writer for the format the name's extension asks for.
-std::unique_ptr<OIIO::ImageOutput> writer_for(const std::filesystem::path& name) {
-  const std::string ext = lower_extension(name);
-  auto out = ext.size() > 1 ? OIIO::ImageOutput::create("image" + ext) : nullptr;  // found by the extension
-  if (!out || !out->supports("ioproxy"))
-    throw ImageError(name.string() + ": no image format has the extension '" + ext + "' (use .png, .exr, .tif, .ppm, ...)");
-  return out;
-}
-
 // decode(), with running out of memory said as a problem of the file.
-template <class T> Raster<T> decode_or_say(const FileBytes& file, const ImageLimits& limits, OIIO::TypeDesc type) {
+template <class T> Raster<T> decode_or_say(const FileBytes& file, const ImageLimits& limits) {
   try {
-    return decode<T>(file, limits, type);
+    return decode<T>(file, limits);
   } catch (const std::bad_alloc&) {
     throw ImageError(file.path.string() + ": not enough memory to decode the image (lower --max-pixels to refuse such files sooner)");
   }
@@ -216,10 +206,16 @@ template <class T> Raster<T> decode_or_say(const FileBytes& file, const ImageLim
 
 }  // namespace
 
-void require_image_name(const std::filesystem::path& path) { writer_for(path); }
+void require_image_name(const std::filesystem::path& path) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".png") return;
+  std::string format;
+  const std::string problem = codec(path.string()).writer(ext, format);
+  if (!problem.empty()) throw ImageError(path.string() + ": " + problem);
+}
 
 FloatImage decode_float_image(const FileBytes& file, const ImageLimits& limits) {
-  Raster<float> r = decode_or_say<float>(file, limits, OIIO::TypeDesc::FLOAT);
+  Raster<float> r = decode_or_say<float>(file, limits);
   FloatImage img;
   img.width = r.width, img.height = r.height, img.channels = r.channels;
   img.channel_names = std::move(r.channel_names), img.data = std::move(r.data);
@@ -227,7 +223,7 @@ FloatImage decode_float_image(const FileBytes& file, const ImageLimits& limits) 
 }
 
 Image decode_image(const FileBytes& file, const ImageLimits& limits) {
-  const Raster<std::uint8_t> r = decode_or_say<std::uint8_t>(file, limits, OIIO::TypeDesc::UINT8);
+  const Raster<std::uint8_t> r = decode_or_say<std::uint8_t>(file, limits);
   const int nc = r.channels;
   Image image(r.width, r.height);
   for (std::size_t i = 0, n = std::size_t(r.width) * std::size_t(r.height); i < n; ++i) {
@@ -268,7 +264,7 @@ std::vector<std::uint8_t> encode_png(const Image& image, const PngOptions& optio
   // An opaque picture as RGB: a quarter less to compress, and what viewers expect of it.
   bool opaque = options.opaque_as_rgb;
   for (std::size_t i = 3; opaque && i < image.rgba.size(); i += 4) opaque = image.rgba[i] == 255;
-  return encode_png_pixels(image, opaque, options);
+  return encode_png_samples(image.rgba.data(), image.width, image.height, 4, opaque, options);
 }
 
 Image downscale(const Image& image, int width, int height, Encoding encoding) {
@@ -299,12 +295,23 @@ std::vector<std::uint8_t> encode_image(const FloatImage& image, const std::files
   if (image.width <= 0 || image.height <= 0 || image.channels <= 0 ||
       image.data.size() != std::size_t(image.width) * std::size_t(image.height) * std::size_t(image.channels))
     throw ImageError(shown + ": cannot write an empty or inconsistent image");
-  const auto out = writer_for(name);
-  const std::string format = out->format_name();
-  const bool eight_bit = format == "png" || format == "jpeg" || format == "bmp" || format == "targa" || format == "webp";
-  OIIO::ImageSpec spec(image.width, image.height, image.channels, eight_bit ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
-  spec.attribute("oiio:UnassociatedAlpha", 1);
-  return encode_with(*out, shown, spec, OIIO::TypeDesc::FLOAT, image.data.data());
+  const std::string ext = lower_extension(name);
+  if (ext == ".png") {  // 8-bit, as OpenImageIO converts floats: v × 255 + 0.5, clamped, truncated
+    std::vector<std::uint8_t> samples(image.data.size());
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const float v = image.data[i] * 255.0f + 0.5f;
+      samples[i] = std::uint8_t(std::isnan(v) ? 0.0f : std::clamp(v, 0.0f, 255.0f));
+    }
+    try {
+      return encode_png_samples(samples.data(), image.width, image.height, image.channels, false, {});
+    } catch (const ImageError& e) {
+      throw ImageError(shown + ": " + std::string(e.what()).substr(std::string("PNG: ").size()));
+    }
+  }
+  std::vector<std::uint8_t> bytes;
+  const std::string problem = codec(shown).encode(image.data, image.width, image.height, image.channels, ext, bytes);
+  if (!problem.empty()) throw ImageError(shown + ": " + problem);
+  return bytes;
 }
 
 void require_png_name(const std::filesystem::path& path) {

@@ -117,14 +117,15 @@ void write_bytes(png_structp png, png_bytep data, png_size_t n) {
 }
 void flush_bytes(png_structp) {}
 
-bool write_all(png_structp png, png_infop info, const Image& image, bool rgb, const PngOptions& o, png_bytepp rows) {
+bool write_all(png_structp png, png_infop info, int width, int height, int channels, bool drop_fourth, const PngOptions& o, png_bytepp rows) {
   if (setjmp(png_jmpbuf(png))) return false;
-  png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), 8, rgb ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGB_ALPHA,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
+  static const int kType[5] = {0, PNG_COLOR_TYPE_GRAY, PNG_COLOR_TYPE_GRAY_ALPHA, PNG_COLOR_TYPE_RGB, PNG_COLOR_TYPE_RGB_ALPHA};
+  png_set_IHDR(png, info, png_uint_32(width), png_uint_32(height), 8, drop_fourth ? PNG_COLOR_TYPE_RGB : kType[channels], PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
   png_set_compression_level(png, o.compression);
   if (o.filter) png_set_filter(png, PNG_FILTER_TYPE_BASE, o.filter);
   png_write_info(png, info);
-  if (rgb) png_set_filler(png, 0, PNG_FILLER_AFTER);  // the rows hold RGBA: the 4th byte is left out
+  if (drop_fourth) png_set_filler(png, 0, PNG_FILLER_AFTER);  // the rows hold RGBA: the 4th byte is left out
   png_write_image(png, rows);
   png_write_end(png, nullptr);
   return true;
@@ -198,19 +199,24 @@ PngPixels decode_png(const FileBytes& file, const ImageLimits& limits) {
   return p;
 }
 
-std::vector<std::uint8_t> encode_png_pixels(const Image& image, bool rgb, const PngOptions& options) {
+std::vector<std::uint8_t> encode_png_samples(const std::uint8_t* samples, int width, int height, int channels, bool drop_fourth,
+                                             const PngOptions& options) {
+  if (channels < 1 || channels > 4 || (drop_fourth && channels != 4))
+    throw ImageError("PNG: cannot encode " + std::to_string(channels) + " channels a pixel (PNG holds 1 to 4: grey, grey and alpha, RGB, RGBA)");
   Errors errors;
   WriteStructs s;
   s.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &errors, on_error, on_warning);
   if (s.png) s.info = png_create_info_struct(s.png);
   if (!s.png || !s.info) throw ImageError("PNG: cannot encode the image: libpng could not start (out of memory)");
   std::vector<std::uint8_t> bytes;
-  bytes.reserve(std::size_t(image.width) * std::size_t(image.height) / 2 + 1024);
+  bytes.reserve(std::size_t(width) * std::size_t(height) / 2 + 1024);
   Sink sink{&bytes};
   png_set_write_fn(s.png, &sink, write_bytes, flush_bytes);
-  std::vector<png_bytep> rows(std::size_t(image.height));
-  for (int y = 0; y < image.height; ++y) rows[std::size_t(y)] = const_cast<png_bytep>(image.pixel(0, y));
-  if (!write_all(s.png, s.info, image, rgb, options, rows.data())) throw ImageError(std::string("PNG: cannot encode the image: ") + errors.text);
+  std::vector<png_bytep> rows(static_cast<std::size_t>(height));
+  const std::size_t stride = std::size_t(width) * std::size_t(channels);
+  for (int y = 0; y < height; ++y) rows[std::size_t(y)] = const_cast<png_bytep>(samples + std::size_t(y) * stride);
+  if (!write_all(s.png, s.info, width, height, channels, drop_fourth, options, rows.data()))
+    throw ImageError(std::string("PNG: cannot encode the image: ") + errors.text);
   return bytes;
 }
 

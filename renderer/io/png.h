@@ -21,7 +21,6 @@ namespace kaiten {
 
 struct ImageLimits;
 struct PngOptions;
-struct Image;
 
 struct PngPixels {
   int width = 0, height = 0, channels = 0;
@@ -36,8 +35,11 @@ bool is_png(const std::vector<std::uint8_t>& bytes);
 // Throws ImageError naming the file.
 PngPixels decode_png(const FileBytes& file, const ImageLimits& limits);
 
-// 8-bit RGBA pixels (RGB when `rgb`: the alpha byte of each pixel left out) as PNG bytes,
-// at the options' zlib level and libpng filter set. Throws ImageError.
-std::vector<std::uint8_t> encode_png_pixels(const Image& image, bool rgb, const PngOptions& options);
+// 8-bit samples as PNG bytes at the options' zlib level and libpng filter set: `channels`
+// 1 (grey), 2 (grey, alpha), 3 (RGB) or 4 (RGBA) a pixel, rows top to bottom; with
+// `drop_fourth`, 4-sample pixels are written as RGB (each alpha byte left out). Throws
+// ImageError.
+std::vector<std::uint8_t> encode_png_samples(const std::uint8_t* samples, int width, int height, int channels, bool drop_fourth,
+                                             const PngOptions& options);
 
 }  // namespace kaiten

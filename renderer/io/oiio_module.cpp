@@ -1,0 +1,131 @@
+// libkaiten_oiio.so: OpenImageIO for the formats other than PNG (oiio_module.h). Built as a
+// module that only image.cpp opens, on first use; nothing of kaiten links it.
+#include "oiio_module.h"
+
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <new>
+
+namespace {
+
+using kaiten::oiio_module::Decoded;
+
+std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
+
+// A problem, worded to follow "NAME: ".
+struct Problem {
+  std::string text;
+};
+
+void decode_into(const std::vector<std::uint8_t>& bytes, const std::string& extension, const std::string& format, std::uint64_t max_pixels,
+                 bool eight_bit, Decoded& out) {
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);  // keep straight alpha as stored, no premultiply
+  OIIO::Filesystem::IOMemReader proxy(const_cast<std::uint8_t*>(bytes.data()), bytes.size());
+  // OpenImageIO 2.4 opens the file by its name as well as through the proxy (to guess the
+  // format), so a file swapped between kaiten's read and the decode would be decoded in
+  // place of the bytes read. It gets a name that exists nowhere, keeping the extension that
+  // says the format: only the proxy, the bytes kaiten read, can be decoded.
+  const std::string unreachable = "/nonexistent/kaiten-in-memory/image" + extension;
+  auto in = OIIO::ImageInput::create(format, false, nullptr, &proxy);
+  if (!in) throw Problem{"cannot read image: OpenImageIO has no " + format + " reader: " + first_line(OIIO::geterror())};
+  OIIO::ImageSpec opened;
+  in->set_ioproxy(&proxy);
+  if (!in->open(unreachable, opened, config)) throw Problem{"cannot read image: " + first_line(in->geterror())};
+  const OIIO::ImageSpec& spec = in->spec();
+  if (spec.deep) throw Problem{"is a deep image (several samples a pixel); kaiten reads flat images"};
+  if (spec.width <= 0 || spec.height <= 0 || spec.depth > 1 || spec.nchannels <= 0)
+    throw Problem{"the image has no pixels (" + std::to_string(spec.width) + "x" + std::to_string(spec.height) + ")"};
+  if (spec.nchannels > 64) throw Problem{"has " + std::to_string(spec.nchannels) + " channels; kaiten reads at most 64"};
+  const std::uint64_t pixels = std::uint64_t(spec.width) * std::uint64_t(spec.height);
+  const std::string dims = std::to_string(spec.width) + "x" + std::to_string(spec.height);
+  if (pixels > max_pixels)
+    throw Problem{"declares " + dims + " = " + std::to_string(pixels) + " pixels, more than the limit of " + std::to_string(max_pixels) +
+                  " (raise it with --max-pixels)"};
+  if (pixels * std::uint64_t(spec.nchannels) > max_pixels * 4)
+    throw Problem{"declares " + dims + " pixels of " + std::to_string(spec.nchannels) + " channels, more values than the limit allows (" +
+                  std::to_string(max_pixels) + " pixels of 4 channels; raise it with --max-pixels)"};
+  if (spec.tile_width > 0 &&
+      std::uint64_t(spec.tile_width) * std::uint64_t(spec.tile_height) * std::uint64_t(std::max(spec.tile_depth, 1)) > max_pixels)
+    throw Problem{"declares tiles of " + std::to_string(spec.tile_width) + "x" + std::to_string(spec.tile_height) +
+                  " pixels, more than the limit of " + std::to_string(max_pixels)};
+  out.width = spec.width, out.height = spec.height, out.channels = spec.nchannels;
+  out.names.assign(spec.channelnames.begin(), spec.channelnames.end());
+  const OIIO::TypeDesc type = eight_bit ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT;
+  const std::size_t sample = eight_bit ? 1 : sizeof(float);
+  const auto at = [&](std::size_t offset) -> void* {
+    return eight_bit ? static_cast<void*>(out.bytes.data() + offset) : static_cast<void*>(out.floats.data() + offset);
+  };
+  const auto resize = [&](std::size_t n) { eight_bit ? out.bytes.resize(n) : out.floats.resize(n); };
+  const std::size_t row = std::size_t(spec.width) * std::size_t(spec.nchannels);
+  const auto fail = [&] { throw Problem{"cannot read image: " + first_line(in->geterror())}; };
+  if (spec.tile_width > 0) {
+    resize(row * std::size_t(spec.height));  // tiled: read whole, within the pixel limit
+    if (!in->read_image(0, 0, 0, spec.nchannels, type, at(0))) fail();
+  } else {
+    // In strips of about 4 MiB, so memory grows only with what the file really holds.
+    const std::size_t row_bytes = row * sample;
+    const int strip = int(std::clamp<std::size_t>((std::size_t(4) << 20) / std::max<std::size_t>(row_bytes, 1), 1, 64));
+    for (int y = 0; y < spec.height; y += strip) {
+      const int rows = std::min(strip, spec.height - y);
+      resize(row * std::size_t(y + rows));
+      if (!in->read_scanlines(0, 0, spec.y + y, spec.y + y + rows, spec.z, 0, spec.nchannels, type, at(row * std::size_t(y)))) fail();
+    }
+  }
+  in->close();
+}
+
+std::unique_ptr<OIIO::ImageOutput> writer_for(const std::string& extension) {
+  auto out = extension.size() > 1 ? OIIO::ImageOutput::create("image" + extension) : nullptr;  // found by the extension
+  if (!out || !out->supports("ioproxy"))
+    throw Problem{"no image format has the extension '" + extension + "' (use .png, .exr, .tif, .ppm, ...)"};
+  return out;
+}
+
+// Run f, and say what it threw.
+template <class F> std::string said(F&& f) {
+  try {
+    f();
+    return "";
+  } catch (const Problem& p) {
+    return p.text;
+  } catch (const std::bad_alloc&) {
+    return "not enough memory to decode the image (lower --max-pixels to refuse such files sooner)";
+  } catch (const std::exception& e) {
+    return std::string("OpenImageIO failed: ") + e.what();
+  }
+}
+
+std::string decode(const std::vector<std::uint8_t>& bytes, const std::string& extension, const std::string& format, std::uint64_t max_pixels,
+                   bool eight_bit, Decoded& out) {
+  return said([&] { decode_into(bytes, extension, format, max_pixels, eight_bit, out); });
+}
+
+std::string writer(const std::string& extension, std::string& format) {
+  return said([&] { format = writer_for(extension)->format_name(); });
+}
+
+std::string encode(const std::vector<float>& data, int width, int height, int channels, const std::string& extension,
+                   std::vector<std::uint8_t>& out) {
+  return said([&] {
+    const auto writer = writer_for(extension);
+    const std::string format = writer->format_name();
+    const bool eight_bit = format == "png" || format == "jpeg" || format == "bmp" || format == "targa" || format == "webp";
+    OIIO::ImageSpec spec(width, height, channels, eight_bit ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
+    spec.attribute("oiio:UnassociatedAlpha", 1);
+    std::vector<unsigned char> bytes;
+    OIIO::Filesystem::IOVecOutput proxy(bytes);
+    writer->set_ioproxy(&proxy);
+    if (!writer->open("memory", spec) || !writer->write_image(OIIO::TypeDesc::FLOAT, data.data()) || !writer->close())
+      throw Problem{"cannot encode the image: " + first_line(writer->geterror())};
+    out.assign(bytes.begin(), bytes.end());
+  });
+}
+
+const kaiten::oiio_module::Codec kCodec{kaiten::oiio_module::kVersion, decode, writer, encode};
+
+}  // namespace
+
+extern "C" __attribute__((visibility("default"))) const kaiten::oiio_module::Codec* kaiten_oiio_codec() { return &kCodec; }

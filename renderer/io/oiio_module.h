@@ -1,0 +1,40 @@
+// kaiten io: the formats other than PNG (OpenEXR, TIFF, JPEG, PNM/PFM, BMP, Targa, HDR,
+// WebP, DPX), through OpenImageIO in a module of its own, libkaiten_oiio.so, which image.cpp
+// opens the first time such a file is read or written (issue 20). A command that meets only
+// PNG never loads OpenImageIO and the 264 libraries it needs (0.4 s before main).
+//
+// The boundary holds only standard types, and the module throws nothing across it: each
+// call returns "" or the problem, worded to follow "NAME: ". image.cpp throws ImageError.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace kaiten::oiio_module {
+
+struct Decoded {
+  int width = 0, height = 0, channels = 0;
+  std::vector<std::string> names;
+  std::vector<float> floats;        // when asked for floats
+  std::vector<std::uint8_t> bytes;  // when asked for 8-bit samples
+};
+
+struct Codec {
+  int version;
+  // The bytes a file held, decoded as `format` (image.cpp's sniffed name: "openexr", "tiff",
+  // ...); `extension` keeps the file's (OpenImageIO wants one), `max_pixels` the limit.
+  std::string (*decode)(const std::vector<std::uint8_t>& bytes, const std::string& extension, const std::string& format,
+                        std::uint64_t max_pixels, bool eight_bit, Decoded& out);
+  // A writer for the extension (".exr", ".tif", ...): "" and its format's name, or the problem.
+  std::string (*writer)(const std::string& extension, std::string& format);
+  // Float samples, interleaved, encoded in the extension's format (8-bit where it holds no floats).
+  std::string (*encode)(const std::vector<float>& data, int width, int height, int channels, const std::string& extension,
+                        std::vector<std::uint8_t>& out);
+};
+
+constexpr int kVersion = 1;
+constexpr const char* kEntry = "kaiten_oiio_codec";  // extern "C" const Codec* kaiten_oiio_codec()
+constexpr const char* kFile = "libkaiten_oiio.so";
+
+}  // namespace kaiten::oiio_module
