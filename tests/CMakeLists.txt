@@ -59,3 +59,10 @@ set_tests_properties("package: install, then build and test tests/consumer again
 add_test(NAME "package: the Debian packages hold what they should and declare their dependencies"
          COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/deb -P ${CMAKE_CURRENT_SOURCE_DIR}/package/deb_test.cmake)
 set_tests_properties("package: the Debian packages hold what they should and declare their dependencies" PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+
+# The same bytes from GCC and Clang (issue 20): the command built again with clang++ into the
+# build tree (rebuilt only where sources changed), every golden rendered with --fail 0, the
+# benchmark's frames compared byte for byte. Serial: it builds with every core.
+add_test(NAME "clang: a Clang build renders every golden and the benchmark's frames as this build does"
+         COMMAND bash ${PROJECT_SOURCE_DIR}/.ci/clang-check $<TARGET_FILE:kaiten> ${PROJECT_BINARY_DIR}/clang)
+set_tests_properties("clang: a Clang build renders every golden and the benchmark's frames as this build does" PROPERTIES TIMEOUT 1800 RUN_SERIAL TRUE)
