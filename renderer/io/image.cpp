@@ -149,9 +149,13 @@ const Loaded& loaded() {
     std::string tried;
     for (const std::string& place : module_places()) {
       if (place.empty()) continue;
+      const bool named = std::getenv("KAITEN_OIIO_MODULE") != nullptr;
+      if (std::filesystem::exists(place) && path_kind(place) != PathKind::RegularFile) {  // a FIFO would block dlopen
+        tried += (tried.empty() ? "" : "; ") + place + ": is " + describe_path(place) + ", not a library";
+        continue;
+      }
       void* handle = ::dlopen(place.c_str(), RTLD_NOW | RTLD_LOCAL);
       if (!handle) {
-        const bool named = std::getenv("KAITEN_OIIO_MODULE") != nullptr;
         if (std::filesystem::exists(place)) tried += (tried.empty() ? "" : "; ") + first_line(::dlerror());
         else if (named) tried += "KAITEN_OIIO_MODULE=" + place + ": no such file";
         continue;
@@ -160,7 +164,7 @@ const Loaded& loaded() {
       const auto entry = reinterpret_cast<Entry>(::dlsym(handle, oiio_module::kEntry));
       const oiio_module::Codec* codec = entry ? entry() : nullptr;
       if (codec && codec->version == oiio_module::kVersion) return l.codec = codec, l;
-      tried += (tried.empty() ? "" : "; ") + place + " is another version of kaiten's";
+      tried += (tried.empty() ? "" : "; ") + place + (entry ? " is another version of kaiten's module" : " is not kaiten's module");
     }
     l.problem = std::string("these files are read and written through OpenImageIO, in kaiten's module ") + oiio_module::kFile +
                 ", which did not load (" + (tried.empty() ? "not found; KAITEN_OIIO_MODULE=PATH names it" : tried) + ")";

@@ -47,6 +47,11 @@ without_the_module_png_works_and_others_say_so() {
   printf 'not a library' >bad.so
   export KAITEN_OIIO_MODULE=$PWD/bad.so
   run 4 "d\.exr: .*which did not load \(.*bad\.so: " -- "$K" diff d.exr d.exr
+  mkfifo fifo.so  # dlopen would block on it for ever
+  export KAITEN_OIIO_MODULE=$PWD/fifo.so
+  run 4 "d\.exr: .*which did not load \(.*fifo\.so: is a FIFO, not a library\)" -- "$K" diff d.exr d.exr
+  export KAITEN_OIIO_MODULE=$(ldd "$K" | awk '/libpng/ {print $3}')  # a real library, not kaiten's module
+  run 4 "d\.exr: .*which did not load \(.*libpng.* is not kaiten's module\)" -- "$K" diff d.exr d.exr
   run 4 "x\.tif: .*which did not load" -- "$K" diff "$D/base.png" "$D/offset.png" -o x.tif
   [[ ! -e x.tif ]] || fail "a difference image was written although it could not be encoded"
 }
