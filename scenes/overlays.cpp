@@ -22,6 +22,18 @@ static float seen_at(const View& view, const Vec3f& at, Hidden hidden) {
 // An overlay's frame at t: its object's world matrix, or with `quaternion`, multiplication by
 // the object's orientation quaternion read as the complex number w + (one component) i,
 // about the object's origin (scene.h).
+namespace {
+// Where a trail's head starts: the latest of its n points at least 1.5 heads (on the canvas)
+// from its newest, so the head shows whatever the sampling (a few samples of a slow trail
+// span only a few pixels). at(i): point i on the canvas.
+template <class At> std::size_t head_start(std::size_t n, At&& at, float head) {
+  const Vec2f tip = at(n - 1);
+  std::size_t back = n - 1;
+  while (back > 0 && length(tip - at(back)) < 1.5f * head) --back;
+  return back;
+}
+}  // namespace
+
 Mat4d FrameRenderer::Impl::frame_at(const Overlay& ov, double t, const std::vector<Mat4d>& world) const {
   if (ov.object < 0) return Mat4d{};
   const Mat4d& own = world[std::size_t(ov.object)];
@@ -99,10 +111,12 @@ void FrameRenderer::Impl::draw_overlay(Canvas& canvas, const Overlay& source, in
       }
       trail.add(to_f(transform_point(frame_of, ov.point)));
       trail.draw(canvas, view, mark, 0.25f);
-      if (ov.head && trail.size() >= 2) {  // the way it moves: a head on its last stretch
+      if (ov.head && trail.size() >= 2) {  // the way it moves: a head on its last stretch, as long as in a plane
         const auto& pts = trail.points();
-        const std::size_t back = std::min<std::size_t>(pts.size() - 1, std::max<std::size_t>(2, pts.size() / 20));
-        arrow_3d(canvas, view, pts[pts.size() - 1 - back], pts.back(), mark, px(9) + 1.5f * ov.stroke.width);
+        const float head = px(9) + 1.5f * ov.stroke.width;
+        const auto at = [&](std::size_t i) { const auto p = view.project(pts[i]); return p ? p->canvas : Vec2f{}; };
+        const std::size_t back = head_start(pts.size(), at, head);
+        arrow_3d(canvas, view, pts[back], pts.back(), mark, head);
       }
       break;
     }
@@ -212,12 +226,8 @@ void FrameRenderer::Impl::draw_plane_overlay(Canvas& canvas, const Overlay& ov, 
       }
       points.push_back(at(ov.point));
       canvas.stroke(points, ov.stroke);
-      if (ov.head && points.size() >= 2) {  // the way it moves: a head on its last stretch, at least 1.5 heads long
-        std::size_t back = points.size() - 1;
-        while (back > 0 && length(points.back() - points[back - 1]) < 1.5f * head) --back;
-        if (back > 0) --back;
-        arrow_2d(canvas, points[back], points.back(), ov.stroke, head);
-      }
+      if (ov.head && points.size() >= 2)  // the way it moves: a head on its last stretch
+        arrow_2d(canvas, points[head_start(points.size(), [&](std::size_t i) { return points[i]; }, head)], points.back(), ov.stroke, head);
       break;
     }
     case OverlayKind::Arrow: arrow_2d(canvas, at(ov.from, ov.from_onto), at(ov.to, ov.to_onto), ov.stroke, head); break;
