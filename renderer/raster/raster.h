@@ -15,6 +15,8 @@
 #include <memory>
 #include <span>
 #include <stdexcept>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "../io/color.h"
@@ -101,6 +103,22 @@ struct RenderStats {
 // The sample positions in 1/16 pixel, relative to the pixel centre (D3D standard patterns).
 std::span<const std::array<int, 2>> sample_pattern(int samples);
 
+// The instruction sets the tile stages (coverage, depth, shading, resolve) are compiled
+// for, chosen at run time: the widest this CPU has, or the one the environment variable
+// KAITEN_SIMD names. Every target gives the same bytes; "scalar" is the reference, with
+// no vector code. Names, narrowest first: scalar, sse2, sse4, avx2, avx512 (x86-64; on
+// other machines scalar and "vector", the compiler's baseline).
+struct SimdTarget {
+  std::string_view name;
+  bool supported;  // by this CPU and its operating system
+};
+std::span<const SimdTarget> simd_targets();
+// The target renders use: KAITEN_SIMD's if set (std::invalid_argument if it names no
+// target or one this CPU lacks), else the widest supported. Read once per process.
+std::string_view simd_target();
+// "targets scalar, sse2, sse4, avx2; not on this CPU: avx512", for messages and reports.
+std::string simd_target_list();
+
 class Renderer {
  public:
   explicit Renderer(const FrameSettings& settings);  // validates
@@ -121,8 +139,9 @@ class Renderer {
   // samples + s.
   std::vector<std::uint16_t> coverage_counts(const Camera& camera, std::span<const DrawItem> items);
 
+  struct Impl;  // the pipeline's state, opaque (detail/pipeline.h): named by its stages
+
  private:
-  struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 

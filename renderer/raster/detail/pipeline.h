@@ -4,9 +4,12 @@
 //   transform.cpp   the vertex stage: model -> world -> clip space, Gouraud lighting
 //   setup.cpp       the primitive stage: clip in homogeneous space, snap to fixed point,
 //                   cull, set up edge functions and the depth plane, bin to 64x64 tiles
-//   coverage.h      a triangle's covered samples inside a tile (integer edge functions)
-//   tile.cpp        a tile: depth test, shading in structure-of-arrays batches
-//   resolve.cpp     a tile's samples box-filtered into the image
+//   coverage.h      a triangle's covered samples inside a tile, pixel by pixel (integer
+//                   edge functions)
+//   tile_kernel.h   a tile: coverage eight pixels at a time, depth test, shading in
+//                   structure-of-arrays batches, the samples box-filtered into the image;
+//                   compiled once per SIMD target (tile_<target>.cpp)
+//   tile.cpp        the SIMD target chosen at run time (simd.h)
 //
 // Internal: not installed, included only by the rasterizer's own files.
 #pragma once
@@ -155,6 +158,7 @@ struct Renderer::Impl {
 
   explicit Impl(const FrameSettings& s) : settings(s) {
     settings.validate();
+    simd_target();  // a KAITEN_SIMD this machine cannot run is refused before any work
     for (const auto& p : sample_pattern(settings.samples)) samples.push_back({p[0] * 16, p[1] * 16});
     tiles_x = (settings.width + kTile - 1) / kTile;
     tiles_y = (settings.height + kTile - 1) / kTile;
@@ -200,10 +204,9 @@ struct Renderer::Impl {
 
   template <int NS, class Sink>                                             // coverage.h
   void raster(const SetupTriangle& t, int tx0, int ty0, int tx1, int ty1, Sink&& sink) const;
-  void render_tile(int tile, Image& out) const;                            // tile.cpp
-  template <int NS> void render_tile_n(int tile, Image& out) const;
-  void shade_batch(const SetupTriangle& t, Batch& batch, std::uint32_t* color) const;
-  void resolve(const std::uint32_t* color, int tx0, int ty0, int tx1, int ty1, Image& out) const;  // resolve.cpp
+  // Coverage, depth, shading and resolve of one tile, on the SIMD target chosen at run
+  // time (tile.cpp, detail/tile_kernel.h).
+  void render_tile(int tile, Image& out) const;
 };
 
 }  // namespace kaiten

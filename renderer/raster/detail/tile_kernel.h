@@ -1,0 +1,419 @@
+// kaiten rasterizer, a tile: its triangles in submission order, their covered samples
+// depth-tested in the tile's own buffers, the fragments that pass shaded in batches, then
+// the samples resolved. Each tile is one thread's, so no pixel is written by two.
+//
+// This file is compiled once per SIMD target (tile_<target>.cpp, detail/simd.h): each
+// includes every header first, then turns on its instruction set for the code below
+// only (a target pragma, so no inline function of a header is ever compiled for a
+// wider target than the baseline), defines KAITEN_TILE_TARGET and includes this file,
+// which puts the stages in the namespace pipeline::KAITEN_TILE_TARGET.
+//
+// The same bytes on every target: coverage is integer arithmetic; the floating-point
+// work is the same IEEE operations in the same order on every lane (a lane is one pixel
+// or one fragment; nothing is summed across lanes), no contraction into FMA
+// (-ffp-contract=off), so a vector of 8, 16 or 1 gives the same results. The scalar
+// target (KAITEN_TILE_SCALAR) walks coverage pixel by pixel (detail/coverage.h) and is
+// compiled with no vectorization: the reference the others are tested against.
+#ifndef KAITEN_TILE_TARGET
+#error "define KAITEN_TILE_TARGET (tile_<target>.cpp) before including tile_kernel.h"
+#endif
+
+// Vectors wider than the baseline's registers are passed only to inlined helpers of this
+// file (no ABI is at stake), and GCC cannot see that interpolate's inputs are written for
+// every index below n before it reads them.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
+namespace kaiten::pipeline::KAITEN_TILE_TARGET {
+
+// Eight lanes, whatever the target's register width: the compiler splits them into two
+// SSE registers, fills one AVX2 register, or half an AVX-512 one (the int64 edges fill it).
+typedef std::int64_t I64x8 __attribute__((vector_size(64)));
+typedef std::int32_t I32x8 __attribute__((vector_size(32)));
+typedef float F32x8 __attribute__((vector_size(32)));
+constexpr int kLanes = 8;
+
+// Depth is kept one plane per sample, with a margin so that eight lanes starting at any
+// pixel of the tile stay inside their plane's buffer.
+constexpr std::size_t kPlane = std::size_t(kTile) * kTile + kLanes;
+
+// The shading loops run over whole blocks of kBlock fragments (a batch is padded with
+// harmless ones: vertex 0's), so each compiles to whole vectors and no remainder loop.
+// n is the padded count.
+constexpr int kBlock = 16;
+#define KAITEN_LANES(i) \
+  for (int block_ = 0; block_ < n; block_ += kBlock) for (int i = block_; i < block_ + kBlock; ++i)
+
+// x[i]^e for a whole batch: by squaring for integer exponents, in loops that vectorize.
+static void power_in_place(float* x, int n, float e) {
+  if (e == std::floor(e) && e >= 0 && e <= 1024) {
+    alignas(64) float result[Batch::kSize];
+    KAITEN_LANES(i) result[i] = 1.0f;
+    for (auto k = unsigned(e); k; k >>= 1) {
+      if (k & 1) KAITEN_LANES(i) result[i] *= x[i];
+      KAITEN_LANES(i) x[i] *= x[i];
+    }
+    KAITEN_LANES(i) x[i] = result[i];
+    return;
+  }
+  KAITEN_LANES(i) x[i] = std::pow(x[i], e);
+}
+
+// A Vec3 attribute of the triangle's vertices interpolated into three arrays.
+[[gnu::always_inline]] inline void interpolate(const Vec3f& a, const Vec3f& b, const Vec3f& c, const float* b0, const float* b1,
+                        const float* b2, int n, float* ox, float* oy, float* oz) {
+  KAITEN_LANES(i) {
+    ox[i] = a.x * b0[i] + b.x * b1[i] + c.x * b2[i];
+    oy[i] = a.y * b0[i] + b.y * b1[i] + c.y * b2[i];
+    oz[i] = a.z * b0[i] + b.z * b1[i] + c.z * b2[i];
+  }
+}
+
+[[gnu::always_inline]] inline void fill(float* x, int n, float v) {
+  KAITEN_LANES(i) x[i] = v;
+}
+
+// The shading stage: a batch of one triangle's fragments, structure of arrays.
+static void shade_batch(const Renderer::Impl& r, const SetupTriangle& t, Batch& batch, std::uint32_t* color) {
+  constexpr int N = Batch::kSize;
+  const int count = batch.n;
+  const int n = (count + kBlock - 1) / kBlock * kBlock;
+  for (int i = count; i < n; ++i) batch.l1[i] = 0, batch.l2[i] = 0;
+  batch.n = 0;
+  const Material& m = r.items[t.item].material;
+  const ShadeVertex& v0 = *t.v[0];
+  const ShadeVertex& v1 = *t.v[1];
+  const ShadeVertex& v2 = *t.v[2];
+  alignas(64) float b0[N], b1[N], b2[N];
+  KAITEN_LANES(i) {  // perspective-correct weights: barycentrics over w, renormalized
+    const float l1 = batch.l1[i], l2 = batch.l2[i], l0 = 1.0f - l1 - l2;
+    const float p0 = l0 * t.inv_w[0], p1 = l1 * t.inv_w[1], p2 = l2 * t.inv_w[2];
+    const float inv = 1.0f / (p0 + p1 + p2);
+    b0[i] = p0 * inv, b1[i] = p1 * inv, b2[i] = p2 * inv;
+  }
+  alignas(64) float red[N], green[N], blue[N];  // the surface colour, then the shaded colour
+  if (m.vertex_colors) {
+    interpolate(v0.color, v1.color, v2.color, b0, b1, b2, n, red, green, blue);
+    KAITEN_LANES(i) red[i] *= m.base_color.x, green[i] *= m.base_color.y, blue[i] *= m.base_color.z;
+  } else {
+    fill(red, n, m.base_color.x), fill(green, n, m.base_color.y), fill(blue, n, m.base_color.z);
+  }
+  if (m.texture || m.checker.scale > 0) {
+    KAITEN_LANES(i) {
+      const Vec2f uv = v0.uv * b0[i] + v1.uv * b1[i] + v2.uv * b2[i];
+      Vec3f c{red[i], green[i], blue[i]};
+      if (m.texture) c = hadamard(c, m.texture->sample(uv, m.filter));
+      if (m.checker.scale > 0) {
+        const auto cx = std::int64_t(std::floor(uv.x * m.checker.scale));
+        const auto cy = std::int64_t(std::floor(uv.y * m.checker.scale));
+        if ((cx + cy) & 1) c = m.checker.color;
+      }
+      red[i] = c.x, green[i] = c.y, blue[i] = c.z;
+    }
+  }
+  if (m.shading == Shading::Gouraud) {
+    alignas(64) float dx[N], dy[N], dz[N], sx[N], sy[N], sz[N];
+    interpolate(v0.lit_diffuse, v1.lit_diffuse, v2.lit_diffuse, b0, b1, b2, n, dx, dy, dz);
+    interpolate(v0.lit_specular, v1.lit_specular, v2.lit_specular, b0, b1, b2, n, sx, sy, sz);
+    KAITEN_LANES(i)
+      red[i] = red[i] * dx[i] + sx[i], green[i] = green[i] * dy[i] + sy[i], blue[i] = blue[i] * dz[i] + sz[i];
+  } else if (m.shading == Shading::Flat || m.shading == Shading::Phong) {
+    alignas(64) float nx[N], ny[N], nz[N], px[N], py[N], pz[N], vx[N], vy[N], vz[N];
+    if (m.shading == Shading::Phong) {
+      interpolate(v0.normal, v1.normal, v2.normal, b0, b1, b2, n, nx, ny, nz);
+      const float flip = t.back_facing ? -1.0f : 1.0f;  // two-sided: a back face is lit from its side
+      KAITEN_LANES(i) {
+        const float k = flip / std::sqrt(nx[i] * nx[i] + ny[i] * ny[i] + nz[i] * nz[i]);
+        nx[i] *= k, ny[i] *= k, nz[i] *= k;
+      }
+    } else {
+      fill(nx, n, t.face_normal.x), fill(ny, n, t.face_normal.y), fill(nz, n, t.face_normal.z);
+    }
+    interpolate(v0.world, v1.world, v2.world, b0, b1, b2, n, px, py, pz);
+    const Vec3f eye = r.eye;
+    KAITEN_LANES(i) {  // V: towards the eye
+      vx[i] = eye.x - px[i], vy[i] = eye.y - py[i], vz[i] = eye.z - pz[i];
+      const float k = 1.0f / std::sqrt(vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]);
+      vx[i] *= k, vy[i] *= k, vz[i] *= k;
+    }
+    alignas(64) float ar[N], ag[N], ab[N], diff[N], spec[N];
+    KAITEN_LANES(i) ar[i] = red[i] * m.ambient, ag[i] = green[i] * m.ambient, ab[i] = blue[i] * m.ambient;
+    for (const FrameLight& l : r.lights) {
+      alignas(64) float lx[N], ly[N], lz[N];
+      if (l.point) {
+        KAITEN_LANES(i) {
+          lx[i] = l.vector.x - px[i], ly[i] = l.vector.y - py[i], lz[i] = l.vector.z - pz[i];
+          const float k = 1.0f / std::sqrt(lx[i] * lx[i] + ly[i] * ly[i] + lz[i] * lz[i]);
+          lx[i] *= k, ly[i] *= k, lz[i] *= k;
+        }
+      } else {
+        fill(lx, n, l.vector.x), fill(ly, n, l.vector.y), fill(lz, n, l.vector.z);
+      }
+      KAITEN_LANES(i) {
+        const float ndl = nx[i] * lx[i] + ny[i] * ly[i] + nz[i] * lz[i];
+        diff[i] = ndl > 0.0f ? ndl : 0.0f;                                    // Lambert
+        float hx = lx[i] + vx[i], hy = ly[i] + vy[i], hz = lz[i] + vz[i];    // Blinn's half vector
+        const float k = 1.0f / std::sqrt(hx * hx + hy * hy + hz * hz);
+        hx *= k, hy *= k, hz *= k;
+        const float ndh = nx[i] * hx + ny[i] * hy + nz[i] * hz;
+        spec[i] = ndh > 0.0f ? ndh : 0.0f;
+      }
+      power_in_place(spec, n, m.shininess);
+      KAITEN_LANES(i) {
+        const float d = m.diffuse * diff[i], s = m.specular * spec[i];
+        ar[i] += l.color.x * (red[i] * d + s);
+        ag[i] += l.color.y * (green[i] * d + s);
+        ab[i] += l.color.z * (blue[i] * d + s);
+      }
+    }
+    KAITEN_LANES(i) red[i] = ar[i], green[i] = ag[i], blue[i] = ab[i];
+  }
+  alignas(64) std::uint32_t rgba[N];  // encoded
+  if (r.settings.encoding == Encoding::Raw) {
+    KAITEN_LANES(i) {  // encode_raw, branch-free: clamped to [0, 1] first (NaN to 0)
+      const float cr = red[i] > 0.0f ? (red[i] < 1.0f ? red[i] : 1.0f) : 0.0f;
+      const float cg = green[i] > 0.0f ? (green[i] < 1.0f ? green[i] : 1.0f) : 0.0f;
+      const float cb = blue[i] > 0.0f ? (blue[i] < 1.0f ? blue[i] : 1.0f) : 0.0f;
+      rgba[i] = std::uint32_t(std::int32_t(cr * 255.0f + 0.5f)) | std::uint32_t(std::int32_t(cg * 255.0f + 0.5f)) << 8 |
+                std::uint32_t(std::int32_t(cb * 255.0f + 0.5f)) << 16 | 0xff000000u;
+    }
+  } else {
+    for (int i = 0; i < count; ++i) rgba[i] = encode_rgb({red[i], green[i], blue[i]}, Encoding::Srgb);
+  }
+  const int ns = int(r.samples.size());
+  for (int i = 0; i < count; ++i) {  // write the samples that passed
+    std::uint32_t* px = color + (std::size_t(batch.y[i]) * kTile + batch.x[i]) * std::size_t(ns);
+    if (ns == 1) {
+      px[0] = rgba[i];
+      continue;
+    }
+    for (int sidx = 0; sidx < ns; ++sidx)
+      if (batch.mask[i] & (1u << sidx)) px[sidx] = rgba[i];
+  }
+}
+
+// The resolve stage: the samples of each pixel box-filtered. Raw values average as
+// stored; sRGB ones are decoded, averaged in linear light and encoded again. With a
+// transparent background the colour averages the covered samples only (straight alpha)
+// and alpha counts them.
+static void resolve(const Renderer::Impl& r, const std::uint32_t* color, int tx0, int ty0, int tx1, int ty1, Image& out) {
+  const int ns = int(r.samples.size());
+  const bool transparent = r.settings.transparent;
+  const float* decoded = decode_table(Encoding::Srgb);
+  for (int y = ty0; y <= ty1; ++y) {
+    std::uint8_t* dst = out.pixel(tx0, y);
+    const std::uint32_t* row = color + std::size_t(y - ty0) * kTile * std::size_t(ns);
+    if (ns == 1) {  // one sample: the row is already the answer
+      std::memcpy(dst, row, std::size_t(tx1 - tx0 + 1) * 4);
+      continue;
+    }
+    for (int x = tx0; x <= tx1; ++x, dst += 4) {
+      const std::uint32_t* px = row + std::size_t(x - tx0) * std::size_t(ns);
+      bool uniform = true;  // inside a surface: every sample the same, and so is their average
+      for (int sidx = 1; sidx < ns; ++sidx) uniform = uniform && px[sidx] == px[0];
+      if (uniform) {  // (Raw exactly; sRGB because encode(decode(c)) = c, tested for every c)
+        std::memcpy(dst, px, 4);
+        continue;
+      }
+      unsigned alpha = 0, n = 0;
+      for (int sidx = 0; sidx < ns; ++sidx) alpha += px[sidx] >> 24, n += (px[sidx] >> 24) != 0;
+      dst[3] = std::uint8_t((alpha + unsigned(ns) / 2) / unsigned(ns));
+      if (n == 0) {  // transparent and uncovered
+        std::memcpy(dst, px, 4);
+        continue;
+      }
+      if (r.settings.encoding == Encoding::Raw) {
+        for (int ch = 0; ch < 3; ++ch) {
+          unsigned sum = 0, k = 0;
+          for (int sidx = 0; sidx < ns; ++sidx)
+            if (!transparent || (px[sidx] >> 24) != 0) sum += (px[sidx] >> (8 * ch)) & 0xff, ++k;
+          dst[ch] = std::uint8_t((sum + k / 2) / k);
+        }
+      } else {
+        for (int ch = 0; ch < 3; ++ch) {
+          float sum = 0;
+          int k = 0;
+          for (int sidx = 0; sidx < ns; ++sidx)
+            if (!transparent || (px[sidx] >> 24) != 0) sum += decoded[(px[sidx] >> (8 * ch)) & 0xff], ++k;
+          dst[ch] = encode_channel(sum / float(k), Encoding::Srgb);
+        }
+      }
+    }
+  }
+}
+
+// A fragment whose samples passed the depth test, queued for shading.
+[[gnu::always_inline]] inline void queue(Batch& batch, int lx, int ly, unsigned pass, std::int64_t e1, std::int64_t e2,
+                                         float inv_area) {
+  const int i = batch.n++;
+  batch.x[i] = std::uint16_t(lx), batch.y[i] = std::uint16_t(ly), batch.mask[i] = std::uint8_t(pass);
+  batch.l1[i] = float(e1) * inv_area, batch.l2[i] = float(e2) * inv_area;
+}
+
+#ifdef KAITEN_TILE_SCALAR
+
+// Coverage and depth, pixel by pixel: the reference.
+template <int NS>
+static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int ty0, int tx1, int ty1, float* depth,
+                  Batch& batch, std::uint32_t* color) {
+  constexpr int ns = NS;
+  r.raster<NS>(t, tx0, ty0, tx1, ty1, [&](int x, int y, unsigned mask, std::int64_t e1, std::int64_t e2) {
+    const int lx = x - tx0, ly = y - ty0;
+    float* d = depth + std::size_t(ly) * kTile + std::size_t(lx);
+    const float dxc = float(std::int64_t(x) * kOne + kOne / 2 - t.X0);
+    const float dyc = float(std::int64_t(y) * kOne + kOne / 2 - t.Y0);
+    const float zc = t.z0 + t.dzdx * dxc + t.dzdy * dyc;  // depth at the centre
+    unsigned pass = 0;
+    for (int sidx = 0; sidx < ns; ++sidx) {
+      if (!(mask & (1u << sidx))) continue;
+      const float zs = ns == 1 ? zc : zc + t.dzdx * float(r.samples[sidx][0]) + t.dzdy * float(r.samples[sidx][1]);
+      float& stored = d[std::size_t(sidx) * kPlane];
+      if (zs < stored) stored = zs, pass |= 1u << sidx;  // keep the nearer fragment
+    }
+    if (!pass) return;
+    queue(batch, lx, ly, pass, e1, e2, t.inv_area);
+    if (batch.n == Batch::kSize) shade_batch(r, t, batch, color);
+  });
+}
+
+#else
+
+[[gnu::always_inline]] inline F32x8 load(const float* p) {
+  F32x8 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+[[gnu::always_inline]] inline void store(float* p, F32x8 v) { std::memcpy(p, &v, sizeof v); }
+[[gnu::always_inline]] inline bool any(I32x8 m) {
+  typedef std::int64_t I64x4 __attribute__((vector_size(32)));
+  const auto q = (I64x4)m;  // a vector cast keeps the bits
+  return ((q[0] | q[1]) | (q[2] | q[3])) != 0;
+}
+
+// Coverage and depth, eight pixels of a row at once: the edge functions of eight pixels
+// (and of their samples) tested together, the depth of the eight computed, tested against
+// the tile's and written where it passes; then the fragments with a passing sample queued.
+template <int NS>
+static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int ty0, int tx1, int ty1, float* depth,
+                  Batch& batch, std::uint32_t* color) {
+  const int xa = std::max(t.x0, tx0), xb = std::min(t.x1, tx1);
+  const int ya = std::max(t.y0, ty0), yb = std::min(t.y1, ty1);
+  if (xa > xb || ya > yb) return;
+  constexpr int ns = NS;
+  const I64x8 lane64 = {0, 1, 2, 3, 4, 5, 6, 7};
+  const I32x8 lane32 = {0, 1, 2, 3, 4, 5, 6, 7};
+  std::int64_t step[3], off[3][NS];
+  I64x8 lane_step[3];
+  for (int i = 0; i < 3; ++i) {
+    step[i] = std::int64_t(t.a[i]) * kOne;
+    lane_step[i] = lane64 * step[i];
+    for (int s = 0; s < ns; ++s) off[i][s] = std::int64_t(t.a[i]) * r.samples[s][0] + std::int64_t(t.b[i]) * r.samples[s][1];
+  }
+  float zs_dx[NS], zs_dy[NS];  // a sample's depth from the centre's: z + dzdx * sx + dzdy * sy
+  for (int s = 0; s < ns; ++s) zs_dx[s] = t.dzdx * float(r.samples[s][0]), zs_dy[s] = t.dzdy * float(r.samples[s][1]);
+  const std::int64_t px0 = std::int64_t(xa) * kOne + kOne / 2;
+  const std::int32_t dx0 = std::int32_t(px0 - t.X0);  // within the guard band: far inside 32 bits
+  const std::int64_t bias1 = t.bias[1], bias2 = t.bias[2];
+  alignas(32) std::int64_t e1_lanes[kLanes], e2_lanes[kLanes];
+  alignas(32) float l1_lanes[kLanes], l2_lanes[kLanes];
+  alignas(32) std::int32_t pass_lanes[kLanes];
+  for (int y = ya; y <= yb; ++y) {
+    const std::int64_t py = std::int64_t(y) * kOne + kOne / 2;
+    std::int64_t e0 = t.a[0] * px0 + t.b[0] * py + t.c[0];  // edge functions at the first pixel's centre
+    std::int64_t e1 = t.a[1] * px0 + t.b[1] * py + t.c[1];
+    std::int64_t e2 = t.a[2] * px0 + t.b[2] * py + t.c[2];
+    const float dzy = t.dzdy * float(py - t.Y0);
+    const int ly = y - ty0;
+    for (int x = xa; x <= xb; x += kLanes, e0 += kLanes * step[0], e1 += kLanes * step[1], e2 += kLanes * step[2]) {
+      const I64x8 E0 = e0 + lane_step[0], E1 = e1 + lane_step[1], E2 = e2 + lane_step[2];
+      const I32x8 inside = lane32 < (xb - x + 1);  // lanes past the row's end cover nothing
+      I32x8 covered[NS];
+      I32x8 covered_any = inside & 0;
+      for (int s = 0; s < ns; ++s) {
+        const I64x8 all = ns == 1 ? (E0 | E1 | E2) : ((E0 + off[0][s]) | (E1 + off[1][s]) | (E2 + off[2][s]));
+        covered[s] = (__builtin_convertvector(all >> 32, I32x8) >= 0) & inside;  // the sign, from the high half
+        covered_any |= covered[s];
+      }
+      if (!any(covered_any)) continue;
+      const int lx = x - tx0;
+      const F32x8 dxc = __builtin_convertvector(dx0 + (x - xa) * std::int32_t(kOne) + lane32 * std::int32_t(kOne), F32x8);
+      const F32x8 zc = (t.z0 + t.dzdx * dxc) + dzy;  // depth at the centres
+      I32x8 pass = inside & 0;
+      for (int s = 0; s < ns; ++s) {
+        float* d = depth + std::size_t(s) * kPlane + std::size_t(ly) * kTile + std::size_t(lx);
+        const F32x8 zs = ns == 1 ? zc : (zc + zs_dx[s]) + zs_dy[s];
+        const F32x8 stored = load(d);
+        const I32x8 nearer = covered[s] & (zs < stored);  // keep the nearer fragment
+        const I32x8 kept = (nearer & (I32x8)zs) | (~nearer & (I32x8)stored);
+        store(d, (F32x8)kept);
+        pass |= nearer & (1 << s);
+      }
+      if (!any(pass)) continue;
+      std::memcpy(pass_lanes, &pass, sizeof pass);
+      const I64x8 E1b = E1 + bias1, E2b = E2 + bias2;
+      std::memcpy(e1_lanes, &E1b, sizeof E1b);
+      std::memcpy(e2_lanes, &E2b, sizeof E2b);
+      const F32x8 l1 = __builtin_convertvector(E1b, F32x8) * t.inv_area, l2 = __builtin_convertvector(E2b, F32x8) * t.inv_area;
+      std::memcpy(l1_lanes, &l1, sizeof l1);
+      std::memcpy(l2_lanes, &l2, sizeof l2);
+      for (int i = 0; i < kLanes; ++i) {  // queue the lanes that passed, without branches
+        const int k = batch.n;
+        batch.x[k] = std::uint16_t(lx + i), batch.y[k] = std::uint16_t(ly), batch.mask[k] = std::uint8_t(pass_lanes[i]);
+        batch.l1[k] = l1_lanes[i], batch.l2[k] = l2_lanes[i];
+        batch.n += pass_lanes[i] != 0;
+      }
+      if (batch.n > Batch::kSize - kLanes) shade_batch(r, t, batch, color);
+    }
+  }
+}
+
+#endif
+
+template <int NS> static void render_tile_n(const Renderer::Impl& r, int tile, Image& out) {
+  constexpr int ns = NS;
+  const FrameSettings& settings = r.settings;
+  const int tx0 = (tile % r.tiles_x) * kTile, ty0 = (tile / r.tiles_x) * kTile;
+  const int tx1 = std::min(tx0 + kTile, settings.width) - 1, ty1 = std::min(ty0 + kTile, settings.height) - 1;
+  const std::uint32_t clear = encode_rgb(settings.background, settings.encoding) & (settings.transparent ? 0x00ffffffu : ~0u);
+  bool empty = true;
+  for (const Chunk& chunk : r.chunks) empty = empty && chunk.bins[std::size_t(tile)].empty();
+  if (empty) {  // nothing here: the background, with no buffers to clear or resolve
+    for (int y = ty0; y <= ty1; ++y) {
+      std::fill_n(reinterpret_cast<std::uint32_t*>(out.pixel(tx0, y)), tx1 - tx0 + 1, clear);
+      if (settings.keep_depth)
+        std::fill_n(r.pixel_depth.data() + std::size_t(y) * std::size_t(settings.width) + std::size_t(tx0), tx1 - tx0 + 1, 1.0f);
+    }
+    return;
+  }
+  thread_local std::vector<std::uint32_t> color;
+  thread_local std::vector<float> depth;
+  thread_local Batch batch;
+  color.assign(std::size_t(kTile) * kTile * std::size_t(ns), clear);
+  depth.assign(kPlane * std::size_t(ns), 1.0f);
+  for (const Chunk& chunk : r.chunks) {
+    for (std::uint32_t index : chunk.bins[std::size_t(tile)]) {
+      const SetupTriangle& t = chunk.triangles[index];
+      cover<NS>(r, t, tx0, ty0, tx1, ty1, depth.data(), batch, color.data());
+      if (batch.n) shade_batch(r, t, batch, color.data());
+    }
+  }
+  resolve(r, color.data(), tx0, ty0, tx1, ty1, out);
+  if (!settings.keep_depth) return;
+  for (int y = ty0; y <= ty1; ++y)  // the nearest sample of each pixel, for depth-tested marks
+    for (int x = tx0; x <= tx1; ++x) {
+      const float* d = depth.data() + std::size_t(y - ty0) * kTile + std::size_t(x - tx0);
+      float m = d[0];
+      for (int s = 1; s < ns; ++s) m = std::min(m, d[std::size_t(s) * kPlane]);
+      r.pixel_depth[std::size_t(y) * std::size_t(settings.width) + std::size_t(x)] = m;
+    }
+}
+
+void render_tile(const Renderer::Impl& r, int tile, Image& out) {
+  r.with_sample_count([&](auto count) { render_tile_n<decltype(count)::value>(r, tile, out); });
+}
+
+}  // namespace kaiten::pipeline::KAITEN_TILE_TARGET
+
+#undef KAITEN_LANES
+#pragma GCC diagnostic pop

@@ -1,0 +1,19 @@
+// kaiten rasterizer, the tile stages (detail/tile_kernel.h) for AVX2 (no FMA: -ffp-contract=off, and the target leaves it off).
+#include "detail/simd.h"
+#include "detail/coverage.h"
+
+#include <cstring>
+
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx2"))), apply_to = function)
+#else
+#pragma GCC push_options
+#pragma GCC target("avx2")
+#endif
+#define KAITEN_TILE_TARGET avx2
+#include "detail/tile_kernel.h"
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
+#pragma GCC pop_options
+#endif

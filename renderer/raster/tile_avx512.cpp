@@ -1,0 +1,19 @@
+// kaiten rasterizer, the tile stages (detail/tile_kernel.h) for AVX-512 (F, BW, DQ, VL).
+#include "detail/simd.h"
+#include "detail/coverage.h"
+
+#include <cstring>
+
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx512f,avx512bw,avx512dq,avx512vl"))), apply_to = function)
+#else
+#pragma GCC push_options
+#pragma GCC target("avx512f,avx512bw,avx512dq,avx512vl")
+#endif
+#define KAITEN_TILE_TARGET avx512
+#include "detail/tile_kernel.h"
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
+#pragma GCC pop_options
+#endif

@@ -1,0 +1,19 @@
+// kaiten rasterizer, the tile stages (detail/tile_kernel.h) for SSE4.2.
+#include "detail/simd.h"
+#include "detail/coverage.h"
+
+#include <cstring>
+
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("sse4.2,popcnt"))), apply_to = function)
+#else
+#pragma GCC push_options
+#pragma GCC target("sse4.2,popcnt")
+#endif
+#define KAITEN_TILE_TARGET sse4
+#include "detail/tile_kernel.h"
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
+#pragma GCC pop_options
+#endif
