@@ -8,6 +8,8 @@
 #include <optional>
 #include <thread>
 
+#include <sys/resource.h>
+
 #include "arguments.h"
 #include "renderer/io/json.h"
 #include "math/interpolate.h"
@@ -24,13 +26,30 @@ struct BenchOptions {
   int samples = 1, frames = 60, threads = 0;
   bool no_encode = false;
   bool overlay = false;
+  bool targets = false;
 };
+
+// The SIMD targets, one a line: name, then "yes" where this CPU runs it, "active" for the
+// one renders use (raster.h, simd_targets).
+void print_targets() {
+  const std::string_view active = simd_target();
+  for (const SimdTarget& t : simd_targets())
+    std::cout << t.name << " " << (t.name == active ? "active" : t.supported ? "yes" : "no") << "\n";
+}
+
+// The peak resident memory of this process so far, in MB (getrusage's ru_maxrss is in KB).
+double peak_rss_mb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return double(usage.ru_maxrss) / 1024.0;
+}
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void run_bench(const BenchOptions& o) {
+  if (o.targets) return print_targets();
   const auto size = parse_size(o.size, "--size", 1 << 20);  // FrameSettings says what it renders
   const int width = size.first, height = size.second;
   FrameSettings settings;
@@ -131,10 +150,11 @@ void run_bench(const BenchOptions& o) {
   const int threads = o.threads > 0 ? o.threads : int(std::max(1u, std::thread::hardware_concurrency()));
   char line[512];
   std::snprintf(line, sizeof line,
-                "kaiten %s %dx%d samples=%d frames=%d triangles=%zu threads=%d render_ms_per_frame=%.3f "
-                "encode_ms_per_frame=%.3f overlay_ms_per_frame=%.3f mtri_per_s=%.2f msamples_per_s=%.1f",
-                mesh_name.c_str(), width, height, o.samples, o.frames, mesh.triangle_count(), threads, per_frame,
-                encode_ms / o.frames, overlay_ms / o.frames, mtri, msamples);
+                "kaiten %s %dx%d samples=%d frames=%d triangles=%zu threads=%d simd=%s render_ms_per_frame=%.3f "
+                "encode_ms_per_frame=%.3f overlay_ms_per_frame=%.3f mtri_per_s=%.2f msamples_per_s=%.1f peak_rss_mb=%.1f",
+                mesh_name.c_str(), width, height, o.samples, o.frames, mesh.triangle_count(), threads,
+                std::string(simd_target()).c_str(), per_frame, encode_ms / o.frames, overlay_ms / o.frames, mtri, msamples,
+                peak_rss_mb());
   std::cout << line << "\n";
   Json j = Json::object()
                .set("mesh", mesh_name)
@@ -143,13 +163,15 @@ void run_bench(const BenchOptions& o) {
                .set("samples", o.samples)
                .set("frames", o.frames)
                .set("threads", threads)
+               .set("simd", std::string(simd_target()))
                .set("triangles", mesh.triangle_count())
                .set("render_ms_per_frame", per_frame)
                .set("encode_ms_per_frame", encode_ms / o.frames)
                .set("overlay_ms_per_frame", overlay_ms / o.frames)
                .set("png_bytes", png_bytes)
                .set("mtri_per_s", mtri)
-               .set("msamples_per_s", msamples);
+               .set("msamples_per_s", msamples)
+               .set("peak_rss_mb", peak_rss_mb());
   std::string compact = j.dump();
   std::string flat;  // one line: machines read it with a JSON parser, people with grep
   for (char c : compact)
@@ -176,6 +198,8 @@ void add_bench_command(CLI::App& app) {
   bench->add_option("--output", o->output, "Write the last frame to this file (.png)");
   bench->add_flag("--no-encode", o->no_encode, "Skip timing the PNG encoder (for profiling the renderer)");
   bench->add_flag("--overlay", o->overlay, "Also draw and time a figure's marks: a 1,000-point trail and 20 labels");
+  bench->add_flag("--targets", o->targets,
+                  "List the SIMD targets (active, yes or no on this CPU) and stop; KAITEN_SIMD=NAME forces one");
   bench->callback([o] { run_bench(*o); });
 }
 

@@ -60,6 +60,24 @@ add_test(NAME "package: the Debian packages hold what they should and declare th
          COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/deb -P ${CMAKE_CURRENT_SOURCE_DIR}/package/deb_test.cmake)
 set_tests_properties("package: the Debian packages hold what they should and declare their dependencies" PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 
+# The same bytes on every SIMD target (issue 20): each target the CPU runs, forced with
+# KAITEN_SIMD, renders the benchmark's frames as the scalar reference does and every golden
+# exactly (a target this CPU lacks is skipped); no wide instruction outside the kernels;
+# the rasterizer's unit tests on the scalar reference and on the four-lane SSE2 kernel.
+foreach(target scalar sse2 sse4 avx2 avx512)
+  add_test(NAME "simd: ${target} renders the benchmark's frames and every golden as the scalar reference"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/simd.sh $<TARGET_FILE:kaiten> ${target}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties("simd: ${target} renders the benchmark's frames and every golden as the scalar reference"
+                       PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+endforeach()
+add_test(NAME "simd: AVX and SSE4 instructions only inside their targets' kernels"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/simd.sh $<TARGET_FILE:kaiten> --isolation)
+foreach(target scalar sse2)
+  add_test(NAME "simd: the rasterizer's unit tests with KAITEN_SIMD=${target}" COMMAND kaiten_tests "[renderer]")
+  set_tests_properties("simd: the rasterizer's unit tests with KAITEN_SIMD=${target}" PROPERTIES ENVIRONMENT KAITEN_SIMD=${target})
+endforeach()
+
 # The same bytes from GCC and Clang (issue 20): the command built again with clang++ into the
 # build tree (rebuilt only where sources changed), every golden rendered with --fail 0, the
 # benchmark's frames compared byte for byte. Serial: it builds with every core.

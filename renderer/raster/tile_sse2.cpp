@@ -10,4 +10,5 @@
 #else
 #define KAITEN_TILE_TARGET vector
 #endif
+#define KAITEN_TILE_LANES 4
 #include "detail/tile_kernel.h"

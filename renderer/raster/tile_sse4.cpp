@@ -11,6 +11,7 @@
 #pragma GCC target("sse4.2,popcnt")
 #endif
 #define KAITEN_TILE_TARGET sse4
+#define KAITEN_TILE_LANES 4
 #include "detail/tile_kernel.h"
 #if defined(__clang__)
 #pragma clang attribute pop

@@ -27,12 +27,16 @@
 
 namespace kaiten::pipeline::KAITEN_TILE_TARGET {
 
-// Eight lanes, whatever the target's register width: the compiler splits them into two
-// SSE registers, fills one AVX2 register, or half an AVX-512 one (the int64 edges fill it).
-typedef std::int64_t I64x8 __attribute__((vector_size(64)));
-typedef std::int32_t I32x8 __attribute__((vector_size(32)));
-typedef float F32x8 __attribute__((vector_size(32)));
-constexpr int kLanes = 8;
+// Coverage works on KAITEN_TILE_LANES pixels of a row at once (8 unless the target file
+// says 4: SSE has 16 registers, too few for eight 64-bit edge values of three edges).
+// The lane count changes no result: every lane does the same operations.
+#ifndef KAITEN_TILE_LANES
+#define KAITEN_TILE_LANES 8
+#endif
+constexpr int kLanes = KAITEN_TILE_LANES;
+typedef std::int64_t I64xL __attribute__((vector_size(8 * kLanes)));
+typedef std::int32_t I32xL __attribute__((vector_size(4 * kLanes)));
+typedef float F32xL __attribute__((vector_size(4 * kLanes)));
 
 // Depth is kept one plane per sample, with a margin so that eight lanes starting at any
 // pixel of the tile stay inside their plane's buffer.
@@ -279,20 +283,28 @@ static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int 
 
 #else
 
-[[gnu::always_inline]] inline F32x8 load(const float* p) {
-  F32x8 v;
+[[gnu::always_inline]] inline F32xL load(const float* p) {
+  F32xL v;
   std::memcpy(&v, p, sizeof v);
   return v;
 }
-[[gnu::always_inline]] inline void store(float* p, F32x8 v) { std::memcpy(p, &v, sizeof v); }
-[[gnu::always_inline]] inline bool any(I32x8 m) {
-  typedef std::int64_t I64x4 __attribute__((vector_size(32)));
-  const auto q = (I64x4)m;  // a vector cast keeps the bits
-  return ((q[0] | q[1]) | (q[2] | q[3])) != 0;
+[[gnu::always_inline]] inline void store(float* p, F32xL v) { std::memcpy(p, &v, sizeof v); }
+[[gnu::always_inline]] inline bool any(I32xL m) {
+  typedef std::int64_t I64xHalf __attribute__((vector_size(4 * kLanes)));
+  const auto q = (I64xHalf)m;  // a vector cast keeps the bits
+  std::int64_t bits = 0;
+  for (int i = 0; i < kLanes / 2; ++i) bits |= q[i];
+  return bits != 0;
+}
+// 0, 1, 2 ... in the lanes.
+template <class V> [[gnu::always_inline]] inline V lane_index() {
+  V v{};
+  for (int i = 0; i < kLanes; ++i) v[i] = i;
+  return v;
 }
 
-// Coverage and depth, eight pixels of a row at once: the edge functions of eight pixels
-// (and of their samples) tested together, the depth of the eight computed, tested against
+// Coverage and depth, kLanes pixels of a row at once: the edge functions of the pixels
+// (and of their samples) tested together, their depths computed, tested against
 // the tile's and written where it passes; then the fragments with a passing sample queued.
 template <int NS>
 static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int ty0, int tx1, int ty1, float* depth,
@@ -301,10 +313,10 @@ static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int 
   const int ya = std::max(t.y0, ty0), yb = std::min(t.y1, ty1);
   if (xa > xb || ya > yb) return;
   constexpr int ns = NS;
-  const I64x8 lane64 = {0, 1, 2, 3, 4, 5, 6, 7};
-  const I32x8 lane32 = {0, 1, 2, 3, 4, 5, 6, 7};
+  const I64xL lane64 = lane_index<I64xL>();
+  const I32xL lane32 = lane_index<I32xL>();
   std::int64_t step[3], off[3][NS];
-  I64x8 lane_step[3];
+  I64xL lane_step[3];
   for (int i = 0; i < 3; ++i) {
     step[i] = std::int64_t(t.a[i]) * kOne;
     lane_step[i] = lane64 * step[i];
@@ -326,35 +338,35 @@ static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int 
     const float dzy = t.dzdy * float(py - t.Y0);
     const int ly = y - ty0;
     for (int x = xa; x <= xb; x += kLanes, e0 += kLanes * step[0], e1 += kLanes * step[1], e2 += kLanes * step[2]) {
-      const I64x8 E0 = e0 + lane_step[0], E1 = e1 + lane_step[1], E2 = e2 + lane_step[2];
-      const I32x8 inside = lane32 < (xb - x + 1);  // lanes past the row's end cover nothing
-      I32x8 covered[NS];
-      I32x8 covered_any = inside & 0;
+      const I64xL E0 = e0 + lane_step[0], E1 = e1 + lane_step[1], E2 = e2 + lane_step[2];
+      const I32xL inside = lane32 < (xb - x + 1);  // lanes past the row's end cover nothing
+      I32xL covered[NS];
+      I32xL covered_any = inside & 0;
       for (int s = 0; s < ns; ++s) {
-        const I64x8 all = ns == 1 ? (E0 | E1 | E2) : ((E0 + off[0][s]) | (E1 + off[1][s]) | (E2 + off[2][s]));
-        covered[s] = (__builtin_convertvector(all >> 32, I32x8) >= 0) & inside;  // the sign, from the high half
+        const I64xL all = ns == 1 ? (E0 | E1 | E2) : ((E0 + off[0][s]) | (E1 + off[1][s]) | (E2 + off[2][s]));
+        covered[s] = (__builtin_convertvector(all >> 32, I32xL) >= 0) & inside;  // the sign, from the high half
         covered_any |= covered[s];
       }
       if (!any(covered_any)) continue;
       const int lx = x - tx0;
-      const F32x8 dxc = __builtin_convertvector(dx0 + (x - xa) * std::int32_t(kOne) + lane32 * std::int32_t(kOne), F32x8);
-      const F32x8 zc = (t.z0 + t.dzdx * dxc) + dzy;  // depth at the centres
-      I32x8 pass = inside & 0;
+      const F32xL dxc = __builtin_convertvector(dx0 + (x - xa) * std::int32_t(kOne) + lane32 * std::int32_t(kOne), F32xL);
+      const F32xL zc = (t.z0 + t.dzdx * dxc) + dzy;  // depth at the centres
+      I32xL pass = inside & 0;
       for (int s = 0; s < ns; ++s) {
         float* d = depth + std::size_t(s) * kPlane + std::size_t(ly) * kTile + std::size_t(lx);
-        const F32x8 zs = ns == 1 ? zc : (zc + zs_dx[s]) + zs_dy[s];
-        const F32x8 stored = load(d);
-        const I32x8 nearer = covered[s] & (zs < stored);  // keep the nearer fragment
-        const I32x8 kept = (nearer & (I32x8)zs) | (~nearer & (I32x8)stored);
-        store(d, (F32x8)kept);
+        const F32xL zs = ns == 1 ? zc : (zc + zs_dx[s]) + zs_dy[s];
+        const F32xL stored = load(d);
+        const I32xL nearer = covered[s] & (zs < stored);  // keep the nearer fragment
+        const I32xL kept = (nearer & (I32xL)zs) | (~nearer & (I32xL)stored);
+        store(d, (F32xL)kept);
         pass |= nearer & (1 << s);
       }
       if (!any(pass)) continue;
       std::memcpy(pass_lanes, &pass, sizeof pass);
-      const I64x8 E1b = E1 + bias1, E2b = E2 + bias2;
+      const I64xL E1b = E1 + bias1, E2b = E2 + bias2;
       std::memcpy(e1_lanes, &E1b, sizeof E1b);
       std::memcpy(e2_lanes, &E2b, sizeof E2b);
-      const F32x8 l1 = __builtin_convertvector(E1b, F32x8) * t.inv_area, l2 = __builtin_convertvector(E2b, F32x8) * t.inv_area;
+      const F32xL l1 = __builtin_convertvector(E1b, F32xL) * t.inv_area, l2 = __builtin_convertvector(E2b, F32xL) * t.inv_area;
       std::memcpy(l1_lanes, &l1, sizeof l1);
       std::memcpy(l2_lanes, &l2, sizeof l2);
       for (int i = 0; i < kLanes; ++i) {  // queue the lanes that passed, without branches
@@ -416,4 +428,5 @@ void render_tile(const Renderer::Impl& r, int tile, Image& out) {
 }  // namespace kaiten::pipeline::KAITEN_TILE_TARGET
 
 #undef KAITEN_LANES
+#undef KAITEN_TILE_LANES
 #pragma GCC diagnostic pop

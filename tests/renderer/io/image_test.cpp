@@ -76,6 +76,21 @@ TEST_CASE("color: sRGB encoding is correctly rounded", "[renderer][color]") {
   CHECK(linear_to_srgb(srgb_to_linear(0.3f)) == Approx(0.3f));
 }
 
+TEST_CASE("color: the resolve of samples that all hold one code gives that code", "[renderer][color][msaa]") {
+  // The rasterizer's resolve copies a pixel whose samples agree instead of averaging them
+  // (detail/tile_kernel.h): exact for raw values, and for sRGB only if the average of k
+  // equal decoded values, summed one after another as resolve sums them, encodes back to
+  // the code. Checked for every code and every sample count.
+  for (int k : {4, 8}) {
+    for (int code = 0; code < 256; ++code) {
+      float sum = 0;
+      for (int s = 0; s < k; ++s) sum += decode_channel(std::uint8_t(code), Encoding::Srgb);
+      CAPTURE(k, code);
+      CHECK(encode_channel(sum / float(k), Encoding::Srgb) == code);
+    }
+  }
+}
+
 TEST_CASE("texture: nearest and bilinear sampling, wrapping, rows upside down", "[renderer][texture]") {
   Image img(2, 2);  // top row red, green; bottom row blue, white
   const std::uint8_t px[4][4] = {{255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 255}, {255, 255, 255, 255}};
