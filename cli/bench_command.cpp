@@ -27,6 +27,7 @@ struct BenchOptions {
   bool no_encode = false;
   bool overlay = false;
   bool targets = false;
+  bool stages = false;
 };
 
 // The SIMD targets, one a line: name, then "yes" where this CPU runs it, "active" for the
@@ -35,6 +36,18 @@ void print_targets() {
   const std::string_view active = simd_target();
   for (const SimdTarget& t : simd_targets())
     std::cout << t.name << " " << (t.name == active ? "active" : t.supported ? "yes" : "no") << "\n";
+}
+
+// A JSON value on one line: machines read it with a JSON parser, people with grep.
+std::string one_line(const Json& j) {
+  std::string flat;
+  for (char c : j.dump())
+    if (c != '\n') flat += c;
+  std::string squeezed;
+  for (std::size_t i = 0; i < flat.size(); ++i)
+    if (!(flat[i] == ' ' && i > 0 && (flat[i - 1] == ' ' || flat[i - 1] == '{' || flat[i - 1] == ',')))
+      squeezed += flat[i];
+  return squeezed;
 }
 
 // The peak resident memory of this process so far, in MB (getrusage's ru_maxrss is in KB).
@@ -172,15 +185,40 @@ void run_bench(const BenchOptions& o) {
                .set("mtri_per_s", mtri)
                .set("msamples_per_s", msamples)
                .set("peak_rss_mb", peak_rss_mb());
-  std::string compact = j.dump();
-  std::string flat;  // one line: machines read it with a JSON parser, people with grep
-  for (char c : compact)
-    if (c != '\n') flat += c;
-  std::string squeezed;
-  for (std::size_t i = 0; i < flat.size(); ++i)
-    if (!(flat[i] == ' ' && i > 0 && (flat[i - 1] == ' ' || flat[i - 1] == '{' || flat[i - 1] == ',')))
-      squeezed += flat[i];
-  std::cout << squeezed << "\n";
+  std::cout << one_line(j) << "\n";
+  if (!o.stages) return;
+
+  // --stages: the same frames again on one thread, each stage timed on its own
+  // (Renderer::profile), per frame.
+  FrameSettings one = settings;
+  one.threads = 1;
+  Renderer single(one);
+  StageTimes sum;
+  for (int i = 0; i < o.frames; ++i) {
+    const float t = o.frames > 1 ? float(i) / float(o.frames - 1) : 0.0f;
+    item.world_from_model = model_matrix(slerp(q0, q1, t));
+    const StageTimes s = single.profile(camera, std::span(&light, 1), std::span(&item, 1), image);
+    sum.transform += s.transform, sum.setup += s.setup, sum.coverage += s.coverage, sum.shading += s.shading,
+        sum.resolve += s.resolve;
+  }
+  const std::pair<const char*, double> rows[] = {{"transform (vertices to clip space, lighting)", sum.transform},
+                                                 {"setup (clip, snap, cull, edges, bins)", sum.setup},
+                                                 {"coverage and depth test", sum.coverage},
+                                                 {"shading (and writing the samples)", sum.shading},
+                                                 {"resolve (and empty tiles)", sum.resolve}};
+  double total = 0;
+  for (const auto& row : rows) total += row.second;
+  std::printf("stages on one thread, simd=%s, ms per frame:\n", std::string(simd_target()).c_str());
+  for (const auto& [name, ms] : rows)
+    std::printf("  %-46s %8.3f  %5.1f %%\n", name, ms / o.frames, total > 0 ? 100.0 * ms / total : 0.0);
+  std::printf("  %-46s %8.3f\n", "sum", total / o.frames);
+  std::cout << one_line(Json::object()
+                   .set("stages_ms_per_frame", Json::object()
+                                                   .set("transform", sum.transform / o.frames)
+                                                   .set("setup", sum.setup / o.frames)
+                                                   .set("coverage", sum.coverage / o.frames)
+                                                   .set("shading", sum.shading / o.frames)
+                                                   .set("resolve", sum.resolve / o.frames))) << "\n";
 }
 
 }  // namespace
@@ -198,6 +236,8 @@ void add_bench_command(CLI::App& app) {
   bench->add_option("--output", o->output, "Write the last frame to this file (.png)");
   bench->add_flag("--no-encode", o->no_encode, "Skip timing the PNG encoder (for profiling the renderer)");
   bench->add_flag("--overlay", o->overlay, "Also draw and time a figure's marks: a 1,000-point trail and 20 labels");
+  bench->add_flag("--stages", o->stages,
+                  "Then time each stage of the same frames on one thread: transform, setup, coverage, shading, resolve");
   bench->add_flag("--targets", o->targets,
                   "List the SIMD targets (active, yes or no on this CPU) and stop; KAITEN_SIMD=NAME forces one");
   bench->callback([o] { run_bench(*o); });

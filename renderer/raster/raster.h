@@ -119,6 +119,15 @@ std::string_view simd_target();
 // "targets scalar, sse2, sse4, avx2; not on this CPU: avx512", for messages and reports.
 std::string simd_target_list();
 
+// Milliseconds per stage of one frame (Renderer::profile).
+struct StageTimes {
+  double transform = 0;  // vertices to world and clip space, Gouraud lighting
+  double setup = 0;      // clip, snap, cull, edge functions and depth planes, bins
+  double coverage = 0;   // the tiles' covered samples and their depth test
+  double shading = 0;    // the fragments that passed, shaded and written
+  double resolve = 0;    // samples box-filtered into the image; empty tiles filled
+};
+
 class Renderer {
  public:
   explicit Renderer(const FrameSettings& settings);  // validates
@@ -138,6 +147,12 @@ class Renderer {
   // depth test and no culling of what the items ask to keep. Index (y * width + x) *
   // samples + s.
   std::vector<std::uint16_t> coverage_counts(const Camera& camera, std::span<const DrawItem> items);
+
+  // Renders the frame as render does (the same bytes) while timing its stages one after
+  // another on the calling thread (kaiten bench --stages); set threads = 1 so that the
+  // vertex and setup stages run on it too. The tiles are drawn twice: once with the
+  // fragments that pass the depth test dropped (coverage and depth alone), once whole.
+  StageTimes profile(const Camera& camera, std::span<const Light> lights, std::span<const DrawItem> items, Image& out);
 
   struct Impl;  // the pipeline's state, opaque (detail/pipeline.h): named by its stages
 

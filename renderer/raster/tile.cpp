@@ -2,6 +2,8 @@
 // once per process from the CPU or KAITEN_SIMD.
 #include "detail/simd.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <string>
 
@@ -11,15 +13,20 @@ using namespace pipeline;
 
 namespace {
 
-using TileFunction = void (*)(const Renderer::Impl&, int, Image&);
-
 struct Target {
   std::string_view name;
-  TileFunction render_tile;
+  void (*render_tile)(const Renderer::Impl&, int, Image&);
+  void (*profile_tile)(const Renderer::Impl&, int, Image&, TileClock&);
   bool (*supported)();
 };
 
 bool always() { return true; }
+void init_cpu_features() {
+#if defined(__x86_64__)
+  __builtin_cpu_init();
+#endif
+}
+#define KAITEN_TARGET(name, supported) {#name, name::render_tile, name::profile_tile, supported}
 #if defined(__x86_64__)
 // __builtin_cpu_supports also asks the operating system whether it saves the wide registers.
 bool has_sse4() { return __builtin_cpu_supports("sse4.2") && __builtin_cpu_supports("popcnt"); }
@@ -28,15 +35,15 @@ bool has_avx512() {
   return has_avx2() && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
          __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
 }
-constexpr Target kTargets[] = {{"scalar", scalar::render_tile, always},  {"sse2", sse2::render_tile, always},
-                               {"sse4", sse4::render_tile, has_sse4},    {"avx2", avx2::render_tile, has_avx2},
-                               {"avx512", avx512::render_tile, has_avx512}};
+constexpr Target kTargets[] = {KAITEN_TARGET(scalar, always), KAITEN_TARGET(sse2, always), KAITEN_TARGET(sse4, has_sse4),
+                               KAITEN_TARGET(avx2, has_avx2), KAITEN_TARGET(avx512, has_avx512)};
 #else
-constexpr Target kTargets[] = {{"scalar", scalar::render_tile, always}, {"vector", vector::render_tile, always}};
+constexpr Target kTargets[] = {KAITEN_TARGET(scalar, always), KAITEN_TARGET(vector, always)};
 #endif
+#undef KAITEN_TARGET
 
 const Target& choose() {
-  __builtin_cpu_init();
+  init_cpu_features();
   const char* forced = std::getenv("KAITEN_SIMD");
   if (!forced || !*forced) {
     const Target* best = &kTargets[0];
@@ -69,7 +76,7 @@ std::string simd_target_list() {
 
 std::span<const SimdTarget> simd_targets() {
   static const std::vector<SimdTarget> targets = [] {
-    __builtin_cpu_init();
+    init_cpu_features();
     std::vector<SimdTarget> out;
     for (const Target& t : kTargets) out.push_back({t.name, t.supported()});
     return out;
@@ -85,5 +92,31 @@ static const Target& active() {
 std::string_view simd_target() { return active().name; }
 
 void Renderer::Impl::render_tile(int tile, Image& out) const { active().render_tile(*this, tile, out); }
+
+StageTimes Renderer::profile(const Camera& camera, std::span<const Light> lights, std::span<const DrawItem> items, Image& out) {
+  Impl& r = *impl_;
+  using Clock = std::chrono::steady_clock;
+  const auto ms = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+  if (out.width != r.settings.width || out.height != r.settings.height || out.rgba.size() != std::size_t(out.width) * std::size_t(out.height) * 4)
+    out = Image(r.settings.width, r.settings.height);
+  r.pixel_depth.resize(r.settings.keep_depth ? std::size_t(r.settings.width) * std::size_t(r.settings.height) : 0);
+  StageTimes times;
+  const Clock::time_point t0 = Clock::now();
+  r.set_lights(lights);
+  r.transform(camera, items);
+  const Clock::time_point t1 = Clock::now();
+  r.setup_all(true);
+  const Clock::time_point t2 = Clock::now();
+  times.transform = ms(t0, t1), times.setup = ms(t1, t2);
+  const int tiles = r.tiles_x * r.tiles_y;
+  const Target& target = active();
+  TileClock covering{.shade = false}, full{};
+  for (int tile = 0; tile < tiles; ++tile) target.profile_tile(r, tile, out, covering);
+  for (int tile = 0; tile < tiles; ++tile) target.profile_tile(r, tile, out, full);  // the frame, as render draws it
+  times.coverage = covering.work_ms;
+  times.shading = std::max(0.0, full.work_ms - covering.work_ms);
+  times.resolve = full.resolve_ms;
+  return times;
+}
 
 }  // namespace kaiten

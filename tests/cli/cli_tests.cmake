@@ -72,6 +72,9 @@ add_test(NAME "cli: verify, report and update"
 set(M ${CMAKE_CURRENT_SOURCE_DIR}/data/mesh)
 kaiten_cli_test("bench json keys" 0 stdout "\"render_ms_per_frame\".*\"encode_ms_per_frame\".*\"overlay_ms_per_frame\".*\"mtri_per_s\".*\"msamples_per_s\""
                 bench --mesh ${M}/tetra.obj --size 96x64 --samples 4 --frames 2 --overlay)
+kaiten_cli_test("bench stages" 0 stdout "stages on one thread, simd=[a-z0-9]+.*coverage and depth test +[0-9.]+ +[0-9.]+ %.*\"stages_ms_per_frame\".*\"resolve\""
+                bench --frames 2 --size 320x240 --stages --no-encode)
+kaiten_cli_test("bench targets" 0 stdout "^scalar (yes|active)\nsse2 (yes|active)" bench --targets)
 kaiten_cli_test("bench missing mesh" 1 stderr "nope.obj: no such file" bench --mesh ${M}/nope.obj --frames 1)
 kaiten_cli_test("bench bad size" 64 stderr "--size width: 0 is out of range" bench --mesh ${M}/tetra.obj --size 0x0)
 kaiten_cli_test("bench absurd size" 64 stderr "100000x100000 exceeds" bench --mesh ${M}/tetra.obj --size 100000x100000)

@@ -37,6 +37,13 @@ if [[ $target == --isolation ]]; then
 fi
 
 listed=$("$kaiten" bench --targets) || fail "kaiten bench --targets failed"
+if [[ $target == scalar ]]; then  # a target that is not there: one message, nothing written
+  for bad in avx9 AVX2; do
+    if KAITEN_SIMD=$bad "$kaiten" bench --frames 1 --output "$work/bad.png" >"$work/bad.log" 2>&1; then fail "KAITEN_SIMD=$bad was accepted"; fi
+    grep -q "KAITEN_SIMD=$bad: no such target (targets scalar" "$work/bad.log" || fail "KAITEN_SIMD=$bad: $(cat "$work/bad.log")"
+    [[ ! -e $work/bad.png ]] || fail "KAITEN_SIMD=$bad wrote its output"
+  done
+fi
 state=$(awk -v t="$target" '$1 == t { print $2 }' <<<"$listed")
 [[ -n $state ]] || fail "no target '$target' in: $(tr '\n' ' ' <<<"$listed")"
 if [[ $state == no ]]; then

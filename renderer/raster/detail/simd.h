@@ -5,11 +5,22 @@
 
 #include "pipeline.h"
 
+#include <chrono>
+
 namespace kaiten::pipeline {
 
-#define KAITEN_DECLARE_TILE_TARGET(name) \
-  namespace name {                        \
-  void render_tile(const Renderer::Impl& r, int tile, Image& out); \
+// Stage times of tiles (Renderer::profile): with shade false, the fragments that pass the
+// depth test are dropped unshaded, so coverage and depth are timed alone.
+struct TileClock {
+  bool shade = true;
+  double work_ms = 0;     // the tile's triangles: coverage, depth and (if shade) shading
+  double resolve_ms = 0;  // the resolve, and the background of empty tiles
+};
+
+#define KAITEN_DECLARE_TILE_TARGET(name)                                         \
+  namespace name {                                                               \
+  void render_tile(const Renderer::Impl& r, int tile, Image& out);               \
+  void profile_tile(const Renderer::Impl& r, int tile, Image& out, TileClock& clock); \
   }
 KAITEN_DECLARE_TILE_TARGET(scalar)
 #if defined(__x86_64__)

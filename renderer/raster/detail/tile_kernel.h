@@ -255,10 +255,19 @@ static void resolve(const Renderer::Impl& r, const std::uint32_t* color, int tx0
   batch.l1[i] = float(e1) * inv_area, batch.l2[i] = float(e2) * inv_area;
 }
 
+// The fragments queued, shaded; or, when only coverage is timed (TileClock), dropped.
+template <bool Shade>
+[[gnu::always_inline]] inline void flush(const Renderer::Impl& r, const SetupTriangle& t, Batch& batch, std::uint32_t* color) {
+  if constexpr (Shade)
+    shade_batch(r, t, batch, color);
+  else
+    batch.n = 0;
+}
+
 #ifdef KAITEN_TILE_SCALAR
 
 // Coverage and depth, pixel by pixel: the reference.
-template <int NS>
+template <int NS, bool Shade>
 static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int ty0, int tx1, int ty1, float* depth,
                   Batch& batch, std::uint32_t* color) {
   constexpr int ns = NS;
@@ -277,7 +286,7 @@ static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int 
     }
     if (!pass) return;
     queue(batch, lx, ly, pass, e1, e2, t.inv_area);
-    if (batch.n == Batch::kSize) shade_batch(r, t, batch, color);
+    if (batch.n == Batch::kSize) flush<Shade>(r, t, batch, color);
   });
 }
 
@@ -306,7 +315,7 @@ template <class V> [[gnu::always_inline]] inline V lane_index() {
 // Coverage and depth, kLanes pixels of a row at once: the edge functions of the pixels
 // (and of their samples) tested together, their depths computed, tested against
 // the tile's and written where it passes; then the fragments with a passing sample queued.
-template <int NS>
+template <int NS, bool Shade>
 static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int ty0, int tx1, int ty1, float* depth,
                   Batch& batch, std::uint32_t* color) {
   const int xa = std::max(t.x0, tx0), xb = std::min(t.x1, tx1);
@@ -375,14 +384,19 @@ static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int 
         batch.l1[k] = l1_lanes[i], batch.l2[k] = l2_lanes[i];
         batch.n += pass_lanes[i] != 0;
       }
-      if (batch.n > Batch::kSize - kLanes) shade_batch(r, t, batch, color);
+      if (batch.n > Batch::kSize - kLanes) flush<Shade>(r, t, batch, color);
     }
   }
 }
 
 #endif
 
-template <int NS> static void render_tile_n(const Renderer::Impl& r, int tile, Image& out) {
+using Clock = std::chrono::steady_clock;
+inline double ms_between(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
+
+// A tile. With a clock, the time of its triangles (coverage, depth and, if clock->shade,
+// shading) and of its resolve are added to it.
+template <int NS, bool Shade> static void render_tile_n(const Renderer::Impl& r, int tile, Image& out, TileClock* clock) {
   constexpr int ns = NS;
   const FrameSettings& settings = r.settings;
   const int tx0 = (tile % r.tiles_x) * kTile, ty0 = (tile / r.tiles_x) * kTile;
@@ -390,12 +404,14 @@ template <int NS> static void render_tile_n(const Renderer::Impl& r, int tile, I
   const std::uint32_t clear = encode_rgb(settings.background, settings.encoding) & (settings.transparent ? 0x00ffffffu : ~0u);
   bool empty = true;
   for (const Chunk& chunk : r.chunks) empty = empty && chunk.bins[std::size_t(tile)].empty();
+  const Clock::time_point start = clock ? Clock::now() : Clock::time_point{};
   if (empty) {  // nothing here: the background, with no buffers to clear or resolve
     for (int y = ty0; y <= ty1; ++y) {
       std::fill_n(reinterpret_cast<std::uint32_t*>(out.pixel(tx0, y)), tx1 - tx0 + 1, clear);
       if (settings.keep_depth)
         std::fill_n(r.pixel_depth.data() + std::size_t(y) * std::size_t(settings.width) + std::size_t(tx0), tx1 - tx0 + 1, 1.0f);
     }
+    if (clock) clock->resolve_ms += ms_between(start, Clock::now());
     return;
   }
   thread_local std::vector<std::uint32_t> color;
@@ -406,23 +422,38 @@ template <int NS> static void render_tile_n(const Renderer::Impl& r, int tile, I
   for (const Chunk& chunk : r.chunks) {
     for (std::uint32_t index : chunk.bins[std::size_t(tile)]) {
       const SetupTriangle& t = chunk.triangles[index];
-      cover<NS>(r, t, tx0, ty0, tx1, ty1, depth.data(), batch, color.data());
-      if (batch.n) shade_batch(r, t, batch, color.data());
+      cover<NS, Shade>(r, t, tx0, ty0, tx1, ty1, depth.data(), batch, color.data());
+      if (batch.n) flush<Shade>(r, t, batch, color.data());
     }
   }
+  const Clock::time_point covered = clock ? Clock::now() : Clock::time_point{};
   resolve(r, color.data(), tx0, ty0, tx1, ty1, out);
-  if (!settings.keep_depth) return;
-  for (int y = ty0; y <= ty1; ++y)  // the nearest sample of each pixel, for depth-tested marks
-    for (int x = tx0; x <= tx1; ++x) {
-      const float* d = depth.data() + std::size_t(y - ty0) * kTile + std::size_t(x - tx0);
-      float m = d[0];
-      for (int s = 1; s < ns; ++s) m = std::min(m, d[std::size_t(s) * kPlane]);
-      r.pixel_depth[std::size_t(y) * std::size_t(settings.width) + std::size_t(x)] = m;
-    }
+  if (settings.keep_depth) {
+    for (int y = ty0; y <= ty1; ++y)  // the nearest sample of each pixel, for depth-tested marks
+      for (int x = tx0; x <= tx1; ++x) {
+        const float* d = depth.data() + std::size_t(y - ty0) * kTile + std::size_t(x - tx0);
+        float m = d[0];
+        for (int s = 1; s < ns; ++s) m = std::min(m, d[std::size_t(s) * kPlane]);
+        r.pixel_depth[std::size_t(y) * std::size_t(settings.width) + std::size_t(x)] = m;
+      }
+  }
+  if (clock) {
+    const Clock::time_point end = Clock::now();
+    clock->work_ms += ms_between(start, covered), clock->resolve_ms += ms_between(covered, end);
+  }
 }
 
 void render_tile(const Renderer::Impl& r, int tile, Image& out) {
-  r.with_sample_count([&](auto count) { render_tile_n<decltype(count)::value>(r, tile, out); });
+  r.with_sample_count([&](auto count) { render_tile_n<decltype(count)::value, true>(r, tile, out, nullptr); });
+}
+
+void profile_tile(const Renderer::Impl& r, int tile, Image& out, TileClock& clock) {
+  r.with_sample_count([&](auto count) {
+    if (clock.shade)
+      render_tile_n<decltype(count)::value, true>(r, tile, out, &clock);
+    else
+      render_tile_n<decltype(count)::value, false>(r, tile, out, &clock);
+  });
 }
 
 }  // namespace kaiten::pipeline::KAITEN_TILE_TARGET

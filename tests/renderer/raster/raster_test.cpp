@@ -370,6 +370,33 @@ TEST_CASE("raster: the same bytes for 1, 2 and 7 threads", "[renderer][raster][d
   CHECK(images[0] != images[1]);
 }
 
+TEST_CASE("raster: the stage profile draws the frame render draws and times every stage", "[renderer][raster][profile]") {
+  const Mesh torus = make_torus(1.0f, 0.4f, 64, 32);
+  DrawItem item;
+  item.mesh = &torus;
+  item.world_from_model = model_matrix(Quatf::from_axis_angle({1, 0.3f, 0}, 0.8f));
+  item.material.shading = Shading::Phong;
+  const Light light{};
+  const Camera cam = Camera::perspective({0, 0, 4}, {0, 0, 0}, {0, 1, 0}, radians(45.0f), 4.0f / 3.0f, 0.1f, 100.0f);
+  for (int samples : {1, 4, 8}) {
+    CAPTURE(samples);
+    FrameSettings s = test::settings(320, 240, samples, 1);
+    s.keep_depth = true;
+    Renderer drawn(s), profiled(s);
+    Image expected, actual;
+    drawn.render(cam, std::span(&light, 1), std::span(&item, 1), expected);
+    const StageTimes t = profiled.profile(cam, std::span(&light, 1), std::span(&item, 1), actual);
+    CHECK(actual == expected);
+    CHECK(profiled.depth() == drawn.depth());
+    for (double ms : {t.transform, t.setup, t.coverage, t.shading, t.resolve}) {
+      CHECK(ms >= 0);
+      CHECK(ms < 10000);
+    }
+    CHECK(t.coverage > 0);  // 2,000 visible triangles take some time to cover
+    CHECK(t.setup > 0);
+  }
+}
+
 TEST_CASE("raster: degenerate, non-finite and empty input draw nothing and do not crash", "[renderer][raster][errors]") {
   const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
   const Mesh bad = test::mesh_from({{1, 1, 0}, {5, 5, 0}, {3, 3, 0},    // collinear
