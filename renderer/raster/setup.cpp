@@ -29,7 +29,7 @@ void Renderer::Impl::setup_all(bool honour_culling) {
       const auto& tri = items[item].mesh->triangles[t - item_triangle_base[item]];
       const std::size_t vb = item_vertex_base[item];
       std::array<ClipVertex, 3> v;
-      for (int k = 0; k < 3; ++k) v[k] = {clip[vb + tri[k]], &shade[vb + tri[k]]};
+      for (int k = 0; k < 3; ++k) v[k] = {clip[vb + tri[k]], &shade[vb + tri[k]], &screen[vb + tri[k]]};
       chunk.stats.triangles++;
       submit(chunk, v, std::uint32_t(item), honour_culling ? items[item].cull : Cull::None);
     }
@@ -83,7 +83,7 @@ Renderer::Impl::ClipVertex Renderer::Impl::intersect(Chunk& chunk, ClipVertex a,
   chunk.pool.push_back({lerp(sa.world, sb.world, t), normalize(lerp(sa.normal, sb.normal, t)), lerp(sa.uv, sb.uv, t),
                         lerp(sa.color, sb.color, t), lerp(sa.lit_diffuse, sb.lit_diffuse, t),
                         lerp(sa.lit_specular, sb.lit_specular, t)});
-  return {lerp(a.clip, b.clip, t), &chunk.pool.back()};
+  return {lerp(a.clip, b.clip, t), &chunk.pool.back(), nullptr};
 }
 
 
@@ -91,14 +91,9 @@ void Renderer::Impl::setup(Chunk& chunk, std::array<ClipVertex, 3> v, std::uint3
   const FrameSettings& s = settings;
   std::array<std::int64_t, 3> X, Y;
   std::array<float, 3> z, inv_w;
-  for (int k = 0; k < 3; ++k) {
-    const Vec4f& p = v[k].clip;
-    const double iw = 1.0 / double(p.w);
-    // Viewport transform in double, then snap to 1/256 pixel (round to nearest even).
-    X[k] = std::llrint((double(p.x) * iw * 0.5 + 0.5) * s.width * double(kOne));
-    Y[k] = std::llrint((0.5 - double(p.y) * iw * 0.5) * s.height * double(kOne));
-    z[k] = float(double(p.z) * iw * 0.5 + 0.5);  // window depth in [0, 1]
-    inv_w[k] = float(iw);
+  for (int k = 0; k < 3; ++k) {  // snapped window coordinates (a vertex made by clipping has none yet)
+    const ScreenVertex p = v[k].screen ? *v[k].screen : to_screen(v[k].clip, s.width, s.height);
+    X[k] = p.X, Y[k] = p.Y, z[k] = p.z, inv_w[k] = p.inv_w;
   }
   // Twice the signed area, positive when the triangle runs counter-clockwise in NDC
   // (y up; on the y-down screen the same triangle runs clockwise).
@@ -141,10 +136,14 @@ void Renderer::Impl::setup(Chunk& chunk, std::array<ClipVertex, 3> v, std::uint3
   t.v = {v[0].shade, v[1].shade, v[2].shade};
   t.item = item;
   t.back_facing = back;
-  // Flat shading's normal, turned to the side of the triangle the eye sees.
-  Vec3f fn = normalize(cross(v[1].shade->world - v[0].shade->world, v[2].shade->world - v[0].shade->world));
-  if (dot(fn, eye - v[0].shade->world) < 0) fn = -fn;
-  t.face_normal = fn;
+  // Flat shading's normal, turned to the side of the triangle the eye sees (only flat
+  // shading reads it).
+  t.face_normal = {};
+  if (items[item].material.shading == Shading::Flat) {
+    Vec3f fn = normalize(cross(v[1].shade->world - v[0].shade->world, v[2].shade->world - v[0].shade->world));
+    if (dot(fn, eye - v[0].shade->world) < 0) fn = -fn;
+    t.face_normal = fn;
+  }
   const auto index = std::uint32_t(chunk.triangles.size());
   chunk.triangles.push_back(t);
   chunk.stats.rasterized++;

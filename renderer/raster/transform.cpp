@@ -29,6 +29,7 @@ void Renderer::Impl::transform(const Camera& camera, std::span<const DrawItem> d
   }
   clip.resize(item_vertex_base.back());
   shade.resize(item_vertex_base.back());
+  screen.resize(item_vertex_base.back());
   const Mat4f clip_from_world = camera.clip_from_world();
   constexpr std::int64_t kBlock = 4096;
   for (std::size_t i = 0; i < draw.size(); ++i) {
@@ -48,7 +49,11 @@ void Renderer::Impl::transform(const Camera& camera, std::span<const DrawItem> d
         s.normal = normalize(normal_from_model * mesh.normals[v]);
         s.uv = mesh.uvs.empty() ? Vec2f{} : mesh.uvs[v];
         s.color = mesh.colors.empty() ? Vec3f{1, 1, 1} : mesh.colors[v];
-        clip[base + v] = clip_from_world * Vec4f{s.world.x, s.world.y, s.world.z, 1};  // world -> clip
+        const Vec4f c = clip_from_world * Vec4f{s.world.x, s.world.y, s.world.z, 1};  // world -> clip
+        clip[base + v] = c;
+        // Window coordinates once per vertex, not once per triangle that uses it; setup
+        // reads them only for vertices inside the clip volume (w > 0).
+        screen[base + v] = c.w > 0 && is_finite(c) ? to_screen(c, settings.width, settings.height) : ScreenVertex{};
         if (gouraud) {
           const Material& m = item.material;
           Vec3f d = Vec3f{1, 1, 1} * m.ambient, sp{};

@@ -183,6 +183,18 @@ int main(int argc, char **argv) {
   glBindRenderbuffer(GL_RENDERBUFFER, depth);
   glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples > 1 ? samples : 0, GL_DEPTH_COMPONENT24, width, height);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+  // A sample count the driver does not have (llvmpipe in Mesa 22 stops at 4) leaves the
+  // framebuffer incomplete, and every frame would be an empty one timed: refuse instead.
+  GLint max_samples = 0;
+  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  if (samples > max_samples && samples > 1) {
+    fprintf(stderr, "llvmpipe_peer: %d samples: this driver draws at most %d\n", samples, max_samples);
+    return 1;
+  }
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    fprintf(stderr, "llvmpipe_peer: the %dx%d framebuffer with %d samples is incomplete\n", width, height, samples);
+    return 1;
+  }
   if (samples > 1) {
     glGenFramebuffers(1, &resolve_fb);
     glBindFramebuffer(GL_FRAMEBUFFER, resolve_fb);

@@ -47,9 +47,24 @@ struct ShadeVertex {
   Vec3f lit_specular;    // Gouraud only: specular light
 };
 
+// A vertex in window coordinates: snapped to 1/256 pixel (round to nearest even, from the
+// viewport transform in double), window depth in [0, 1], 1/w. Valid for w > 0.
+struct ScreenVertex {
+  std::int64_t X, Y;
+  float z, inv_w;
+};
+
+inline ScreenVertex to_screen(const Vec4f& p, int width, int height) {
+  const double iw = 1.0 / double(p.w);
+  return {std::llrint((double(p.x) * iw * 0.5 + 0.5) * width * double(kOne)),
+          std::llrint((0.5 - double(p.y) * iw * 0.5) * height * double(kOne)), float(double(p.z) * iw * 0.5 + 0.5),
+          float(iw)};
+}
+
 struct ClipVertex {
   Vec4f clip;
-  const ShadeVertex* shade;  // for clipped vertices, into the chunk's pool
+  const ShadeVertex* shade;    // for clipped vertices, into the chunk's pool
+  const ScreenVertex* screen;  // computed once per mesh vertex by transform; null for clipped ones
 };
 
 // A triangle ready for the tiles. Edge i is opposite vertex i; its function
@@ -131,6 +146,7 @@ struct Batch {
 struct Renderer::Impl {
   using ShadeVertex = pipeline::ShadeVertex;
   using ClipVertex = pipeline::ClipVertex;
+  using ScreenVertex = pipeline::ScreenVertex;
   using SetupTriangle = pipeline::SetupTriangle;
   using Chunk = pipeline::Chunk;
   using FrameLight = pipeline::FrameLight;
@@ -149,6 +165,7 @@ struct Renderer::Impl {
   // Per frame.
   std::vector<Vec4f> clip;
   std::vector<ShadeVertex> shade;
+  std::vector<ScreenVertex> screen;  // of the vertices in front of the eye (w > 0)
   std::vector<std::size_t> item_vertex_base, item_triangle_base;
   std::vector<Chunk> chunks;
   std::vector<FrameLight> lights;
