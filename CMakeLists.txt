@@ -49,6 +49,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 # PNG, the format kaiten renders to, read and written through libpng directly.
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+# xxHash (libxxhash-dev), header only: sequence/manifest.cpp compiles it in.
+find_path(XXHASH_INCLUDE_DIR xxhash.h REQUIRED)
 # stb from Debian's libstb: the headers and the compiled implementations (stb_truetype).
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 

@@ -5,4 +5,5 @@ add_library(kaiten_sequence STATIC render.cpp manifest.cpp sheet.cpp video.cpp s
 add_library(kaiten::sequence ALIAS kaiten_sequence)
 target_link_libraries(kaiten_sequence PUBLIC kaiten::scenes kaiten::renderer kaiten::compare)
 target_compile_definitions(kaiten_sequence PRIVATE KAITEN_VERSION="${PROJECT_VERSION}")
+target_include_directories(kaiten_sequence PRIVATE ${XXHASH_INCLUDE_DIR})
 set_target_properties(kaiten_sequence PROPERTIES EXPORT_NAME sequence)

@@ -6,6 +6,11 @@
 
 #include <cstdio>
 
+// xxHash compiled in here (libxxhash-dev's header): nothing to link, for kaiten or for a
+// project that links the installed library.
+#define XXH_INLINE_ALL
+#include <xxhash.h>
+
 #include "renderer/io/errors.h"
 #include "renderer/io/files.h"
 
@@ -19,6 +24,18 @@ std::string fnv1a(const std::uint8_t* data, std::size_t n) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "fnv1a64:%016llx", static_cast<unsigned long long>(h));
   return buf;
+}
+
+std::string xxh3(const std::uint8_t* data, std::size_t n) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "xxh3:%016llx", static_cast<unsigned long long>(XXH3_64bits(data, n)));
+  return buf;
+}
+
+bool same_digest(const std::string& recorded, const std::uint8_t* data, std::size_t n) {
+  if (recorded.starts_with("xxh3:")) return recorded == xxh3(data, n);
+  if (recorded.starts_with("fnv1a64:")) return recorded == fnv1a(data, n);
+  return false;
 }
 
 std::string frame_name(const scenes::Scene& s, int i) {

@@ -3,7 +3,7 @@
 //   { "kaiten": VERSION, "scene": the scene file as given, "scene_hash": fnv1a64 of every
 //     file the scene was read from (includes and OBJs too), "options": what changes the
 //     pixels (size, samples, lang, scale, set), "frames_total", "fps",
-//     "frames": [ { "index", "file", "t", "pixels": fnv1a64 of the RGBA, "orientations" } ] }
+//     "frames": [ { "index", "file", "t", "pixels": xxh3 of the RGBA, "orientations" } ] }
 //
 // A folder holds the frames of one scene. The manifest is written under a lock on the
 // folder (FolderLock), merging what other processes rendering other ranges of the same
@@ -21,8 +21,16 @@
 
 namespace kaiten::sequence {
 
-// FNV-1a, 64 bits, as "fnv1a64:<16 hex digits>": the manifest's fingerprint of pixels and files.
+// FNV-1a, 64 bits, as "fnv1a64:<16 hex digits>": the manifest's fingerprint of the scene's
+// files. Its offset basis is 1469598103934665603, a digit short of the standard
+// 14695981039346656037 (a slip of kaiten 0.1, kept: manifests already hold its values).
 std::string fnv1a(const std::uint8_t* data, std::size_t n);
+// XXH3, 64 bits (libxxhash), as "xxh3:<16 hex digits>": the fingerprint of a frame's pixels,
+// some thirty times faster than FNV-1a's byte at a time over megabytes of RGBA.
+std::string xxh3(const std::uint8_t* data, std::size_t n);
+// Whether a recorded fingerprint is that of these bytes, in the algorithm it names: xxh3,
+// or fnv1a64 as kaiten 0.2 wrote pixels (so a render started by it still resumes).
+bool same_digest(const std::string& recorded, const std::uint8_t* data, std::size_t n);
 
 // A frame's file name: the scene's name and its index in the whole animation, at least 4 digits.
 std::string frame_name(const scenes::Scene& scene, int index);

@@ -267,7 +267,7 @@ void find_done(const RenderRequest& r, const scenes::Scene& scene, const Identit
       try {
         const FileBytes bytes = read_file(plan.folder / it->second.file, "frame", kMaxFrameBytes);
         const Image existing = decode_image(bytes);
-        if (written_by_kaiten(bytes.bytes) && fnv1a(existing.rgba.data(), existing.rgba.size()) == it->second.pixels) {
+        if (written_by_kaiten(bytes.bytes) && same_digest(it->second.pixels, existing.rgba.data(), existing.rgba.size())) {
           plan.done.emplace(f, it->second);
           outputs.add_input(plan.folder / it->second.file);  // read to check it: never written by this run
           continue;
@@ -410,7 +410,7 @@ class Recorder {
 FrameRecord record_of(const scenes::Scene& scene, int index, const Image& image) {
   FrameRecord r;
   r.index = index, r.file = frame_name(scene, index), r.t = scene.time(index);
-  r.pixels = fnv1a(image.rgba.data(), image.rgba.size());
+  r.pixels = xxh3(image.rgba.data(), image.rgba.size());
   const std::vector<Quatd> world = scenes::world_orientations(scene, r.t);  // one pass, however deep the parents
   for (std::size_t i = 0; i < scene.objects.size(); ++i)
     r.orientations.set(scene.objects[i].name, Json::numbers(std::array{world[i].w, world[i].x, world[i].y, world[i].z}));

@@ -35,6 +35,23 @@ std::vector<std::uint8_t> bytes_of(const fs::path& p) { return read_file(p, "fra
 
 }  // namespace
 
+TEST_CASE("manifest: frames fingerprinted by XXH3, and fingerprints of kaiten 0.2 (FNV-1a) still recognised", "[sequence][manifest]") {
+  // XXH3's published answer for no bytes. kaiten's FNV-1a starts from 1469598103934665603,
+  // a digit short of the standard offset basis 14695981039346656037: what 0.2 wrote, kept so
+  // that its manifests still match (manifest.h).
+  CHECK(sequence::xxh3(nullptr, 0) == "xxh3:2d06800538d394c2");
+  CHECK(sequence::fnv1a(nullptr, 0) == "fnv1a64:14650fb0739d0383");
+  const std::string text = "kaiten";
+  const auto* bytes = reinterpret_cast<const std::uint8_t*>(text.data());
+  const std::string x = sequence::xxh3(bytes, text.size()), f = sequence::fnv1a(bytes, text.size());
+  CHECK(sequence::same_digest(x, bytes, text.size()));
+  CHECK(sequence::same_digest(f, bytes, text.size()));
+  CHECK_FALSE(sequence::same_digest(x, bytes, text.size() - 1));
+  CHECK_FALSE(sequence::same_digest(f, bytes, text.size() - 1));
+  CHECK_FALSE(sequence::same_digest("md5:" + x.substr(5), bytes, text.size()));  // an algorithm it does not know
+  CHECK_FALSE(sequence::same_digest("", bytes, text.size()));
+}
+
 TEST_CASE("render: a scene into a folder of frames, a manifest of each and a sheet", "[sequence][render]") {
   const fs::path dir = scratch_with_scene("folder", 5);
   sequence::RenderRequest r;
@@ -59,7 +76,7 @@ TEST_CASE("render: a scene into a folder of frames, a manifest of each and a she
   const Json& last = m.get("frames")->items()->back();
   CHECK(*last.get("file")->text() == "cube_0004.png");
   const Image frame = read_image(dir / "frames" / "cube_0004.png");
-  CHECK(*last.get("pixels")->text() == sequence::fnv1a(frame.rgba.data(), frame.rgba.size()));
+  CHECK(*last.get("pixels")->text() == sequence::xxh3(frame.rgba.data(), frame.rgba.size()));
 }
 
 TEST_CASE("render: any split and thread count give the same bytes; a resume keeps what is done", "[sequence][render]") {
