@@ -422,12 +422,9 @@ void Canvas::encode_into(Image& out, Encoding encoding, bool keep_untouched) con
         continue;
       }
       const std::vector<Vec3f>& b = block(bx, by);
+      const int x0 = bx * kBlock, x1 = std::min(w_, (bx + 1) * kBlock);
       for (int y = by * kBlock; y < std::min(h_, (by + 1) * kBlock); ++y)
-        for (int x = bx * kBlock; x < std::min(w_, (bx + 1) * kBlock); ++x) {
-          const Vec3f& c = b[std::size_t(y - by * kBlock) * kBlock + std::size_t(x - bx * kBlock)];
-          std::uint8_t* p = out.pixel(x, y);
-          p[0] = encode_channel(c.x, encoding), p[1] = encode_channel(c.y, encoding), p[2] = encode_channel(c.z, encoding), p[3] = 255;
-        }
+        encode_pixels(b.data() + std::size_t(y - by * kBlock) * kBlock, out.pixel(x0, y), std::size_t(x1 - x0), encoding);
     }
 }
 

@@ -44,18 +44,43 @@ const SrgbTables& tables() {
   return t;
 }
 
-}  // namespace
-
-std::uint8_t encode_channel(float c, Encoding e) {
+// The answer is the number of thresholds at or below c: start from the code at the bottom
+// of c's 1/4096 bucket (a bucket holds at most a few thresholds) and step up.
+inline std::uint8_t encode_srgb(const SrgbTables& t, float c) {
   if (!(c > 0.0f)) return 0;  // also NaN
   if (c >= 1.0f) return 255;
-  if (e == Encoding::Raw) return std::uint8_t(c * 255.0f + 0.5f);  // as OpenGL's unorm conversion
-  // The answer is the number of thresholds at or below c: start from the code at the
-  // bottom of c's 1/4096 bucket (a bucket holds at most a few thresholds) and step up.
-  const SrgbTables& t = tables();
   int code = t.start[std::size_t(c * 4096.0f)];
   while (t.thresholds[std::size_t(code)] <= c) ++code;
   return std::uint8_t(code);
+}
+
+inline std::uint8_t encode_raw(float c) {  // as OpenGL's unorm conversion
+  if (!(c > 0.0f)) return 0;
+  if (c >= 1.0f) return 255;
+  return std::uint8_t(c * 255.0f + 0.5f);
+}
+
+}  // namespace
+
+std::uint8_t encode_channel(float c, Encoding e) { return e == Encoding::Raw ? encode_raw(c) : encode_srgb(tables(), c); }
+
+void encode_pixels(const Vec3f* linear, std::uint8_t* rgba, std::size_t n, Encoding e) {
+  const SrgbTables& t = tables();
+  for (std::size_t i = 0; i < n; ++i, rgba += 4) {
+    const Vec3f& c = linear[i];
+    if (e == Encoding::Raw)
+      rgba[0] = encode_raw(c.x), rgba[1] = encode_raw(c.y), rgba[2] = encode_raw(c.z);
+    else
+      rgba[0] = encode_srgb(t, c.x), rgba[1] = encode_srgb(t, c.y), rgba[2] = encode_srgb(t, c.z);
+    rgba[3] = 255;
+  }
+}
+
+void encode_planes(const float* r, const float* g, const float* b, std::uint32_t* rgba, std::size_t n, Encoding e) {
+  const SrgbTables& t = tables();
+  for (std::size_t i = 0; i < n; ++i)
+    rgba[i] = e == Encoding::Raw ? pack_rgba(encode_raw(r[i]), encode_raw(g[i]), encode_raw(b[i]))
+                                 : pack_rgba(encode_srgb(t, r[i]), encode_srgb(t, g[i]), encode_srgb(t, b[i]));
 }
 
 float decode_channel(std::uint8_t code, Encoding e) {

@@ -23,6 +23,10 @@ float linear_to_srgb(float linear);
 // chosen is the nearest in encoded space, found by binary search over the 255 decision
 // thresholds (exact, no approximation of pow).
 std::uint8_t encode_channel(float linear, Encoding e);
+// encode_channel over many pixels at once (the tables looked up once): n linear colours to
+// RGBA8 with alpha 255; or three planes of channels to packed RGBA words (pack_rgba).
+void encode_pixels(const Vec3f* linear, std::uint8_t* rgba, std::size_t n, Encoding e);
+void encode_planes(const float* r, const float* g, const float* b, std::uint32_t* rgba, std::size_t n, Encoding e);
 // The inverse for resolve and texture loads: 8-bit code to linear value.
 float decode_channel(std::uint8_t code, Encoding e);
 // The 256 values decode_channel gives, as a table.

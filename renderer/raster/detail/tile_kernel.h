@@ -183,7 +183,7 @@ static void shade_batch(const Renderer::Impl& r, const SetupTriangle& t, Batch& 
                 std::uint32_t(std::int32_t(cb * 255.0f + 0.5f)) << 16 | 0xff000000u;
     }
   } else {
-    for (int i = 0; i < count; ++i) rgba[i] = encode_rgb({red[i], green[i], blue[i]}, Encoding::Srgb);
+    encode_planes(red, green, blue, rgba, std::size_t(count), Encoding::Srgb);
   }
   const int ns = int(r.samples.size());
   for (int i = 0; i < count; ++i) {  // write the samples that passed
