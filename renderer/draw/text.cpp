@@ -360,16 +360,36 @@ void Typesetter::draw(Canvas& canvas, Vec2f at, std::string_view utf8, const Tex
       for (int dy = -reach; dy <= reach; ++dy)
         for (int dx = -reach; dx <= reach; ++dx)
           disc[std::size_t(dy + reach) * std::size_t(side) + std::size_t(dx + reach)] = std::clamp(r + 1 - std::hypot(float(dx), float(dy)), 0.0f, 1.0f);
+      // Which pixels have ink within reach at all (a box max, rows then columns): the
+      // others have no halo, and blend_pixel would draw nothing there.
+      std::vector<std::uint8_t> row_near(std::size_t(bw) * std::size_t(bh)), near(row_near.size());
+      for (int y = 0; y < bh; ++y) {
+        const float* row = &cov[std::size_t(y) * std::size_t(bw)];
+        int last = -(1 << 20);  // the last inked x seen, scanning right; then left
+        for (int x = 0; x < bw + reach; ++x) {
+          if (x < bw && row[x] > 0) last = x;
+          if (x - reach >= 0 && x - reach < bw && x - last <= 2 * reach) row_near[std::size_t(y) * std::size_t(bw) + std::size_t(x - reach)] = 1;
+        }
+      }
+      for (int x = 0; x < bw; ++x) {
+        int last = -(1 << 20);
+        for (int y = 0; y < bh + reach; ++y) {
+          if (y < bh && row_near[std::size_t(y) * std::size_t(bw) + std::size_t(x)]) last = y;
+          if (y - reach >= 0 && y - reach < bh && y - last <= 2 * reach) near[std::size_t(y - reach) * std::size_t(bw) + std::size_t(x)] = 1;
+        }
+      }
       for (int y = 0; y < bh; ++y)
         for (int x = 0; x < bw; ++x) {
+          if (!near[std::size_t(y) * std::size_t(bw) + std::size_t(x)]) continue;
           float h = 0;
           for (int dy = -reach; dy <= reach && h < 1; ++dy) {
             const int sy = y + dy;
             if (sy < 0 || sy >= bh) continue;
             const float* row = &cov[std::size_t(sy) * std::size_t(bw)];
             const float* weight = &disc[std::size_t(dy + reach) * std::size_t(side)];
+            // Coverage and weights are >= 0, so un-inked pixels add nothing: no branch.
             for (int dx = std::max(-reach, -x); dx <= std::min(reach, bw - 1 - x); ++dx)
-              if (const float c = row[x + dx]; c > 0) h = std::max(h, c * weight[dx + reach]);
+              h = std::max(h, row[x + dx] * weight[dx + reach]);
           }
           canvas.blend_pixel(ox + x, oy + y, style.halo_color, h * style.paint.opacity);
         }
