@@ -70,6 +70,14 @@ void FrameRenderer::Impl::check_text() const {
       check(p.title_at, "panel " + p.name + ": the legend's name of object " + obj.name, obj.label.empty() ? obj.name : obj.label, !obj.label.empty());
     }
     if (p.plot()) check(p.title_at, "panel " + p.name + ": x_label", p.plot_x_label), check(p.title_at, "panel " + p.name + ": y_label", p.plot_y_label);
+    for (const DataSeries& d : p.data) check(d.label_at, "panel " + p.name + ": a series' label", d.label);
+    for (const PlotLine& l : p.lines) check(l.label_at, "panel " + p.name + ": a line's label", l.line.label);
+    for (const PlotAxis* axis : {&p.plot_x, &p.plot_y})
+      for (std::size_t i = 0; i < axis->ticks.size(); ++i)  // a label of several lines, line by line
+        for (std::size_t start = 0, end = 0; end != std::string::npos; start = end + 1) {
+          end = axis->ticks[i].label.find('\n', start);
+          check(axis->ticks_at[i], "panel " + p.name + ": a tick's label", axis->ticks[i].label.substr(start, end == std::string::npos ? end : end - start));
+        }
   }
   check(scene.caption_at, "layout.caption", expand_placeholders(scene.caption, scene, 0));
   try {  // read before the objects it names, so its placeholders are checked here

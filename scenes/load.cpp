@@ -25,6 +25,10 @@ constexpr int kMaxFrames = 1000000;
 constexpr int kMaxSegments = 4096;
 constexpr double kMaxSegmentProduct = 1 << 21;            // 4 million triangles a primitive
 constexpr std::size_t kMaxSceneTriangles = std::size_t(1) << 25;  // 33 million in a scene
+// A plot panel's given numbers: far more than a plot a few thousand pixels wide can show.
+constexpr std::size_t kMaxPlotPoints = 100000, kMaxPlotSeries = 64, kMaxPlotLines = 64, kMaxPlotTicks = 200, kMaxTickLines = 4;
+constexpr std::size_t kMaxPlotValues = 1000;  // values written in a plot: each is placed clear of all the others
+constexpr double kMaxPlotValue = 1e15;
 
 // A value from `--set KEY=VALUE` is parsed as "value = VALUE" in a source named after the
 // option: its line and column would count that hidden prefix, so the option names it alone.
@@ -120,7 +124,10 @@ class Fields {
   // of which the scene's language is taken.
   std::string text(std::string_view key, const std::string& fallback) {
     const toml::node* n = get(key);
-    if (!n) return fallback;
+    return n ? text(*n, key) : fallback;
+  }
+  std::string text(const toml::node& node, std::string_view key) const {
+    const toml::node* n = &node;
     const auto* t = n->as_table();
     if (!t) return string(*n, key);
     std::string have;
@@ -584,6 +591,10 @@ class SceneReader {
   void read_panels();
   void read_panel(const toml::table& t);
   void read_plane(Fields& f, PlaneSpec& pl);
+  void read_plot(Fields& f, Panel& p);
+  void read_plot_axis(Fields& f, const std::string& axis, PlotAxis& a, bool timeline);
+  void read_plot_series(Fields& f, Panel& p);
+  void read_plot_lines(Fields& f, Panel& p);
   CameraSpec camera_of(const toml::table& t, const std::string& path, CameraSpec cam);
   int find_panel(Fields& f);
   void read_lights();
@@ -731,7 +742,8 @@ void SceneReader::read_panels() {
 // One [[panel]]: a 3D view with its camera, a plot of objects' paths, or a 2D plane.
 void SceneReader::read_panel(const toml::table& t) {
   Fields f(t, "panel[" + std::to_string(s.panels.size()) + "]", file);
-  f.expect({"name", "title", "background", "camera", "kind", "quantity", "objects", "range", "grid", "ticks", "axes", "x_label", "y_label", "unit_circle"});
+  f.expect({"name", "title", "background", "camera", "kind", "quantity", "objects", "series", "lines", "x_scale", "y_scale", "x_range",
+            "y_range", "x_ticks", "y_ticks", "range", "grid", "ticks", "axes", "x_label", "y_label", "unit_circle"});
   Panel p;
   p.name = f.string(f.require("name"), "name");
   if (panel_index.count(p.name)) f.fail(*f.get("name"), "a panel named \"" + p.name + "\" exists already");
@@ -744,14 +756,29 @@ void SceneReader::read_panel(const toml::table& t) {
     for (const char* k : keys)
       if (const toml::node* n = f.get(k)) f.fail(*n, f.name(k) + " belongs to a " + what);
   };
-  only_for(PanelKind::Plot, {"quantity", "objects"}, "plot panel (kind = \"plot\")");
+  only_for(PanelKind::Plot, {"quantity", "objects", "series", "lines", "x_scale", "y_scale", "x_range", "y_range", "x_ticks", "y_ticks"},
+           "plot panel (kind = \"plot\")");
   only_for(PanelKind::Plane, {"range", "grid", "ticks", "axes", "unit_circle"}, "plane panel (kind = \"plane\")");
   if (p.kind == PanelKind::View)
     for (const char* k : {"x_label", "y_label"})
       if (const toml::node* n = f.get(k)) f.fail(*n, f.name(k) + " belongs to a plot or a plane panel");
   if (p.kind != PanelKind::View && f.has("camera"))
     f.fail(*f.get("camera"), f.name("camera") + ": only a view has a camera");
-  if (p.kind == PanelKind::Plot) {
+  if (p.kind == PanelKind::Plot) read_plot(f, p);
+  if (p.kind == PanelKind::Plane) read_plane(f, p.plane);
+  if (const toml::table* ct = f.table("camera")) p.camera = camera_of(*ct, f.path() + ".camera", p.camera);
+  f.done();
+  panel_index[p.name] = int(s.panels.size());
+  s.panels.push_back(p);
+}
+
+// A plot panel's keys: the objects whose quantity it draws along the timeline, series of given
+// numbers, reference lines, and its axes (names, scales, ranges, ticks).
+void SceneReader::read_plot(Fields& f, Panel& p) {
+  const bool objects = f.has("objects");
+  if (!objects && !f.has("series"))
+    f.fail_here(f.path() + ".objects is required (the objects whose quantity is drawn), or series (given numbers)");
+  if (objects) {
     p.quantity = f.choice("quantity", Quantity::AngularSpeed,
                           {{"angular_speed", Quantity::AngularSpeed}, {"angle_from_start", Quantity::AngleFromStart},
                            {"angle_to_end", Quantity::AngleToEnd}, {"deviation", Quantity::Deviation}, {"travelled", Quantity::Travelled}});
@@ -759,14 +786,171 @@ void SceneReader::read_panel(const toml::table& t) {
     const auto* list = on.as_array();
     if (!list || list->empty()) f.fail(on, f.name("objects") + " must be an array of object names, at least one");
     for (const toml::node& e : *list) plot_objects.push_back({int(s.panels.size()), f.string(e, "objects"), where(e.source(), file)});
-    p.plot_x_label = f.text("x_label", "");
-    p.plot_y_label = f.text("y_label", "");
+  } else if (const toml::node* n = f.get("quantity")) {
+    f.fail(*n, f.name("quantity") + " is what each object's curve shows: it needs objects");
   }
-  if (p.kind == PanelKind::Plane) read_plane(f, p.plane);
-  if (const toml::table* ct = f.table("camera")) p.camera = camera_of(*ct, f.path() + ".camera", p.camera);
-  f.done();
-  panel_index[p.name] = int(s.panels.size());
-  s.panels.push_back(p);
+  p.plot_x_label = f.text("x_label", "");
+  p.plot_y_label = f.text("y_label", "");
+  read_plot_axis(f, "x", p.plot_x, objects);
+  read_plot_axis(f, "y", p.plot_y, false);
+  if (objects && p.plot_y.scale == Scale::Log)
+    f.fail(*f.get("y_scale"), f.name("y_scale") + " = \"log\" cannot show objects' curves, which start at 0; a log scale is for series of given numbers");
+  read_plot_series(f, p);
+  read_plot_lines(f, p);
+}
+
+// A number as a tick's default label: 0.33, 1e+06, with a true minus.
+std::string tick_text(double v) {
+  const std::string s = shown(v);
+  return s[0] == '-' ? "\u2212" + s.substr(1) : s;
+}
+// A plot's dash: true (8 pixels on, 5 off), false (solid), or [on, off] pixels.
+std::vector<float> dash_of(Fields& f, std::string_view key) {
+  const toml::node* n = f.get(key);
+  if (!n) return {};
+  if (const auto* b = n->as_boolean()) return b->get() ? std::vector<float>{8, 5} : std::vector<float>{};
+  const auto* a = n->as_array();
+  if (!a || a->size() != 2)
+    f.fail(*n, f.name(key) + " must be true, false or [on, off] in pixels, got " + (a ? "an array of " + std::to_string(a->size()) : type_name(*n)));
+  const auto v = f.numbers(*n, key, 2, 0.5, 1000);
+  return {float(v[0]), float(v[1])};
+}
+
+// A plot axis's scale (x_scale), range (x_range) and chosen ticks (x_ticks); `timeline`: x
+// spans the timeline, [0, 1], unless a range is given.
+void SceneReader::read_plot_axis(Fields& f, const std::string& axis, PlotAxis& a, bool timeline) {
+  const std::string scale_key = axis + "_scale", range_key = axis + "_range", ticks_key = axis + "_ticks";
+  a.scale = f.choice(scale_key, Scale::Linear, {{"linear", Scale::Linear}, {"log", Scale::Log}});
+  const bool log = a.scale == Scale::Log;
+  if (log && timeline)
+    f.fail(*f.get(scale_key), f.name(scale_key) + " = \"log\" cannot show objects' curves, which start at t = 0; a log scale is for series of given numbers");
+  if (const toml::node* n = f.get(range_key)) {
+    const auto v = f.numbers(*n, range_key, 2, -kMaxPlotValue, kMaxPlotValue);
+    if (!(v[1] > v[0])) f.fail(*n, f.name(range_key) + " must be [min, max] with max above min, got [" + shown(v[0]) + ", " + shown(v[1]) + "]");
+    if (log && !(v[0] > 0)) f.fail(*n, f.name(range_key) + " must be positive with " + scale_key + " = \"log\", got [" + shown(v[0]) + ", " + shown(v[1]) + "]");
+    a.range = std::array<double, 2>{v[0], v[1]};
+  }
+  const bool bounded = a.range || timeline;  // ticks must lie in the range, when there is one before the data
+  const std::array<double, 2> span = a.range ? *a.range : std::array<double, 2>{0, 1};
+  const toml::node* n = f.get(ticks_key);
+  if (!n) return;
+  const auto* list = n->as_array();
+  const std::string form = axis + " or [" + axis + ", \"label\"]";
+  if (!list || list->empty()) f.fail(*n, f.name(ticks_key) + " must be an array of ticks (" + form + "), at least one" + (list ? "" : ", got " + type_name(*n)));
+  if (list->size() > kMaxPlotTicks) f.fail(*n, f.name(ticks_key) + " has " + std::to_string(list->size()) + " ticks; an axis takes at most " + std::to_string(kMaxPlotTicks));
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const toml::node& e = *list->get(i);
+    const std::string key = ticks_key + "[" + std::to_string(i) + "]";
+    Tick t;
+    std::string at = where(e.source(), file);
+    if (const auto* pair = e.as_array()) {
+      if (pair->size() != 2) f.fail(e, f.name(key) + " must be " + form + ", got an array of " + std::to_string(pair->size()));
+      t.at = f.number(*pair->get(0), key, -kMaxPlotValue, kMaxPlotValue);
+      t.label = f.text(*pair->get(1), key);
+      at = where(pair->get(1)->source(), file);
+      if (std::count(t.label.begin(), t.label.end(), '\n') >= std::ptrdiff_t(kMaxTickLines))
+        f.fail(*pair->get(1), f.name(key) + ": a tick's label has at most " + std::to_string(kMaxTickLines) + " lines");
+    } else if (e.is_number()) {
+      t.at = f.number(e, key, -kMaxPlotValue, kMaxPlotValue);
+      t.label = tick_text(t.at);
+    } else {
+      f.fail(e, f.name(key) + " must be " + form + ", got " + type_name(e));
+    }
+    if (log && !(t.at > 0)) f.fail(e, f.name(key) + " is at " + shown(t.at) + ", but " + scale_key + " = \"log\" shows positive numbers only");
+    if (bounded && (t.at < span[0] || t.at > span[1]))
+      f.fail(e, f.name(key) + " is at " + shown(t.at) + ", outside the axis's range [" + shown(span[0]) + ", " + shown(span[1]) + "]");
+    a.ticks.push_back(std::move(t));
+    a.ticks_at.push_back(at);
+  }
+}
+
+// A plot's series = [{ label, points = [[x, y], ...], color, width, dash, marks, values, decimals }].
+void SceneReader::read_plot_series(Fields& f, Panel& p) {
+  const toml::node* n = f.get("series");
+  if (!n) return;
+  const auto* list = n->as_array();
+  const std::string form = "{ label = \"...\", points = [[x, y], ...] }";
+  if (!list) f.fail(*n, f.name("series") + " must be an array of tables (" + form + "), got " + type_name(*n));
+  if (list->empty()) f.fail(*n, f.name("series") + " must hold at least one series (" + form + ")");
+  if (list->size() > kMaxPlotSeries) f.fail(*n, f.name("series") + " has " + std::to_string(list->size()) + " series; a plot takes at most " + std::to_string(kMaxPlotSeries));
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const toml::node& e = *list->get(i);
+    if (!e.is_table()) f.fail(e, f.name("series") + " must hold tables (" + form + "), got " + type_name(e));
+    Fields sf(*e.as_table(), f.path() + ".series[" + std::to_string(i) + "]", file);
+    sf.expect({"label", "points", "color", "width", "dash", "marks", "values", "decimals"});
+    DataSeries d;
+    d.label = sf.text("label", "");
+    if (const toml::node* ln = sf.get("label")) d.label_at = where(ln->source(), file);
+    const toml::node& pn = sf.require("points");
+    const auto* points = pn.as_array();
+    if (!points) sf.fail(pn, sf.name("points") + " must be an array of points [x, y], got " + type_name(pn));
+    if (points->empty()) sf.fail(pn, sf.name("points") + " must hold at least one point [x, y]");
+    if (points->size() > kMaxPlotPoints)
+      sf.fail(pn, sf.name("points") + " has " + std::to_string(points->size()) + " points; a series takes at most " + std::to_string(kMaxPlotPoints));
+    for (std::size_t j = 0; j < points->size(); ++j) {
+      const toml::node& pt = *points->get(j);
+      const std::string key = "points[" + std::to_string(j) + "]";
+      const auto v = sf.numbers(pt, key, 2, -kMaxPlotValue, kMaxPlotValue);
+      for (int k = 0; k < 2; ++k)
+        if ((k == 0 ? p.plot_x : p.plot_y).scale == Scale::Log && !(v[std::size_t(k)] > 0))
+          sf.fail(pt, sf.name(key) + " has " + (k == 0 ? "x = " : "y = ") + shown(v[std::size_t(k)]) + ", but " + (k == 0 ? "x" : "y") +
+                          "_scale = \"log\" shows positive numbers only");
+      d.points.push_back({v[0], v[1]});
+    }
+    if (sf.has("color")) d.color = sf.color("color", {});
+    d.width = float(sf.number("width", d.width, 0.1, 100));
+    d.dash = dash_of(sf, "dash");
+    d.marks = sf.boolean("marks", false);
+    d.values = sf.boolean("values", false);
+    std::size_t written = d.values ? d.points.size() : 0;
+    for (const DataSeries& before : p.data) written += before.values ? before.points.size() : 0;
+    if (written > kMaxPlotValues)
+      sf.fail(*sf.get("values"), sf.name("values") + " would write " + std::to_string(written) + " values in the plot; it writes at most " +
+                                     std::to_string(kMaxPlotValues) + " (more would print over each other)");
+    if (const toml::node* dn = sf.get("decimals")) {
+      d.decimals = sf.integer(*dn, "decimals", 0, 12);
+      if (!d.values) sf.fail(*dn, sf.name("decimals") + " is how the values are written: it needs values = true");
+    }
+    sf.done();
+    p.data.push_back(std::move(d));
+  }
+}
+
+// A plot's lines = [{ y = 0.33, label = "goal", color, width, dash }] (or x = ... for a vertical one).
+void SceneReader::read_plot_lines(Fields& f, Panel& p) {
+  const toml::node* n = f.get("lines");
+  if (!n) return;
+  const auto* list = n->as_array();
+  const std::string form = "{ y = ..., label = \"...\" } or { x = ... }";
+  if (!list) f.fail(*n, f.name("lines") + " must be an array of tables (" + form + "), got " + type_name(*n));
+  if (list->empty()) f.fail(*n, f.name("lines") + " must hold at least one line (" + form + ")");
+  if (list->size() > kMaxPlotLines) f.fail(*n, f.name("lines") + " has " + std::to_string(list->size()) + " lines; a plot takes at most " + std::to_string(kMaxPlotLines));
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const toml::node& e = *list->get(i);
+    if (!e.is_table()) f.fail(e, f.name("lines") + " must hold tables (" + form + "), got " + type_name(e));
+    Fields lf(*e.as_table(), f.path() + ".lines[" + std::to_string(i) + "]", file);
+    lf.expect({"x", "y", "label", "color", "width", "dash"});
+    if (lf.has("x") == lf.has("y")) lf.fail_here(lf.path() + " needs exactly one of x = ... (a vertical line) or y = ... (a horizontal one)");
+    PlotLine line;
+    line.line.vertical = lf.has("x");
+    const std::string key = line.line.vertical ? "x" : "y";
+    const PlotAxis& axis = line.line.vertical ? p.plot_x : p.plot_y;
+    const toml::node& vn = lf.require(key);
+    line.line.at = lf.number(vn, key, -kMaxPlotValue, kMaxPlotValue);
+    if (axis.scale == Scale::Log && !(line.line.at > 0))
+      lf.fail(vn, lf.name(key) + " is " + shown(line.line.at) + ", but " + key + "_scale = \"log\" shows positive numbers only");
+    const bool timeline = line.line.vertical && f.has("objects");  // objects' x is t, from 0 to 1 unless a range says
+    const std::array<double, 2> span = axis.range ? *axis.range : std::array<double, 2>{0, 1};
+    if ((axis.range || timeline) && (line.line.at < span[0] || line.line.at > span[1]))
+      lf.fail(vn, lf.name(key) + " is " + shown(line.line.at) + ", outside the axis's range [" + shown(span[0]) + ", " + shown(span[1]) + "]");
+    line.line.label = lf.text("label", "");
+    if (const toml::node* ln = lf.get("label")) line.label_at = where(ln->source(), file);
+    line.line.stroke = solid_stroke(float(lf.number("width", 2, 0.1, 100)), lf.color("color", {0.3f, 0.3f, 0.32f}));
+    line.line.stroke.dash = dash_of(lf, "dash");
+    if (!line.line.stroke.dash.empty()) line.line.stroke.cap = Cap::Butt;
+    lf.done();
+    p.lines.push_back(std::move(line));
+  }
 }
 
 // A plane panel's keys: its range, grid (a round step unless given), labels and marks.

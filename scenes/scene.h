@@ -78,7 +78,7 @@ enum class Quantity : std::uint8_t {
 
 enum class PanelKind : std::uint8_t {
   View,   // a 3D view of its objects through a camera
-  Plot,   // a quantity of some objects along the timeline
+  Plot,   // a quantity of some objects along the timeline, and given numbers
   Plane,  // a 2D coordinate system: the world's XY plane seen from +Z, x right, y up
 };
 
@@ -92,6 +92,32 @@ struct PlaneSpec {
   bool unit_circle = false;
 };
 
+// A plot panel's axis: how it spaces its numbers, what it spans, the ticks the scene chose.
+struct PlotAxis {
+  Scale scale = Scale::Linear;
+  std::optional<std::array<double, 2>> range;  // none: the timeline (x, with objects), else the data's
+  std::vector<Tick> ticks;                     // empty: round numbers
+  std::vector<std::string> ticks_at;           // "file:line:col" of each tick's label, for messages about its text
+};
+
+// Given numbers in a plot panel, drawn whole on every frame (beside or instead of objects' curves).
+struct DataSeries {
+  std::string label, label_at;  // the legend's name (empty: not listed) and where it was written
+  std::vector<std::array<double, 2>> points;
+  std::optional<Vec3f> color;   // none: the plot's next colour
+  float width = 2.5f;           // pixels (at scale 1)
+  std::vector<float> dash;      // on, off pixels; empty: solid
+  bool marks = false;           // a dot at each point
+  bool values = false;          // each point's y written beside it
+  int decimals = -1;            // of those values (-1: three significant digits of the largest)
+};
+
+// A horizontal (y = at) or vertical (x = at) line across a plot panel, listed in its legend.
+struct PlotLine {
+  ReferenceLine line;    // its stroke's width and dashes in pixels at scale 1
+  std::string label_at;  // where its label was written
+};
+
 struct Panel {
   std::string name, title;
   std::string title_at;   // "file:line:col" of the title, for messages about its text
@@ -101,7 +127,10 @@ struct Panel {
   Vec3f background{0.93f, 0.94f, 0.96f};
   Quantity quantity = Quantity::AngularSpeed;  // Plot
   std::vector<int> series;                     // Plot: the objects, one curve each
-  std::string plot_x_label, plot_y_label;      // Plot: the axes' names (empty: "t" and the quantity's unit)
+  std::string plot_x_label, plot_y_label;      // Plot: the axes' names (empty: "t" and the quantity's unit, with objects)
+  PlotAxis plot_x, plot_y;                     // Plot: scales, ranges, chosen ticks
+  std::vector<DataSeries> data;                // Plot: given numbers
+  std::vector<PlotLine> lines;                 // Plot: reference lines
   bool plot() const { return kind == PanelKind::Plot; }
 };
 

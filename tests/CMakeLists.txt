@@ -23,10 +23,12 @@ add_executable(kaiten_tests
   renderer/io/png_test.cpp
   renderer/draw/overlay_test.cpp
   renderer/draw/layout_test.cpp
+  renderer/draw/plot_test.cpp
   scenes/load_test.cpp
   scenes/tracks_test.cpp
   scenes/frame_test.cpp
   scenes/figures_test.cpp
+  scenes/plots_test.cpp
   calc/rotation_spec_test.cpp
   cli/arguments_test.cpp
   calc/quat_verbs_test.cpp

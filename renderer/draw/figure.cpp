@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "layout.h"
 #include "math/scalar.h"
 
 namespace kaiten {
@@ -254,81 +255,395 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
 
 
 namespace {
+
+double scaled(double v, Scale s) { return s == Scale::Log ? std::log10(v) : v; }
+bool shown_on(double v, Scale s) { return std::isfinite(v) && (s == Scale::Linear || v > 0); }
+
+// A plot's ranges in its axes' scales (on a log axis, the log10 of its numbers).
 struct Ranges {
   double xlo, xhi, ylo, yhi;
 };
-// The data ranges a plot is drawn over: as given, or the data's with room above and below.
+// The data ranges a plot is drawn over: as given, or the data's with room round them.
 Ranges ranges_of(const Plot& plot) {
   double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
+  const auto take_x = [&](double x) {
+    if (shown_on(x, plot.x_scale)) x = scaled(x, plot.x_scale), xlo = std::min(xlo, x), xhi = std::max(xhi, x);
+  };
+  const auto take_y = [&](double y) {
+    if (shown_on(y, plot.y_scale)) y = scaled(y, plot.y_scale), ylo = std::min(ylo, y), yhi = std::max(yhi, y);
+  };
   for (const Series& s : plot.series)
-    for (const auto& p : s.points) {
-      if (!std::isfinite(p[0]) || !std::isfinite(p[1])) continue;
-      xlo = std::min(xlo, p[0]), xhi = std::max(xhi, p[0]), ylo = std::min(ylo, p[1]), yhi = std::max(yhi, p[1]);
-    }
-  if (plot.x_range) xlo = (*plot.x_range)[0], xhi = (*plot.x_range)[1];
-  if (plot.y_range) ylo = (*plot.y_range)[0], yhi = (*plot.y_range)[1];
+    for (const auto& p : s.points)
+      if (shown_on(p[0], plot.x_scale) && shown_on(p[1], plot.y_scale)) take_x(p[0]), take_y(p[1]);
+  for (const ReferenceLine& l : plot.lines) l.vertical ? take_x(l.at) : take_y(l.at);
+  for (const Tick& t : plot.x_ticks) take_x(t.at);
+  for (const Tick& t : plot.y_ticks) take_y(t.at);
+  if (plot.x_range) xlo = scaled((*plot.x_range)[0], plot.x_scale), xhi = scaled((*plot.x_range)[1], plot.x_scale);
+  if (plot.y_range) ylo = scaled((*plot.y_range)[0], plot.y_scale), yhi = scaled((*plot.y_range)[1], plot.y_scale);
   if (!(xhi > xlo)) xlo = std::isfinite(xlo) ? xlo - 1 : 0, xhi = xlo + 2;
   if (!(yhi > ylo)) ylo = std::isfinite(ylo) ? ylo - 1 : 0, yhi = ylo + 2;
   if (!plot.y_range) {  // breathing room above and below the data
     const double pad = (yhi - ylo) * 0.06;
     ylo -= pad, yhi += pad;
   }
+  if (!plot.x_range) {  // and beside it, so the first and last points' dots and values stay whole
+    const double pad = (xhi - xlo) * 0.05;
+    xlo -= pad, xhi += pad;
+  }
   return {xlo, xhi, ylo, yhi};
 }
+
+// A tick as drawn: where it stands in its axis's scale, its label's lines; a minor tick is
+// shorter and has neither label nor grid line.
+struct AxisTick {
+  double at;
+  std::vector<std::string> lines;
+  bool minor = false;
+};
+
+std::vector<std::string> lines_of(const std::string& label) {
+  std::vector<std::string> lines;
+  for (std::size_t start = 0;;) {
+    const std::size_t end = label.find('\n', start);
+    lines.push_back(label.substr(start, end == std::string::npos ? std::string::npos : end - start));
+    if (end == std::string::npos) return lines;
+    start = end + 1;
+  }
+}
+
+// m × 10^d (m from 1 to 9) on a log axis: written out on an axis that stays within 0.001 to
+// 10,000, else as a power of ten (10³, 2×10⁻⁵).
+std::string log_label(int m, int d, bool plain) {
+  if (plain) {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%.*f", std::max(0, -d), double(m) * std::pow(10.0, d));
+    return buf;
+  }
+  const std::string power = "10^{" + std::string(d < 0 ? "\u2212" : "") + std::to_string(std::abs(d)) + "}";
+  return m == 1 ? power : std::to_string(m) + "\u00d7" + power;
+}
+
+// A log axis's ticks over [lo, hi], the log10 of its range (Plot::x_ticks says which).
+std::vector<AxisTick> log_axis_ticks(double lo, double hi) {
+  std::vector<AxisTick> out;
+  const double eps = 1e-9;
+  const auto inside = [&](double u) { return u >= lo - eps && u <= hi + eps; };
+  const int d0 = int(std::ceil(lo - eps)), d1 = int(std::floor(hi + eps));  // the powers of ten in range
+  const int first = int(std::floor(lo)), last = int(std::ceil(hi));
+  if (hi - lo >= 2 - eps) {
+    const int every = (d1 - d0 + 8) / 8;  // at most eight labelled powers
+    const bool plain = d0 >= -3 && d1 <= 4;
+    for (int d = d0; d <= d1; ++d) {
+      const bool labelled = (d - d0) % every == 0;
+      out.push_back({double(d), labelled ? std::vector<std::string>{log_label(1, d, plain)} : std::vector<std::string>{}, !labelled});
+    }
+    if (every == 1)  // 2 to 9 times each power, unlabelled
+      for (int d = first; d <= last; ++d)
+        for (int m = 2; m <= 9; ++m)
+          if (const double u = d + std::log10(double(m)); inside(u)) out.push_back({u, {}, true});
+    return out;
+  }
+  // Less than two decades: 1, 2 and 5 times the powers of ten, else every whole multiple.
+  const bool plain = first >= -3 && last <= 4;
+  for (const std::vector<int>& multiples : {std::vector<int>{1, 2, 5}, std::vector<int>{1, 2, 3, 4, 5, 6, 7, 8, 9}}) {
+    out.clear();
+    for (int d = first; d <= last; ++d)
+      for (int m : multiples)
+        if (const double u = d + std::log10(double(m)); inside(u)) out.push_back({u, {log_label(m, d, plain)}});
+    if (out.size() >= 3) return out;
+  }
+  if (out.size() >= 2) return out;
+  // Within a factor of two or so: round numbers evenly apart, placed on the log scale.
+  out.clear();
+  const std::vector<double> even = nice_ticks(std::pow(10.0, lo), std::pow(10.0, hi));
+  const double step = even.size() > 1 ? even[1] - even[0] : 1;
+  for (double v : even)
+    if (v > 0 && inside(std::log10(v))) out.push_back({std::log10(v), {tick_label(v, step)}});
+  return out;
+}
+
+// An axis's ticks over [lo, hi] (in its scale): the caller's, or round numbers.
+std::vector<AxisTick> ticks_of(double lo, double hi, Scale scale, const std::vector<Tick>& chosen) {
+  std::vector<AxisTick> out;
+  if (!chosen.empty()) {
+    const double eps = (hi - lo) * 1e-9;
+    for (const Tick& t : chosen)
+      if (shown_on(t.at, scale) && scaled(t.at, scale) >= lo - eps && scaled(t.at, scale) <= hi + eps)
+        out.push_back({scaled(t.at, scale), t.label.empty() ? std::vector<std::string>{} : lines_of(t.label)});
+    return out;
+  }
+  if (scale == Scale::Log) return log_axis_ticks(lo, hi);
+  const std::vector<double> ticks = nice_ticks(lo, hi);
+  const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1;
+  for (double v : ticks) out.push_back({v, {tick_label(v, step)}});
+  return out;
+}
+
+// What draw_plot lays out before it draws: the ranges, the ticks and the frame they fit round.
+struct PlotGeometry {
+  Ranges r;
+  std::vector<AxisTick> xt, yt;
+  Box area;
+};
+
+TextStyle tick_style(const Plot& plot) {
+  TextStyle s;
+  s.size = plot.font_size * 0.85f, s.paint = {{0.15f, 0.15f, 0.17f}, 1};
+  return s;
+}
+float tick_line_height(const Plot& plot) { return plot.font_size * 0.85f * 1.2f; }  // a label's next line this far down
+
+PlotGeometry geometry_of(const Typesetter& text, const Box& box, const Plot& plot) {
+  PlotGeometry g;
+  g.r = ranges_of(plot);
+  g.xt = ticks_of(g.r.xlo, g.r.xhi, plot.x_scale, plot.x_ticks);
+  g.yt = ticks_of(g.r.ylo, g.r.yhi, plot.y_scale, plot.y_ticks);
+  const float fs = plot.font_size;
+  const TextStyle s = tick_style(plot);
+  // Room for the title, the tick labels (as many lines as the tallest) and the axis labels.
+  std::size_t x_lines = 1;
+  float y_widest = 0;
+  for (const AxisTick& t : g.xt) x_lines = std::max(x_lines, t.lines.size());
+  for (const AxisTick& t : g.yt)
+    for (const std::string& l : t.lines) y_widest = std::max(y_widest, text.measure(l, s).width);
+  TextStyle name = s;
+  name.size = fs;
+  const TextExtent y_name = text.measure(plot.y_label, name);
+  const float y_name_room = plot.y_label.empty() ? 0 : y_name.ascent + y_name.descent + fs * 0.3f;
+  float left = std::max(fs * 4.2f, fs * 0.3f + y_name_room + y_widest + fs * 0.6f);
+  float right = fs * 1.2f;
+  const float bottom = (plot.x_label.empty() ? fs * 2.0f : fs * 3.2f) + float(x_lines - 1) * tick_line_height(plot);
+  const float top = plot.title.empty() ? fs : fs * 2.6f;
+  // A tick label at either end of the x axis that would reach past the box: the frame makes room.
+  for (int pass = 0; pass < 2; ++pass) {
+    const Box area{box.x + left, box.y + top, box.w - left - right, box.h - top - bottom};
+    const Frame2D f{area, g.r.xlo, g.r.xhi, g.r.ylo, g.r.yhi, false};
+    float past_left = 0, past_right = 0;
+    for (const AxisTick& t : g.xt)
+      for (const std::string& l : t.lines) {
+        const float x = f.to_canvas(t.at, g.r.ylo).x, half = text.measure(l, s).width / 2;
+        past_left = std::max(past_left, box.x + fs * 0.3f - (x - half));
+        past_right = std::max(past_right, x + half - (box.x + box.w - fs * 0.3f));
+      }
+    left += past_left, right += past_right;
+  }
+  g.area = {box.x + left, box.y + top, box.w - left - right, box.h - top - bottom};
+  return g;
+}
+
+// The legend's rows: each labelled series, then each labelled reference line.
+struct LegendEntry {
+  const std::string& label;
+  bool markup;
+  const Stroke& stroke;
+  float dot;
+};
+
+// The legend in its corner of the frame; returns its box (empty: no legend).
+Box draw_legend(Canvas& canvas, const Typesetter& text, const Plot& plot, const Box& area) {
+  std::vector<LegendEntry> entries;
+  for (const Series& s : plot.series)
+    if (!s.label.empty()) entries.push_back({s.label, s.label_markup, s.stroke, s.dot});
+  for (const ReferenceLine& l : plot.lines)
+    if (!l.label.empty()) entries.push_back({l.label, true, l.stroke, 0});
+  if (!plot.legend || entries.empty()) return {};
+  const float fs = plot.font_size;
+  TextStyle s;
+  s.size = fs * 0.9f, s.paint = {{0.15f, 0.15f, 0.17f}, 1}, s.valign = VAlign::Middle;
+  float w = 0;
+  for (const LegendEntry& e : entries) {
+    TextStyle named = s;
+    named.markup = e.markup;
+    w = std::max(w, text.measure(e.label, named).width);
+  }
+  const float row = fs * 1.5f, lw = w + fs * 3.6f, lh = row * float(entries.size()) + fs * 0.6f;
+  const Corner corner = plot.legend_corner ? *plot.legend_corner : quietest_corner(plot);
+  const bool right = corner == Corner::TopRight || corner == Corner::BottomRight || corner == Corner::MiddleRight;
+  const bool top = corner == Corner::TopRight || corner == Corner::TopLeft;
+  const bool middle = corner == Corner::MiddleRight || corner == Corner::MiddleLeft;
+  const float y = top ? area.y + 10 : middle ? area.y + (area.h - lh) / 2 : area.y + area.h - lh - 10;
+  const Box lb{right ? area.x + area.w - lw - 10 : area.x + 10, y, lw, lh};
+  canvas.fill_rect(lb.x, lb.y, lb.w, lb.h, {{1, 1, 1}, 0.88f});
+  const Vec2f lf[4] = {{lb.x, lb.y}, {lb.x + lb.w, lb.y}, {lb.x + lb.w, lb.y + lb.h}, {lb.x, lb.y + lb.h}};
+  canvas.stroke(lf, solid_stroke(1, {0.7f, 0.7f, 0.72f}), true);
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const float y = lb.y + fs * 0.3f + row * (float(i) + 0.5f);
+    const Vec2f sample[2] = {{lb.x + fs * 0.5f, y}, {lb.x + fs * 2.5f, y}};
+    canvas.stroke(sample, entries[i].stroke);
+    if (entries[i].dot > 0) canvas.fill_circle({lb.x + fs * 1.5f, y}, std::min(entries[i].dot, row * 0.3f), entries[i].stroke.paint);
+    TextStyle named = s;
+    named.markup = entries[i].markup;
+    text.draw(canvas, {lb.x + fs * 3.0f, y}, entries[i].label, named);
+  }
+  return lb;
+}
+
+// A value label's number: `decimals` of them, a true minus, no "−0.00".
+std::string value_text(double v, int decimals) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  std::string s = buf;
+  if (s[0] == '-') s = s.find_first_not_of("-0.") == std::string::npos ? s.substr(1) : "\u2212" + s.substr(1);
+  return s;
+}
+
+// Each point's y beside it, for the series that ask, placed by place_label where it prints
+// over no text and not the legend, inside the frame, over as little of the lines as it can.
+void draw_values(Canvas& canvas, const Typesetter& text, const Plot& plot, const Frame2D& f, const Box& area, const Box& legend) {
+  const float fs = plot.font_size;
+  const Canvas::Clip outer = canvas.clip();
+  canvas.set_clip(std::max(outer.x0, int(std::ceil(area.x))), std::max(outer.y0, int(std::ceil(area.y))),
+                  std::min(outer.x1, int(std::floor(area.x + area.w))), std::min(outer.y1, int(std::floor(area.y + area.h))));
+  for (const Series& s : plot.series) {
+    if (!s.values) continue;
+    int decimals = s.decimals;
+    if (decimals < 0) {  // three significant digits of the largest
+      double largest = 0;
+      for (const auto& p : s.points)
+        if (std::isfinite(p[1])) largest = std::max(largest, std::abs(p[1]));
+      decimals = largest > 0 ? std::clamp(2 - int(std::floor(std::log10(largest))), 0, 6) : 0;
+    }
+    for (const auto& p : s.points) {
+      if (!shown_on(p[0], plot.x_scale) || !shown_on(p[1], plot.y_scale)) continue;
+      const double u = scaled(p[0], plot.x_scale), v = scaled(p[1], plot.y_scale);
+      if (u < f.x0 || u > f.x1 || v < f.y0 || v > f.y1) continue;  // off the axes: not drawn, not labelled
+      LabelRequest req;
+      req.text = value_text(p[1], decimals);
+      req.style.size = fs * 0.85f, req.style.paint = {s.stroke.paint.color, 1}, req.style.markup = false;
+      req.style.halign = HAlign::Center, req.style.valign = VAlign::Bottom;
+      req.style.halo = fs / 6, req.style.halo_color = plot.background;
+      req.anchor = f.to_canvas(u, v), req.offset = {0, -(s.dot + fs * 0.3f)};
+      if (legend.w > 0) {
+        TextRecord box;
+        box.x0 = legend.x, box.y0 = legend.y, box.x1 = legend.x + legend.w, box.y1 = legend.y + legend.h;
+        req.avoid.push_back(box);
+      }
+      req.max_ink = 0.02f;  // a line through a number is worse than a number a little further off
+      const LabelPlace at = place_label(canvas, text, req, plot.background);
+      TextStyle placed = req.style;
+      placed.halign = at.halign, placed.valign = at.valign;
+      text.draw(canvas, at.at, req.text, placed);
+    }
+  }
+  canvas.set_clip(outer.x0, outer.y0, outer.x1, outer.y1);
+}
+
 }  // namespace
+
+std::vector<Tick> log_ticks(double lo, double hi) {
+  std::vector<Tick> out;
+  if (!(lo > 0) || !(hi > lo) || !std::isfinite(hi)) return out;
+  for (const AxisTick& t : log_axis_ticks(std::log10(lo), std::log10(hi)))
+    out.push_back({std::pow(10.0, t.at), t.lines.empty() ? "" : t.lines[0]});
+  std::sort(out.begin(), out.end(), [](const Tick& a, const Tick& b) { return a.at < b.at; });
+  return out;
+}
 
 Corner quietest_corner(const Plot& plot) {
   const Ranges r = ranges_of(plot);
   // Points in the third of the width and the 40% of the height at each place.
   int count[6] = {0, 0, 0, 0, 0, 0};
-  for (const Series& s : plot.series)
+  const auto add = [&](double u, double v) {
+    const bool right = u > 2.0 / 3, left = u < 1.0 / 3, top = v > 0.6, bottom = v < 0.4, middle = v > 0.3 && v < 0.7;
+    count[0] += right && top, count[1] += left && top, count[2] += right && bottom, count[3] += left && bottom;
+    count[4] += right && middle, count[5] += left && middle;
+  };
+  const auto u_of = [&](double x) { return (scaled(x, plot.x_scale) - r.xlo) / (r.xhi - r.xlo); };
+  const auto v_of = [&](double y) { return (scaled(y, plot.y_scale) - r.ylo) / (r.yhi - r.ylo); };
+  for (const Series& s : plot.series) {
+    double pu = NAN, pv = NAN;
     for (const auto& p : s.points) {
-      const double u = (p[0] - r.xlo) / (r.xhi - r.xlo), v = (p[1] - r.ylo) / (r.yhi - r.ylo);
-      const bool right = u > 2.0 / 3, left = u < 1.0 / 3, top = v > 0.6, bottom = v < 0.4, middle = v > 0.3 && v < 0.7;
-      count[0] += right && top, count[1] += left && top, count[2] += right && bottom, count[3] += left && bottom;
-      count[4] += right && middle, count[5] += left && middle;
+      if ((plot.x_scale == Scale::Log && !(p[0] > 0)) || (plot.y_scale == Scale::Log && !(p[1] > 0))) continue;
+      const double u = std::clamp(u_of(p[0]), -1.0, 2.0), v = std::clamp(v_of(p[1]), -1.0, 2.0);  // far off the plot counts nowhere
+      add(u, v);
+      // A segment of given numbers, points far apart: the line between them counts too.
+      if (const double du = std::abs(u - pu); du > 0.05) {
+        const int n = int(std::ceil(du / 0.025));
+        for (int k = 1; k < n; ++k) add(pu + (u - pu) * k / n, pv + (v - pv) * k / n);
+      }
+      pu = u, pv = v;
     }
+  }
+  for (const ReferenceLine& l : plot.lines) {
+    if (!shown_on(l.at, l.vertical ? plot.x_scale : plot.y_scale)) continue;
+    for (int k = 0; k < 20; ++k) {
+      const double along = (k + 0.5) / 20;
+      l.vertical ? add(u_of(l.at), along) : add(along, v_of(l.at));
+    }
+  }
   return Corner(std::min_element(std::begin(count), std::end(count)) - std::begin(count));
 }
 
+Box plot_area(const Typesetter& text, const Box& box, const Plot& plot) { return geometry_of(text, box, plot).area; }
+
 void draw_plot(Canvas& canvas, const Typesetter& text, const Box& box, const Plot& plot) {
-  const auto [xlo, xhi, ylo, yhi] = ranges_of(plot);
+  const PlotGeometry g = geometry_of(text, box, plot);
+  const auto [xlo, xhi, ylo, yhi] = g.r;
+  const Box& area = g.area;
+  if (area.w < 20 || area.h < 20) throw std::invalid_argument("the plot's box is too small to draw in");
   const float fs = plot.font_size;
   TextStyle label;
   label.size = fs, label.paint = {{0.15f, 0.15f, 0.17f}, 1};
-  // Room for the title, the tick labels and the axis labels.
-  const float left = fs * 4.2f, bottom = fs * 3.2f, top = plot.title.empty() ? fs : fs * 2.6f, right = fs * 1.2f;
-  const Box area{box.x + left, box.y + top, box.w - left - right, box.h - top - bottom};
-  if (area.w < 20 || area.h < 20) throw std::invalid_argument("the plot's box is too small to draw in");
   const Frame2D f{area, xlo, xhi, ylo, yhi, false};
   const Vec3f ink{0.2f, 0.2f, 0.22f};
-  const auto xt = nice_ticks(xlo, xhi), yt = nice_ticks(ylo, yhi);
-  const double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1, ystep = yt.size() > 1 ? yt[1] - yt[0] : 1;
   const Stroke gridline = solid_stroke(1, {0.88f, 0.88f, 0.9f}, 1, Cap::Butt), tick = solid_stroke(1.5f, ink, 1, Cap::Butt);
-  for (double x : xt) {
-    const Vec2f a = f.to_canvas(x, ylo), b = f.to_canvas(x, yhi);
+  const float line_h = tick_line_height(plot);
+  for (const AxisTick& t : g.xt) {
+    const Vec2f a = f.to_canvas(t.at, ylo), b = f.to_canvas(t.at, yhi);
+    if (t.minor) {
+      const Vec2f m[2] = {a, a + Vec2f{0, fs * 0.25f}};
+      canvas.stroke(m, tick);
+      continue;
+    }
     if (plot.grid) { const Vec2f l[2] = {a, b}; canvas.stroke(l, gridline); }
-    const Vec2f t[2] = {a, a + Vec2f{0, fs * 0.4f}};  // ticks and their gaps in proportion to the text
-    canvas.stroke(t, tick);
+    const Vec2f m[2] = {a, a + Vec2f{0, fs * 0.4f}};  // ticks and their gaps in proportion to the text
+    canvas.stroke(m, tick);
     TextStyle s = label;
     s.halign = HAlign::Center, s.valign = VAlign::Top, s.size = fs * 0.85f;
-    text.draw(canvas, a + Vec2f{0, fs * 0.6f}, tick_label(x, xstep), s);
+    for (std::size_t i = 0; i < t.lines.size(); ++i) text.draw(canvas, a + Vec2f{0, fs * 0.6f + float(i) * line_h}, t.lines[i], s);
   }
-  for (double y : yt) {
-    const Vec2f a = f.to_canvas(xlo, y), b = f.to_canvas(xhi, y);
+  for (const AxisTick& t : g.yt) {
+    const Vec2f a = f.to_canvas(xlo, t.at), b = f.to_canvas(xhi, t.at);
+    if (t.minor) {
+      const Vec2f m[2] = {a, a - Vec2f{fs * 0.25f, 0}};
+      canvas.stroke(m, tick);
+      continue;
+    }
     if (plot.grid) { const Vec2f l[2] = {a, b}; canvas.stroke(l, gridline); }
-    const Vec2f t[2] = {a, a - Vec2f{fs * 0.4f, 0}};
-    canvas.stroke(t, tick);
+    const Vec2f m[2] = {a, a - Vec2f{fs * 0.4f, 0}};
+    canvas.stroke(m, tick);
     TextStyle s = label;
     s.halign = HAlign::Right, s.valign = VAlign::Middle, s.size = fs * 0.85f;
-    text.draw(canvas, a - Vec2f{fs * 0.6f, 0}, tick_label(y, ystep), s);
+    const float first = t.lines.empty() ? 0 : -float(t.lines.size() - 1) / 2 * line_h;  // a label of several lines centred on its tick
+    for (std::size_t i = 0; i < t.lines.size(); ++i) text.draw(canvas, a - Vec2f{fs * 0.6f, 0} + Vec2f{0, first + float(i) * line_h}, t.lines[i], s);
   }
-  // The series; values beyond the y range are held at its edge.
+  // Reference lines, then the series: what lies beyond the frame is cut there, except a held
+  // series's values beyond the y range, which are drawn at its edge.
+  const Canvas::Clip outer = canvas.clip();
+  const auto clip_to_frame = [&] {
+    canvas.set_clip(std::max(outer.x0, int(std::floor(area.x))), std::max(outer.y0, int(std::floor(area.y))),
+                    std::min(outer.x1, int(std::ceil(area.x + area.w))), std::min(outer.y1, int(std::ceil(area.y + area.h))));
+  };
+  for (const ReferenceLine& l : plot.lines) {
+    if (!shown_on(l.at, l.vertical ? plot.x_scale : plot.y_scale)) continue;
+    const double at = scaled(l.at, l.vertical ? plot.x_scale : plot.y_scale);
+    const Vec2f ends[2] = {l.vertical ? f.to_canvas(at, ylo) : f.to_canvas(xlo, at), l.vertical ? f.to_canvas(at, yhi) : f.to_canvas(xhi, at)};
+    clip_to_frame();
+    canvas.stroke(ends, l.stroke);
+    canvas.set_clip(outer.x0, outer.y0, outer.x1, outer.y1);
+  }
   for (const Series& s : plot.series) {
     std::vector<Vec2f> pts;
-    for (const auto& p : s.points)
-      if (std::isfinite(p[0]) && std::isfinite(p[1])) pts.push_back(f.to_canvas(p[0], std::clamp(p[1], ylo, yhi)));
+    for (const auto& p : s.points) {
+      if (!shown_on(p[0], plot.x_scale) || !shown_on(p[1], plot.y_scale)) continue;
+      const double u = scaled(p[0], plot.x_scale), v = scaled(p[1], plot.y_scale);
+      pts.push_back(f.to_canvas(u, s.held ? std::clamp(v, ylo, yhi) : v));
+    }
+    if (!s.held) clip_to_frame();
     canvas.stroke(pts, s.stroke);
+    if (s.dot > 0)
+      for (const Vec2f& q : pts) canvas.fill_circle(q, s.dot, s.stroke.paint);
+    canvas.set_clip(outer.x0, outer.y0, outer.x1, outer.y1);
   }
   const Vec2f frame[4] = {{area.x, area.y}, {area.x + area.w, area.y}, {area.x + area.w, area.y + area.h}, {area.x, area.y + area.h}};
   Stroke border = solid_stroke(1.5f, ink);
@@ -337,7 +652,7 @@ void draw_plot(Canvas& canvas, const Typesetter& text, const Box& box, const Plo
   if (!plot.title.empty()) {
     TextStyle s = label;
     s.size = fs * 1.15f, s.halign = HAlign::Center, s.valign = VAlign::Middle;
-    text.draw(canvas, {area.x + area.w / 2, box.y + top / 2}, plot.title, s);
+    text.draw(canvas, {area.x + area.w / 2, box.y + (plot.title.empty() ? fs : fs * 2.6f) / 2}, plot.title, s);
   }
   if (!plot.x_label.empty()) {
     TextStyle s = label;
@@ -349,34 +664,8 @@ void draw_plot(Canvas& canvas, const Typesetter& text, const Box& box, const Plo
     s.halign = HAlign::Center, s.valign = VAlign::Top, s.angle = pi<float> / 2;  // reads upwards
     text.draw(canvas, {box.x + fs * 0.3f, area.y + area.h / 2}, plot.y_label, s);
   }
-  if (plot.legend && !plot.series.empty()) {
-    float w = 0;
-    TextStyle s = label;
-    s.size = fs * 0.9f, s.valign = VAlign::Middle;
-    for (const Series& ser : plot.series) {
-      TextStyle named = s;
-      named.markup = ser.label_markup;
-      w = std::max(w, text.measure(ser.label, named).width);
-    }
-    const float row = fs * 1.5f, lw = w + fs * 3.6f, lh = row * float(plot.series.size()) + fs * 0.6f;
-    const Corner corner = plot.legend_corner ? *plot.legend_corner : quietest_corner(plot);
-    const bool right = corner == Corner::TopRight || corner == Corner::BottomRight || corner == Corner::MiddleRight;
-    const bool top = corner == Corner::TopRight || corner == Corner::TopLeft;
-    const bool middle = corner == Corner::MiddleRight || corner == Corner::MiddleLeft;
-    const float y = top ? area.y + 10 : middle ? area.y + (area.h - lh) / 2 : area.y + area.h - lh - 10;
-    const Box lb{right ? area.x + area.w - lw - 10 : area.x + 10, y, lw, lh};
-    canvas.fill_rect(lb.x, lb.y, lb.w, lb.h, {{1, 1, 1}, 0.88f});
-    const Vec2f lf[4] = {{lb.x, lb.y}, {lb.x + lb.w, lb.y}, {lb.x + lb.w, lb.y + lb.h}, {lb.x, lb.y + lb.h}};
-    canvas.stroke(lf, solid_stroke(1, {0.7f, 0.7f, 0.72f}), true);
-    for (std::size_t i = 0; i < plot.series.size(); ++i) {
-      const float y = lb.y + fs * 0.3f + row * (float(i) + 0.5f);
-      const Vec2f sample[2] = {{lb.x + fs * 0.5f, y}, {lb.x + fs * 2.5f, y}};
-      canvas.stroke(sample, plot.series[i].stroke);
-      TextStyle named = s;
-      named.markup = plot.series[i].label_markup;
-      text.draw(canvas, {lb.x + fs * 3.0f, y}, plot.series[i].label, named);
-    }
-  }
+  const Box legend = draw_legend(canvas, text, plot, area);
+  draw_values(canvas, text, plot, f, area, legend);
 }
 
 }  // namespace kaiten

@@ -81,11 +81,36 @@ void draw_axes_2d(Canvas& canvas, const Typesetter& text, const Frame2D& frame, 
 // multiplying by i makes (counter-clockwise: the article's "反時計回り").
 void draw_complex_plane(Canvas& canvas, const Typesetter& text, const Box& box, bool powers_of_i = true);
 
-struct Series {
+// How an axis spaces its numbers: evenly, or by their logarithm (log10: 1, 10, 100 evenly
+// apart; positive numbers only, others are not drawn).
+enum class Scale : std::uint8_t { Linear, Log };
+
+// A tick the caller chose: where it stands on the axis (in the axis's numbers, not its
+// scale) and what it says; a "\n" in the label starts another line under (x) or below (y) it.
+struct Tick {
+  double at = 0;
   std::string label;
+};
+
+struct Series {
+  std::string label;  // the legend's name; empty: not listed
   std::vector<std::array<double, 2>> points;
   Stroke stroke = solid_stroke(2.5f, {0.1f, 0.3f, 0.8f});
   bool label_markup = true;  // false for names (an object's name "my_cube" is no subscript)
+  // true: values beyond the y range are held at its edge (a curve that grows to fit the
+  // plot); false: what lies outside the axes' ranges is cut at the plot's frame (given numbers).
+  bool held = true;
+  float dot = 0;        // a dot of this radius (pixels) at each point; 0: none
+  bool values = false;  // each point's y written beside it, placed clear of every other text
+  int decimals = -1;    // of those values; -1: enough for three significant digits of the largest
+};
+
+// A reference line across the whole plot: horizontal at y = at, or vertical at x = at.
+struct ReferenceLine {
+  double at = 0;
+  bool vertical = false;
+  std::string label;  // the legend's name; empty: not listed
+  Stroke stroke = solid_stroke(2, {0.3f, 0.3f, 0.32f});
 };
 
 enum class Corner : std::uint8_t { TopRight, TopLeft, BottomRight, BottomLeft, MiddleRight, MiddleLeft };  // in order of preference
@@ -93,20 +118,39 @@ enum class Corner : std::uint8_t { TopRight, TopLeft, BottomRight, BottomLeft, M
 struct Plot {
   std::string title, x_label, y_label;
   std::vector<Series> series;
-  std::optional<std::array<double, 2>> x_range, y_range;  // default: the data's, padded
+  std::vector<ReferenceLine> lines;  // drawn under the series, listed in the legend after them
+  // In the axes' numbers (positive on a log axis). Default: the data's (the series, the lines,
+  // the chosen ticks), with room round them: 5% of the span each side of x, 6% of y.
+  std::optional<std::array<double, 2>> x_range, y_range;
+  Scale x_scale = Scale::Linear, y_scale = Scale::Linear;
+  // Empty: round numbers 1, 2 or 5 times a power of ten apart (a log axis: the powers of ten,
+  // at most eight labelled, with unlabelled ticks at 2 to 9 times each; over less than two
+  // decades, 1, 2 and 5 times them, or each whole multiple).
+  std::vector<Tick> x_ticks, y_ticks;
   bool legend = true, grid = true;
   std::optional<Corner> legend_corner;  // default: quietest_corner(*this)
   float font_size = 15;
+  Vec3f background{1, 1, 1};  // what the plot is drawn on: the halo round value labels
 };
 
-// The corner (or side's middle) of the plot's data area its curves cross least (the first in
-// Corner's order on a tie): where the
-// legend hides the least. An animation that draws a growing prefix of its curves asks this
-// of the whole curves once, so the legend stays put.
+// The corner (or side's middle) of the plot's data area its curves and reference lines cross
+// least (the first in Corner's order on a tie): where the legend hides the least. A segment
+// wider than a twentieth of the plot (given numbers, a few points apart) counts along its
+// length. An animation that draws a growing prefix of its curves asks this of the whole
+// curves once, so the legend stays put.
 Corner quietest_corner(const Plot& plot);
 
 // Tick positions 1-2-5 apart, about `target` of them over [lo, hi].
 std::vector<double> nice_ticks(double lo, double hi, int target = 6);
+// The ticks a log axis over [lo, hi] (positive) gets by default, as Plot says: their places
+// (the numbers, not their logarithms) and labels; an unlabelled tick is a minor one.
+std::vector<Tick> log_ticks(double lo, double hi);
+// Where the plot's frame (the data area) lands in `box`: inside the room its title, tick
+// labels and axis names need.
+Box plot_area(const Typesetter& text, const Box& box, const Plot& plot);
+// Axes, grid, reference lines, series (dots and values), legend, title and axis names. The
+// value labels are placed last, each where it prints over no text, the legend and as little
+// of the lines as it can (layout.h, place_label), inside the frame.
 void draw_plot(Canvas& canvas, const Typesetter& text, const Box& box, const Plot& plot);
 
 }  // namespace kaiten

@@ -65,6 +65,7 @@ Candidate judge(const Canvas& canvas, const Typesetter& text, const LabelRequest
   r.clip_x0 = c.x0, r.clip_y0 = c.y0, r.clip_x1 = c.x1, r.clip_y1 = c.y1;
   Candidate k{place};
   for (const TextRecord& other : canvas.texts()) k.overlaps += overlap(other, r) > 0;
+  for (const TextRecord& other : label.avoid) k.overlaps += overlap(other, r) > 0;
   k.clipped = clipped_by(r) > 0;
   k.ink = ink_under(canvas, r.x0 - r.halo, r.y0 - r.halo, r.x1 + r.halo, r.y1 + r.halo, background);
   return k;
@@ -75,7 +76,7 @@ Candidate judge(const Canvas& canvas, const Typesetter& text, const LabelRequest
 LabelPlace place_label(const Canvas& canvas, const Typesetter& text, const LabelRequest& label, Vec3f background) {
   const LabelPlace asked{label.anchor + label.offset, label.style.halign, label.style.valign};
   const Candidate first = judge(canvas, text, label, asked, background);
-  if (!label.movable || (first.overlaps == 0 && !first.clipped && first.ink < 0.2f)) return asked;
+  if (!label.movable || (first.overlaps == 0 && !first.clipped && first.ink < label.max_ink)) return asked;
   // Eight positions round the anchor, the label's near side or corner at distance d.
   const float d = std::max(std::hypot(label.offset.x, label.offset.y), 0.55f * label.style.size + 4);
   constexpr std::array<std::array<int, 2>, 8> kAround{{{1, 0}, {1, -1}, {0, -1}, {-1, -1}, {-1, 0}, {-1, 1}, {0, 1}, {1, 1}}};
@@ -95,7 +96,7 @@ LabelPlace place_label(const Canvas& canvas, const Typesetter& text, const Label
       const Candidate k = judge(canvas, text, label, p, background);
       if (better(k, best)) best = k;
     }
-    if (best.overlaps == 0 && !best.clipped && best.ink < 0.2f) break;
+    if (best.overlaps == 0 && !best.clipped && best.ink < label.max_ink) break;
   }
   return best.place;
 }

@@ -39,14 +39,17 @@ struct LabelRequest {
   Vec2f anchor;       // the point the label names
   Vec2f offset;       // the author's choice, from the anchor
   bool movable = true;
+  std::vector<TextRecord> avoid = {};  // more to keep clear of, as if texts (a legend's box)
+  float max_ink = 0.2f;                // the most of its box that may lie over marks where it stands
 };
 
-// Where a label goes: the author's position when its ink touches no text already drawn,
-// stays inside the clip and lies mostly on background (less than a fifth of it over marks
-// that differ clearly from `background`); otherwise the best of eight positions around the
-// anchor (to the right, above-right, above, above-left, left, below-left, below, below-right),
-// at the author's distance, then 1.6 and 2.4 times as far, by fewest text overlaps and clips,
-// then least ink under the label. Returns the position and alignment to draw it with.
+// Where a label goes: the author's position when its ink touches no text already drawn (nor
+// anything in `avoid`), stays inside the clip and lies mostly on background (less than
+// `max_ink`, by default a fifth, of it over marks that differ clearly from `background`);
+// otherwise the best of eight positions around the anchor (to the right, above-right, above,
+// above-left, left, below-left, below, below-right), at the author's distance, then 1.6 and
+// 2.4 times as far, by fewest text overlaps and clips, then least ink under the label.
+// Returns the position and alignment to draw it with.
 struct LabelPlace {
   Vec2f at;
   HAlign halign = HAlign::Left;

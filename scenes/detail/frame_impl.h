@@ -82,6 +82,7 @@ struct FrameRenderer::Impl {
   void draw_ghosts(Canvas& canvas, std::size_t p, const View& view);
   // plots.cpp
   const Plot& full_plot(std::size_t p);
+  void object_curves(const Panel& panel, Plot& plot, double& top);
   void draw_plot_panel(Canvas& canvas, std::size_t p, double t);
   // overlays.cpp
   void draw_overlays(Canvas& canvas, int frame, const std::vector<Mat4d>& world);

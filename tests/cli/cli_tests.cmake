@@ -132,6 +132,16 @@ foreach(lang en ja)
     set_tests_properties("cli: layout of every frame (${lang}, ${size})" PROPERTIES TIMEOUT 600)
   endforeach()
 endforeach()
+# The test scene of every key of a plot's given numbers (values placed round lines, ticks of
+# several lines, legends of series and lines), at the default size and for print.
+foreach(size default print)
+  set(size_flag)
+  if(size STREQUAL "print")
+    set(size_flag --print)
+  endif()
+  kaiten_cli_test("layout of the plot of given numbers (${size})" 0 stdout "checked 5 frames of 1 scene: no text overlaps or is cut"
+                  check-layout ${CMAKE_CURRENT_SOURCE_DIR}/data/plot/data-plot.toml ${size_flag})
+endforeach()
 kaiten_cli_test("check-layout finds text over text" 1 stdout "frame 0: panel 'p': \"second\" prints over \"first\" \\([0-9]+ px\\)"
                 check-layout ${CMAKE_CURRENT_SOURCE_DIR}/data/layout/text-over-text.toml)
 kaiten_cli_test("a takeaway's placeholders are checked where it is written" 1 stderr "bad-takeaway.toml:4:12: figure.takeaway: .*no object is named \"nobody\""

@@ -7,31 +7,15 @@
 #include "renderer/io/image.h"
 #include "scenes/load.h"
 #include "test_support.h"
+#include "pixel_search.h"
 
 using namespace kaiten;
 using namespace kaiten::scenes;
 
 namespace {
 
-Vec3f pixel(const Image& image, int x, int y) {
-  const std::uint8_t* p = &image.rgba[(std::size_t(y) * std::size_t(image.width) + std::size_t(x)) * 4];
-  return {p[0] / 255.0f, p[1] / 255.0f, p[2] / 255.0f};
-}
-
-struct Blob {
-  int count = 0;
-  double x = 0, y = 0;  // centroid, of pixel centres
-  int min_x = 1 << 30, max_x = -1;
-};
-// The pixels of a pure red (r > 0.8, g and b < 0.3) or pure blue mark.
-template <class F> Blob find(const Image& image, F&& is) {
-  Blob b;
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x)
-      if (is(pixel(image, x, y))) ++b.count, b.x += x + 0.5, b.y += y + 0.5, b.min_x = std::min(b.min_x, x), b.max_x = std::max(b.max_x, x);
-  if (b.count) b.x /= b.count, b.y /= b.count;
-  return b;
-}
+using test::Blob, test::find, test::pixel;
+// A pure red (r > 0.8, g and b < 0.3) or pure blue mark.
 bool red(const Vec3f& c) { return c.x > 0.8f && c.y < 0.3f && c.z < 0.3f; }
 bool blue(const Vec3f& c) { return c.z > 0.8f && c.x < 0.3f && c.y < 0.3f; }
 

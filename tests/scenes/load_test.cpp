@@ -412,3 +412,158 @@ TEST_CASE("scene: {calc:...} typesets the calculator's value, and a bad calculat
   CHECK_THROWS_WITH(check_placeholders("{calc:cube 1}", s), Catch::Contains("unknown calculation 'cube'"));
   CHECK_THROWS_WITH(check_placeholders("{calc:norm 1:.13}", s), Catch::Contains("a precision of at most 12 digits"));
 }
+
+TEST_CASE("scene: a plot's given numbers, every key", "[scenes][load][plot]") {
+  const Scene s = load_scene(std::filesystem::path(KAITEN_TEST_DATA_DIR) / "data/plot/data-plot.toml");
+  REQUIRE(s.panels.size() == 4);
+  const Panel& sweep = s.panels[0];
+  CHECK(sweep.plot());
+  CHECK(sweep.series.empty());  // no objects: given numbers only
+  CHECK(sweep.plot_x.scale == Scale::Log);
+  CHECK(sweep.plot_y.scale == Scale::Linear);
+  CHECK_FALSE(sweep.plot_x.range);
+  REQUIRE(sweep.plot_y.range);
+  CHECK(*sweep.plot_y.range == std::array<double, 2>{0, 1.2});
+  CHECK(sweep.plot_x_label == "triangles (log scale)");
+  REQUIRE(sweep.data.size() == 1);
+  const DataSeries& ratio = sweep.data[0];
+  CHECK(ratio.label == "ratio");
+  REQUIRE(ratio.points.size() == 7);
+  CHECK(ratio.points[0] == std::array<double, 2>{1024, 0.342});
+  CHECK(ratio.points[6] == std::array<double, 2>{4194304, 0.304});
+  REQUIRE(ratio.color);
+  CHECK(ratio.color->x == Approx(srgb_to_linear(0x18 / 255.0f)));
+  CHECK(ratio.marks);
+  CHECK(ratio.values);
+  CHECK(ratio.decimals == 2);
+  CHECK(ratio.dash.empty());
+  CHECK(ratio.width == 2.5f);
+  REQUIRE(sweep.lines.size() == 2);
+  CHECK_FALSE(sweep.lines[0].line.vertical);
+  CHECK(sweep.lines[0].line.at == 1);
+  CHECK(sweep.lines[0].line.label == "1.0: as fast");
+  CHECK(sweep.lines[0].line.stroke.dash == std::vector<float>{8, 5});  // dash = true
+  CHECK(sweep.lines[1].line.stroke.dash == std::vector<float>{14, 6});
+  CHECK(sweep.lines[1].line.stroke.width == 2);
+  const Panel& sizes = s.panels[1];
+  REQUIRE(sizes.plot_x.ticks.size() == 4);
+  CHECK(sizes.plot_x.ticks[0].at == 1);
+  CHECK(sizes.plot_x.ticks[0].label == "480p\n854×480");  // a second line
+  CHECK(sizes.plot_x.ticks_at[0] == (std::filesystem::path(KAITEN_TEST_DATA_DIR) / "data/plot/data-plot.toml").string() + ":39:16");
+  REQUIRE(sizes.plot_y.ticks.size() == 4);
+  CHECK(sizes.plot_y.ticks[1].at == 0.2);
+  CHECK(sizes.plot_y.ticks[1].label == "0.2");  // a bare number is its own label
+  CHECK(*sizes.plot_x.range == std::array<double, 2>{0.5, 4.5});
+  REQUIRE(sizes.data.size() == 2);
+  CHECK_FALSE(sizes.data[0].color);  // the plot's next colour
+  CHECK(sizes.data[0].decimals == -1);
+  CHECK(sizes.data[1].dash == std::vector<float>{8, 5});
+  CHECK(sizes.data[1].width == 2);
+  REQUIRE(sizes.lines.size() == 1);
+  CHECK(sizes.lines[0].line.vertical);
+  CHECK(sizes.lines[0].line.at == 2.5);
+  CHECK(s.panels[2].plot_y.scale == Scale::Log);
+  // Given numbers beside an object's curve.
+  const Panel& mixed = s.panels[3];
+  CHECK(mixed.quantity == Quantity::AngleFromStart);
+  REQUIRE(mixed.series.size() == 1);
+  CHECK(mixed.data.size() == 1);
+  CHECK(mixed.lines[1].line.vertical);
+  CHECK(mixed.lines[1].line.label.empty());  // not in the legend
+  CHECK(mixed.plot_x.ticks[2].label == "end");
+}
+
+TEST_CASE("scene: a plot's given numbers take texts per language and --set", "[scenes][load][plot]") {
+  const char* text = R"(
+[[panel]]
+name = "p"
+kind = "plot"
+x_ticks = [[1, { en = "one", ja = "一" }], 2]
+series = [{ label = { en = "ratio", ja = "比" }, points = [[1, 2], [2, -3.5]] }]
+lines = [{ y = 0, label = { en = "zero", ja = "零" } }]
+)";
+  const Scene ja = parse_scene(text, "p.toml", {}, "ja");
+  CHECK(ja.panels[0].data[0].label == "比");
+  CHECK(ja.panels[0].lines[0].line.label == "零");
+  CHECK(ja.panels[0].plot_x.ticks[0].label == "一");
+  CHECK(ja.panels[0].plot_x.ticks[1].label == "2");
+  CHECK(parse_scene(text, "p.toml").panels[0].data[0].points[1] == std::array<double, 2>{2, -3.5});
+  const Scene set = parse_scene(text, "p.toml", {parse_override("panel.p.y_scale=\"log\""), parse_override("panel.p.lines=[{ y = 2 }]"),
+                                                 parse_override("panel.p.series=[{ points = [[1, 2]] }]")});
+  CHECK(set.panels[0].plot_y.scale == Scale::Log);
+  CHECK_THAT(test::error_message<SceneError>([&] { parse_scene(text, "p.toml", {parse_override("panel.p.y_scale=\"log\"")}); }),
+             Catch::Contains("p.toml:6:67: panel[0].series[0].points[1] has y = -3.5, but y_scale = \"log\" shows positive numbers only"));
+}
+
+TEST_CASE("scene: malformed given numbers of a plot say where and what", "[scenes][load][plot][errors]") {
+  struct Case {
+    const char* keys;
+    const char* message;
+  };
+  // Each after "[[panel]]\nname = \"p\"\nkind = \"plot\"\n": its first key is on line 4.
+  const Case cases[] = {
+      {"series = [{ points = [[1, 2], [3]] }]", "bad.toml:4:31: panel[0].series[0].points[1] must be an array of 2 numbers, got an array of 1"},
+      {"series = [{ points = [[1, nan]] }]", "bad.toml:4:27: panel[0].series[0].points[0] must be a finite number, got nan"},
+      {"series = [{ points = [[inf, 1]] }]", "bad.toml:4:24: panel[0].series[0].points[0] must be a finite number, got inf"},
+      {"series = [{ points = [] }]", "bad.toml:4:22: panel[0].series[0].points must hold at least one point [x, y]"},
+      {"series = [{ points = [[1, \"a\"]] }]", "bad.toml:4:27: panel[0].series[0].points[0] must be a number, got a string"},
+      {"series = [{ points = 5 }]", "bad.toml:4:22: panel[0].series[0].points must be an array of points [x, y], got an integer"},
+      {"series = [{ points = [[1, 1e300]] }]", "bad.toml:4:27: panel[0].series[0].points[0] must be from -1e+15 to 1e+15, got 1e+300"},
+      {"series = []", "bad.toml:4:10: panel[0].series must hold at least one series ({ label = \"...\", points = [[x, y], ...] })"},
+      {"series = \"x\"", "bad.toml:4:10: panel[0].series must be an array of tables ({ label = \"...\", points = [[x, y], ...] }), got a string"},
+      {"series = [5]", "bad.toml:4:11: panel[0].series must hold tables ({ label = \"...\", points = [[x, y], ...] }), got an integer"},
+      {"series = [{ label = \"a\" }]", "bad.toml:4:11: panel[0].series[0].points is required"},
+      {"series = [{ points = [[1, 2]], colour = \"#ff0000\" }]",
+       "bad.toml:4:32: unknown key panel[0].series[0].colour (expected label, points, color, width, dash, marks, values, decimals)"},
+      {"series = [{ points = [[1, 2]], color = \"red\" }]", "bad.toml:4:40: panel[0].series[0].color must be \"#rrggbb\" or [r, g, b], got \"red\""},
+      {"series = [{ points = [[1, 2]], dash = \"yes\" }]", "bad.toml:4:39: panel[0].series[0].dash must be true, false or [on, off] in pixels, got a string"},
+      {"series = [{ points = [[1, 2]], width = 0 }]", "bad.toml:4:40: panel[0].series[0].width must be from 0.1 to 100, got 0"},
+      {"series = [{ points = [[1, 2]], marks = 1 }]", "bad.toml:4:40: panel[0].series[0].marks must be true or false, got an integer"},
+      {"series = [{ points = [[1, 2]], values = true, decimals = 13 }]", "bad.toml:4:58: panel[0].series[0].decimals must be from 0 to 12, got 13"},
+      {"series = [{ points = [[1, 2]], decimals = 2 }]", "bad.toml:4:43: panel[0].series[0].decimals is how the values are written: it needs values = true"},
+      {"x_scale = \"log\"\nseries = [{ points = [[1, 2], [0, 3]] }]", "bad.toml:5:31: panel[0].series[0].points[1] has x = 0, but x_scale = \"log\" shows positive numbers only"},
+      {"y_scale = \"log\"\nseries = [{ points = [[1, -2]] }]", "bad.toml:5:23: panel[0].series[0].points[0] has y = -2, but y_scale = \"log\" shows positive numbers only"},
+      {"x_scale = \"ln\"\nseries = [{ points = [[1, 2]] }]", "bad.toml:4:11: panel[0].x_scale must be one of \"linear\", \"log\", got \"ln\""},
+      {"x_scale = \"log\"\nobjects = [\"a\"]", "bad.toml:4:11: panel[0].x_scale = \"log\" cannot show objects' curves, which start at t = 0"},
+      {"y_scale = \"log\"\nobjects = [\"a\"]", "bad.toml:4:11: panel[0].y_scale = \"log\" cannot show objects' curves, which start at 0"},
+      {"x_range = [1, 1]\nseries = [{ points = [[1, 2]] }]", "bad.toml:4:11: panel[0].x_range must be [min, max] with max above min, got [1, 1]"},
+      {"y_range = [0, 1, 2]\nseries = [{ points = [[1, 2]] }]", "bad.toml:4:11: panel[0].y_range must be an array of 2 numbers, got an array of 3"},
+      {"x_scale = \"log\"\nx_range = [0, 10]\nseries = [{ points = [[1, 2]] }]", "bad.toml:5:11: panel[0].x_range must be positive with x_scale = \"log\", got [0, 10]"},
+      {"x_ticks = [[1, 2]]\nseries = [{ points = [[1, 2]] }]", "bad.toml:4:16: panel[0].x_ticks[0] must be a string, got an integer"},
+      {"x_ticks = [[1]]\nseries = [{ points = [[1, 2]] }]", "bad.toml:4:12: panel[0].x_ticks[0] must be x or [x, \"label\"], got an array of 1"},
+      {"y_ticks = [\"a\"]\nseries = [{ points = [[1, 2]] }]", "bad.toml:4:12: panel[0].y_ticks[0] must be y or [y, \"label\"], got a string"},
+      {"x_ticks = [[nan, \"a\"]]\nseries = [{ points = [[1, 2]] }]", "bad.toml:4:13: panel[0].x_ticks[0] must be a finite number, got nan"},
+      {"x_range = [0, 4]\nx_ticks = [1, [5, \"five\"]]\nseries = [{ points = [[1, 2]] }]", "bad.toml:5:15: panel[0].x_ticks[1] is at 5, outside the axis's range [0, 4]"},
+      {"x_scale = \"log\"\nx_ticks = [0]\nseries = [{ points = [[1, 2]] }]", "bad.toml:5:12: panel[0].x_ticks[0] is at 0, but x_scale = \"log\" shows positive numbers only"},
+      {"x_ticks = []\nseries = [{ points = [[1, 2]] }]", "bad.toml:4:11: panel[0].x_ticks must be an array of ticks (x or [x, \"label\"]), at least one"},
+      {"y_ticks = [[0, \"a\\nb\\nc\\nd\\ne\"]]\nseries = [{ points = [[1, 2]] }]", "bad.toml:4:16: panel[0].y_ticks[0]: a tick's label has at most 4 lines"},
+      {"series = [{ points = [[1, 2]] }]\nlines = [{ x = 1, y = 2 }]",
+       "bad.toml:5:10: panel[0].lines[0] needs exactly one of x = ... (a vertical line) or y = ... (a horizontal one)"},
+      {"series = [{ points = [[1, 2]] }]\nlines = [{ label = \"l\" }]", "bad.toml:5:10: panel[0].lines[0] needs exactly one of x = ..."},
+      {"series = [{ points = [[1, 2]] }]\nlines = [{ y = \"half\" }]", "bad.toml:5:16: panel[0].lines[0].y must be a number, got a string"},
+      {"y_range = [0, 1]\nseries = [{ points = [[1, 2]] }]\nlines = [{ y = 1.5 }]", "bad.toml:6:16: panel[0].lines[0].y is 1.5, outside the axis's range [0, 1]"},
+      {"objects = [\"a\"]\nlines = [{ x = 2 }]", "bad.toml:5:16: panel[0].lines[0].x is 2, outside the axis's range [0, 1]"},
+      {"y_scale = \"log\"\nseries = [{ points = [[1, 2]] }]\nlines = [{ y = 0 }]", "bad.toml:6:16: panel[0].lines[0].y is 0, but y_scale = \"log\" shows positive numbers only"},
+      {"series = [{ points = [[1, 2]] }]\nlines = [{ y = 1, dash = [3] }]", "bad.toml:5:26: panel[0].lines[0].dash must be true, false or [on, off] in pixels, got an array of 1"},
+      {"series = [{ points = [[1, 2]] }]\nlines = [{ y = 1, wdth = 3 }]", "bad.toml:5:19: unknown key panel[0].lines[0].wdth (expected x, y, label, color, width, dash)"},
+      {"lines = []\nseries = [{ points = [[1, 2]] }]", "bad.toml:4:9: panel[0].lines must hold at least one line ({ y = ..., label = \"...\" } or { x = ... })"},
+      {"lines = [{ y = 1 }]", "bad.toml:1:1: panel[0].objects is required (the objects whose quantity is drawn), or series (given numbers)"},
+      {"quantity = \"travelled\"\nseries = [{ points = [[1, 2]] }]", "bad.toml:4:12: panel[0].quantity is what each object's curve shows: it needs objects"},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.keys);
+    CHECK_THAT(test::error_message<SceneError>([&] { parse_scene(std::string("[[panel]]\nname = \"p\"\nkind = \"plot\"\n") + c.keys + "\n", "bad.toml"); }),
+               Catch::StartsWith(c.message));
+  }
+  // Values are placed one by one clear of all the others: a plot writes at most 1000.
+  std::string many = "[[panel]]\nname = \"p\"\nkind = \"plot\"\nseries = [{ points = [[1, 2]], values = true }, { values = true, points = [";
+  for (int i = 0; i < 1000; ++i) many += (i ? ", " : "") + std::string("[1, 2]");
+  CHECK_THAT(test::error_message<SceneError>([&] { parse_scene(many + "] }]\n", "bad.toml"); }),
+             Catch::StartsWith("bad.toml:4:60: panel[0].series[1].values would write 1001 values in the plot; it writes at most 1000"));
+  // Only a plot takes them.
+  for (const char* key : {"series = []", "lines = []", "x_scale = \"log\"", "y_range = [0, 1]", "x_ticks = [1]"}) {
+    CAPTURE(key);
+    CHECK_THAT(test::error_message<SceneError>([&] { parse_scene(std::string("[[panel]]\nname = \"p\"\nkind = \"plane\"\n") + key + "\n", "bad.toml"); }),
+               Catch::EndsWith("belongs to a plot panel (kind = \"plot\")"));
+  }
+}

@@ -143,3 +143,30 @@ TEST_CASE("layout: a label moves off heavy marks when room allows", "[layout][la
   CHECK(ink_under(c, r.x0, r.y0, r.x1, r.y1, {1, 1, 1}) < 0.2f);
   CHECK(ink_under(c, 205, 130, 285, 170, {1, 1, 1}) == Approx(1));
 }
+
+TEST_CASE("layout: a label keeps off a box it is told to avoid, and off thin lines when asked to", "[layout][labels]") {
+  const Typesetter text = Typesetter::standard();
+  Canvas c(400, 300);
+  LabelRequest label{"0.34", style_of(16), {200, 150}, {0, -8}};
+  label.style.halign = HAlign::Center, label.style.valign = VAlign::Bottom;
+  CHECK(place_label(c, text, label, {1, 1, 1}).at.y == 142);  // clear: where asked
+  // A legend's box over the asked place (drawn nowhere: only said): the label goes elsewhere.
+  TextRecord legend;
+  legend.x0 = 150, legend.y0 = 100, legend.x1 = 260, legend.y1 = 146;
+  label.avoid = {legend};
+  const LabelPlace off = place_label(c, text, label, {1, 1, 1});
+  TextStyle s = label.style;
+  s.halign = off.halign, s.valign = off.valign;
+  CHECK(overlap(text.ink_box(off.at, label.text, s), legend) == 0);
+  // A thin line through the asked place covers less than a fifth of it: it stays, unless the
+  // request allows less.
+  label.avoid.clear();
+  const Vec2f line[2] = {{100, 136}, {300, 136}};
+  c.stroke(line, solid_stroke(1.5f, {0, 0, 0}));
+  CHECK(place_label(c, text, label, {1, 1, 1}).at.y == 142);
+  label.max_ink = 0.02f;
+  const LabelPlace clear = place_label(c, text, label, {1, 1, 1});
+  s.halign = clear.halign, s.valign = clear.valign;
+  const TextRecord r = text.ink_box(clear.at, label.text, s);
+  CHECK((r.y1 < 135 || r.y0 > 137.5f));
+}
