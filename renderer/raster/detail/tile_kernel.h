@@ -331,6 +331,12 @@ static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int 
     lane_step[i] = lane64 * step[i];
     for (int s = 0; s < ns; ++s) off[i][s] = std::int64_t(t.a[i]) * r.samples[s][0] + std::int64_t(t.b[i]) * r.samples[s][1];
   }
+  std::int64_t off_max[3];  // each edge's largest sample offset (0 at one sample)
+  double inv_step[3];
+  for (int i = 0; i < 3; ++i) {
+    off_max[i] = *std::max_element(off[i], off[i] + ns);
+    inv_step[i] = step[i] != 0 ? 1.0 / double(step[i]) : 0.0;
+  }
   float zs_dx[NS], zs_dy[NS];  // a sample's depth from the centre's: z + dzdx * sx + dzdy * sy
   for (int s = 0; s < ns; ++s) zs_dx[s] = t.dzdx * float(r.samples[s][0]), zs_dy[s] = t.dzdy * float(r.samples[s][1]);
   const std::int64_t px0 = std::int64_t(xa) * kOne + kOne / 2;
@@ -344,11 +350,30 @@ static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int 
     std::int64_t e0 = t.a[0] * px0 + t.b[0] * py + t.c[0];  // edge functions at the first pixel's centre
     std::int64_t e1 = t.a[1] * px0 + t.b[1] * py + t.c[1];
     std::int64_t e2 = t.a[2] * px0 + t.b[2] * py + t.c[2];
+    // The row's pixels that can be covered: where each edge can be >= 0 at some sample,
+    // e + off_max + (x - xa) step >= 0, solved for x in double with a pixel of margin each
+    // side for its rounding. Only a bound: the lanes below test every pixel exactly.
+    int lo = xa, hi = xb;
+    const std::int64_t e_row[3] = {e0, e1, e2};
+    for (int i = 0; i < 3 && lo <= hi; ++i) {
+      const std::int64_t e = e_row[i] + off_max[i];
+      if (step[i] == 0) {
+        if (e < 0) lo = hi + 1;  // parallel to the row and outside it
+        continue;
+      }
+      const double k = std::clamp(double(-e) * inv_step[i], -1e7, 1e7);  // x - xa where the edge crosses 0
+      if (step[i] > 0)
+        lo = std::max(lo, xa + int(std::floor(k)) - 1);
+      else
+        hi = std::min(hi, xa + int(std::ceil(k)) + 1);
+    }
+    if (lo > hi) continue;
+    e0 += (lo - xa) * step[0], e1 += (lo - xa) * step[1], e2 += (lo - xa) * step[2];
     const float dzy = t.dzdy * float(py - t.Y0);
     const int ly = y - ty0;
-    for (int x = xa; x <= xb; x += kLanes, e0 += kLanes * step[0], e1 += kLanes * step[1], e2 += kLanes * step[2]) {
+    for (int x = lo; x <= hi; x += kLanes, e0 += kLanes * step[0], e1 += kLanes * step[1], e2 += kLanes * step[2]) {
       const I64xL E0 = e0 + lane_step[0], E1 = e1 + lane_step[1], E2 = e2 + lane_step[2];
-      const I32xL inside = lane32 < (xb - x + 1);  // lanes past the row's end cover nothing
+      const I32xL inside = lane32 < (hi - x + 1);  // lanes past the span's end cover nothing
       I32xL covered[NS];
       I32xL covered_any = inside & 0;
       for (int s = 0; s < ns; ++s) {
