@@ -94,7 +94,7 @@ struct FrameSettings {
 struct RenderStats {
   std::size_t triangles = 0;  // submitted
   std::size_t culled = 0;     // back/front faces and zero-area triangles
-  std::size_t rejected = 0;   // outside the frustum, or not finite
+  std::size_t rejected = 0;   // outside the frustum, not finite, or between the samples
   std::size_t clipped = 0;    // crossed the near, far or guard-band planes
   std::size_t rasterized = 0; // set up and binned (after clipping: may exceed submitted)
   RenderStats& operator+=(const RenderStats& o);

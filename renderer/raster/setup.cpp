@@ -87,6 +87,14 @@ Renderer::Impl::ClipVertex Renderer::Impl::intersect(Chunk& chunk, ClipVertex a,
 }
 
 
+// Whether [lo, hi] (fixed point) holds a sample position along an axis: a pixel centre,
+// k kOne + kOne / 2, moved by one of the pattern's offsets, which span [offsets[0], offsets[1]].
+// Conservative for several samples (it keeps a box that lies between two of them).
+static bool holds_sample(std::int64_t lo, std::int64_t hi, const std::array<int, 2>& offsets) {
+  const std::int64_t first = floor_div(lo - kOne / 2 - offsets[1] + kOne - 1, kOne);  // the lowest centre that may reach lo
+  return first * kOne + kOne / 2 + offsets[0] <= hi;
+}
+
 void Renderer::Impl::setup(Chunk& chunk, std::array<ClipVertex, 3> v, std::uint32_t item, Cull cull) {
   const FrameSettings& s = settings;
   std::array<std::int64_t, 3> X, Y;
@@ -115,6 +123,9 @@ void Renderer::Impl::setup(Chunk& chunk, std::array<ClipVertex, 3> v, std::uint3
   t.x1 = std::int32_t(std::min<std::int64_t>(s.width - 1, floor_div(maxx, kOne)));
   t.y1 = std::int32_t(std::min<std::int64_t>(s.height - 1, floor_div(maxy, kOne)));
   if (t.x0 > t.x1 || t.y0 > t.y1) return void(chunk.stats.rejected++);
+  // A triangle whose box holds no sample position covers nothing (most of a 4M-triangle
+  // mesh at 720p): dropped before its edge functions are set up and it is binned.
+  if (!holds_sample(minx, maxx, sample_x) || !holds_sample(miny, maxy, sample_y)) return void(chunk.stats.rejected++);
   for (int i = 0; i < 3; ++i) {
     const int j = (i + 1) % 3, k = (i + 2) % 3;  // edge j -> k is opposite vertex i
     const std::int64_t dx = X[k] - X[j], dy = Y[k] - Y[j];

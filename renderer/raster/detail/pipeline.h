@@ -158,6 +158,7 @@ struct Renderer::Impl {
 
   FrameSettings settings;
   std::vector<std::array<int, 2>> samples;  // fixed-point offsets from the pixel centre
+  std::array<int, 2> sample_x{}, sample_y{};  // the smallest and largest offset along each axis
   int tiles_x = 0, tiles_y = 0;
   double guard_x = 0, guard_y = 0;  // guard band in NDC units
   RenderStats stats;
@@ -177,6 +178,11 @@ struct Renderer::Impl {
     settings.validate();
     simd_target();  // a KAITEN_SIMD this machine cannot run is refused before any work
     for (const auto& p : sample_pattern(settings.samples)) samples.push_back({p[0] * 16, p[1] * 16});
+    sample_x = {samples[0][0], samples[0][0]}, sample_y = {samples[0][1], samples[0][1]};
+    for (const auto& p : samples) {
+      sample_x = {std::min(sample_x[0], p[0]), std::max(sample_x[1], p[0])};
+      sample_y = {std::min(sample_y[0], p[1]), std::max(sample_y[1], p[1])};
+    }
     tiles_x = (settings.width + kTile - 1) / kTile;
     tiles_y = (settings.height + kTile - 1) / kTile;
     guard_x = kGuardPixels / (settings.width * 0.5);
