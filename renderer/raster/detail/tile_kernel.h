@@ -298,6 +298,7 @@ static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int 
   return v;
 }
 [[gnu::always_inline]] inline void store(float* p, F32xL v) { std::memcpy(p, &v, sizeof v); }
+// Whether a lane of a mask is set (any bit of any lane).
 [[gnu::always_inline]] inline bool any(I32xL m) {
   typedef std::int64_t I64xHalf __attribute__((vector_size(4 * kLanes)));
   const auto q = (I64xHalf)m;  // a vector cast keeps the bits
@@ -331,9 +332,12 @@ static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int 
     lane_step[i] = lane64 * step[i];
     for (int s = 0; s < ns; ++s) off[i][s] = std::int64_t(t.a[i]) * r.samples[s][0] + std::int64_t(t.b[i]) * r.samples[s][1];
   }
-  std::int64_t off_max[3];  // each edge's largest sample offset (0 at one sample)
-  double inv_step[3];
-  for (int i = 0; i < 3; ++i) {
+  // Rows wider than the lanes are first cut to the span the triangle can cover (below);
+  // a narrower one is a single group of lanes anyway.
+  const bool wide = xb - xa + 1 > kLanes;
+  std::int64_t off_max[3] = {};  // each edge's largest sample offset (0 at one sample)
+  double inv_step[3] = {};
+  for (int i = 0; i < 3 && wide; ++i) {
     off_max[i] = *std::max_element(off[i], off[i] + ns);
     inv_step[i] = step[i] != 0 ? 1.0 / double(step[i]) : 0.0;
   }
@@ -342,7 +346,6 @@ static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int 
   const std::int64_t px0 = std::int64_t(xa) * kOne + kOne / 2;
   const std::int32_t dx0 = std::int32_t(px0 - t.X0);  // within the guard band: far inside 32 bits
   const std::int64_t bias1 = t.bias[1], bias2 = t.bias[2];
-  alignas(32) std::int64_t e1_lanes[kLanes], e2_lanes[kLanes];
   alignas(32) float l1_lanes[kLanes], l2_lanes[kLanes];
   alignas(32) std::int32_t pass_lanes[kLanes];
   for (int y = ya; y <= yb; ++y) {
@@ -355,7 +358,7 @@ static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int 
     // side for its rounding. Only a bound: the lanes below test every pixel exactly.
     int lo = xa, hi = xb;
     const std::int64_t e_row[3] = {e0, e1, e2};
-    for (int i = 0; i < 3 && lo <= hi; ++i) {
+    for (int i = 0; i < 3 && lo <= hi && wide; ++i) {
       const std::int64_t e = e_row[i] + off_max[i];
       if (step[i] == 0) {
         if (e < 0) lo = hi + 1;  // parallel to the row and outside it
@@ -398,8 +401,6 @@ static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int 
       if (!any(pass)) continue;
       std::memcpy(pass_lanes, &pass, sizeof pass);
       const I64xL E1b = E1 + bias1, E2b = E2 + bias2;
-      std::memcpy(e1_lanes, &E1b, sizeof E1b);
-      std::memcpy(e2_lanes, &E2b, sizeof E2b);
       const F32xL l1 = __builtin_convertvector(E1b, F32xL) * t.inv_area, l2 = __builtin_convertvector(E2b, F32xL) * t.inv_area;
       std::memcpy(l1_lanes, &l1, sizeof l1);
       std::memcpy(l2_lanes, &l2, sizeof l2);
