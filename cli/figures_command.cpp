@@ -6,12 +6,16 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <atomic>
+#include <exception>
 #include <iostream>
+#include <mutex>
 
 #include "arguments.h"
 #include "compare/report.h"
 #include "renderer/draw/text.h"
 #include "renderer/io/errors.h"
+#include "renderer/io/parallel.h"
 #include "scenes/load.h"
 #include "sequence/render.h"
 #include "sequence/video.h"
@@ -162,12 +166,27 @@ void run_figures(const FiguresOptions& o) {
     std::cerr << "kaiten figures: ffmpeg is not installed (apt-get install ffmpeg): animations get their contact sheets, no videos\n";
 
   const double scale = o.quick ? 0.5 : o.print ? 2.0 : 1.0;
-  for (std::size_t k = 0; k < figures.size(); ++k) {
+  // Two figures at a time: a frame's marks and text are drawn on one thread, so a figure
+  // alone leaves a core idle; both share the pool for their tiles. Lines are printed in the
+  // figures' order, and a failure is the first figure's that failed, whatever the timing.
+  std::mutex print;
+  std::vector<std::string> lines(figures.size());
+  std::vector<char> finished(figures.size(), 0);
+  std::size_t printed = 0;
+  std::vector<std::exception_ptr> failures(figures.size());
+  std::atomic<bool> failed = false;
+  const int at_once = std::min(2, thread_count(o.threads));
+  parallel_for(std::int64_t(figures.size()), at_once, [&](std::int64_t index) {
+    const auto k = std::size_t(index);
+    if (failed) return;  // a figure before this one failed: its message is the command's
     const Figure& f = figures[k];
     const scenes::Scene& s = f.scene;
     sequence::RenderRequest r;
     r.scene = f.file, r.lang = o.lang, r.threads = o.threads;
-    r.on_notice = [](const std::string& line) { std::cerr << "kaiten: " << line << "\n"; };
+    r.on_notice = [&print](const std::string& line) {
+      const std::lock_guard lock(print);
+      std::cerr << "kaiten: " << line << "\n";
+    };
     r.scale = scale;  // the canvas and its text, lines and margins alike
     if (f.animation()) {
       r.out = out / s.name;
@@ -177,28 +196,37 @@ void run_figures(const FiguresOptions& o) {
     }
     const auto t0 = std::chrono::steady_clock::now();
     try {
-      sequence::render(r);
-      if (f.animation()) {  // its still, for print and for the gallery before the video plays
-        sequence::RenderRequest still = r;
-        still.out.clear(), still.video.clear();
-        still.still = out / (s.name + ".png");
-        still.frame = s.figure.poster_frame(s.frames);
-        sequence::render(still);
+      try {
+        sequence::render(r);
+        if (f.animation()) {  // its still, for print and for the gallery before the video plays
+          sequence::RenderRequest still = r;
+          still.out.clear(), still.video.clear();
+          still.still = out / (s.name + ".png");
+          still.frame = s.figure.poster_frame(s.frames);
+          sequence::render(still);
+        }
+      } catch (const InputError& e) {  // about a file this command chose, not an option the user gave
+        std::string why = e.what();
+        for (const char* option : {"--still ", "--video ", "--out "})
+          if (why.rfind(option, 0) == 0) why = why.substr(std::strlen(option));
+        throw CommandError(1, s.name + ": " + why);
       }
-    } catch (const InputError& e) {  // about a file this command chose, not an option the user gave
-      std::string why = e.what();
-      for (const char* option : {"--still ", "--video ", "--out "})
-        if (why.rfind(option, 0) == 0) why = why.substr(std::strlen(option));
-      throw CommandError(1, s.name + ": " + why);
+    } catch (...) {
+      failures[k] = std::current_exception();
+      failed = true;
+      return;
     }
-    if (!o.quiet) {
-      char line[256];
-      std::snprintf(line, sizeof line, "[%zu/%zu] %s: %s in %.1f s", k + 1, figures.size(), s.name.c_str(),
-                    f.animation() ? (std::to_string(s.frames) + " frames, a still" + (videos ? " and a video" : "")).c_str() : "a still",
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-      std::cerr << line << "\n";
-    }
-  }
+    char line[256];
+    std::snprintf(line, sizeof line, "[%zu/%zu] %s: %s in %.1f s", k + 1, figures.size(), s.name.c_str(),
+                  f.animation() ? (std::to_string(s.frames) + " frames, a still" + (videos ? " and a video" : "")).c_str() : "a still",
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    const std::lock_guard lock(print);
+    lines[k] = line, finished[k] = 1;
+    for (; printed < figures.size() && finished[printed]; ++printed)
+      if (!o.quiet) std::cerr << lines[printed] << "\n";
+  });
+  for (const std::exception_ptr& failure : failures)
+    if (failure) std::rethrow_exception(failure);
   outputs.write(index, gallery(figures, out, o, videos));
   if (!o.quiet) {
     char line[256];
