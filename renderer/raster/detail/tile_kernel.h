@@ -79,6 +79,7 @@ static void power_in_place(float* x, int n, float e) {
 }
 
 // The shading stage: a batch of one triangle's fragments, structure of arrays.
+template <int NS>
 static void shade_batch(const Renderer::Impl& r, const SetupTriangle& t, Batch& batch, std::uint32_t* color) {
   constexpr int N = Batch::kSize;
   const int count = batch.n;
@@ -185,15 +186,15 @@ static void shade_batch(const Renderer::Impl& r, const SetupTriangle& t, Batch& 
   } else {
     encode_planes(red, green, blue, rgba, std::size_t(count), Encoding::Srgb);
   }
-  const int ns = int(r.samples.size());
-  for (int i = 0; i < count; ++i) {  // write the samples that passed
-    std::uint32_t* px = color + (std::size_t(batch.y[i]) * kTile + batch.x[i]) * std::size_t(ns);
-    if (ns == 1) {
-      px[0] = rgba[i];
+  constexpr unsigned all = (1u << NS) - 1;
+  for (int i = 0; i < count; ++i) {  // write the samples that passed: inside a surface, all of them
+    std::uint32_t* px = color + (std::size_t(batch.y[i]) * kTile + batch.x[i]) * std::size_t(NS);
+    const unsigned mask = batch.mask[i];
+    if (mask == all) {
+      for (int sidx = 0; sidx < NS; ++sidx) px[sidx] = rgba[i];
       continue;
     }
-    for (int sidx = 0; sidx < ns; ++sidx)
-      if (batch.mask[i] & (1u << sidx)) px[sidx] = rgba[i];
+    for (int sidx = 0; sidx < NS; ++sidx) px[sidx] = (mask >> sidx) & 1u ? rgba[i] : px[sidx];
   }
 }
 
@@ -201,8 +202,9 @@ static void shade_batch(const Renderer::Impl& r, const SetupTriangle& t, Batch& 
 // stored; sRGB ones are decoded, averaged in linear light and encoded again. With a
 // transparent background the colour averages the covered samples only (straight alpha)
 // and alpha counts them.
+template <int NS>
 static void resolve(const Renderer::Impl& r, const std::uint32_t* color, int tx0, int ty0, int tx1, int ty1, Image& out) {
-  const int ns = int(r.samples.size());
+  constexpr int ns = NS;
   const bool transparent = r.settings.transparent;
   const float* decoded = decode_table(Encoding::Srgb);
   for (int y = ty0; y <= ty1; ++y) {
@@ -214,8 +216,9 @@ static void resolve(const Renderer::Impl& r, const std::uint32_t* color, int tx0
     }
     for (int x = tx0; x <= tx1; ++x, dst += 4) {
       const std::uint32_t* px = row + std::size_t(x - tx0) * std::size_t(ns);
-      bool uniform = true;  // inside a surface: every sample the same, and so is their average
-      for (int sidx = 1; sidx < ns; ++sidx) uniform = uniform && px[sidx] == px[0];
+      std::uint32_t differ = 0;  // inside a surface: every sample the same, and so is their average
+      for (int sidx = 1; sidx < ns; ++sidx) differ |= px[sidx] ^ px[0];
+      const bool uniform = differ == 0;
       if (uniform) {  // (Raw exactly; sRGB because encode(decode(c)) = c, tested for every c)
         std::memcpy(dst, px, 4);
         continue;
@@ -256,10 +259,10 @@ static void resolve(const Renderer::Impl& r, const std::uint32_t* color, int tx0
 }
 
 // The fragments queued, shaded; or, when only coverage is timed (TileClock), dropped.
-template <bool Shade>
+template <int NS, bool Shade>
 [[gnu::always_inline]] inline void flush(const Renderer::Impl& r, const SetupTriangle& t, Batch& batch, std::uint32_t* color) {
   if constexpr (Shade)
-    shade_batch(r, t, batch, color);
+    shade_batch<NS>(r, t, batch, color);
   else
     batch.n = 0;
 }
@@ -286,7 +289,7 @@ static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int 
     }
     if (!pass) return;
     queue(batch, lx, ly, pass, e1, e2, t.inv_area);
-    if (batch.n == Batch::kSize) flush<Shade>(r, t, batch, color);
+    if (batch.n == Batch::kSize) flush<NS, Shade>(r, t, batch, color);
   });
 }
 
@@ -410,7 +413,7 @@ static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int 
         batch.l1[k] = l1_lanes[i], batch.l2[k] = l2_lanes[i];
         batch.n += pass_lanes[i] != 0;
       }
-      if (batch.n > Batch::kSize - kLanes) flush<Shade>(r, t, batch, color);
+      if (batch.n > Batch::kSize - kLanes) flush<NS, Shade>(r, t, batch, color);
     }
   }
 }
@@ -449,11 +452,11 @@ template <int NS, bool Shade> static void render_tile_n(const Renderer::Impl& r,
     for (std::uint32_t index : chunk.bins[std::size_t(tile)]) {
       const SetupTriangle& t = chunk.triangles[index];
       cover<NS, Shade>(r, t, tx0, ty0, tx1, ty1, depth.data(), batch, color.data());
-      if (batch.n) flush<Shade>(r, t, batch, color.data());
+      if (batch.n) flush<NS, Shade>(r, t, batch, color.data());
     }
   }
   const Clock::time_point covered = clock ? Clock::now() : Clock::time_point{};
-  resolve(r, color.data(), tx0, ty0, tx1, ty1, out);
+  resolve<NS>(r, color.data(), tx0, ty0, tx1, ty1, out);
   if (settings.keep_depth) {
     for (int y = ty0; y <= ty1; ++y)  // the nearest sample of each pixel, for depth-tested marks
       for (int x = tx0; x <= tx1; ++x) {
