@@ -69,11 +69,15 @@ const FrameSettings& Renderer::settings() const { return impl_->settings; }
 const RenderStats& Renderer::stats() const { return impl_->stats; }
 const std::vector<float>& Renderer::depth() const { return impl_->pixel_depth; }
 
+void Renderer::Impl::begin_frame(Image& out) {
+  if (out.width != settings.width || out.height != settings.height || out.rgba.size() != std::size_t(out.width) * std::size_t(out.height) * 4)
+    out = Image(settings.width, settings.height);  // also a moved-from image, which keeps its sizes but not its pixels
+  pixel_depth.resize(settings.keep_depth ? std::size_t(settings.width) * std::size_t(settings.height) : 0);
+}
+
 void Renderer::render(const Camera& camera, std::span<const Light> lights, std::span<const DrawItem> items, Image& out) {
   Impl& r = *impl_;
-  if (out.width != r.settings.width || out.height != r.settings.height || out.rgba.size() != std::size_t(out.width) * std::size_t(out.height) * 4)
-    out = Image(r.settings.width, r.settings.height);  // also a moved-from image, which keeps its sizes but not its pixels
-  r.pixel_depth.resize(r.settings.keep_depth ? std::size_t(r.settings.width) * std::size_t(r.settings.height) : 0);
+  r.begin_frame(out);
   r.set_lights(lights);
   r.transform(camera, items);                 // vertices to world and clip space
   r.setup_all(true);                          // clip, snap, cull, bin

@@ -51,7 +51,6 @@ const Target& choose() {
       if (t.supported()) best = &t;
     return *best;
   }
-  std::string names;
   for (const Target& t : kTargets) {
     if (t.name == forced) {
       if (t.supported()) return t;
@@ -64,7 +63,6 @@ const Target& choose() {
 
 }  // namespace
 
-// "scalar, sse2, sse4, avx2 (avx512: not on this CPU)", for messages.
 std::string simd_target_list() {
   std::string yes, no;
   for (const Target& t : kTargets) {
@@ -97,9 +95,7 @@ StageTimes Renderer::profile(const Camera& camera, std::span<const Light> lights
   Impl& r = *impl_;
   using Clock = std::chrono::steady_clock;
   const auto ms = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
-  if (out.width != r.settings.width || out.height != r.settings.height || out.rgba.size() != std::size_t(out.width) * std::size_t(out.height) * 4)
-    out = Image(r.settings.width, r.settings.height);
-  r.pixel_depth.resize(r.settings.keep_depth ? std::size_t(r.settings.width) * std::size_t(r.settings.height) : 0);
+  r.begin_frame(out);
   StageTimes times;
   const Clock::time_point t0 = Clock::now();
   r.set_lights(lights);

@@ -211,7 +211,8 @@ struct Renderer::Impl {
   }
 
 
-  // The stages, in the order a frame runs them.
+  // The stages, in the order a frame runs them, after the image is sized.
+  void begin_frame(Image& out);                                            // raster.cpp
   void set_lights(std::span<const Light> in);                              // transform.cpp
   void transform(const Camera& camera, std::span<const DrawItem> draw);    // transform.cpp
   void setup_all(bool honour_culling);                                     // setup.cpp
