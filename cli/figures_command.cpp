@@ -2,11 +2,10 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <cctype>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstring>
-#include <atomic>
 #include <exception>
 #include <iostream>
 #include <mutex>
@@ -38,41 +37,6 @@ struct Figure {
   scenes::Scene scene;
   bool animation() const { return scene.frames > 1; }
 };
-
-// kaiten's text markup as HTML: q_{1} and x^{2} as sub- and superscripts, \theta and its kin
-// as the characters the typesetter draws for them (renderer/draw/text.h).
-std::string markup_html(const std::string& text) {
-  std::string out;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if ((c == '_' || c == '^') && i + 1 < text.size()) {
-      std::string inner;
-      if (text[i + 1] == '{') {
-        const std::size_t end = text.find('}', i + 2);
-        inner = text.substr(i + 2, end == std::string::npos ? std::string::npos : end - i - 2);
-        i = end == std::string::npos ? text.size() : end;
-      } else {
-        inner = text.substr(i + 1, 1), ++i;
-      }
-      const char* tag = c == '_' ? "sub" : "sup";
-      out += std::string("<") + tag + ">" + markup_html(inner) + "</" + tag + ">";
-    } else if (c == '\\' && i + 1 < text.size()) {
-      std::size_t k = i + 1;
-      while (k < text.size() && std::isalpha(static_cast<unsigned char>(text[k]))) ++k;
-      const std::string name = text.substr(i + 1, k - i - 1);
-      if (name.empty()) {
-        out += html_escape(text.substr(i + 1, 1)), ++i;
-        continue;
-      }
-      const std::string symbol = markup_symbol(name);  // the typesetter's own table
-      out += symbol.empty() ? html_escape(name) : symbol;
-      i = k - 1;
-    } else {
-      out += html_escape(std::string(1, c));
-    }
-  }
-  return out;
-}
 
 // The page: each figure's title, what it shows, the article's figures, the still or the
 // animation (the video playing when there is one, else its contact sheet), and its scene.

@@ -10,11 +10,9 @@
 #include <vector>
 
 #include "compare.h"
+#include "../renderer/io/html.h"
 
 namespace kaiten {
-
-// Text for HTML: & < > " written as entities.
-std::string html_escape(const std::string& text);
 
 struct ReportCase {
   std::string name;      // the relative path of the image

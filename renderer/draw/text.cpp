@@ -3,9 +3,11 @@
 #include <stb_truetype.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include "../io/files.h"
+#include "../io/html.h"
 #include "math/scalar.h"
 
 namespace kaiten {
@@ -418,5 +420,39 @@ void Typesetter::draw(Canvas& canvas, Vec2f at, std::string_view utf8, const Tex
       canvas.blend_pixel(x, y, style.paint.color, c * style.paint.opacity);
     }
 }
+
+std::string markup_html(const std::string& text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if ((c == '_' || c == '^') && i + 1 < text.size()) {
+      std::string inner;
+      if (text[i + 1] == '{') {
+        const std::size_t end = text.find('}', i + 2);
+        inner = text.substr(i + 2, end == std::string::npos ? std::string::npos : end - i - 2);
+        i = end == std::string::npos ? text.size() : end;
+      } else {
+        inner = text.substr(i + 1, 1), ++i;
+      }
+      const char* tag = c == '_' ? "sub" : "sup";
+      out += std::string("<") + tag + ">" + markup_html(inner) + "</" + tag + ">";
+    } else if (c == '\\' && i + 1 < text.size()) {
+      std::size_t k = i + 1;
+      while (k < text.size() && std::isalpha(static_cast<unsigned char>(text[k]))) ++k;
+      const std::string name = text.substr(i + 1, k - i - 1);
+      if (name.empty()) {
+        out += html_escape(text.substr(i + 1, 1)), ++i;
+        continue;
+      }
+      const std::string symbol = markup_symbol(name);  // the typesetter's own table
+      out += symbol.empty() ? html_escape(name) : symbol;
+      i = k - 1;
+    } else {
+      out += html_escape(std::string(1, c));
+    }
+  }
+  return out;
+}
+
 
 }  // namespace kaiten

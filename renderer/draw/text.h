@@ -112,5 +112,8 @@ std::u32string decode_utf8(std::string_view text);
 // The character a markup symbol stands for, as UTF-8 ("theta" gives "θ"); empty when the
 // markup has no such symbol. For writing the same texts elsewhere (the gallery's HTML).
 std::string markup_symbol(std::string_view name);
+// kaiten's text markup as HTML: q_{1} and x^{2} as sub- and superscripts, \theta and its kin
+// as the characters the typesetter draws for them (the figures' gallery).
+std::string markup_html(const std::string& text);
 
 }  // namespace kaiten
