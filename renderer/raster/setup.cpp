@@ -10,7 +10,11 @@ using namespace pipeline;
 
 void Renderer::Impl::setup_all(bool honour_culling) {
   const std::size_t total = item_triangle_base.back();
-  const std::size_t per_chunk = 2048;
+  // Chunks of at least 2048 triangles, and no more than 64 a thread: every tile looks at
+  // every chunk's bin, so a 4M-triangle mesh in 2048 chunks made each tile walk 2048 bins
+  // (fewer, larger chunks measured slower at 262k). Any size keeps submission order (chunks
+  // are in order), so the bytes do not depend on it.
+  const std::size_t per_chunk = std::max<std::size_t>(2048, total / (64 * std::size_t(thread_count())) + 1);
   const std::size_t nchunks = std::max<std::size_t>(1, (total + per_chunk - 1) / per_chunk);
   chunks.resize(nchunks);
   const std::size_t ntiles = std::size_t(tiles_x) * std::size_t(tiles_y);

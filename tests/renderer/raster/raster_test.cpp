@@ -368,6 +368,15 @@ TEST_CASE("raster: the same bytes for 1, 2 and 7 threads", "[renderer][raster][d
   CHECK(images[1] == images[3]);
   CHECK(images[1] == images[5]);
   CHECK(images[0] != images[1]);
+  // A mesh big enough that the triangle chunks' size depends on the thread count (setup.cpp):
+  // one thread cuts 262,144 triangles into chunks of 4,097, seven into chunks of 2,048.
+  const Mesh big = make_torus(1.0f, 0.4f, 512, 256);
+  DrawItem item = items[0];
+  item.mesh = &big;
+  Image one, seven;
+  Renderer(test::settings(320, 240, 1, 1)).render(cam, std::span(&light, 1), std::span(&item, 1), one);
+  Renderer(test::settings(320, 240, 1, 7)).render(cam, std::span(&light, 1), std::span(&item, 1), seven);
+  CHECK(one == seven);
 }
 
 TEST_CASE("raster: the stage profile draws the frame render draws and times every stage", "[renderer][raster][profile]") {
