@@ -214,11 +214,6 @@ static void resolve(const Renderer::Impl& r, const std::uint32_t* color, int tx0
       std::memcpy(dst, row, std::size_t(tx1 - tx0 + 1) * 4);
       continue;
     }
-    // Opaque sRGB, the figures' case: the pixels whose samples differ are averaged together
-    // after the row's pass, kBlock at a time (the same sums in the same order as one by one).
-    const bool batched = !transparent && r.settings.encoding == Encoding::Srgb;
-    int edges = 0;
-    std::uint16_t edge[kTile];
     for (int x = tx0; x <= tx1; ++x, dst += 4) {
       const std::uint32_t* px = row + std::size_t(x - tx0) * std::size_t(ns);
       std::uint32_t differ = 0;  // inside a surface: every sample the same, and so is their average
@@ -226,10 +221,6 @@ static void resolve(const Renderer::Impl& r, const std::uint32_t* color, int tx0
       const bool uniform = differ == 0;
       if (uniform) {  // (Raw exactly; sRGB because encode(decode(c)) = c, tested for every c)
         std::memcpy(dst, px, 4);
-        continue;
-      }
-      if (batched) {
-        edge[edges++] = std::uint16_t(x - tx0);
         continue;
       }
       unsigned alpha = 0, n = 0;
@@ -255,21 +246,6 @@ static void resolve(const Renderer::Impl& r, const std::uint32_t* color, int tx0
           dst[ch] = encode_channel(sum / float(k), Encoding::Srgb);
         }
       }
-    }
-    std::uint8_t* const row_out = out.pixel(tx0, y);
-    for (int b = 0; b < edges; b += kBlock) {
-      const int n = std::min(kBlock, edges - b);
-      alignas(64) float average[3][kBlock];
-      for (int ch = 0; ch < 3; ++ch)
-        for (int j = 0; j < n; ++j) {
-          const std::uint32_t* px = row + std::size_t(edge[b + j]) * std::size_t(ns);
-          float sum = 0;
-          for (int sidx = 0; sidx < ns; ++sidx) sum += decoded[(px[sidx] >> (8 * ch)) & 0xff];
-          average[ch][j] = sum / float(ns);
-        }
-      alignas(64) std::uint32_t rgba[kBlock];  // alpha 255: every sample is opaque
-      encode_planes(average[0], average[1], average[2], rgba, std::size_t(n), Encoding::Srgb);
-      for (int j = 0; j < n; ++j) std::memcpy(row_out + std::size_t(edge[b + j]) * 4, &rgba[j], 4);
     }
   }
 }
