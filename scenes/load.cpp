@@ -207,15 +207,17 @@ class Fields {
     if (!n->is_table()) fail(*n, name(key) + " must be a table, got " + type_name(*n));
     return n->as_table();
   }
-  // An array of tables ([[object]]), possibly absent.
-  std::vector<const toml::table*> tables(std::string_view key) {
+  // An array of tables ([[object]], or inline: series = [{ ... }]), possibly absent; form,
+  // if given, is how one is written, for the messages.
+  std::vector<const toml::table*> tables(std::string_view key, const std::string& form = "") {
     std::vector<const toml::table*> out;
     const toml::node* n = get(key);
     if (!n) return out;
     const auto* a = n->as_array();
-    if (!a) fail(*n, name(key) + " must be an array of tables ([[" + std::string(key) + "]]), got " + type_name(*n));
+    const std::string shape = form.empty() ? "[[" + std::string(key) + "]]" : form;
+    if (!a) fail(*n, name(key) + " must be an array of tables (" + shape + "), got " + type_name(*n));
     for (const toml::node& e : *a) {
-      if (!e.is_table()) fail(e, name(key) + " must hold tables, got " + type_name(e));
+      if (!e.is_table()) fail(e, name(key) + " must hold tables" + (form.empty() ? "" : " (" + form + ")") + ", got " + type_name(e));
       out.push_back(e.as_table());
     }
     return out;
@@ -868,15 +870,12 @@ void SceneReader::read_plot_axis(Fields& f, const std::string& axis, PlotAxis& a
 void SceneReader::read_plot_series(Fields& f, Panel& p) {
   const toml::node* n = f.get("series");
   if (!n) return;
-  const auto* list = n->as_array();
   const std::string form = "{ label = \"...\", points = [[x, y], ...] }";
-  if (!list) f.fail(*n, f.name("series") + " must be an array of tables (" + form + "), got " + type_name(*n));
-  if (list->empty()) f.fail(*n, f.name("series") + " must hold at least one series (" + form + ")");
-  if (list->size() > kMaxPlotSeries) f.fail(*n, f.name("series") + " has " + std::to_string(list->size()) + " series; a plot takes at most " + std::to_string(kMaxPlotSeries));
-  for (std::size_t i = 0; i < list->size(); ++i) {
-    const toml::node& e = *list->get(i);
-    if (!e.is_table()) f.fail(e, f.name("series") + " must hold tables (" + form + "), got " + type_name(e));
-    Fields sf(*e.as_table(), f.path() + ".series[" + std::to_string(i) + "]", file);
+  const std::vector<const toml::table*> list = f.tables("series", form);
+  if (list.empty()) f.fail(*n, f.name("series") + " must hold at least one series (" + form + ")");
+  if (list.size() > kMaxPlotSeries) f.fail(*n, f.name("series") + " has " + std::to_string(list.size()) + " series; a plot takes at most " + std::to_string(kMaxPlotSeries));
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    Fields sf(*list[i], f.path() + ".series[" + std::to_string(i) + "]", file);
     sf.expect({"label", "points", "color", "width", "dash", "marks", "values", "decimals"});
     DataSeries d;
     d.label = sf.text("label", "");
@@ -920,15 +919,12 @@ void SceneReader::read_plot_series(Fields& f, Panel& p) {
 void SceneReader::read_plot_lines(Fields& f, Panel& p) {
   const toml::node* n = f.get("lines");
   if (!n) return;
-  const auto* list = n->as_array();
   const std::string form = "{ y = ..., label = \"...\" } or { x = ... }";
-  if (!list) f.fail(*n, f.name("lines") + " must be an array of tables (" + form + "), got " + type_name(*n));
-  if (list->empty()) f.fail(*n, f.name("lines") + " must hold at least one line (" + form + ")");
-  if (list->size() > kMaxPlotLines) f.fail(*n, f.name("lines") + " has " + std::to_string(list->size()) + " lines; a plot takes at most " + std::to_string(kMaxPlotLines));
-  for (std::size_t i = 0; i < list->size(); ++i) {
-    const toml::node& e = *list->get(i);
-    if (!e.is_table()) f.fail(e, f.name("lines") + " must hold tables (" + form + "), got " + type_name(e));
-    Fields lf(*e.as_table(), f.path() + ".lines[" + std::to_string(i) + "]", file);
+  const std::vector<const toml::table*> list = f.tables("lines", form);
+  if (list.empty()) f.fail(*n, f.name("lines") + " must hold at least one line (" + form + ")");
+  if (list.size() > kMaxPlotLines) f.fail(*n, f.name("lines") + " has " + std::to_string(list.size()) + " lines; a plot takes at most " + std::to_string(kMaxPlotLines));
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    Fields lf(*list[i], f.path() + ".lines[" + std::to_string(i) + "]", file);
     lf.expect({"x", "y", "label", "color", "width", "dash"});
     if (lf.has("x") == lf.has("y")) lf.fail_here(lf.path() + " needs exactly one of x = ... (a vertical line) or y = ... (a horizontal one)");
     PlotLine line;
