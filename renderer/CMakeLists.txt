@@ -18,15 +18,16 @@ target_compile_definitions(kaiten_io PRIVATE KAITEN_LIBDIR="${CMAKE_INSTALL_LIBD
                            KAITEN_OIIO_MODULE_INSTALLED="${CMAKE_INSTALL_FULL_LIBDIR}/kaiten/$<TARGET_FILE_NAME:kaiten_oiio>")
 
 add_library(kaiten_raster STATIC raster/mesh.cpp raster/texture.cpp raster/raster.cpp raster/transform.cpp raster/setup.cpp
-            raster/tile.cpp raster/tile_scalar.cpp raster/tile_sse2.cpp)
+            raster/simd.cpp raster/simd_scalar.cpp raster/simd_sse2.cpp)
 add_library(kaiten::raster ALIAS kaiten_raster)
-# The tile stages once per SIMD target (raster/detail/tile_kernel.h): each file turns its
-# instruction set on with a pragma after its headers, so nothing shared is compiled wider
-# than the baseline. The scalar reference is compiled with the vectorizers off.
+# The tile stages and setup's triangle groups once per SIMD target (raster/simd_<target>.cpp
+# from detail/tile_kernel.h and setup_kernel.h): each file turns its instruction set on with
+# a pragma after its headers, so nothing shared is compiled wider than the baseline. The
+# scalar reference is compiled with the vectorizers off.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  target_sources(kaiten_raster PRIVATE raster/tile_sse4.cpp raster/tile_avx2.cpp raster/tile_avx512.cpp)
+  target_sources(kaiten_raster PRIVATE raster/simd_sse4.cpp raster/simd_avx2.cpp raster/simd_avx512.cpp)
 endif()
-set_source_files_properties(raster/tile_scalar.cpp PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(raster/simd_scalar.cpp PROPERTIES COMPILE_OPTIONS
                             "$<IF:$<CXX_COMPILER_ID:Clang>,-fno-vectorize;-fno-slp-vectorize,-fno-tree-vectorize>")
 target_link_libraries(kaiten_raster PUBLIC kaiten::io PRIVATE tinyobjloader::tinyobjloader)
 set_target_properties(kaiten_raster PROPERTIES EXPORT_NAME raster)

@@ -28,22 +28,18 @@ void Renderer::Impl::setup_all(bool honour_culling) {
     const std::size_t begin = std::size_t(ci) * per_chunk, end = std::min(total, begin + per_chunk);
     std::size_t item = std::size_t(std::upper_bound(item_triangle_base.begin(), item_triangle_base.end(), begin) -
                                    item_triangle_base.begin()) - 1;
-    for (std::size_t t = begin; t < end; ++t) {
+    for (std::size_t t = begin; t < end;) {  // a group never spans two items
       while (t >= item_triangle_base[item + 1]) ++item;
-      const auto& tri = items[item].mesh->triangles[t - item_triangle_base[item]];
-      const std::size_t vb = item_vertex_base[item];
-      std::array<ClipVertex, 3> v;
-      for (int k = 0; k < 3; ++k) v[k] = {clip[vb + tri[k]], &shade[vb + tri[k]], &screen[vb + tri[k]]};
-      chunk.stats.triangles++;
-      submit(chunk, v, std::uint32_t(item), honour_culling ? items[item].cull : Cull::None);
+      const std::size_t n = std::min({std::size_t(kSetupGroup), end - t, item_triangle_base[item + 1] - t});
+      setup_group(chunk, std::uint32_t(item), t - item_triangle_base[item], int(n), honour_culling ? items[item].cull : Cull::None);
+      t += n;
     }
   });
   stats = {};
   for (const Chunk& c : chunks) stats += c.stats;
 }
 
-
-void Renderer::Impl::submit(Chunk& chunk, const std::array<ClipVertex, 3>& v, std::uint32_t item, Cull cull) {
+__attribute__((target("avx2"))) void Renderer::Impl::submit(Chunk& chunk, const std::array<ClipVertex, 3>& v, std::uint32_t item, Cull cull) {
   for (const auto& cv : v)
     if (!is_finite(cv.clip)) return void(chunk.stats.rejected++);  // NaN/Inf: nothing to draw
   // Trivial reject: all three outside one side of the view frustum.
@@ -99,37 +95,48 @@ static bool holds_sample(std::int64_t lo, std::int64_t hi, const std::array<int,
   return first * kOne + kOne / 2 + offsets[0] <= hi;
 }
 
-void Renderer::Impl::setup(Chunk& chunk, std::array<ClipVertex, 3> v, std::uint32_t item, Cull cull) {
-  const FrameSettings& s = settings;
-  std::array<std::int64_t, 3> X, Y;
-  std::array<float, 3> z, inv_w;
+void Renderer::Impl::setup(Chunk& chunk, const std::array<ClipVertex, 3>& v, std::uint32_t item, Cull cull) {
+  const FrameSettings& fs = settings;
+  Snapped s;
   for (int k = 0; k < 3; ++k) {  // snapped window coordinates (a vertex made by clipping has none yet)
-    const ScreenVertex p = v[k].screen ? *v[k].screen : to_screen(v[k].clip, s.width, s.height);
-    X[k] = p.X, Y[k] = p.Y, z[k] = p.z, inv_w[k] = p.inv_w;
+    const ScreenVertex p = v[k].screen ? *v[k].screen : to_screen(v[k].clip, fs.width, fs.height);
+    s.X[k] = p.X, s.Y[k] = p.Y, s.z[k] = p.z, s.inv_w[k] = p.inv_w;
   }
+  const auto& X = s.X;
+  const auto& Y = s.Y;
   // Twice the signed area, positive when the triangle runs counter-clockwise in NDC
   // (y up; on the y-down screen the same triangle runs clockwise).
-  std::int64_t area = (X[2] - X[0]) * (Y[1] - Y[0]) - (Y[2] - Y[0]) * (X[1] - X[0]);
-  if (area == 0) return void(chunk.stats.culled++);  // zero area covers no sample
-  const bool back = area < 0;  // counter-clockwise in NDC is the front
+  s.area = (X[2] - X[0]) * (Y[1] - Y[0]) - (Y[2] - Y[0]) * (X[1] - X[0]);
+  if (s.area == 0) return void(chunk.stats.culled++);  // zero area covers no sample
+  const bool back = s.area < 0;  // counter-clockwise in NDC is the front
   if ((cull == Cull::Back && back) || (cull == Cull::Front && !back)) return void(chunk.stats.culled++);
-  if (area < 0) {  // make the edge functions positive inside
-    std::swap(X[1], X[2]), std::swap(Y[1], Y[2]), std::swap(z[1], z[2]), std::swap(inv_w[1], inv_w[2]);
-    std::swap(v[1], v[2]);
-    area = -area;
-  }
-  SetupTriangle t;
   const std::int64_t minx = std::min({X[0], X[1], X[2]}), maxx = std::max({X[0], X[1], X[2]});
   const std::int64_t miny = std::min({Y[0], Y[1], Y[2]}), maxy = std::max({Y[0], Y[1], Y[2]});
   // Pixels whose square the box touches (every sample of a pixel lies inside its square).
-  t.x0 = std::int32_t(std::max<std::int64_t>(0, floor_div(minx, kOne)));
-  t.y0 = std::int32_t(std::max<std::int64_t>(0, floor_div(miny, kOne)));
-  t.x1 = std::int32_t(std::min<std::int64_t>(s.width - 1, floor_div(maxx, kOne)));
-  t.y1 = std::int32_t(std::min<std::int64_t>(s.height - 1, floor_div(maxy, kOne)));
-  if (t.x0 > t.x1 || t.y0 > t.y1) return void(chunk.stats.rejected++);
+  s.box = {std::int32_t(std::max<std::int64_t>(0, floor_div(minx, kOne))),
+           std::int32_t(std::max<std::int64_t>(0, floor_div(miny, kOne))),
+           std::int32_t(std::min<std::int64_t>(fs.width - 1, floor_div(maxx, kOne))),
+           std::int32_t(std::min<std::int64_t>(fs.height - 1, floor_div(maxy, kOne)))};
+  if (s.box[0] > s.box[2] || s.box[1] > s.box[3]) return void(chunk.stats.rejected++);
   // A triangle whose box holds no sample position covers nothing (most of a 4M-triangle
   // mesh at 720p): dropped before its edge functions are set up and it is binned.
   if (!holds_sample(minx, maxx, sample_x) || !holds_sample(miny, maxy, sample_y)) return void(chunk.stats.rejected++);
+  std::array<ClipVertex, 3> u = v;
+  finish(chunk, u, s, item);
+}
+
+void Renderer::Impl::finish(Chunk& chunk, std::array<ClipVertex, 3>& v, Snapped& s, std::uint32_t item) {
+  const bool back = s.area < 0;
+  auto& X = s.X;
+  auto& Y = s.Y;
+  if (back) {  // make the edge functions positive inside
+    std::swap(X[1], X[2]), std::swap(Y[1], Y[2]), std::swap(s.z[1], s.z[2]), std::swap(s.inv_w[1], s.inv_w[2]);
+    std::swap(v[1], v[2]);
+    s.area = -s.area;
+  }
+  const std::int64_t area = s.area;
+  SetupTriangle t;
+  t.x0 = s.box[0], t.y0 = s.box[1], t.x1 = s.box[2], t.y1 = s.box[3];
   for (int i = 0; i < 3; ++i) {
     const int j = (i + 1) % 3, k = (i + 2) % 3;  // edge j -> k is opposite vertex i
     const std::int64_t dx = X[k] - X[j], dy = Y[k] - Y[j];
@@ -144,19 +151,24 @@ void Renderer::Impl::setup(Chunk& chunk, std::array<ClipVertex, 3> v, std::uint3
   t.X0 = X[0], t.Y0 = Y[0];
   t.inv_area = float(1.0 / double(area));
   // Depth is affine in screen space: the plane through the three snapped vertices.
-  const double za = (double(z[0]) * t.a[0] + double(z[1]) * t.a[1] + double(z[2]) * t.a[2]) / double(area);
-  const double zb = (double(z[0]) * t.b[0] + double(z[1]) * t.b[1] + double(z[2]) * t.b[2]) / double(area);
-  t.z0 = z[0], t.dzdx = float(za), t.dzdy = float(zb);
-  t.inv_w = inv_w;
+  const double za = (double(s.z[0]) * t.a[0] + double(s.z[1]) * t.a[1] + double(s.z[2]) * t.a[2]) / double(area);
+  const double zb = (double(s.z[0]) * t.b[0] + double(s.z[1]) * t.b[1] + double(s.z[2]) * t.b[2]) / double(area);
+  t.z0 = s.z[0], t.dzdx = float(za), t.dzdy = float(zb);
+  t.inv_w = s.inv_w;
   t.v = {v[0].shade, v[1].shade, v[2].shade};
   t.item = item;
   t.back_facing = back;
+  bin(chunk, t);
+}
+
+void Renderer::Impl::bin(Chunk& chunk, SetupTriangle& t) {
   // Flat shading's normal, turned to the side of the triangle the eye sees (only flat
   // shading reads it).
   t.face_normal = {};
-  if (items[item].material.shading == Shading::Flat) {
-    Vec3f fn = normalize(cross(v[1].shade->world - v[0].shade->world, v[2].shade->world - v[0].shade->world));
-    if (dot(fn, eye - v[0].shade->world) < 0) fn = -fn;
+  if (items[t.item].material.shading == Shading::Flat) {
+    const Vec3f& p0 = t.v[0]->world;
+    Vec3f fn = normalize(cross(t.v[1]->world - p0, t.v[2]->world - p0));
+    if (dot(fn, eye - p0) < 0) fn = -fn;
     t.face_normal = fn;
   }
   const auto index = std::uint32_t(chunk.triangles.size());

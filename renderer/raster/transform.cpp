@@ -51,9 +51,12 @@ void Renderer::Impl::transform(const Camera& camera, std::span<const DrawItem> d
         s.color = mesh.colors.empty() ? Vec3f{1, 1, 1} : mesh.colors[v];
         const Vec4f c = clip_from_world * Vec4f{s.world.x, s.world.y, s.world.z, 1};  // world -> clip
         clip[base + v] = c;
-        // Window coordinates once per vertex, not once per triangle that uses it; setup
-        // reads them only for vertices inside the clip volume (w > 0).
-        screen[base + v] = c.w > 0 && is_finite(c) ? to_screen(c, settings.width, settings.height) : ScreenVertex{};
+        // Window coordinates and the outcode once per vertex, not once per triangle that
+        // uses it; setup reads the coordinates only for vertices inside the clip volume.
+        ScreenVertex& p = screen[base + v];
+        const bool finite = is_finite(c);
+        p = c.w > 0 && finite ? to_screen(c, settings.width, settings.height) : ScreenVertex{};
+        p.outcode = finite ? outcode(c) : outcode::kNotFinite;
         if (gouraud) {
           const Material& m = item.material;
           Vec3f d = Vec3f{1, 1, 1} * m.ambient, sp{};

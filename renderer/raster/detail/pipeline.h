@@ -6,10 +6,12 @@
 //                   cull, set up edge functions and the depth plane, bin to 64x64 tiles
 //   coverage.h      a triangle's covered samples inside a tile, pixel by pixel (integer
 //                   edge functions)
+//   setup_kernel.h  setup's first step for eight triangles at once: finite, in the
+//                   frustum, crossing a plane, culled, holding a sample
 //   tile_kernel.h   a tile: coverage eight pixels at a time, depth test, shading in
-//                   structure-of-arrays batches, the samples box-filtered into the image;
-//                   compiled once per SIMD target (tile_<target>.cpp)
-//   tile.cpp        the SIMD target chosen at run time (simd.h)
+//                   structure-of-arrays batches, the samples box-filtered into the image
+//   simd_<target>.cpp  the two kernels compiled once per SIMD target
+//   simd.cpp        the SIMD target chosen at run time (simd.h)
 //
 // Internal: not installed, included only by the rasterizer's own files.
 #pragma once
@@ -36,6 +38,7 @@ constexpr std::int64_t kOne = 1 << kSubpixelBits;  // one pixel in fixed point
 constexpr int kTile = 64;                           // tile side in pixels
 constexpr double kGuardPixels = 16384;              // half-width of the guard band
 constexpr int kMaxSamples = 8;
+constexpr int kSetupGroup = 8;                      // triangles setup decides together
 
 // What shading needs at a vertex, in world space.
 struct ShadeVertex {
@@ -47,18 +50,31 @@ struct ShadeVertex {
   Vec3f lit_specular;    // Gouraud only: specular light
 };
 
+// Where a clip-space vertex lies, as bits (Renderer::Impl::outcode): the per-vertex halves
+// of submit's tests, which a triangle combines with | (crossing a plane, not finite) and &
+// (all three outside one side of the frustum).
+namespace outcode {
+constexpr std::uint32_t kOutside = 0x3f;     // bit p: x > w, x < -w, y > w, y < -w, z > w, z < -w
+constexpr std::uint32_t kCrossing = 0xfc0;   // bit 6 + p: behind clipping plane p (plane_distances)
+constexpr std::uint32_t kNotFinite = 0x1000;
+}  // namespace outcode
+
 // A vertex in window coordinates: snapped to 1/256 pixel (round to nearest even, from the
-// viewport transform in double), window depth in [0, 1], 1/w. Valid for w > 0.
+// viewport transform in double), window depth in [0, 1], 1/w, and its outcode. Valid for
+// w > 0; X and Y are exact inside the guard band, the only place setup reads them (they
+// saturate far outside it).
 struct ScreenVertex {
-  std::int64_t X, Y;
+  std::int32_t X, Y;
   float z, inv_w;
+  std::uint32_t outcode;
 };
 
 inline ScreenVertex to_screen(const Vec4f& p, int width, int height) {
+  constexpr double kSaturate = double(1 << 30);
+  const auto snap = [&](double v) { return std::int32_t(std::llrint(std::clamp(v, -kSaturate, kSaturate))); };
   const double iw = 1.0 / double(p.w);
-  return {std::llrint((double(p.x) * iw * 0.5 + 0.5) * width * double(kOne)),
-          std::llrint((0.5 - double(p.y) * iw * 0.5) * height * double(kOne)), float(double(p.z) * iw * 0.5 + 0.5),
-          float(iw)};
+  return {snap((double(p.x) * iw * 0.5 + 0.5) * width * double(kOne)), snap((0.5 - double(p.y) * iw * 0.5) * height * double(kOne)),
+          float(double(p.z) * iw * 0.5 + 0.5), float(iw), 0};
 }
 
 struct ClipVertex {
@@ -83,6 +99,15 @@ struct SetupTriangle {
   Vec3f face_normal;                 // world space, facing the viewer's side
   std::uint32_t item;
   bool back_facing;
+};
+
+// A triangle snapped to the screen, as setup decides on it: its vertices in window
+// coordinates, twice its signed area and its pixel box (x0, y0, x1, y1), inclusive.
+struct Snapped {
+  std::array<std::int64_t, 3> X, Y;
+  std::array<float, 3> z, inv_w;
+  std::int64_t area;
+  std::array<std::int32_t, 4> box;
 };
 
 struct Chunk {
@@ -149,6 +174,7 @@ struct Renderer::Impl {
   using ScreenVertex = pipeline::ScreenVertex;
   using SetupTriangle = pipeline::SetupTriangle;
   using Chunk = pipeline::Chunk;
+  using Snapped = pipeline::Snapped;
   using FrameLight = pipeline::FrameLight;
   using Batch = pipeline::Batch;
   static constexpr int kTile = pipeline::kTile;
@@ -216,20 +242,38 @@ struct Renderer::Impl {
   void set_lights(std::span<const Light> in);                              // transform.cpp
   void transform(const Camera& camera, std::span<const DrawItem> draw);    // transform.cpp
   void setup_all(bool honour_culling);                                     // setup.cpp
+  // Triangles [first, first + n) of an item (n <= 8), decided together on the SIMD target
+  // (simd.cpp, detail/setup_kernel.h); those that cross a clipping plane go on to submit.
+  void setup_group(Chunk& chunk, std::uint32_t item, std::size_t first, int n, Cull cull);
   void submit(Chunk& chunk, const std::array<ClipVertex, 3>& v, std::uint32_t item, Cull cull);
   ClipVertex intersect(Chunk& chunk, ClipVertex a, ClipVertex b, int plane);
-  void setup(Chunk& chunk, std::array<ClipVertex, 3> v, std::uint32_t item, Cull cull);
+  void setup(Chunk& chunk, const std::array<ClipVertex, 3>& v, std::uint32_t item, Cull cull);
+  // A triangle that covers samples: its edge functions and depth plane, binned (v and s
+  // are put in the order that makes the edge functions positive inside).
+  void finish(Chunk& chunk, std::array<ClipVertex, 3>& v, Snapped& s, std::uint32_t item);
+  // A set-up triangle given its face normal (flat shading), stored and put in the bins of
+  // the tiles its box touches.
+  void bin(Chunk& chunk, SetupTriangle& t);
   // The signed distances of a clip-space point to the clipping planes; inside when >= 0.
   // 0 near, 1 far, 2-5 the guard band (left, right, bottom, top).
   std::array<float, 6> plane_distances(const Vec4f& p) const {
     const float gx = float(guard_x) * p.w, gy = float(guard_y) * p.w;
     return {p.z + p.w, p.w - p.z, p.x + gx, gx - p.x, p.y + gy, gy - p.y};
   }
+  // The same tests as submit's, for one finite vertex (pipeline::outcode).
+  std::uint32_t outcode(const Vec4f& p) const {
+    const auto bit = [](bool b, int i) { return std::uint32_t(b) << i; };
+    std::uint32_t code = bit(p.x > p.w, 0) | bit(p.x < -p.w, 1) | bit(p.y > p.w, 2) | bit(p.y < -p.w, 3) |
+                         bit(p.z > p.w, 4) | bit(p.z < -p.w, 5);
+    const std::array<float, 6> d = plane_distances(p);
+    for (int i = 0; i < 6; ++i) code |= bit(d[std::size_t(i)] < 0, 6 + i);
+    return code;
+  }
 
   template <int NS, class Sink>                                             // coverage.h
   void raster(const SetupTriangle& t, int tx0, int ty0, int tx1, int ty1, Sink&& sink) const;
   // Coverage, depth, shading and resolve of one tile, on the SIMD target chosen at run
-  // time (tile.cpp, detail/tile_kernel.h).
+  // time (simd.cpp, detail/tile_kernel.h).
   void render_tile(int tile, Image& out) const;
 };
 

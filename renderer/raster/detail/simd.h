@@ -1,6 +1,6 @@
-// kaiten rasterizer, inside: the tile stages compiled once per SIMD target
-// (tile_<target>.cpp from tile_kernel.h), each in a namespace of its own, and the table
-// tile.cpp chooses from.
+// kaiten rasterizer, inside: the stages compiled once per SIMD target (simd_<target>.cpp
+// from tile_kernel.h and setup_kernel.h), each in a namespace of its own, and the table
+// simd.cpp chooses from.
 #pragma once
 
 #include "pipeline.h"
@@ -21,6 +21,7 @@ struct TileClock {
   namespace name {                                                               \
   void render_tile(const Renderer::Impl& r, int tile, Image& out);               \
   void profile_tile(const Renderer::Impl& r, int tile, Image& out, TileClock& clock); \
+  void setup_group(Renderer::Impl& r, Chunk& chunk, std::uint32_t item, std::size_t first, int n, Cull cull); \
   }
 KAITEN_DECLARE_TILE_TARGET(scalar)
 #if defined(__x86_64__)

@@ -2,7 +2,7 @@
 // depth-tested in the tile's own buffers, the fragments that pass shaded in batches, then
 // the samples resolved. Each tile is one thread's, so no pixel is written by two.
 //
-// This file is compiled once per SIMD target (tile_<target>.cpp, detail/simd.h): each
+// This file is compiled once per SIMD target (simd_<target>.cpp, detail/simd.h): each
 // includes every header first, then turns on its instruction set for the code below
 // only (a target pragma, so no inline function of a header is ever compiled for a
 // wider target than the baseline), defines KAITEN_TILE_TARGET and includes this file,
@@ -15,7 +15,7 @@
 // target (KAITEN_TILE_SCALAR) walks coverage pixel by pixel (detail/coverage.h) and is
 // compiled with no vectorization: the reference the others are tested against.
 #ifndef KAITEN_TILE_TARGET
-#error "define KAITEN_TILE_TARGET (tile_<target>.cpp) before including tile_kernel.h"
+#error "define KAITEN_TILE_TARGET (simd_<target>.cpp) before including tile_kernel.h"
 #endif
 
 // Vectors wider than the baseline's registers are passed only to inlined helpers of this

@@ -445,3 +445,58 @@ TEST_CASE("raster: absurd settings are refused with a message", "[renderer][rast
   Image img;
   CHECK_THROWS_WITH(r.render(pixel_camera(8, 8), {}, std::span(&item, 1), img), Catch::Contains("uses vertex 1 of 1"));
 }
+
+TEST_CASE("raster: setup decides every triangle as it would alone, in groups of any size", "[renderer][raster][clip]") {
+  // Setup decides eight triangles of an item at once (detail/setup_kernel.h) and the scalar
+  // target one at a time. A seeded soup of every kind of triangle - in view, off screen,
+  // behind the eye, crossing the near plane, back faces, between the samples, degenerate,
+  // not finite - drawn as one item and as items of 1 to 13 triangles (groups cut
+  // everywhere) gives the same image, depth and counts. The counts are the scalar
+  // reference's (KAITEN_SIMD=scalar); ctest runs this case on every target.
+  std::mt19937 rng(20);
+  std::uniform_real_distribution<float> across(-1, 1), size(-9, 3.5f);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  std::vector<Vec3f> points;
+  for (int t = 0; t < 3000; ++t) {
+    const Vec3f centre{24 * across(rng), 1 + 16 * across(rng), -15 + 25 * across(rng)};
+    const float extent = std::exp(size(rng));  // 0.0001 to 33 units
+    for (int k = 0; k < 3; ++k) points.push_back(centre + Vec3f{across(rng), across(rng), across(rng)} * extent);
+    if (t % 7 == 3) points.back() = points[points.size() - 2];  // zero area
+    if (t % 97 == 5) points.back().y = nan;
+  }
+  const auto triangles_of = [&](std::size_t first, std::size_t n) {
+    std::vector<Vec3f> p(points.begin() + std::ptrdiff_t(3 * first), points.begin() + std::ptrdiff_t(3 * (first + n)));
+    std::vector<std::array<std::uint32_t, 3>> tris;
+    for (std::uint32_t i = 0; i < n; ++i) tris.push_back({3 * i, 3 * i + 1, 3 * i + 2});
+    return test::mesh_from(std::move(p), std::move(tris));
+  };
+  const Mesh whole = triangles_of(0, 3000);
+  std::vector<Mesh> parts;
+  for (std::size_t first = 0, i = 0; first < 3000; ++i) {
+    const std::size_t n = std::min<std::size_t>(std::array{1, 3, 5, 8, 13}[i % 5], 3000 - first);
+    parts.push_back(triangles_of(first, n));
+    first += n;
+  }
+  const auto draw = [&](std::span<const Mesh> meshes, Image& img) {
+    std::vector<DrawItem> items;
+    for (const Mesh& m : meshes) items.push_back(test::unlit(m, {1, 1, 1}, Cull::Back));
+    FrameSettings s = test::settings(96, 64, 4, 2);
+    s.keep_depth = true;
+    Renderer r(s);
+    r.render(forward_camera(96, 64), {}, items, img);
+    return std::pair(r.stats(), r.depth());
+  };
+  Image one, many;
+  const auto [stats, depth] = draw(std::span(&whole, 1), one);
+  const auto [part_stats, part_depth] = draw(parts, many);
+  CHECK(one == many);
+  CHECK(depth == part_depth);
+  CHECK(std::count(depth.begin(), depth.end(), 1.0f) < std::ptrdiff_t(depth.size() / 2));  // most pixels drawn
+  for (const RenderStats& s : {stats, part_stats}) {
+    CHECK(s.triangles == 3000);
+    CHECK(s.culled == 1187);
+    CHECK(s.rejected == 1322);
+    CHECK(s.clipped == 39);
+    CHECK(s.rasterized == 523);
+  }
+}

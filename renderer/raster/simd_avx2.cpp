@@ -1,4 +1,5 @@
-// kaiten rasterizer, the tile stages (detail/tile_kernel.h) for AVX2 (no FMA: -ffp-contract=off, and the target leaves it off).
+// kaiten rasterizer, the tile stages and setup's triangle groups (detail/tile_kernel.h,
+// setup_kernel.h) for AVX2 (no FMA: -ffp-contract=off, and the target leaves it off).
 #include "detail/simd.h"
 #include "detail/coverage.h"
 
@@ -12,6 +13,7 @@
 #endif
 #define KAITEN_TILE_TARGET avx2
 #include "detail/tile_kernel.h"
+#include "detail/setup_kernel.h"
 #if defined(__clang__)
 #pragma clang attribute pop
 #else

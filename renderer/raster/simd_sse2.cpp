@@ -1,5 +1,6 @@
-// kaiten rasterizer, the tile stages (detail/tile_kernel.h) for the baseline the compiler
-// targets (SSE2 on x86-64, "vector" elsewhere): eight-lane vectors in its registers.
+// kaiten rasterizer, the tile stages and setup's triangle groups (detail/tile_kernel.h,
+// setup_kernel.h) for the baseline the compiler targets (SSE2 on x86-64, "vector"
+// elsewhere).
 #include "detail/simd.h"
 #include "detail/coverage.h"
 
@@ -12,3 +13,4 @@
 #endif
 #define KAITEN_TILE_LANES 4
 #include "detail/tile_kernel.h"
+#include "detail/setup_kernel.h"

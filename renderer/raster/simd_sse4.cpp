@@ -1,4 +1,5 @@
-// kaiten rasterizer, the tile stages (detail/tile_kernel.h) for SSE4.2.
+// kaiten rasterizer, the tile stages and setup's triangle groups (detail/tile_kernel.h,
+// setup_kernel.h) for SSE4.2.
 #include "detail/simd.h"
 #include "detail/coverage.h"
 
@@ -13,6 +14,7 @@
 #define KAITEN_TILE_TARGET sse4
 #define KAITEN_TILE_LANES 4
 #include "detail/tile_kernel.h"
+#include "detail/setup_kernel.h"
 #if defined(__clang__)
 #pragma clang attribute pop
 #else

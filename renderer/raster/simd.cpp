@@ -1,5 +1,5 @@
-// kaiten rasterizer: which SIMD target renders the tiles (raster.h, simd_targets), chosen
-// once per process from the CPU or KAITEN_SIMD.
+// kaiten rasterizer: which SIMD target sets up the triangles and renders the tiles
+// (raster.h, simd_targets), chosen once per process from the CPU or KAITEN_SIMD.
 #include "detail/simd.h"
 
 #include <algorithm>
@@ -17,6 +17,7 @@ struct Target {
   std::string_view name;
   void (*render_tile)(const Renderer::Impl&, int, Image&);
   void (*profile_tile)(const Renderer::Impl&, int, Image&, TileClock&);
+  void (*setup_group)(Renderer::Impl&, Chunk&, std::uint32_t, std::size_t, int, Cull);
   bool (*supported)();
 };
 
@@ -26,7 +27,7 @@ void init_cpu_features() {
   __builtin_cpu_init();
 #endif
 }
-#define KAITEN_TARGET(name, supported) {#name, name::render_tile, name::profile_tile, supported}
+#define KAITEN_TARGET(name, supported) {#name, name::render_tile, name::profile_tile, name::setup_group, supported}
 #if defined(__x86_64__)
 // __builtin_cpu_supports also asks the operating system whether it saves the wide registers.
 bool has_sse4() { return __builtin_cpu_supports("sse4.2") && __builtin_cpu_supports("popcnt"); }
@@ -90,6 +91,10 @@ static const Target& active() {
 std::string_view simd_target() { return active().name; }
 
 void Renderer::Impl::render_tile(int tile, Image& out) const { active().render_tile(*this, tile, out); }
+
+void Renderer::Impl::setup_group(Chunk& chunk, std::uint32_t item, std::size_t first, int n, Cull cull) {
+  active().setup_group(*this, chunk, item, first, n, cull);
+}
 
 StageTimes Renderer::profile(const Camera& camera, std::span<const Light> lights, std::span<const DrawItem> items, Image& out) {
   Impl& r = *impl_;
