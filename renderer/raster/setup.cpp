@@ -39,7 +39,7 @@ void Renderer::Impl::setup_all(bool honour_culling) {
   for (const Chunk& c : chunks) stats += c.stats;
 }
 
-__attribute__((target("avx2"))) void Renderer::Impl::submit(Chunk& chunk, const std::array<ClipVertex, 3>& v, std::uint32_t item, Cull cull) {
+void Renderer::Impl::submit(Chunk& chunk, const std::array<ClipVertex, 3>& v, std::uint32_t item, Cull cull) {
   for (const auto& cv : v)
     if (!is_finite(cv.clip)) return void(chunk.stats.rejected++);  // NaN/Inf: nothing to draw
   // Trivial reject: all three outside one side of the view frustum.
