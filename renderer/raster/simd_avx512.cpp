@@ -4,6 +4,7 @@
 #include "detail/coverage.h"
 
 #include <cstring>
+#include <immintrin.h>
 
 #if defined(__clang__)
 #pragma clang attribute push(__attribute__((target("avx512f,avx512bw,avx512dq,avx512vl"))), apply_to = function)
@@ -12,6 +13,7 @@
 #pragma GCC target("avx512f,avx512bw,avx512dq,avx512vl")
 #endif
 #define KAITEN_TILE_TARGET avx512
+#define KAITEN_TILE_PTEST  // PTEST: whether any bit of a register is set, in one instruction
 #include "detail/tile_kernel.h"
 #include "detail/setup_kernel.h"
 #if defined(__clang__)

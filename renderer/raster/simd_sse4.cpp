@@ -4,6 +4,7 @@
 #include "detail/coverage.h"
 
 #include <cstring>
+#include <immintrin.h>
 
 #if defined(__clang__)
 #pragma clang attribute push(__attribute__((target("sse4.2,popcnt"))), apply_to = function)
@@ -12,6 +13,7 @@
 #pragma GCC target("sse4.2,popcnt")
 #endif
 #define KAITEN_TILE_TARGET sse4
+#define KAITEN_TILE_PTEST  // PTEST: whether any bit of a register is set, in one instruction
 #define KAITEN_TILE_LANES 4
 #include "detail/tile_kernel.h"
 #include "detail/setup_kernel.h"

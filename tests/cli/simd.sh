@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Issue 20: a SIMD target of the tile stages (raster.h, simd_targets) forced with KAITEN_SIMD
 # renders the very bytes of the scalar reference: the benchmark's frames (9k at 1, 4 and 8
-# samples, 262k at 1080p) compared byte for byte, and every example and tutorial golden at
-# --fail 0 (not one 8-bit step). Exit 77 (a skip) when this CPU cannot run TARGET.
+# samples, 262k at 1080p, 576 large triangles at 4K) compared byte for byte, and every
+# example and tutorial golden at --fail 0 (not one 8-bit step). Exit 77 (a skip) when this CPU cannot run TARGET.
 #   simd.sh KAITEN TARGET        from the source folder
 #   simd.sh KAITEN --isolation   no instruction wider than the baseline outside the kernels
 set -euo pipefail
@@ -51,7 +51,9 @@ if [[ $state == no ]]; then
   exit 77
 fi
 n=0
-for args in "--samples 1" "--samples 4" "--samples 8" "--torus 512x256 --size 1920x1080"; do
+# The last: triangles hundreds of pixels wide, whose edge functions need 64-bit lanes (the
+# others fit 32-bit ones).
+for args in "--samples 1" "--samples 4" "--samples 8" "--torus 512x256 --size 1920x1080" "--torus 24x12 --size 3840x2160 --samples 4"; do
   n=$((n + 1))
   KAITEN_SIMD=scalar "$kaiten" bench --frames 2 $args --no-encode --output "$work/scalar-$n.png" >"$work/scalar.log"
   KAITEN_SIMD=$target "$kaiten" bench --frames 2 $args --no-encode --output "$work/$target-$n.png" >"$work/$target.log"

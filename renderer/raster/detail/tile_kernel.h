@@ -301,13 +301,23 @@ static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int 
   return v;
 }
 [[gnu::always_inline]] inline void store(float* p, F32xL v) { std::memcpy(p, &v, sizeof v); }
-// Whether a lane of a mask is set (any bit of any lane).
+// Whether a lane of a mask is set (any bit of any lane): PTEST where the target has it.
 [[gnu::always_inline]] inline bool any(I32xL m) {
+#if defined(KAITEN_TILE_PTEST) && KAITEN_TILE_LANES == 8
+  __m256i v;
+  std::memcpy(&v, &m, sizeof v);
+  return !_mm256_testz_si256(v, v);
+#elif defined(KAITEN_TILE_PTEST) && KAITEN_TILE_LANES == 4
+  __m128i v;
+  std::memcpy(&v, &m, sizeof v);
+  return !_mm_testz_si128(v, v);
+#else
   typedef std::int64_t I64xHalf __attribute__((vector_size(4 * kLanes)));
   const auto q = (I64xHalf)m;  // a vector cast keeps the bits
   std::int64_t bits = 0;
   for (int i = 0; i < kLanes / 2; ++i) bits |= q[i];
   return bits != 0;
+#endif
 }
 // 0, 1, 2 ... in the lanes.
 template <class V> [[gnu::always_inline]] inline V lane_index() {
@@ -349,73 +359,105 @@ static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int 
   const std::int64_t px0 = std::int64_t(xa) * kOne + kOne / 2;
   const std::int32_t dx0 = std::int32_t(px0 - t.X0);  // within the guard band: far inside 32 bits
   const std::int64_t bias1 = t.bias[1], bias2 = t.bias[2];
+  // The edge functions in 32-bit lanes when every value the lanes can meet fits (a
+  // triangle that is small, or small inside the tile: most of them), else 64-bit: the
+  // same integers either way. E is affine, so its largest size over the pixels the lanes
+  // visit (up to kLanes past the box's right edge) is at a corner of that rectangle.
+  bool narrow = true;
+  for (int i = 0; i < 3 && narrow; ++i) {
+    std::int64_t largest = 0;
+    for (const std::int64_t cx : {px0, std::int64_t(xb + kLanes) * kOne + kOne / 2})
+      for (const int cy : {ya, yb}) {
+        const std::int64_t e = t.a[i] * cx + t.b[i] * (std::int64_t(cy) * kOne + kOne / 2) + t.c[i];
+        largest = std::max(largest, e < 0 ? -e : e);
+      }
+    std::int64_t off_size = 1;  // the bias
+    for (int s = 0; s < ns; ++s) off_size = std::max(off_size, (off[i][s] < 0 ? -off[i][s] : off[i][s]) + 1);
+    narrow = largest + off_size + std::int64_t(kLanes) * (step[i] < 0 ? -step[i] : step[i]) < (std::int64_t(1) << 30);
+  }
   alignas(32) float l1_lanes[kLanes], l2_lanes[kLanes];
   alignas(32) std::int32_t pass_lanes[kLanes];
-  for (int y = ya; y <= yb; ++y) {
-    const std::int64_t py = std::int64_t(y) * kOne + kOne / 2;
-    std::int64_t e0 = t.a[0] * px0 + t.b[0] * py + t.c[0];  // edge functions at the first pixel's centre
-    std::int64_t e1 = t.a[1] * px0 + t.b[1] * py + t.c[1];
-    std::int64_t e2 = t.a[2] * px0 + t.b[2] * py + t.c[2];
-    // The row's pixels that can be covered: where each edge can be >= 0 at some sample,
-    // e + off_max + (x - xa) step >= 0, solved for x in double with a pixel of margin each
-    // side for its rounding. Only a bound: the lanes below test every pixel exactly.
-    int lo = xa, hi = xb;
-    const std::int64_t e_row[3] = {e0, e1, e2};
-    for (int i = 0; i < 3 && lo <= hi && wide; ++i) {
-      const std::int64_t e = e_row[i] + off_max[i];
-      if (step[i] == 0) {
-        if (e < 0) lo = hi + 1;  // parallel to the row and outside it
-        continue;
-      }
-      const double k = std::clamp(double(-e) * inv_step[i], -1e7, 1e7);  // x - xa where the edge crosses 0
-      if (step[i] > 0)
-        lo = std::max(lo, xa + int(std::floor(k)) - 1);
+  const auto rows = [&]<class EV>() {
+    using E = std::remove_cvref_t<decltype(EV{}[0])>;
+    EV lane_e[3];
+    for (int i = 0; i < 3; ++i) lane_e[i] = __builtin_convertvector(lane_step[i], EV);
+    // The sign of each lane: from the high half of a 64-bit one.
+    const auto nonnegative = [](EV v) {
+      if constexpr (sizeof(E) == 8)
+        return __builtin_convertvector(v >> 32, I32xL) >= 0;
       else
-        hi = std::min(hi, xa + int(std::ceil(k)) + 1);
+        return v >= 0;
+    };
+    for (int y = ya; y <= yb; ++y) {
+      const std::int64_t py = std::int64_t(y) * kOne + kOne / 2;
+      std::int64_t e0 = t.a[0] * px0 + t.b[0] * py + t.c[0];  // edge functions at the first pixel's centre
+      std::int64_t e1 = t.a[1] * px0 + t.b[1] * py + t.c[1];
+      std::int64_t e2 = t.a[2] * px0 + t.b[2] * py + t.c[2];
+      // The row's pixels that can be covered: where each edge can be >= 0 at some sample,
+      // e + off_max + (x - xa) step >= 0, solved for x in double with a pixel of margin each
+      // side for its rounding. Only a bound: the lanes below test every pixel exactly.
+      int lo = xa, hi = xb;
+      const std::int64_t e_row[3] = {e0, e1, e2};
+      for (int i = 0; i < 3 && lo <= hi && wide; ++i) {
+        const std::int64_t e = e_row[i] + off_max[i];
+        if (step[i] == 0) {
+          if (e < 0) lo = hi + 1;  // parallel to the row and outside it
+          continue;
+        }
+        const double k = std::clamp(double(-e) * inv_step[i], -1e7, 1e7);  // x - xa where the edge crosses 0
+        if (step[i] > 0)
+          lo = std::max(lo, xa + int(std::floor(k)) - 1);
+        else
+          hi = std::min(hi, xa + int(std::ceil(k)) + 1);
+      }
+      if (lo > hi) continue;
+      e0 += (lo - xa) * step[0], e1 += (lo - xa) * step[1], e2 += (lo - xa) * step[2];
+      const float dzy = t.dzdy * float(py - t.Y0);
+      const int ly = y - ty0;
+      for (int x = lo; x <= hi; x += kLanes, e0 += kLanes * step[0], e1 += kLanes * step[1], e2 += kLanes * step[2]) {
+        const EV E0 = E(e0) + lane_e[0], E1 = E(e1) + lane_e[1], E2 = E(e2) + lane_e[2];
+        const I32xL inside = lane32 < (hi - x + 1);  // lanes past the span's end cover nothing
+        I32xL covered[NS];
+        I32xL covered_any = inside & 0;
+        for (int s = 0; s < ns; ++s) {
+          const EV all = ns == 1 ? (E0 | E1 | E2) : ((E0 + E(off[0][s])) | (E1 + E(off[1][s])) | (E2 + E(off[2][s])));
+          covered[s] = nonnegative(all) & inside;
+          covered_any |= covered[s];
+        }
+        if (!any(covered_any)) continue;
+        const int lx = x - tx0;
+        const F32xL dxc = __builtin_convertvector(dx0 + (x - xa) * std::int32_t(kOne) + lane32 * std::int32_t(kOne), F32xL);
+        const F32xL zc = (t.z0 + t.dzdx * dxc) + dzy;  // depth at the centres
+        I32xL pass = inside & 0;
+        for (int s = 0; s < ns; ++s) {
+          float* d = depth + std::size_t(s) * kPlane + std::size_t(ly) * kTile + std::size_t(lx);
+          const F32xL zs = ns == 1 ? zc : (zc + zs_dx[s]) + zs_dy[s];
+          const F32xL stored = load(d);
+          const I32xL nearer = covered[s] & (zs < stored);  // keep the nearer fragment
+          const I32xL kept = (nearer & (I32xL)zs) | (~nearer & (I32xL)stored);
+          store(d, (F32xL)kept);
+          pass |= nearer & (1 << s);
+        }
+        if (!any(pass)) continue;
+        std::memcpy(pass_lanes, &pass, sizeof pass);
+        const EV E1b = E1 + E(bias1), E2b = E2 + E(bias2);
+        const F32xL l1 = __builtin_convertvector(E1b, F32xL) * t.inv_area, l2 = __builtin_convertvector(E2b, F32xL) * t.inv_area;
+        std::memcpy(l1_lanes, &l1, sizeof l1);
+        std::memcpy(l2_lanes, &l2, sizeof l2);
+        for (int i = 0; i < kLanes; ++i) {  // queue the lanes that passed, without branches
+          const int k = batch.n;
+          batch.x[k] = std::uint16_t(lx + i), batch.y[k] = std::uint16_t(ly), batch.mask[k] = std::uint8_t(pass_lanes[i]);
+          batch.l1[k] = l1_lanes[i], batch.l2[k] = l2_lanes[i];
+          batch.n += pass_lanes[i] != 0;
+        }
+        if (batch.n > Batch::kSize - kLanes) flush<NS, Shade>(r, t, batch, color);
+      }
     }
-    if (lo > hi) continue;
-    e0 += (lo - xa) * step[0], e1 += (lo - xa) * step[1], e2 += (lo - xa) * step[2];
-    const float dzy = t.dzdy * float(py - t.Y0);
-    const int ly = y - ty0;
-    for (int x = lo; x <= hi; x += kLanes, e0 += kLanes * step[0], e1 += kLanes * step[1], e2 += kLanes * step[2]) {
-      const I64xL E0 = e0 + lane_step[0], E1 = e1 + lane_step[1], E2 = e2 + lane_step[2];
-      const I32xL inside = lane32 < (hi - x + 1);  // lanes past the span's end cover nothing
-      I32xL covered[NS];
-      I32xL covered_any = inside & 0;
-      for (int s = 0; s < ns; ++s) {
-        const I64xL all = ns == 1 ? (E0 | E1 | E2) : ((E0 + off[0][s]) | (E1 + off[1][s]) | (E2 + off[2][s]));
-        covered[s] = (__builtin_convertvector(all >> 32, I32xL) >= 0) & inside;  // the sign, from the high half
-        covered_any |= covered[s];
-      }
-      if (!any(covered_any)) continue;
-      const int lx = x - tx0;
-      const F32xL dxc = __builtin_convertvector(dx0 + (x - xa) * std::int32_t(kOne) + lane32 * std::int32_t(kOne), F32xL);
-      const F32xL zc = (t.z0 + t.dzdx * dxc) + dzy;  // depth at the centres
-      I32xL pass = inside & 0;
-      for (int s = 0; s < ns; ++s) {
-        float* d = depth + std::size_t(s) * kPlane + std::size_t(ly) * kTile + std::size_t(lx);
-        const F32xL zs = ns == 1 ? zc : (zc + zs_dx[s]) + zs_dy[s];
-        const F32xL stored = load(d);
-        const I32xL nearer = covered[s] & (zs < stored);  // keep the nearer fragment
-        const I32xL kept = (nearer & (I32xL)zs) | (~nearer & (I32xL)stored);
-        store(d, (F32xL)kept);
-        pass |= nearer & (1 << s);
-      }
-      if (!any(pass)) continue;
-      std::memcpy(pass_lanes, &pass, sizeof pass);
-      const I64xL E1b = E1 + bias1, E2b = E2 + bias2;
-      const F32xL l1 = __builtin_convertvector(E1b, F32xL) * t.inv_area, l2 = __builtin_convertvector(E2b, F32xL) * t.inv_area;
-      std::memcpy(l1_lanes, &l1, sizeof l1);
-      std::memcpy(l2_lanes, &l2, sizeof l2);
-      for (int i = 0; i < kLanes; ++i) {  // queue the lanes that passed, without branches
-        const int k = batch.n;
-        batch.x[k] = std::uint16_t(lx + i), batch.y[k] = std::uint16_t(ly), batch.mask[k] = std::uint8_t(pass_lanes[i]);
-        batch.l1[k] = l1_lanes[i], batch.l2[k] = l2_lanes[i];
-        batch.n += pass_lanes[i] != 0;
-      }
-      if (batch.n > Batch::kSize - kLanes) flush<NS, Shade>(r, t, batch, color);
-    }
-  }
+  };
+  if (narrow)
+    rows.template operator()<I32xL>();
+  else
+    rows.template operator()<I64xL>();
 }
 
 #endif
@@ -489,4 +531,5 @@ void profile_tile(const Renderer::Impl& r, int tile, Image& out, TileClock& cloc
 
 #undef KAITEN_LANES
 #undef KAITEN_TILE_LANES
+#undef KAITEN_TILE_PTEST
 #pragma GCC diagnostic pop
