@@ -14,6 +14,7 @@
 #endif
 #define KAITEN_TILE_TARGET avx512
 #define KAITEN_TILE_PTEST  // PTEST: whether any bit of a register is set, in one instruction
+#define KAITEN_TILE_PERMUTE  // VPERMD: the passing lanes packed by a table
 #include "detail/tile_kernel.h"
 #include "detail/setup_kernel.h"
 #if defined(__clang__)

@@ -162,8 +162,7 @@ struct Batch {
   static constexpr int kSize = 256;
   int n = 0;
   alignas(32) float l1[kSize], l2[kSize];  // screen-space barycentrics of vertices 1, 2
-  std::uint16_t x[kSize], y[kSize];        // in the tile
-  std::uint8_t mask[kSize];                // samples that passed the depth test
+  std::uint32_t where[kSize];              // x | y << 8 in the tile | the samples that passed the depth test << 16
 };
 
 }  // namespace pipeline

@@ -188,8 +188,9 @@ static void shade_batch(const Renderer::Impl& r, const SetupTriangle& t, Batch& 
   }
   constexpr unsigned all = (1u << NS) - 1;
   for (int i = 0; i < count; ++i) {  // write the samples that passed: inside a surface, all of them
-    std::uint32_t* px = color + (std::size_t(batch.y[i]) * kTile + batch.x[i]) * std::size_t(NS);
-    const unsigned mask = batch.mask[i];
+    const std::uint32_t where = batch.where[i];
+    std::uint32_t* px = color + (std::size_t((where >> 8) & 0xff) * kTile + (where & 0xff)) * std::size_t(NS);
+    const unsigned mask = where >> 16;
     if (mask == all) {
       for (int sidx = 0; sidx < NS; ++sidx) px[sidx] = rgba[i];
       continue;
@@ -254,7 +255,7 @@ static void resolve(const Renderer::Impl& r, const std::uint32_t* color, int tx0
 [[gnu::always_inline]] inline void queue(Batch& batch, int lx, int ly, unsigned pass, std::int64_t e1, std::int64_t e2,
                                          float inv_area) {
   const int i = batch.n++;
-  batch.x[i] = std::uint16_t(lx), batch.y[i] = std::uint16_t(ly), batch.mask[i] = std::uint8_t(pass);
+  batch.where[i] = std::uint32_t(lx) | std::uint32_t(ly) << 8 | pass << 16;
   batch.l1[i] = float(e1) * inv_area, batch.l2[i] = float(e2) * inv_area;
 }
 
@@ -326,6 +327,46 @@ template <class V> [[gnu::always_inline]] inline V lane_index() {
   return v;
 }
 
+// The lanes that passed, queued in order: packed to the front of each vector with a
+// permutation looked up by their mask (AVX2 and wider), else one by one without branches.
+// The batch has room for a whole vector past its count (flush keeps it so).
+#if defined(KAITEN_TILE_PERMUTE) && KAITEN_TILE_LANES == 8
+// For each mask of 8 lanes: the indices of its set lanes in order, 3 bits each, low first.
+constexpr std::array<std::uint32_t, 256> kPackedLanes = [] {
+  std::array<std::uint32_t, 256> table{};
+  for (unsigned m = 0; m < 256; ++m)
+    for (unsigned lane = 0, k = 0; lane < 8; ++lane)
+      if (m & (1u << lane)) table[m] |= lane << (3 * k++);
+  return table;
+}();
+#endif
+[[gnu::always_inline]] inline void queue_lanes(Batch& batch, I32xL where, I32xL passed, F32xL l1, F32xL l2) {
+  const int n = batch.n;
+#if defined(KAITEN_TILE_PERMUTE) && KAITEN_TILE_LANES == 8
+  __m256i w, p;
+  __m256 a, b;
+  std::memcpy(&w, &where, sizeof w), std::memcpy(&p, &passed, sizeof p), std::memcpy(&a, &l1, sizeof a), std::memcpy(&b, &l2, sizeof b);
+  const unsigned bits = unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(p)));
+  const __m256i index = _mm256_and_si256(
+      _mm256_srlv_epi32(_mm256_set1_epi32(int(kPackedLanes[bits])), _mm256_setr_epi32(0, 3, 6, 9, 12, 15, 18, 21)), _mm256_set1_epi32(7));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(batch.where + n), _mm256_permutevar8x32_epi32(w, index));
+  _mm256_storeu_ps(batch.l1 + n, _mm256_permutevar8x32_ps(a, index));
+  _mm256_storeu_ps(batch.l2 + n, _mm256_permutevar8x32_ps(b, index));
+  batch.n = n + __builtin_popcount(bits);
+#else
+  alignas(32) std::int32_t where_lanes[kLanes], passed_lanes[kLanes];
+  alignas(32) float l1_lanes[kLanes], l2_lanes[kLanes];
+  std::memcpy(where_lanes, &where, sizeof where), std::memcpy(passed_lanes, &passed, sizeof passed);
+  std::memcpy(l1_lanes, &l1, sizeof l1), std::memcpy(l2_lanes, &l2, sizeof l2);
+  int k = n;
+  for (int i = 0; i < kLanes; ++i) {
+    batch.where[k] = std::uint32_t(where_lanes[i]), batch.l1[k] = l1_lanes[i], batch.l2[k] = l2_lanes[i];
+    k += passed_lanes[i] != 0;
+  }
+  batch.n = k;
+#endif
+}
+
 // Coverage and depth, kLanes pixels of a row at once: the edge functions of the pixels
 // (and of their samples) tested together, their depths computed, tested against
 // the tile's and written where it passes; then the fragments with a passing sample queued.
@@ -375,8 +416,6 @@ static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int 
     for (int s = 0; s < ns; ++s) off_size = std::max(off_size, (off[i][s] < 0 ? -off[i][s] : off[i][s]) + 1);
     narrow = largest + off_size + std::int64_t(kLanes) * (step[i] < 0 ? -step[i] : step[i]) < (std::int64_t(1) << 30);
   }
-  alignas(32) float l1_lanes[kLanes], l2_lanes[kLanes];
-  alignas(32) std::int32_t pass_lanes[kLanes];
   const auto rows = [&]<class EV>() {
     using E = std::remove_cvref_t<decltype(EV{}[0])>;
     EV lane_e[3];
@@ -439,17 +478,9 @@ static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int 
           pass |= nearer & (1 << s);
         }
         if (!any(pass)) continue;
-        std::memcpy(pass_lanes, &pass, sizeof pass);
         const EV E1b = E1 + E(bias1), E2b = E2 + E(bias2);
         const F32xL l1 = __builtin_convertvector(E1b, F32xL) * t.inv_area, l2 = __builtin_convertvector(E2b, F32xL) * t.inv_area;
-        std::memcpy(l1_lanes, &l1, sizeof l1);
-        std::memcpy(l2_lanes, &l2, sizeof l2);
-        for (int i = 0; i < kLanes; ++i) {  // queue the lanes that passed, without branches
-          const int k = batch.n;
-          batch.x[k] = std::uint16_t(lx + i), batch.y[k] = std::uint16_t(ly), batch.mask[k] = std::uint8_t(pass_lanes[i]);
-          batch.l1[k] = l1_lanes[i], batch.l2[k] = l2_lanes[i];
-          batch.n += pass_lanes[i] != 0;
-        }
+        queue_lanes(batch, (lx + lane32) | (ly << 8) | (pass << 16), pass != 0, l1, l2);
         if (batch.n > Batch::kSize - kLanes) flush<NS, Shade>(r, t, batch, color);
       }
     }
@@ -532,4 +563,5 @@ void profile_tile(const Renderer::Impl& r, int tile, Image& out, TileClock& cloc
 #undef KAITEN_LANES
 #undef KAITEN_TILE_LANES
 #undef KAITEN_TILE_PTEST
+#undef KAITEN_TILE_PERMUTE
 #pragma GCC diagnostic pop
