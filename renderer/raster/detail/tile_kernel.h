@@ -176,6 +176,18 @@ static void shade_batch(const Renderer::Impl& r, const SetupTriangle& t, Batch& 
   }
   alignas(64) std::uint32_t rgba[N];  // encoded
   if (r.settings.encoding == Encoding::Raw) {
+#ifndef KAITEN_TILE_SCALAR
+    for (int i = 0; i < n; i += kLanes) {  // encode_raw in lanes (GCC leaves the loop below scalar)
+      const auto channel = [&](const float* c) {
+        F32xL v;
+        std::memcpy(&v, c + i, sizeof v);
+        v = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;  // clamped to [0, 1] first (NaN to 0)
+        return __builtin_convertvector(v * 255.0f + 0.5f, I32xL);  // truncated, as the cast below
+      };
+      const I32xL out = channel(red) | channel(green) << 8 | channel(blue) << 16 | std::int32_t(0xff000000u);
+      std::memcpy(rgba + i, &out, sizeof out);
+    }
+#else
     KAITEN_LANES(i) {  // encode_raw, branch-free: clamped to [0, 1] first (NaN to 0)
       const float cr = red[i] > 0.0f ? (red[i] < 1.0f ? red[i] : 1.0f) : 0.0f;
       const float cg = green[i] > 0.0f ? (green[i] < 1.0f ? green[i] : 1.0f) : 0.0f;
@@ -183,6 +195,7 @@ static void shade_batch(const Renderer::Impl& r, const SetupTriangle& t, Batch& 
       rgba[i] = std::uint32_t(std::int32_t(cr * 255.0f + 0.5f)) | std::uint32_t(std::int32_t(cg * 255.0f + 0.5f)) << 8 |
                 std::uint32_t(std::int32_t(cb * 255.0f + 0.5f)) << 16 | 0xff000000u;
     }
+#endif
   } else {
     encode_planes(red, green, blue, rgba, std::size_t(count), Encoding::Srgb);
   }
