@@ -9,5 +9,6 @@
 
 #define KAITEN_TILE_SCALAR
 #define KAITEN_TILE_TARGET scalar
+#define KAITEN_TILE_SHADE_BLOCK 1  // floats in a register (none: no padding)
 #include "detail/tile_kernel.h"
 #include "detail/setup_kernel.h"

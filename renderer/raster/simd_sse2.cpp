@@ -8,6 +8,7 @@
 
 #if defined(__x86_64__)
 #define KAITEN_TILE_TARGET sse2
+#define KAITEN_TILE_SHADE_BLOCK 4  // floats in a register
 #else
 #define KAITEN_TILE_TARGET vector
 #endif

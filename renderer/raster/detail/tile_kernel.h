@@ -44,8 +44,12 @@ constexpr std::size_t kPlane = std::size_t(kTile) * kTile + kLanes;
 
 // The shading loops run over whole blocks of kBlock fragments (a batch is padded with
 // harmless ones: vertex 0's), so each compiles to whole vectors and no remainder loop.
-// n is the padded count.
-constexpr int kBlock = 16;
+// n is the padded count. A block is one register of floats (the target file says how
+// many): small triangles queue a few fragments a batch, and every padded lane is shaded.
+#ifndef KAITEN_TILE_SHADE_BLOCK
+#define KAITEN_TILE_SHADE_BLOCK 8
+#endif
+constexpr int kBlock = KAITEN_TILE_SHADE_BLOCK;
 #define KAITEN_LANES(i) \
   for (int block_ = 0; block_ < n; block_ += kBlock) for (int i = block_; i < block_ + kBlock; ++i)
 
@@ -177,6 +181,7 @@ static void shade_batch(const Renderer::Impl& r, const SetupTriangle& t, Batch& 
   alignas(64) std::uint32_t rgba[N];  // encoded
   if (r.settings.encoding == Encoding::Raw) {
 #ifndef KAITEN_TILE_SCALAR
+    static_assert(kBlock % kLanes == 0, "the padded count is whole vectors");
     for (int i = 0; i < n; i += kLanes) {  // encode_raw in lanes (GCC leaves the loop below scalar)
       const auto channel = [&](const float* c) {
         F32xL v;
@@ -577,4 +582,5 @@ void profile_tile(const Renderer::Impl& r, int tile, Image& out, TileClock& cloc
 #undef KAITEN_TILE_LANES
 #undef KAITEN_TILE_PTEST
 #undef KAITEN_TILE_PERMUTE
+#undef KAITEN_TILE_SHADE_BLOCK
 #pragma GCC diagnostic pop
