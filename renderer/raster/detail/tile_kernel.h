@@ -70,7 +70,7 @@ static void power_in_place(float* x, int n, float e) {
 
 // A Vec3 attribute of the triangle's vertices interpolated into three arrays.
 [[gnu::always_inline]] inline void interpolate(const Vec3f& a, const Vec3f& b, const Vec3f& c, const float* b0, const float* b1,
-                        const float* b2, int n, float* ox, float* oy, float* oz) {
+                        const float* b2, int n, float* __restrict ox, float* __restrict oy, float* __restrict oz) {
   KAITEN_LANES(i) {
     ox[i] = a.x * b0[i] + b.x * b1[i] + c.x * b2[i];
     oy[i] = a.y * b0[i] + b.y * b1[i] + c.y * b2[i];
@@ -78,16 +78,43 @@ static void power_in_place(float* x, int n, float e) {
   }
 }
 
-[[gnu::always_inline]] inline void fill(float* x, int n, float v) {
+[[gnu::always_inline]] inline void fill(float* __restrict x, int n, float v) {
   KAITEN_LANES(i) x[i] = v;
 }
 
-// The shading stage: a batch of one triangle's fragments, structure of arrays.
+// The shading stage, in two steps. A triangle's fragments (Batch) are interpolated as
+// soon as its coverage is done: perspective-correct weights, then the attributes its
+// material reads, appended to the tile's Fragments; those of several triangles of one
+// item are then lit, encoded and written together, so that small triangles, a few
+// fragments each, still fill whole vectors. The same operations on each fragment as one
+// batch per triangle gave, and the writes in the order the fragments passed the depth
+// test. They are lit once kShadeAt wait (more would not stay in the first-level cache).
+struct Fragments {
+  static constexpr int kSize = Batch::kSize;
+  static constexpr int kShadeAt = 64;
+  int n = 0;
+  std::uint32_t item = 0;
+  std::uint32_t where[kSize];  // as Batch::where
+  alignas(64) float red[kSize], green[kSize], blue[kSize];  // the surface colour
+  alignas(64) float u[kSize], v[kSize];                      // texture coordinates
+  alignas(64) float dx[kSize], dy[kSize], dz[kSize], sx[kSize], sy[kSize], sz[kSize];  // Gouraud light
+  alignas(64) float nx[kSize], ny[kSize], nz[kSize], flip[kSize];  // the normal, and its side
+  alignas(64) float px[kSize], py[kSize], pz[kSize];               // the world position
+};
+
+[[gnu::always_inline]] inline int padded(int count) { return (count + kBlock - 1) / kBlock * kBlock; }
+
+template <int NS> static void shade_fragments(const Renderer::Impl& r, Fragments& f, std::uint32_t* color);
+
+// A triangle's fragments interpolated into f (lit first if f holds another item's, or
+// has no room), and f lit once enough wait.
 template <int NS>
-static void shade_batch(const Renderer::Impl& r, const SetupTriangle& t, Batch& batch, std::uint32_t* color) {
+static void interpolate_batch(const Renderer::Impl& r, const SetupTriangle& t, Batch& batch, Fragments& f, std::uint32_t* color) {
   constexpr int N = Batch::kSize;
   const int count = batch.n;
-  const int n = (count + kBlock - 1) / kBlock * kBlock;
+  const int n = padded(count);
+  if (f.n > 0 && (f.item != t.item || f.n + n > Fragments::kSize)) shade_fragments<NS>(r, f, color);
+  f.item = t.item;
   for (int i = count; i < n; ++i) batch.l1[i] = 0, batch.l2[i] = 0;
   batch.n = 0;
   const Material& m = r.items[t.item].material;
@@ -101,7 +128,10 @@ static void shade_batch(const Renderer::Impl& r, const SetupTriangle& t, Batch& 
     const float inv = 1.0f / (p0 + p1 + p2);
     b0[i] = p0 * inv, b1[i] = p1 * inv, b2[i] = p2 * inv;
   }
-  alignas(64) float red[N], green[N], blue[N];  // the surface colour, then the shaded colour
+  const int o = f.n;
+  float* __restrict red = f.red + o;
+  float* __restrict green = f.green + o;
+  float* __restrict blue = f.blue + o;
   if (m.vertex_colors) {
     interpolate(v0.color, v1.color, v2.color, b0, b1, b2, n, red, green, blue);
     KAITEN_LANES(i) red[i] *= m.base_color.x, green[i] *= m.base_color.y, blue[i] *= m.base_color.z;
@@ -111,6 +141,46 @@ static void shade_batch(const Renderer::Impl& r, const SetupTriangle& t, Batch& 
   if (m.texture || m.checker.scale > 0) {
     KAITEN_LANES(i) {
       const Vec2f uv = v0.uv * b0[i] + v1.uv * b1[i] + v2.uv * b2[i];
+      f.u[o + i] = uv.x, f.v[o + i] = uv.y;
+    }
+  }
+  if (m.shading == Shading::Gouraud) {
+    interpolate(v0.lit_diffuse, v1.lit_diffuse, v2.lit_diffuse, b0, b1, b2, n, f.dx + o, f.dy + o, f.dz + o);
+    interpolate(v0.lit_specular, v1.lit_specular, v2.lit_specular, b0, b1, b2, n, f.sx + o, f.sy + o, f.sz + o);
+  } else if (m.shading == Shading::Flat || m.shading == Shading::Phong) {
+    if (m.shading == Shading::Phong) {
+      interpolate(v0.normal, v1.normal, v2.normal, b0, b1, b2, n, f.nx + o, f.ny + o, f.nz + o);
+      fill(f.flip + o, n, t.back_facing ? -1.0f : 1.0f);  // two-sided: a back face is lit from its side
+    } else {
+      fill(f.nx + o, n, t.face_normal.x), fill(f.ny + o, n, t.face_normal.y), fill(f.nz + o, n, t.face_normal.z);
+    }
+    interpolate(v0.world, v1.world, v2.world, b0, b1, b2, n, f.px + o, f.py + o, f.pz + o);
+  }
+  std::memcpy(f.where + o, batch.where, sizeof(std::uint32_t) * std::size_t(count));
+  f.n = o + count;
+  if (f.n >= Fragments::kShadeAt) shade_fragments<NS>(r, f, color);
+}
+
+// The fragments of f lit, encoded and written into the tile's samples; f is empty after.
+template <int NS> static void shade_fragments(const Renderer::Impl& r, Fragments& f, std::uint32_t* color) {
+  constexpr int N = Fragments::kSize;
+  const int count = f.n;
+  const int n = padded(count);
+  f.n = 0;
+  const Material& m = r.items[f.item].material;
+  // The loops run on local arrays (aligned, and not aliased: GCC vectorizes them as it
+  // does not the same loops on f's members), copied from f with their padding cleared.
+  const auto local = [&](float* to, const float* from) {
+    std::memcpy(to, from, sizeof(float) * std::size_t(count));
+    std::fill(to + count, to + n, 0.0f);  // harmless lanes, never written
+  };
+  alignas(64) float red[N], green[N], blue[N];
+  local(red, f.red), local(green, f.green), local(blue, f.blue);
+  if (m.texture || m.checker.scale > 0) {
+    alignas(64) float tu[N], tv[N];
+    local(tu, f.u), local(tv, f.v);
+    KAITEN_LANES(i) {
+      const Vec2f uv{tu[i], tv[i]};
       Vec3f c{red[i], green[i], blue[i]};
       if (m.texture) c = hadamard(c, m.texture->sample(uv, m.filter));
       if (m.checker.scale > 0) {
@@ -123,23 +193,20 @@ static void shade_batch(const Renderer::Impl& r, const SetupTriangle& t, Batch& 
   }
   if (m.shading == Shading::Gouraud) {
     alignas(64) float dx[N], dy[N], dz[N], sx[N], sy[N], sz[N];
-    interpolate(v0.lit_diffuse, v1.lit_diffuse, v2.lit_diffuse, b0, b1, b2, n, dx, dy, dz);
-    interpolate(v0.lit_specular, v1.lit_specular, v2.lit_specular, b0, b1, b2, n, sx, sy, sz);
+    local(dx, f.dx), local(dy, f.dy), local(dz, f.dz), local(sx, f.sx), local(sy, f.sy), local(sz, f.sz);
     KAITEN_LANES(i)
       red[i] = red[i] * dx[i] + sx[i], green[i] = green[i] * dy[i] + sy[i], blue[i] = blue[i] * dz[i] + sz[i];
   } else if (m.shading == Shading::Flat || m.shading == Shading::Phong) {
     alignas(64) float nx[N], ny[N], nz[N], px[N], py[N], pz[N], vx[N], vy[N], vz[N];
+    local(nx, f.nx), local(ny, f.ny), local(nz, f.nz), local(px, f.px), local(py, f.py), local(pz, f.pz);
     if (m.shading == Shading::Phong) {
-      interpolate(v0.normal, v1.normal, v2.normal, b0, b1, b2, n, nx, ny, nz);
-      const float flip = t.back_facing ? -1.0f : 1.0f;  // two-sided: a back face is lit from its side
+      alignas(64) float flip[N];
+      local(flip, f.flip);
       KAITEN_LANES(i) {
-        const float k = flip / std::sqrt(nx[i] * nx[i] + ny[i] * ny[i] + nz[i] * nz[i]);
+        const float k = flip[i] / std::sqrt(nx[i] * nx[i] + ny[i] * ny[i] + nz[i] * nz[i]);
         nx[i] *= k, ny[i] *= k, nz[i] *= k;
       }
-    } else {
-      fill(nx, n, t.face_normal.x), fill(ny, n, t.face_normal.y), fill(nz, n, t.face_normal.z);
     }
-    interpolate(v0.world, v1.world, v2.world, b0, b1, b2, n, px, py, pz);
     const Vec3f eye = r.eye;
     KAITEN_LANES(i) {  // V: towards the eye
       vx[i] = eye.x - px[i], vy[i] = eye.y - py[i], vz[i] = eye.z - pz[i];
@@ -205,8 +272,8 @@ static void shade_batch(const Renderer::Impl& r, const SetupTriangle& t, Batch& 
     encode_planes(red, green, blue, rgba, std::size_t(count), Encoding::Srgb);
   }
   constexpr unsigned all = (1u << NS) - 1;
-  for (int i = 0; i < count; ++i) {  // write the samples that passed: inside a surface, all of them
-    const std::uint32_t where = batch.where[i];
+  for (int i = 0; i < count; ++i) {  // write the samples that passed, in order: inside a surface, all of them
+    const std::uint32_t where = f.where[i];
     std::uint32_t* px = color + (std::size_t((where >> 8) & 0xff) * kTile + (where & 0xff)) * std::size_t(NS);
     const unsigned mask = where >> 16;
     if (mask == all) {
@@ -279,9 +346,10 @@ static void resolve(const Renderer::Impl& r, const std::uint32_t* color, int tx0
 
 // The fragments queued, shaded; or, when only coverage is timed (TileClock), dropped.
 template <int NS, bool Shade>
-[[gnu::always_inline]] inline void flush(const Renderer::Impl& r, const SetupTriangle& t, Batch& batch, std::uint32_t* color) {
+[[gnu::always_inline]] inline void flush(const Renderer::Impl& r, const SetupTriangle& t, Batch& batch, Fragments& frags,
+                                         std::uint32_t* color) {
   if constexpr (Shade)
-    shade_batch<NS>(r, t, batch, color);
+    interpolate_batch<NS>(r, t, batch, frags, color);
   else
     batch.n = 0;
 }
@@ -291,7 +359,7 @@ template <int NS, bool Shade>
 // Coverage and depth, pixel by pixel: the reference.
 template <int NS, bool Shade>
 static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int ty0, int tx1, int ty1, float* depth,
-                  Batch& batch, std::uint32_t* color) {
+                  Batch& batch, Fragments& frags, std::uint32_t* color) {
   constexpr int ns = NS;
   r.raster<NS>(t, tx0, ty0, tx1, ty1, [&](int x, int y, unsigned mask, std::int64_t e1, std::int64_t e2) {
     const int lx = x - tx0, ly = y - ty0;
@@ -308,7 +376,7 @@ static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int 
     }
     if (!pass) return;
     queue(batch, lx, ly, pass, e1, e2, t.inv_area);
-    if (batch.n == Batch::kSize) flush<NS, Shade>(r, t, batch, color);
+    if (batch.n == Batch::kSize) flush<NS, Shade>(r, t, batch, frags, color);
   });
 }
 
@@ -390,7 +458,7 @@ constexpr std::array<std::uint32_t, 256> kPackedLanes = [] {
 // the tile's and written where it passes; then the fragments with a passing sample queued.
 template <int NS, bool Shade>
 static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int ty0, int tx1, int ty1, float* depth,
-                  Batch& batch, std::uint32_t* color) {
+                  Batch& batch, Fragments& frags, std::uint32_t* color) {
   const int xa = std::max(t.x0, tx0), xb = std::min(t.x1, tx1);
   const int ya = std::max(t.y0, ty0), yb = std::min(t.y1, ty1);
   if (xa > xb || ya > yb) return;
@@ -499,7 +567,7 @@ static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int 
         const EV E1b = E1 + E(bias1), E2b = E2 + E(bias2);
         const F32xL l1 = __builtin_convertvector(E1b, F32xL) * t.inv_area, l2 = __builtin_convertvector(E2b, F32xL) * t.inv_area;
         queue_lanes(batch, (lx + lane32) | (ly << 8) | (pass << 16), pass != 0, l1, l2);
-        if (batch.n > Batch::kSize - kLanes) flush<NS, Shade>(r, t, batch, color);
+        if (batch.n > Batch::kSize - kLanes) flush<NS, Shade>(r, t, batch, frags, color);
       }
     }
   };
@@ -537,15 +605,18 @@ template <int NS, bool Shade> static void render_tile_n(const Renderer::Impl& r,
   thread_local std::vector<std::uint32_t> color;
   thread_local std::vector<float> depth;
   thread_local Batch batch;
+  thread_local Fragments frags;
+  frags.n = 0;
   color.assign(std::size_t(kTile) * kTile * std::size_t(ns), clear);
   depth.assign(kPlane * std::size_t(ns), 1.0f);
   for (const Chunk& chunk : r.chunks) {
     for (std::uint32_t index : chunk.bins[std::size_t(tile)]) {
       const SetupTriangle& t = chunk.triangles[index];
-      cover<NS, Shade>(r, t, tx0, ty0, tx1, ty1, depth.data(), batch, color.data());
-      if (batch.n) flush<NS, Shade>(r, t, batch, color.data());
+      cover<NS, Shade>(r, t, tx0, ty0, tx1, ty1, depth.data(), batch, frags, color.data());
+      if (batch.n) flush<NS, Shade>(r, t, batch, frags, color.data());
     }
   }
+  if (Shade && frags.n) shade_fragments<NS>(r, frags, color.data());
   const Clock::time_point covered = clock ? Clock::now() : Clock::time_point{};
   resolve<NS>(r, color.data(), tx0, ty0, tx1, ty1, out);
   if (settings.keep_depth) {
