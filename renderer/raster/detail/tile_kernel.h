@@ -472,9 +472,9 @@ static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int 
     lane_step[i] = lane64 * step[i];
     for (int s = 0; s < ns; ++s) off[i][s] = std::int64_t(t.a[i]) * r.samples[s][0] + std::int64_t(t.b[i]) * r.samples[s][1];
   }
-  // Rows wider than the lanes are first cut to the span the triangle can cover (below);
-  // a narrower one is a single group of lanes anyway.
-  const bool wide = xb - xa + 1 > kLanes;
+  // Rows wider than two groups of lanes are first cut to the span the triangle can cover
+  // (below); testing one or two groups costs less than solving for the span (measured).
+  const bool wide = xb - xa + 1 > 2 * kLanes;
   std::int64_t off_max[3] = {};  // each edge's largest sample offset (0 at one sample)
   double inv_step[3] = {};
   for (int i = 0; i < 3 && wide; ++i) {
