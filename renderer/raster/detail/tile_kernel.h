@@ -94,6 +94,7 @@ struct Fragments {
   static constexpr int kShadeAt = 64;
   int n = 0;
   std::uint32_t item = 0;
+  std::size_t stride = 0;      // pixels from one row of the samples' buffer to the next
   std::uint32_t where[kSize];  // as Batch::where
   alignas(64) float red[kSize], green[kSize], blue[kSize];  // the surface colour
   alignas(64) float u[kSize], v[kSize];                      // texture coordinates
@@ -274,7 +275,7 @@ template <int NS> static void shade_fragments(const Renderer::Impl& r, Fragments
   constexpr unsigned all = (1u << NS) - 1;
   for (int i = 0; i < count; ++i) {  // write the samples that passed, in order: inside a surface, all of them
     const std::uint32_t where = f.where[i];
-    std::uint32_t* px = color + (std::size_t((where >> 8) & 0xff) * kTile + (where & 0xff)) * std::size_t(NS);
+    std::uint32_t* px = color + (std::size_t((where >> 8) & 0xff) * f.stride + (where & 0xff)) * std::size_t(NS);
     const unsigned mask = where >> 16;
     if (mask == all) {
       for (int sidx = 0; sidx < NS; ++sidx) px[sidx] = rgba[i];
@@ -290,16 +291,13 @@ template <int NS> static void shade_fragments(const Renderer::Impl& r, Fragments
 // and alpha counts them.
 template <int NS>
 static void resolve(const Renderer::Impl& r, const std::uint32_t* color, int tx0, int ty0, int tx1, int ty1, Image& out) {
+  static_assert(NS > 1, "one sample is written into the image in place");
   constexpr int ns = NS;
   const bool transparent = r.settings.transparent;
   const float* decoded = decode_table(Encoding::Srgb);
   for (int y = ty0; y <= ty1; ++y) {
     std::uint8_t* dst = out.pixel(tx0, y);
     const std::uint32_t* row = color + std::size_t(y - ty0) * kTile * std::size_t(ns);
-    if (ns == 1) {  // one sample: the row is already the answer
-      std::memcpy(dst, row, std::size_t(tx1 - tx0 + 1) * 4);
-      continue;
-    }
     for (int x = tx0; x <= tx1; ++x, dst += 4) {
       const std::uint32_t* px = row + std::size_t(x - tx0) * std::size_t(ns);
       std::uint32_t differ = 0;  // inside a surface: every sample the same, and so is their average
@@ -607,18 +605,29 @@ template <int NS, bool Shade> static void render_tile_n(const Renderer::Impl& r,
   thread_local Batch batch;
   thread_local Fragments frags;
   frags.n = 0;
-  color.assign(std::size_t(kTile) * kTile * std::size_t(ns), clear);
+  // One sample: the samples are the image's pixels, written in place (no buffer to clear
+  // and resolve); several: the tile's buffer, one plane per sample, resolved below.
+  std::uint32_t* samples;
+  if constexpr (ns == 1) {
+    for (int y = ty0; y <= ty1; ++y) std::fill_n(reinterpret_cast<std::uint32_t*>(out.pixel(tx0, y)), tx1 - tx0 + 1, clear);
+    samples = reinterpret_cast<std::uint32_t*>(out.pixel(tx0, ty0));
+    frags.stride = std::size_t(settings.width);
+  } else {
+    color.assign(std::size_t(kTile) * kTile * std::size_t(ns), clear);
+    samples = color.data();
+    frags.stride = kTile;
+  }
   depth.assign(kPlane * std::size_t(ns), 1.0f);
   for (const Chunk& chunk : r.chunks) {
     for (std::uint32_t index : chunk.bins[std::size_t(tile)]) {
       const SetupTriangle& t = chunk.triangles[index];
-      cover<NS, Shade>(r, t, tx0, ty0, tx1, ty1, depth.data(), batch, frags, color.data());
-      if (batch.n) flush<NS, Shade>(r, t, batch, frags, color.data());
+      cover<NS, Shade>(r, t, tx0, ty0, tx1, ty1, depth.data(), batch, frags, samples);
+      if (batch.n) flush<NS, Shade>(r, t, batch, frags, samples);
     }
   }
-  if (Shade && frags.n) shade_fragments<NS>(r, frags, color.data());
+  if (Shade && frags.n) shade_fragments<NS>(r, frags, samples);
   const Clock::time_point covered = clock ? Clock::now() : Clock::time_point{};
-  resolve<NS>(r, color.data(), tx0, ty0, tx1, ty1, out);
+  if constexpr (ns > 1) resolve<NS>(r, color.data(), tx0, ty0, tx1, ty1, out);
   if (settings.keep_depth) {
     for (int y = ty0; y <= ty1; ++y)  // the nearest sample of each pixel, for depth-tested marks
       for (int x = tx0; x <= tx1; ++x) {
