@@ -1,7 +1,9 @@
 // kaiten rasterizer, the primitive stage: each triangle clipped against the near and far planes
 // and a guard band in homogeneous space, snapped to 8 sub-pixel bits, culled, set up (edge
 // functions with the top-left rule, the depth plane) and binned to 64x64 tiles, in chunks
-// of 2048 triangles spread over the threads.
+// of at least 2048 triangles spread over the threads. Within a chunk an item's triangles are
+// decided eight at a time on the SIMD target (detail/setup_kernel.h); this file has the
+// one-at-a-time path it falls back to (submit, for clipping) and finish, which both share.
 #include "detail/pipeline.h"
 
 namespace kaiten {
