@@ -9,7 +9,9 @@
 //   setup_kernel.h  setup's first step for eight triangles at once: finite, in the
 //                   frustum, crossing a plane, culled, holding a sample
 //   tile_kernel.h   a tile: coverage eight pixels at a time, depth test, shading in
-//                   structure-of-arrays batches, the samples box-filtered into the image
+//                   structure-of-arrays batches (interpolated per triangle, lit across
+//                   triangles), the samples box-filtered into the image (at one sample
+//                   written into it in place)
 //   simd_<target>.cpp  the two kernels compiled once per SIMD target
 //   simd.cpp        the SIMD target chosen at run time (simd.h)
 //
@@ -155,9 +157,10 @@ inline bool before(const Vec4f& p, const Vec4f& q) {
   return p.w < q.w;
 }
 
-// Fragments of one triangle in one tile, shaded together as structure-of-arrays so the
-// loops below compile to SIMD (exact IEEE operations only: the bytes do not depend on
-// the vector width).
+// Fragments of one triangle in one tile that passed the depth test, interpolated together
+// as structure-of-arrays (tile_kernel.h lights those of several triangles at once) so the
+// loops compile to SIMD (exact IEEE operations only: the bytes do not depend on the vector
+// width).
 struct Batch {
   static constexpr int kSize = 256;
   int n = 0;

@@ -17,21 +17,21 @@ struct TileClock {
   double resolve_ms = 0;  // the resolve, and the background of empty tiles
 };
 
-#define KAITEN_DECLARE_TILE_TARGET(name)                                         \
+#define KAITEN_DECLARE_TARGET(name)                                         \
   namespace name {                                                               \
   void render_tile(const Renderer::Impl& r, int tile, Image& out);               \
   void profile_tile(const Renderer::Impl& r, int tile, Image& out, TileClock& clock); \
   void setup_group(Renderer::Impl& r, Chunk& chunk, std::uint32_t item, std::size_t first, int n, Cull cull); \
   }
-KAITEN_DECLARE_TILE_TARGET(scalar)
+KAITEN_DECLARE_TARGET(scalar)
 #if defined(__x86_64__)
-KAITEN_DECLARE_TILE_TARGET(sse2)
-KAITEN_DECLARE_TILE_TARGET(sse4)
-KAITEN_DECLARE_TILE_TARGET(avx2)
-KAITEN_DECLARE_TILE_TARGET(avx512)
+KAITEN_DECLARE_TARGET(sse2)
+KAITEN_DECLARE_TARGET(sse4)
+KAITEN_DECLARE_TARGET(avx2)
+KAITEN_DECLARE_TARGET(avx512)
 #else
-KAITEN_DECLARE_TILE_TARGET(vector)
+KAITEN_DECLARE_TARGET(vector)
 #endif
-#undef KAITEN_DECLARE_TILE_TARGET
+#undef KAITEN_DECLARE_TARGET
 
 }  // namespace kaiten::pipeline
