@@ -26,7 +26,7 @@ struct RenderOptions {
   double scale = 1, wait = 60;
   std::vector<std::string> sets;
   bool quiet = false, resume = false, clean = false, watch = false;
-  int sheet_frames = 48, sheet_size = 240;
+  std::optional<int> sheet_frames, sheet_size;
 };
 
 // Frames done of all, frames a second, elapsed and ETA: redrawn in place on a terminal, a
@@ -125,10 +125,10 @@ void add_render_command(CLI::App& app) {
   render->add_option("--lang", o->lang, "The language of the scene's texts written per language: en, ja, ...")->capture_default_str();
   render->add_flag("--quiet", o->quiet, "No progress and no summary");
   render->add_flag("--resume", o->resume, "Skip the frames whose files already hold the pixels the manifest records");
-  render->add_option("--sheet-frames", o->sheet_frames, "The contact sheet shows at most this many frames: all, or every k-th and the last")
-      ->check(whole_number(1, 1000))->capture_default_str();
-  render->add_option("--sheet-size", o->sheet_size, "Each of the sheet's frames fitted into this many pixels square")
-      ->check(whole_number(16, 2048))->capture_default_str();
+  render->add_option("--sheet-frames", o->sheet_frames, "The contact sheet shows at most this many frames (default 48): all, or every k-th and the last")
+      ->check(whole_number(1, 1000));
+  render->add_option("--sheet-size", o->sheet_size, "Each of the sheet's frames fitted into this many pixels square (default 240)")
+      ->check(whole_number(16, 2048));
   render->add_flag("--clean", o->clean, "First remove the earlier render of this scene from --out (its frames, manifest and sheet), as its manifest shows");
   render->add_option("--wait", o->wait, "Seconds to wait when another process holds the folder's lock (a render of the same folder writing its manifest); 0: do not wait")
       ->check(finite_number())->check(CLI::Range(0.0, 86400.0))->capture_default_str();

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include "renderer/io/files.h"
 #include "renderer/draw/text.h"
@@ -1436,6 +1437,27 @@ void SceneReader::read_overlay_text(Fields& f, Overlay& ov) {
 }
 
 }  // namespace
+
+std::vector<std::string> canonical_overrides(const std::vector<Override>& overrides, const std::vector<std::string>& recorded_apart) {
+  std::map<std::string, std::string> last;
+  for (const Override& o : overrides) {
+    if (std::find(recorded_apart.begin(), recorded_apart.end(), o.key) != recorded_apart.end()) continue;
+    std::string value = o.value;
+    try {
+      const toml::table parsed = parse_toml("value = " + o.value, std::string(kSetSource) + o.key);
+      if (const toml::node* v = parsed.get("value")) {
+        std::ostringstream text;
+        text << toml::toml_formatter(*v, toml::format_flags::none);
+        value = text.str();
+      }
+    } catch (const SceneError&) {  // not a TOML value: kept as typed (load refuses it)
+    }
+    last[o.key] = value;
+  }
+  std::vector<std::string> out;
+  for (const auto& [key, value] : last) out.push_back(key + "=" + value);
+  return out;
+}
 
 Scene parse_scene(const std::string& text, const fs::path& file, const std::vector<Override>& overrides, const std::string& lang) {
   if (lang.size() != 2 || !std::islower(static_cast<unsigned char>(lang[0])) || !std::islower(static_cast<unsigned char>(lang[1])))

@@ -24,6 +24,11 @@ struct Override {
 };
 // "KEY=VALUE" -> Override; throws SceneError when there is no '='.
 Override parse_override(const std::string& text);
+// What a list of overrides sets, as one canonical "KEY=VALUE" per key: the value in toml++'s
+// own form (so 4.0, 4.00 and 4e0 are one), the last of a key's overrides winning, sorted by
+// key. Keys in `recorded_apart` (canvas.size, when a render records the size itself) are
+// left out. A render folder's options compare this, not the text as typed.
+std::vector<std::string> canonical_overrides(const std::vector<Override>& overrides, const std::vector<std::string>& recorded_apart = {});
 
 // Throws SceneError (the scene), MeshError wrapped in SceneError (an OBJ it names).
 // `lang` picks the texts written per language ({ en = "...", ja = "..." }); a text with no

@@ -141,8 +141,11 @@ void check_request(const RenderRequest& r) {
                      std::to_string(FrameSettings::kMaxSize));
   if (r.scene.empty()) throw InputError("no scene file given");
   if (r.clean && r.resume) throw InputError("--clean removes the frames --resume would keep: give one");
-  within(r.sheet_frames, 1, 1000, "--sheet-frames");
-  within(r.sheet_size, 16, 2048, "--sheet-size");
+  if (r.sheet_frames) within(*r.sheet_frames, 1, 1000, "--sheet-frames");
+  if (r.sheet_size) within(*r.sheet_size, 16, 2048, "--sheet-size");
+  if ((r.sheet_frames || r.sheet_size) && !r.still.empty())
+    throw InputError(std::string("--still writes one frame and no contact sheet; ") + (r.sheet_frames ? "--sheet-frames" : "--sheet-size") +
+                     " belongs to a sequence");
   if (r.clean && !r.still.empty()) throw InputError("--clean empties a render folder; --still writes one file: give one");
   if (r.clean && r.part) throw InputError("--clean with --part would remove the frames the farm's other parts rendered: clean once, before the farm");
   if (r.part && !r.still.empty()) throw InputError("--part chooses a sequence's frames; --still writes one (--frame N): give one");
@@ -216,7 +219,10 @@ void check_memory(const RenderRequest& r, const scenes::Scene& scene) {
 }
 
 PngOptions png_options(const RenderRequest& r) { return {.compression = r.compression, .filter = r.png_filter}; }
-SheetSpec sheet_spec(const RenderRequest& r) { return {.frames = r.sheet_frames, .size = r.sheet_size}; }
+SheetSpec sheet_spec(const RenderRequest& r) {
+  const SheetSpec fallback;
+  return {.frames = r.sheet_frames.value_or(fallback.frames), .size = r.sheet_size.value_or(fallback.size)};
+}
 
 RenderResult render_still(const RenderRequest& r, const scenes::Scene& scene, scenes::FrameRenderer& renderer, Outputs& outputs) {
   if (!r.out.empty()) throw InputError("--still writes one file; --out names a folder for a sequence: give one");
@@ -255,10 +261,13 @@ Identity identity(const RenderRequest& r, const scenes::Scene& scene) {
     all.push_back(0);
   }
   id.scene_hash = fnv1a(all.data(), all.size());
+  // What the --set values set, canonical and by key (the same values in any order or
+  // spelling are the same render: a farm's tasks, --set canvas.samples=1 and --samples 1);
+  // the size and samples they set are recorded below as the scene has them.
+  std::vector<scenes::Override> overrides;
+  for (const std::string& s : r.sets) overrides.push_back(scenes::parse_override(s));
   Json sets = Json::array();
-  std::vector<std::string> sorted = r.sets;  // the same values in any order are the same render (a farm's tasks)
-  std::sort(sorted.begin(), sorted.end());
-  for (const std::string& s : sorted) sets.push(s);
+  for (const std::string& s : scenes::canonical_overrides(overrides, {"canvas.size", "canvas.samples"})) sets.push(s);
   id.options = Json::object()
                    .set("size", Json::numbers(std::array{double(scene.width), double(scene.height)}))
                    .set("samples", scene.samples)

@@ -65,7 +65,9 @@ struct RenderRequest {
   // options is refused without this.
   bool clean = false;
   bool say_cleaned = true;                   // and say what was removed (figures, which always cleans, does not)
-  int sheet_frames = 48, sheet_size = 240;    // the contact sheet: at most this many frames, each fitted into this square
+  // The contact sheet: at most this many frames, each fitted into this square (unset: 48 and
+  // 240). A still has no sheet, so either given with --still is refused.
+  std::optional<int> sheet_frames, sheet_size;
   double wait = 60;                          // seconds to wait for the folder's lock another process holds
   // Called after each frame's file is in place, one call at a time, from any thread.
   std::function<void(const Progress&)> on_progress;

@@ -214,7 +214,7 @@ void watch(const WatchRequest& r) {
       if (r.frame >= scene.frames)
         throw InputError("--frame " + std::to_string(r.frame) + ": the scene has frames 0 to " + std::to_string(scene.frames - 1));
       const int still = r.frame >= 0 ? r.frame : std::clamp(scene.figure.poster_frame(scene.frames), 0, scene.frames - 1);
-      const SheetSpec spec{.frames = r.render.sheet_frames, .size = r.render.sheet_size};
+      const SheetSpec fallback, spec{.frames = r.render.sheet_frames.value_or(fallback.frames), .size = r.render.sheet_size.value_or(fallback.size)};
       const auto [tw, th] = thumb_size(scene, spec);
       std::map<int, FrameRecord> shown;
       std::map<int, Image> thumbs;

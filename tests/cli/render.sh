@@ -46,6 +46,8 @@ bad_input() {
   run 64 "--out a-file: is a regular file, not a folder" -- "$K" render "$SCENE" "${small[@]}" --out a-file
   run 64 "--still x.jpg: kaiten writes this image as PNG" -- "$K" render "$SCENE" "${small[@]}" --still x.jpg
   run 64 "--still writes one frame \\(choose it with --frame N\\); --frames belongs to a sequence" -- "$K" render "$SCENE" "${small[@]}" --still x.png --frames 0:2
+  run 64 "--still writes one frame and no contact sheet; --sheet-frames belongs to a sequence" -- "$K" render "$SCENE" "${small[@]}" --still x.png --sheet-frames 5
+  run 64 "--still writes one frame and no contact sheet; --sheet-size belongs to a sequence" -- "$K" render "$SCENE" "${small[@]}" --still x.png --sheet-size 100
   run 1 "--set canvas.samples=3: canvas.samples must be 1, 4 or 8, got 3" -- "$K" render "$SCENE" --set canvas.samples=3 --out o1
   run 64 "--set canvas: expected KEY=VALUE" -- "$K" render "$SCENE" --set canvas --out o1
   run 1 "absent.toml: no such file" -- "$K" render absent.toml --out o1
@@ -201,6 +203,13 @@ one_render() {
   run 1 "f holds a render of a with other options: size 32x24 \\(the folder's: 64x48\\)" -- "$K" render a.toml --size 32x24 --frames 0:4 --out f
   run 1 "with other options: --set timeline.frames=6 \\(the folder's: none\\)" -- "$K" render a.toml --set timeline.frames=6 --out f
   ls -l --time-style=full-iso f | cmp -s - before.txt || fail "a refused render wrote into f"
+  # What a --set sets is compared, not its text: the scene's own samples set again, by --set or
+  # by --samples, in any spelling, is this render (resumed, nothing written); a value set twice
+  # is its last.
+  "$K" render a.toml --set canvas.samples=4 --out f --resume --quiet || fail "--set canvas.samples=4 is another render"
+  "$K" render a.toml --samples 4 --out f --resume --quiet || fail "--samples 4 is another render"
+  "$K" render a.toml --set canvas.size='[ 64,48 ]' --out f --resume --quiet || fail "--set canvas.size=[ 64,48 ] is another render"
+  run 1 "with other options: --set timeline.fps=30 \\(the folder's: none\\)" -- "$K" render a.toml --set timeline.fps=30.0 --set timeline.fps=30 --out f
   err=$("$K" render a.toml --samples 1 --frames 0:4 --out f --clean --quiet 2>&1) || fail "--clean:"$'\n'"$err"
   [[ $err == "kaiten: --clean: removed the earlier render of a from f: 12 frames, its manifest and sheet" ]] || fail "--clean is not said: $err"
   [[ $(ls f) == "$(printf 'a_0000.png\na_0001.png\na_0002.png\na_0003.png\nmanifest.json\nsheet.png')" ]] || fail "after --clean: $(ls f)"
