@@ -181,7 +181,7 @@ Image FrameRenderer::Impl::render(int frame, bool as_image) {
     PanelStyle panel_style;
     panel_style.title_size *= px(1), panel_style.border_width *= px(1);
     panel_style.fill = scene.panels[p].kind != PanelKind::View;  // a view's render covers it whole
-    if (scene.panels[p].kind == PanelKind::Plane) panel_style.background = scene.panels[p].background;
+    if (scene.panels[p].kind != PanelKind::View) panel_style.background = scene.panels[p].background;
     draw_panel(canvas, text, layout.content[p], layout.title[p], scene.panels[p].title, panel_style);
     if (scene.panels[p].kind == PanelKind::Plot) {
       draw_plot_panel(canvas, p, t);

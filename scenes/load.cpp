@@ -794,8 +794,8 @@ void SceneReader::read_panel(const toml::table& t) {
   if (panel_index.count(p.name)) f.fail(*f.get("name"), "a panel named \"" + p.name + "\" exists already");
   p.title = f.text("title", "");
   if (const toml::node* n = f.get("title")) p.title_at = where(n->source(), file);
-  p.background = f.color("background", p.background);
   p.kind = f.choice("kind", PanelKind::View, {{"view", PanelKind::View}, {"plot", PanelKind::Plot}, {"plane", PanelKind::Plane}});
+  p.background = f.color("background", p.kind == PanelKind::Plot ? Vec3f{1, 1, 1} : p.background);  // a plot is on white
   const auto only_for = [&](PanelKind kind, std::initializer_list<const char*> keys, const char* what) {
     if (p.kind == kind) return;
     for (const char* k : keys)

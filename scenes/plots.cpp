@@ -66,7 +66,7 @@ const Plot& FrameRenderer::Impl::full_plot(std::size_t p) {
   const Panel& panel = scene.panels[p];
   const bool timeline = !panel.series.empty();  // objects' curves along t
   Plot plot;
-  plot.font_size = px(15);
+  plot.font_size = px(15), plot.background = panel.background;
   if (timeline) {
     plot.x_label = "t";
     plot.y_label = panel.quantity == Quantity::AngularSpeed ? "degrees per second" : "degrees";

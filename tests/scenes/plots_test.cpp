@@ -3,6 +3,10 @@
 // the test scene of every key renders with no text over text.
 #include "scenes/frame.h"
 
+#include <algorithm>
+#include <cmath>
+#include <map>
+
 #include "renderer/io/image.h"
 #include "scenes/load.h"
 #include "test_support.h"
@@ -98,6 +102,29 @@ track = "turn"
   CHECK(curve2 > 400);
   CHECK(curve0 * 8 < curve2);
   CHECK(renderer.text_problems().empty());
+}
+
+TEST_CASE("plots: a plot is drawn on its panel's background, white unless given", "[scenes][plot]") {
+  const auto scene = [](const std::string& background) {
+    return parse_scene("[canvas]\nsize = [400, 300]\nsamples = 1\nbackground = \"#000000\"\n[[panel]]\nname = \"p\"\nkind = \"plot\"\n" +
+                           background + "series = [{ points = [[0, 0], [1, 1]], color = \"#0000ff\" }]\n",
+                       "background.toml");
+  };
+  // The middle of the data area's upper left quarter: away from the curve, grid lines aside.
+  const auto centre_colour = [](const Scene& s) {
+    FrameRenderer renderer(s, 1);
+    const Image image = renderer.render(0);
+    std::map<std::uint32_t, int> seen;  // the commonest colour of a block there
+    for (int y = 60; y < 100; ++y)
+      for (int x = 90; x < 150; ++x) {
+        const Vec3f c = pixel(image, x, y);
+        ++seen[std::uint32_t(std::lround(c.x * 255)) << 16 | std::uint32_t(std::lround(c.y * 255)) << 8 | std::uint32_t(std::lround(c.z * 255))];
+      }
+    return std::max_element(seen.begin(), seen.end(), [](auto& a, auto& b) { return a.second < b.second; })->first;
+  };
+  CHECK(scene("").panels[0].background == Vec3f{1, 1, 1});
+  CHECK(centre_colour(scene("")) == 0xffffffu);
+  CHECK(centre_colour(scene("background = \"#ffe0c0\"\n")) == 0xffe0c0u);
 }
 
 TEST_CASE("plots: the test scene of every plot key renders without text over text, at scale 1 and 2", "[scenes][plot][layout]") {
