@@ -81,24 +81,23 @@ void add_disc(Mesh& m, float radius, float y, float facing, int segments) {
 
 // tinyobjloader reads leniently: "nan", "1.2.3" or "f x y z" become zeros, and what it
 // does reject it words in its own terms. kaiten reads strictly, so a first pass checks every
-// statement it uses and names the line of the first problem: vertex data must be finite
-// numbers; a face corner is i, i/j, i//k or i/j/k (a line's i or i/j, a point's i) with
-// whole-number indices that exist (negative ones count back from the vertices read so far);
-// normals on every face corner or on none.
-// Words as tinyobjloader splits them: at spaces and tabs only (a form feed is part of a word).
-std::vector<std::string> obj_words(const std::string& line) {
-  std::vector<std::string> words;
-  for (std::size_t i = 0; i < line.size();) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
-    const std::size_t start = i;
-    while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
-    if (i > start) words.push_back(line.substr(start, i - start));
-  }
-  return words;
+// statement it uses and names the line of a problem: vertex data must be finite numbers; a
+// face corner is i, i/j, i//k or i/j/k (a line's i or i/j, a point's i) with whole-number
+// indices that exist (negative ones count back from the vertices read so far); normals on
+// every face corner or on none. The pass reads the text in place, in one go: it stops at the
+// first problem, except that an index past the file's last vertex is known only at its end.
+
+// The next word of `line` from `at` on (empty at its end), as tinyobjloader splits words: at
+// spaces and tabs only (a form feed is part of a word).
+std::string_view next_word(std::string_view line, std::size_t& at) {
+  while (at < line.size() && (line[at] == ' ' || line[at] == '\t')) ++at;
+  const std::size_t start = at;
+  while (at < line.size() && line[at] != ' ' && line[at] != '\t') ++at;
+  return line.substr(start, at - start);
 }
 
 // A word for a message, quoted, with control and non-ASCII bytes as \xNN.
-std::string shown(const std::string& word) {
+std::string shown(std::string_view word) {
   std::string out = "'";
   for (unsigned char c : word) {
     if (c >= 0x20 && c < 0x7f) {
@@ -113,7 +112,7 @@ std::string shown(const std::string& word) {
 }
 
 // A decimal number as OBJ writes one: [+-]digits[.digits][(e|E)[+-]digits], or .digits.
-bool decimal_number(const std::string& w) {
+bool decimal_number(std::string_view w) {
   std::size_t i = 0, digits = 0;
   if (i < w.size() && (w[i] == '+' || w[i] == '-')) ++i;
   while (i < w.size() && std::isdigit(static_cast<unsigned char>(w[i]))) ++i, ++digits;
@@ -133,105 +132,141 @@ bool decimal_number(const std::string& w) {
 }
 
 // A whole number: [-]digits.
-bool whole_number(const std::string& w) {
+bool whole_number(std::string_view w) {
   const std::size_t start = !w.empty() && w[0] == '-' ? 1 : 0;
-  return w.size() > start && w.find_first_not_of("0123456789", start) == std::string::npos;
+  return w.size() > start && w.find_first_not_of("0123456789", start) == std::string_view::npos;
 }
 
-void check_obj_text(const std::string& name, const std::string& raw, std::size_t max_triangles) {
-  // Lines end at \n, \r\n or a lone \r, as tinyobjloader reads them (found by fuzz_obj).
-  std::string text;
-  text.reserve(raw.size());
-  for (std::size_t i = 0; i < raw.size(); ++i) {
-    if (raw[i] != '\r') text += raw[i];
-    else if (i + 1 == raw.size() || raw[i + 1] != '\n') text += '\n';
+// The word as strtod and strtol read it: NUL-terminated (words are short; a long one is copied).
+class CWord {
+ public:
+  explicit CWord(std::string_view w) {
+    if (w.size() < sizeof small_) {
+      w.copy(small_, w.size()), small_[w.size()] = '\0';
+    } else {
+      large_.assign(w);
+    }
   }
-  std::istringstream in(text);
-  std::string line;
+  const char* c_str() const { return large_.empty() ? small_ : large_.c_str(); }
+
+ private:
+  char small_[48];
+  std::string large_;
+};
+
+// Calls `line(n, text)` for each line of `raw`, numbered from 1: lines end at \n, \r\n or a
+// lone \r, as tinyobjloader reads them (found by fuzz_obj).
+template <class F> void for_each_line(std::string_view raw, F&& line) {
+  std::size_t n = 1, start = 0;
+  while (start < raw.size()) {
+    std::size_t end = start;
+    while (end < raw.size() && raw[end] != '\n' && raw[end] != '\r') ++end;
+    line(n++, raw.substr(start, end - start));
+    start = end + (end + 1 < raw.size() && raw[end] == '\r' && raw[end + 1] == '\n' ? 2 : 1);
+  }
+}
+
+void check_obj_text(const std::string& name, std::string_view raw, std::size_t max_triangles) {
   std::size_t counts[3] = {0, 0, 0};  // v, vt, vn
   static constexpr const char* kWhat[3] = {"vertex", "texture coordinate", "normal"};
-  struct Face {  // a face, or a line (l) or points (p): statements with vertex indices
+  // Positive indices may name vertices defined further on, so those past the count so far
+  // are checked at the end. The first face past the file's last vertex is one that raised the
+  // largest index yet: those are kept, in order.
+  struct Raised {
     std::size_t line;
-    std::string text;
-    std::size_t counts[3];  // at this line, for negative indices
+    std::string index;  // "face index 7", as the message names it
+    long value;
   };
-  std::vector<Face> faces;
+  std::vector<Raised> raised[3];
   std::size_t triangles = 0;  // after triangulation: a face of k corners makes k - 2
+  std::optional<bool> normals;  // whether the first face's corners have normals
+  std::size_t normals_line = 0;
   const auto fail = [&](std::size_t n, const std::string& why) {
     throw MeshError(name + ":" + std::to_string(n) + ": " + why);
   };
-  for (std::size_t n = 1; std::getline(in, line); ++n) {
-    if (line.find('\0') != std::string::npos) fail(n, "the line holds a NUL byte: not a text OBJ file");
-    const std::vector<std::string> words = obj_words(line);
-    if (words.empty() || words[0][0] == '#') continue;
-    const std::string& key = words[0];
+  for_each_line(raw, [&](std::size_t n, std::string_view line) {
+    if (line.find('\0') != std::string_view::npos) fail(n, "the line holds a NUL byte: not a text OBJ file");
+    std::size_t at = 0;
+    const std::string_view key = next_word(line, at);
+    if (key.empty() || key[0] == '#') return;
+    const std::size_t rest = at;  // where the statement's values begin
+    std::size_t values = 0;
+    for (std::size_t i = rest; !next_word(line, i).empty();) ++values;
     if (key == "v" || key == "vt" || key == "vn") {
-      for (std::size_t k = 1; k < words.size(); ++k) {
-        const std::string& w = words[k];
+      for (std::string_view w = next_word(line, at); !w.empty(); w = next_word(line, at)) {
+        const CWord word(w);
         char* end = nullptr;
-        const double x = std::strtod(w.c_str(), &end);
+        const double x = std::strtod(word.c_str(), &end);
         if (*end == '\0' && !std::isfinite(x)) fail(n, shown(w) + " is not a finite number");  // nan, inf
         if (!decimal_number(w)) fail(n, shown(w) + " is not a number");
         if (std::abs(x) > 3.4e38) fail(n, shown(w) + " is not a finite number a float can hold");
       }
       const std::size_t need = key == "vt" ? 1 : 3;
-      if (words.size() - 1 < need) fail(n, "'" + key + "' needs at least " + std::to_string(need) + " numbers");
+      if (values < need) fail(n, "'" + std::string(key) + "' needs at least " + std::to_string(need) + " numbers");
       ++counts[key == "v" ? 0 : (key == "vt" ? 1 : 2)];
-    } else if (key == "f" || key == "l" || key == "p") {
-      if (key == "f" && words.size() > 3 && (triangles += words.size() - 3) > max_triangles)
-        fail(n, "the mesh has more than " + std::to_string(max_triangles) + " triangles by this line, more than kaiten may draw here");
-      faces.push_back({n, line, {counts[0], counts[1], counts[2]}});
-    } else if (key != "o" && key != "g" && key != "s" && key != "usemtl" && key != "mtllib") {
-      fail(n, "unsupported statement " + shown(key));
+      return;
     }
-  }
-  std::optional<bool> normals;  // whether the first face's corners have normals
-  std::size_t normals_line = 0;
-  for (const Face& face : faces) {
-    const std::vector<std::string> words = obj_words(face.text);
-    const char kind = words[0][0];  // 'f', 'l' or 'p'
-    std::string w;
+    if (key != "f" && key != "l" && key != "p") {
+      if (key != "o" && key != "g" && key != "s" && key != "usemtl" && key != "mtllib") fail(n, "unsupported statement " + shown(key));
+      return;
+    }
+    if (key == "f" && values > 2 && (triangles += values - 2) > max_triangles)
+      fail(n, "the mesh has more than " + std::to_string(max_triangles) + " triangles by this line, more than kaiten may draw here");
+    const char kind = key[0];  // 'f', 'l' or 'p'
     // Faces take i, i/j, i//k, i/j/k; lines i or i/j; points i (kaiten draws only faces,
     // but tinyobjloader reads all three and rejects bad indices in any of them).
     const std::size_t max_parts = kind == 'f' ? 3 : (kind == 'l' ? 2 : 1);
     const char* forms = kind == 'f' ? "i, i/j, i//k or i/j/k" : (kind == 'l' ? "i or i/j" : "i");
-    const std::size_t corners = words.size() - 1;
-    for (std::size_t c = 1; c < words.size(); ++c) {
-      w = words[c];
-      std::vector<std::string> parts;
+    const char* what_corner = kind == 'f' ? "a face corner" : (kind == 'l' ? "a line vertex" : "a point");
+    for (std::string_view w = next_word(line, at); !w.empty(); w = next_word(line, at)) {
+      std::string_view parts[3];
+      std::size_t part_count = 0;
       for (std::size_t start = 0;;) {
         const std::size_t slash = w.find('/', start);
-        parts.push_back(w.substr(start, slash == std::string::npos ? std::string::npos : slash - start));
-        if (slash == std::string::npos) break;
+        if (part_count < 3) parts[part_count] = w.substr(start, slash == std::string_view::npos ? std::string_view::npos : slash - start);
+        ++part_count;
+        if (slash == std::string_view::npos) break;
         start = slash + 1;
       }
       // i, i/j, i//k, i/j/k: the position always, a normal after a second slash.
-      const bool form_ok = parts.size() <= max_parts && !parts[0].empty() && !(parts.size() == 2 && parts[1].empty()) &&
-                           !(parts.size() == 3 && parts[2].empty());
-      const std::string what_corner = kind == 'f' ? "a face corner" : (kind == 'l' ? "a line vertex" : "a point");
-      if (!form_ok) fail(face.line, shown(w) + " is not " + what_corner + " (" + forms + ")");
-      for (std::size_t k = 0; k < parts.size(); ++k) {
+      const bool form_ok = part_count <= max_parts && !parts[0].empty() && !(part_count == 2 && parts[1].empty()) &&
+                           !(part_count == 3 && parts[2].empty());
+      if (!form_ok) fail(n, shown(w) + " is not " + what_corner + " (" + forms + ")");
+      for (std::size_t k = 0; k < part_count; ++k) {
         if (parts[k].empty()) continue;  // i//k: no texture coordinate
         errno = 0;
-        const long i = whole_number(parts[k]) ? std::strtol(parts[k].c_str(), nullptr, 10) : 0;
-        if (!whole_number(parts[k]) || errno == ERANGE) fail(face.line, shown(w) + " is not " + what_corner + " (" + forms + ")");
-        const std::size_t total = counts[k], so_far = face.counts[k];
-        if (i == 0 || (i > 0 && std::size_t(i) > total) || (i < 0 && std::size_t(-(i + 1)) >= so_far))
-          fail(face.line, std::string(kind == 'f' ? "face index " : "index ") + parts[k] + " refers to a " + kWhat[k] + " that does not exist (there are " +
-                              std::to_string(i < 0 ? so_far : total) + (i < 0 ? " before this line)" : ")"));
+        const bool whole = whole_number(parts[k]);
+        const long i = whole ? std::strtol(CWord(parts[k]).c_str(), nullptr, 10) : 0;
+        if (!whole || errno == ERANGE) fail(n, shown(w) + " is not " + what_corner + " (" + forms + ")");
+        const std::string index = std::string(kind == 'f' ? "face index " : "index ") + std::string(parts[k]);
+        if (i == 0) fail(n, index + " refers to a " + kWhat[k] + " that does not exist (OBJ counts them from 1)");
+        if (i < 0 && std::size_t(-(i + 1)) >= counts[k])
+          fail(n, index + " refers to a " + kWhat[k] + " that does not exist (there are " + std::to_string(counts[k]) + " before this line)");
+        if (i > 0 && std::size_t(i) > counts[k] && (raised[k].empty() || i > raised[k].back().value))
+          raised[k].push_back({n, index, i});
       }
       if (kind != 'f') continue;
-      const bool has_normal = parts.size() == 3;
-      if (!normals) normals = has_normal, normals_line = face.line;
+      const bool has_normal = part_count == 3;
+      if (!normals) normals = has_normal, normals_line = n;
       if (*normals != has_normal)
-        fail(face.line, "corner " + shown(w) + " " + (has_normal ? "has a normal" : "has no normal") + " but the face on line " +
-                            std::to_string(normals_line) + (has_normal ? " has none" : " has one") +
-                            ": give every corner a normal, or none");
+        fail(n, "corner " + shown(w) + " " + (has_normal ? "has a normal" : "has no normal") + " but the face on line " +
+                    std::to_string(normals_line) + (has_normal ? " has none" : " has one") + ": give every corner a normal, or none");
     }
-    if (kind == 'f' && corners < 3) fail(face.line, "a face needs at least 3 corners");
-    if (kind == 'l' && corners < 2) fail(face.line, "a line needs at least 2 vertices");
-    if (kind == 'p' && corners < 1) fail(face.line, "'p' needs at least 1 vertex");
-  }
+    if (kind == 'f' && values < 3) fail(n, "a face needs at least 3 corners");
+    if (kind == 'l' && values < 2) fail(n, "a line needs at least 2 vertices");
+    if (kind == 'p' && values < 1) fail(n, "'p' needs at least 1 vertex");
+  });
+  // The first line whose index is past the last of its kind (the vertex's on a tie).
+  const Raised* first = nullptr;
+  std::size_t first_kind = 0;
+  for (std::size_t k = 0; k < 3; ++k)
+    for (const Raised& r : raised[k])
+      if (std::size_t(r.value) > counts[k]) {
+        if (!first || r.line < first->line) first = &r, first_kind = k;
+        break;
+      }
+  if (first)
+    fail(first->line, first->index + " refers to a " + kWhat[first_kind] + " that does not exist (there are " + std::to_string(counts[first_kind]) + ")");
 }
 
 void require(bool ok, const std::string& what) {
@@ -350,47 +385,75 @@ Mesh load_obj(const std::filesystem::path& path, std::size_t max_triangles) {
   } catch (const FileError& e) {
     throw MeshError(e.what());
   }
-  return parse_obj(std::string(file.bytes.begin(), file.bytes.end()), path.string(), max_triangles);
+  return parse_obj(std::string_view(reinterpret_cast<const char*>(file.bytes.data()), file.bytes.size()), path.string(), max_triangles);
 }
 
-Mesh parse_obj(const std::string& text, const std::string& name, std::size_t max_triangles) {
+namespace {
+// The text as a stream buffer, read in place (tinyobjloader reads a stream).
+struct ViewBuffer : std::streambuf {
+  explicit ViewBuffer(std::string_view text) {
+    char* p = const_cast<char*>(text.data());  // only ever read
+    setg(p, p, p + text.size());
+  }
+};
+}  // namespace
+
+Mesh parse_obj(std::string_view text, const std::string& name, std::size_t max_triangles) {
   check_obj_text(name, text, max_triangles);
-  tinyobj::ObjReaderConfig config;
-  config.triangulate = true;
-  config.vertex_color = false;
-  tinyobj::ObjReader reader;
-  if (!reader.ParseFromString(text, "", config)) {  // check_obj_text should have caught it first
-    std::string why = reader.Error();
+  ViewBuffer obj_buffer(text), mtl_buffer({});
+  std::istream obj(&obj_buffer), mtl(&mtl_buffer);
+  tinyobj::MaterialStreamReader materials_reader(mtl);  // mtllib names no file kaiten reads
+  struct {
+    tinyobj::attrib_t attrib;
+    std::vector<tinyobj::shape_t> shapes;
+    std::vector<tinyobj::material_t> materials;
+    std::string warning, error;
+  } reader;
+  if (!tinyobj::LoadObj(&reader.attrib, &reader.shapes, &reader.materials, &reader.warning, &reader.error, &obj, &materials_reader,
+                        /*triangulate=*/true, /*default_vcols_fallback=*/false)) {  // check_obj_text should have caught it first
+    std::string why = reader.error;
     while (!why.empty() && (why.back() == '\n' || why.back() == '\r')) why.pop_back();
     throw MeshError(name + ": not a valid OBJ file (tinyobjloader: " + (why.empty() ? "no reason given" : why) + ")");
   }
-  const auto& attrib = reader.GetAttrib();
+  const tinyobj::attrib_t& attrib = reader.attrib;
   // Every corner has a normal or none does (check_obj_text): the first one says which.
   bool has_normals = false;
-  for (const auto& shape : reader.GetShapes())
+  for (const auto& shape : reader.shapes)
     if (!shape.mesh.indices.empty()) {
       has_normals = shape.mesh.indices.front().normal_index >= 0;
       break;
     }
   Mesh mesh;
-  // One output vertex per distinct (position, normal, uv) index triple, in first-use order.
-  std::vector<std::pair<std::array<int, 3>, std::uint32_t>> seen;
-  std::vector<std::vector<std::size_t>> by_position(attrib.vertices.size() / 3);
+  // One output vertex per distinct (position, normal, uv) index triple, in first-use order:
+  // the triples of a position are a chain from its first (`first`, then `next`).
+  struct Seen {
+    std::array<int, 3> key;
+    std::uint32_t out, next;
+  };
+  std::vector<Seen> seen;
+  std::vector<std::uint32_t> first(attrib.vertices.size() / 3, UINT32_MAX);
+  std::size_t corners = 0;
+  for (const auto& shape : reader.shapes) corners += shape.mesh.indices.size();
+  mesh.triangles.reserve(corners / 3), seen.reserve(std::min(corners, first.size() + first.size() / 4));
   bool any_uv = false;
-  for (const auto& shape : reader.GetShapes()) {
+  for (const auto& shape : reader.shapes) {
     const auto& idx = shape.mesh.indices;
     for (std::size_t f = 0; f + 2 < idx.size(); f += 3) {
       std::array<std::uint32_t, 3> tri{};
       for (int k = 0; k < 3; ++k) {
         const tinyobj::index_t& i = idx[f + std::size_t(k)];
-        if (i.vertex_index < 0 || std::size_t(i.vertex_index) >= by_position.size())
+        if (i.vertex_index < 0 || std::size_t(i.vertex_index) >= first.size())
           throw MeshError(name + ": face " + std::to_string(f / 3 + 1) + " uses a vertex that does not exist");
         if (has_normals && (i.normal_index < 0 || std::size_t(i.normal_index) * 3 >= attrib.normals.size()))
           throw MeshError(name + ": face " + std::to_string(f / 3 + 1) + " has no valid normal index");
         const std::array<int, 3> key{i.vertex_index, has_normals ? i.normal_index : -1, i.texcoord_index};
         std::uint32_t out = UINT32_MAX;
-        for (std::size_t s : by_position[std::size_t(i.vertex_index)])
-          if (seen[s].first == key) out = seen[s].second;
+        std::uint32_t* link = &first[std::size_t(i.vertex_index)];
+        for (; *link != UINT32_MAX; link = &seen[*link].next)
+          if (seen[*link].key == key) {
+            out = seen[*link].out;
+            break;
+          }
         if (out == UINT32_MAX) {
           out = std::uint32_t(mesh.positions.size());
           const float* p = &attrib.vertices[std::size_t(i.vertex_index) * 3];
@@ -407,8 +470,8 @@ Mesh parse_obj(const std::string& text, const std::string& name, std::size_t max
             any_uv = true;
           }
           mesh.uvs.push_back(uv);
-          by_position[std::size_t(i.vertex_index)].push_back(seen.size());
-          seen.push_back({key, out});
+          *link = std::uint32_t(seen.size());
+          seen.push_back({key, out, UINT32_MAX});
         }
         tri[std::size_t(k)] = out;
       }

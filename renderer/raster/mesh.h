@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "../../math/vec.h"
@@ -56,6 +57,6 @@ constexpr std::uint64_t kMaxObjBytes = std::uint64_t(512) << 20;
 // while the file is checked, before any of it is built.
 Mesh load_obj(const std::filesystem::path& path, std::size_t max_triangles = SIZE_MAX);
 // The same from text in memory; `name` stands for the file in messages.
-Mesh parse_obj(const std::string& text, const std::string& name, std::size_t max_triangles = SIZE_MAX);
+Mesh parse_obj(std::string_view text, const std::string& name, std::size_t max_triangles = SIZE_MAX);
 
 }  // namespace kaiten

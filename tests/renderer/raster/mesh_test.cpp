@@ -1,3 +1,4 @@
+#include <cmath>
 #include <fstream>
 
 #include "renderer/render_support.h"
@@ -114,7 +115,21 @@ TEST_CASE("mesh: missing and malformed OBJ files name the file", "[renderer][mes
   CHECK_THAT(message(cr), Catch::Contains("cr.obj:5: '2/' is not a face corner"));
   // Lines and points are not drawn, but their indices are checked too (found by fuzz_obj).
   const auto line = temp_file("line.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nl 0 2\n");
-  CHECK_THAT(message(line), Catch::Contains("line.obj:5: index 0 refers to a vertex that does not exist"));
+  CHECK_THAT(message(line), Catch::Contains("line.obj:5: index 0 refers to a vertex that does not exist (OBJ counts them from 1)"));
+  // A face may name vertices given further on; the first face past the file's last is named,
+  // though a later face raises the index further.
+  CHECK(load_obj(temp_file("forward.obj", "f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n")).triangle_count() == 1);
+  const auto past = temp_file("past.obj", "f 1 2 3\nf 1 2 5\nf 1 2 4\nf 1 2 9\nv 0 0 0\nv 1 0 0\nv 0 1 0\n");
+  CHECK_THAT(message(past), Catch::Contains("past.obj:2: face index 5 refers to a vertex that does not exist (there are 3)"));
+  const auto past_uv = temp_file("past-uv.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/2 2/1 3/1\nf 1/1 2/1 9/1\nvt 0 0\n");
+  CHECK_THAT(message(past_uv), Catch::Contains("past-uv.obj:4: face index 2 refers to a texture coordinate that does not exist (there are 1)"));
+  // A polygon of many corners is read whole (its triangles counted, each corner checked).
+  std::string fan = "v 0 0 0\n";
+  for (int i = 0; i < 200; ++i) fan += "v " + std::to_string(std::cos(i * 0.0314)) + " " + std::to_string(std::sin(i * 0.0314)) + " 0\n";
+  std::string face = "f 1";
+  for (int i = 2; i <= 201; ++i) face += " " + std::to_string(i);
+  CHECK(load_obj(temp_file("fan.obj", fan + face + "\n")).triangle_count() == 199);
+  CHECK_THAT(message(temp_file("fan-bad.obj", fan + face + " 0\n")), Catch::Contains("fan-bad.obj:202: face index 0"));
   const auto point = temp_file("point.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\np 1/1\n");
   CHECK_THAT(message(point), Catch::Contains("point.obj:5: '1/1' is not a point (i)"));
   // Not regular files: said, and /dev/zero is not read forever.
