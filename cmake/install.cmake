@@ -18,8 +18,8 @@ endforeach()
 install(TARGETS kaiten_flags kaiten_math kaiten_calc kaiten_io kaiten_raster kaiten_draw kaiten_renderer kaiten_compare kaiten_scenes kaiten_sequence EXPORT kaitenTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
 install(TARGETS kaiten EXPORT kaitenTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
-# OpenImageIO for the formats other than PNG, opened on first use (renderer/io/oiio_module.h).
-install(TARGETS kaiten_oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/kaiten COMPONENT runtime)
+# OpenImageIO for the formats other than PNG, a program started on first use (renderer/io/oiio_codec.h).
+install(TARGETS kaiten_oiio RUNTIME DESTINATION ${CMAKE_INSTALL_LIBDIR}/kaiten COMPONENT runtime)
 install(EXPORT kaitenTargets NAMESPACE kaiten:: DESTINATION ${KAITEN_CMAKE_DIR} COMPONENT development)
 
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/kaitenConfig.cmake.in ${PROJECT_BINARY_DIR}/kaitenConfig.cmake

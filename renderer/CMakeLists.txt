@@ -4,19 +4,21 @@
 #   draw/    2D: the canvas, text, marks projected from 3D, figures (panels, diagrams, plots)
 # kaiten::renderer is all three.
 add_library(kaiten_io STATIC io/files.cpp io/color.cpp io/image.cpp io/png.cpp io/json.cpp io/html.cpp io/parallel.cpp
-            io/memory.cpp)
+            io/memory.cpp io/oiio_process.cpp)
 add_library(kaiten::io ALIAS kaiten_io)
-target_link_libraries(kaiten_io PUBLIC kaiten::math PRIVATE PkgConfig::PNG ${CMAKE_DL_LIBS})
+target_link_libraries(kaiten_io PUBLIC kaiten::math PRIVATE PkgConfig::PNG)
 set_target_properties(kaiten_io PROPERTIES EXPORT_NAME io)
-# The formats other than PNG: OpenImageIO in a module image.cpp opens on first use
-# (io/oiio_module.h), so a command that meets only PNG never loads it. Found beside an
-# installed kaiten (LIBDIR/kaiten/), else where this build made it, else where it installs.
-add_library(kaiten_oiio MODULE io/oiio_module.cpp)
+# The formats other than PNG: OpenImageIO in a program of its own, kaiten-oiio
+# (io/oiio_codec.h), started on first use and asked through a socket (io/oiio_process.h), so
+# a command that meets only PNG never loads it and its crashes on damaged files are messages.
+# Found beside an installed kaiten (LIBDIR/kaiten/), else where this build made it, else where
+# it installs.
+add_executable(kaiten_oiio io/oiio_program.cpp io/oiio_codec.cpp)
 target_link_libraries(kaiten_oiio PRIVATE kaiten_flags PkgConfig::OIIO)
-set_target_properties(kaiten_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+set_target_properties(kaiten_oiio PROPERTIES OUTPUT_NAME kaiten-oiio)
 add_dependencies(kaiten_io kaiten_oiio)
-target_compile_definitions(kaiten_io PRIVATE KAITEN_LIBDIR="${CMAKE_INSTALL_LIBDIR}" KAITEN_OIIO_MODULE_BUILT="$<TARGET_FILE:kaiten_oiio>"
-                           KAITEN_OIIO_MODULE_INSTALLED="${CMAKE_INSTALL_FULL_LIBDIR}/kaiten/$<TARGET_FILE_NAME:kaiten_oiio>")
+target_compile_definitions(kaiten_io PRIVATE KAITEN_LIBDIR="${CMAKE_INSTALL_LIBDIR}" KAITEN_OIIO_PROGRAM_BUILT="$<TARGET_FILE:kaiten_oiio>"
+                           KAITEN_OIIO_PROGRAM_INSTALLED="${CMAKE_INSTALL_FULL_LIBDIR}/kaiten/$<TARGET_FILE_NAME:kaiten_oiio>")
 
 add_library(kaiten_raster STATIC raster/mesh.cpp raster/texture.cpp raster/raster.cpp raster/transform.cpp raster/setup.cpp
             raster/simd.cpp raster/simd_scalar.cpp raster/simd_sse2.cpp)

@@ -2,10 +2,10 @@
 
 #include "color.h"
 #include "memory.h"
-#include "oiio_module.h"
+#include "oiio_codec.h"
+#include "oiio_process.h"
 #include "png.h"
 
-#include <dlfcn.h>
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -125,60 +125,6 @@ template <class T> Raster<T> from_png(PngPixels p) {
   return r;
 }
 
-// Where the module is: KAITEN_OIIO_MODULE alone when it is set; else beside an installed
-// kaiten (PREFIX/bin/kaiten -> PREFIX/LIBDIR/kaiten/), then where this build made it, then
-// where it installs.
-std::vector<std::string> module_places() {
-  if (const char* env = std::getenv("KAITEN_OIIO_MODULE"); env && *env) return {env};
-  std::vector<std::string> places;
-  std::error_code ec;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec) places.push_back((exe.parent_path().parent_path() / KAITEN_LIBDIR / "kaiten" / oiio_module::kFile).string());
-  places.emplace_back(KAITEN_OIIO_MODULE_BUILT);
-  places.emplace_back(KAITEN_OIIO_MODULE_INSTALLED);
-  return places;
-}
-
-// The module, opened once (the first file that is not PNG), or why it could not be.
-struct Loaded {
-  const oiio_module::Codec* codec = nullptr;
-  std::string problem;
-};
-const Loaded& loaded() {
-  static const Loaded module = [] {
-    Loaded l;
-    std::string tried;
-    for (const std::string& place : module_places()) {
-      if (place.empty()) continue;
-      const bool named = std::getenv("KAITEN_OIIO_MODULE") != nullptr;
-      if (std::filesystem::exists(place) && path_kind(place) != PathKind::RegularFile) {  // a FIFO would block dlopen
-        tried += (tried.empty() ? "" : "; ") + place + ": is " + describe_path(place) + ", not a library";
-        continue;
-      }
-      void* handle = ::dlopen(place.c_str(), RTLD_NOW | RTLD_LOCAL);
-      if (!handle) {
-        if (std::filesystem::exists(place)) tried += (tried.empty() ? "" : "; ") + first_line(::dlerror());
-        else if (named) tried += "KAITEN_OIIO_MODULE=" + place + ": no such file";
-        continue;
-      }
-      using Entry = const oiio_module::Codec* (*)();
-      const auto entry = reinterpret_cast<Entry>(::dlsym(handle, oiio_module::kEntry));
-      const oiio_module::Codec* codec = entry ? entry() : nullptr;
-      if (codec && codec->version == oiio_module::kVersion) return l.codec = codec, l;
-      tried += (tried.empty() ? "" : "; ") + place + (entry ? " is another version of kaiten's module" : " is not kaiten's module");
-    }
-    l.problem = std::string("these files are read and written through OpenImageIO, in kaiten's module ") + oiio_module::kFile +
-                ", which did not load (" + (tried.empty() ? "not found; KAITEN_OIIO_MODULE=PATH names it" : tried) + ")";
-    return l;
-  }();
-  return module;
-}
-const oiio_module::Codec& codec(const std::string& name) {
-  const Loaded& l = loaded();
-  if (!l.codec) throw ImageError(name + ": " + l.problem);
-  return *l.codec;
-}
-
 template <class T> Raster<T> decode(const FileBytes& file, const ImageLimits& limits) {
   const std::string name = file.path.string();
   if (file.bytes.empty()) throw ImageError(name + ": is empty (0 bytes), not an image");
@@ -188,16 +134,29 @@ template <class T> Raster<T> decode(const FileBytes& file, const ImageLimits& li
   if (format.empty()) throw ImageError(name + ": cannot read image: not a file of a format kaiten reads (" + kReadableList + ")");
   if (format == "png") return from_png<T>(decode_png(file, limits));
   constexpr bool eight_bit = std::is_same_v<T, std::uint8_t>;
-  oiio_module::Decoded d;
-  const oiio_module::Codec& oiio = codec(name);
-  const QuietStderr quiet;  // the format's own library may print its complaint before OpenImageIO reports it
-  const std::string problem = oiio.decode(file.bytes, lower_extension(file.path), format, limits.max_pixels, eight_bit, d);
-  if (problem == oiio_module::kOutOfMemory) throw std::bad_alloc();  // said by decode_or_say
-  if (!problem.empty()) throw ImageError(name + ": " + problem);
+  const std::string extension = lower_extension(file.path);
   Raster<T> r;
-  r.width = d.width, r.height = d.height, r.channels = d.channels, r.channel_names = std::move(d.names);
-  if constexpr (eight_bit) r.data = std::move(d.bytes);
-  else r.data = std::move(d.floats);
+  // At most the limit's values (pixels of 4 channels) and the channels' names.
+  const std::uint64_t max_answer = std::min<std::uint64_t>(limits.max_pixels, UINT64_MAX / 64) * 4 * sizeof(T) + (1u << 20);
+  oiio_process::exchange(
+      name, "decoding it", "the file is damaged, or of a form OpenImageIO mishandles; nothing was used of it",
+      [&](wire::Out& out) {
+        out.number('D'), out.values(file.bytes), out.text(extension), out.text(format);
+        out.number(std::uint64_t(limits.max_pixels)), out.number(std::uint8_t(eight_bit));
+      },
+      [&](wire::In& in) {
+        const std::string problem = in.text();
+        if (problem == oiio_codec::kOutOfMemory) throw std::bad_alloc();  // said by decode_or_say
+        if (!problem.empty()) throw ImageError(name + ": " + problem);
+        r.width = in.number<std::int32_t>(), r.height = in.number<std::int32_t>(), r.channels = in.number<std::int32_t>();
+        const auto names = in.number<std::uint64_t>();
+        for (std::uint64_t i = 0; i < names && i < 64; ++i) r.channel_names.push_back(in.text());
+        r.data = in.values<T>();
+        if (names > 64 || r.width <= 0 || r.height <= 0 || r.channels <= 0 ||
+            r.data.size() != std::size_t(r.width) * std::size_t(r.height) * std::size_t(r.channels))
+          throw ImageError(name + ": OpenImageIO's program gave an answer that does not add up; nothing was used of it");
+      },
+      max_answer);
   return r;
 }
 
@@ -216,9 +175,16 @@ template <class T> Raster<T> decode_or_say(const FileBytes& file, const ImageLim
 void require_image_name(const std::filesystem::path& path) {
   const std::string ext = lower_extension(path);
   if (ext == ".png") return;
-  std::string format;
-  const std::string problem = codec(path.string()).writer(ext, format);
-  if (!problem.empty()) throw ImageError(path.string() + ": " + problem);
+  oiio_process::exchange(
+      path.string(), "asked for a writer", "nothing was written",
+      [&](wire::Out& out) { out.number('W'), out.text(ext); },
+      [&](wire::In& in) {
+        const std::string problem = in.text();
+        if (problem == oiio_codec::kOutOfMemory) throw std::bad_alloc();
+        if (!problem.empty()) throw ImageError(path.string() + ": " + problem);
+        in.text();  // the format's name
+      },
+      1u << 16);
 }
 
 FloatImage decode_float_image(const FileBytes& file, const ImageLimits& limits) {
@@ -316,8 +282,22 @@ std::vector<std::uint8_t> encode_image(const FloatImage& image, const std::files
     }
   }
   std::vector<std::uint8_t> bytes;
-  const std::string problem = codec(shown).encode(image.data, image.width, image.height, image.channels, ext, bytes);
-  if (!problem.empty()) throw ImageError(shown + ": " + problem);
+  oiio_process::exchange(
+      shown, "encoding it",
+      "it cannot write " + std::to_string(image.width) + "x" + std::to_string(image.height) + " pixels of " + std::to_string(image.channels) +
+          " channel" + (image.channels == 1 ? "" : "s") + " as " + ext + "; nothing was written (.exr and .tif take any image)",
+      [&](wire::Out& out) {
+        out.number('E'), out.values(image.data);
+        out.number(std::int32_t(image.width)), out.number(std::int32_t(image.height)), out.number(std::int32_t(image.channels)), out.text(ext);
+      },
+      [&](wire::In& in) {
+        const std::string problem = in.text();
+        if (problem == oiio_codec::kOutOfMemory) throw std::bad_alloc();
+        if (!problem.empty()) throw ImageError(shown + ": " + problem);
+        bytes = in.values<std::uint8_t>();
+      },
+      // An encoded image holds at most a few times its floats (an uncompressed format's headers aside).
+      std::uint64_t(image.data.size()) * sizeof(float) * 4 + (1u << 20));
   return bytes;
 }
 

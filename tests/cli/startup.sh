@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # kaiten starts without OpenImageIO (issue 20): PNG is read and written through libpng, and
-# OpenImageIO is opened, in kaiten's module, only for another format; without the module,
-# PNG still works and another format says what is missing, in one line.
+# OpenImageIO is loaded only for another format, in kaiten's program kaiten-oiio, a process of
+# its own; without the program, PNG still works and another format says what is missing, in
+# one line; a crash or an abort of OpenImageIO on a damaged file is a message about that file,
+# and the program is started again for the next.
 #   startup.sh --list | startup.sh KAITEN SOURCE_DIR WORK CASE
 set -uo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/cases.sh"
@@ -27,33 +29,88 @@ png_never_loads_openimageio() {
   [[ $libs != *OpenImageIO* ]] || fail "--help loaded OpenImageIO"
 }
 
-def other_formats_open_the_module
-other_formats_open_the_module() {
+def other_formats_start_the_program
+other_formats_start_the_program() {
   "$K" diff "$D/base.png" "$D/offset.png" -o d.exr >/dev/null
   [[ -s d.exr ]] || fail "no OpenEXR difference image"
-  local libs
-  libs=$(loaded "$K" diff d.exr d.exr)
-  [[ $libs == *libkaiten_oiio* && $libs == *OpenImageIO* ]] || fail "reading OpenEXR did not open the module: $libs"
-  "$K" diff d.exr d.exr >/dev/null || fail "an OpenEXR image differs from itself"
+  # Each process writes what it loaded to ld.PID: kaiten loads no OpenImageIO, its program does.
+  LD_DEBUG=libs LD_DEBUG_OUTPUT=$PWD/ld "$K" diff d.exr d.exr >/dev/null 2>&1 || fail "an OpenEXR image differs from itself"
+  local own=ld.$(ls ld.* | sed 's/ld\.//' | sort -n | head -1) other=0
+  ! grep -q 'calling init: .*OpenImageIO' "$own" || fail "kaiten itself loaded OpenImageIO to read OpenEXR"
+  for f in ld.*; do [[ $f != "$own" ]] && grep -q 'calling init: .*OpenImageIO' "$f" && other=1; done
+  [[ $other == 1 ]] || fail "no process of kaiten's loaded OpenImageIO to read OpenEXR: $(ls ld.*)"
 }
 
-def without_the_module_png_works_and_others_say_so
-without_the_module_png_works_and_others_say_so() {
+def without_the_program_png_works_and_others_say_so
+without_the_program_png_works_and_others_say_so() {
   "$K" diff "$D/base.png" "$D/offset.png" -o d.exr >/dev/null
-  export KAITEN_OIIO_MODULE=$PWD/nowhere/libkaiten_oiio.so
-  "$K" diff "$D/base.png" "$D/same.png" >/dev/null || fail "a PNG diff failed without the module"
-  run 4 "d\.exr: these files are read and written through OpenImageIO, in kaiten's module libkaiten_oiio\.so, which did not load \(KAITEN_OIIO_MODULE=.*nowhere/libkaiten_oiio\.so: no such file\)" -- \
+  export KAITEN_OIIO_PROGRAM=$PWD/nowhere/kaiten-oiio
+  "$K" diff "$D/base.png" "$D/same.png" >/dev/null || fail "a PNG diff failed without the program"
+  run 4 "d\.exr: these files are read and written through OpenImageIO, by kaiten's program kaiten-oiio, which did not start \(KAITEN_OIIO_PROGRAM=.*nowhere/kaiten-oiio: no such file\)" -- \
     "$K" diff d.exr d.exr
-  printf 'not a library' >bad.so
-  export KAITEN_OIIO_MODULE=$PWD/bad.so
-  run 4 "d\.exr: .*which did not load \(.*bad\.so: " -- "$K" diff d.exr d.exr
-  mkfifo fifo.so  # dlopen would block on it for ever
-  export KAITEN_OIIO_MODULE=$PWD/fifo.so
-  run 4 "d\.exr: .*which did not load \(.*fifo\.so: is a FIFO, not a library\)" -- "$K" diff d.exr d.exr
-  export KAITEN_OIIO_MODULE=$(ldd "$K" | awk '/libpng/ {print $3}')  # a real library, not kaiten's module
-  run 4 "d\.exr: .*which did not load \(.*libpng.* is not kaiten's module\)" -- "$K" diff d.exr d.exr
-  run 4 "x\.tif: .*which did not load" -- "$K" diff "$D/base.png" "$D/offset.png" -o x.tif
+  printf 'not a program' >bad && chmod +x bad
+  export KAITEN_OIIO_PROGRAM=$PWD/bad
+  run 4 "d\.exr: .*which did not start \(.*bad: is not kaiten's OpenImageIO program\)" -- "$K" diff d.exr d.exr
+  printf 'not a program' >plain
+  export KAITEN_OIIO_PROGRAM=$PWD/plain
+  run 4 "d\.exr: .*which did not start \(.*plain: is not an executable program\)" -- "$K" diff d.exr d.exr
+  mkfifo fifo  # never run, never opened
+  export KAITEN_OIIO_PROGRAM=$PWD/fifo
+  run 4 "d\.exr: .*which did not start \(.*fifo: is a FIFO, not a program\)" -- "$K" diff d.exr d.exr
+  export KAITEN_OIIO_PROGRAM=$(type -P true)  # a real program, not kaiten's
+  run 4 "d\.exr: .*which did not start \(.*true: is not kaiten's OpenImageIO program \(it said nothing\)\)" -- "$K" diff d.exr d.exr
+  run 4 "x\.tif: .*which did not start" -- "$K" diff "$D/base.png" "$D/offset.png" -o x.tif
   [[ ! -e x.tif ]] || fail "a difference image was written although it could not be encoded"
+}
+
+# What OpenImageIO 2.4 does with damaged files (found by a hostile tester), each one line about
+# that file and exit 4, nothing written:
+# - a colour-mapped Targa whose 16-bit index is past its one-entry palette: its reader reads
+#   past the palette (a SIGSEGV when that memory is not mapped), values no file holds, so the
+#   two decodes differ;
+# - a two-channel image written as DPX: an assertion in its writer aborts the program.
+def damaged_files_are_messages
+damaged_files_are_messages() {
+  # 1x1, colour-mapped (type 1), a palette of one 24-bit entry, the pixel's 16-bit index 0xffff.
+  printf '\x00\x01\x01\x00\x00\x01\x00\x18\x00\x00\x00\x00\x01\x00\x01\x00\x10\x00\x00\x00\x00\xff\xff' >bad.tga
+  run 4 "^kaiten: error: bad\.tga: cannot read image: OpenImageIO decodes values the file does not hold \(two decodes of it differ\): it is damaged or cut short$" -- \
+    "$K" diff bad.tga bad.tga
+  python3 - <<'PY' || fail "no grey-and-alpha PNG"
+import struct, zlib
+def chunk(t, d): return struct.pack('>I', len(d)) + t + d + struct.pack('>I', zlib.crc32(t + d) & 0xffffffff)
+png = b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', struct.pack('>IIBBBBB', 1, 1, 8, 4, 0, 0, 0)) + chunk(b'IDAT', zlib.compress(b'\x00\x80\xff')) + chunk(b'IEND', b'')
+open('ga.png', 'wb').write(png)
+PY
+  run 4 "^kaiten: error: x\.dpx: OpenImageIO, encoding it in kaiten-oiio \(a process of its own\), crashed \(SIGABRT\): it cannot write 1x1 pixels of 2 channels as \.dpx; nothing was written \(\.exr and \.tif take any image\)$" -- \
+    "$K" diff ga.png ga.png -o x.dpx
+  [[ ! -e x.dpx ]] || fail "a DPX was left although it could not be encoded"
+  "$K" diff ga.png ga.png -o x.tif >/dev/null || fail "a two-channel TIFF was not written"
+}
+
+# The program crashing while it decodes a file: that file is said, and the program is started
+# again for the next. A stand-in program says hello as kaiten-oiio does, then ends by SIGSEGV
+# on its first request; started again, it is the real program.
+def a_crash_is_said_and_the_program_started_again
+a_crash_is_said_and_the_program_started_again() {
+  "$K" diff "$D/base.png" "$D/offset.png" -o good.exr >/dev/null
+  local real
+  real=$(cd "$(dirname "$K")/.." && pwd)/renderer/kaiten-oiio
+  [[ -x $real ]] || skip "no kaiten-oiio in the build tree at $real"
+  {
+    echo '#!/usr/bin/env bash'
+    echo "[[ -e '$PWD/crashed' ]] && exec '$real'"
+    echo "touch '$PWD/crashed'"
+    echo "printf '\\x0d\\x00\\x00\\x00\\x00\\x00\\x00\\x00kaiten-oiio 2' >&3"
+    echo 'head -c 1 <&3 >/dev/null'
+    echo 'kill -SEGV $$'
+  } >crashing
+  chmod +x crashing
+  mkdir -p g r && for f in a b c; do cp good.exr g/$f.exr && cp good.exr r/$f.exr; done
+  local out
+  out=$(KAITEN_OIIO_PROGRAM=$PWD/crashing "$K" verify --golden g r 2>&1) && fail "verify passed although the program crashed"
+  [[ $out == *"error  a.exr"*"OpenImageIO, decoding it in kaiten-oiio (a process of its own), crashed (SIGSEGV): the file is damaged"* ]] ||
+    fail "the crash is not said of a.exr: $out"
+  [[ $(grep -c '^pass' <<<"$out") == 2 ]] || fail "b.exr and c.exr were not judged after the crash: $out"
 }
 
 run_cases "$@"

@@ -39,7 +39,7 @@ field(${runtime} Depends "fonts-dejavu-core")
 field(${dev} Depends "kaiten \\(= [0-9]+\\.[0-9]+\\.[0-9]+\\)")
 field(${dev} Depends "libopenimageio-dev")
 holds(${runtime} usr/bin/kaiten)
-holds(${runtime} "usr/lib[^ ]*/kaiten/libkaiten_oiio\\.so")  # OpenImageIO, opened on first use
+holds(${runtime} "usr/lib[^ ]*/kaiten/kaiten-oiio")  # OpenImageIO, a program started on first use
 holds(${dev} usr/include/kaiten/math/quat\\.h)
 holds(${dev} usr/include/kaiten/compare/compare\\.h)
 holds(${dev} usr/lib/cmake/kaiten/kaitenConfig\\.cmake)

@@ -1,6 +1,5 @@
-// libkaiten_oiio.so: OpenImageIO for the formats other than PNG (oiio_module.h). Built as a
-// module that only image.cpp opens, on first use; nothing of kaiten links it.
-#include "oiio_module.h"
+// OpenImageIO for the formats other than PNG (oiio_codec.h), linked only into kaiten-oiio.
+#include "oiio_codec.h"
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
@@ -10,9 +9,28 @@
 
 namespace {
 
-using kaiten::oiio_module::Decoded;
+using kaiten::oiio_codec::Decoded;
 
-std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
+// The stand-in name a file is opened by (decode_into): messages name the file, not it.
+const std::string kUnreachable = "/nonexistent/kaiten-in-memory/image";
+
+// OpenImageIO's message, its first line, without the stand-in name (kaiten names the file);
+// an empty one says so.
+std::string first_line(const std::string& text) {
+  std::string line = text.substr(0, text.find('\n'));
+  for (std::size_t at; (at = line.find(kUnreachable)) != std::string::npos;) {
+    std::size_t end = line.find_first_of("\") \t", at);  // the extension after the stand-in
+    if (end == std::string::npos) end = line.size();
+    std::size_t begin = at;
+    if (begin > 0 && line[begin - 1] == '"') --begin, end += end < line.size() && line[end] == '"';
+    if (begin > 0 && line[begin - 1] == '(' && end < line.size() && line[end] == ')') --begin, ++end;
+    while (begin > 0 && line[begin - 1] == ' ') --begin;
+    line.erase(begin, end - begin);
+  }
+  while (!line.empty() && (line.back() == ' ' || line.back() == ':')) line.pop_back();
+  line.erase(0, line.find_first_not_of(' '));
+  return line.empty() ? "OpenImageIO gives no reason (the file is damaged or cut short)" : line;
+}
 
 // A problem, worded to follow "NAME: ".
 struct Problem {
@@ -28,7 +46,7 @@ void decode_into(const std::vector<std::uint8_t>& bytes, const std::string& exte
   // format), so a file swapped between kaiten's read and the decode would be decoded in
   // place of the bytes read. It gets a name that exists nowhere, keeping the extension that
   // says the format: only the proxy, the bytes kaiten read, can be decoded.
-  const std::string unreachable = "/nonexistent/kaiten-in-memory/image" + extension;
+  const std::string unreachable = kUnreachable + extension;
   auto in = OIIO::ImageInput::create(format, false, nullptr, &proxy);
   if (!in) throw Problem{"cannot read image: OpenImageIO has no " + format + " reader: " + first_line(OIIO::geterror())};
   OIIO::ImageSpec opened;
@@ -74,6 +92,9 @@ void decode_into(const std::vector<std::uint8_t>& bytes, const std::string& exte
       if (!in->read_scanlines(0, 0, spec.y + y, spec.y + y + rows, spec.z, 0, spec.nchannels, type, at(row * std::size_t(y)))) fail();
     }
   }
+  // OpenImageIO 2.4 reports some damage (a short OpenEXR block, a TIFF strip past the file's
+  // end) only as an error it holds, while the read itself says it succeeded.
+  if (in->has_error()) fail();
   in->close();
 }
 
@@ -92,11 +113,15 @@ template <class F> std::string said(F&& f) {
   } catch (const Problem& p) {
     return p.text;
   } catch (const std::bad_alloc&) {
-    return kaiten::oiio_module::kOutOfMemory;
+    return kaiten::oiio_codec::kOutOfMemory;
   } catch (const std::exception& e) {
     return std::string("OpenImageIO failed: ") + e.what();
   }
 }
+
+}  // namespace
+
+namespace kaiten::oiio_codec {
 
 std::string decode(const std::vector<std::uint8_t>& bytes, const std::string& extension, const std::string& format, std::uint64_t max_pixels,
                    bool eight_bit, Decoded& out) {
@@ -124,8 +149,4 @@ std::string encode(const std::vector<float>& data, int width, int height, int ch
   });
 }
 
-const kaiten::oiio_module::Codec kCodec{kaiten::oiio_module::kVersion, decode, writer, encode};
-
-}  // namespace
-
-extern "C" __attribute__((visibility("default"))) const kaiten::oiio_module::Codec* kaiten_oiio_codec() { return &kCodec; }
+}  // namespace kaiten::oiio_codec

@@ -1,0 +1,172 @@
+#include "oiio_process.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstring>
+#include <filesystem>
+#include <mutex>
+#include <new>
+#include <vector>
+
+#include "errors.h"
+#include "files.h"
+#include "image.h"
+
+extern char** environ;
+
+namespace kaiten::oiio_process {
+
+namespace {
+
+std::vector<std::string> program_places() {
+  if (const char* env = std::getenv("KAITEN_OIIO_PROGRAM"); env && *env) return {env};
+  std::vector<std::string> places;
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) places.push_back((exe.parent_path().parent_path() / KAITEN_LIBDIR / "kaiten" / kProgram).string());
+  places.emplace_back(KAITEN_OIIO_PROGRAM_BUILT);
+  places.emplace_back(KAITEN_OIIO_PROGRAM_INSTALLED);
+  return places;
+}
+
+std::string signal_name(int s) {
+  const char* abbrev = ::sigabbrev_np(s);
+  return abbrev ? std::string("SIG") + abbrev : "signal " + std::to_string(s);
+}
+
+// The program, while it runs; one request at a time.
+class Program {
+ public:
+  std::mutex mutex;
+
+  // Started when not running; "" or why it cannot be (then for good: every later file is told so).
+  std::string start() {
+    if (fd_ >= 0) return "";
+    if (!cannot_.empty()) return cannot_;
+    std::string tried;
+    const bool named = std::getenv("KAITEN_OIIO_PROGRAM") != nullptr;
+    for (const std::string& place : program_places()) {
+      if (place.empty()) continue;
+      const PathKind kind = path_kind(place);
+      if (kind == PathKind::Missing) {
+        if (named) tried += "KAITEN_OIIO_PROGRAM=" + place + ": no such file";
+        continue;
+      }
+      const std::string why = kind == PathKind::RegularFile ? spawn(place) : "is " + describe_path(place) + ", not a program";
+      if (why.empty()) return "";
+      tried += (tried.empty() ? "" : "; ") + place + ": " + why;
+    }
+    cannot_ = std::string("these files are read and written through OpenImageIO, by kaiten's program ") + kProgram + ", which did not start (" +
+              (tried.empty() ? "not found; KAITEN_OIIO_PROGRAM=PATH names it" : tried) + ")";
+    return cannot_;
+  }
+
+  int fd() const { return fd_; }
+
+  // Ends it (killed when it still runs) and says how it ended, worded to follow "it ".
+  std::string end(bool kill) {
+    if (fd_ < 0) return "ended";
+    ::close(fd_), fd_ = -1;
+    if (kill) ::kill(pid_, SIGKILL);
+    int status = 0;
+    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    }
+    if (WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU) return "was stopped after " + std::to_string(kCpuSeconds) + " s of processor time";
+    if (WIFSIGNALED(status) && !kill) return "crashed (" + signal_name(WTERMSIG(status)) + ")";
+    if (WIFEXITED(status) && !kill) return "ended with status " + std::to_string(WEXITSTATUS(status));
+    return "was ended";
+  }
+
+ private:
+  // Starts the program at `path` and waits for its hello; "" or why not.
+  std::string spawn(const std::string& path) {
+    int pair[2];
+    if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, pair) != 0) return std::string("no socket: ") + std::strerror(errno);
+    posix_spawn_file_actions_t actions;
+    posix_spawnattr_t attributes;
+    ::posix_spawn_file_actions_init(&actions);
+    ::posix_spawnattr_init(&attributes);
+    ::posix_spawn_file_actions_adddup2(&actions, pair[1], kSocket);  // dup2 clears close-on-exec
+    for (int fd = 0; fd <= 2; ++fd) ::posix_spawn_file_actions_addopen(&actions, fd, "/dev/null", fd == 0 ? O_RDONLY : O_WRONLY, 0);
+    sigset_t all, none;
+    sigfillset(&all), sigemptyset(&none);
+    ::posix_spawnattr_setsigdefault(&attributes, &all);  // kaiten's handlers and ignored signals are not the program's
+    ::posix_spawnattr_setsigmask(&attributes, &none);
+    ::posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
+    char* argv[] = {const_cast<char*>(kProgram), nullptr};
+    pid_t pid = -1;
+    const int spawned = ::posix_spawn(&pid, path.c_str(), &actions, &attributes, argv, environ);
+    ::posix_spawn_file_actions_destroy(&actions);
+    ::posix_spawnattr_destroy(&attributes);
+    ::close(pair[1]);
+    if (spawned != 0) {
+      ::close(pair[0]);
+      if (spawned == EACCES) return "is not an executable program";
+      if (spawned == ENOEXEC) return "is not kaiten's OpenImageIO program";
+      if (spawned == ENOMEM || spawned == EAGAIN) throw std::bad_alloc();
+      return std::string("cannot be started: ") + std::strerror(spawned);
+    }
+    fd_ = pair[0], pid_ = pid;
+    std::string hello;
+    try {  // loading OpenImageIO and its libraries takes 0.4 s on an idle machine
+      wire::In in(fd_, 1024, wire::In::Clock::now() + std::chrono::seconds(60));
+      hello = in.text();
+    } catch (const wire::WireError& e) {
+      end(true);
+      return std::string("is not kaiten's OpenImageIO program (") + (std::string(e.what()) == "timeout" ? "it said nothing in 60 s" : "it said nothing") + ")";
+    }
+    if (hello == kHello) return "";
+    end(true);
+    return hello.rfind("kaiten-oiio ", 0) == 0 ? "is another version of kaiten's OpenImageIO program" : "is not kaiten's OpenImageIO program";
+  }
+
+  int fd_ = -1;
+  pid_t pid_ = -1;
+  std::string cannot_;
+};
+
+Program& program() {
+  static Program p;
+  return p;
+}
+
+}  // namespace
+
+void exchange(const std::string& name, const std::string& doing, const std::string& if_crashed, const std::function<void(wire::Out&)>& ask,
+              const std::function<void(wire::In&)>& take, std::uint64_t max_answer) {
+  Program& p = program();
+  std::lock_guard lock(p.mutex);
+  if (const std::string cannot = p.start(); !cannot.empty()) throw ImageError(name + ": " + cannot);
+  wire::Out out(p.fd());
+  ask(out);
+  std::string failure;
+  if (out.ok()) {
+    // A request's processor time is bounded in the program; this bounds its wall time (a
+    // program waiting on something forever uses none).
+    wire::In in(p.fd(), max_answer, wire::In::Clock::now() + std::chrono::seconds(2 * kCpuSeconds));
+    try {
+      take(in);
+      return;
+    } catch (const wire::WireError& e) {
+      const std::string why = e.what();
+      failure = why == "timeout" ? "did not answer in " + std::to_string(2 * kCpuSeconds) + " s"
+                                 : why == "ended" ? "" : why;
+    } catch (const std::bad_alloc&) {  // it ran out of memory, or the answer does not fit here
+      p.end(true);
+      throw;
+    } catch (const ImageError&) {  // an answer that makes no sense: this program is not to be trusted again
+      p.end(true);
+      throw;
+    }
+  }
+  const std::string ended = p.end(!failure.empty());
+  throw ImageError(name + ": OpenImageIO, " + doing + " in " + kProgram + " (a process of its own), " + (failure.empty() ? ended : failure) +
+                   ": " + if_crashed);
+}
+
+}  // namespace kaiten::oiio_process

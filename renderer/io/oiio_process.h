@@ -1,0 +1,31 @@
+// kaiten io: kaiten's side of its OpenImageIO program, kaiten-oiio (oiio_codec.h says why it
+// is a program of its own). The program is started on first use and kept for the next file;
+// one that crashed, aborted, ran out of processor time or memory, or stopped answering is
+// ended, said of the file it was working on, and started again for the next one.
+//
+// Where it is: KAITEN_OIIO_PROGRAM alone when it is set; else beside an installed kaiten
+// (PREFIX/bin/kaiten -> PREFIX/LIBDIR/kaiten/kaiten-oiio), then where this build made it,
+// then where it installs.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "wire.h"
+
+namespace kaiten::oiio_process {
+
+constexpr int kSocket = 3;                       // the program's end of the socket
+constexpr unsigned kCpuSeconds = 300;            // a request's processor time at most
+constexpr const char* kHello = "kaiten-oiio 2";  // what the program says first: its name and protocol
+constexpr const char* kProgram = "kaiten-oiio";
+
+// One request: `ask` writes it, `take` reads the answer (at most max_answer bytes). Throws
+// ImageError naming `name` when the program cannot be started or ends on this request
+// (`doing` is "decoding it" or "encoding it"; `if_crashed` ends that message), and
+// std::bad_alloc when it ran out of memory (`take` throws it on the program's kOutOfMemory).
+void exchange(const std::string& name, const std::string& doing, const std::string& if_crashed, const std::function<void(wire::Out&)>& ask,
+              const std::function<void(wire::In&)>& take, std::uint64_t max_answer);
+
+}  // namespace kaiten::oiio_process

@@ -1,0 +1,128 @@
+// kaiten-oiio: the program that holds OpenImageIO for kaiten (oiio_codec.h). kaiten starts it
+// with a socket as file descriptor 3 (oiio_process.cpp) and asks it, one request at a time:
+//   'D' decode: the file's bytes, extension, format, pixel limit, 8-bit or float
+//       -> the problem, then width, height, channels, channel names and the samples
+//   'E' encode: the float samples, width, height, channels, extension -> the problem, the bytes
+//   'W' writer: an extension -> the problem, the format's name
+// It first says who it is (kHello), and ends when kaiten closes the socket or ends itself.
+// Each request may take at most kaiten's processor-time bound (SIGXCPU ends the program).
+#include <malloc.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <climits>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+#include "oiio_codec.h"
+#include "oiio_process.h"
+#include "wire.h"
+
+namespace {
+
+using namespace kaiten;
+
+// Fills the heap's free memory with `byte`: blocks of the sizes the format libraries ask for,
+// filled and freed, so that what they are given next holds it where they do not write. (The
+// heap keeps what is freed: main sets no trimming, and blocks under 32 MiB from the heap.)
+void fill_free_memory(unsigned char byte) {
+  std::vector<void*> blocks;
+  for (std::size_t size = 16; size <= (std::size_t(16) << 20); size *= 2)
+    for (int i = 0; i < (size <= 4096 ? 64 : 4); ++i)
+      if (void* p = std::malloc(size)) std::memset(p, byte, size), blocks.push_back(p);
+  for (void* p : blocks) std::free(p);
+}
+
+void bound_processor_time() {
+  rusage used{};
+  ::getrusage(RUSAGE_SELF, &used);
+  const auto seconds = rlim_t(used.ru_utime.tv_sec + used.ru_stime.tv_sec) + oiio_process::kCpuSeconds;
+  const rlimit cpu{seconds, seconds + 5};
+  ::setrlimit(RLIMIT_CPU, &cpu);
+}
+
+// One request's answer.
+void answer(char op, wire::In& in, wire::Out& out) {
+  if (op == 'D') {
+    const auto bytes = in.values<std::uint8_t>();
+    const std::string extension = in.text(), format = in.text();
+    const auto max_pixels = in.number<std::uint64_t>();
+    const bool eight_bit = in.number<std::uint8_t>() != 0;
+    // Decoded twice, the heap's free memory filled otherwise each time: the format libraries
+    // read memory they never wrote on some damaged files (OpenEXR's short blocks, Targa
+    // indices before the palette), values that differ from run to run. Two decodes that
+    // differ say so; equal ones are the file's own.
+    oiio_codec::Decoded d, again;
+    fill_free_memory(0x55);
+    std::string problem = oiio_codec::decode(bytes, extension, format, max_pixels, eight_bit, d);
+    if (problem.empty()) {
+      fill_free_memory(0xaa);
+      problem = oiio_codec::decode(bytes, extension, format, max_pixels, eight_bit, again);
+      if (problem.empty() && (d.floats.size() != again.floats.size() || d.bytes != again.bytes ||
+                              std::memcmp(d.floats.data(), again.floats.data(), d.floats.size() * sizeof(float)) != 0))
+        problem = "cannot read image: OpenImageIO decodes values the file does not hold (two decodes of it differ): it is damaged or cut short";
+    }
+    out.text(problem);
+    if (problem.empty()) {
+      out.number(std::int32_t(d.width)), out.number(std::int32_t(d.height)), out.number(std::int32_t(d.channels));
+      out.number(std::uint64_t(d.names.size()));
+      for (const std::string& n : d.names) out.text(n);
+      if (eight_bit) out.values(d.bytes);
+      else out.values(d.floats);
+    }
+  } else if (op == 'E') {
+    const auto data = in.values<float>();
+    const auto width = in.number<std::int32_t>(), height = in.number<std::int32_t>(), channels = in.number<std::int32_t>();
+    const std::string extension = in.text();
+    std::vector<std::uint8_t> bytes;
+    const std::string problem = oiio_codec::encode(data, width, height, channels, extension, bytes);
+    out.text(problem);
+    if (problem.empty()) out.values(bytes);
+  } else if (op == 'W') {
+    const std::string extension = in.text();
+    std::string format;
+    out.text(oiio_codec::writer(extension, format)), out.text(format);
+  } else {
+    throw wire::WireError("an unknown request");
+  }
+}
+
+void serve(wire::In& in, wire::Out& out) {
+  for (;;) {
+    char op = 0;
+    try {
+      op = in.number<char>();
+    } catch (const wire::WireError&) {
+      return;  // kaiten closed the socket
+    }
+    bound_processor_time();
+    try {
+      answer(op, in, out);
+    } catch (const std::bad_alloc&) {  // said, and this program ends: kaiten starts another for the next file
+      out.text(oiio_codec::kOutOfMemory);
+      return;
+    }
+    if (!out.ok()) return;
+  }
+}
+
+}  // namespace
+
+int main() {
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlives kaiten
+  ::mallopt(M_MMAP_THRESHOLD, 32 << 20), ::mallopt(M_TRIM_THRESHOLD, INT_MAX);  // for fill_free_memory
+  if (::getppid() == 1) return 1;
+  ::close_range(oiio_process::kSocket + 1, ~0u, 0);
+  wire::Out out(oiio_process::kSocket);
+  wire::In in(oiio_process::kSocket, UINT64_MAX);
+  out.text(oiio_process::kHello);
+  if (!out.ok()) return 1;
+  try {
+    serve(in, out);
+  } catch (const wire::WireError&) {
+  }
+  return 0;
+}

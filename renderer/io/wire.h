@@ -1,0 +1,97 @@
+// kaiten io: the fields kaiten and its OpenImageIO program (oiio_process.h) send each other
+// over a socket: numbers as this machine holds them (both ends are the same build), texts
+// and arrays as a 64-bit count and their bytes. A reader is bounded in the bytes it takes
+// and, where it is given one, in time; what it cannot read whole it throws as WireError.
+#pragma once
+
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace kaiten::wire {
+
+struct WireError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class Out {
+ public:
+  explicit Out(int fd) : fd_(fd) {}
+  void bytes(const void* data, std::size_t size) {
+    const auto* p = static_cast<const std::uint8_t*>(data);
+    while (ok_ && size > 0) {
+      const ssize_t n = ::send(fd_, p, size, MSG_NOSIGNAL);  // a closed peer is an error here, not SIGPIPE
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) ok_ = false;
+      else p += n, size -= std::size_t(n);
+    }
+  }
+  template <class T> void number(T v) { bytes(&v, sizeof v); }
+  void text(const std::string& t) { number(std::uint64_t(t.size())), bytes(t.data(), t.size()); }
+  template <class T> void values(const std::vector<T>& v) { number(std::uint64_t(v.size())), bytes(v.data(), v.size() * sizeof(T)); }
+  bool ok() const { return ok_; }
+
+ private:
+  int fd_;
+  bool ok_ = true;
+};
+
+class In {
+ public:
+  using Clock = std::chrono::steady_clock;
+  // At most `max_bytes` in all; until `deadline`, when there is one.
+  In(int fd, std::uint64_t max_bytes, std::optional<Clock::time_point> deadline = std::nullopt)
+      : fd_(fd), left_(max_bytes), deadline_(deadline) {}
+  void bytes(void* data, std::size_t size) {
+    if (size > left_) throw WireError("answered more than it may");
+    left_ -= size;
+    auto* p = static_cast<std::uint8_t*>(data);
+    while (size > 0) {
+      if (deadline_) {
+        const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(*deadline_ - Clock::now()).count();
+        pollfd w{fd_, POLLIN, 0};
+        const int ready = ms > 0 ? ::poll(&w, 1, int(std::min<long long>(ms, 1 << 30))) : 0;
+        if (ready < 0 && errno == EINTR) continue;
+        if (ready == 0) throw WireError("timeout");
+      }
+      const ssize_t n = ::read(fd_, p, size);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) throw WireError("ended");
+      p += n, size -= std::size_t(n);
+    }
+  }
+  template <class T> T number() {
+    T v{};
+    bytes(&v, sizeof v);
+    return v;
+  }
+  std::string text() {
+    const auto n = number<std::uint64_t>();
+    if (n > left_) throw WireError("answered more than it may");
+    std::string t(std::size_t(n), '\0');
+    bytes(t.data(), t.size());
+    return t;
+  }
+  template <class T> std::vector<T> values() {
+    const auto n = number<std::uint64_t>();
+    if (n > left_ / sizeof(T)) throw WireError("answered more than it may");
+    std::vector<T> v(static_cast<std::size_t>(n));
+    bytes(v.data(), v.size() * sizeof(T));
+    return v;
+  }
+
+ private:
+  int fd_;
+  std::uint64_t left_;
+  std::optional<Clock::time_point> deadline_;
+};
+
+}  // namespace kaiten::wire
