@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstring>
 #include <new>
+#include <string>
+#include <vector>
 
 #include "image.h"
 
@@ -54,9 +56,11 @@ bool read_header(png_structp png, png_infop info, Header& h) {
 // then the channels and depth the rows will have.
 bool set_transforms(png_structp png, png_infop info, Header& h) {
   if (setjmp(png_jmpbuf(png))) return false;
-  if (h.color == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+  // A palette's indices are read as they are, a byte each, and looked up by expand_palette:
+  // libpng reads an index past the palette as black, without a word.
+  if (h.color == PNG_COLOR_TYPE_PALETTE) png_set_packing(png);
   if (h.color == PNG_COLOR_TYPE_GRAY && h.bits < 8) png_set_expand_gray_1_2_4_to_8(png);
-  if (png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
+  if (h.color != PNG_COLOR_TYPE_PALETTE && png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
   if (h.bits == 16) {
     const std::uint16_t probe = 1;
     std::uint8_t first = 0;
@@ -68,6 +72,31 @@ bool set_transforms(png_structp png, png_infop info, Header& h) {
   h.channels = png_get_channels(png, info);
   h.bits = png_get_bit_depth(png, info);
   return true;
+}
+
+// A palette image's indices (one byte a pixel in p.data8) as RGB, or RGBA with its tRNS; an
+// index past the palette is an error.
+void expand_palette(png_structp png, png_infop info, const std::string& name, PngPixels& p) {
+  png_colorp palette = nullptr;
+  int colours = 0;
+  png_get_PLTE(png, info, &palette, &colours);
+  png_bytep alpha = nullptr;
+  int alphas = 0;
+  if (png_get_valid(png, info, PNG_INFO_tRNS)) png_get_tRNS(png, info, &alpha, &alphas, nullptr);
+  const int channels = alphas > 0 ? 4 : 3;
+  std::vector<std::uint8_t> out(p.data8.size() * std::size_t(channels));
+  for (std::size_t i = 0; i < p.data8.size(); ++i) {
+    const int index = p.data8[i];
+    if (index >= colours)
+      throw ImageError(name + ": cannot read image: pixel (" + std::to_string(i % std::size_t(p.width)) + ", " +
+                       std::to_string(i / std::size_t(p.width)) + ") has palette index " + std::to_string(index) + ", past its palette of " +
+                       std::to_string(colours) + " colour" + (colours == 1 ? "" : "s") + " (damaged, or written wrongly)");
+    std::uint8_t* d = out.data() + i * std::size_t(channels);
+    d[0] = palette[index].red, d[1] = palette[index].green, d[2] = palette[index].blue;
+    if (channels == 4) d[3] = index < alphas ? alpha[index] : 255;
+  }
+  p.data8 = std::move(out), p.channels = channels, p.bits = 8;
+  p.channel_names = channels == 4 ? std::vector<std::string>{"R", "G", "B", "A"} : std::vector<std::string>{"R", "G", "B"};
 }
 
 bool read_rows(png_structp png, png_bytepp rows, png_uint_32 count) {
@@ -141,8 +170,30 @@ struct WriteStructs {
 
 bool is_png(const std::vector<std::uint8_t>& bytes) { return bytes.size() >= 8 && png_sig_cmp(bytes.data(), 0, 8) == 0; }
 
+// Every chunk's declared length against the bytes the file holds, before libpng reads any:
+// libpng allocates what a text chunk declares before it finds the file too short (a 141-byte
+// file whose tEXt declares 2 GiB took 2.1 GB and 5 s to say "truncated").
+void check_chunks(const std::vector<std::uint8_t>& bytes, const std::string& name) {
+  for (std::size_t at = 8; at < bytes.size();) {
+    if (bytes.size() - at < 12) throw ImageError(name + ": cannot read image: the file ends inside a chunk's header at byte " + std::to_string(at) + " (truncated)");
+    const std::uint32_t length = std::uint32_t(bytes[at]) << 24 | std::uint32_t(bytes[at + 1]) << 16 | std::uint32_t(bytes[at + 2]) << 8 | bytes[at + 3];
+    std::string type(reinterpret_cast<const char*>(bytes.data() + at + 4), 4);
+    for (char& c : type)
+      if (c < 0x20 || c > 0x7e) c = '?';
+    if (length > 0x7fffffffu)
+      throw ImageError(name + ": cannot read image: chunk '" + type + "' at byte " + std::to_string(at) + " declares " + std::to_string(length) +
+                       " bytes, more than PNG allows");
+    if (length > bytes.size() - at - 12)
+      throw ImageError(name + ": cannot read image: chunk '" + type + "' at byte " + std::to_string(at) + " declares " + std::to_string(length) +
+                       " bytes, but the file holds " + std::to_string(bytes.size() - at - 12) + " after its header (truncated)");
+    if (type == "IEND") return;
+    at += 12 + std::size_t(length);
+  }
+}
+
 PngPixels decode_png(const FileBytes& file, const ImageLimits& limits) {
   const std::string name = file.path.string();
+  if (is_png(file.bytes)) check_chunks(file.bytes, name);
   Errors errors;
   ReadStructs s;
   s.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &errors, on_error, on_warning);
@@ -196,6 +247,7 @@ PngPixels decode_png(const FileBytes& file, const ImageLimits& limits) {
     }
   }
   if (!read_end(s.png)) fail();
+  if (h.color == PNG_COLOR_TYPE_PALETTE) expand_palette(s.png, s.info, name, p);
   return p;
 }
 

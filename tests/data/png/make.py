@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 # Writes the PNG variants tests/renderer/io/png_test.cpp decodes (7x5 pixels each, every
-# colour type and bit depth PNG has, palettes with and without tRNS, one Adam7-interlaced),
+# colour type and bit depth PNG has, palettes with and without tRNS, of 4 and 8 bits and one
+# with indices past its palette, one Adam7-interlaced),
 # by hand with zlib, so the expected samples are the formulas below and nothing else's
 # decoder. Run from this folder: python3 make.py
 import struct, zlib
@@ -44,11 +45,11 @@ def adam7(color, bits):
         for y in range(y0, H, dy): raw += b"\0" + rows_of(color, bits, xs, y)
     return raw
 
-def write(name, color, bits, trns=None, palette=False, interlace=False):
+def write(name, color, bits, trns=None, palette=False, interlace=False, colours=16):
     ihdr = struct.pack(">IIBBBBB", W, H, bits, color, 0, 0, 1 if interlace else 0)
     body = chunk(b"IHDR", ihdr)
     if palette:
-        body += chunk(b"PLTE", bytes(v for i in range(16) for v in (i * 16, 255 - i * 16, (i * 40) % 256)))
+        body += chunk(b"PLTE", bytes(v for i in range(colours) for v in (i * 16, 255 - i * 16, (i * 40) % 256)))
     if trns is not None: body += chunk(b"tRNS", trns)
     raw = adam7(color, bits) if interlace else b"".join(b"\0" + rows_of(color, bits, range(W), y) for y in range(H))
     body += chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b"")
@@ -61,6 +62,8 @@ for bits in (8, 16):
     write("rgba%d.png" % bits, 6, bits)
 write("palette.png", 3, 8, palette=True)
 write("palette-trns.png", 3, 8, palette=True, trns=bytes(i * 60 for i in range(4)))
+write("palette4.png", 3, 4, palette=True)  # indices 0 to 15, four bits each
+write("palette-short.png", 3, 8, palette=True, colours=12)  # indices up to 15 of 12 colours: damaged
 write("grey-trns.png", 0, 8, trns=struct.pack(">H", sample(2, 1, 0, 8)))
 write("rgb-trns.png", 2, 8, trns=struct.pack(">HHH", *(sample(3, 2, c, 8) for c in range(3))))
 write("rgb-interlaced.png", 2, 8, interlace=True)

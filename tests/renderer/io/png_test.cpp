@@ -79,6 +79,12 @@ TEST_CASE("png: palettes expand to RGB, and tRNS becomes alpha", "[png][image]")
   for (int y = 0; y < kH; ++y)
     for (int x = 0; x < kW; ++x)
       for (int c = 0; c < 3; ++c) CHECK(p.at(x, y, c) == float(palette((x + y * kW) % 16, c)) * (1.0f / 255.0f));
+  const FloatImage p4 = read("palette4.png");  // the same indices in four bits each
+  REQUIRE(p4.channels == 3);
+  CHECK(p4.data == p.data);
+  // An index past the palette (15 of 12 colours) is refused where libpng reads it as black.
+  CHECK_THROWS_WITH(read("palette-short.png"),
+                    Catch::Contains("palette-short.png: cannot read image: pixel (5, 1) has palette index 12, past its palette of 12 colours"));
   const FloatImage t = read("palette-trns.png");
   REQUIRE(t.channels == 4);
   for (int y = 0; y < kH; ++y)
@@ -107,8 +113,22 @@ TEST_CASE("png: a damaged file is one line naming it and what libpng found", "[p
   {
     FileBytes cut = good;
     cut.bytes.resize(cut.bytes.size() - 20);  // the end of IDAT and IEND gone
-    CHECK_THROWS_WITH(decode_image(cut), Catch::Contains("rgb8.png: cannot read image: ") &&
-                                              Catch::Contains("the file ends before the image does (truncated)"));
+    CHECK_THROWS_WITH(decode_image(cut), Catch::Contains("rgb8.png: cannot read image: chunk 'IDAT' at byte 33 declares 121 bytes, but the "
+                                                         "file holds 113 after its header (truncated)"));
+  }
+  {
+    // A text chunk declaring 2 GiB in a file of a few bytes: refused before libpng allocates it
+    // (it took 2.1 GB and 5 s to say "truncated").
+    FileBytes bomb = good;
+    bomb.bytes.resize(33);  // the signature and IHDR
+    for (int b : {0x7f, 0xff, 0xff, 0xf0, int('t'), int('E'), int('X'), int('t'), int('a'), int('b'), int('c'), int('d'), int('e'), int('f'), int('g')}) bomb.bytes.push_back(std::uint8_t(b));
+    CHECK_THROWS_WITH(decode_image(bomb), Catch::Contains("chunk 'tEXt' at byte 33 declares 2147483632 bytes, but the file holds 3"));
+  }
+  {
+    // The last chunk's header cut short.
+    FileBytes cut = good;
+    cut.bytes.resize(cut.bytes.size() - 6);
+    CHECK_THROWS_WITH(decode_image(cut), Catch::Contains("the file ends inside a chunk's header at byte"));
   }
   {
     ImageLimits small;
