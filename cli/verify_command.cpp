@@ -103,6 +103,7 @@ void run_verify(VerifyOptions& o, const CLI::App& command, int& exit_code) {
   const std::vector<fs::path> made = prepare_golden_folder(o.golden, update);  // before the scenes look for their goldens in it
   try {
     verify_in(o, command, update, exit_code);
+    unmake_golden_folder(made);  // a folder made for goldens none of which could be written stays not
   } catch (...) {
     unmake_golden_folder(made);
     throw;

@@ -686,7 +686,9 @@ VerifyResult verify(const VerifyRequest& request) {
   const VerifyRequest& r = one_file ? with_golden_file(request) : request;
   const std::vector<fs::path> made = prepare_golden_folder(request.golden, r.update);
   try {
-    return verify_in(r, started);
+    VerifyResult result = verify_in(r, started);
+    unmake_golden_folder(made);  // a folder made for goldens none of which could be written stays not
+    return result;
   } catch (...) {
     unmake_golden_folder(made);
     throw;

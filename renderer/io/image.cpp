@@ -56,6 +56,67 @@ std::string sniff_format(const std::vector<std::uint8_t>& b, const std::filesyst
   return "";
 }
 
+// The format an extension names, if it names one kaiten reads.
+std::string format_of_extension(const std::string& ext) {
+  static const std::pair<const char*, const char*> kNamed[] = {
+      {".png", "png"},  {".exr", "openexr"}, {".tif", "tiff"}, {".tiff", "tiff"}, {".jpg", "jpeg"}, {".jpeg", "jpeg"}, {".ppm", "pnm"},
+      {".pgm", "pnm"},  {".pbm", "pnm"},     {".pnm", "pnm"},  {".pfm", "pnm"},   {".bmp", "bmp"},  {".hdr", "hdr"},   {".webp", "webp"},
+      {".dpx", "dpx"}};
+  for (const auto& [e, f] : kNamed)
+    if (ext == e) return f;
+  return "";
+}
+std::string format_title(const std::string& format) {
+  static const std::pair<const char*, const char*> kTitles[] = {{"png", "PNG"},   {"openexr", "OpenEXR"}, {"tiff", "TIFF"}, {"jpeg", "JPEG"},
+                                                                {"pnm", "PNM"},   {"bmp", "BMP"},         {"hdr", "HDR"},   {"webp", "WebP"},
+                                                                {"dpx", "DPX"},   {"targa", "Targa"}};
+  for (const auto& [f, t] : kTitles)
+    if (format == f) return t;
+  return format;
+}
+std::string extension_of_format(const std::string& format) {
+  static const std::pair<const char*, const char*> kExtensions[] = {{"png", ".png"}, {"openexr", ".exr"}, {"tiff", ".tif"}, {"jpeg", ".jpg"},
+                                                                    {"pnm", ".ppm (or .pgm, .pbm, .pfm)"}, {"bmp", ".bmp"}, {"hdr", ".hdr"},
+                                                                    {"webp", ".webp"}, {"dpx", ".dpx"}, {"targa", ".tga"}};
+  for (const auto& [f, e] : kExtensions)
+    if (format == f) return e;
+  return "by its format";
+}
+
+// OpenImageIO 2.4 reads a PNM of maxval 0 as white and a PFM of scale 0 as black, and takes a
+// maxval past 65535: the header's numbers are checked first (P1-P6 and PF/Pf; P7 is left).
+void check_pnm_header(const std::vector<std::uint8_t>& b, const std::string& name) {
+  if (b.size() < 2 || b[0] != 'P') return;
+  const char kind = char(b[1]);
+  const bool bitmap = kind == '1' || kind == '4', grey_or_colour = kind == '2' || kind == '3' || kind == '5' || kind == '6',
+             floats = kind == 'F' || kind == 'f';
+  if (!bitmap && !grey_or_colour && !floats) return;
+  std::vector<std::string> words;  // width, height, and maxval or scale
+  for (std::size_t i = 2; i < b.size() && words.size() < (bitmap ? 2u : 3u);) {
+    if (b[i] == '#' && !floats) {
+      while (i < b.size() && b[i] != '\n' && b[i] != '\r') ++i;
+    } else if (std::isspace(b[i])) {
+      ++i;
+    } else {
+      std::string w;
+      while (i < b.size() && !std::isspace(b[i]) && w.size() < 40) w += char(b[i++]);
+      words.push_back(w);
+    }
+  }
+  const auto fail = [&](const std::string& why) { throw ImageError(name + ": is not a PNM file kaiten reads: " + why); };
+  if (words.size() < (bitmap ? 2u : 3u)) fail("its header ends before its sizes" + std::string(bitmap ? "" : floats ? " and scale" : " and maxval"));
+  if (bitmap) return;
+  if (grey_or_colour) {
+    const std::string& m = words[2];
+    if (m.empty() || m.find_first_not_of("0123456789") != std::string::npos || m.size() > 6 || std::stol(m) < 1 || std::stol(m) > 65535)
+      fail("maxval " + m + " (PNM allows 1 to 65535)");
+    return;
+  }
+  char* end = nullptr;
+  const double scale = std::strtod(words[2].c_str(), &end);
+  if (*end != '\0' || !std::isfinite(scale) || scale == 0) fail("scale " + words[2] + " (a PFM's is a finite number, not 0: its sign says the byte order)");
+}
+
 template <class T> struct Raster {
   int width = 0, height = 0, channels = 0;
   std::vector<std::string> channel_names;
@@ -93,9 +154,13 @@ void check_exr_header(const std::vector<std::uint8_t>& b, const std::string& nam
       const auto i32 = [&](std::size_t k) { return std::int64_t(std::int32_t(u32(at + 4 + 4 * k))); };
       const std::int64_t w = i32(2) - i32(0) + 1, h = i32(3) - i32(1) + 1;
       if (w <= 0 || h <= 0) fail("the data window is empty");
-      if (std::uint64_t(w) * std::uint64_t(h) > limits.max_pixels)
-        throw ImageError(name + ": declares " + std::to_string(w) + "x" + std::to_string(h) + " = " + std::to_string(w * h) +
+      // Each side is below 2^33, so the product can pass 2^64: it is compared by division.
+      if (std::uint64_t(w) > limits.max_pixels / std::uint64_t(h)) {
+        const bool fits = std::uint64_t(w) <= UINT64_MAX / std::uint64_t(h);
+        throw ImageError(name + ": declares " + std::to_string(w) + "x" + std::to_string(h) + " = " +
+                         (fits ? std::to_string(std::uint64_t(w) * std::uint64_t(h)) : std::string("more than 2^64")) +
                          " pixels, more than the limit of " + std::to_string(limits.max_pixels) + " (raise it with --max-pixels)");
+      }
       // One 8-byte offset per chunk of at most 256 lines follows the header.
       if (std::uint64_t(h) / 256 * 8 > b.size()) fail("the data window's " + std::to_string(h) + " lines need more offsets than the file holds");
     }
@@ -132,7 +197,13 @@ template <class T> Raster<T> decode(const FileBytes& file, const ImageLimits& li
   if (file.bytes.size() >= 8 && std::equal(kExrMagic, kExrMagic + 4, file.bytes.begin())) check_exr_header(file.bytes, name, limits);
   const std::string format = sniff_format(file.bytes, file.path);
   if (format.empty()) throw ImageError(name + ": cannot read image: not a file of a format kaiten reads (" + kReadableList + ")");
+  // A name that says one format over the bytes of another is refused: copied as a golden, an
+  // OpenEXR render named .png became a ".png" golden no PNG reader opens.
+  if (const std::string said = format_of_extension(lower_extension(file.path)); !said.empty() && said != format)
+    throw ImageError(name + ": its name says " + format_title(said) + ", but it holds " + format_title(format) + " data; name it " +
+                     extension_of_format(format));
   if (format == "png") return from_png<T>(decode_png(file, limits));
+  if (format == "pnm") check_pnm_header(file.bytes, name);
   constexpr bool eight_bit = std::is_same_v<T, std::uint8_t>;
   const std::string extension = lower_extension(file.path);
   Raster<T> r;
@@ -172,9 +243,20 @@ template <class T> Raster<T> decode_or_say(const FileBytes& file, const ImageLim
 
 }  // namespace
 
+namespace {
+// Only what kaiten reads back is written: OpenImageIO wrote .jp2 as 0 bytes and said it
+// succeeded, and .gif and .iff as files kaiten cannot read.
+void require_readable_format(const std::filesystem::path& path, const std::string& ext) {
+  if (format_of_extension(ext).empty() && ext != ".tga")
+    throw ImageError(path.string() + ": kaiten writes images in the formats it reads (.png, .exr, .tif, .jpg, .ppm, .pgm, .pfm, .bmp, .hdr, "
+                                     ".webp, .dpx, .tga); name the file with one of them");
+}
+}  // namespace
+
 void require_image_name(const std::filesystem::path& path) {
   const std::string ext = lower_extension(path);
   if (ext == ".png") return;
+  require_readable_format(path, ext);
   oiio_process::exchange(
       path.string(), "asked for a writer", "nothing was written",
       [&](wire::Out& out) { out.number('W'), out.text(ext); },
@@ -281,6 +363,7 @@ std::vector<std::uint8_t> encode_image(const FloatImage& image, const std::files
       throw ImageError(shown + ": " + std::string(e.what()).substr(std::string("PNG: ").size()));
     }
   }
+  require_readable_format(name, ext);
   std::vector<std::uint8_t> bytes;
   oiio_process::exchange(
       shown, "encoding it",
@@ -295,6 +378,7 @@ std::vector<std::uint8_t> encode_image(const FloatImage& image, const std::files
         if (problem == oiio_codec::kOutOfMemory) throw std::bad_alloc();
         if (!problem.empty()) throw ImageError(shown + ": " + problem);
         bytes = in.values<std::uint8_t>();
+        if (bytes.empty()) throw ImageError(shown + ": OpenImageIO encoded the image as 0 bytes; nothing was written");
       },
       // An encoded image holds at most a few times its floats (an uncompressed format's headers aside).
       std::uint64_t(image.data.size()) * sizeof(float) * 4 + (1u << 20));

@@ -11,6 +11,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <climits>
 #include <csignal>
 #include <cstdlib>
@@ -25,15 +26,36 @@ namespace {
 
 using namespace kaiten;
 
-// Fills the heap's free memory with `byte`: blocks of the sizes the format libraries ask for,
-// filled and freed, so that what they are given next holds it where they do not write. (The
-// heap keeps what is freed: main sets no trimming, and blocks under 32 MiB from the heap.)
-void fill_free_memory(unsigned char byte) {
+// The stack below the caller, filled with `byte`: a decoder's variables it never sets.
+__attribute__((noinline)) void fill_stack(unsigned char byte) {
+  volatile unsigned char below[256 << 10];
+  for (auto& b : below) b = byte;
+}
+
+// Fills what a decoder may read without writing it first with `byte`: its stack, and the
+// heap's free memory (blocks of the sizes the format libraries ask for, filled and freed, so
+// what they are given next holds it where they do not write; main keeps freed memory in the
+// heap). Blocks of each size are kept while the second decode runs (`held`), so it is given
+// other blocks than the first, whose heap links (the first bytes of a freed block) differ.
+// (glibc's M_PERTURB fills every block given out, but made a 1920x1080 OpenEXR decode ten
+// times slower: it fills large blocks OpenImageIO never touches.)
+void fill_unwritten_memory(unsigned char byte, std::vector<void*>* held) {
+  fill_stack(byte);
   std::vector<void*> blocks;
   for (std::size_t size = 16; size <= (std::size_t(16) << 20); size *= 2)
     for (int i = 0; i < (size <= 4096 ? 64 : 4); ++i)
       if (void* p = std::malloc(size)) std::memset(p, byte, size), blocks.push_back(p);
-  for (void* p : blocks) std::free(p);
+  for (std::size_t i = 0; i < blocks.size(); ++i)
+    if (held && i % 3 == 0) held->push_back(blocks[i]);
+    else std::free(blocks[i]);
+}
+
+// A copy of the bytes whose memory goes on past them, 64 KiB of `byte`.
+std::vector<std::uint8_t> followed_by(const std::vector<std::uint8_t>& bytes, std::uint8_t byte) {
+  std::vector<std::uint8_t> copy(bytes.size() + (64 << 10), byte);
+  std::copy(bytes.begin(), bytes.end(), copy.begin());
+  copy.resize(bytes.size());  // the capacity, and the filled bytes in it, stay
+  return copy;
 }
 
 void bound_processor_time() {
@@ -51,19 +73,22 @@ void answer(char op, wire::In& in, wire::Out& out) {
     const std::string extension = in.text(), format = in.text();
     const auto max_pixels = in.number<std::uint64_t>();
     const bool eight_bit = in.number<std::uint8_t>() != 0;
-    // Decoded twice, the heap's free memory filled otherwise each time: the format libraries
+    // Decoded twice, the memory it is given filled otherwise each time: the format libraries
     // read memory they never wrote on some damaged files (OpenEXR's short blocks, Targa
     // indices before the palette), values that differ from run to run. Two decodes that
     // differ say so; equal ones are the file's own.
+    // So are the bytes past the file's end (OpenEXR reads past a short block).
     oiio_codec::Decoded d, again;
-    fill_free_memory(0x55);
-    std::string problem = oiio_codec::decode(bytes, extension, format, max_pixels, eight_bit, d);
+    fill_unwritten_memory(0x55, nullptr);
+    std::string problem = oiio_codec::decode(followed_by(bytes, 0x55), extension, format, max_pixels, eight_bit, d);
     if (problem.empty()) {
-      fill_free_memory(0xaa);
-      problem = oiio_codec::decode(bytes, extension, format, max_pixels, eight_bit, again);
+      std::vector<void*> held;
+      fill_unwritten_memory(0xaa, &held);
+      problem = oiio_codec::decode(followed_by(bytes, 0xaa), extension, format, max_pixels, eight_bit, again);
       if (problem.empty() && (d.floats.size() != again.floats.size() || d.bytes != again.bytes ||
                               std::memcmp(d.floats.data(), again.floats.data(), d.floats.size() * sizeof(float)) != 0))
         problem = "cannot read image: OpenImageIO decodes values the file does not hold (two decodes of it differ): it is damaged or cut short";
+      for (void* p : held) std::free(p);
     }
     out.text(problem);
     if (problem.empty()) {
@@ -113,7 +138,7 @@ void serve(wire::In& in, wire::Out& out) {
 
 int main() {
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlives kaiten
-  ::mallopt(M_MMAP_THRESHOLD, 32 << 20), ::mallopt(M_TRIM_THRESHOLD, INT_MAX);  // for fill_free_memory
+  ::mallopt(M_MMAP_THRESHOLD, 32 << 20), ::mallopt(M_TRIM_THRESHOLD, INT_MAX);  // for fill_unwritten_memory
   if (::getppid() == 1) return 1;
   ::close_range(oiio_process::kSocket + 1, ~0u, 0);
   wire::Out out(oiio_process::kSocket);

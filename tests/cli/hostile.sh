@@ -98,6 +98,21 @@ update_needs_a_decoded_render() {
   no_temporaries
 }
 
+# A render whose name says PNG over another format's bytes (OpenEXR, PNM) is refused, never
+# copied as a ".png" golden no PNG reader opens; a golden folder made for goldens none of which
+# could be written is not left.
+def update_refuses_a_name_that_lies
+update_refuses_a_name_that_lies() {
+  "$K" diff "$D/base.png" "$D/offset.png" -o d.exr >/dev/null; [[ -s d.exr ]] || fail "no OpenEXR image"
+  mkdir renders && cp d.exr renders/e.png && printf 'P2\n1 1\n255\n7\n' >renders/p.png
+  run 4 "^kaiten: error: renders/e\.png: its name says PNG, but it holds OpenEXR data; name it \.exr$" -- "$K" diff renders/e.png renders/e.png
+  out=$("$K" verify --golden golden renders --update 2>&1) && fail "verify --update accepted renders whose names lie"
+  [[ $out == *"error  e.png  the render cannot be read: renders/e.png: its name says PNG, but it holds OpenEXR data; name it .exr"* ]] ||
+    fail "the OpenEXR render named .png is not said:"$'\n'"$out"
+  [[ $out == *"error  p.png"*"holds PNM data"* ]] || fail "the PNM render named .png is not said:"$'\n'"$out"
+  [[ ! -e golden ]] || fail "a golden folder was left with nothing written in it: $(ls -A golden)"
+}
+
 # 4. verify --update writes only inside the golden folder: links in the renders or the
 # goldens cannot lead it out.
 def update_stays_in_the_golden_folder
@@ -350,12 +365,48 @@ output_formats() {
   run 64 "x.exr: kaiten writes this image as PNG" -- "$K" sheet marks -o x.exr
   run 64 "noext: kaiten writes this image as PNG" -- "$K" sheet marks -o noext
   run 4 "h.jpg: kaiten writes this image as PNG" -- "$K" diff --heatmap h.jpg "$D/base.png" "$D/offset.png"
-  run 4 "d.nope: no image format has the extension '.nope'" -- "$K" diff -o d.nope "$D/base.png" "$D/offset.png"
+  run 4 "d.nope: kaiten writes images in the formats it reads \\(.png, .exr, .tif, .jpg, .ppm, .pgm, .pfm, .bmp, .hdr, .webp, .dpx, .tga\\)" -- \
+    "$K" diff -o d.nope "$D/base.png" "$D/offset.png"
+  # OpenImageIO writes these, but as 0 bytes (.jp2, said to succeed) or as files kaiten cannot read.
+  for e in jp2 j2k gif iff; do
+    run 4 "d.$e: kaiten writes images in the formats it reads" -- "$K" diff -o d.$e "$D/base.png" "$D/offset.png"
+    [[ ! -e d.$e ]] || fail "d.$e was written"
+  done
   run 2 "" -- "$K" diff -o d.exr "$D/base.png" "$D/offset.png"
   run 2 "" -- "$K" diff -o d.tif "$D/base.png" "$D/offset.png"
   [[ $(head -c 4 d.exr | od -An -tx1 | tr -d ' ') == 762f3101 ]] || fail "d.exr is not OpenEXR"
   [[ $(head -c 2 d.tif) == II || $(head -c 2 d.tif) == MM ]] || fail "d.tif is not TIFF"
   [[ ! -e x.jpg && ! -e x.exr && ! -e noext && ! -e h.jpg ]] || fail "a refused output was written"
+}
+
+# PNM headers OpenImageIO 2.4 read wrongly: maxval 0 as white, a PFM's scale 0 as black, a
+# maxval past 65535 taken; a file cut short, with no reason from OpenImageIO, says so.
+def pnm_headers
+pnm_headers() {
+  printf 'P5\n1 1\n0\n\x07' >max0.pgm
+  run 4 "^kaiten: error: max0\.pgm: is not a PNM file kaiten reads: maxval 0 \\(PNM allows 1 to 65535\\)$" -- "$K" diff max0.pgm max0.pgm
+  printf 'P2\n1 1\n70000\n7\n' >big.pgm
+  run 4 "big\.pgm: is not a PNM file kaiten reads: maxval 70000" -- "$K" diff big.pgm big.pgm
+  printf 'Pf\n1 1\n0\n\x00\x00\x00\x3f' >s0.pfm
+  run 4 "s0\.pfm: is not a PNM file kaiten reads: scale 0" -- "$K" diff s0.pfm s0.pfm
+  printf 'P5\n4 4\n255\n\x07' >cut.pgm
+  run 4 "^kaiten: error: cut\.pgm: cannot read image: OpenImageIO gives no reason \\(the file is damaged or cut short\\)$" -- "$K" diff cut.pgm cut.pgm
+  printf 'P2\n1 1\n255\n7\n' >ok.pgm
+  run 0 "" -- "$K" diff ok.pgm ok.pgm
+}
+
+# Damaged files OpenImageIO 2.4 read as if whole (tests/data/damaged/README.md): each is one
+# line naming it and exit 4, never a comparison, whatever it is compared with.
+def damaged_files
+damaged_files() {
+  local f
+  for f in "$DATA"/damaged/*.{exr,tif,jpg,dpx,tga}; do
+    run 4 "^kaiten: error: $f: " -- "$K" diff "$f" "$f"
+  done
+  run 4 "e3_short\.exr: cannot read image: OpenImageIO decodes values the file does not hold \\(two decodes of it differ\\)" -- \
+    "$K" diff "$DATA/damaged/e3_short.exr" "$DATA/damaged/e3_short.exr"
+  run 4 "x_minmax\.exr: declares 4294967294x4294967294 = 18446744056529682436 pixels, more than the limit" -- \
+    "$K" diff "$DATA/damaged/x_minmax.exr" "$DATA/damaged/x_minmax.exr"
 }
 
 # 16. diff --json prints JSON for every outcome, errors included.
