@@ -142,7 +142,14 @@ void draw_axes_2d(Canvas& canvas, const Typesetter& text, const Frame2D& f, cons
   const Vec3f ink{0.12f, 0.12f, 0.14f}, soft{0.62f, 0.62f, 0.66f};
   const float s = f.scale();
   grid_2d(canvas, f, axes.grid, solid_stroke(1, {0.86f, 0.86f, 0.89f}));
-  if (axes.unit_circle) canvas.stroke(circle_polygon(f.to_canvas(0, 0), s), solid_stroke(1.5f, soft), true);
+  if (axes.unit_circle) {  // within the grid: past it the circle ran through the panel's texts to its edges
+    const auto before = canvas.clip();
+    const Vec2f a = f.to_canvas(f.x0, f.y1), b = f.to_canvas(f.x1, f.y0);
+    canvas.set_clip(std::max(before.x0, int(std::floor(std::min(a.x, b.x)))), std::max(before.y0, int(std::floor(std::min(a.y, b.y)))),
+                    std::min(before.x1, int(std::ceil(std::max(a.x, b.x))) + 1), std::min(before.y1, int(std::ceil(std::max(a.y, b.y))) + 1));
+    canvas.stroke(circle_polygon(f.to_canvas(0, 0), s), solid_stroke(1.5f, soft), true);
+    canvas.set_clip(before.x0, before.y0, before.x1, before.y1);
+  }
   if (!axes.axes) return;
   // The axes cross at the origin, or at the nearest edge when it is out of view.
   const double ax = std::clamp(0.0, f.x0, f.x1), ay = std::clamp(0.0, f.y0, f.y1);
