@@ -38,6 +38,21 @@ struct Figure {
   bool animation() const { return scene.frames > 1; }
 };
 
+// HTML with its tags taken out (markup_html's <sub> and <sup>): its text, entities kept.
+std::string without_tags(const std::string& html) {
+  std::string out;
+  for (std::size_t i = 0; i < html.size(); ++i) {
+    if (html[i] == '<') {
+      const std::size_t end = html.find('>', i);
+      if (end == std::string::npos) break;
+      i = end;
+      continue;
+    }
+    out += html[i];
+  }
+  return out;
+}
+
 // The page: each figure's title, what it shows, the article's figures, the still or the
 // animation (the video playing when there is one, else its contact sheet), and its scene.
 std::string gallery(const std::vector<Figure>& figures, const fs::path& out, const FiguresOptions& o, bool videos) {
@@ -57,19 +72,21 @@ std::string gallery(const std::vector<Figure>& figures, const fs::path& out, con
   for (const Figure& f : figures) {
     const scenes::FigureInfo& info = f.scene.figure;
     const std::string name = f.scene.name;
-    html += "<section id=\"" + html_escape(name) + "\">\n<h2>" + html_escape(info.title) + "</h2>\n";
+    // Titles and summaries are written in kaiten's markup (q_{1}); an alt text is plain.
+    const std::string title = markup_html(info.title), alt = without_tags(title);
+    html += "<section id=\"" + html_escape(name) + "\">\n<h2>" + title + "</h2>\n";
     if (!info.article.empty()) html += "<p class=\"article\">" + html_escape(info.article) + "</p>\n";
     if (!info.takeaway.empty())  // its point, with the numbers of its still
       html += "<p class=\"takeaway\">" +
               markup_html(scenes::expand_placeholders(info.takeaway, f.scene, f.animation() ? info.poster_frame(f.scene.frames) : 0)) + "</p>\n";
-    if (!info.summary.empty()) html += "<p>" + html_escape(info.summary) + "</p>\n";
+    if (!info.summary.empty()) html += "<p>" + markup_html(info.summary) + "</p>\n";
     if (!f.animation()) {
-      html += "<img src=\"" + html_escape(name) + ".png\" alt=\"" + html_escape(info.title) + "\">\n";
+      html += "<img src=\"" + html_escape(name) + ".png\" alt=\"" + alt + "\">\n";
     } else if (videos) {
       html += "<video src=\"" + html_escape(name) + ".mp4\" poster=\"" + html_escape(name) +
               ".png\" autoplay loop muted playsinline></video>\n";
     } else {
-      html += "<img src=\"" + html_escape(name) + ".png\" alt=\"" + html_escape(info.title) + "\">\n";
+      html += "<img src=\"" + html_escape(name) + ".png\" alt=\"" + alt + "\">\n";
     }
     std::error_code ec;
     const fs::path relative = fs::relative(f.file, out, ec);

@@ -28,6 +28,9 @@ gallery() {
   done
   [[ $(grep -c '<section' g/index.html) -eq $n ]] || fail "the gallery shows other than the $n scenes"
   grep -q '<h2>Gimbal lock: the oscillating fan</h2>' g/index.html || fail "the gallery lacks a title"
+  # Titles are kaiten's markup, written as HTML; an image's alt text is plain.
+  grep -q '<h2>Rotation about an axis: r′ = r<sub>∥</sub> + r<sub>⊥</sub> cos θ' g/index.html || fail "a title's subscripts are not HTML"
+  grep -q 'alt="Rotation about an axis: r′ = r∥ + r⊥ cos θ' g/index.html || fail "an alt text holds markup"
   [[ $(grep -c '<p class="takeaway">' g/index.html) -eq $n ]] || fail "the gallery does not give every figure's takeaway"
   grep -q 'nlerp.s even steps along the chord crowd at the ends (×14.9)' g/index.html || fail "the takeaway's placeholder is not its number"
   [[ -s g/fig04-multiplication-table.png ]] || fail "the typeset still is missing"
