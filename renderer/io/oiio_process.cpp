@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <mutex>
@@ -147,14 +148,16 @@ void exchange(const std::string& name, const std::string& doing, const std::stri
   std::string failure;
   if (out.ok()) {
     // A request's processor time is bounded in the program; this bounds its wall time (a
-    // program waiting on something forever uses none).
-    wire::In in(p.fd(), max_answer, wire::In::Clock::now() + std::chrono::seconds(2 * kCpuSeconds));
+    // program waiting on something forever, or stopped, uses none): a minute, and two
+    // seconds more for each MiB asked about, up to twice the processor time.
+    const unsigned wall = unsigned(std::min<std::uint64_t>(2 * kCpuSeconds, 60 + 2 * (out.sent() >> 20)));
+    wire::In in(p.fd(), max_answer, wire::In::Clock::now() + std::chrono::seconds(wall));
     try {
       take(in);
       return;
     } catch (const wire::WireError& e) {
       const std::string why = e.what();
-      failure = why == "timeout" ? "did not answer in " + std::to_string(2 * kCpuSeconds) + " s"
+      failure = why == "timeout" ? "did not answer in " + std::to_string(wall) + " s"
                                  : why == "ended" ? "" : why;
     } catch (const std::bad_alloc&) {  // it ran out of memory, or the answer does not fit here
       p.end(true);

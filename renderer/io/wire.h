@@ -31,17 +31,19 @@ class Out {
       const ssize_t n = ::send(fd_, p, size, MSG_NOSIGNAL);  // a closed peer is an error here, not SIGPIPE
       if (n < 0 && errno == EINTR) continue;
       if (n <= 0) ok_ = false;
-      else p += n, size -= std::size_t(n);
+      else p += n, size -= std::size_t(n), sent_ += std::uint64_t(n);
     }
   }
   template <class T> void number(T v) { bytes(&v, sizeof v); }
   void text(const std::string& t) { number(std::uint64_t(t.size())), bytes(t.data(), t.size()); }
   template <class T> void values(const std::vector<T>& v) { number(std::uint64_t(v.size())), bytes(v.data(), v.size() * sizeof(T)); }
   bool ok() const { return ok_; }
+  std::uint64_t sent() const { return sent_; }
 
  private:
   int fd_;
   bool ok_ = true;
+  std::uint64_t sent_ = 0;
 };
 
 class In {
