@@ -665,7 +665,7 @@ class SceneReader {
 // Each kind of mark takes its own keys: another kind's key is an error, not silently unused.
 void check_overlay_keys(Fields& f, const toml::table& t, OverlayKind kind) {
   static const std::map<OverlayKind, std::pair<const char*, std::set<std::string>>> kKeys = {
-      {OverlayKind::Trail, {"trail", {"point", "samples", "dash", "width", "on_top", "dots", "dot", "hidden", "quaternion", "spokes", "head"}}},
+      {OverlayKind::Trail, {"trail", {"point", "samples", "dash", "width", "on_top", "dots", "dot", "hidden", "quaternion", "spokes", "head", "tail"}}},
       {OverlayKind::Axes, {"axes", {"length", "width", "on_top", "hidden"}}},
       {OverlayKind::Arrow, {"arrow", {"from", "to", "from_onto", "to_onto", "dash", "width", "on_top", "hidden", "quaternion"}}},
       {OverlayKind::Line, {"line", {"from", "to", "from_onto", "to_onto", "dash", "width", "on_top", "hidden", "quaternion", "marks", "dot"}}},
@@ -1300,7 +1300,7 @@ if (const toml::node* n = f.get("track")) {
 void SceneReader::read_overlay(const toml::table& t) {
   Fields f(t, "overlay[" + std::to_string(s.overlays.size()) + "]", file);
   f.expect({"kind", "panel", "object", "point", "from", "to", "length", "radius", "convention", "color", "width", "opacity",
-            "on_top", "text", "at", "size", "align", "samples", "dash", "dot", "offset", "point_onto", "from_onto", "to_onto", "halo", "hidden", "quaternion", "marks", "spokes", "head", "t", "shift"});
+            "on_top", "text", "at", "size", "align", "samples", "dash", "dot", "offset", "point_onto", "from_onto", "to_onto", "halo", "hidden", "quaternion", "marks", "spokes", "head", "t", "shift", "tail"});
   Overlay ov;
   ov.at_source = where(t.source(), file);
   ov.kind = f.choice("kind", OverlayKind::Text,
@@ -1339,6 +1339,10 @@ void SceneReader::read_overlay(const toml::table& t) {
   }
   ov.marks = f.integer("marks", 0, 2, 10000);
   ov.head = f.boolean("head", false);
+  // A trail in a view fades towards its oldest point (its newest is whole); a plane's is drawn whole.
+  if (plane && f.has("tail"))
+    f.fail(*f.get("tail"), f.name("tail") + ": panel " + s.panels[std::size_t(ov.panel)].name + " is a plane, whose trails are drawn whole");
+  ov.tail = float(f.number("tail", ov.tail, 0, 1));
   ov.one_color = ov.kind == OverlayKind::Axes && f.has("color");
   ov.when = f.number("t", 0, 0, 1);
   if (const toml::node* n = f.get("t"); n && ov.kind != OverlayKind::Ghost) {

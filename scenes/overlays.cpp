@@ -110,7 +110,7 @@ void FrameRenderer::Impl::draw_overlay(Canvas& canvas, const Overlay& source, in
         trail.add(point);
       }
       trail.add(to_f(transform_point(frame_of, ov.point)));
-      trail.draw(canvas, view, mark, 0.25f);
+      trail.draw(canvas, view, mark, ov.tail);
       if (ov.head && trail.size() >= 2) {  // the way it moves: a head on its last stretch, as long as in a plane
         const auto& pts = trail.points();
         const float head = px(9) + 1.5f * ov.stroke.width;

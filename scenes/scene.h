@@ -205,6 +205,7 @@ struct Overlay {
   int samples = 0;        // Trail: points along the whole timeline (0 = one a frame)
   float dot = 5;          // Point (and a dotted trail): radius in pixels
   bool dots = false;      // Trail: a dot at each sample instead of a line (where the samples fall)
+  float tail = 0.25f;     // Trail in a view: the opacity of its oldest point, rising to 1 at its newest
   Vec2f offset{0, 0};     // Label: pixels from where the point lands (right, down)
   float halo = 2.5f;      // Label: pixels of the panel's background round its letters, over the lines it crosses (0: none)
   std::string at_source;  // "file:line:col" of the overlay, for messages about its text

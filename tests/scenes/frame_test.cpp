@@ -3,6 +3,8 @@
 // of the scene before anything renders.
 #include "scenes/frame.h"
 
+#include <algorithm>
+
 #include "renderer/draw/canvas.h"
 #include "renderer/io/image.h"
 #include "scenes/load.h"
@@ -304,6 +306,36 @@ color = [1, 0, 0]
     const double a = radians(30.0 * k + 15);
     CHECK_FALSE(red(pixel(image, int(cx + r * std::cos(a)), int(cy - r * std::sin(a)))));
   }
+}
+
+TEST_CASE("frame: a trail in a view fades towards its start, unless its tail is whole", "[scenes][frame]") {
+  // A point turning a quarter about +Z, seen from +Z: the trail's oldest stretch near (1, 0).
+  const auto scene = [](const std::string& tail) {
+    return parse_scene("[canvas]\nsize = [240, 240]\nsamples = 1\nbackground = \"#ffffff\"\n[timeline]\nframes = 11\n"
+                       "[[panel]]\nname = \"v\"\nbackground = \"#ffffff\"\ncamera = { eye = [0, 0, 6], target = [0, 0, 0], fov = 40 }\n"
+                       "[[track]]\nname = \"turn\"\nkeys = [{ t = 0, quat = [1, 0, 0, 0] }, { t = 1, axis = [0, 0, 1], angle = 90 }]\n"
+                       "[[object]]\nname = \"rotor\"\npanel = \"v\"\nshape = \"none\"\ntrack = \"turn\"\n"
+                       "[[overlay]]\nkind = \"trail\"\nobject = \"rotor\"\npoint = [1.5, 0, 0]\nwidth = 6\ncolor = [1, 0, 0]\n" + tail,
+                       "tail.toml");
+  };
+  // The reddest pixel near the trail's start: how strong its colour is there.
+  const auto start_strength = [](const Scene& s) {
+    FrameRenderer renderer(s, 1);
+    const Image image = renderer.render(10);
+    const Blob trail = find(image, [](const Vec3f& c) { return c.x > 0.9f && c.y < 0.97f; });
+    REQUIRE(trail.count > 50);
+    float least_green = 1;  // white is (1, 1, 1); full red (1, 0, 0)
+    for (int y = 116; y <= 124; ++y)  // the start, (1.5, 0, 0): the canvas's middle row, at the trail's right end
+      for (int x = trail.max_x - 8; x <= trail.max_x; ++x) least_green = std::min(least_green, pixel(image, x, y).y);
+    return 1 - least_green;
+  };
+  const float faded = start_strength(scene("")), whole = start_strength(scene("tail = 1\n"));
+  CHECK(faded < 0.5f);  // a quarter of the colour, about
+  CHECK(whole > 0.95f);
+  CHECK_THROWS_WITH(parse_scene("[[panel]]\nname = \"p\"\nkind = \"plane\"\n[[object]]\nname = \"o\"\npanel = \"p\"\nshape = \"none\"\n"
+                                "[[overlay]]\nkind = \"trail\"\nobject = \"o\"\npoint = [1, 0]\ntail = 1\n",
+                                "plane-tail.toml"),
+                    Catch::Contains("tail: panel p is a plane, whose trails are drawn whole"));
 }
 
 TEST_CASE("frame: at pixel scale 2 a figure is the same, only finer", "[scenes][frame]") {
