@@ -5,11 +5,14 @@
 // idiff's codes (see diff_command.h). Every error is one line on stderr, and with --json
 // also {"error": ..., "exit_code": ...} on stdout.
 #include <CLI/CLI.hpp>
+#include <fcntl.h>
+#include <unistd.h>
 #ifdef __GLIBC__
 #include <malloc.h>
 #endif
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -188,6 +191,15 @@ std::string unknown_option(const CommandPath& c, const std::string& name) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Standard input, output and error open where the caller closed them, so that the first file
+  // or socket kaiten opens does not take their number and what it prints go into it (run with
+  // stdout closed, its report went into the socket to kaiten-oiio, a hostile tester found):
+  // input from /dev/null, output to /dev/full, so that printing still fails, and is said.
+  for (int fd = 0; fd <= 2; ++fd)
+    if (::fcntl(fd, F_GETFD) < 0 && errno == EBADF) {
+      const int null = ::open(fd == 0 ? "/dev/null" : "/dev/full", fd == 0 ? O_RDONLY : O_WRONLY);
+      if (null >= 0 && null != fd) ::dup2(null, fd), ::close(null);
+    }
 #ifdef __GLIBC__
   // One malloc arena for every thread: with one each, an encoder thread's arena kept the pages
   // its frames' buffers had fragmented, and a 20,000-frame render grew 15% over its run

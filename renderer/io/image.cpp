@@ -61,7 +61,7 @@ std::string format_of_extension(const std::string& ext) {
   static const std::pair<const char*, const char*> kNamed[] = {
       {".png", "png"},  {".exr", "openexr"}, {".tif", "tiff"}, {".tiff", "tiff"}, {".jpg", "jpeg"}, {".jpeg", "jpeg"}, {".ppm", "pnm"},
       {".pgm", "pnm"},  {".pbm", "pnm"},     {".pnm", "pnm"},  {".pfm", "pnm"},   {".bmp", "bmp"},  {".hdr", "hdr"},   {".webp", "webp"},
-      {".dpx", "dpx"}};
+      {".dpx", "dpx"},  {".tga", "targa"},   {".tpic", "targa"}};
   for (const auto& [e, f] : kNamed)
     if (ext == e) return f;
   return "";
@@ -247,8 +247,8 @@ namespace {
 // Only what kaiten reads back is written: OpenImageIO wrote .jp2 as 0 bytes and said it
 // succeeded, and .gif and .iff as files kaiten cannot read.
 void require_readable_format(const std::filesystem::path& path, const std::string& ext) {
-  if (format_of_extension(ext).empty() && ext != ".tga")
-    throw ImageError(path.string() + ": kaiten writes images in the formats it reads (.png, .exr, .tif, .jpg, .ppm, .pgm, .pfm, .bmp, .hdr, "
+  if (format_of_extension(ext).empty() || ext == ".pfm")  // OpenImageIO 2.4 reads PFM but writes none
+    throw ImageError(path.string() + ": kaiten writes images in the formats it reads (.png, .exr, .tif, .jpg, .ppm, .pgm, .bmp, .hdr, "
                                      ".webp, .dpx, .tga); name the file with one of them");
 }
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <new>
+#include <system_error>
 
 namespace {
 
@@ -114,6 +115,9 @@ template <class F> std::string said(F&& f) {
     return p.text;
   } catch (const std::bad_alloc&) {
     return kaiten::oiio_codec::kOutOfMemory;
+  } catch (const std::system_error& e) {  // a thread OpenImageIO could not start: memory, under a limit
+    if (e.code() == std::errc::resource_unavailable_try_again || e.code() == std::errc::not_enough_memory) return kaiten::oiio_codec::kOutOfMemory;
+    return std::string("OpenImageIO failed: ") + e.what();
   } catch (const std::exception& e) {
     return std::string("OpenImageIO failed: ") + e.what();
   }

@@ -17,6 +17,7 @@
 #include "errors.h"
 #include "files.h"
 #include "image.h"
+#include "memory.h"
 
 extern char** environ;
 
@@ -68,6 +69,8 @@ class Program {
   }
 
   int fd() const { return fd_; }
+  int silent = 0;  // requests in a row that had no answer in time
+  void give_up(const std::string& why) { cannot_ = why; }
 
   // Ends it (killed when it still runs) and says how it ended, worded to follow "it ".
   std::string end(bool kill) {
@@ -78,7 +81,11 @@ class Program {
     while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
     }
     if (WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU) return "was stopped after " + std::to_string(kCpuSeconds) + " s of processor time";
-    if (WIFSIGNALED(status) && !kill) return "crashed (" + signal_name(WTERMSIG(status)) + ")";
+    if (WIFSIGNALED(status) && !kill) {
+      const int sig = WTERMSIG(status);  // its own fault, or someone else's signal
+      const bool own = sig == SIGSEGV || sig == SIGABRT || sig == SIGBUS || sig == SIGFPE || sig == SIGILL || sig == SIGSYS;
+      return (own ? "crashed (" : "was ended by a signal (") + signal_name(sig) + ")";
+    }
     if (WIFEXITED(status) && !kill) return "ended with status " + std::to_string(WEXITSTATUS(status));
     return "was ended";
   }
@@ -88,6 +95,9 @@ class Program {
   std::string spawn(const std::string& path) {
     int pair[2];
     if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, pair) != 0) return std::string("no socket: ") + std::strerror(errno);
+    for (int& fd : pair)  // never on standard input, output or error, should one be closed
+      if (fd <= 2)
+        if (const int moved = ::fcntl(fd, F_DUPFD_CLOEXEC, 3); moved >= 0) ::close(fd), fd = moved;
     posix_spawn_file_actions_t actions;
     posix_spawnattr_t attributes;
     ::posix_spawn_file_actions_init(&actions);
@@ -118,8 +128,17 @@ class Program {
       wire::In in(fd_, 1024, wire::In::Clock::now() + std::chrono::seconds(60));
       hello = in.text();
     } catch (const wire::WireError& e) {
-      end(true);
-      return std::string("is not kaiten's OpenImageIO program (") + (std::string(e.what()) == "timeout" ? "it said nothing in 60 s" : "it said nothing") + ")";
+      if (std::string(e.what()) == "timeout") {
+        end(true);
+        return "is not kaiten's OpenImageIO program (it said nothing in 60 s)";
+      }
+      // It ended before a word: a program that is not ours, or ours unable to start (OpenImageIO's
+      // libraries start threads when they load, which a memory limit refuses).
+      const std::string how = end(false), bound = address_space_limit() ? memory_bound_text() : std::string();
+      if (how.rfind("crashed", 0) == 0 || !bound.empty())
+        return "ended before it said who it is (it " + how + ")" +
+               (bound.empty() ? "" : "; it needs more memory than " + bound + " allows: raise the limit, or use PNG");
+      return "is not kaiten's OpenImageIO program (it said nothing)";
     }
     if (hello == kHello) return "";
     end(true);
@@ -154,6 +173,7 @@ void exchange(const std::string& name, const std::string& doing, const std::stri
     wire::In in(p.fd(), max_answer, wire::In::Clock::now() + std::chrono::seconds(wall));
     try {
       take(in);
+      p.silent = 0;
       return;
     } catch (const wire::WireError& e) {
       const std::string why = e.what();
@@ -168,8 +188,15 @@ void exchange(const std::string& name, const std::string& doing, const std::stri
     }
   }
   const std::string ended = p.end(!failure.empty());
-  throw ImageError(name + ": OpenImageIO, " + doing + " in " + kProgram + " (a process of its own), " + (failure.empty() ? ended : failure) +
-                   ": " + if_crashed);
+  const std::string how = failure.empty() ? ended : failure;
+  // Only a crash or an abort is the file's doing, most likely; a program killed, stopped or
+  // answering nothing is not. One that twice in a row answers nothing is not started again.
+  if (how.rfind("did not answer", 0) == 0 && ++p.silent >= 2)
+    p.give_up(std::string("these files are read and written through OpenImageIO, by kaiten's program ") + kProgram +
+              ", which stopped answering (twice it " + how + ")");
+  const bool crash = how.rfind("crashed", 0) == 0;
+  throw ImageError(name + ": OpenImageIO, " + doing + " in " + kProgram + " (a process of its own), " + how + ": " +
+                   (crash ? if_crashed : std::string(doing == "encoding it" ? "nothing was written" : "nothing was used of it")));
 }
 
 }  // namespace kaiten::oiio_process

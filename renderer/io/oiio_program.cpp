@@ -39,15 +39,27 @@ __attribute__((noinline)) void fill_stack(unsigned char byte) {
 // other blocks than the first, whose heap links (the first bytes of a freed block) differ.
 // (glibc's M_PERTURB fills every block given out, but made a 1920x1080 OpenEXR decode ten
 // times slower: it fills large blocks OpenImageIO never touches.)
-void fill_unwritten_memory(unsigned char byte, std::vector<void*>* held) {
+// Blocks go up to `largest` bytes (a power of two, block_for): the first decode's by the
+// file's size, the second's by the decoded image's.
+void fill_unwritten_memory(unsigned char byte, std::size_t largest, std::vector<void*>* held) {
   fill_stack(byte);
   std::vector<void*> blocks;
-  for (std::size_t size = 16; size <= (std::size_t(16) << 20); size *= 2)
+  for (std::size_t size = 16; size <= largest; size *= 2)
     for (int i = 0; i < (size <= 4096 ? 64 : 4); ++i)
       if (void* p = std::malloc(size)) std::memset(p, byte, size), blocks.push_back(p);
   for (std::size_t i = 0; i < blocks.size(); ++i)
     if (held && i % 3 == 0) held->push_back(blocks[i]);
     else std::free(blocks[i]);
+}
+
+// The largest block fill_unwritten_memory makes for a job of `bytes`: the power of two at or
+// above it, from 8 MiB (smaller fills let the junk after a TIFF's zip data and a DPX cut short
+// through, tests/data/damaged) to 16 MiB (filling to 16 MiB for every file made a verify of
+// 300 tiny OpenEXR pairs take 9.6 s; 3.2 s now).
+std::size_t block_for(std::size_t bytes) {
+  std::size_t block = 8 << 20;
+  while (block < bytes && block < (std::size_t(16) << 20)) block *= 2;
+  return block;
 }
 
 // A copy of the bytes whose memory goes on past them, 64 KiB of `byte`.
@@ -79,11 +91,11 @@ void answer(char op, wire::In& in, wire::Out& out) {
     // differ say so; equal ones are the file's own.
     // So are the bytes past the file's end (OpenEXR reads past a short block).
     oiio_codec::Decoded d, again;
-    fill_unwritten_memory(0x55, nullptr);
+    fill_unwritten_memory(0x55, block_for(bytes.size()), nullptr);
     std::string problem = oiio_codec::decode(followed_by(bytes, 0x55), extension, format, max_pixels, eight_bit, d);
     if (problem.empty()) {
       std::vector<void*> held;
-      fill_unwritten_memory(0xaa, &held);
+      fill_unwritten_memory(0xaa, block_for(std::max(bytes.size(), d.floats.size() * sizeof(float) + d.bytes.size())), &held);
       problem = oiio_codec::decode(followed_by(bytes, 0xaa), extension, format, max_pixels, eight_bit, again);
       if (problem.empty() && (d.floats.size() != again.floats.size() || d.bytes != again.bytes ||
                               std::memcmp(d.floats.data(), again.floats.data(), d.floats.size() * sizeof(float)) != 0))

@@ -60,7 +60,9 @@ class In {
       if (deadline_) {
         const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(*deadline_ - Clock::now()).count();
         pollfd w{fd_, POLLIN, 0};
-        const int ready = ms > 0 ? ::poll(&w, 1, int(std::min<long long>(ms, 1 << 30))) : 0;
+        // Past the deadline, what is already waiting is still read (kaiten itself stopped a
+        // while, its answer came meanwhile).
+        const int ready = ::poll(&w, 1, ms > 0 ? int(std::min<long long>(ms, 1 << 30)) : 0);
         if (ready < 0 && errno == EINTR) continue;
         if (ready == 0) throw WireError("timeout");
       }

@@ -104,12 +104,13 @@ update_needs_a_decoded_render() {
 def update_refuses_a_name_that_lies
 update_refuses_a_name_that_lies() {
   "$K" diff "$D/base.png" "$D/offset.png" -o d.exr >/dev/null; [[ -s d.exr ]] || fail "no OpenEXR image"
-  mkdir renders && cp d.exr renders/e.png && printf 'P2\n1 1\n255\n7\n' >renders/p.png
+  mkdir renders && cp d.exr renders/e.png && printf 'P2\n1 1\n255\n7\n' >renders/p.png && cp d.exr renders/t.tga
   run 4 "^kaiten: error: renders/e\.png: its name says PNG, but it holds OpenEXR data; name it \.exr$" -- "$K" diff renders/e.png renders/e.png
   out=$("$K" verify --golden golden renders --update 2>&1) && fail "verify --update accepted renders whose names lie"
   [[ $out == *"error  e.png  the render cannot be read: renders/e.png: its name says PNG, but it holds OpenEXR data; name it .exr"* ]] ||
     fail "the OpenEXR render named .png is not said:"$'\n'"$out"
   [[ $out == *"error  p.png"*"holds PNM data"* ]] || fail "the PNM render named .png is not said:"$'\n'"$out"
+  [[ $out == *"error  t.tga"*"its name says Targa, but it holds OpenEXR data"* ]] || fail "the OpenEXR render named .tga is not said:"$'\n'"$out"
   [[ ! -e golden ]] || fail "a golden folder was left with nothing written in it: $(ls -A golden)"
 }
 
@@ -365,10 +366,10 @@ output_formats() {
   run 64 "x.exr: kaiten writes this image as PNG" -- "$K" sheet marks -o x.exr
   run 64 "noext: kaiten writes this image as PNG" -- "$K" sheet marks -o noext
   run 4 "h.jpg: kaiten writes this image as PNG" -- "$K" diff --heatmap h.jpg "$D/base.png" "$D/offset.png"
-  run 4 "d.nope: kaiten writes images in the formats it reads \\(.png, .exr, .tif, .jpg, .ppm, .pgm, .pfm, .bmp, .hdr, .webp, .dpx, .tga\\)" -- \
+  run 4 "d.nope: kaiten writes images in the formats it reads \\(.png, .exr, .tif, .jpg, .ppm, .pgm, .bmp, .hdr, .webp, .dpx, .tga\\)" -- \
     "$K" diff -o d.nope "$D/base.png" "$D/offset.png"
   # OpenImageIO writes these, but as 0 bytes (.jp2, said to succeed) or as files kaiten cannot read.
-  for e in jp2 j2k gif iff; do
+  for e in jp2 j2k gif iff pfm; do  # (OpenImageIO 2.4 reads PFM, and writes none)
     run 4 "d.$e: kaiten writes images in the formats it reads" -- "$K" diff -o d.$e "$D/base.png" "$D/offset.png"
     [[ ! -e d.$e ]] || fail "d.$e was written"
   done

@@ -111,6 +111,26 @@ a_crash_is_said_and_the_program_started_again() {
   [[ $out == *"error  a.exr"*"OpenImageIO, decoding it in kaiten-oiio (a process of its own), crashed (SIGSEGV): the file is damaged"* ]] ||
     fail "the crash is not said of a.exr: $out"
   [[ $(grep -c '^pass' <<<"$out") == 2 ]] || fail "b.exr and c.exr were not judged after the crash: $out"
+  # Ended by someone else's signal, the program is not said to have found the file damaged.
+  {
+    echo '#!/usr/bin/env bash'
+    echo "printf '\\x0d\\x00\\x00\\x00\\x00\\x00\\x00\\x00kaiten-oiio 2' >&3"
+    echo 'head -c 1 <&3 >/dev/null'
+    echo 'kill -KILL $$'
+  } >killed
+  chmod +x killed
+  KAITEN_OIIO_PROGRAM=$PWD/killed run 4 "^kaiten: error: good\.exr: OpenImageIO, decoding it in kaiten-oiio \(a process of its own\), was ended by a signal \(SIGKILL\): nothing was used of it$" -- \
+    "$K" diff good.exr good.exr
+}
+
+# Run with standard output closed, kaiten still says it cannot print: the socket to its program
+# must not take the closed descriptor's number (its report went into the socket, and good
+# files were said to be damaged: a hostile tester's finding).
+def closed_stdout_is_said
+closed_stdout_is_said() {
+  "$K" diff "$D/base.png" "$D/offset.png" -o d.exr >/dev/null
+  run 1 "^kaiten: error: cannot write to standard output" -- bash -c '"$0" diff d.exr d.exr >&-' "$K"
+  run 1 "^kaiten: error: cannot write to standard output" -- bash -c '"$0" diff "$1" "$1" >&-' "$K" "$D/base.png"
 }
 
 run_cases "$@"
