@@ -225,7 +225,7 @@ template <class T> Raster<T> decode(const FileBytes& file, const ImageLimits& li
         r.data = in.values<T>();
         if (names > 64 || r.width <= 0 || r.height <= 0 || r.channels <= 0 ||
             r.data.size() != std::size_t(r.width) * std::size_t(r.height) * std::size_t(r.channels))
-          throw ImageError(name + ": OpenImageIO's program gave an answer that does not add up; nothing was used of it");
+          throw wire::WireError("gave an answer that does not add up");
       },
       max_answer);
   return r;

@@ -182,8 +182,8 @@ void exchange(const std::string& name, const std::string& doing, const std::stri
     } catch (const std::bad_alloc&) {  // it ran out of memory, or the answer does not fit here
       p.end(true);
       throw;
-    } catch (const ImageError&) {  // an answer that makes no sense: this program is not to be trusted again
-      p.end(true);
+    } catch (const ImageError&) {  // the file's problem, as the program answered it
+      p.silent = 0;
       throw;
     }
   }

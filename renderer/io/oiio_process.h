@@ -21,7 +21,9 @@ constexpr unsigned kCpuSeconds = 300;            // a request's processor time a
 constexpr const char* kHello = "kaiten-oiio 2";  // what the program says first: its name and protocol
 constexpr const char* kProgram = "kaiten-oiio";
 
-// One request: `ask` writes it, `take` reads the answer (at most max_answer bytes). Throws
+// One request: `ask` writes it, `take` reads the answer (at most max_answer bytes), throwing
+// ImageError for the problem the program answered and wire::WireError for an answer that does
+// not add up (the program is then ended). Throws
 // ImageError naming `name` when the program cannot be started or ends on this request
 // (`doing` is "decoding it" or "encoding it"; `if_crashed` ends that message), and
 // std::bad_alloc when it ran out of memory (`take` throws it on the program's kOutOfMemory).
