@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <cstdio>
 #include <mutex>
+#include <string_view>
 #include <type_traits>
 
 namespace kaiten {
@@ -29,7 +30,26 @@ std::string lower_extension(const std::filesystem::path& p) {
 
 // The formats kaiten reads: each decodes from memory in OpenImageIO 2.4. Others (camera
 // raw, video through FFmpeg, ...) are refused by name rather than handed to more decoders.
-constexpr const char* kReadable[] = {"png", "openexr", "tiff", "jpeg", "pnm", "bmp", "targa", "hdr", "webp", "dpx"};
+struct Format {
+  const char* name;        // as sniff_format says it
+  const char* title;       // as messages say it
+  const char* extensions;  // the names that say it, the one to suggest first, space-separated
+};
+constexpr Format kReadable[] = {{"png", "PNG", ".png"},
+                                {"openexr", "OpenEXR", ".exr"},
+                                {"tiff", "TIFF", ".tif .tiff"},
+                                {"jpeg", "JPEG", ".jpg .jpeg"},
+                                {"pnm", "PNM", ".ppm .pgm .pbm .pnm .pfm"},
+                                {"bmp", "BMP", ".bmp"},
+                                {"targa", "Targa", ".tga .tpic"},
+                                {"hdr", "HDR", ".hdr"},
+                                {"webp", "WebP", ".webp"},
+                                {"dpx", "DPX", ".dpx"}};
+const Format* format_named(const std::string& name) {
+  for (const Format& f : kReadable)
+    if (name == f.name) return &f;
+  return nullptr;
+}
 constexpr const char* kReadableList = "PNG, OpenEXR, TIFF, JPEG, PNM/PFM, BMP, Targa, HDR, WebP and DPX";
 
 // The format of a file by its first bytes (its magic number), or, for Targa, which has
@@ -58,29 +78,31 @@ std::string sniff_format(const std::vector<std::uint8_t>& b, const std::filesyst
 
 // The format an extension names, if it names one kaiten reads.
 std::string format_of_extension(const std::string& ext) {
-  static const std::pair<const char*, const char*> kNamed[] = {
-      {".png", "png"},  {".exr", "openexr"}, {".tif", "tiff"}, {".tiff", "tiff"}, {".jpg", "jpeg"}, {".jpeg", "jpeg"}, {".ppm", "pnm"},
-      {".pgm", "pnm"},  {".pbm", "pnm"},     {".pnm", "pnm"},  {".pfm", "pnm"},   {".bmp", "bmp"},  {".hdr", "hdr"},   {".webp", "webp"},
-      {".dpx", "dpx"},  {".tga", "targa"},   {".tpic", "targa"}};
-  for (const auto& [e, f] : kNamed)
-    if (ext == e) return f;
+  for (const Format& f : kReadable) {
+    const std::string_view list = f.extensions;
+    for (std::size_t at = 0; at < list.size();) {
+      const std::size_t end = std::min(list.find(' ', at), list.size());
+      if (list.substr(at, end - at) == ext) return f.name;
+      at = end + 1;
+    }
+  }
   return "";
 }
 std::string format_title(const std::string& format) {
-  static const std::pair<const char*, const char*> kTitles[] = {{"png", "PNG"},   {"openexr", "OpenEXR"}, {"tiff", "TIFF"}, {"jpeg", "JPEG"},
-                                                                {"pnm", "PNM"},   {"bmp", "BMP"},         {"hdr", "HDR"},   {"webp", "WebP"},
-                                                                {"dpx", "DPX"},   {"targa", "Targa"}};
-  for (const auto& [f, t] : kTitles)
-    if (format == f) return t;
-  return format;
+  const Format* f = format_named(format);
+  return f ? f->title : format;
 }
+// The extension to give a file of the format: its first; for PNM, whose names differ by what
+// a file holds (colour, grey, bits, floats), all of them: ".ppm (or .pgm, .pbm, .pnm, .pfm)".
 std::string extension_of_format(const std::string& format) {
-  static const std::pair<const char*, const char*> kExtensions[] = {{"png", ".png"}, {"openexr", ".exr"}, {"tiff", ".tif"}, {"jpeg", ".jpg"},
-                                                                    {"pnm", ".ppm (or .pgm, .pbm, .pfm)"}, {"bmp", ".bmp"}, {"hdr", ".hdr"},
-                                                                    {"webp", ".webp"}, {"dpx", ".dpx"}, {"targa", ".tga"}};
-  for (const auto& [f, e] : kExtensions)
-    if (format == f) return e;
-  return "by its format";
+  const Format* f = format_named(format);
+  if (!f) return "by its format";
+  const std::string list = f->extensions;
+  const std::size_t space = list.find(' ');
+  if (space == std::string::npos || format != "pnm") return list.substr(0, space);
+  std::string others;
+  for (char c : list.substr(space + 1)) others += c == ' ' ? std::string(", ") : std::string(1, c);
+  return list.substr(0, space) + " (or " + others + ")";
 }
 
 // OpenImageIO 2.4 reads a PNM of maxval 0 as white and a PFM of scale 0 as black, and takes a
