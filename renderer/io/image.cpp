@@ -221,13 +221,13 @@ template <class T> Raster<T> decode(const FileBytes& file, const ImageLimits& li
   if (format.empty()) throw ImageError(name + ": cannot read image: not a file of a format kaiten reads (" + kReadableList + ")");
   // A name that says one format over the bytes of another is refused: copied as a golden, an
   // OpenEXR render named .png became a ".png" golden no PNG reader opens.
-  if (const std::string said = format_of_extension(lower_extension(file.path)); !said.empty() && said != format)
+  const std::string extension = lower_extension(file.path);
+  if (const std::string said = format_of_extension(extension); !said.empty() && said != format)
     throw ImageError(name + ": its name says " + format_title(said) + ", but it holds " + format_title(format) + " data; name it " +
                      extension_of_format(format));
   if (format == "png") return from_png<T>(decode_png(file, limits));
   if (format == "pnm") check_pnm_header(file.bytes, name);
   constexpr bool eight_bit = std::is_same_v<T, std::uint8_t>;
-  const std::string extension = lower_extension(file.path);
   Raster<T> r;
   // At most the limit's values (pixels of 4 channels) and the channels' names.
   const std::uint64_t max_answer = std::min<std::uint64_t>(limits.max_pixels, UINT64_MAX / 64) * 4 * sizeof(T) + (1u << 20);
