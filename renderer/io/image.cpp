@@ -14,7 +14,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
-#include <mutex>
 #include <string_view>
 #include <type_traits>
 
@@ -232,7 +231,7 @@ template <class T> Raster<T> decode(const FileBytes& file, const ImageLimits& li
   // At most the limit's values (pixels of 4 channels) and the channels' names.
   const std::uint64_t max_answer = std::min<std::uint64_t>(limits.max_pixels, UINT64_MAX / 64) * 4 * sizeof(T) + (1u << 20);
   oiio_process::exchange(
-      name, "decoding it", "the file is damaged, or of a form OpenImageIO mishandles; nothing was used of it",
+      name, "decoding it", "the file is damaged, or of a form OpenImageIO mishandles; nothing was used of it", "nothing was used of it",
       [&](wire::Out& out) {
         out.number('D'), out.values(file.bytes), out.text(extension), out.text(format);
         out.number(std::uint64_t(limits.max_pixels)), out.number(std::uint8_t(eight_bit));
@@ -280,7 +279,7 @@ void require_image_name(const std::filesystem::path& path) {
   if (ext == ".png") return;
   require_readable_format(path, ext);
   oiio_process::exchange(
-      path.string(), "asked for a writer", "nothing was written",
+      path.string(), "asked for a writer", "nothing was written", "nothing was written",
       [&](wire::Out& out) { out.number('W'), out.text(ext); },
       [&](wire::In& in) {
         const std::string problem = in.text();
@@ -391,6 +390,7 @@ std::vector<std::uint8_t> encode_image(const FloatImage& image, const std::files
       shown, "encoding it",
       "it cannot write " + std::to_string(image.width) + "x" + std::to_string(image.height) + " pixels of " + std::to_string(image.channels) +
           " channel" + (image.channels == 1 ? "" : "s") + " as " + ext + "; nothing was written (.exr and .tif take any image)",
+      "nothing was written",
       [&](wire::Out& out) {
         out.number('E'), out.values(image.data);
         out.number(std::int32_t(image.width)), out.number(std::int32_t(image.height)), out.number(std::int32_t(image.channels)), out.text(ext);
@@ -425,32 +425,6 @@ void write_png(const std::filesystem::path& path, const Image& image, const PngO
 std::string first_line(const std::string& text) {
   const auto end = text.find('\n');
   return end == std::string::npos ? text : text.substr(0, end);
-}
-
-namespace {
-// stderr is one per process: nested and concurrent quiet spans share one redirection,
-// made by the first and undone by the last.
-std::mutex quiet_mutex;
-int quiet_depth = 0, quiet_saved = -1;
-}  // namespace
-
-QuietStderr::QuietStderr() {
-  std::lock_guard lock(quiet_mutex);
-  if (quiet_depth++ > 0) return;
-  std::fflush(stderr);
-  quiet_saved = ::dup(2);
-  const int null = ::open("/dev/null", O_WRONLY);
-  if (quiet_saved >= 0 && null >= 0) ::dup2(null, 2);
-  if (null >= 0) ::close(null);
-}
-
-QuietStderr::~QuietStderr() {
-  std::lock_guard lock(quiet_mutex);
-  if (--quiet_depth > 0 || quiet_saved < 0) return;
-  std::fflush(stderr);
-  ::dup2(quiet_saved, 2);
-  ::close(quiet_saved);
-  quiet_saved = -1;
 }
 
 }  // namespace kaiten

@@ -105,14 +105,4 @@ void write_png(const std::filesystem::path& path, const Image& image, const PngO
 // The first line of a library's error text (OpenImageIO stacks several lines per failure).
 std::string first_line(const std::string& text);
 
-// While alive, the process's stderr goes nowhere: libpng prints its own lines for a
-// corrupt file before OpenImageIO reports the error, which kaiten words once itself.
-class QuietStderr {
- public:
-  QuietStderr();
-  ~QuietStderr();
-  QuietStderr(const QuietStderr&) = delete;
-  QuietStderr& operator=(const QuietStderr&) = delete;
-};
-
 }  // namespace kaiten

@@ -157,7 +157,8 @@ Program& program() {
 
 }  // namespace
 
-void exchange(const std::string& name, const std::string& doing, const std::string& if_crashed, const std::function<void(wire::Out&)>& ask,
+void exchange(const std::string& name, const std::string& doing, const std::string& if_crashed, const std::string& otherwise,
+              const std::function<void(wire::Out&)>& ask,
               const std::function<void(wire::In&)>& take, std::uint64_t max_answer) {
   Program& p = program();
   std::lock_guard lock(p.mutex);
@@ -196,7 +197,7 @@ void exchange(const std::string& name, const std::string& doing, const std::stri
               ", which stopped answering (twice it " + how + ")");
   const bool crash = how.rfind("crashed", 0) == 0;
   throw ImageError(name + ": OpenImageIO, " + doing + " in " + kProgram + " (a process of its own), " + how + ": " +
-                   (crash ? if_crashed : std::string(doing == "encoding it" ? "nothing was written" : "nothing was used of it")));
+                   (crash ? if_crashed : otherwise));
 }
 
 }  // namespace kaiten::oiio_process

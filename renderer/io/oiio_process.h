@@ -25,9 +25,11 @@ constexpr const char* kProgram = "kaiten-oiio";
 // ImageError for the problem the program answered and wire::WireError for an answer that does
 // not add up (the program is then ended). Throws
 // ImageError naming `name` when the program cannot be started or ends on this request
-// (`doing` is "decoding it" or "encoding it"; `if_crashed` ends that message), and
+// (`doing` is "decoding it" or "encoding it"; `if_crashed` ends that message when it
+// crashed or aborted, `otherwise` when it was ended or answered nothing), and
 // std::bad_alloc when it ran out of memory (`take` throws it on the program's kOutOfMemory).
-void exchange(const std::string& name, const std::string& doing, const std::string& if_crashed, const std::function<void(wire::Out&)>& ask,
+void exchange(const std::string& name, const std::string& doing, const std::string& if_crashed, const std::string& otherwise,
+              const std::function<void(wire::Out&)>& ask,
               const std::function<void(wire::In&)>& take, std::uint64_t max_answer);
 
 }  // namespace kaiten::oiio_process
