@@ -23,6 +23,7 @@ struct VerifyOptions {
   std::string golden, report, junit, scenes, lang = "en", tolerance = "exact", missing_golden = "fail";
   std::vector<std::string> inputs;
   bool update = false, json = false, unused = false, prune = false, add_alternate = false;
+  int prune_max = 5;
   CompareFlags flags;
 };
 
@@ -72,7 +73,7 @@ void check_junit(const VerifyOptions& o) {
 void add_inputs(const VerifyOptions& o, VerifyRequest& r) {
   if (o.inputs.empty() == o.scenes.empty()) throw InputError("verify: give rendered images (or folders), or --scenes FOLDER: one of them");
   if (o.scenes.empty()) {
-    r.inputs = verify_inputs(std::vector<fs::path>(o.inputs.begin(), o.inputs.end()), r.report_missing);
+    r.inputs = verify_inputs(std::vector<fs::path>(o.inputs.begin(), o.inputs.end()), r.report_missing, &r.skipped_report_folders);
     for (const std::string& in : o.inputs)
       if (path_kind(in) == PathKind::Folder) r.render_folders.push_back(in);
     return;
@@ -115,11 +116,12 @@ void verify_in(VerifyOptions& o, const CLI::App& command, bool update, int& exit
   if (update) set_stop_note("each golden written so far is whole; run the update again to finish it");
   VerifyRequest r;
   r.golden = o.golden, r.update = update, r.report = o.report, r.junit = o.junit, r.threads = o.flags.threads;
-  r.unused = o.unused, r.prune = o.prune, r.add_alternate = o.add_alternate, r.skip_missing_golden = o.missing_golden == "skip";
+  r.unused = o.unused, r.prune = o.prune, r.prune_max = o.prune_max, r.add_alternate = o.add_alternate, r.skip_missing_golden = o.missing_golden == "skip";
   r.keep_cases = false;  // printed as judged; kept only for a report or JUnit
   add_inputs(o, r);
   r.tolerance = o.tolerance == "auto" ? Tolerance::Auto : o.tolerance == "portable" ? Tolerance::Portable : Tolerance::Exact;
   const auto set = [&](const char* name) { return command.get_option(name)->count() > 0; };
+  if (set("--prune-max") && !o.prune) throw InputError("verify: --prune-max bounds what --update --prune removes: give --prune too");
   r.fail_set = set("--fail"), r.failpercent_set = set("--failpercent"), r.hardfail_set = set("--hardfail"), r.warn_set = set("--warn");
   Outputs mask_reader;  // the mask is read here; the job learns it as an input
   r.options = o.flags.options(mask_reader);
@@ -184,6 +186,10 @@ void add_verify_command(CLI::App& app, int& exit_code) {
   verify->add_flag("--unused", o->unused,
                    "Only list the goldens no rendered image (or scene frame) stands for, and their alternates; exit 1 if there are any");
   verify->add_flag("--prune", o->prune, "With --update: remove the goldens no rendered image stands for, each said");
+  verify->add_option("--prune-max", o->prune_max,
+                     "With --prune: remove at most this many goldens, else remove none and say why (a run that found no render "
+                     "never prunes)")
+      ->capture_default_str();
   verify->add_flag("--add-alternate", o->add_alternate,
                    "With --update: approve a failing render as a new alternate golden (NAME.alt1.png, ...), keeping the golden; a render "
                    "passes against the golden or any of its alternates");

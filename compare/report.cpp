@@ -49,15 +49,37 @@ std::string url_of(const std::string& rel) {
 }
 
 // The names add_images gives: NNNN-expected.png, NNNN-actual-thumb.png, NNNN-heat.png, ...
+// kaiten's names for a report's images: NNNN-expected.png, NNNN-heat-thumb.png, ... after a
+// run's prefix rN- (reports before run numbers wrote them without one).
 bool is_report_image_name(const std::string& name) {
-  std::size_t digits = 0;
+  std::size_t at = 0;
+  if (name.size() > 1 && name[0] == 'r' && name[1] >= '1' && name[1] <= '9') {  // the run's prefix
+    at = 1;
+    while (at < name.size() && name[at] >= '0' && name[at] <= '9') ++at;
+    if (at >= name.size() || name[at] != '-' || at > 10) return false;
+    ++at;
+  }
+  std::size_t digits = at;
   while (digits < name.size() && name[digits] >= '0' && name[digits] <= '9') ++digits;
-  if (digits < 4 || digits >= name.size() || name[digits] != '-') return false;
+  if (digits - at < 4 || digits >= name.size() || name[digits] != '-') return false;
   const std::string rest = name.substr(digits + 1);
   for (const char* what : {"expected", "actual", "heat"})
     for (const char* tail : {".png", "-thumb.png"})
       if (rest == std::string(what) + tail) return true;
   return false;
+}
+
+// The lowest run number no file in the images folder is named with ("r1-", "r2-", ...).
+std::string free_run_prefix(const fs::path& images) {
+  std::set<long> taken;
+  std::error_code ec;
+  for (auto it = fs::directory_iterator(images, ec); !ec && it != fs::directory_iterator(); it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() > 2 && name[0] == 'r' && is_report_image_name(name)) taken.insert(std::stol(name.substr(1)));
+  }
+  long n = 1;
+  while (taken.count(n)) ++n;
+  return "r" + std::to_string(n) + "-";
 }
 
 bool is_png(std::span<const std::uint8_t> bytes) {
@@ -243,10 +265,14 @@ std::string case_section(const ReportCase& c) {
 
 }  // namespace
 
-ReportWriter::ReportWriter(Outputs& outputs, const fs::path& path) : outputs_(outputs) {
+fs::path report_images_folder(const fs::path& path) {
+  if (path.extension() == ".html") return path.parent_path() / (path.stem().string() + "-images");
+  return path / "images";
+}
+
+ReportWriter::ReportWriter(Outputs& outputs, const fs::path& path) : outputs_(outputs), images_(report_images_folder(path)) {
   if (path.extension() == ".html") {
     file_ = path;
-    images_ = path.parent_path() / (path.stem().string() + "-images");
     images_rel_ = path.stem().string() + "-images/";
     outputs_.plan(file_);
   } else {
@@ -257,7 +283,6 @@ ReportWriter::ReportWriter(Outputs& outputs, const fs::path& path) : outputs_(ou
     if (!path.empty() && !fs::is_directory(path, ec))
       throw FileError(path.string() + ": is " + describe_path(path) + ", not a folder or a .html file for the report");
     file_ = path / "index.html";
-    images_ = path / "images";
     images_rel_ = "images/";
     outputs_.plan(file_, path);
   }
@@ -265,6 +290,7 @@ ReportWriter::ReportWriter(Outputs& outputs, const fs::path& path) : outputs_(ou
     throw FileError(images_.string() + ": is a link; the report's images are written only into a folder of its own");
   if (const PathKind kind = path_kind(images_); kind != PathKind::Missing && kind != PathKind::Folder)
     throw FileError(images_.string() + ": the report's images go there, and it is " + describe_path(images_) + ", not a folder");
+  run_ = free_run_prefix(images_);
 }
 
 std::string ReportWriter::write_image(const std::string& name, std::span<const std::uint8_t> bytes) {
@@ -284,8 +310,9 @@ std::string ReportWriter::write_image(const std::string& name, std::span<const s
 void ReportWriter::add_images(ReportCase& c, const Image& expected, std::span<const std::uint8_t> expected_bytes, const Image& actual,
                               std::span<const std::uint8_t> actual_bytes, const Image& heat, const fs::path& golden_file,
                               const fs::path& render_file) {
-  char prefix[16];
-  std::snprintf(prefix, sizeof prefix, "%04d-", next_++);
+  char number[16];
+  std::snprintf(number, sizeof number, "%04d-", next_++);
+  const std::string prefix = run_ + number;
   const auto small = [&](const Image& image, const char* what) {
     const auto [w, h] = thumb_size(image);
     const Image t = w == image.width && h == image.height ? image : downscale(image, w, h, Encoding::Srgb);

@@ -12,8 +12,11 @@
 // `R/index.html` and `R/images/`. The images folder holds kReportImagesMark, so that no
 // verify takes its images for renders or goldens (images_under skips it). A case that did not pass gets full-size copies of its
 // golden, its render and its heat map; a passing case a thumbnail, linked to its render's
-// file where it has one (else its golden's) where it lies. Images an earlier report left
-// in that folder (kaiten's own names only) are removed.
+// file where it has one (else its golden's) where it lies. Each run names its images by a
+// run number of its own (rN-0000-expected.png), one no file in the folder has yet: the page an
+// earlier report wrote keeps showing its own images until this run's page replaces it, so a
+// report killed part way never shows one run's images under another's cases. Images an
+// earlier report left in that folder (kaiten's own names only) are removed once the page is.
 #pragma once
 
 #include <filesystem>
@@ -31,6 +34,9 @@
 namespace kaiten {
 
 inline constexpr const char* kReportImagesMark = ".kaiten_report";
+
+// The images folder of a report at `path` (a .html file, or a folder for index.html).
+std::filesystem::path report_images_folder(const std::filesystem::path& path);
 
 struct ReportCase {
   std::string name;      // the relative path of the image
@@ -89,6 +95,7 @@ class ReportWriter {
   std::filesystem::path file_, images_;
   std::string images_rel_;          // the images folder as the page links it
   std::set<std::string> written_;   // file names written into images_
+  std::string run_;                 // "r3-": the prefix of this run's image names
   int next_ = 0;
 };
 

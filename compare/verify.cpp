@@ -33,13 +33,12 @@ bool is_image(const fs::path& p) {
   return false;
 }
 
-// The goldens' FINGERPRINT: in the golden folder or above it (empty: none).
+// The goldens' FINGERPRINT, in the golden folder itself (empty: none). Never one above it:
+// a folder above may be anyone's (a world-writable /tmp), and an unfinished FINGERPRINT planted
+// there would stop every --tolerance auto below it, with no update able to clear it.
 fs::path find_fingerprint(const fs::path& golden_root) {
-  for (fs::path d = fs::absolute(golden_root); !d.empty(); d = d.parent_path()) {
-    if (path_kind(d / "FINGERPRINT") == PathKind::RegularFile) return d / "FINGERPRINT";
-    if (d == d.parent_path()) break;
-  }
-  return {};
+  const fs::path file = fs::absolute(golden_root) / "FINGERPRINT";
+  return path_kind(file) == PathKind::RegularFile ? file : fs::path();
 }
 
 // The line a first update's FINGERPRINT holds until its last golden is written: written
@@ -332,15 +331,22 @@ ReportCase judge(const VerifyRequest& r, const VerifyInput& in, const Goldens& g
 
 }  // namespace
 
-std::vector<VerifyInput> images_under(const fs::path& folder) {
+namespace {
+bool is_report_images(const fs::path& dir) { return path_kind(dir / kReportImagesMark) == PathKind::RegularFile; }
+}  // namespace
+
+std::vector<VerifyInput> images_under(const fs::path& folder, std::vector<fs::path>* skipped) {
   std::vector<VerifyInput> found;
   std::error_code ec;
   // A verify report's images (its folder marked, report.h) are neither renders nor goldens.
-  const auto is_report_images = [](const fs::path& dir) { return path_kind(dir / kReportImagesMark) == PathKind::RegularFile; };
-  if (is_report_images(folder)) return found;
+  if (is_report_images(folder)) {
+    if (skipped) skipped->push_back(folder);
+    return found;
+  }
   for (auto it = fs::recursive_directory_iterator(folder, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
     std::error_code kind;
     if (it->is_directory(kind) && is_report_images(it->path())) {
+      if (skipped) skipped->push_back(it->path());
       it.disable_recursion_pending();
       continue;
     }
@@ -352,13 +358,16 @@ std::vector<VerifyInput> images_under(const fs::path& folder) {
   return found;
 }
 
-std::vector<VerifyInput> verify_inputs(const std::vector<fs::path>& paths, bool& any_folder) {
+std::vector<VerifyInput> verify_inputs(const std::vector<fs::path>& paths, bool& any_folder, std::vector<fs::path>* skipped_report_folders) {
   std::vector<VerifyInput> inputs;
   for (const fs::path& p : paths) {
     const PathKind kind = path_kind(p);
     if (kind == PathKind::Folder) {
+      if (is_report_images(p))
+        throw InputError("verify: '" + p.string() + "' holds " + kReportImagesMark +
+                         ", the mark of a verify report's images: they are not renders (give the folder the renders were written to)");
       any_folder = true;
-      const auto found = images_under(p);
+      const auto found = images_under(p, skipped_report_folders);
       inputs.insert(inputs.end(), found.begin(), found.end());
     } else if (kind == PathKind::RegularFile) {
       inputs.push_back({p.filename().generic_string(), p, {}});
@@ -516,6 +525,55 @@ ReportCase unmatched_case(const VerifyRequest& r, const std::string& key, const 
   return c;
 }
 
+// Whether `path` is `folder` or inside it (both made absolute, links resolved as far as they stand).
+bool within(const fs::path& path, const fs::path& folder) {
+  std::error_code e1, e2;
+  const fs::path p = fs::weakly_canonical(fs::absolute(path), e1), f = fs::weakly_canonical(fs::absolute(folder), e2);
+  const fs::path rel = p.lexically_relative(f);
+  return !e1 && !e2 && !rel.empty() && *rel.begin() != "..";
+}
+
+// The report's page and images go where no verify takes its images for renders or goldens,
+// and its images folder (which its mark makes invisible to every verify) holds none of them:
+// a later --update --prune would find no render there and remove every golden.
+void check_report_place(const VerifyRequest& r) {
+  const fs::path given = r.report.extension() == ".html" ? r.report.parent_path() : r.report;
+  const fs::path page = given.empty() ? fs::path(".") : given, images = report_images_folder(r.report);
+  const auto refuse = [&](const std::string& what, const fs::path& folder, const char* taken_for) {
+    throw InputError("verify: --report " + r.report.string() + what + " " + folder.string() + ": its images would be taken for " +
+                     taken_for + ", or theirs for the report's; write it elsewhere");
+  };
+  const auto check = [&](const fs::path& folder, const std::string& name, const char* taken_for) {
+    if (within(page, folder)) refuse(" is inside " + name, folder, taken_for);
+    if (within(images, folder)) refuse(": its images folder " + images.string() + " is inside " + name, folder, taken_for);
+    if (within(folder, images)) refuse(": its images folder " + images.string() + " holds " + name, folder, taken_for);
+  };
+  if (!r.one_golden_file) check(r.golden, "the golden folder", "goldens");  // one golden file's folder is no tree of goldens
+  else if (within(r.golden, images)) refuse(": its images folder " + images.string() + " holds the golden folder", r.golden, "goldens");
+  for (const fs::path& folder : r.render_folders) check(folder, "the renders' folder", "renders");
+  for (const VerifyInput& in : r.inputs)
+    if (!in.path.empty() && within(in.path, images))
+      refuse(": its images folder " + images.string() + " holds the render", in.path, "renders");
+}
+
+// A prune removes no more than the run proves obsolete (VerifyRequest::prune).
+void check_prune(const VerifyRequest& r, std::size_t pruned) {
+  if (pruned == 0) return;
+  const std::string nothing = "; nothing was removed or written";
+  if (r.inputs.empty())
+    throw CommandError(kFailed, "verify: --prune: no rendered image was found, so every golden (" + std::to_string(pruned) +
+                                    ") would be removed; a render step that failed looks like this" + nothing);
+  if (!r.skipped_report_folders.empty())
+    throw CommandError(kFailed, "verify: --prune: " + r.skipped_report_folders.front().string() + " holds " + kReportImagesMark +
+                                    ", the mark of a verify report's images, so its images were not taken for renders and the goldens "
+                                    "they stand for cannot be told unused; move the report out of the renders' folder" + nothing);
+  if (r.prune_max >= 0 && pruned > std::size_t(r.prune_max))
+    throw CommandError(kFailed, "verify: --prune would remove " + std::to_string(pruned) + " goldens no render stands for, more than --prune-max " +
+                                    std::to_string(r.prune_max) + " (of " + std::to_string(pruned + r.inputs.size()) +
+                                    " goldens and renders in all); list them with --unused, and give --prune-max " + std::to_string(pruned) +
+                                    " if they are all obsolete" + nothing);
+}
+
 // The verification, once the golden folder stands.
 VerifyResult verify_in(const VerifyRequest& r, std::chrono::steady_clock::time_point started) {
   if (r.threads < 0 || r.threads > 256) throw InputError("verify: --threads " + std::to_string(r.threads) + ": from 0 to 256");
@@ -527,6 +585,10 @@ VerifyResult verify_in(const VerifyRequest& r, std::chrono::steady_clock::time_p
   if (r.prune && !r.update) throw InputError("verify: --prune removes unused goldens as part of an update: give --update too");
   if (r.add_alternate && !r.update) throw InputError("verify: --add-alternate approves failing renders as part of an update: give --update too");
   if (r.unused && r.update) throw InputError("verify: --unused only lists the unused goldens; --update --prune removes them");
+  if (r.prune_max < 0) throw InputError("verify: --prune-max " + std::to_string(r.prune_max) + ": give 0 or more goldens");
+  if (path_kind(r.golden / kReportImagesMark) == PathKind::RegularFile)
+    throw InputError("verify: --golden " + r.golden.string() + " holds " + kReportImagesMark +
+                     ", the mark of a verify report's images: they are not goldens (if this is your golden folder, remove the mark)");
   for (const VerifyInput& in : r.inputs)
     if (const AlternateName alt = alternate_of(in.rel); alt.number)
       throw InputError("verify: " + (in.path.empty() ? in.rel : in.path.string()) + ": a name of the form NAME.altN" +
@@ -576,28 +638,12 @@ VerifyResult verify_in(const VerifyRequest& r, std::chrono::steady_clock::time_p
                                     "remove the folder's goldens and FINGERPRINT to begin again");
   const bool write_fingerprint = finishing || (r.update && fingerprint_file.empty() && images_under(r.golden).empty());
   const bool prune = r.update && r.prune;
+  if (prune) check_prune(r, unmatched_keys.size());
   plan_outputs(r, goldens, prune ? unmatched_keys : std::vector<std::string>(), outputs, write_fingerprint);
   std::optional<ReportWriter> report;
   try {
     if (!r.report.empty()) {
-      // Not among the goldens, nor among the renders: the next verify would take the report's
-      // images for goldens or renders of its own.
-      std::error_code ec;
-      const fs::path given = r.report.extension() == ".html" ? r.report.parent_path() : r.report;
-      const fs::path page_folder = fs::weakly_canonical(fs::absolute(given.empty() ? fs::path(".") : given), ec);
-      const auto inside = [&](const fs::path& folder) {
-        std::error_code e;
-        const fs::path f = fs::weakly_canonical(fs::absolute(folder), e);
-        const auto rel = page_folder.lexically_relative(f);
-        return !e && !rel.empty() && *rel.begin() != "..";
-      };
-      if (!r.one_golden_file && inside(r.golden))  // one golden file's folder is no tree of goldens
-        throw InputError("verify: --report " + r.report.string() + " is inside the golden folder " + r.golden.string() +
-                         ": its images would be taken for goldens; write it elsewhere");
-      for (const fs::path& folder : r.render_folders)
-        if (inside(folder))
-          throw InputError("verify: --report " + r.report.string() + " is inside the renders' folder " + folder.string() +
-                           ": its images would be taken for renders; write it elsewhere");
+      check_report_place(r);
       report.emplace(outputs, r.report), result.report_file = report->file();
     }
   } catch (const FileError& e) {

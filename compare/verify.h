@@ -19,9 +19,13 @@
 //
 // Tolerance presets: exact (the thresholds as given; by default not one 8-bit step),
 // portable (one step on 0.1 % of the pixels, none past 1.5 steps: what another compiler or
-// C library moves), auto (exact when the goldens' FINGERPRINT, in the golden folder or above
-// it, matches this build's, else portable). A first update into an empty golden folder
-// writes FINGERPRINT.
+// C library moves), auto (exact when the goldens' FINGERPRINT, in the golden folder itself,
+// matches this build's, else portable: one above it is never read, since a folder above may
+// be anyone's, /tmp say). A first update into an empty golden folder writes FINGERPRINT.
+//
+// A verify report goes where no verify takes its images for renders or goldens: neither its
+// page nor its images folder inside a golden or renders folder, nor its images folder around
+// one or holding an image given to compare.
 #pragma once
 
 #include <filesystem>
@@ -63,8 +67,14 @@ struct VerifyRequest {
   // nothing is compared, rendered or written.
   bool unused = false;
   // With update: the goldens no input stands for (under missing_under) are removed, each
-  // with its alternates, and said as "pruned" cases.
+  // with its alternates, and said as "pruned" cases. A prune removes no more than the run
+  // proves obsolete: it is refused, nothing written, when no render was found (a broken
+  // render step looks so), when more than prune_max goldens would go, and when a folder of
+  // the renders holds a verify report's images (skipped_report_folders: its goldens' renders
+  // may be there, taken for report images).
   bool prune = false;
+  int prune_max = 5;
+  std::vector<std::filesystem::path> skipped_report_folders;  // verify_inputs fills it
   // With update: a failing render is approved as a new alternate (NAME.altN.png, the next
   // free N) instead of replacing the golden.
   bool add_alternate = false;
@@ -120,12 +130,15 @@ struct VerifyResult {
 
 // The inputs of image files (keyed by their name) and folders (every image under them,
 // keyed by its path relative to the folder; links never resolved into a key). Throws
-// InputError for a path that is neither, or two images standing for one golden. Sets
-// `any_folder` when one was a folder.
-std::vector<VerifyInput> verify_inputs(const std::vector<std::filesystem::path>& paths, bool& any_folder);
+// InputError for a path that is neither, a folder that is a verify report's images (its
+// mark, report.h), or two images standing for one golden. Sets `any_folder` when one was a
+// folder; adds the report folders skipped under them to `skipped_report_folders`.
+std::vector<VerifyInput> verify_inputs(const std::vector<std::filesystem::path>& paths, bool& any_folder,
+                                       std::vector<std::filesystem::path>* skipped_report_folders = nullptr);
 
-// The images under a folder, keyed and sorted by their relative path (alternate goldens too).
-std::vector<VerifyInput> images_under(const std::filesystem::path& folder);
+// The images under a folder, keyed and sorted by their relative path (alternate goldens too);
+// a verify report's images folder under it is skipped, and added to `skipped` if given.
+std::vector<VerifyInput> images_under(const std::filesystem::path& folder, std::vector<std::filesystem::path>* skipped = nullptr);
 
 // "a/b.alt2.png" is an alternate of "a/b.png": its golden's key and its number (0: not an
 // alternate).

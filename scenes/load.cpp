@@ -1477,6 +1477,11 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
   Scene s;
   s.sources.push_back(file);
   toml::table root = with_includes(parse_toml(text, file), file, chain, s.sources);
+  // An empty file (0 bytes, or comments only) is a save that has not landed, or the wrong
+  // file: never a blank frame rendered without a word, nor made a golden.
+  if (root.empty())
+    throw SceneError(file.string() + ": the scene file holds no tables and no keys (" + (text.empty() ? "it is empty" : "only comments and blank lines") +
+                     "); a scene needs at least an [[object]] or a [[panel]]");
   for (const Override& o : overrides) apply_override(root, o);
 
   s.file = file;

@@ -1,6 +1,8 @@
 #include "render.h"
 
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -282,6 +284,9 @@ Identity identity(const RenderRequest& r, const scenes::Scene& scene) {
 struct FolderPlan {
   fs::path folder;
   std::optional<FileId> id;            // the folder's device and inode once it exists
+  // The folder held open from then on, so that when its name stops naming it the message can
+  // say where it went: moved (with its frames) or removed (the kernel's " (deleted)").
+  std::shared_ptr<const int> held;
   bool cleaned = false;                // --clean removed the earlier render of this scene
   // --resume in a folder whose manifest is lost or damaged: rebuilt from the frames on disk.
   // Each frame with a file is rendered again and compared with it, pixel for pixel: kept
@@ -544,6 +549,8 @@ FolderPlan plan_folder(const RenderRequest& r, const scenes::Scene& scene, const
   if (kind == PathKind::Missing && !fs::create_directories(folder, ec) && ec)
     throw CommandError(1, folder.string() + ": cannot create the folder: " + ec.message());
   if (struct stat st {}; ::stat(folder.c_str(), &st) == 0) plan.id = FileId{st.st_dev, st.st_ino};
+  if (const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC); fd >= 0)
+    plan.held = std::shared_ptr<const int>(new int(fd), [](const int* p) { ::close(*p), delete p; });
   std::vector<std::string> stale;  // frames of an earlier render that this one neither makes nor lists
   if (plan.found && r.clean) {
     if (fs::is_symlink(folder / "manifest.json"))
@@ -583,12 +590,27 @@ FolderPlan plan_folder(const RenderRequest& r, const scenes::Scene& scene, const
 // (another device or inode). Then nothing of the run is written there, a manifest least of all.
 std::optional<std::string> folder_gone(const FolderPlan& plan) {
   struct stat st {};
-  if (::stat(plan.folder.c_str(), &st) != 0)
+  const bool named = ::stat(plan.folder.c_str(), &st) == 0;
+  if (named && (!plan.id || FileId{st.st_dev, st.st_ino} == *plan.id)) return std::nullopt;
+  // Where the folder the run was given is now, as the kernel names the descriptor held on it.
+  std::string now;
+  if (plan.held) {
+    char link[4096];
+    const ssize_t n = ::readlink(("/proc/self/fd/" + std::to_string(*plan.held)).c_str(), link, sizeof link - 1);
+    if (n > 0) now.assign(link, std::size_t(n));
+  }
+  struct stat lst {};
+  const bool linked = ::lstat(plan.folder.c_str(), &lst) == 0 && S_ISLNK(lst.st_mode);
+  const std::string in_place = !named ? "" : linked ? ", and a link to another folder put in its place" : ", and another folder made in its place";
+  constexpr std::string_view kDeleted = " (deleted)";
+  if (!now.empty() && !(now.size() >= kDeleted.size() && now.compare(now.size() - kDeleted.size(), kDeleted.size(), kDeleted) == 0))
+    return plan.folder.string() + ": the folder was moved to " + now + " while the render ran" + in_place + "; the frames written before went with it, "
+           "and nothing more of this render is written (kaiten render --resume renders what is missing)";
+  if (!named)
     return plan.folder.string() + ": the folder was removed while the render ran, and its frames with it; nothing of this render stands";
-  if (plan.id && FileId{st.st_dev, st.st_ino} != *plan.id)
-    return plan.folder.string() + ": the folder was removed and made again while the render ran; the frames written "
-                                  "before are gone (kaiten render --resume renders what is missing)";
-  return std::nullopt;
+  return plan.folder.string() + (linked ? ": the folder was removed while the render ran, and a link to another folder put in its place"
+                                         : ": the folder was removed and made again while the render ran") +
+         "; the frames written before are gone (kaiten render --resume renders what is missing)";
 }
 
 // A render's success means its frames, manifest and sheet are where it says: checked at the
@@ -619,7 +641,16 @@ class Recorder {
  public:
   Recorder(const RenderRequest& r, const scenes::Scene& scene, const Identity& id, const FolderPlan& plan, Outputs& outputs)
       : request_(r), scene_(scene), id_(id), plan_(plan), outputs_(outputs), rows_(plan.todo.size()),
-        quats_(plan.todo.size() * scene.objects.size() * 4), on_sheet_(sheet_indices(scene.frames, sheet_spec(r))) {}
+        quats_(plan.todo.size() * scene.objects.size() * 4), on_sheet_(sheet_indices(scene.frames, sheet_spec(r))) {
+    // A render of this very scene again (no --resume): the frames it has not replaced yet are
+    // still the earlier run's, each as its record says (the same scene renders the same
+    // bytes), so the manifest keeps their records until each is replaced. A run that fails
+    // part way (a full disk) then leaves a manifest of every frame still on disk.
+    if (plan.found && same_render(*plan.found, id.scene_hash, id.options_key))
+      for (auto& [i, record] : recorded_frames(*plan.found, scene.frames))
+        if (record.file == frame_name(scene, i) && std::binary_search(plan.todo.begin(), plan.todo.end(), i))
+          previous_.emplace(i, std::move(record));
+  }
 
   // A frame whose file is in place (thread-safe), with its thumbnail if the sheet shows it.
   // Kept as a row of plain numbers made when the run began: a record's own strings and Json,
@@ -649,6 +680,13 @@ class Recorder {
   int written() {
     std::lock_guard lock(m_);
     return int(std::count_if(rows_.begin(), rows_.end(), [](const Row& r) { return r.set; }));
+  }
+  // The earlier run's frames this one has not replaced, whose records the manifest keeps.
+  int kept_from_before() {
+    std::lock_guard lock(m_);
+    int n = 0;
+    for (std::size_t c = 0; c < rows_.size(); ++c) n += !rows_[c].set && previous_.count(plan_.todo[c]);
+    return n;
   }
 
   // Under the folder's lock. Another render may have started in this folder since: of another
@@ -705,8 +743,8 @@ class Recorder {
       std::lock_guard records_lock(m_);
       auto a = others_.begin();
       auto b = plan_.done.begin();
-      std::size_t c = 0;
-      const auto skip = [&] { while (c < rows_.size() && !rows_[c].set) ++c; };
+      std::size_t c = 0;  // this run's frame, or the earlier run's record of it until it is replaced
+      const auto skip = [&] { while (c < rows_.size() && !rows_[c].set && !previous_.count(plan_.todo[c])) ++c; };
       for (skip();;) {
         const int ia = a != others_.end() ? a->first : INT_MAX, ib = b != plan_.done.end() ? b->first : INT_MAX;
         const int ic = c < rows_.size() ? plan_.todo[c] : INT_MAX;
@@ -714,7 +752,7 @@ class Recorder {
         if (next == INT_MAX) break;
         if (next == ia) add(a->second), ++a;
         else if (next == ib) add(b->second), ++b;
-        else add(record_at(c)), ++c, skip();
+        else add(rows_[c].set ? record_at(c) : previous_.at(plan_.todo[c])), ++c, skip();
       }
     }
     text += first ? "]\n}\n" : "\n  ]\n}\n";
@@ -777,6 +815,7 @@ class Recorder {
   }
   std::optional<FileState> last_written_;  // the manifest as this run last wrote it
   std::map<int, FrameRecord> others_;      // frames the manifest holds that are not this run's
+  std::map<int, FrameRecord> previous_;    // this run's frames as the earlier run of the same render recorded them
 };
 
 // A frame's manifest entry: its file, t, pixel hash and every object's world orientation.
@@ -790,6 +829,29 @@ FrameRecord record_of(const scenes::Scene& scene, int index, const Image& image)
   return r;
 }
 
+// What a folder holds after a run that failed: the frames its manifest records (`kept` of
+// `all`, `before` of them the earlier run's that this one did not replace), and the files of
+// this scene's frames that no manifest lists now (another version's, when the scene changed).
+std::string what_stands(const scenes::Scene& scene, const FolderPlan& plan, int kept, int all, int before) {
+  int unlisted = 0;
+  const fs::path manifest = plan.folder / "manifest.json";
+  std::optional<Json> m;
+  try {
+    m = folder_manifest(manifest, scene);
+  } catch (const std::exception&) {
+  }
+  const std::map<int, FrameRecord> listed = m ? recorded_frames(*m, scene.frames) : std::map<int, FrameRecord>{};
+  for (const auto& [i, name] : frame_files(plan.folder, scene)) unlisted += !listed.count(i) || listed.at(i).file != name;
+  const std::string folder = plan.folder.string();
+  std::string s = kept == 0 ? "no frame was written, and " + folder + "'s manifest lists none"
+                            : std::to_string(kept) + " of " + std::to_string(all) + " frames are in " + folder + " and its manifest" +
+                                  (before ? " (" + std::to_string(before) + " of them the earlier render's, not replaced)" : "");
+  if (unlisted)
+    s += "; " + std::to_string(unlisted) + " frame file" + (unlisted == 1 ? "" : "s") + " of an earlier render stay there, listed in no manifest"
+         " (kaiten render --clean removes them)";
+  return s;
+}
+
 // A run that failed part way, its error said with what stands: the frames in place are
 // recorded in the manifest first (when it can be written), so the message can say how many
 // and that --resume goes on from them. Out of memory names the bound the run met.
@@ -799,7 +861,8 @@ FrameRecord record_of(const scenes::Scene& scene, int index, const Image& image)
   try {
     if (folder_gone(plan)) throw std::runtime_error("gone");  // said below, and no manifest written into a folder made again
     recorder.write(false);
-    const int kept = int(plan.done.size()) + recorder.written(), all = int(plan.done.size() + plan.todo.size());
+    const int before = recorder.kept_from_before(), kept = int(plan.done.size()) + recorder.written() + before;
+    const int all = int(plan.done.size() + plan.todo.size());
     std::error_code ec;
     const bool alone = kept == 0 && !plan.made.empty() && fs::directory_iterator(plan.folder, ec) != fs::directory_iterator() &&
                        std::next(fs::directory_iterator(plan.folder, ec)) == fs::directory_iterator() && !ec &&
@@ -808,13 +871,10 @@ FrameRecord record_of(const scenes::Scene& scene, int index, const Image& image)
       plan.unmake();
       stands = "; nothing was written";
     } else {
-      stands = kept == 0 ? "; no frame was written (" + plan.folder.string() + " holds the run's manifest only)"
-                         : "; " + std::to_string(kept) + " of " + std::to_string(all) + " frames are in " + plan.folder.string() +
-                               " and its manifest: " + r.go_on;
+      stands = "; " + what_stands(scene, plan, kept, all, before) + (kept > 0 ? ": " + r.go_on : "");
     }
   } catch (...) {  // the manifest cannot say it (the folder is gone, or taken over)
-    if (folder_gone(plan))
-      stands = "; " + plan.folder.string() + " was removed while the render ran, and its frames with it";
+    if (const std::optional<std::string> gone = folder_gone(plan)) stands = "; " + *gone;
   }
   try {
     std::rethrow_exception(error);

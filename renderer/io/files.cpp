@@ -451,6 +451,11 @@ fs::path resolve(const fs::path& given, const fs::path& root, const std::set<Fil
   const auto lst = stat_of(given, false);
   const bool is_link = lst && S_ISLNK(lst->st_mode);
   if (is_link) {
+    // A link the kernel resolves to no name (/proc/self/fd/1 on a pipe: "pipe:[4711]") names
+    // what it is through stat, not a missing file.
+    if (const auto followed = stat_of(given); followed && !S_ISREG(followed->st_mode) && !S_ISDIR(followed->st_mode))
+      throw FileError(name + ": is a link to " + kind_of(followed->st_mode) +
+                      "; kaiten writes only regular files and never replaces or writes into anything else");
     target = fs::canonical(given, ec);
     if (ec) throw FileError(name + ": is a link to a missing file; kaiten does not create files through links");
   }

@@ -2,6 +2,7 @@
 
 #include <tiny_obj_loader.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -111,6 +112,14 @@ std::string shown(std::string_view word) {
   return out + "'";
 }
 
+// Whether a word could be an OBJ statement's keyword (cstype, curv2, ...): a short lowercase
+// word. Any other is not repeated in a message: a file that is no OBJ at all (a scene naming
+// the wrong file, in CI running untrusted scenes: a file of secrets) is not echoed.
+bool obj_keyword(std::string_view w) {
+  if (w.empty() || w.size() > 16 || !(std::islower(static_cast<unsigned char>(w[0])) || w[0] == '_')) return false;
+  return std::all_of(w.begin(), w.end(), [](char c) { return std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
 // A decimal number as OBJ writes one: [+-]digits[.digits][(e|E)[+-]digits], or .digits.
 bool decimal_number(std::string_view w) {
   std::size_t i = 0, digits = 0;
@@ -207,7 +216,9 @@ void check_obj_text(const std::string& name, std::string_view raw, std::size_t m
       return;
     }
     if (key != "f" && key != "l" && key != "p") {
-      if (key != "o" && key != "g" && key != "s" && key != "usemtl" && key != "mtllib") fail(n, "unsupported statement " + shown(key));
+      if (key != "o" && key != "g" && key != "s" && key != "usemtl" && key != "mtllib")
+        fail(n, obj_keyword(key) ? "unsupported statement " + shown(key)
+                                 : "the line begins with no OBJ statement (v, vt, vn, f, l, p, o, g, s, usemtl, mtllib): is this an OBJ file?");
       return;
     }
     if (key == "f" && values > 2 && (triangles += values - 2) > max_triangles)

@@ -335,4 +335,55 @@ memory_limits() {
   done
 }
 
+# A re-render that meets a full disk keeps the manifest's record of every frame still on
+# disk, and says what the folder holds: a tmpfs of 3 MB in a mount namespace of the case's
+# own (root, or skipped), a whole render, then the same render again uncompressed (each
+# frame about 300 KB) with 200 KB left.
+def disk_full_rerender
+disk_full_rerender() {
+  command -v unshare >/dev/null || skip "no unshare"
+  mkdir disk
+  unshare -m true 2>/dev/null || skip "cannot make a mount namespace here (not root?)"
+  printf '[timeline]\nframes = 61\n[canvas]\nsize = [320, 240]\nsamples = 1\n[[object]]\nname = "a"\nshape = "cube"\n' >a.toml
+  cat >inside.sh <<'SCRIPT'
+set -u
+K=$1
+mount -t tmpfs -o size=3m tmpfs disk || { echo "skip: cannot mount a tmpfs"; exit 77; }
+"$K" render a.toml --out disk/F --quiet || { echo "the first render failed"; exit 1; }
+cp disk/F/manifest.json whole.json
+free=$(df --output=avail -B1 disk | tail -1)
+fallocate -l $((free - 200 * 1024)) disk/filler 2>/dev/null || head -c $((free - 200 * 1024)) /dev/zero >disk/filler
+err=$("$K" render a.toml --out disk/F --compression 0 --quiet 2>&1); rc=$?
+echo "$err" >err.txt
+[[ $rc -ne 0 ]] || { echo "the render on a full disk exited 0"; exit 1; }
+[[ $(grep -c '"file"' disk/F/manifest.json) -eq 61 ]] || { echo "the manifest lost its frames: $(grep -c '"file"' disk/F/manifest.json) of 61"; exit 1; }
+[[ $err != *"manifest only"* && $err == *"61 of 61 frames are in disk/F and its manifest"* ]] || { echo "said: $err"; exit 1; }
+[[ -z $(find disk -name '.kaiten-*') ]] || { echo "temporaries left"; exit 1; }
+rm disk/filler
+"$K" render a.toml --out disk/F --resume --quiet || { echo "the resume failed"; exit 1; }
+cmp -s <(grep -v '"kaiten"' whole.json) <(grep -v '"kaiten"' disk/F/manifest.json) || { echo "the resumed manifest differs from the whole render's"; exit 1; }
+SCRIPT
+  local out rc
+  out=$(unshare -m bash inside.sh "$K" 2>&1); rc=$?
+  [[ $rc -eq 77 ]] && skip "$out"
+  [[ $rc -eq 0 ]] || fail "$out"$'\n'"$(cat err.txt 2>/dev/null)"
+}
+
+# A render whose folder is moved away mid-run, a link to another folder put at its name, says
+# where the folder went (its frames with it) and writes nothing through the link.
+def folder_moved
+folder_moved() {
+  printf '[timeline]\nframes = 120\n[canvas]\nsize = [320, 240]\nsamples = 1\n[[object]]\nname = "a"\nshape = "cube"\n' >a.toml
+  local pid rc err
+  "$K" render a.toml --out F --quiet 2>err.txt & pid=$!
+  stop_at $pid 'F/a_0005.png' || fail "the render ended before its sixth frame"
+  mkdir other && mv F moved && ln -s other F
+  kill -CONT $pid
+  wait $pid; rc=$?; err=$(cat err.txt)
+  [[ $rc -eq 1 && $err == *"F: the folder was moved to $PWD/moved while the render ran, and a link to another folder put in its place; the frames written before went with it"* ]] ||
+    fail "exit $rc:"$'\n'"$err"
+  [[ -z $(ls -A other) ]] || fail "the render wrote through the link: $(ls -A other)"
+  [[ $err != *removed* ]] || fail "moved frames were said to be removed: $err"
+}
+
 run_cases "$@"

@@ -461,4 +461,145 @@ extreme_magnitudes() {
   run 64 "the zero quaternion is not a rotation" -- "$K" quat show q:0,0,0,0
 }
 
+# 19. --prune removes no more than the run proves obsolete: never every golden because no
+# render was found (a broken render step, renders taken for a report's images), never more
+# than --prune-max without being asked.
+def prune_never_empties
+prune_never_empties() {
+  mkdir -p golden out/images r
+  local i
+  for i in 0 1 2 3 4 5 6 7; do cp "$D/base.png" golden/f$i.png; cp "$D/base.png" out/images/f$i.png; done
+  cp -r golden golden.orig
+  # A report whose images folder is the renders' folder, in both forms, is refused before it writes.
+  run 64 "--report out: its images folder out/images is inside the renders' folder out/images" -- "$K" verify out/images --golden golden --report out
+  mkdir -p out2/r-images && cp "$D/base.png" out2/r-images/f0.png
+  run 64 "--report out2/r.html: its images folder out2/r-images is inside the renders' folder out2/r-images" -- \
+    "$K" verify out2/r-images --golden golden --report out2/r.html
+  [[ ! -e out/images/.kaiten_report && ! -e out2/r-images/.kaiten_report && ! -e out/index.html ]] || fail "a refused report left its mark"
+  # Nor around them, nor holding an image given to compare.
+  run 64 "--report rep: its images folder rep/images holds the renders' folder rep/images/r" -- \
+    bash -c "mkdir -p rep/images/r && cp '$D/base.png' rep/images/r/f0.png && '$K' verify rep/images/r --golden golden --report rep"
+  run 64 "--report out: its images folder out/images holds the render out/images/f0.png" -- "$K" verify out/images/f0.png --golden golden --report out
+  # A folder that is a report's images is no folder of renders, and no folder of goldens.
+  mkdir -p marked && cp "$D/base.png" marked/f0.png && echo mark >marked/.kaiten_report
+  run 64 "'marked' holds .kaiten_report, the mark of a verify report's images: they are not renders" -- "$K" verify marked --golden golden --update --prune
+  run 64 "--golden marked holds .kaiten_report, the mark of a verify report's images: they are not goldens" -- "$K" verify out/images --golden marked
+  # An empty renders folder (the render step failed) prunes nothing.
+  mkdir empty
+  run 2 "--prune: no rendered image was found, so every golden \(8\) would be removed; .*nothing was removed or written" -- \
+    "$K" verify empty --golden golden --update --prune
+  # Renders under a report's mark are not seen: their goldens cannot be told unused.
+  mkdir -p r2/a && cp "$D/base.png" r2/f0.png && cp "$D/base.png" r2/a/f1.png && echo mark >r2/a/.kaiten_report
+  run 2 "--prune: r2/a holds .kaiten_report, the mark of a verify report's images" -- "$K" verify r2 --golden golden --update --prune
+  # More than --prune-max (5 by default) goldens to remove: none removed, the way to say so named.
+  cp "$D/base.png" r/f0.png
+  run 2 "--prune would remove 7 goldens no render stands for, more than --prune-max 5 .*give --prune-max 7 if they are all obsolete" -- \
+    "$K" verify r --golden golden --update --prune
+  run 64 "--prune-max -1: give 0 or more goldens" -- "$K" verify r --golden golden --update --prune --prune-max -1
+  run 64 "--prune-max bounds what --update --prune removes: give --prune too" -- "$K" verify r --golden golden --update --prune-max 9
+  diff -r golden golden.orig >/dev/null || fail "a refused prune changed the goldens: $(ls golden)"
+  "$K" verify r --golden golden --update --prune --prune-max 7 >out.txt || fail "an allowed prune: $(cat out.txt)"
+  [[ $(ls golden) == f0.png ]] || fail "the allowed prune left: $(ls golden)"
+  no_temporaries
+}
+
+# 20. A report written where the goldens are is refused before it writes, so it can never
+# hide them: --unused and --prune see every golden after it.
+def report_never_in_goldens
+report_never_in_goldens() {
+  mkdir -p t/images renders
+  cp "$D/base.png" t/images/a.png; cp "$D/base.png" t/images/unused.png; cp "$D/offset.png" renders/a.png
+  run 64 "--report t: its images folder t/images is inside the golden folder t/images" -- "$K" verify renders --golden t/images --report t
+  run 64 "--report t/images is inside the golden folder t/images" -- "$K" verify renders --golden t/images --report t/images
+  [[ ! -e t/images/.kaiten_report && ! -e t/index.html ]] || fail "the refused report wrote: $(ls -a t t/images)"
+  local out
+  out=$("$K" verify renders --golden t/images --unused); [[ $? -eq 1 && $out == *"unused  unused.png  no render stands for this golden"* ]] ||
+    fail "--unused after the refused report: $out"
+}
+
+# 21. A FINGERPRINT above the golden folder is not the goldens': one planted in a folder above
+# (world-writable /tmp, say) changes nothing, and a first update writes the folder's own.
+def fingerprint_from_the_golden_folder_only
+fingerprint_from_the_golden_folder_only() {
+  mkdir -p up/mid/g r
+  printf 'compiler another\nunfinished: a first kaiten verify --update is writing these goldens\n' >up/FINGERPRINT
+  cp "$D/base.png" r/a.png
+  local out
+  out=$("$K" verify r --golden up/mid/g --update --tolerance auto) || fail "a first update under a planted FINGERPRINT: $out"
+  [[ -f up/mid/g/FINGERPRINT ]] && ! grep -q unfinished up/mid/g/FINGERPRINT || fail "no FINGERPRINT of the golden folder's own"
+  out=$("$K" verify r --golden up/mid/g --tolerance auto) || fail "auto under a planted FINGERPRINT: $out"
+  [[ $out == *"tolerance: exact ("*"up/mid/g/FINGERPRINT matches this build)"* ]] || fail "auto said: $out"
+  rm up/mid/g/FINGERPRINT
+  out=$("$K" verify r --golden up/mid/g --tolerance auto) || fail "auto with no FINGERPRINT of its own: $out"
+  [[ $out == *"tolerance: portable (the goldens have no FINGERPRINT)"* ]] || fail "auto said: $out"
+}
+
+# 22. A report killed part way (kill -9) mixes no two runs: the page an earlier run wrote still
+# shows its own images, byte for byte, until the new page replaces it.
+def report_killed_mixes_no_runs
+report_killed_mixes_no_runs() {
+  mkdir -p g r
+  local i
+  # Goldens and renders of 1500 x 1000 and 900 x 640: a second's work for the report, to be killed in.
+  "$K" sheet marks -o marks.png >/dev/null && "$K" sheet labels -o labels.png >/dev/null || fail "the sheets"
+  for ((i = 0; i < 40; i++)); do cp marks.png g/f$i.png; cp labels.png r/f$i.png; done
+  "$K" verify r --golden g --report rep >/dev/null; [[ $? -eq 2 ]] || fail "the first report"
+  for ((i = 0; i < 40; i++)); do cp "$D/base.png" r/f$i.png; done  # the second run's renders differ from the first's
+  ( cd rep && sha256sum index.html images/* ) >before.sum
+  # Every image the page links is there.
+  page_consistent() {
+    local src
+    for src in $(grep -o 'src="images/[^"]*"' rep/index.html | sed 's/^src="//; s/"$//' | sort -u); do
+      [[ -f rep/$src ]] || fail "the page links $src, which is not there"
+    done
+  }
+  set -m
+  "$K" verify r --golden g --report rep --threads 1 >/dev/null 2>&1 & local pid=$!
+  set +m
+  # Killed as soon as the second run has written anything into the images folder.
+  for ((i = 0; i < 20000; i++)); do
+    [[ $(cd rep && sha256sum images/* 2>/dev/null | sort) != $(grep ' images/' before.sum | sort) ]] && break
+    kill -0 $pid 2>/dev/null || break
+    sleep 0.005
+  done
+  kill -9 $pid 2>/dev/null; wait $pid 2>/dev/null
+  page_consistent
+  if grep -q "$(sed -n 's/  index.html$//p' before.sum)" <(sha256sum rep/index.html); then
+    # The old page: each image it links is the very file it was.
+    local src
+    for src in $(grep -o 'src="images/[^"]*"' rep/index.html | sed 's/^src="//; s/"$//' | sort -u); do
+      grep -q "$(cd rep && sha256sum "$src")" before.sum || fail "the old page now shows $src of another run"
+    done
+  fi
+  # The next whole run cleans up what the killed one left.
+  "$K" verify r --golden g --report rep >/dev/null; [[ $? -eq 2 ]] || fail "the third report"
+  local linked_n on_disk_n
+  linked_n=$(grep -o 'src="images/[^"]*"\|href="images/[^"]*"' rep/index.html | sed 's/^[a-z]*="//; s/"$//' | sort -u | wc -l)
+  on_disk_n=$(ls rep/images | wc -l)
+  [[ $on_disk_n -eq $linked_n ]] || fail "the images folder holds $on_disk_n images, the page links $linked_n"
+  no_temporaries rep
+}
+
+# 23. Smaller things a hostile user met: an empty scene file is refused (never a blank frame,
+# never a golden); an OBJ reader's error does not repeat a file that is no OBJ; a link that
+# names a pipe is said to be one.
+def small_refusals
+small_refusals() {
+  : >empty.toml
+  printf '# only a comment\n\n' >comments.toml
+  run 1 "empty.toml: the scene file holds no tables and no keys \(it is empty\)" -- "$K" render empty.toml --still e.png
+  run 1 "comments.toml: the scene file holds no tables and no keys \(only comments and blank lines\)" -- "$K" render comments.toml --still e.png
+  mkdir sc && : >sc/empty.toml
+  run 1 "empty.toml: the scene file holds no tables and no keys" -- "$K" verify --scenes sc --golden g --update
+  [[ ! -e e.png && ! -e g ]] || fail "an empty scene wrote: $(ls)"
+  printf 'SECRET_TOKEN=hunter2\n' >secret.env
+  printf '[[object]]\nname = "m"\nshape = "obj"\nfile = "secret.env"\n' >leak.toml
+  local err
+  err=$("$K" render leak.toml --still l.png 2>&1); [[ $? -eq 1 ]] || fail "a mesh that is no OBJ was rendered"
+  [[ $err == *"secret.env:1: the line begins with no OBJ statement"* && $err != *hunter2* && $err != *SECRET* ]] || fail "the OBJ reader said: $err"
+
+  err=$( { "$K" sheet marks -o /proc/self/fd/1 | cat >/dev/null; } 2>&1 )
+  [[ $err == *"/proc/self/fd/1: is a link to a FIFO"* ]] || fail "-o /proc/self/fd/1 on a pipe said: $err"
+}
+
 run_cases "$@"

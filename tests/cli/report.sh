@@ -41,7 +41,7 @@ size() {
   ! grep -q "data:image" rep/index.html || fail "the page inlines images"
   # 3 failures with 3 full images and 3 thumbnails; the new one and the missing one 1 and 1; 57 passes a thumbnail each
   [[ $(ls rep/images | wc -l) -eq $((3 * 6 + 2 * 2 + 57)) ]] || fail "the images: $(ls rep/images | wc -l)"
-  cmp -s rep/images/0010-actual.png R/euler-vs-slerp_0010.png || fail "a failure's full-size render is not the render's file"
+  cmp -s rep/images/r1-0010-actual.png R/euler-vs-slerp_0010.png || fail "a failure's full-size render is not the render's file"
   # every src and href of the page is a file that is there
   local link missing=0
   while read -r link; do
@@ -75,7 +75,7 @@ size() {
   # An update's report shows the golden it replaced, not the render it wrote over it.
   mkdir -p up/r up/g && cp R/euler-vs-slerp_0010.png up/r/f.png && cp G/euler-vs-slerp_0010.png up/g/f.png && cp up/g/f.png old.png
   "$K" verify up/r --golden up/g --update --report uprep >/dev/null || fail "the update with a report"
-  cmp -s uprep/images/0000-expected.png old.png || fail "the update's report shows the new golden as the expected image"
+  cmp -s uprep/images/r1-0000-expected.png old.png || fail "the update's report shows the new golden as the expected image"
   cmp -s up/g/f.png up/r/f.png || fail "the update did not write the golden"
   # The images folder cannot be a link out of the report's folder, or a file.
   rm -rf rep2 && mkdir rep2 other && ln -s "$PWD/other" rep2/images

@@ -91,7 +91,12 @@ TEST_CASE("mesh: missing and malformed OBJ files name the file", "[renderer][mes
   const auto nan_vertex = temp_file("nan.obj", "v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   CHECK_THAT(message(nan_vertex), Catch::Contains("nan.obj:1: 'nan' is not a finite number"));
   const auto garbage = temp_file("garbage.obj", std::string("# fine\n\x01\x02 this is not an obj\n"));
-  CHECK_THAT(message(garbage), Catch::Contains("garbage.obj:2: unsupported statement"));
+  CHECK_THAT(message(garbage), Catch::Contains("garbage.obj:2: the line begins with no OBJ statement"));
+  // A statement OBJ has and kaiten does not read is named; a file that is no OBJ is not repeated.
+  const auto curve = temp_file("curve.obj", "v 0 0 0\ncstype bspline\n");
+  CHECK_THAT(message(curve), Catch::Contains("curve.obj:2: unsupported statement 'cstype'"));
+  const auto secrets = temp_file("secrets.obj", "SECRET_TOKEN=hunter2\n");
+  CHECK_THAT(message(secrets), Catch::Contains("secrets.obj:1: the line begins with no OBJ statement") && !Catch::Contains("hunter2"));
   const auto bad_corner = temp_file("corner.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n");
   CHECK_THAT(message(bad_corner), Catch::Contains("corner.obj:4: 'x' is not a face corner"));
   // Normals and texture coordinates are named as what they are, with the line.
