@@ -5,7 +5,7 @@
 #                         [TOLERANCE <preset> | TOLERANCE <kaiten verify flags>...])
 #     runs COMMAND (or, with SCENE alone, `kaiten render <file> --out <OUTPUT>`), then
 #     `kaiten verify OUTPUT --golden GOLDEN` with the tolerance: auto (the default: exact when
-#     the goldens' FINGERPRINT, in their folder or above, is this kaiten's build, portable
+#     the goldens' FINGERPRINT, in their folder itself, is this kaiten's build, portable
 #     when not), exact (not one 8-bit step), portable (one step on 0.1% of the pixels, none
 #     past 1.5: goldens made with another libm), or kaiten verify's idiff-style flags
 #     (--fail 0.01 --failpercent 1 ...), or flip: the perceptual FLIP metric (mean error at most
