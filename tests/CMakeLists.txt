@@ -25,6 +25,7 @@ add_executable(kaiten_tests
   renderer/draw/overlay_test.cpp
   renderer/draw/layout_test.cpp
   renderer/draw/plot_test.cpp
+  renderer/draw/text_test.cpp
   scenes/load_test.cpp
   scenes/tracks_test.cpp
   scenes/frame_test.cpp

@@ -28,6 +28,7 @@ void* stbtt_allocate(std::size_t bytes) {
 
 #include "../io/files.h"
 #include "../io/html.h"
+#include "../io/json.h"
 #include "math/scalar.h"
 
 namespace kaiten {
@@ -441,6 +442,12 @@ void Typesetter::draw(Canvas& canvas, Vec2f at, std::string_view utf8, const Tex
     }
 }
 
+// The bytes of the character at text[i]: its UTF-8 sequence, or the one byte of a broken one
+// (passed on as it is: the typesetter refuses it).
+namespace {
+std::size_t char_length(const std::string& text, std::size_t i) { return std::max<std::size_t>(1, utf8_length(text, i)); }
+}  // namespace
+
 std::string markup_html(const std::string& text) {
   std::string out;
   for (std::size_t i = 0; i < text.size(); ++i) {
@@ -451,8 +458,14 @@ std::string markup_html(const std::string& text) {
         const std::size_t end = text.find('}', i + 2);
         inner = text.substr(i + 2, end == std::string::npos ? std::string::npos : end - i - 2);
         i = end == std::string::npos ? text.size() : end;
-      } else {
-        inner = text.substr(i + 1, 1), ++i;
+      } else {  // one character, however many bytes it takes (q_é), or one symbol (q_\theta, q_\_)
+        std::size_t n = char_length(text, i + 1);
+        if (text[i + 1] == '\\' && i + 2 < text.size()) {
+          std::size_t k = i + 2;
+          while (k < text.size() && std::isalpha(static_cast<unsigned char>(text[k]))) ++k;
+          n = k > i + 2 ? k - i - 1 : 1 + char_length(text, i + 2);
+        }
+        inner = text.substr(i + 1, n), i += n;
       }
       const char* tag = c == '_' ? "sub" : "sup";
       out += std::string("<") + tag + ">" + markup_html(inner) + "</" + tag + ">";
@@ -460,8 +473,9 @@ std::string markup_html(const std::string& text) {
       std::size_t k = i + 1;
       while (k < text.size() && std::isalpha(static_cast<unsigned char>(text[k]))) ++k;
       const std::string name = text.substr(i + 1, k - i - 1);
-      if (name.empty()) {
-        out += html_escape(text.substr(i + 1, 1)), ++i;
+      if (name.empty()) {  // \_ \^ \\ and the like: the character itself, whole
+        const std::size_t n = char_length(text, i + 1);
+        out += html_escape(text.substr(i + 1, n)), i += n;
         continue;
       }
       const std::string symbol = markup_symbol(name);  // the typesetter's own table
