@@ -11,6 +11,7 @@
 #include <sys/resource.h>
 
 #include "arguments.h"
+#include "print.h"
 #include "renderer/io/json.h"
 #include "math/interpolate.h"
 #include "renderer/draw/marks.h"
@@ -95,7 +96,7 @@ void run_bench(const BenchOptions& o) {
     for (const auto& t : mesh.triangles)
       text.append(line, std::size_t(std::snprintf(line, sizeof line, "f %u//%u %u//%u %u//%u\n", t[0] + 1, t[0] + 1, t[1] + 1, t[1] + 1, t[2] + 1, t[2] + 1)));
     outputs.write(o.write_obj, text);
-    std::cout << "wrote " << o.write_obj << " (" << mesh.triangle_count() << " triangles)\n";
+    std::cout << "wrote " << printable(o.write_obj) << " (" << mesh.triangle_count() << " triangles)\n";
     return;
   }
   const std::string mesh_name = o.mesh.empty() ? "torus:" + std::to_string(segments.first) + "x" + std::to_string(segments.second) : o.mesh;

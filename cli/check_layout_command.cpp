@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "arguments.h"
+#include "print.h"
 #include "render_command.h"
 #include "renderer/io/errors.h"
 #include "scenes/scene.h"
@@ -42,8 +43,9 @@ void print_problems(const sequence::LayoutResult& r) {
     int last = p[i].frame;
     for (std::size_t j = i + 1; j < p.size() && p[j].frame <= last + 1; ++j)
       if (p[j].what == p[i].what && p[j].frame == last + 1) last = p[j].frame;
-    std::cout << r.scene_name << " " << (last == p[i].frame ? "frame " + std::to_string(last) : "frames " + std::to_string(p[i].frame) + "-" + std::to_string(last))
-              << ": " << r.problems[i].what << "\n";
+    std::cout << printable(r.scene_name + " " + (last == p[i].frame ? "frame " + std::to_string(last) : "frames " + std::to_string(p[i].frame) + "-" + std::to_string(last)) +
+                           ": " + r.problems[i].what)
+              << "\n";
   }
 }
 

@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "arguments.h"
+#include "print.h"
 #include "renderer/io/errors.h"
 
 namespace kaiten::cli {
@@ -50,7 +51,7 @@ void print_stats(std::ostream& out, const CompareStats& s, const Thresholds& t, 
   out << "  Max error  = " << num(s.max_error);
   if (s.max_error > 0) {
     const std::string ch = s.max_c < int(channels.size()) ? channels[std::size_t(s.max_c)] : std::to_string(s.max_c);
-    out << " @ (" << s.max_x << ", " << s.max_y << ", " << ch << ")  values are ";
+    out << " @ (" << s.max_x << ", " << s.max_y << ", " << printable(ch) << ")  values are ";
     for (std::size_t c = 0; c < s.max_a.size(); ++c) out << (c ? ", " : "") << num(s.max_a[c]);
     out << " vs ";
     for (std::size_t c = 0; c < s.max_b.size(); ++c) out << (c ? ", " : "") << num(s.max_b[c]);
@@ -67,7 +68,7 @@ void print_stats(std::ostream& out, const CompareStats& s, const Thresholds& t, 
         << num(s.flip->weighted_median) << " (quartiles " << num(s.flip->weighted_q1) << ", " << num(s.flip->weighted_q3) << "), max "
         << num(s.flip->max) << "\n";
   for (const RuleOutcome& r : s.rules)
-    if (r.triggered) out << "  " << to_string(r.level) << " by " << r.rule << ": " << r.detail << "\n";
+    if (r.triggered) out << "  " << to_string(r.level) << " by " << printable(r.rule + ": " + r.detail) << "\n";
 }
 
 }  // namespace
@@ -267,14 +268,14 @@ void add_diff_command(CLI::App& app, int& exit_code) {
         throw CommandError(kUnreadable, error.what());
       }
     }
-    if (!st->json) std::cout << "Comparing \"" << st->a << "\" and \"" << st->b << "\"\n";
+    if (!st->json) std::cout << "Comparing \"" << printable(st->a) << "\" and \"" << printable(st->b) << "\"\n";
     CompareStats s;
     Image flip_heat;  // with --metric flip, from the comparison's own pass
     try {
       s = compare_images(a, b, options, st->flags.threads, st->heat.empty() ? nullptr : &flip_heat);
     } catch (const SizeMismatch& e) {
       if (st->json) std::cout << Json::object().set("verdict", "SIZE MISMATCH").set("error", e.what()).set("exit_code", int(kSizeMismatch)).dump() << "\n";
-      else std::cout << "  " << e.what() << "\n";
+      else std::cout << "  " << printable(e.what()) << "\n";
       exit_code = kSizeMismatch;
       return;
     }

@@ -11,6 +11,7 @@
 #include <mutex>
 
 #include "arguments.h"
+#include "print.h"
 #include "compare/report.h"
 #include "renderer/draw/text.h"
 #include "renderer/io/errors.h"
@@ -167,7 +168,7 @@ void run_figures(const FiguresOptions& o) {
     r.scene = f.file, r.lang = o.lang, r.threads = o.threads;
     r.on_notice = [&print](const std::string& line) {
       const std::lock_guard lock(print);
-      std::cerr << "kaiten: " << line << "\n";
+      std::cerr << "kaiten: " << printable(line) << "\n";
     };
     r.go_on = "kaiten figures renders them again";
     r.smaller = "render one figure at a time (--threads 1), or at half size (--quick)";
@@ -201,10 +202,10 @@ void run_figures(const FiguresOptions& o) {
       failed = true;
       return;
     }
-    char line[256];
-    std::snprintf(line, sizeof line, "[%zu/%zu] %s: %s in %.1f s", k + 1, figures.size(), s.name.c_str(),
-                  f.animation() ? (std::to_string(s.frames) + " frames, a still" + (videos ? " and a video" : "")).c_str() : "a still",
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    char took[32];
+    std::snprintf(took, sizeof took, " in %.1f s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    const std::string line = "[" + std::to_string(k + 1) + "/" + std::to_string(figures.size()) + "] " + printable(s.name) + ": " +
+                             (f.animation() ? std::to_string(s.frames) + " frames, a still" + (videos ? " and a video" : "") : "a still") + took;
     const std::lock_guard lock(print);
     lines[k] = line, finished[k] = 1;
     for (; printed < figures.size() && finished[printed]; ++printed)
@@ -214,10 +215,9 @@ void run_figures(const FiguresOptions& o) {
     if (failure) std::rethrow_exception(failure);
   outputs.write(index, gallery(figures, out, o, videos));
   if (!o.quiet) {
-    char line[256];
-    std::snprintf(line, sizeof line, "wrote %zu figures and %s in %.1f s", figures.size(), index.string().c_str(),
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    std::cout << line << "\n";
+    char took[32];
+    std::snprintf(took, sizeof took, " in %.1f s", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    std::cout << "wrote " << figures.size() << " figures and " << printable(index.string()) << took << "\n";
   }
 }
 

@@ -27,6 +27,7 @@
 #include "bench_command.h"
 #include "diff_command.h"
 #include "figures_command.h"
+#include "print.h"
 #include "quat_command.h"
 #include "render_command.h"
 #include "sheet_command.h"
@@ -220,7 +221,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;  // set by the verbs whose exit code carries a verdict
   // Every command removes the temporaries a killed kaiten left in a folder it writes into, and says so.
   Outputs::default_on_swept = [](const std::filesystem::path& p) {
-    std::cerr << "kaiten: removed " << p.string() << ", a temporary a killed kaiten left\n";
+    std::cerr << "kaiten: removed " << printable(p.string()) << ", a temporary a killed kaiten left\n";
   };
   add_quat_command(app);
   add_bench_command(app);
@@ -236,19 +237,10 @@ int main(int argc, char** argv) {
   // parse whatever happens; the line on stderr is for people.
   const bool json = std::find(args.begin(), args.end(), "--json") != args.end();
   const auto fail = [&](const std::string& raw, int code) {
-    // One line whatever the names in it hold: control characters are written as \xNN.
-    std::string message;
-    for (unsigned char c : raw) {
-      if (c >= 0x20 && c != 0x7f) {
-        message += char(c);
-      } else {
-        char buf[8];
-        std::snprintf(buf, sizeof buf, "\\x%02x", c);
-        message += buf;
-      }
-    }
-    std::cerr << "kaiten: error: " << message << "\n";
-    if (json) std::cout << Json::object().set("error", message).set("exit_code", code).dump() << "\n";
+    std::cerr << "kaiten: error: " << printable(raw) << "\n";  // one line, whatever the names in it hold
+    // JSON escapes what it must itself, as it does the names in every other field (and a byte
+    // that is not UTF-8 becomes U+FFFD).
+    if (json) std::cout << Json::object().set("error", raw).set("exit_code", code).dump() << "\n";
     return code;
   };
   std::set<std::string> flags;

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "arguments.h"
+#include "print.h"
 #include "renderer/raster/raster.h"
 #include "scenes/scene.h"
 #include "sequence/render.h"
@@ -67,26 +68,26 @@ sequence::RenderRequest request_of(const RenderOptions& o) {
   r.videos.assign(o.videos.begin(), o.videos.end());
   r.threads = o.threads, r.encoders = o.encoders, r.compression = o.compression, r.png_filter = o.filter, r.resume = o.resume;
   r.wait = o.wait, r.clean = o.clean, r.sheet_frames = o.sheet_frames, r.sheet_size = o.sheet_size;
-  r.on_notice = [](const std::string& line) { std::cerr << "kaiten: " << line << "\n"; };
+  r.on_notice = [](const std::string& line) { std::cerr << "kaiten: " << printable(line) << "\n"; };
   if (!o.quiet) r.on_progress = ProgressLine();
   return r;
 }
 
 void print_summary(const RenderOptions& o, const sequence::RenderResult& s) {
   if (!o.still.empty()) {
-    std::cout << "wrote " << o.still << " (frame " << s.first << " of " << s.scene_name << ", " << s.width << "x" << s.height << ")\n";
+    std::cout << "wrote " << printable(o.still) << " (frame " << s.first << " of " << printable(s.scene_name) << ", " << s.width << "x" << s.height
+              << ")\n";
     return;
   }
-  char line[256];
-  std::snprintf(line, sizeof line,
-                "rendered %d frames of %d:%d of %s into %s: rendering %.2f s, encoding %.2f s on %d threads, %.1f frames/s end to end",
-                s.rendered, s.first, s.end, s.scene_name.c_str(), s.folder.string().c_str(), s.render_s, s.encode_s, s.encoders,
-                s.total_s > 0 ? s.rendered / s.total_s : 0.0);
-  std::cout << line << "\n";
+  char line[160];  // the numbers; the names go whole, however long
+  std::snprintf(line, sizeof line, ": rendering %.2f s, encoding %.2f s on %d threads, %.1f frames/s end to end", s.render_s, s.encode_s,
+                s.encoders, s.total_s > 0 ? s.rendered / s.total_s : 0.0);
+  std::cout << "rendered " << s.rendered << " frames of " << s.first << ":" << s.end << " of " << printable(s.scene_name) << " into "
+            << printable(s.folder.string()) << line << "\n";
   if (o.resume) std::cout << "resumed: " << s.resumed << " frames were done already (their files match the manifest)\n";
   for (const sequence::RenderResult::Video& v : s.videos) {
     std::snprintf(line, sizeof line, " (%d frames, %dx%d at %g frames/s, %.3f s)", v.frames, s.width, s.height, v.fps, v.frames / v.fps);
-    std::cout << "wrote " << v.file.string() << line << "\n";
+    std::cout << "wrote " << printable(v.file.string()) << line << "\n";
   }
 }
 
@@ -145,8 +146,8 @@ void add_render_command(CLI::App& app) {
         w.render = request_of(*o);
         w.out = o->out, w.frame = o->frame;
         w.render.out.clear(), w.render.on_progress = nullptr;
-        w.on_line = [](const std::string& line) { std::cout << line << std::endl; };
-        w.on_error = [](const std::string& line) { std::cerr << "kaiten: " << line << std::endl; };
+        w.on_line = [](const std::string& line) { std::cout << printable(line) << std::endl; };
+        w.on_error = [](const std::string& line) { std::cerr << "kaiten: " << printable(line) << std::endl; };
         set_stop_note("the preview's files are whole");
         sequence::watch(w);
         return;

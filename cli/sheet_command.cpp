@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include "print.h"
 #include "renderer/draw/sheets.h"
 #include "renderer/io/errors.h"
 #include "renderer/io/files.h"
@@ -27,7 +28,7 @@ void add_sheet_command(CLI::App& app) {
     }
     const Image img = *which == "marks" ? mark_sheet() : label_sheet();
     write_png(outputs, out, img);
-    std::cout << "wrote " << out.string() << " (" << img.width << "x" << img.height << ")\n";
+    std::cout << "wrote " << printable(out.string()) << " (" << img.width << "x" << img.height << ")\n";
   });
 }
 

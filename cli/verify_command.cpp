@@ -10,6 +10,7 @@
 #include "arguments.h"
 #include "compare/verify.h"
 #include "diff_command.h"
+#include "print.h"
 #include "scenes/scene.h"
 #include "sequence/scene_goldens.h"
 
@@ -133,7 +134,7 @@ void verify_in(VerifyOptions& o, const CLI::App& command, bool update, int& exit
   Json json_cases = Json::array();
   r.on_case = [&](const ReportCase& c) {
     if (!o.json) {  // a line a case, and nothing kept: a verify of thousands holds one case at a time
-      std::cout << c.status << "  " << c.name << "  " << c.message << "\n";
+      std::cout << printable(c.status + "  " + c.name + "  " + c.message) << "\n";
       return;
     }
     Json jc = Json::object().set("image", c.name).set("status", c.status).set("message", c.message);
@@ -143,7 +144,7 @@ void verify_in(VerifyOptions& o, const CLI::App& command, bool update, int& exit
     if (c.stats) jc.set("statistics", stats_json(*c.stats));
     json_cases.push(jc);
   };
-  if (!o.json) r.on_notice = [](const std::string& line) { std::cout << line << "\n"; };
+  if (!o.json) r.on_notice = [](const std::string& line) { std::cout << printable(line) << "\n"; };
   const VerifyResult result = kaiten::verify(r);
   if (o.json) {
     std::cout << Json::object()
@@ -155,9 +156,9 @@ void verify_in(VerifyOptions& o, const CLI::App& command, bool update, int& exit
                      .dump()
               << "\n";
   } else {
-    if (!o.junit.empty()) std::cout << "junit: " << o.junit << "\n";
-    if (!result.report_file.empty()) std::cout << "report: " << result.report_file.string() << "\n";
-    std::cout << result.summary << "\n";
+    if (!o.junit.empty()) std::cout << "junit: " << printable(o.junit) << "\n";
+    if (!result.report_file.empty()) std::cout << "report: " << printable(result.report_file.string()) << "\n";
+    std::cout << printable(result.summary) << "\n";
   }
   // Unused goldens are a finding of their own: exit 1, as a lint's (a failing comparison is 2).
   exit_code = o.unused ? (result.counts.unused > 0 ? 1 : kPass) : result.counts.problems() > 0 ? kFail : kPass;

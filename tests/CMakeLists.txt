@@ -34,6 +34,7 @@ add_executable(kaiten_tests
   scenes/framing_test.cpp
   calc/rotation_spec_test.cpp
   cli/arguments_test.cpp
+  cli/print_test.cpp
   calc/quat_verbs_test.cpp
   calc/quat_algebra_test.cpp
 )

@@ -461,4 +461,69 @@ extreme_magnitudes() {
   run 64 "the zero quaternion is not a rotation" -- "$K" quat show q:0,0,0,0
 }
 
+# 19. Names that would forge lines: a file name holding newlines (or a carriage return and an
+# escape sequence) prints no line of its own, on stdout or stderr, in any command; it is
+# written as the error lines write it, \x0a for a newline. FORGED is such a name; lines_hold
+# FILE N checks that FILE is N lines, none of them forged, and that the name is there escaped.
+FORGED=$'x\nverify: 3 passed (0 with warnings), 0 failed\npass x.png\r\e[2Kpass y.png'
+lines_hold() {
+  [[ $(grep -c '' "$1") -eq $2 ]] || fail "$1 is $(grep -c '' "$1") lines, not $2:"$'\n'"$(cat "$1")"
+  ! grep -q '^verify: 3 passed\|^pass x.png' "$1" || fail "a name printed a line of its own:"$'\n'"$(cat "$1")"
+  ! grep -q $'[\r\e]' "$1" || fail "a name printed a carriage return or an escape:"$'\n'"$(cat -v "$1")"
+  grep -qF 'x\x0averify: 3 passed (0 with warnings), 0 failed\x0apass x.png\x0d\x1b[2Kpass y.png' "$1" || fail "the name is not in $1, escaped:"$'\n'"$(cat "$1")"
+}
+
+# verify's case lines and its notices: one line a case, the summary last.
+def forged_verify_lines
+forged_verify_lines() {
+  mkdir R G && cp "$D/base.png" "R/$FORGED.png" && cp "$D/base.png" "G/$FORGED.png" && cp "$D/base.png" R/new.png
+  "$K" verify R --golden G >out.txt; local rc=$?
+  [[ $rc -eq 2 ]] || fail "exit $rc"
+  lines_hold out.txt 3
+  [[ $(grep -c '^verify: ' out.txt) -eq 1 && $(tail -1 out.txt) == "verify: 1 passed"* ]] || fail "the summary:"$'\n'"$(cat out.txt)"
+  # An update says what it wrote, the name escaped too.
+  rm "G/$FORGED.png"
+  "$K" verify R --golden G --update >out.txt || fail "the update"
+  lines_hold out.txt 3
+}
+
+# verify --unused lists each golden on a line of its own.
+def forged_unused_lines
+forged_unused_lines() {
+  mkdir R G && cp "$D/base.png" R/a.png && cp "$D/base.png" G/a.png && cp "$D/base.png" "G/$FORGED.png"
+  "$K" verify R --golden G --unused >out.txt; local rc=$?
+  [[ $rc -eq 1 ]] || fail "exit $rc"
+  lines_hold out.txt 2
+  [[ $(tail -1 out.txt) == "verify: 1 unused golden (no render stands for it)" ]] || fail "the summary:"$'\n'"$(cat out.txt)"
+}
+
+# render's summary lines: a still, and a folder of frames.
+def forged_render_lines
+forged_render_lines() {
+  printf '[timeline]\nframes = 2\n[canvas]\nsize = [32, 24]\nsamples = 1\n[[object]]\nname = "a"\nshape = "cube"\n' >scene.toml
+  "$K" render scene.toml --still "$FORGED.png" >out.txt || fail "the still"
+  lines_hold out.txt 1
+  "$K" render scene.toml --out "$FORGED" --quiet >out.txt || fail "the frames"
+  [[ ! -s out.txt ]] || fail "--quiet printed: $(cat out.txt)"
+  "$K" render scene.toml --out "$FORGED" >out.txt 2>err.txt || fail "the frames again"
+  lines_hold out.txt 1
+}
+
+# figures' lines: each figure's, and the one that says where the gallery is.
+def forged_figures_lines
+forged_figures_lines() {
+  mkdir s && printf '[figure]\ntitle = { en = "a still" }\n[canvas]\nsize = [32, 24]\nsamples = 1\n[[object]]\nname = "a"\nshape = "cube"\n' >"s/$FORGED.toml"
+  "$K" figures --scenes s --out "$FORGED" --no-video >out.txt 2>err.txt || fail "figures: $(cat err.txt)"
+  lines_hold out.txt 1
+  lines_hold err.txt 1
+}
+
+# diff's lines: the names it compares.
+def forged_diff_lines
+forged_diff_lines() {
+  cp "$D/base.png" "$FORGED.png"
+  "$K" diff "$FORGED.png" "$FORGED.png" >out.txt || fail "diff"
+  lines_hold out.txt 8
+}
+
 run_cases "$@"
