@@ -13,6 +13,7 @@
 #include "arguments.h"
 #include "print.h"
 #include "compare/report.h"
+#include "renderer/io/html.h"
 #include "renderer/draw/text.h"
 #include "renderer/io/errors.h"
 #include "renderer/io/parallel.h"
@@ -75,28 +76,27 @@ std::string gallery(const std::vector<Figure>& figures, const fs::path& out, con
     const std::string name = f.scene.name;
     // Titles and summaries are written in kaiten's markup (q_{1}); an alt text is plain.
     const std::string title = markup_html(info.title), alt = without_tags(title);
-    html += "<section id=\"" + html_escape(name) + "\">\n<h2>" + title + "</h2>\n";
+    html += "<section id=\"" + id_attribute(name) + "\">\n<h2>" + title + "</h2>\n";
     if (!info.article.empty()) html += "<p class=\"article\">" + html_escape(info.article) + "</p>\n";
     if (!info.takeaway.empty())  // its point, with the numbers of its still
       html += "<p class=\"takeaway\">" +
               markup_html(scenes::expand_placeholders(info.takeaway, f.scene, f.animation() ? info.poster_frame(f.scene.frames) : 0)) + "</p>\n";
     if (!info.summary.empty()) html += "<p>" + markup_html(info.summary) + "</p>\n";
-    if (!f.animation()) {
-      html += "<img src=\"" + html_escape(name) + ".png\" alt=\"" + alt + "\">\n";
-    } else if (videos) {
-      html += "<video src=\"" + html_escape(name) + ".mp4\" poster=\"" + html_escape(name) +
-              ".png\" autoplay loop muted playsinline></video>\n";
-    } else {
-      html += "<img src=\"" + html_escape(name) + ".png\" alt=\"" + alt + "\">\n";
-    }
+    const std::string still = url_attribute(name + ".png");
+    if (f.animation() && videos)  // the video, its still shown until it plays
+      html += "<video src=\"" + url_attribute(name + ".mp4") + "\" poster=\"" + still + "\" autoplay loop muted playsinline></video>\n";
+    else
+      html += "<img src=\"" + still + "\" alt=\"" + alt + "\">\n";
     std::error_code ec;
-    const fs::path relative = fs::relative(f.file, out, ec);
-    const std::string link = ec || relative.empty() ? fs::absolute(f.file).string() : relative.string();
-    html += "<p class=\"scene\">" + std::string(ja ? "シーン: " : "scene: ") + "<a href=\"" + html_escape(link) + "\">" +
-            html_escape(f.file.filename().string()) + "</a>" + (f.animation() ? " · " + std::to_string(f.scene.frames) + (ja ? " フレーム" : " frames") +
-            " · <a href=\"" + html_escape(name) + "/\">" + (ja ? "フレーム" : "the frames") + "</a> · <a href=\"" + html_escape(name) + "/sheet.png\">" +
-                (ja ? "一覧" : "contact sheet") + "</a> · <a href=\"" + html_escape(name) + ".png\">" + (ja ? "静止画" : "still") + "</a>"
-            : std::string()) + "</p>\n</section>\n";
+    const fs::path relative = fs::relative(f.file, out, ec);  // else a file: URL
+    const std::string scene = url_attribute(ec || relative.empty() ? fs::absolute(f.file) : relative);
+    html += "<p class=\"scene\">" + std::string(ja ? "シーン: " : "scene: ") + "<a href=\"" + scene + "\">" +
+            html_escape(f.file.filename().string()) + "</a>";
+    if (f.animation())
+      html += " · " + std::to_string(f.scene.frames) + (ja ? " フレーム" : " frames") + " · <a href=\"" + url_attribute(name + "/") + "\">" +
+              (ja ? "フレーム" : "the frames") + "</a> · <a href=\"" + url_attribute(fs::path(name) / "sheet.png") + "\">" +
+              (ja ? "一覧" : "contact sheet") + "</a> · <a href=\"" + still + "\">" + (ja ? "静止画" : "still") + "</a>";
+    html += "</p>\n</section>\n";
   }
   return html + "</body></html>\n";
 }

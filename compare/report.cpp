@@ -33,21 +33,6 @@ int rank(const ReportCase& c) {
   return 3;
 }
 
-// A URL for a relative path (each segment percent-encoded where HTML or URLs would misread it).
-std::string url_of(const std::string& rel) {
-  std::string out;
-  for (unsigned char ch : rel) {
-    if (std::isalnum(ch) || ch == '/' || ch == '.' || ch == '-' || ch == '_' || ch == '~' || ch >= 0x80) {
-      out += char(ch);
-    } else {
-      char buf[4];
-      std::snprintf(buf, sizeof buf, "%%%02X", ch);
-      out += buf;
-    }
-  }
-  return out;
-}
-
 // The names add_images gives: NNNN-expected.png, NNNN-actual-thumb.png, NNNN-heat.png, ...
 bool is_report_image_name(const std::string& name) {
   std::size_t digits = 0;
@@ -72,14 +57,14 @@ std::pair<int, int> thumb_size(const Image& img) {
 }
 
 std::string img(const std::string& src, const std::string& cls, const std::string& alt, bool lazy = false) {
-  return "<img class=\"" + cls + "\" alt=\"" + escape(alt) + "\" src=\"" + escape(url_of(src)) + "\"" + (lazy ? " loading=\"lazy\"" : "") +
+  return "<img class=\"" + cls + "\" alt=\"" + escape(alt) + "\" src=\"" + url_attribute(src) + "\"" + (lazy ? " loading=\"lazy\"" : "") +
          ">";
 }
 
 // A thumbnail that shows its full-size image when clicked (a link too, for a new tab).
 std::string thumb(const std::string& small, const std::string& full, const std::string& caption, const std::string& name) {
   if (small.empty()) return "<figure><div class=\"none\">no " + escape(caption) + "</div><figcaption>" + escape(caption) + "</figcaption></figure>";
-  return "<figure><a class=\"thumb\" href=\"" + escape(url_of(full.empty() ? small : full)) + "\" title=\"" + escape(name) + ", " +
+  return "<figure><a class=\"thumb\" href=\"" + url_attribute(full.empty() ? small : full) + "\" title=\"" + escape(name) + ", " +
          escape(caption) + ": full size\">" + img(small, "t", caption) + "</a><figcaption>" + escape(caption) + "</figcaption></figure>";
 }
 
@@ -211,7 +196,7 @@ std::string numbers_table(const CompareStats& s) {
 // A case that needs a look: open, with its views.
 std::string case_section(const ReportCase& c) {
   const ReportCase::Files& f = c.files;
-  std::string html = "<section id=\"" + escape(c.name) + "\" class=\"case " + c.status + (is_problem(c) ? " problem" : "") +
+  std::string html = "<section id=\"" + id_attribute(c.name) + "\" class=\"case " + c.status + (is_problem(c) ? " problem" : "") +
                      "\"><h2><span class=\"badge\">" + escape(c.status) + "</span>" + escape(c.name) + "</h2>\n<div>" +
                      escape(c.message) + "</div>\n";
   if (!c.decided_by.empty() || c.alternates > 0)
@@ -336,9 +321,9 @@ void ReportWriter::finish(std::vector<ReportCase> cases, const CompareOptions& o
       continue;
     }
     ++folded;
-    passes += "<figure id=\"" + escape(c.name) + "\">" +
+    passes += "<figure id=\"" + id_attribute(c.name) + "\">" +
               (c.files.actual_thumb.empty() ? "<div class=\"none\">no image</div>"
-                                            : "<a class=\"thumb\" href=\"" + escape(url_of(c.files.actual.empty() ? c.files.actual_thumb : c.files.actual)) +
+                                            : "<a class=\"thumb\" href=\"" + url_attribute(c.files.actual.empty() ? c.files.actual_thumb : c.files.actual) +
                                                   "\" title=\"" + escape(c.name) + ": full size\">" + img(c.files.actual_thumb, "t", c.name, true) + "</a>") +
               "<figcaption>" + escape(c.name) + (c.decided_by.empty() ? "" : " (against " + escape(c.decided_by) + ")") +
               "</figcaption></figure>\n";

@@ -28,6 +28,25 @@ run_cases() {
   echo "ok: $CASE"
 }
 
+# playwright: sets NODE to the folder of node_modules/playwright-core (tests/browser's package,
+# put in WORK/node by npm ci once, again when its lock file changes, for the scripts there
+# copied in beside it); skips the case, saying why, where Chromium, Node.js or the npm registry
+# is not there.
+playwright() {
+  command -v chromium >/dev/null || skip "chromium is not installed (apt-get install chromium)"
+  command -v node >/dev/null && command -v npm >/dev/null || skip "Node.js and npm are not installed (apt-get install nodejs npm)"
+  local node="$WORK/node"
+  if [[ ! -f $node/node_modules/playwright-core/package.json ]] ||
+     ! cmp -s "$SRC/tests/browser/package-lock.json" "$node/package-lock.json"; then
+    rm -rf "$node" && mkdir -p "$node" && cp "$SRC/tests/browser/package.json" "$SRC/tests/browser/package-lock.json" "$node/"
+    # The system's certificates (ca-certificates: with any a network of this machine adds), not
+    # only Node's own list of authorities.
+    local ca=(); [[ -s /etc/ssl/certs/ca-certificates.crt ]] && ca=(--cafile /etc/ssl/certs/ca-certificates.crt)
+    (cd "$node" && timeout 240 npm ci --no-audit --no-fund --loglevel=error "${ca[@]}") >npm.log 2>&1 ||
+      skip "npm ci of playwright-core failed (no npm registry here?): $(tail -3 npm.log)"
+  fi
+  NODE=$node
+}
 # A render held still, on an event rather than a guess at the machine's speed: the render
 # starts its video after its first manifest and its video temporary are written, and a
 # pipe holds less than one frame of over 1 MiB (640 x 480 RGBA; 1 MiB is the most Linux

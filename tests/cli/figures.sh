@@ -88,4 +88,45 @@ bad_input() {
   [[ -L l/fig04-multiplication-table.png ]] || fail "the link was replaced"
 }
 
+# Scenes of hostile names (a javascript: URL, markup, quotes, a backslash, spaces, %, # and ?,
+# non-ASCII), each a tiny still or a two-frame animation, in the folder given.
+hostile_scenes() {
+  mkdir -p "$1"
+  local name
+  for name in 'javascript:alert(document.title)' 'a b 50% #1 ?x=1' "it's & \"that\""; do
+    printf '[figure]\ntitle = { en = "an animation" }\n[timeline]\nframes = 2\n[canvas]\nsize = [64, 48]\nsamples = 1\n[[object]]\nname = "a"\nshape = "cube"\n' \
+      >"$1/$name.toml"
+  done
+  for name in '"><img src=x onerror=alert(1)>' '<script>alert(2)<\script>' 'café クォータニオン' '\\example.com\x' 'data:text,x'; do
+    printf '[figure]\ntitle = { en = "a still" }\n[canvas]\nsize = [64, 48]\nsamples = 1\n[[object]]\nname = "a"\nshape = "cube"\n' >"$1/$name.toml"
+  done
+}
+
+# The gallery of hostile names: every URL percent-encoded, so none starts with a scheme and
+# each names its own file; ids the same; markup never opened by a name.
+def hostile_names
+hostile_names() {
+  hostile_scenes s
+  "$K" figures --scenes s --out g --no-video --quiet || fail "figures"
+  ! grep -q 'href="javascript:\|src="javascript:\|href="data:\|src="data:' g/index.html || fail "a URL starts with a scheme: $(grep -o '\(href\|src\)="[a-z]*:[^"]*"' g/index.html)"
+  grep -q '<a href="javascript%3Aalert%28document.title%29.png">still</a>' g/index.html || fail "the still of javascript:alert(document.title) is not encoded"
+  grep -q '<a href="../s/javascript%3Aalert%28document.title%29.toml">' g/index.html || fail "the scene link of javascript:alert(document.title) is not encoded"
+  grep -q '<img src="a%20b%2050%25%20%231%20%3Fx%3D1.png"' g/index.html || fail "spaces, %, # and ? are not encoded"
+  grep -q '<img src="caf%C3%A9%20%E3%82%AF' g/index.html || fail "non-ASCII is not encoded"
+  grep -q '<img src="%5C%5Cexample.com%5Cx.png"' g/index.html || fail "backslashes are not encoded"
+  grep -q '<section id="javascript%3Aalert%28document.title%29">' g/index.html || fail "an id is not encoded"
+  ! grep -q '<img src=x\|<script>' g/index.html || fail "a name opened markup"
+}
+
+# The same gallery in Chromium (tests/browser/gallery.mjs): every link clicked leads to its
+# file, the fragment of each name finds its section, and no dialog opens.
+def browser
+browser() {
+  playwright
+  hostile_scenes s
+  "$K" figures --scenes s --out g --no-video --quiet || fail "figures"
+  cp "$SRC/tests/browser/gallery.mjs" "$NODE/"
+  timeout 120 node "$NODE/gallery.mjs" "$PWD/g/index.html" "$PWD/s" || fail "the gallery in Chromium"
+}
+
 run_cases "$@"

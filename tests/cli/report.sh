@@ -83,22 +83,39 @@ size() {
   [[ -z $(ls other) ]] || fail "the report wrote through a link"
 }
 
+# Hostile names (a javascript: URL, spaces, %, # and ?, quotes and markup, non-ASCII): every
+# src and href percent-encoded by the one function the gallery uses too, none starting with a
+# scheme, each naming its own file; ids the same.
+def hostile_names
+hostile_names() {
+  mkdir R G
+  local name
+  for name in 'javascript:alert(document.title)' 'a b 50% #1 ?x=1' '"><img src=x onerror=alert(1)>' 'café'; do
+    cp "$SRC/tests/data/diff/base.png" "G/$name.png"
+    cp "$SRC/tests/data/diff/offset.png" "R/$name.png"  # a failure: the report copies both, and a heat map
+  done
+  cp "$SRC/tests/data/diff/base.png" "R/pass $name.png" && cp "$SRC/tests/data/diff/base.png" "G/pass $name.png"  # a pass: linked in place
+  "$K" verify R --golden G --report rep >/dev/null; local rc=$?
+  [[ $rc -eq 2 ]] || fail "exit $rc"
+  ! grep -q '\(href\|src\)="[a-z]*:' rep/index.html || fail "a URL starts with a scheme: $(grep -o '\(href\|src\)="[a-z]*:[^"]*"' rep/index.html)"
+  ! grep -q '<img src=x' rep/index.html || fail "a name opened markup"
+  grep -q '<section id="javascript%3Aalert%28document.title%29.png"' rep/index.html || fail "an id is not encoded"
+  grep -q 'href="../R/pass%20caf%C3%A9.png"' rep/index.html || fail "the pass is not linked in place, encoded"
+  local link file missing=0
+  while read -r link; do
+    [[ $link =~ ^[A-Za-z0-9./_~%-]*$ ]] || { echo "not encoded: $link" >&2; missing=1; }
+    printf -v file '%b' "${link//%/\\x}"
+    [[ -f rep/$file ]] || { echo "no file for $link ($file)" >&2; missing=1; }
+  done < <(grep -o '\(src\|href\)="[^"]*"' rep/index.html | sed 's/^[a-z]*="//; s/"$//')
+  ((missing == 0)) || fail "links that are not encoded, or lead to no file"
+}
+
 # The page in a real browser: the failure first, the passes folded; the slider dragged, the
 # flip hovered and clicked, a thumbnail clicked (tests/browser/report.mjs).
 def browser
 browser() {
-  command -v chromium >/dev/null || skip "chromium is not installed (apt-get install chromium)"
-  command -v node >/dev/null && command -v npm >/dev/null || skip "Node.js and npm are not installed (apt-get install nodejs npm)"
-  local node="$WORK/node"
-  if [[ ! -f $node/node_modules/playwright-core/package.json ]] ||
-     ! cmp -s "$SRC/tests/browser/package-lock.json" "$node/package-lock.json"; then
-    rm -rf "$node" && mkdir -p "$node" && cp "$SRC/tests/browser/package.json" "$SRC/tests/browser/package-lock.json" "$node/"
-    # The system's certificates (ca-certificates: with any a network of this machine adds), not
-    # only Node's own list of authorities.
-    local ca=(); [[ -s /etc/ssl/certs/ca-certificates.crt ]] && ca=(--cafile /etc/ssl/certs/ca-certificates.crt)
-    (cd "$node" && timeout 240 npm ci --no-audit --no-fund --loglevel=error "${ca[@]}") >npm.log 2>&1 ||
-      skip "npm ci of playwright-core failed (no npm registry here?): $(tail -3 npm.log)"
-  fi
+  playwright
+  local node=$NODE
   frames
   "$K" verify R --golden G --report rep >/dev/null
   cp "$SRC/tests/browser/report.mjs" "$node/"
