@@ -11,7 +11,9 @@
 #include <mutex>
 
 #include "arguments.h"
+#include "print.h"
 #include "compare/report.h"
+#include "renderer/io/html.h"
 #include "renderer/draw/text.h"
 #include "renderer/io/errors.h"
 #include "renderer/io/parallel.h"
@@ -74,28 +76,27 @@ std::string gallery(const std::vector<Figure>& figures, const fs::path& out, con
     const std::string name = f.scene.name;
     // Titles and summaries are written in kaiten's markup (q_{1}); an alt text is plain.
     const std::string title = markup_html(info.title), alt = without_tags(title);
-    html += "<section id=\"" + html_escape(name) + "\">\n<h2>" + title + "</h2>\n";
+    html += "<section id=\"" + id_attribute(name) + "\">\n<h2>" + title + "</h2>\n";
     if (!info.article.empty()) html += "<p class=\"article\">" + html_escape(info.article) + "</p>\n";
     if (!info.takeaway.empty())  // its point, with the numbers of its still
       html += "<p class=\"takeaway\">" +
               markup_html(scenes::expand_placeholders(info.takeaway, f.scene, f.animation() ? info.poster_frame(f.scene.frames) : 0)) + "</p>\n";
     if (!info.summary.empty()) html += "<p>" + markup_html(info.summary) + "</p>\n";
-    if (!f.animation()) {
-      html += "<img src=\"" + html_escape(name) + ".png\" alt=\"" + alt + "\">\n";
-    } else if (videos) {
-      html += "<video src=\"" + html_escape(name) + ".mp4\" poster=\"" + html_escape(name) +
-              ".png\" autoplay loop muted playsinline></video>\n";
-    } else {
-      html += "<img src=\"" + html_escape(name) + ".png\" alt=\"" + alt + "\">\n";
-    }
+    const std::string still = url_attribute(name + ".png");
+    if (f.animation() && videos)  // the video, its still shown until it plays
+      html += "<video src=\"" + url_attribute(name + ".mp4") + "\" poster=\"" + still + "\" autoplay loop muted playsinline></video>\n";
+    else
+      html += "<img src=\"" + still + "\" alt=\"" + alt + "\">\n";
     std::error_code ec;
-    const fs::path relative = fs::relative(f.file, out, ec);
-    const std::string link = ec || relative.empty() ? fs::absolute(f.file).string() : relative.string();
-    html += "<p class=\"scene\">" + std::string(ja ? "シーン: " : "scene: ") + "<a href=\"" + html_escape(link) + "\">" +
-            html_escape(f.file.filename().string()) + "</a>" + (f.animation() ? " · " + std::to_string(f.scene.frames) + (ja ? " フレーム" : " frames") +
-            " · <a href=\"" + html_escape(name) + "/\">" + (ja ? "フレーム" : "the frames") + "</a> · <a href=\"" + html_escape(name) + "/sheet.png\">" +
-                (ja ? "一覧" : "contact sheet") + "</a> · <a href=\"" + html_escape(name) + ".png\">" + (ja ? "静止画" : "still") + "</a>"
-            : std::string()) + "</p>\n</section>\n";
+    const fs::path relative = fs::relative(f.file, out, ec);  // else a file: URL
+    const std::string scene = url_attribute(ec || relative.empty() ? fs::absolute(f.file) : relative);
+    html += "<p class=\"scene\">" + std::string(ja ? "シーン: " : "scene: ") + "<a href=\"" + scene + "\">" +
+            html_escape(f.file.filename().string()) + "</a>";
+    if (f.animation())
+      html += " · " + std::to_string(f.scene.frames) + (ja ? " フレーム" : " frames") + " · <a href=\"" + url_attribute(name + "/") + "\">" +
+              (ja ? "フレーム" : "the frames") + "</a> · <a href=\"" + url_attribute(fs::path(name) / "sheet.png") + "\">" +
+              (ja ? "一覧" : "contact sheet") + "</a> · <a href=\"" + still + "\">" + (ja ? "静止画" : "still") + "</a>";
+    html += "</p>\n</section>\n";
   }
   return html + "</body></html>\n";
 }
@@ -167,7 +168,7 @@ void run_figures(const FiguresOptions& o) {
     r.scene = f.file, r.lang = o.lang, r.threads = o.threads;
     r.on_notice = [&print](const std::string& line) {
       const std::lock_guard lock(print);
-      std::cerr << "kaiten: " << line << "\n";
+      std::cerr << "kaiten: " << printable(line) << "\n";
     };
     r.go_on = "kaiten figures renders them again";
     r.smaller = "render one figure at a time (--threads 1), or at half size (--quick)";
@@ -201,10 +202,10 @@ void run_figures(const FiguresOptions& o) {
       failed = true;
       return;
     }
-    char line[256];
-    std::snprintf(line, sizeof line, "[%zu/%zu] %s: %s in %.1f s", k + 1, figures.size(), s.name.c_str(),
-                  f.animation() ? (std::to_string(s.frames) + " frames, a still" + (videos ? " and a video" : "")).c_str() : "a still",
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    char took[32];
+    std::snprintf(took, sizeof took, " in %.1f s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    const std::string line = "[" + std::to_string(k + 1) + "/" + std::to_string(figures.size()) + "] " + printable(s.name) + ": " +
+                             (f.animation() ? std::to_string(s.frames) + " frames, a still" + (videos ? " and a video" : "") : "a still") + took;
     const std::lock_guard lock(print);
     lines[k] = line, finished[k] = 1;
     for (; printed < figures.size() && finished[printed]; ++printed)
@@ -214,10 +215,9 @@ void run_figures(const FiguresOptions& o) {
     if (failure) std::rethrow_exception(failure);
   outputs.write(index, gallery(figures, out, o, videos));
   if (!o.quiet) {
-    char line[256];
-    std::snprintf(line, sizeof line, "wrote %zu figures and %s in %.1f s", figures.size(), index.string().c_str(),
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    std::cout << line << "\n";
+    char took[32];
+    std::snprintf(took, sizeof took, " in %.1f s", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    std::cout << "wrote " << figures.size() << " figures and " << printable(index.string()) << took << "\n";
   }
 }
 

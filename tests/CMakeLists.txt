@@ -22,9 +22,11 @@ add_executable(kaiten_tests
   renderer/io/files_test.cpp
   renderer/io/parallel_test.cpp
   renderer/io/png_test.cpp
+  renderer/io/html_test.cpp
   renderer/draw/overlay_test.cpp
   renderer/draw/layout_test.cpp
   renderer/draw/plot_test.cpp
+  renderer/draw/text_test.cpp
   scenes/load_test.cpp
   scenes/tracks_test.cpp
   scenes/frame_test.cpp
@@ -33,6 +35,7 @@ add_executable(kaiten_tests
   scenes/framing_test.cpp
   calc/rotation_spec_test.cpp
   cli/arguments_test.cpp
+  cli/print_test.cpp
   calc/quat_verbs_test.cpp
   calc/quat_algebra_test.cpp
 )
