@@ -350,16 +350,16 @@ toml::table with_includes(toml::table table, const fs::path& file, std::vector<f
     const fs::path canonical = fs::weakly_canonical(path, ec);
     if (std::find(chain.begin(), chain.end(), canonical) != chain.end())
       throw SceneError(where(n->source(), file) + ": include \"" + s->get() + "\" includes itself (a cycle)");
+    if (sources.size() >= kMaxIncludes)
+      throw SceneError(where(n->source(), file) + ": more than " + std::to_string(kMaxIncludes) + " included files in all");
+    if (!s->get().empty()) sources.push_back(path);  // tried, even when it is missing: a watch waits for it
     if (path_kind(path) != PathKind::RegularFile)
       throw SceneError(where(n->source(), file) + ": include \"" + s->get() + "\": " +
                        (s->get().empty() ? std::string("an empty name") : path.string() + " is " + describe_path(path)));
     if (chain.size() >= kMaxIncludeDepth)
       throw SceneError(where(n->source(), file) + ": include \"" + s->get() + "\" nests " + std::to_string(chain.size()) +
                        " files deep; kaiten follows at most " + std::to_string(kMaxIncludeDepth));
-    if (sources.size() >= kMaxIncludes)
-      throw SceneError(where(n->source(), file) + ": more than " + std::to_string(kMaxIncludes) + " included files in all");
     chain.push_back(canonical);
-    sources.push_back(path);
     toml::table included = with_includes(parse_toml(read_text(path, "scene"), path), path, chain, sources);
     chain.pop_back();
     merge(base, std::move(included));
@@ -541,9 +541,9 @@ std::shared_ptr<const Mesh> mesh_of(Fields& f, std::vector<fs::path>& sources, s
     const std::string named_in = fn.source().path ? *fn.source().path : f.file().string();
     const fs::path base = named_in.rfind(kSetSource, 0) == 0 ? fs::path() : fs::path(named_in).parent_path();
     const fs::path path = base / f.string(fn, "file");
+    sources.push_back(path);  // tried, even when it fails: a watch waits for it to be mended
     try {
       m = load_obj(path, budget);
-      sources.push_back(path);
     } catch (const MeshError& e) {
       f.fail(fn, f.name("file") + ": " + e.what());
     }
@@ -595,8 +595,9 @@ std::vector<fs::path> scene_files(const fs::path& folder) {
   return files;
 }
 
-Scene load_scene(const fs::path& file, const std::vector<Override>& overrides, const std::string& lang) {
-  return parse_scene(read_text(file, "scene"), file, overrides, lang);
+Scene load_scene(const fs::path& file, const std::vector<Override>& overrides, const std::string& lang, std::vector<fs::path>* tried) {
+  if (tried) *tried = {file};
+  return parse_scene(read_text(file, "scene"), file, overrides, lang, tried);
 }
 
 namespace {
@@ -1463,7 +1464,9 @@ std::vector<std::string> canonical_overrides(const std::vector<Override>& overri
   return out;
 }
 
-Scene parse_scene(const std::string& text, const fs::path& file, const std::vector<Override>& overrides, const std::string& lang) {
+namespace {
+
+void read_scene(Scene& s, const std::string& text, const fs::path& file, const std::vector<Override>& overrides, const std::string& lang) {
   if (lang.size() != 2 || !std::islower(static_cast<unsigned char>(lang[0])) || !std::islower(static_cast<unsigned char>(lang[1])))
     throw SceneError("language \"" + lang + "\": expected a two-letter code such as en or ja");
   struct Language {  // the texts of this scene in `lang`, whatever the thread read before
@@ -1474,7 +1477,6 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
   std::vector<fs::path> chain;
   std::error_code ec;
   chain.push_back(fs::weakly_canonical(file, ec));
-  Scene s;
   s.sources.push_back(file);
   toml::table root = with_includes(parse_toml(text, file), file, chain, s.sources);
   for (const Override& o : overrides) apply_override(root, o);
@@ -1491,6 +1493,20 @@ Scene parse_scene(const std::string& text, const fs::path& file, const std::vect
   } catch (const std::invalid_argument& e) {
     throw SceneError(s.caption_at + ": layout.caption: " + e.what());
   }
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& text, const fs::path& file, const std::vector<Override>& overrides, const std::string& lang,
+                  std::vector<fs::path>* tried) {
+  Scene s;
+  try {
+    read_scene(s, text, file, overrides, lang);
+  } catch (...) {
+    if (tried) *tried = s.sources;  // what it read before the error, and the file it failed on
+    throw;
+  }
+  if (tried) *tried = s.sources;
   return s;
 }
 

@@ -32,11 +32,14 @@ std::vector<std::string> canonical_overrides(const std::vector<Override>& overri
 
 // Throws SceneError (the scene), MeshError wrapped in SceneError (an OBJ it names).
 // `lang` picks the texts written per language ({ en = "...", ja = "..." }); a text with no
-// version in it is an error.
-Scene load_scene(const std::filesystem::path& file, const std::vector<Override>& overrides = {}, const std::string& lang = "en");
+// version in it is an error. `tried`, when given, is set to every file the load read or
+// tried to read (the scene, its includes, its OBJs: Scene::sources), also when it throws,
+// then up to and with the file it failed on, a missing include too: a watch watches them.
+Scene load_scene(const std::filesystem::path& file, const std::vector<Override>& overrides = {}, const std::string& lang = "en",
+                 std::vector<std::filesystem::path>* tried = nullptr);
 // The same from text; `file` names it in messages and anchors relative paths.
 Scene parse_scene(const std::string& text, const std::filesystem::path& file, const std::vector<Override>& overrides = {},
-                  const std::string& lang = "en");
+                  const std::string& lang = "en", std::vector<std::filesystem::path>* tried = nullptr);
 
 // The scene files directly in a folder (regular *.toml files; styles live in subfolders), in
 // name order: what `kaiten verify --scenes` and `kaiten figures` take. Empty when there are none.

@@ -153,7 +153,7 @@ void check_request(const RenderRequest& r) {
 
 // The scene as the request changes it: overrides first (checked like the file), then the
 // scale, which multiplies the canvas and every pixel size on it.
-scenes::Scene load(const RenderRequest& r) {
+scenes::Scene load(const RenderRequest& r, std::vector<fs::path>* tried = nullptr) {
   std::vector<scenes::Override> overrides;
   try {
     for (const std::string& s : r.sets) overrides.push_back(scenes::parse_override(s));
@@ -165,7 +165,7 @@ scenes::Scene load(const RenderRequest& r) {
     overrides.push_back({"canvas.size", "[" + w + ", " + h + "]", "--size " + w + "x" + h});
   }
   if (r.samples) overrides.push_back({"canvas.samples", std::to_string(r.samples), "--samples " + std::to_string(r.samples)});
-  scenes::Scene scene = scenes::load_scene(r.scene, overrides, r.lang);
+  scenes::Scene scene = scenes::load_scene(r.scene, overrides, r.lang, tried);
   if (r.scale != 1) {
     if (!(r.scale >= 0.125 && r.scale <= 8)) {
       char given[32];
@@ -1000,9 +1000,10 @@ class Pipeline {
 
 }  // namespace
 
-scenes::Scene scene_of(const RenderRequest& r) {
+scenes::Scene scene_of(const RenderRequest& r, std::vector<fs::path>* tried) {
+  if (tried) *tried = {r.scene};
   check_request(r);
-  return load(r);
+  return load(r, tried);
 }
 
 RenderResult render(const RenderRequest& r) {

@@ -105,8 +105,9 @@ struct Cancelled : std::runtime_error {
 };
 
 // The scene a request renders: the request's numbers checked, then the file read with its
-// overrides and scale (what render() renders). Throws InputError, SceneError.
-scenes::Scene scene_of(const RenderRequest& request);
+// overrides and scale (what render() renders). Throws InputError, SceneError. `tried`, when
+// given, is set to the files the load read or tried, also when it throws (scenes::load_scene).
+scenes::Scene scene_of(const RenderRequest& request, std::vector<std::filesystem::path>* tried = nullptr);
 
 // Runs the whole job. Throws as the header says; on any throw, no file is half-written and
 // no temporary is left, and a folder the job made for nothing is removed.

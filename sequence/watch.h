@@ -5,8 +5,19 @@
 // A scene that fails to load or render is said (one line, and on the page) and the watch
 // goes on: the page keeps the last good images under the message.
 //
+// What is watched is what the last attempt read or tried, whether it rendered or not (an
+// include that is broken or missing, an OBJ), each through its links to the file they name
+// (a linked scene's target). A change is read only once the files have settled: no change
+// for `settle` seconds, sizes and times the same, and none still open for writing since it
+// was created or written (a scene removed and written again slowly is never read half-way).
+//
 // The folder holds index.html, preview.png, sheet.png and status.js, all through the one
-// writer. The page polls status.js (a script, so it works from file:// with no server) and
+// writer, held to the folder the watch took (device and inode, checked before every write):
+// swapped for a link or a file, nothing is written there and each round says so; removed, it
+// is made again with its page and the last images, said once; another folder in its place
+// is taken as one given at the start. A file of its own that cannot be written (a status.js
+// that became a folder) is said and left alone, and the watch goes on.
+// The page polls status.js (a script, so it works from file:// with no server) and
 // reloads itself when the preview's version changes; its title names the version, so a
 // browser's tab, or a test through Chromium's remote debugging, sees each render.
 #pragma once
@@ -26,7 +37,8 @@ struct WatchRequest {
   int frame = -1;                          // the still (default the figure's poster frame)
   double settle = 0.1;                     // seconds without another change before rendering again
   // A line for each render ("rendered a: frame 30 of 61 ... in 0.41 s"), and one for each
-  // error of the scene and each warning, which the watch survives.
+  // error of the scene or of a file it cannot write, and each warning, which the watch
+  // survives. A notice (its folder made again) goes to render.on_notice.
   std::function<void(const std::string&)> on_line, on_error;
   // Set it (any thread, a signal handler): the watch returns after the round in hand.
   const std::atomic<bool>* stop = nullptr;
@@ -34,7 +46,8 @@ struct WatchRequest {
 };
 
 // Renders the preview, then again on every change, until stopped. Throws for what no
-// change of the scene can mend (the folder cannot be written, inotify cannot start).
+// change of the scene can mend (the folder cannot be made, locked or written at the start,
+// inotify cannot start).
 void watch(const WatchRequest& request);
 
 }  // namespace kaiten::sequence

@@ -506,6 +506,18 @@ void Outputs::remove(const fs::path& target, const fs::path& folder) {
     throw FileError(target.string() + ": cannot remove it: " + std::strerror(errno));
 }
 
+namespace {
+
+// A folder's name as hold_folder() keys it: absolute, without "." or "..", no trailing '/'.
+fs::path folder_key(const fs::path& folder) {
+  fs::path p = fs::absolute(folder).lexically_normal();
+  return p.has_filename() || p == p.root_path() ? p : p.parent_path();
+}
+
+}  // namespace
+
+void Outputs::hold_folder(const fs::path& folder, FileId id) { held_[folder_key(folder)] = id; }
+
 fs::path Outputs::recheck(const fs::path& target) {
   auto it = planned_.find(target);
   if (it == planned_.end()) {
@@ -514,6 +526,13 @@ fs::path Outputs::recheck(const fs::path& target) {
   }
   const Planned& p = it->second;
   const fs::path final_path = resolve(target, p.root, inputs_);  // checked again: the disk may have changed
+  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  if (const auto held = held_.find(folder_key(folder)); held != held_.end()) {  // after resolve: the folder it resolved in
+    const auto st = stat_of(folder);
+    if (!st || !S_ISDIR(st->st_mode) || id_of(*st) != held->second)
+      throw FileError(target.string() + ": not written: " + folder.string() +
+                      " is no longer the folder this command writes into (removed, made again, or replaced by a link)");
+  }
   if (final_path != p.final_path)
     throw FileError(target.string() + ": now resolves to " + final_path.string() + ", not " + p.final_path.string() +
                     " as when the command started; left alone");

@@ -125,6 +125,11 @@ class Outputs {
   // or an output of this command, never a folder or a device. Throws FileError naming what
   // it found instead; a file already gone is not an error.
   void remove(const std::filesystem::path& target, const std::filesystem::path& folder);
+  // Writes directly into `folder` are refused from now on unless it is still the folder `id`
+  // names (its device and inode, links followed): not removed, made again, or replaced by
+  // another folder or a link to one, checked at every write and commit. A command that writes
+  // into one folder for hours (a watch) holds it so, and never writes where a link now points.
+  void hold_folder(const std::filesystem::path& folder, FileId id);
 
   // Told of each stale temporary removed (sweep_temporaries) from a folder this command
   // writes into, which happens the first time it writes there. It starts as
@@ -146,6 +151,7 @@ class Outputs {
   std::map<FileId, std::filesystem::path> by_id_;                   // existing targets -> name given
   std::mutex swept_mutex_;                                           // writes may come from several threads
   std::set<std::filesystem::path> swept_;                            // folders already swept
+  std::map<std::filesystem::path, FileId> held_;                     // hold_folder(), by absolute name
 };
 
 // A target another program writes (Outputs::stage): the program writes the temporary, by

@@ -20,6 +20,7 @@ start_watch() {
   set -m
   "$K" render s.toml --watch --out out >watch.out 2>watch.err & watcher=$!
   set +m
+  trap 'kill "$watcher" 2>/dev/null' EXIT  # a failed case leaves no watch running
 }
 # version N: until the preview's status.js says version N (false if the watch ended first).
 version() {
@@ -31,9 +32,27 @@ version() {
   done
   return 1
 }
+# images_past N: until status.js names images newer than version N (false if the watch ended first).
+images_past() {
+  newer() { (($(sed -n 's/^ *"images": \([0-9]*\),$/\1/p' out/status.js 2>/dev/null || echo 0) + 0 > $1)); }
+  until_ok newer "$1"
+}
 stop_watch() {
   kill -INT "$watcher" 2>/dev/null
   wait "$watcher"
+  local rc=$?
+  trap - EXIT
+  return $rc
+}
+# until COMMAND... succeeds: false after 20 s, or once the watch has ended and it still fails.
+until_ok() {
+  local i
+  for ((i = 0; i < 1000; i++)); do
+    "$@" && return 0
+    kill -0 "$watcher" 2>/dev/null || { "$@"; return; }
+    sleep 0.02
+  done
+  return 1
 }
 
 # Each save renders again: the scene itself, the file it includes, an editor's save by
@@ -134,6 +153,142 @@ refuses() {
   mv style.away style
   version 3 || fail "the include's folder back was not seen"
   ! grep -q '"error"' out/status.js || fail "the include back still shows an error"
+  stop_watch
+}
+
+# The folder is checked before every write, as render checks its own: swapped for a link to
+# another folder, it is written through never (that folder's images stay, no status.js
+# appears there); each round says so and the watch goes on. The link removed, the folder
+# is made again with its page and the last images.
+def folder_link
+folder_link() {
+  scene
+  start_watch
+  version 1 || fail "no first preview"
+  mkdir other && echo mine >other/preview.png && echo mine >other/sheet.png
+  # In one process, so the watch cannot come between the two and make its folder again.
+  python3 -c 'import os; os.rename("out", "out.away"); os.symlink("other", "out")' || fail "cannot swap the folder"
+  sed -i 's/angle = 90/angle = 45/' s.toml
+  said_or_written() { grep -q '^kaiten: error: out: ' watch.err || [[ -e other/status.js ]]; }
+  until_ok said_or_written || fail "the link is not said: $(cat watch.err)"
+  [[ $(cat other/preview.png) == mine && $(cat other/sheet.png) == mine && ! -e other/status.js && ! -e other/index.html ]] ||
+    fail "written through the link into other: $(ls other)"
+  grep -q '^kaiten: error: out: was replaced by a link to .*other; nothing is written through it' watch.err || fail "the error: $(cat watch.err)"
+  kill -0 $watcher || fail "the watch ended at the link: $(cat watch.err)"
+  rm out
+  until_ok test -f out/status.js -a -f out/index.html -a -f out/preview.png -a ! -L out || fail "the folder was not made again: $(ls -la out 2>&1)"
+  grep -q '^kaiten: out: the preview.s folder was removed; made again, with its page and the last images$' watch.err || fail "the notice: $(cat watch.err)"
+  [[ $(cat other/preview.png) == mine && ! -e other/status.js ]] || fail "written into other: $(ls other)"
+  stop_watch
+}
+
+# A scene that is a link: a save of the file it names renders again, a broken one is said,
+# and the link pointed elsewhere is seen too.
+def linked_scene
+linked_scene() {
+  scene
+  mkdir real && mv s.toml real/s.toml && ln -s real/s.toml s.toml  # its include stays beside the link
+  start_watch
+  version 1 || fail "no first preview: $(cat watch.err)"
+  sed -i 's/angle = 90/angle = 45/' real/s.toml
+  version 2 || fail "a save of the linked file was not seen"
+  echo 'frames = "many"' >>real/s.toml
+  version 3 || fail "a broken save of the linked file was not seen"
+  grep -q '"error": "s.toml:' out/status.js || fail "the error is not on the page: $(cat out/status.js)"
+  sed '$d' real/s.toml >real/other.toml && ln -sfn real/other.toml s.toml
+  version 4 || fail "the link pointed at another file was not seen"
+  ! grep -q '"error"' out/status.js || fail "the other file still shows an error: $(cat out/status.js)"
+  sed -i 's/angle = 45/angle = 30/' real/other.toml
+  version 5 || fail "a save of the file the link names now was not seen"
+  stop_watch
+}
+
+# The files watched are those each attempt read or tried, whether it rendered or not: an
+# include broken from the start and mended, an include named that is missing and then
+# written, one in a folder that is not there yet.
+def include_mended
+include_mended() {
+  scene
+  echo 'color = ' >>style/look.toml
+  start_watch
+  version 1 || fail "no first round"
+  grep -q '"error": "style/look.toml:' out/status.js || fail "the broken include is not said: $(cat out/status.js)"
+  sed -i '$d' style/look.toml
+  version 2 || fail "the include mended was not seen"
+  ! grep -q '"error"' out/status.js || fail "the include mended still shows an error: $(cat out/status.js)"
+  sed -i 's#style/look.toml#style/new.toml#' s.toml
+  version 3 || fail "the scene's change was not seen"
+  grep -q '"error": "s.toml:1:11: include \\"style/new.toml\\"' out/status.js || fail "the missing include is not said: $(cat out/status.js)"
+  printf '[material.m]\ncolor = "#2f9e44"\n' >style/new.toml
+  version 4 || fail "the missing include, written, was not seen"
+  ! grep -q '"error"' out/status.js || fail "the include written still shows an error: $(cat out/status.js)"
+  sed -i 's#style/new.toml#more/x.toml#' s.toml
+  version 5 || fail "the scene's change was not seen"
+  mkdir more && printf '[material.m]\ncolor = "#f08c00"\n' >more/x.toml
+  images_past 4 || fail "the include in a new folder was not seen: $(cat out/status.js)"
+  stop_watch
+}
+
+# A scene removed and written again slowly (an editor that deletes, then writes) is read only
+# once whole: no render of the half, published as good.
+def slow_write
+slow_write() {
+  scene
+  # The canvas last: the half before it is a scene too, of another size.
+  printf 'include = "style/look.toml"\n[timeline]\nframes = 9\n[[track]]\nname = "k"\nkeys = [{ t = 0, axis = [0, 1, 0], angle = 0 }, { t = 1, axis = [0, 1, 0], angle = 90 }]\n[[object]]\nname = "box"\nshape = "cube"\nmaterial = "m"\ntrack = "k"\n' >first.toml
+  printf '[canvas]\nsize = [240, 160]\nsamples = 1\n' >last.toml
+  cat first.toml last.toml >s.toml
+  start_watch
+  version 1 || fail "no first preview"
+  cp out/preview.png first.png
+  rm s.toml
+  { cat first.toml; sleep 1; cat last.toml; } >s.toml
+  images_past 1 || fail "the scene written again was not rendered: $(cat watch.out watch.err)"
+  ! grep '^rendered' watch.out | grep -v ', 240x160, in ' || fail "the half-written scene was rendered: $(cat watch.out)"
+  ! grep -q '"error"' out/status.js || fail "the whole scene shows an error: $(cat out/status.js)"
+  cmp -s first.png out/preview.png || fail "the preview differs from the whole scene's"
+  stop_watch
+}
+
+# The folder removed while the watch runs: made again, with its page and the last images,
+# said in one line, and the watch goes on.
+def folder_lost
+folder_lost() {
+  scene
+  start_watch
+  version 1 || fail "no first preview"
+  cp out/preview.png first.png
+  rm -rf out
+  until_ok test -f out/status.js -a -f out/index.html -a -f out/preview.png -a -f out/sheet.png || fail "the folder was not made again: $(cat watch.err)"
+  grep -q '^kaiten: out: the preview.s folder was removed; made again, with its page and the last images$' watch.err || fail "the notice: $(cat watch.err)"
+  cmp -s first.png out/preview.png || fail "the folder made again does not show the last still"
+  local shown
+  shown=$(sed -n 's/^ *"images": \([0-9]*\),$/\1/p' out/status.js)
+  sed -i 's/angle = 90/angle = 45/' s.toml
+  images_past "$shown" || fail "the save after was not rendered: $(cat watch.err)"
+  cmp -s first.png out/preview.png && fail "the preview did not change with the save"
+  [[ $(grep -c 'made again' watch.err) -eq 1 ]] || fail "said more than once: $(cat watch.err)"
+  stop_watch; rc=$?
+  [[ $rc -eq 130 ]] || fail "the watch ended with $rc: $(cat watch.err)"
+}
+
+# A status.js that became a folder is said, each round, and left alone; the watch goes on,
+# and writes it again once it is gone.
+def status_folder
+status_folder() {
+  scene
+  start_watch
+  version 1 || fail "no first preview"
+  rm out/status.js && mkdir out/status.js
+  sed -i 's/angle = 90/angle = 45/' s.toml
+  until_ok grep -q '^kaiten: error: out/status.js: ' watch.err || fail "the folder at status.js is not said: $(cat watch.err)"
+  grep -q '^kaiten: error: out/status.js: is a folder, not a file; left alone (the page learns of no new render until it is gone)$' watch.err || fail "the error: $(cat watch.err)"
+  kill -0 $watcher || fail "the watch ended: $(cat watch.err)"
+  [[ -d out/status.js ]] || fail "the folder at status.js was replaced"
+  rmdir out/status.js
+  sed -i 's/angle = 45/angle = 30/' s.toml
+  until_ok test -f out/status.js || fail "status.js was not written again: $(cat watch.err)"
+  grep -q '"error"' out/status.js && fail "status.js shows an error: $(cat out/status.js)"
   stop_watch
 }
 

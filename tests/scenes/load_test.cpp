@@ -340,6 +340,34 @@ TEST_CASE("scene: an OBJ named in a style file is found beside the style", "[sce
   CHECK(std::find(s.sources.begin(), s.sources.end(), dir / "style" / "tri.obj") != s.sources.end());
 }
 
+TEST_CASE("scene: a load names the files it read or tried, also when it fails", "[scenes][load][include]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "kaiten-scene-tried";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto put = [&](const char* name, const char* text) { std::ofstream(dir / name) << text; };
+  using Files = std::vector<fs::path>;
+  Files tried;
+  // A watch waits for these: the scene itself, missing; an include that is missing; one that is
+  // broken; an OBJ that is missing.
+  CHECK_THROWS_AS(load_scene(dir / "none.toml", {}, "en", &tried), SceneError);
+  CHECK(tried == Files{dir / "none.toml"});
+  put("scene.toml", "include = [\"good.toml\", \"missing.toml\"]\n");
+  put("good.toml", "[canvas]\nsamples = 1\n");
+  CHECK_THROWS_AS(load_scene(dir / "scene.toml", {}, "en", &tried), SceneError);
+  CHECK(tried == Files{dir / "scene.toml", dir / "good.toml", dir / "missing.toml"});
+  put("missing.toml", "samples = \n");
+  CHECK_THROWS_AS(load_scene(dir / "scene.toml", {}, "en", &tried), SceneError);
+  CHECK(tried == Files{dir / "scene.toml", dir / "good.toml", dir / "missing.toml"});
+  put("missing.toml", "[[object]]\nname = \"m\"\nshape = \"obj\"\nfile = \"gone.obj\"\n");
+  CHECK_THROWS_AS(load_scene(dir / "scene.toml", {}, "en", &tried), SceneError);
+  CHECK(tried == Files{dir / "scene.toml", dir / "good.toml", dir / "missing.toml", dir / "gone.obj"});
+  std::ofstream(dir / "gone.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  const Scene s = load_scene(dir / "scene.toml", {}, "en", &tried);
+  CHECK(tried == s.sources);
+  CHECK(tried.size() == 4);
+}
+
 TEST_CASE("scene: texts per language, and what a gallery says of a figure", "[scenes][load][lang]") {
   const char* text = R"(
 [figure]

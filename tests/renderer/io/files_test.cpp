@@ -127,6 +127,39 @@ TEST_CASE("files: links are followed only inside the folder written into", "[fil
   CHECK(temporaries_in(d) == 0);
 }
 
+TEST_CASE("files: a held folder is written into only while it is the same folder", "[files][writer][links]") {
+  const fs::path d = scratch("held");
+  fs::create_directories(d / "out");
+  fs::create_directories(d / "other");
+  put(d / "other" / "a.png", "precious");
+  struct stat st {};
+  REQUIRE(::stat((d / "out").c_str(), &st) == 0);
+  const FileId id{st.st_dev, st.st_ino};
+  {
+    Outputs o;
+    o.hold_folder(d / "out/", id);  // a trailing '/' names the same folder
+    o.write(d / "out" / "a.png", bytes("mine"));
+    CHECK(get(d / "out" / "a.png") == "mine");
+  }
+  // Swapped for a link to another folder: a link inside the root the writer would follow, but
+  // the folder is not the one held.
+  fs::rename(d / "out", d / "out.away");
+  fs::create_directory_symlink("other", d / "out");
+  Outputs o;
+  o.hold_folder(d / "out", id);
+  CHECK_THROWS_WITH(o.write(d / "out" / "a.png", bytes("mine")),
+                    Catch::Contains("not written") && Catch::Contains("is no longer the folder this command writes into"));
+  CHECK(get(d / "other" / "a.png") == "precious");
+  // Removed and made again: another inode.
+  fs::remove(d / "out");
+  fs::create_directories(d / "out");
+  Outputs again;
+  again.hold_folder(d / "out", id);
+  CHECK_THROWS_WITH(again.write(d / "out" / "a.png", bytes("mine")), Catch::Contains("is no longer the folder"));
+  CHECK_FALSE(fs::exists(d / "out" / "a.png"));
+  CHECK(temporaries_in(d) == 0);
+}
+
 TEST_CASE("files: remove takes only a file or a link directly in its folder, never what a link names", "[files][writer][remove]") {
   const fs::path d = scratch("remove");
   fs::create_directories(d / "f" / "sub");
