@@ -22,6 +22,7 @@ add_executable(kaiten_tests
   renderer/io/files_test.cpp
   renderer/io/parallel_test.cpp
   renderer/io/png_test.cpp
+  renderer/io/wire_test.cpp
   renderer/draw/overlay_test.cpp
   renderer/draw/layout_test.cpp
   renderer/draw/plot_test.cpp

@@ -155,6 +155,22 @@ Program& program() {
   return p;
 }
 
+// A request's wall-time bound in seconds: KAITEN_OIIO_TIMEOUT when it is set, else a minute
+// and two seconds more for each MiB it sends, up to twice the processor time (a program
+// waiting on something forever, or stopped, uses none); "" or why the setting is refused.
+std::string wall_seconds(std::uint64_t request_bytes, unsigned& seconds) {
+  seconds = unsigned(std::min<std::uint64_t>(2 * kCpuSeconds, 60 + 2 * (request_bytes >> 20)));
+  const char* env = std::getenv("KAITEN_OIIO_TIMEOUT");
+  if (!env || !*env) return "";
+  const std::string text = env;
+  if (text.size() > 3 || text.find_first_not_of("0123456789") != std::string::npos || std::stoul(text) < 1 ||
+      std::stoul(text) > 2 * kCpuSeconds)
+    return "KAITEN_OIIO_TIMEOUT=" + text + " is not a whole number of seconds from 1 to " + std::to_string(2 * kCpuSeconds) +
+           " (the wall time kaiten-oiio is given for a file)";
+  seconds = unsigned(std::stoul(text));
+  return "";
+}
+
 }  // namespace
 
 void exchange(const std::string& name, const std::string& doing, const std::string& if_crashed, const std::string& otherwise,
@@ -162,16 +178,19 @@ void exchange(const std::string& name, const std::string& doing, const std::stri
               const std::function<void(wire::In&)>& take, std::uint64_t max_answer) {
   Program& p = program();
   std::lock_guard lock(p.mutex);
+  wire::Out size(-1);  // the request measured first: its bound covers its sending and its answer
+  ask(size);
+  unsigned wall = 0;
+  if (const std::string refused = wall_seconds(size.sent(), wall); !refused.empty()) throw ImageError(name + ": " + refused);
   if (const std::string cannot = p.start(); !cannot.empty()) throw ImageError(name + ": " + cannot);
-  wire::Out out(p.fd());
+  const auto deadline = wire::In::Clock::now() + std::chrono::seconds(wall);
+  wire::Out out(p.fd(), deadline);
   ask(out);
   std::string failure;
-  if (out.ok()) {
-    // A request's processor time is bounded in the program; this bounds its wall time (a
-    // program waiting on something forever, or stopped, uses none): a minute, and two
-    // seconds more for each MiB asked about, up to twice the processor time.
-    const unsigned wall = unsigned(std::min<std::uint64_t>(2 * kCpuSeconds, 60 + 2 * (out.sent() >> 20)));
-    wire::In in(p.fd(), max_answer, wire::In::Clock::now() + std::chrono::seconds(wall));
+  if (out.timed_out()) {
+    failure = "did not take the request in " + std::to_string(wall) + " s";
+  } else if (out.ok()) {
+    wire::In in(p.fd(), max_answer, deadline);
     try {
       take(in);
       p.silent = 0;
@@ -192,7 +211,8 @@ void exchange(const std::string& name, const std::string& doing, const std::stri
   const std::string how = failure.empty() ? ended : failure;
   // Only a crash or an abort is the file's doing, most likely; a program killed, stopped or
   // answering nothing is not. One that twice in a row answers nothing is not started again.
-  if (how.rfind("did not answer", 0) == 0 && ++p.silent >= 2)
+  const bool silent = how.rfind("did not answer", 0) == 0 || how.rfind("did not take", 0) == 0;
+  if (silent && ++p.silent >= 2)
     p.give_up(std::string("these files are read and written through OpenImageIO, by kaiten's program ") + kProgram +
               ", which stopped answering (twice it " + how + ")");
   const bool crash = how.rfind("crashed", 0) == 0;

@@ -3,6 +3,14 @@
 // one that crashed, aborted, ran out of processor time or memory, or stopped answering is
 // ended, said of the file it was working on, and started again for the next one.
 //
+// A request is bounded in processor time (kCpuSeconds, in the program) and in wall time (a
+// program stopped, or waiting on something for ever, uses no processor time): a minute and 2 s
+// more for each MiB it sends, at most 600 s, from the start of its sending to the end of its
+// answer. Sending is bounded too: a program that does not read (stopped while kaiten sends it a
+// file) is ended at that deadline, as one that does not answer is. KAITEN_OIIO_TIMEOUT=SECONDS
+// (1 to 600) sets the wall-time bound of every request instead: more on a slow machine, or a
+// few seconds where a test waits for it.
+//
 // Where it is: KAITEN_OIIO_PROGRAM alone when it is set; else beside an installed kaiten
 // (PREFIX/bin/kaiten -> PREFIX/LIBDIR/kaiten/kaiten-oiio), then where this build made it,
 // then where it installs.

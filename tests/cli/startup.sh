@@ -123,6 +123,33 @@ a_crash_is_said_and_the_program_started_again() {
     "$K" diff good.exr good.exr
 }
 
+# A program that says who it is and never reads (or one stopped, SIGSTOP, while kaiten sends
+# it a file) holds kaiten no longer than the request's bound: sending waits for room in the
+# socket only until the deadline the answer has (kaiten blocked in send for good: past 150 s
+# on a 12 MB OpenEXR pair, a hostile tester's finding). KAITEN_OIIO_TIMEOUT=SECONDS sets the
+# bound, so this takes 2 s and not the minute and 2 s a MiB of the default.
+def a_program_that_never_reads_is_ended
+a_program_that_never_reads_is_ended() {
+  {
+    echo '#!/usr/bin/env bash'
+    echo "printf '\\x0d\\x00\\x00\\x00\\x00\\x00\\x00\\x00kaiten-oiio 2' >&3"
+    echo "echo \$\$ >'$PWD/pid'"
+    echo 'exec sleep 600'  # holds its end of the socket, reads nothing
+  } >deaf
+  chmod +x deaf
+  printf 'P6\n1024 1024\n255\n' >big.ppm && head -c $((3 << 20)) /dev/zero >>big.ppm  # 3 MiB: more than a socket holds
+  local start=$SECONDS
+  KAITEN_OIIO_TIMEOUT=2 KAITEN_OIIO_PROGRAM=$PWD/deaf run 4 \
+    "^kaiten: error: big\.ppm: OpenImageIO, decoding it in kaiten-oiio \(a process of its own\), did not take the request in 2 s: nothing was used of it$" -- \
+    timeout 30 "$K" diff big.ppm "$D/base.png"
+  ((SECONDS - start < 20)) || fail "kaiten was held $((SECONDS - start)) s by a program that does not read"
+  local pid
+  pid=$(cat pid) || fail "the stand-in did not start"
+  if kill -0 "$pid" 2>/dev/null; then kill -KILL "$pid"; fail "the program was left running"; fi
+  KAITEN_OIIO_TIMEOUT=0 run 4 "^kaiten: error: big\.ppm: KAITEN_OIIO_TIMEOUT=0 is not a whole number of seconds from 1 to 600" -- "$K" diff big.ppm big.ppm
+  KAITEN_OIIO_TIMEOUT=2s run 4 "KAITEN_OIIO_TIMEOUT=2s is not a whole number of seconds" -- "$K" diff big.ppm big.ppm
+}
+
 # Run with standard output closed, kaiten still says it cannot print: the socket to its program
 # must not take the closed descriptor's number (its report went into the socket, and good
 # files were said to be damaged: a hostile tester's finding).
