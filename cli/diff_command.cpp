@@ -44,6 +44,7 @@ Rect parse_rect(const std::string& text) {
 
 
 void print_stats(std::ostream& out, const CompareStats& s, const Thresholds& t, const std::vector<std::string>& channels) {
+  if (!s.windows.empty()) out << "  " << s.windows << "\n";
   out << "  Mean error = " << num(s.mean_error) << "\n";
   out << "  RMS error = " << num(s.rms_error) << "\n";
   out << "  Peak SNR = " << (std::isinf(s.psnr) ? std::string("inf") : num(s.psnr)) << "\n";
@@ -89,6 +90,9 @@ Json stats_json(const CompareStats& s) {
       .set("width", s.width)
       .set("height", s.height)
       .set("channels", s.channels)
+      .set("x", double(s.x))
+      .set("y", double(s.y))
+      .set("windows", s.windows)
       .set("mean_error", s.mean_error)
       .set("rms_error", s.rms_error)
       .set("psnr", std::isinf(s.psnr) ? Json("inf") : Json(s.psnr))
@@ -121,6 +125,8 @@ CompareOptions CompareFlags::options(Outputs& outputs) const {
   }
   o.antialias = antialias;
   o.shift = shift;
+  o.ignore_windows = ignore_windows;
+  o.max_pixels = max_pixels;
   o.metric = metric == "flip" ? Metric::Flip : Metric::Pixels;
   o.flip = flip;
   const std::pair<const char*, double> flip_limits[] = {{"--flip-mean", flip.mean}, {"--flip-median", flip.median}, {"--flip-max", flip.max}};
@@ -198,6 +204,10 @@ void add_compare_flags(CLI::App& cmd, CompareFlags& f) {
       ->check(whole_number(0, 16));
   cmd.add_option("--ignore", f.ignore, "Leave out the rectangle X,Y,W,H (repeatable)");
   cmd.add_option("--mask", f.mask, "Leave out pixels where this image's first channel is >= 0.5");
+  cmd.add_flag("--ignore-windows", f.ignore_windows,
+               "Compare the pixels from each data window's corner: where the data windows lie and the display windows "
+               "(OpenEXR) are not judged (by default a difference in either fails, and pixels are compared on the data windows' "
+               "union, 0 outside each, as idiff does)");
   cmd.add_option("--metric", f.metric,
                  "pixels (the thresholds above, idiff's rules) or flip: NVIDIA's perceptual FLIP error, judged by --flip-mean, "
                  "--flip-median, --flip-max (none given: mean at most 0.01, weighted median at most 0.3); the heat map is FLIP's error map")
@@ -245,6 +255,8 @@ void add_diff_command(CLI::App& app, int& exit_code) {
   diff->footer(
       "Exit codes: 0 pass, 1 warning, 2 failure, 3 sizes or channel counts differ, 4 a file cannot be read\n"
       "or an output cannot be written. NaN or infinity in either image fails unless both hold the same value.\n"
+      "OpenEXR data windows that differ (where the pixels lie, or how many) fail, and so do display windows\n"
+      "that lie apart (of other sizes, the images' sizes differ), unless --ignore-windows.\n"
       "idiff's one-dash spellings (-fail 0.01) are accepted too.");
   diff->callback([st, &exit_code] {
     // Every output is checked before any work: never an input, never a device, never twice.
@@ -280,7 +292,7 @@ void add_diff_command(CLI::App& app, int& exit_code) {
     }
     try {
       if (!st->out.empty() && (s.max_error > 0 || s.nonfinite > 0 || !st->only_if_different))
-        outputs.write(st->out, encode_image(difference_image(a, b, st->absolute, st->scale), st->out));
+        outputs.write(st->out, encode_image(difference_image(a, b, st->absolute, st->scale, options), st->out));
       if (!st->heat.empty()) write_png(outputs, st->heat, s.flip ? flip_heat : heatmap(a, b, options));
     } catch (const FileError& e) {  // a file problem, not a verdict: exit 4 (1 would read as a warning)
       throw CommandError(kUnreadable, e.what());

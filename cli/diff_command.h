@@ -32,6 +32,7 @@ struct CompareFlags {
   int shift = 0;
   std::vector<std::string> ignore;  // X,Y,W,H
   std::string mask;
+  bool ignore_windows = false;         // --ignore-windows
   int threads = 0;
   std::uint64_t max_pixels = ImageLimits::kDefaultMaxPixels;
   std::string metric = "pixels";       // or "flip"

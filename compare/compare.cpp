@@ -134,6 +134,66 @@ bool any_non_finite(const FloatImage& img) {
   return std::any_of(img.data.begin(), img.data.end(), [](float v) { return !std::isfinite(v); });
 }
 
+// The two images as the rules judge them (compare.h): on the union of their data windows, each
+// 0 outside its own (as ImageBufAlgo::compare in OpenImageIO 2.4 reads them), or, with
+// ignore_windows, each from its own data window's corner. The images themselves where their
+// data windows agree; copies placed on the union where they do not.
+class Aligned {
+ public:
+  Aligned(const FloatImage& a, const FloatImage& b, const CompareOptions& o) : a_(&a), b_(&b) {
+    if (a.channels != b.channels) throw SizeMismatch("images differ in size or channels: " + shape(a) + " versus " + shape(b));
+    const ImageWindow da = a.data_window(), db = b.data_window(), fa = a.display_window(), fb = b.display_window();
+    data_differ = da != db, display_differ = fa != fb;
+    data = to_string(da) + " against " + to_string(db), display = to_string(fa) + " against " + to_string(fb);
+    std::string said = data_differ ? "data windows differ: " + data : "";
+    if (display_differ) said += (said.empty() ? "" : "; ") + std::string("display windows differ: ") + display;
+    x = a.x, y = a.y;
+    if (o.ignore_windows) {
+      if (a.width != b.width || a.height != b.height)
+        throw SizeMismatch("images differ in size or channels: " + shape(a) + " versus " + shape(b) + " (--ignore-windows compares the data windows' pixels)");
+      if (!said.empty()) windows = said + " (not judged: --ignore-windows compares the pixels from each data window's corner)";
+      return;
+    }
+    if (fa.width != fb.width || fa.height != fb.height)
+      throw SizeMismatch(a.display || b.display ? "images differ in size: display windows " + display
+                                                : "images differ in size or channels: " + shape(a) + " versus " + shape(b));
+    windows = said;
+    if (!data_differ) return;
+    const std::int64_t x0 = std::min(da.x, db.x), y0 = std::min(da.y, db.y);
+    const ImageWindow all{x0, y0, std::max(da.x + da.width, db.x + db.width) - x0, std::max(da.y + da.height, db.y + db.height) - y0};
+    if (all.width > INT32_MAX || all.height > INT32_MAX || std::uint64_t(all.width) > o.max_pixels / std::uint64_t(all.height))
+      throw SizeMismatch("data windows differ: " + data + ", and their union, " + to_string(all) + ", holds more pixels than the limit of " +
+                         std::to_string(o.max_pixels) + " (raise it with --max-pixels, or compare the pixels alone with --ignore-windows)");
+    windows += " (compared on their union, " + to_string(all) + ", each image 0 outside its data window)";
+    a_placed_ = placed(a, all), b_placed_ = placed(b, all);
+    x = x0, y = y0;
+  }
+  const FloatImage& a() const { return a_placed_ ? *a_placed_ : *a_; }
+  const FloatImage& b() const { return b_placed_ ? *b_placed_ : *b_; }
+
+  std::int64_t x = 0, y = 0;               // the compared area's corner, in the images' coordinates
+  bool data_differ = false, display_differ = false;
+  std::string data, display;               // "8x8+0+0 against 8x8+20+10"
+  std::string windows;                     // CompareStats::windows
+
+ private:
+  // The image on the area `all` (which holds its data window), 0 elsewhere.
+  static FloatImage placed(const FloatImage& img, const ImageWindow& all) {
+    FloatImage p;
+    p.width = int(all.width), p.height = int(all.height), p.channels = img.channels;
+    p.x = int(all.x), p.y = int(all.y), p.display = img.display, p.channel_names = img.channel_names;
+    const std::size_t row = std::size_t(p.width) * std::size_t(p.channels), from = std::size_t(img.width) * std::size_t(img.channels);
+    p.data.assign(row * std::size_t(p.height), 0.0f);
+    for (int r = 0; r < img.height; ++r)
+      std::copy_n(img.data.begin() + std::ptrdiff_t(from * std::size_t(r)), from,
+                  p.data.begin() + std::ptrdiff_t(row * std::size_t(img.y - all.y + r) + std::size_t(img.x - all.x) * std::size_t(p.channels)));
+    return p;
+  }
+  const FloatImage* a_;
+  const FloatImage* b_;
+  std::optional<FloatImage> a_placed_, b_placed_;
+};
+
 enum class PixelClass : std::uint8_t { Same, Differs, Ignored, Antialiased, Shifted, NonFinite };
 
 // What one band of rows found; bands merge in order, so sums do not depend on threads.
@@ -144,7 +204,8 @@ struct Band {
   std::vector<double> largest;  // min-heap of the largest counted pixel errors
 };
 
-std::vector<PixelClass> classify(const FloatImage& a, const FloatImage& b, const CompareOptions& o,
+// Every pixel of a and b (aligned), whose corner is (ox, oy) in the images' coordinates.
+std::vector<PixelClass> classify(const FloatImage& a, const FloatImage& b, std::int64_t ox, std::int64_t oy, const CompareOptions& o,
                                  std::vector<Band>& bands, int threads, std::size_t keep) {
   constexpr int kRows = 16;
   const int nbands = (a.height + kRows - 1) / kRows;
@@ -168,7 +229,7 @@ std::vector<PixelClass> classify(const FloatImage& a, const FloatImage& b, const
       for (int x = 0; x < a.width; ++x) {
         PixelClass& cls = classes[std::size_t(y) * std::size_t(a.width) + std::size_t(x)];
         bool ignored = o.mask && o.mask->at(x, y, 0) >= 0.5f;
-        for (const Rect& rect : o.ignore) ignored = ignored || rect.contains(x, y);
+        for (const Rect& rect : o.ignore) ignored = ignored || rect.contains(x + ox, y + oy);
         if (ignored) {
           cls = PixelClass::Ignored, ++r.ignored;
           continue;
@@ -214,9 +275,9 @@ std::vector<PixelClass> classify(const FloatImage& a, const FloatImage& b, const
 
 }  // namespace
 
-CompareStats compare_images(const FloatImage& a, const FloatImage& b, const CompareOptions& o, int threads, Image* flip_heat) {
-  if (a.width != b.width || a.height != b.height || a.channels != b.channels)
-    throw SizeMismatch("images differ in size or channels: " + shape(a) + " versus " + shape(b));
+CompareStats compare_images(const FloatImage& image_a, const FloatImage& image_b, const CompareOptions& o, int threads, Image* flip_heat) {
+  const Aligned aligned(image_a, image_b, o);
+  const FloatImage &a = aligned.a(), &b = aligned.b();
   o.thresholds.validate();
   for (const double limit : {o.flip.mean, o.flip.median, o.flip.max})
     if (!(limit >= 0 && limit <= 1) && limit != std::numeric_limits<double>::infinity())
@@ -230,11 +291,12 @@ CompareStats compare_images(const FloatImage& a, const FloatImage& b, const Comp
 
   CompareStats s;
   s.width = a.width, s.height = a.height, s.channels = a.channels;
+  s.x = aligned.x, s.y = aligned.y, s.windows = aligned.windows;
   // Every pixel classified: its errors summed in bands merged in order, so the numbers do not
   // depend on the thread count; the counts follow idiff's definitions (compare.h).
   const bool finite = !any_non_finite(a) && !any_non_finite(b);
   std::vector<Band> bands;
-  classify(a, b, o, bands, threads, t.allow_failures + 1);
+  classify(a, b, aligned.x, aligned.y, o, bands, threads, t.allow_failures + 1);
   Band total;
   std::vector<double> largest;
   for (const Band& r : bands) {
@@ -262,6 +324,7 @@ CompareStats compare_images(const FloatImage& a, const FloatImage& b, const Comp
     s.max_a.push_back(a.at(s.max_x, s.max_y, c));
     s.max_b.push_back(b.at(s.max_x, s.max_y, c));
   }
+  s.max_x += int(aligned.x), s.max_y += int(aligned.y);  // in the images' coordinates, as idiff says it
 
   // Every rule, evaluated and recorded.
   const auto fmt = [](double v) {
@@ -296,14 +359,21 @@ CompareStats compare_images(const FloatImage& a, const FloatImage& b, const Comp
     if (limits.max != std::numeric_limits<double>::infinity()) rule("FLIP max", f.pooled.max, limits.max);
     if (flip_heat) *flip_heat = flip_heatmap(f);
   }
+  if (aligned.data_differ || aligned.display_differ) {  // recorded when they differ, judged unless ignored
+    const std::string ignored = o.ignore_windows ? " (not judged: --ignore-windows)" : "";
+    std::vector<RuleOutcome> windows;
+    if (aligned.data_differ) windows.push_back({"data window", !o.ignore_windows, Verdict::Fail, aligned.data + ignored});
+    if (aligned.display_differ) windows.push_back({"display window", !o.ignore_windows, Verdict::Fail, aligned.display + ignored});
+    s.rules.insert(s.rules.begin(), windows.begin(), windows.end());
+  }
   for (const RuleOutcome& r : s.rules)
     if (r.triggered && int(r.level) > int(s.verdict)) s.verdict = r.level;
   return s;
 }
 
-FloatImage difference_image(const FloatImage& a, const FloatImage& b, bool absolute, float scale) {
-  if (a.width != b.width || a.height != b.height || a.channels != b.channels)
-    throw SizeMismatch("images differ in size or channels: " + shape(a) + " versus " + shape(b));
+FloatImage difference_image(const FloatImage& image_a, const FloatImage& image_b, bool absolute, float scale, const CompareOptions& options) {
+  const Aligned aligned(image_a, image_b, options);
+  const FloatImage &a = aligned.a(), &b = aligned.b();
   FloatImage d = a;
   for (std::size_t i = 0; i < d.data.size(); ++i) {
     const float v = a.data[i] - b.data[i];
@@ -312,12 +382,12 @@ FloatImage difference_image(const FloatImage& a, const FloatImage& b, bool absol
   return d;
 }
 
-Image heatmap(const FloatImage& expected, const FloatImage& actual, const CompareOptions& options) {
-  if (expected.width != actual.width || expected.height != actual.height || expected.channels != actual.channels)
-    throw SizeMismatch("images differ in size or channels: " + shape(expected) + " versus " + shape(actual));
+Image heatmap(const FloatImage& image_expected, const FloatImage& image_actual, const CompareOptions& options) {
+  const Aligned aligned(image_expected, image_actual, options);
+  const FloatImage &expected = aligned.a(), &actual = aligned.b();
   if (options.metric == Metric::Flip) return flip_heatmap(flip(expected, actual, options.ppd));
   std::vector<Band> bands;
-  const auto classes = classify(expected, actual, options, bands, 0, 0);
+  const auto classes = classify(expected, actual, aligned.x, aligned.y, options, bands, 0, 0);
   Image out(expected.width, expected.height);
   for (int y = 0; y < expected.height; ++y)
     for (int x = 0; x < expected.width; ++x) {

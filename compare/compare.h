@@ -18,6 +18,19 @@
 // Vyšniauskas 2009) are counted apart and do not warn or fail; with --shift R, a pixel
 // matches if the other image has a pixel within R that would not warn.
 //
+// Windows (OpenEXR's data and display windows, image.h) are compared as idiff 2.4 compares
+// pixels: on the union of the two data windows, each image 0 outside its own, in the images'
+// own coordinates (where the largest error is, --ignore rectangles; a --mask covers the union).
+// Two rules more than idiff's, recorded only when the windows differ, fail what it passes:
+//   data windows differ (where the pixels are, or how many)      FAIL
+//   display windows differ (where they are)                      FAIL
+// Display windows of different sizes are images of different sizes (SizeMismatch), as two PNGs
+// of different sizes are. With ignore_windows (--ignore-windows) neither rule judges: each
+// image's pixels are compared from its own data window's corner (sizes must then match), in
+// the reference's coordinates. idiff has no such option. Percentages are of the pixels
+// compared (the union), where idiff divides by the first image's count (100% of 64 pixels, of
+// an 8x8 image against itself moved by +20+10, where 64 of the union's 504 differ).
+//
 // NaN and infinity are never "no difference" (idiff 2.4.7 passes them): a value that is
 // not finite in either image fails, whatever the thresholds, unless both images hold the
 // same non-finite value there (both NaN, both +inf or both -inf). Such pixels are counted
@@ -26,6 +39,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <exception>
 #include <filesystem>
 #include <functional>
@@ -85,6 +99,8 @@ struct CompareOptions {
   int shift = 0;                   // positional tolerance in pixels
   std::vector<Rect> ignore;        // rectangles left out
   std::optional<FloatImage> mask;  // pixels with first channel >= 0.5 are left out
+  bool ignore_windows = false;     // compare the data windows' pixels from their corners, judge no window
+  std::uint64_t max_pixels = ImageLimits::kDefaultMaxPixels;  // the union of two data windows at most
 };
 
 enum class Verdict : int { Pass = 0, Warn = 1, Fail = 2 };
@@ -99,6 +115,8 @@ struct RuleOutcome {
 
 struct CompareStats {
   int width = 0, height = 0, channels = 0;
+  std::int64_t x = 0, y = 0;         // the compared area's corner, in the images' coordinates
+  std::string windows;               // how the windows differ, as `kaiten diff` says it; "" when they agree
   double mean_error = 0, rms_error = 0, psnr = std::numeric_limits<double>::infinity(), max_error = 0;
   int max_x = 0, max_y = 0, max_c = 0;
   std::vector<float> max_a, max_b;   // the two pixels where the largest error is
@@ -132,8 +150,9 @@ std::string build_fingerprint();
 CompareStats compare_images(const FloatImage& a, const FloatImage& b, const CompareOptions& options, int threads = 0,
                             Image* flip_heat = nullptr);
 
-// idiff's difference image: a - b (or |a - b|) times scale, as floats.
-FloatImage difference_image(const FloatImage& a, const FloatImage& b, bool absolute, float scale);
+// idiff's difference image: a - b (or |a - b|) times scale, as floats, over the area
+// compare_images compares (the windows as `options` takes them).
+FloatImage difference_image(const FloatImage& a, const FloatImage& b, bool absolute, float scale, const CompareOptions& options = {});
 
 // A heat map a person reads at a glance: a faded grey copy of the reference, differing
 // pixels from yellow (small) to red (large) on a log scale, anti-aliasing excuses in

@@ -200,6 +200,7 @@ void compare_case(ReportCase& c, const FloatImage& expected, const FloatImage& a
                   " pixels over the fail threshold, max error " + num(c.stats->max_error) + " (" + num(c.stats->max_error * 255) +
                   " steps)" + (c.stats->nonfinite ? ", " + std::to_string(c.stats->nonfinite) + " pixels NaN or infinite" : "");
     }
+    if (!c.stats->windows.empty()) c.message += "; " + c.stats->windows;
   } catch (const SizeMismatch& e) {
     c.stats.reset();
     c.status = "fail";

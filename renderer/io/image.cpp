@@ -140,6 +140,8 @@ void check_pnm_header(const std::vector<std::uint8_t>& b, const std::string& nam
 
 template <class T> struct Raster {
   int width = 0, height = 0, channels = 0;
+  int x = 0, y = 0;
+  std::optional<ImageWindow> display;
   std::vector<std::string> channel_names;
   std::vector<T> data;
 };
@@ -241,6 +243,11 @@ template <class T> Raster<T> decode(const FileBytes& file, const ImageLimits& li
         if (problem == oiio_codec::kOutOfMemory) throw std::bad_alloc();  // said by decode_or_say
         if (!problem.empty()) throw ImageError(name + ": " + problem);
         r.width = in.number<std::int32_t>(), r.height = in.number<std::int32_t>(), r.channels = in.number<std::int32_t>();
+        r.x = in.number<std::int32_t>(), r.y = in.number<std::int32_t>();
+        ImageWindow full;
+        full.x = in.number<std::int32_t>(), full.y = in.number<std::int32_t>();
+        full.width = in.number<std::int32_t>(), full.height = in.number<std::int32_t>();
+        if (full.width > 0 && full.height > 0) r.display = full;  // else OpenImageIO knows none: the data window
         const auto names = in.number<std::uint64_t>();
         for (std::uint64_t i = 0; i < names && i < 64; ++i) r.channel_names.push_back(in.text());
         r.data = in.values<T>();
@@ -295,6 +302,8 @@ FloatImage decode_float_image(const FileBytes& file, const ImageLimits& limits) 
   FloatImage img;
   img.width = r.width, img.height = r.height, img.channels = r.channels;
   img.channel_names = std::move(r.channel_names), img.data = std::move(r.data);
+  img.x = r.x, img.y = r.y;
+  if (r.display && *r.display != img.data_window()) img.display = r.display;
   return img;
 }
 
@@ -319,6 +328,11 @@ FloatImage read_float_image(const std::filesystem::path& path, const ImageLimits
 
 Image read_image(const std::filesystem::path& path, const ImageLimits& limits) {
   return decode_image(read_file(path, "image", limits.max_file_bytes()), limits);
+}
+
+std::string to_string(const ImageWindow& w) {
+  const auto signed_ = [](std::int64_t v) { return (v < 0 ? "-" : "+") + std::to_string(v < 0 ? -v : v); };
+  return std::to_string(w.width) + "x" + std::to_string(w.height) + signed_(w.x) + signed_(w.y);
 }
 
 FloatImage to_float_image(const Image& rgba8) {

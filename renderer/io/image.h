@@ -18,6 +18,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -49,14 +50,32 @@ struct Image {
   friend bool operator==(const Image&, const Image&) = default;
 };
 
+// A rectangle of pixel coordinates (x right, y down), as OpenEXR's windows and OpenImageIO's
+// ImageSpec give them: its corner and its size.
+struct ImageWindow {
+  std::int64_t x = 0, y = 0, width = 0, height = 0;
+  friend bool operator==(const ImageWindow&, const ImageWindow&) = default;
+};
+// oiiotool's geometry: "8x8+20+10", "8x8-4+0".
+std::string to_string(const ImageWindow& w);
+
 // Pixels as floats on [0, 1] for 8-bit sources (any range for float files), channels
 // interleaved, rows top to bottom.
+//
+// The pixels are the data window: width x height from (x, y). The display window ("full" in
+// OpenImageIO) is the area the image means to show; OpenEXR keeps both, and either may hold
+// the other, overlap it or lie apart from it. Formats without windows (PNG, and any image
+// kaiten makes) have the data window at 0,0 and the display window equal to it.
 struct FloatImage {
   int width = 0, height = 0, channels = 0;
   std::vector<float> data;
   std::vector<std::string> channel_names;
-  float at(int x, int y, int c) const {
-    return data[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * std::size_t(channels) + std::size_t(c)];
+  int x = 0, y = 0;                    // the data window's corner
+  std::optional<ImageWindow> display;  // none: the data window
+  ImageWindow data_window() const { return {x, y, width, height}; }
+  ImageWindow display_window() const { return display ? *display : data_window(); }
+  float at(int px, int py, int c) const {  // (px, py) from the data window's corner
+    return data[(std::size_t(py) * std::size_t(width) + std::size_t(px)) * std::size_t(channels) + std::size_t(c)];
   }
 };
 

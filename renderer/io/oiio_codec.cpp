@@ -71,6 +71,8 @@ void decode_into(const std::vector<std::uint8_t>& bytes, const std::string& exte
     throw Problem{"declares tiles of " + std::to_string(spec.tile_width) + "x" + std::to_string(spec.tile_height) +
                   " pixels, more than the limit of " + std::to_string(max_pixels)};
   out.width = spec.width, out.height = spec.height, out.channels = spec.nchannels;
+  out.x = spec.x, out.y = spec.y;
+  out.full_x = spec.full_x, out.full_y = spec.full_y, out.full_width = spec.full_width, out.full_height = spec.full_height;
   out.names.assign(spec.channelnames.begin(), spec.channelnames.end());
   const OIIO::TypeDesc type = eight_bit ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT;
   const std::size_t sample = eight_bit ? 1 : sizeof(float);

@@ -17,6 +17,8 @@ namespace kaiten::oiio_codec {
 
 struct Decoded {
   int width = 0, height = 0, channels = 0;
+  int x = 0, y = 0;                                             // the data window's corner
+  int full_x = 0, full_y = 0, full_width = 0, full_height = 0;  // the display window
   std::vector<std::string> names;
   std::vector<float> floats;        // when asked for floats
   std::vector<std::uint8_t> bytes;  // when asked for 8-bit samples

@@ -26,7 +26,7 @@ namespace kaiten::oiio_process {
 
 constexpr int kSocket = 3;                       // the program's end of the socket
 constexpr unsigned kCpuSeconds = 300;            // a request's processor time at most
-constexpr const char* kHello = "kaiten-oiio 2";  // what the program says first: its name and protocol
+constexpr const char* kHello = "kaiten-oiio 3";  // what the program says first: its name and protocol
 constexpr const char* kProgram = "kaiten-oiio";
 
 // One request: `ask` writes it, `take` reads the answer (at most max_answer bytes), throwing

@@ -1,7 +1,8 @@
 // kaiten-oiio: the program that holds OpenImageIO for kaiten (oiio_codec.h). kaiten starts it
 // with a socket as file descriptor 3 (oiio_process.cpp) and asks it, one request at a time:
 //   'D' decode: the file's bytes, extension, format, pixel limit, 8-bit or float
-//       -> the problem, then width, height, channels, channel names and the samples
+//       -> the problem, then width, height, channels, the data window's corner, the display
+//          window (corner and size), channel names and the samples
 //   'E' encode: the float samples, width, height, channels, extension -> the problem, the bytes
 //   'W' writer: an extension -> the problem, the format's name
 // It first says who it is (kHello), and ends when kaiten closes the socket or ends itself.
@@ -105,6 +106,7 @@ void answer(char op, wire::In& in, wire::Out& out) {
     out.text(problem);
     if (problem.empty()) {
       out.number(std::int32_t(d.width)), out.number(std::int32_t(d.height)), out.number(std::int32_t(d.channels));
+      for (const int v : {d.x, d.y, d.full_x, d.full_y, d.full_width, d.full_height}) out.number(std::int32_t(v));
       out.number(std::uint64_t(d.names.size()));
       for (const std::string& n : d.names) out.text(n);
       if (eight_bit) out.values(d.bytes);

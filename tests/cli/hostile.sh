@@ -461,4 +461,35 @@ extreme_magnitudes() {
   run 64 "the zero quaternion is not a rotation" -- "$K" quat show q:0,0,0,0
 }
 
+# OpenEXR data windows (tests/data/windows): the same pixels with `oiiotool --origin +20+10`
+# passed (exit 0) where idiff fails (exit 2), a hostile tester's finding. They fail now, the
+# line saying what differs; display windows that lie apart fail too (idiff passes them), and
+# --ignore-windows compares the pixels alone.
+def exr_windows_are_compared
+exr_windows_are_compared() {
+  local W=$DATA/windows out rc
+  out=$("$K" diff "$W/base.exr" "$W/origin.exr"); rc=$?
+  [[ $rc == 2 ]] || fail "a moved data window: exit $rc, expected 2"$'\n'"$out"
+  [[ $out == *$'\n  data windows differ: 8x8+0+0 against 8x8+20+10 ('* ]] || fail "the diff does not say the data windows differ: $out"
+  [[ $out == *"FAILURE by data window: 8x8+0+0 against 8x8+20+10"* && $out == *"Max error  = 1 @ (4, 0, R)"* ]] || fail "not judged as idiff compares: $out"
+  if command -v idiff >/dev/null; then  # the behaviour mirrored, where idiff is installed
+    idiff -q "$W/base.exr" "$W/origin.exr" >/dev/null 2>&1; rc=$?
+    [[ $rc == 2 ]] || fail "idiff exits $rc on a moved data window: the premise changed"
+  fi
+  out=$("$K" diff "$W/origin.exr" "$W/moved.exr"); rc=$?
+  [[ $rc == 2 && $out == *"display windows differ: 8x8+0+0 against 8x8+20+10"* ]] || fail "display windows apart: exit $rc: $out"
+  out=$("$K" diff "$W/base.exr" "$W/display.exr"); rc=$?
+  [[ $rc == 3 && $out == *"images differ in size: display windows 8x8+0+0 against 16x16+0+0"* ]] || fail "display windows of other sizes: exit $rc: $out"
+  for f in origin moved display; do
+    out=$("$K" diff --ignore-windows "$W/base.exr" "$W/$f.exr"); rc=$?
+    [[ $rc == 0 && $out == *"(not judged: --ignore-windows"* ]] || fail "--ignore-windows against $f.exr: exit $rc: $out"
+  done
+  out=$("$K" diff --json "$W/base.exr" "$W/cropped.exr"); rc=$?
+  [[ $rc == 2 && $out == *'"windows": "data windows differ: 8x8+0+0 against 6x8+0+0'* ]] || fail "--json on a cropped data window: exit $rc: $out"
+  mkdir g r && cp "$W/base.exr" g/f.exr && cp "$W/origin.exr" r/f.exr
+  out=$("$K" verify r --golden g 2>&1); rc=$?
+  [[ $rc != 0 && $out == *"data windows differ: 8x8+0+0 against 8x8+20+10"* ]] || fail "verify of a moved data window: exit $rc: $out"
+  "$K" verify r --golden g --ignore-windows >/dev/null 2>&1 || fail "verify --ignore-windows failed"
+}
+
 run_cases "$@"

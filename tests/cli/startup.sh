@@ -100,7 +100,7 @@ a_crash_is_said_and_the_program_started_again() {
     echo '#!/usr/bin/env bash'
     echo "[[ -e '$PWD/crashed' ]] && exec '$real'"
     echo "touch '$PWD/crashed'"
-    echo "printf '\\x0d\\x00\\x00\\x00\\x00\\x00\\x00\\x00kaiten-oiio 2' >&3"
+    echo "printf '\\x0d\\x00\\x00\\x00\\x00\\x00\\x00\\x00kaiten-oiio 3' >&3"
     echo 'head -c 1 <&3 >/dev/null'
     echo 'kill -SEGV $$'
   } >crashing
@@ -114,7 +114,7 @@ a_crash_is_said_and_the_program_started_again() {
   # Ended by someone else's signal, the program is not said to have found the file damaged.
   {
     echo '#!/usr/bin/env bash'
-    echo "printf '\\x0d\\x00\\x00\\x00\\x00\\x00\\x00\\x00kaiten-oiio 2' >&3"
+    echo "printf '\\x0d\\x00\\x00\\x00\\x00\\x00\\x00\\x00kaiten-oiio 3' >&3"
     echo 'head -c 1 <&3 >/dev/null'
     echo 'kill -KILL $$'
   } >killed
@@ -132,7 +132,7 @@ def a_program_that_never_reads_is_ended
 a_program_that_never_reads_is_ended() {
   {
     echo '#!/usr/bin/env bash'
-    echo "printf '\\x0d\\x00\\x00\\x00\\x00\\x00\\x00\\x00kaiten-oiio 2' >&3"
+    echo "printf '\\x0d\\x00\\x00\\x00\\x00\\x00\\x00\\x00kaiten-oiio 3' >&3"
     echo "echo \$\$ >'$PWD/pid'"
     echo 'exec sleep 600'  # holds its end of the socket, reads nothing
   } >deaf

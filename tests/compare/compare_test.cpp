@@ -340,3 +340,95 @@ TEST_CASE("compare: NaN and infinity read from PFM files", "[compare][nonfinite]
   CHECK(compare_images(finite, inf, {}).verdict == Verdict::Fail);
   CHECK(compare_images(inf, inf, {}).verdict == Verdict::Pass);
 }
+
+namespace {
+FloatImage windowed(const std::string& name) {
+  return read_float_image(std::filesystem::path(KAITEN_TEST_DATA_DIR) / "data" / "windows" / name);
+}
+}  // namespace
+
+// tests/data/windows: one 8x8 checker with its windows moved; idiff 2.4.7's numbers beside.
+TEST_CASE("compare: data windows that differ fail, the pixels compared on their union as idiff does", "[compare][windows]") {
+  const FloatImage base = windowed("base.exr");
+  const auto s = compare_images(base, windowed("origin.exr"), {});
+  CHECK(s.verdict == Verdict::Fail);
+  CHECK(rule(s, "data window").triggered);
+  CHECK(rule(s, "data window").detail == "8x8+0+0 against 8x8+20+10");
+  CHECK(s.windows == "data windows differ: 8x8+0+0 against 8x8+20+10 (compared on their union, 28x18+0+0, each image 0 outside its data window)");
+  CHECK(s.width == 28);
+  CHECK(s.height == 18);
+  CHECK(s.pixels == 28 * 18);
+  CHECK(s.fail_pixels == 64);                     // idiff: 64 pixels, "(100%)" of the first image's 64
+  CHECK(s.mean_error == Approx(0.126984).epsilon(1e-5));  // idiff: Mean error = 0.126984
+  CHECK(s.max_x == 4);                            // idiff: Max error = 1 @ (4, 0, R)
+  CHECK(s.max_y == 0);
+
+  const auto cropped = compare_images(base, windowed("cropped.exr"), {});
+  CHECK(cropped.verdict == Verdict::Fail);
+  CHECK(rule(cropped, "data window").detail == "8x8+0+0 against 6x8+0+0");
+  CHECK(cropped.fail_pixels == 8);                // idiff: 8 pixels (12.5%)
+  CHECK(cropped.mean_error == Approx(0.125));     // idiff: Mean error = 0.125
+  CHECK(cropped.max_x == 6);                      // idiff: @ (6, 0, R)
+
+  // Where idiff passes: the same pixels in the same place, the display windows apart.
+  const auto display = compare_images(windowed("origin.exr"), windowed("moved.exr"), {});
+  CHECK(display.verdict == Verdict::Fail);
+  CHECK(display.max_error == 0);
+  CHECK(rule(display, "display window").triggered);
+  CHECK(display.windows == "display windows differ: 8x8+0+0 against 8x8+20+10");
+  CHECK(display.max_x == 20);                     // in the images' coordinates
+  // Display windows of other sizes are images of other sizes (idiff passes these too).
+  CHECK_THROWS_WITH(compare_images(base, windowed("display.exr"), {}),
+                    "images differ in size: display windows 8x8+0+0 against 16x16+0+0");
+  // The same windows compare as before, nothing said.
+  const auto same = compare_images(windowed("moved.exr"), windowed("moved.exr"), {});
+  CHECK(same.verdict == Verdict::Pass);
+  CHECK(same.windows.empty());
+  CHECK(same.rules.size() == 5);
+}
+
+TEST_CASE("compare: --ignore-windows compares the pixels from each data window's corner", "[compare][windows]") {
+  CompareOptions o;
+  o.ignore_windows = true;
+  const FloatImage base = windowed("base.exr");
+  for (const char* other : {"origin.exr", "moved.exr", "display.exr"}) {
+    CAPTURE(other);
+    const auto s = compare_images(base, windowed(other), o);
+    CHECK(s.verdict == Verdict::Pass);
+    CHECK(s.max_error == 0);
+    CHECK(s.windows.find("(not judged: --ignore-windows") != std::string::npos);
+    for (const RuleOutcome& r : s.rules) CHECK_FALSE(r.triggered);
+  }
+  CHECK(compare_images(base, windowed("origin.exr"), o).windows ==
+        "data windows differ: 8x8+0+0 against 8x8+20+10 (not judged: --ignore-windows compares the pixels from each data window's corner)");
+  CHECK_THROWS_AS(compare_images(base, windowed("cropped.exr"), o), SizeMismatch);  // 8x8 against 6x8 pixels
+}
+
+TEST_CASE("compare: windows far apart are refused past the pixel limit, and coordinates are the images'", "[compare][windows]") {
+  FloatImage a = solid(4, 4, 1, 0.5f), b = a;
+  b.x = 1 << 30;
+  CHECK_THROWS_WITH(compare_images(a, b, {}), Catch::Contains("data windows differ: 4x4+0+0 against 4x4+1073741824+0, and their union, "
+                                                              "1073741828x4+0+0, holds more pixels than the limit of 67108864"));
+  CompareOptions o;
+  o.ignore_windows = true;
+  CHECK(compare_images(a, b, o).verdict == Verdict::Pass);
+  // Both at +20+10: one pixel differs at (21, 11) of the images, (1, 1) of their pixels.
+  a.x = b.x = 20, a.y = b.y = 10;
+  at(b, 1, 1, 0) = 0.9f;
+  const auto s = compare_images(a, b, {});
+  CHECK(s.windows.empty());
+  CHECK(s.max_x == 21);
+  CHECK(s.max_y == 11);
+  o = {};
+  o.ignore = {{21, 11, 1, 1}};
+  CHECK(compare_images(a, b, o).verdict == Verdict::Pass);
+  // The difference image and the heat map cover the union.
+  b.x = 22;
+  const FloatImage d = difference_image(a, b, false, 1);
+  CHECK(d.width == 6);
+  CHECK(d.height == 4);
+  CHECK(d.x == 20);
+  CHECK(d.at(0, 0, 0) == Approx(0.5f));   // a alone
+  CHECK(d.at(5, 0, 0) == Approx(-0.5f));  // b alone
+  CHECK(heatmap(a, b, {}).width == 6);
+}

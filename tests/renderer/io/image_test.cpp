@@ -113,3 +113,17 @@ TEST_CASE("texture: nearest and bilinear sampling, wrapping, rows upside down", 
   CHECK(Texture::load(path, Encoding::Raw).sample({0.5f, 0.5f}, Filter::Nearest).x == Approx(188 / 255.0f));
   CHECK_THROWS_WITH(Texture::load(temp_dir() / "absent.png"), Catch::Contains("absent.png: no such file"));
 }
+
+TEST_CASE("read_float_image: an OpenEXR's data and display windows are kept", "[image][windows]") {
+  const auto windows = [](const std::string& name) {
+    const FloatImage img = read_float_image(std::filesystem::path(KAITEN_TEST_DATA_DIR) / "data" / "windows" / name);
+    return std::pair{img.data_window(), img.display_window()};
+  };
+  CHECK(windows("base.exr") == std::pair{ImageWindow{0, 0, 8, 8}, ImageWindow{0, 0, 8, 8}});
+  CHECK(windows("origin.exr") == std::pair{ImageWindow{20, 10, 8, 8}, ImageWindow{0, 0, 8, 8}});
+  CHECK(windows("display.exr") == std::pair{ImageWindow{0, 0, 8, 8}, ImageWindow{0, 0, 16, 16}});
+  CHECK(windows("moved.exr") == std::pair{ImageWindow{20, 10, 8, 8}, ImageWindow{20, 10, 8, 8}});
+  CHECK(windows("cropped.exr") == std::pair{ImageWindow{0, 0, 6, 8}, ImageWindow{0, 0, 8, 8}});
+  CHECK(to_string(ImageWindow{-4, 3, 8, 6}) == "8x6-4+3");
+  CHECK(to_float_image(Image(3, 2)).display_window() == ImageWindow{0, 0, 3, 2});  // no window of its own
+}
