@@ -204,23 +204,49 @@ std::string random_suffix() {
 
 }  // namespace
 
+namespace {
+
+// The folder a target resolved into, opened one component at a time with O_NOFOLLOW: every
+// name of it is a real folder now (the path was resolved, links and all, so a link in it is
+// one swapped in since). The temporary is made, and renamed into place, through this
+// descriptor: a folder replaced by a link a moment after the last check is never written
+// through, and a folder moved away takes the file with it, where its frames are.
+int open_folder_nofollow(const fs::path& folder, const fs::path& shown) {
+  int fd = ::open("/", O_PATH | O_DIRECTORY | O_CLOEXEC);
+  for (const fs::path& part : folder.relative_path()) {
+    if (fd < 0) break;
+    const int next = ::openat(fd, part.c_str(), O_PATH | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    const int e = errno;
+    ::close(fd);
+    fd = next, errno = e;
+  }
+  if (fd < 0)
+    throw FileError(shown.string() + ": not written: " + quoted(folder) + (errno == ELOOP || errno == ENOTDIR
+                                                                               ? " was replaced by a link or a file while kaiten was writing"
+                                                                               : " cannot be opened: " + errno_text(errno)));
+  return fd;
+}
+
+}  // namespace
+
 // A temporary file beside a target, registered for cleanup until committed or destroyed.
 class Temporary {
  public:
-  Temporary(const fs::path& folder, const fs::path& shown) : shown_(shown) {
+  Temporary(const fs::path& folder, const fs::path& shown) : shown_(shown), dir_fd_(open_folder_nofollow(folder, shown)) {
     install_handlers();
     std::string ext = shown.extension().string();  // OpenImageIO and people recognise the kind
     if (ext.size() > 16) ext.clear();
     for (int attempt = 0; attempt < 100; ++attempt) {
-      path_ = folder / (".kaiten-" + random_suffix() + ext);
-      if (path_.native().size() >= PATH_MAX) throw FileError(shown.string() + ": the folder's path is too long to write in");
+      name_ = ".kaiten-" + random_suffix() + ext;
+      path_ = folder / name_;
+      if (path_.native().size() >= PATH_MAX) fail(FileError(shown.string() + ": the folder's path is too long to write in"));
       const SignalsHeld held;
       const int slot = claim_slot(path_.native());  // before the file: a handler on another thread waits for it
       if (stopping.load(std::memory_order_seq_cst)) {
         slots[slot].state.store(kFree, std::memory_order_release);
-        throw FileError(shown.string() + ": not written: a signal is ending kaiten");
+        fail(FileError(shown.string() + ": not written: a signal is ending kaiten"));
       }
-      fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0666);
+      fd_ = ::openat(dir_fd_, name_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0666);
       slots[slot].state.store(fd_ >= 0 ? kLive : kFree, std::memory_order_release);
       if (fd_ >= 0) {
         slot_ = slot;
@@ -230,19 +256,19 @@ class Temporary {
         if (lock_fd_ >= 0) ::flock(lock_fd_, LOCK_EX | LOCK_NB);
         return;
       }
-      if (errno != EEXIST)
-        throw FileError(shown.string() + ": cannot create a file in " + quoted(folder) + ": " + errno_text(errno));
+      if (errno != EEXIST) fail(FileError(shown.string() + ": cannot create a file in " + quoted(folder) + ": " + errno_text(errno)));
     }
-    throw FileError(shown.string() + ": cannot find a free temporary name in " + quoted(folder));
+    fail(FileError(shown.string() + ": cannot find a free temporary name in " + quoted(folder)));
   }
   ~Temporary() {
     if (fd_ >= 0) ::close(fd_);
     if (slot_ >= 0) {
       const SignalsHeld held;
-      ::unlink(path_.c_str());
+      ::unlinkat(dir_fd_, name_.c_str(), 0);
       slots[slot_].state.store(kFree, std::memory_order_release);
     }
     if (lock_fd_ >= 0) ::close(lock_fd_);  // after the unlink or the rename: never a live temporary unlocked
+    ::close(dir_fd_);
   }
   Temporary(const Temporary&) = delete;
   Temporary& operator=(const Temporary&) = delete;
@@ -252,9 +278,8 @@ class Temporary {
   // Refuses a temporary that is no longer the file kaiten made: renamed away, or replaced
   // (by a link, say) while another program wrote it.
   void check_unmoved() const {
-    struct stat mine {};
-    const auto named = stat_of(path_, false);
-    if (fd_ < 0 || ::fstat(fd_, &mine) != 0 || !named || id_of(*named) != id_of(mine))
+    struct stat mine {}, named {};
+    if (fd_ < 0 || ::fstat(fd_, &mine) != 0 || ::fstatat(dir_fd_, name_.c_str(), &named, AT_SYMLINK_NOFOLLOW) != 0 || id_of(named) != id_of(mine))
       throw FileError(shown_.string() + ": its temporary " + quoted(path_) + " was moved or replaced while it was written; left alone");
   }
   void write_all(std::span<const std::uint8_t> bytes) {
@@ -276,18 +301,26 @@ class Temporary {
   }
   // Rename over `target`, refusing at the last moment if something not a regular file
   // has appeared there.
+  // `target` is a name in the temporary's folder (resolved by Outputs).
   void commit(const fs::path& target) {
     const SignalsHeld held;
-    if (const auto st = stat_of(target, false); st && !S_ISREG(st->st_mode) && !S_ISLNK(st->st_mode))
-      throw FileError(shown_.string() + ": became " + kind_of(st->st_mode) + " while kaiten was writing; left alone");
-    if (::rename(path_.c_str(), target.c_str()) != 0)
+    const std::string name = target.filename().string();
+    if (struct stat st {}; ::fstatat(dir_fd_, name.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0 && !S_ISREG(st.st_mode) && !S_ISLNK(st.st_mode))
+      throw FileError(shown_.string() + ": became " + kind_of(st.st_mode) + " while kaiten was writing; left alone");
+    if (::renameat(dir_fd_, name_.c_str(), dir_fd_, name.c_str()) != 0)
       throw FileError(shown_.string() + ": cannot move the finished file into place: " + errno_text(errno));
     slots[slot_].state.store(kFree, std::memory_order_release);
     slot_ = -1;
   }
 
  private:
+  [[noreturn]] void fail(const FileError& e) {
+    ::close(dir_fd_);  // the destructor does not run for a constructor that throws
+    throw e;
+  }
   fs::path shown_, path_;
+  std::string name_;  // path_'s name in dir_fd_
+  int dir_fd_;
   int fd_ = -1, slot_ = -1, lock_fd_ = -1;
 };
 
