@@ -111,6 +111,8 @@ void run_figures(const FiguresOptions& o) {
   for (const fs::path& file : scenes::scene_files(o.scenes)) {
     if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), file.stem().string()) == o.only.end()) continue;
     Figure f{file, scenes::load_scene(file, {}, o.lang)};
+    if (f.scene.name == "index.html")  // its frames' folder would stand where the gallery's page goes
+      throw InputError(file.string() + ": a figure named index.html would put its frames' folder where the gallery's page goes; rename the scene file");
     if (f.scene.figure.title.empty()) throw CommandError(1, file.string() + ": has no [figure] table (title, summary, article) for the gallery");
     figures.push_back(std::move(f));
   }

@@ -74,7 +74,7 @@ void check_junit(const VerifyOptions& o) {
 void add_inputs(const VerifyOptions& o, VerifyRequest& r) {
   if (o.inputs.empty() == o.scenes.empty()) throw InputError("verify: give rendered images (or folders), or --scenes FOLDER: one of them");
   if (o.scenes.empty()) {
-    r.inputs = verify_inputs(std::vector<fs::path>(o.inputs.begin(), o.inputs.end()), r.report_missing, &r.skipped_report_folders);
+    r.inputs = verify_inputs(std::vector<fs::path>(o.inputs.begin(), o.inputs.end()), r.report_missing, &r.unseen_folders);
     for (const std::string& in : o.inputs)
       if (path_kind(in) == PathKind::Folder) r.render_folders.push_back(in);
     return;
@@ -92,8 +92,9 @@ void add_inputs(const VerifyOptions& o, VerifyRequest& r) {
     r.also_inputs.push_back(o.scenes);
     r.missing_under = fs::path(o.scenes).stem().string() + "/";  // one scene file answers for its own golden folder only
   } else {
-    for (const auto& e : fs::recursive_directory_iterator(o.scenes))
-      if (!is_temporary_name(e.path().filename().native())) r.also_inputs.push_back(e.path());
+    std::error_code ec;  // a link that loops, or a folder that cannot be read, is no input: never an error of the walk's own words
+    for (auto it = fs::recursive_directory_iterator(o.scenes, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
+      if (!is_temporary_name(it->path().filename().native())) r.also_inputs.push_back(it->path());
   }
 }
 

@@ -276,6 +276,21 @@ ReportWriter::ReportWriter(Outputs& outputs, const fs::path& path) : outputs_(ou
   if (const PathKind kind = path_kind(images_); kind != PathKind::Missing && kind != PathKind::Folder)
     throw FileError(images_.string() + ": the report's images go there, and it is " + describe_path(images_) + ", not a folder");
   run_ = free_run_prefix(images_);
+  was_marked_ = path_kind(images_ / kReportImagesMark) == PathKind::RegularFile;
+  made_folder_ = path_kind(images_) == PathKind::Missing;
+}
+
+ReportWriter::~ReportWriter() {
+  if (finished_) return;
+  for (const std::string& name : written_) {
+    if (name == kReportImagesMark && was_marked_) continue;
+    try {
+      outputs_.remove(images_ / name, images_);
+    } catch (const FileError&) {  // left as it is; the run's own error is the one said
+    }
+  }
+  std::error_code ec;
+  if (made_folder_) fs::remove(images_, ec);  // only while empty
 }
 
 std::string ReportWriter::write_image(const std::string& name, std::span<const std::uint8_t> bytes) {
@@ -360,9 +375,11 @@ void ReportWriter::finish(std::vector<ReportCase> cases, const CompareOptions& o
             "</div></details>\n";
   html += "<dialog id=\"full\"><p></p><img alt=\"full size\"></dialog>\n<script>" + std::string(kScript) + "</script>\n</body></html>\n";
   outputs_.write(file_, html);
-  // An earlier report's images (kaiten's names) that this one did not write.
+  finished_ = true;
+  // An earlier report's images (kaiten's names) that this one did not write, in a folder an
+  // earlier report marked.
   std::error_code ec;
-  for (auto it = fs::directory_iterator(images_, ec); !ec && it != fs::directory_iterator(); it.increment(ec)) {
+  for (auto it = fs::directory_iterator(images_, ec); was_marked_ && !ec && it != fs::directory_iterator(); it.increment(ec)) {
     const std::string name = it->path().filename().string();
     std::error_code kind;
     if (!written_.count(name) && is_report_image_name(name) && it->symlink_status(kind).type() == fs::file_type::regular)

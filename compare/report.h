@@ -16,7 +16,9 @@
 // run number of its own (rN-0000-expected.png), one no file in the folder has yet: the page an
 // earlier report wrote keeps showing its own images until this run's page replaces it, so a
 // report killed part way never shows one run's images under another's cases. Images an
-// earlier report left in that folder (kaiten's own names only) are removed once the page is.
+// earlier report left in that folder (kaiten's own names only, and only in a folder that
+// held the mark already: a user's folder of images is not an earlier report's) are removed
+// once the page is.
 #pragma once
 
 #include <filesystem>
@@ -73,6 +75,12 @@ class ReportWriter {
   // Plans the page before the work: `path` is a .html file, or a folder (made if missing)
   // that receives index.html. Throws FileError.
   ReportWriter(Outputs& outputs, const std::filesystem::path& path);
+  // A report that did not finish (its run failed: a full disk, an image it cannot write)
+  // takes its own images away again, and its mark where it made the folder's; the earlier
+  // page, if any, stays whole.
+  ~ReportWriter();
+  ReportWriter(const ReportWriter&) = delete;
+  ReportWriter& operator=(const ReportWriter&) = delete;
   const std::filesystem::path& file() const { return file_; }
   const std::filesystem::path& images_folder() const { return images_; }
 
@@ -96,6 +104,9 @@ class ReportWriter {
   std::string images_rel_;          // the images folder as the page links it
   std::set<std::string> written_;   // file names written into images_
   std::string run_;                 // "r3-": the prefix of this run's image names
+  bool was_marked_ = false;         // the folder held a report's mark before: its kaiten-named images are a report's
+  bool made_folder_ = false;        // the images folder was not there: this run makes it
+  bool finished_ = false;
   int next_ = 0;
 };
 

@@ -122,7 +122,7 @@ Goldens list_goldens(const fs::path& folder, const std::optional<std::string>& o
   if (only) {  // one golden file: its folder's files beside it, not the tree under it
     std::error_code ec;
     for (auto it = fs::directory_iterator(folder, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
-      if (it->is_regular_file() && is_image(it->path()) && !is_temporary_name(it->path().filename().native()))
+      if (std::error_code kind; it->is_regular_file(kind) && is_image(it->path()) && !is_temporary_name(it->path().filename().native()))
         add(it->path().filename().generic_string(), it->path());
     if (ec) throw CommandError(kUnreadable, folder.string() + ": cannot list the folder: " + ec.message());
   } else {
@@ -345,21 +345,30 @@ std::vector<VerifyInput> images_under(const fs::path& folder, std::vector<fs::pa
     return found;
   }
   for (auto it = fs::recursive_directory_iterator(folder, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    const fs::path& p = it->path();
+    if (is_temporary_name(p.filename().native())) continue;
     std::error_code kind;
-    if (it->is_directory(kind) && is_report_images(it->path())) {
-      if (skipped) skipped->push_back(it->path());
+    const fs::file_status link = it->symlink_status(kind);
+    if (!kind && fs::is_directory(link) && is_report_images(p)) {
+      if (skipped) skipped->push_back(p);
       it.disable_recursion_pending();
       continue;
     }
-    if (it->is_regular_file() && is_image(it->path()) && !is_temporary_name(it->path().filename().native()))
-      found.push_back({it->path().lexically_relative(folder).generic_string(), it->path(), {}});
+    if (!is_image(p)) {  // a link to a folder is not followed; its images are not seen
+      if (!kind && fs::is_symlink(link) && fs::is_directory(fs::status(p, kind)) && skipped) skipped->push_back(p);
+      continue;
+    }
+    // An image's name on anything else (a FIFO, a folder, a link that leads nowhere or loops)
+    // is an image that cannot be read: its case says so, and its golden is never unused.
+    if (!kind && fs::is_directory(link)) it.disable_recursion_pending();
+    found.push_back({p.lexically_relative(folder).generic_string(), p, {}});
   }
   if (ec) throw CommandError(kUnreadable, folder.string() + ": cannot list the folder: " + ec.message());
   std::sort(found.begin(), found.end(), [](const VerifyInput& a, const VerifyInput& b) { return a.rel < b.rel; });
   return found;
 }
 
-std::vector<VerifyInput> verify_inputs(const std::vector<fs::path>& paths, bool& any_folder, std::vector<fs::path>* skipped_report_folders) {
+std::vector<VerifyInput> verify_inputs(const std::vector<fs::path>& paths, bool& any_folder, std::vector<fs::path>* unseen_folders) {
   std::vector<VerifyInput> inputs;
   for (const fs::path& p : paths) {
     const PathKind kind = path_kind(p);
@@ -368,7 +377,7 @@ std::vector<VerifyInput> verify_inputs(const std::vector<fs::path>& paths, bool&
         throw InputError("verify: '" + p.string() + "' holds " + kReportImagesMark +
                          ", the mark of a verify report's images: they are not renders (give the folder the renders were written to)");
       any_folder = true;
-      const auto found = images_under(p, skipped_report_folders);
+      const auto found = images_under(p, unseen_folders);
       inputs.insert(inputs.end(), found.begin(), found.end());
     } else if (kind == PathKind::RegularFile) {
       inputs.push_back({p.filename().generic_string(), p, {}});
@@ -512,8 +521,8 @@ ReportCase unmatched_case(const VerifyRequest& r, const std::string& key, const 
                                                    : "no golden here, only " + alone + ", and no render stands for it";
   } else if (r.update && r.prune) {
     try {
-      for (const auto& [n, path] : e.alternates) outputs.remove(path, path.parent_path());
-      if (path_kind(e.path) != PathKind::Missing) outputs.remove(e.path, e.path.parent_path());
+      for (const auto& [n, path] : e.alternates) outputs.remove(path, path.parent_path(), r.golden);
+      if (path_kind(e.path) != PathKind::Missing) outputs.remove(e.path, e.path.parent_path(), r.golden);
       c.status = "pruned", c.message = alone.empty() ? "removed" + also + ": no render stands for it"
                                                      : "removed " + alone + " (the golden was not there): no render stands for it";
     } catch (const FileError& err) {
@@ -564,10 +573,17 @@ void check_prune(const VerifyRequest& r, std::size_t pruned) {
   if (r.inputs.empty())
     throw CommandError(kFailed, "verify: --prune: no rendered image was found, so every golden (" + std::to_string(pruned) +
                                     ") would be removed; a render step that failed looks like this" + nothing);
-  if (!r.skipped_report_folders.empty())
-    throw CommandError(kFailed, "verify: --prune: " + r.skipped_report_folders.front().string() + " holds " + kReportImagesMark +
-                                    ", the mark of a verify report's images, so its images were not taken for renders and the goldens "
-                                    "they stand for cannot be told unused; move the report out of the renders' folder" + nothing);
+  if (!r.report_missing)
+    throw CommandError(kFailed, "verify: --prune: the renders were given as files, which show no golden unused (" + std::to_string(pruned) +
+                                    " would be removed); give the folder the renders are in" + nothing);
+  if (!r.unseen_folders.empty()) {
+    const fs::path& f = r.unseen_folders.front();
+    throw CommandError(kFailed, "verify: --prune: " + f.string() +
+                                    (is_report_images(f) ? " holds " + std::string(kReportImagesMark) + ", the mark of a verify report's images, so its images were not taken for renders"
+                                                         : " is a link to a folder, which verify does not follow") +
+                                    ", and the goldens its renders stand for cannot be told unused; " +
+                                    (is_report_images(f) ? "move the report out of the renders' folder" : "give the folder itself") + nothing);
+  }
   if (r.prune_max >= 0 && pruned > std::size_t(r.prune_max))
     throw CommandError(kFailed, "verify: --prune would remove " + std::to_string(pruned) + " goldens no render stands for, more than --prune-max " +
                                     std::to_string(r.prune_max) + " (of " + std::to_string(pruned + r.inputs.size()) +
@@ -586,6 +602,14 @@ VerifyResult verify_in(const VerifyRequest& r, std::chrono::steady_clock::time_p
   if (r.prune && !r.update) throw InputError("verify: --prune removes unused goldens as part of an update: give --update too");
   if (r.add_alternate && !r.update) throw InputError("verify: --add-alternate approves failing renders as part of an update: give --update too");
   if (r.unused && r.update) throw InputError("verify: --unused only lists the unused goldens; --update --prune removes them");
+  // A folder of renders and the golden folder apart: one inside the other would take goldens
+  // for renders or renders for goldens (and a prune remove every golden beside the renders).
+  if (!r.one_golden_file)
+    for (const fs::path& folder : r.render_folders)
+      if (const bool in = within(folder, r.golden), around = within(r.golden, folder); in || around)
+        throw InputError("verify: the renders' folder " + folder.string() + (in && around ? " is the golden folder " : in ? " is inside the golden folder " : " holds the golden folder ") +
+                         r.golden.string() + ": " + (in && around ? "a render compared with itself proves nothing" : in ? "its renders would be taken for goldens" : "the goldens would be taken for renders") +
+                         "; keep the two apart");
   if (r.prune_max < 0) throw InputError("verify: --prune-max " + std::to_string(r.prune_max) + ": give 0 or more goldens");
   if (path_kind(r.golden / kReportImagesMark) == PathKind::RegularFile)
     throw InputError("verify: --golden " + r.golden.string() + " holds " + kReportImagesMark +

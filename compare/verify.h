@@ -69,12 +69,13 @@ struct VerifyRequest {
   // With update: the goldens no input stands for (under missing_under) are removed, each
   // with its alternates, and said as "pruned" cases. A prune removes no more than the run
   // proves obsolete: it is refused, nothing written, when no render was found (a broken
-  // render step looks so), when more than prune_max goldens would go, and when a folder of
-  // the renders holds a verify report's images (skipped_report_folders: its goldens' renders
-  // may be there, taken for report images).
+  // render step looks so), when the renders were given as files (no folder shows which
+  // goldens are unused), when more than prune_max goldens would go, and when a folder of the
+  // renders was not looked into (unseen_folders: a verify report's images, or a link to a
+  // folder, which is not followed): its goldens' renders may be there.
   bool prune = false;
   int prune_max = 5;
-  std::vector<std::filesystem::path> skipped_report_folders;  // verify_inputs fills it
+  std::vector<std::filesystem::path> unseen_folders;  // verify_inputs fills it
   // With update: a failing render is approved as a new alternate (NAME.altN.png, the next
   // free N) instead of replacing the golden.
   bool add_alternate = false;
@@ -132,12 +133,15 @@ struct VerifyResult {
 // keyed by its path relative to the folder; links never resolved into a key). Throws
 // InputError for a path that is neither, a folder that is a verify report's images (its
 // mark, report.h), or two images standing for one golden. Sets `any_folder` when one was a
-// folder; adds the report folders skipped under them to `skipped_report_folders`.
+// folder; adds the folders under them it does not look into (a report's images, a link to a
+// folder) to `unseen_folders`.
 std::vector<VerifyInput> verify_inputs(const std::vector<std::filesystem::path>& paths, bool& any_folder,
-                                       std::vector<std::filesystem::path>* skipped_report_folders = nullptr);
+                                       std::vector<std::filesystem::path>* unseen_folders = nullptr);
 
 // The images under a folder, keyed and sorted by their relative path (alternate goldens too);
-// a verify report's images folder under it is skipped, and added to `skipped` if given.
+// a verify report's images folder and a link to a folder under it are not looked into, and
+// added to `skipped` if given. An image's name on anything but a regular file (a FIFO, a
+// folder, a link that leads nowhere) is an image, whose reading then says what it is.
 std::vector<VerifyInput> images_under(const std::filesystem::path& folder, std::vector<std::filesystem::path>* skipped = nullptr);
 
 // "a/b.alt2.png" is an alternate of "a/b.png": its golden's key and its number (0: not an

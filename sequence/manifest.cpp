@@ -167,6 +167,8 @@ FolderLock::FolderLock(const fs::path& folder, double wait_seconds, const std::f
     if (errno != EWOULDBLOCK && errno != EINTR) break;
     if (std::chrono::steady_clock::now() >= until) {
       ::close(fd_), fd_ = -1;
+      if (wait_seconds <= 0)  // a lock not waited for (a watch's folder): who holds it, and no talk of waiting
+        throw CommandError(1, folder.string() + ": is locked by " + who + ", which writes there");
       throw CommandError(1, folder.string() + ": its lock was held for " + bound + " s by " + who +
                                 "; stopped waiting (--wait SECONDS waits longer)");
     }

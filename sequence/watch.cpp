@@ -241,7 +241,11 @@ class PreviewFolder {
   void take() {
     check_preview_folder(path_);
     lock_.reset();
-    lock_.emplace(path_, 0);  // another watch of this folder is refused, naming it
+    try {
+      lock_.emplace(path_, 0);  // another watch of this folder is refused, naming it
+    } catch (const CommandError& e) {
+      throw CommandError(1, std::string(e.what()) + ": one watch a preview folder (stop the other, or give this one another --out)");
+    }
     struct stat st {}, named {};
     if (::stat(path_.c_str(), &st) != 0 || ::lstat(path_.c_str(), &named) != 0)
       throw CommandError(1, path_.string() + ": the preview's folder went away as the watch took it: " + std::strerror(errno));

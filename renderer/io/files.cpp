@@ -529,19 +529,40 @@ fs::path Outputs::plan(const fs::path& target, const fs::path& root) {
   return final_path;
 }
 
-void Outputs::remove(const fs::path& target, const fs::path& folder) {
+void Outputs::remove(const fs::path& target, const fs::path& folder, const fs::path& root) {
   std::error_code ec;
   const fs::path parent = fs::canonical(target.has_parent_path() ? target.parent_path() : fs::path("."), ec);
   if (ec || parent != fs::canonical(folder, ec) || ec || target.filename().empty() || target.filename() == "." || target.filename() == "..")
     throw FileError(target.string() + ": is not a file directly in " + folder.string() + "; kaiten removes only its own files there");
-  const auto st = stat_of(target, false);
-  if (!st) return;  // gone already
-  if (!S_ISREG(st->st_mode) && !S_ISLNK(st->st_mode))
-    throw FileError(target.string() + ": is " + kind_of(st->st_mode) + ", not a file kaiten wrote; left alone");
-  if (S_ISREG(st->st_mode) && (inputs_.count(id_of(*st)) || by_id_.count(id_of(*st))))
-    throw FileError(target.string() + ": is an input or an output of this command; left alone");
-  if (::unlink(target.c_str()) != 0 && errno != ENOENT)
-    throw FileError(target.string() + ": cannot remove it: " + std::strerror(errno));
+  // The folder, opened as it is now: from the root (its own links resolved once) down, no
+  // name followed if it has become a link since the check above.
+  const fs::path anchor = fs::canonical(root.empty() ? folder : root, ec);
+  if (ec) throw FileError(target.string() + ": cannot resolve the folder " + (root.empty() ? folder : root).string() + ": " + ec.message());
+  int dir = ::open(anchor.c_str(), O_PATH | O_DIRECTORY | O_CLOEXEC);
+  const fs::path below = root.empty() ? fs::path() : fs::absolute(folder).lexically_normal().lexically_relative(fs::absolute(root).lexically_normal());
+  for (const fs::path& part : below) {
+    if (dir < 0 || part == ".") continue;
+    if (part == "..") throw FileError(target.string() + ": is not inside " + root.string() + "; kaiten removes only its own files there");
+    const int next = ::openat(dir, part.c_str(), O_PATH | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    const int e = errno;
+    ::close(dir);
+    dir = next, errno = e;
+  }
+  if (dir < 0)
+    throw FileError(target.string() + ": not removed: " + folder.string() + (errno == ELOOP || errno == ENOTDIR ? " became a link or a file while kaiten ran"
+                                                                                                     : " cannot be opened: " + errno_text(errno)));
+  const std::string name = target.filename().string();
+  struct stat st {};
+  if (::fstatat(dir, name.c_str(), &st, AT_SYMLINK_NOFOLLOW) != 0) {
+    ::close(dir);
+    return;  // gone already
+  }
+  std::string refused;
+  if (!S_ISREG(st.st_mode) && !S_ISLNK(st.st_mode)) refused = ": is " + kind_of(st.st_mode) + ", not a file kaiten wrote; left alone";
+  else if (S_ISREG(st.st_mode) && (inputs_.count(id_of(st)) || by_id_.count(id_of(st)))) refused = ": is an input or an output of this command; left alone";
+  else if (::unlinkat(dir, name.c_str(), 0) != 0 && errno != ENOENT) refused = ": cannot remove it: " + std::string(std::strerror(errno));
+  ::close(dir);
+  if (!refused.empty()) throw FileError(target.string() + refused);
 }
 
 namespace {

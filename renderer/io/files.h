@@ -124,7 +124,10 @@ class Outputs {
   // a link directly in `folder` (a link is removed itself, never followed), never an input
   // or an output of this command, never a folder or a device. Throws FileError naming what
   // it found instead; a file already gone is not an error.
-  void remove(const std::filesystem::path& target, const std::filesystem::path& folder);
+  // Under a named `root` (folder inside it: a golden's subfolder), every folder between the
+  // root and the file is opened without following a link, and the file removed through that
+  // descriptor: a subfolder swapped for a link mid-run never leads the removal out of the root.
+  void remove(const std::filesystem::path& target, const std::filesystem::path& folder, const std::filesystem::path& root = {});
   // Writes directly into `folder` are refused from now on unless it is still the folder `id`
   // names (its device and inode, links followed): not removed, made again, or replaced by
   // another folder or a link to one, checked at every write and commit. A command that writes

@@ -386,4 +386,50 @@ folder_moved() {
   [[ $err != *removed* ]] || fail "moved frames were said to be removed: $err"
 }
 
+# A prune whose golden subfolder is swapped for a link to another folder while it removes
+# (stopped after its first removal, the swap made, let go) removes nothing outside the golden
+# folder: each golden left is an error case, and the other folder is as it was.
+def prune_folder_swapped
+prune_folder_swapped() {
+  mkdir -p G/sub R victim
+  cp "$SRC/tests/data/diff/base.png" R/a.png && cp R/a.png G/a.png
+  local i
+  for ((i = 0; i < 400; i++)); do printf -v f 'f%04d.png' $i; cp R/a.png G/sub/$f; cp R/a.png victim/$f; done
+  local pid
+  "$K" verify R --golden G --update --prune --prune-max 1000 >out.txt 2>&1 & pid=$!
+  while kill -0 $pid 2>/dev/null && [[ -e G/sub/f0000.png ]]; do :; done
+  kill -STOP $pid 2>/dev/null || skip "the prune finished before it could be stopped"
+  [[ -e G/sub/f0399.png ]] || { kill -CONT $pid; wait $pid; skip "the prune was past its last golden when stopped"; }
+  mv G/sub G/sub.moved && ln -s ../victim G/sub
+  kill -CONT $pid; wait $pid; local rc=$?
+  [[ $(ls victim | wc -l) -eq 400 ]] || fail "the prune removed $((400 - $(ls victim | wc -l))) files of the folder the link leads to (exit $rc)"
+  [[ $rc -ne 0 ]] || fail "a prune that could not remove its goldens exited 0: $(tail -2 out.txt)"
+  grep -q "not removed: G/sub became a link or a file while kaiten ran" out.txt || fail "the prune said: $(grep -v '^pruned' out.txt | head -3)"
+}
+
+# A verify report that meets a full disk takes its own images away again: no folder of a
+# run's images with no page (a 600 KB tmpfs, in a mount namespace of the case's own).
+def report_disk_full
+report_disk_full() {
+  command -v unshare >/dev/null || skip "no unshare"
+  unshare -m true 2>/dev/null || skip "cannot make a mount namespace here (not root?)"
+  mkdir -p tiny R G
+  "$K" sheet marks -o big.png >/dev/null || fail "the sheet"
+  local i
+  for ((i = 0; i < 30; i++)); do cp big.png R/f$i.png; cp "$SRC/tests/data/diff/base.png" G/f$i.png; done
+  cat >inside.sh <<'SCRIPT'
+K=$1
+mount -t tmpfs -o size=600k tmpfs tiny || { echo "skip: cannot mount a tmpfs"; exit 77; }
+"$K" verify R --golden G --report tiny/rep >out.txt 2>err.txt; rc=$?
+[[ $rc -eq 4 ]] || { echo "exit $rc, expected 4: $(cat err.txt)"; exit 1; }
+grep -q "No space left on device" err.txt || { echo "said: $(cat err.txt)"; exit 1; }
+left=$(find tiny -type f | wc -l)
+[[ $left -eq 0 ]] || { echo "a failed report left $left files: $(find tiny | head)"; exit 1; }
+SCRIPT
+  local out rc
+  out=$(unshare -m bash inside.sh "$K" 2>&1); rc=$?
+  [[ $rc -eq 77 ]] && skip "$out"
+  [[ $rc -eq 0 ]] || fail "$out"
+}
+
 run_cases "$@"

@@ -697,4 +697,65 @@ exr_windows_are_compared() {
   "$K" verify r --golden g --ignore-windows >/dev/null 2>&1 || fail "verify --ignore-windows failed"
 }
 
+# 26. What a prune cannot see it does not remove: goldens behind a link to a folder among the
+# renders (verify does not follow it), and when the renders are given as files; a FIFO or a
+# folder at a render's name is a render that cannot be read, and its golden stays; renders
+# inside the golden folder (or around it) are refused; a link that loops is no error of the walk.
+def prune_sees_what_it_removes
+prune_sees_what_it_removes() {
+  mkdir -p G/sub R elsewhere
+  local f
+  for f in a b c; do cp "$D/base.png" G/$f.png; cp "$D/base.png" R/$f.png; done
+  cp "$D/base.png" G/sub/x.png; cp "$D/base.png" elsewhere/x.png; ln -s ../elsewhere R/sub
+  cp -r G G.orig
+  run 2 "--prune: R/sub is a link to a folder, which verify does not follow, and the goldens its renders stand for cannot be told unused" -- \
+    "$K" verify R --golden G --update --prune
+  rm R/sub && mkdir R/sub && cp "$D/base.png" R/sub/x.png
+  run 2 "--prune: the renders were given as files, which show no golden unused \(3 would be removed\)" -- "$K" verify R/a.png --golden G --update --prune
+  # A FIFO and a folder at renders' names: their cases say so, their goldens stay.
+  rm R/b.png R/c.png && mkfifo R/b.png && mkdir R/c.png && cp "$D/base.png" R/c.png/inside.png
+  local out
+  out=$("$K" verify R --golden G --update --prune 2>&1); [[ $? -ne 0 ]] || fail "a FIFO render passed: $out"
+  [[ $out == *"error  b.png  "*"is a FIFO"* && $out == *"error  c.png  "*"is a folder"* ]] || fail "the FIFO and the folder said: $out"
+  [[ -f G/b.png && -f G/c.png ]] || fail "a golden whose render is a FIFO or a folder was pruned"
+  rm -rf R/b.png R/c.png && cp "$D/base.png" R/b.png && cp "$D/base.png" R/c.png
+  # Renders inside the golden folder, or around it.
+  mkdir -p G/r && cp "$D/base.png" G/r/a.png
+  run 64 "the renders' folder G/r is inside the golden folder G: its renders would be taken for goldens" -- "$K" verify G/r --golden G --update --prune
+  run 64 "the renders' folder R holds the golden folder R/g: the goldens would be taken for renders" -- bash -c "mkdir -p R/g && cp '$D/base.png' R/g/a.png && '$K' verify R --golden R/g"
+  run 64 "the renders' folder G is the golden folder G" -- "$K" verify G --golden G
+  rm -rf G/r R/g
+  # A link that loops, among the goldens and among the renders: the verify goes on.
+  ln -s loop G/loop; ln -s self R/self; ln -s ../G/loop.png R/loop.png 2>/dev/null; ln -s loop.png G/loop.png
+  out=$("$K" verify R --golden G 2>&1); local rc=$?
+  [[ $out != *"filesystem error"* && $out == *"pass  a.png"* && $out == *"error  loop.png  the render cannot be read: R/loop.png: "* ]] ||
+    fail "the verify beside looping links: exit $rc: $out"
+  rm G/loop G/loop.png R/self R/loop.png
+  diff -r G G.orig >/dev/null || fail "the goldens changed: $(diff -r G G.orig)"
+}
+
+# 27. A report removes an earlier report's images only from a folder that report marked: a
+# folder of a user's files named like a report's images keeps them.
+def report_removes_only_reports
+report_removes_only_reports() {
+  mkdir -p R G rep/images
+  cp "$D/base.png" G/a.png; cp "$D/offset.png" R/a.png
+  cp "$D/base.png" rep/images/r1-0004-actual.png; cp "$D/base.png" rep/images/0004-heat.png
+  "$K" verify R --golden G --report rep >/dev/null; [[ $? -eq 2 ]] || fail "the report"
+  [[ -f rep/images/r1-0004-actual.png && -f rep/images/0004-heat.png ]] || fail "a user's files in an unmarked folder were removed: $(ls rep/images)"
+  # The folder is a report's now: the next report cleans up the earlier report's images.
+  local before; before=$(ls rep/images | grep -c '^r[0-9]*-0000-')
+  "$K" verify R --golden G --report rep >/dev/null
+  [[ $(ls rep/images | grep -c '^r[0-9]*-0000-') -eq $before ]] || fail "the earlier report's images stay: $(ls rep/images)"
+}
+
+# 28. A gallery whose page a figure's folder would take is refused before anything renders.
+def figures_index_name
+figures_index_name() {
+  mkdir sc
+  printf '[figure]\ntitle = "t"\nsummary = "s"\n[timeline]\nframes = 2\n[canvas]\nsize = [64, 48]\n[[object]]\nname = "a"\nshape = "cube"\n' >sc/index.html.toml
+  run 64 "index.html.toml: a figure named index.html would put its frames' folder where the gallery's page goes" -- "$K" figures --scenes sc --out fo --quick --no-video
+  [[ ! -e fo ]] || fail "the refused gallery wrote: $(find fo)"
+}
+
 run_cases "$@"

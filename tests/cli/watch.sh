@@ -145,7 +145,8 @@ refuses() {
   run 64 "--watch renders a preview of the whole animation: --part belongs to a farm's render" -- "$K" render s.toml --watch --part 0/2 --out p
   start_watch
   version 1 || fail "no first preview"
-  run 1 "out's lock is held by|its lock was held" -- "$K" render s.toml --watch --out out
+  run 1 "out: is locked by .*, which writes there: one watch a preview folder \\(stop the other, or give this one another --out\\)" -- "$K" render s.toml --watch --out out
+  ! "$K" render s.toml --watch --out out --wait 3 2>&1 | grep -q -- "--wait\|held for 0 s" || fail "a second watch is told of --wait"
   mv style style.away
   version 2 || fail "the include's folder moved away was not seen"
   kill -0 $watcher || fail "the watch ended when the include's folder went away: $(cat watch.err)"
