@@ -49,6 +49,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 # PNG, the format kaiten renders to, read and written through libpng directly.
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)  # a TIFF's zip strips inflated before OpenImageIO decodes them (renderer/io/tiff_check.h)
 # xxHash (libxxhash-dev), header only: sequence/manifest.cpp compiles it in.
 find_path(XXHASH_INCLUDE_DIR xxhash.h REQUIRED)
 # stb from Debian's libstb: the headers and the compiled implementations (stb_truetype).

@@ -272,6 +272,9 @@ int main(int argc, char** argv) {
     if (!o && !app.get_option_no_throw(name)) return fail(unknown_option(command, name), kUsage);
     if (o && o->get_type_size_max() != 0 && o->get_expected_max() != 0 && a.find('=') == std::string::npos) ++i;  // its value
   }
+  // kaiten diff speaks idiff's exit codes, where 1 is a warning (a CI that lets warnings
+  // through passes it): its errors are 4, a file that cannot be read or written, never 1.
+  const int error_code = command.path == "kaiten diff" ? 4 : 1;
   std::vector<std::string> reversed(args.rbegin(), args.rend() - 1);  // CLI11 takes them last first
   try {
     app.parse(reversed);
@@ -291,18 +294,18 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     return fail(e.what(), kUsage);
   } catch (const CommandError& e) {
-    return fail(e.what(), e.exit_code);
+    return fail(e.what(), e.exit_code == 1 ? error_code : e.exit_code);
   } catch (const std::bad_alloc&) {
-    return fail(out_of_memory(command.path), 1);
+    return fail(out_of_memory(command.path), error_code);
   } catch (const std::system_error& e) {
-    if (e.code() != std::errc::resource_unavailable_try_again) return fail(e.what(), 1);
+    if (e.code() != std::errc::resource_unavailable_try_again) return fail(e.what(), error_code);
     return fail(command.path + ": the system would not start another thread (" + e.code().message() +
                     ": a limit on threads or on memory); nothing more was done",
-                1);
+                error_code);
   } catch (const std::exception& e) {
-    return fail(e.what(), 1);
+    return fail(e.what(), error_code);
   }
   std::cout.flush();
-  if (!std::cout) return fail("cannot write to standard output (a full disk, or a closed pipe?)", 1);
+  if (!std::cout) return fail("cannot write to standard output (a full disk, or a closed pipe?)", error_code);
   return exit_code;
 }

@@ -9,6 +9,7 @@
 #include <functional>
 #include <queue>
 
+#include "../renderer/io/image.h"
 #include "../renderer/io/parallel.h"
 
 namespace kaiten {
@@ -162,7 +163,7 @@ class Aligned {
     const std::int64_t x0 = std::min(da.x, db.x), y0 = std::min(da.y, db.y);
     const ImageWindow all{x0, y0, std::max(da.x + da.width, db.x + db.width) - x0, std::max(da.y + da.height, db.y + db.height) - y0};
     if (all.width > INT32_MAX || all.height > INT32_MAX || std::uint64_t(all.width) > o.max_pixels / std::uint64_t(all.height))
-      throw SizeMismatch("data windows differ: " + data + ", and their union, " + to_string(all) + ", holds more pixels than the limit of " +
+      throw ImageError("data windows differ: " + data + ", and their union, " + to_string(all) + ", holds more pixels than the limit of " +
                          std::to_string(o.max_pixels) + " (raise it with --max-pixels, or compare the pixels alone with --ignore-windows)");
     windows += " (compared on their union, " + to_string(all) + ", each image 0 outside its data window)";
     a_placed_ = placed(a, all), b_placed_ = placed(b, all);

@@ -204,6 +204,10 @@ void compare_case(ReportCase& c, const FloatImage& expected, const FloatImage& a
     c.stats.reset();
     c.status = "fail";
     c.message = e.what();
+  } catch (const FileError& e) {  // the pair cannot be compared here (data windows past the pixel limit)
+    c.stats.reset();
+    c.status = "error";
+    c.message = e.what();
   }
 }
 
@@ -234,9 +238,13 @@ ReportCase judge(const VerifyRequest& r, const VerifyInput& in, const Goldens& g
         golden_file = read_file(golden, "image", r.limits.max_file_bytes());
         expected = decode_float_image(golden_file, r.limits);
       });
+  bool golden_unjudged = false;  // the golden went unread through kaiten-oiio's fault, not its own
   for (std::size_t i = 0; i < 2; ++i) {
     try {
       if (errors[i]) std::rethrow_exception(errors[i]);
+    } catch (const ImageProgramError& e) {
+      (i == 0 ? render_error : golden_error) = e.what();
+      golden_unjudged = golden_unjudged || i == 1;
     } catch (const FileError& e) {
       (i == 0 ? render_error : golden_error) = e.what();
     }
@@ -252,8 +260,8 @@ ReportCase judge(const VerifyRequest& r, const VerifyInput& in, const Goldens& g
     c.skipped = r.skip_missing_golden && !r.update;
     write_golden = r.update;
   } else if (!golden_error.empty()) {
-    c.status = "error", c.message = "the golden cannot be read: " + golden_error;
-    write_golden = r.update && !r.add_alternate;
+    c.status = "error", c.message = "the golden cannot be read: " + golden_error + (golden_unjudged && r.update ? "; not rewritten: nothing says it is damaged" : "");
+    write_golden = r.update && !r.add_alternate && !golden_unjudged;
   } else {
     if (golden_exists) compare_case(c, expected, actual, options, r.threads, report ? &flip_heat : nullptr);
     else c.status = "fail", c.message = "no golden image at " + golden.string();

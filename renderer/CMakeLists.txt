@@ -4,9 +4,9 @@
 #   draw/    2D: the canvas, text, marks projected from 3D, figures (panels, diagrams, plots)
 # kaiten::renderer is all three.
 add_library(kaiten_io STATIC io/files.cpp io/color.cpp io/image.cpp io/png.cpp io/json.cpp io/html.cpp io/parallel.cpp
-            io/memory.cpp io/oiio_process.cpp)
+            io/memory.cpp io/oiio_process.cpp io/tiff_check.cpp)
 add_library(kaiten::io ALIAS kaiten_io)
-target_link_libraries(kaiten_io PUBLIC kaiten::math PRIVATE PkgConfig::PNG)
+target_link_libraries(kaiten_io PUBLIC kaiten::math PRIVATE PkgConfig::PNG PkgConfig::ZLIB)
 set_target_properties(kaiten_io PROPERTIES EXPORT_NAME io)
 # The formats other than PNG: OpenImageIO in a program of its own, kaiten-oiio
 # (io/oiio_codec.h), started on first use and asked through a socket (io/oiio_process.h), so

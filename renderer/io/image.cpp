@@ -1,4 +1,5 @@
 #include "image.h"
+#include "tiff_check.h"
 
 #include "color.h"
 #include "memory.h"
@@ -172,7 +173,8 @@ void check_exr_header(const std::vector<std::uint8_t>& b, const std::string& nam
     if (at + 4 > b.size()) fail("attribute '" + attr + "' has no size");
     const std::uint32_t size = u32(at);
     if (size > b.size() - (at + 4))
-      fail("attribute '" + attr + "' declares " + std::to_string(size) + " bytes, and the file holds " + std::to_string(b.size()));
+      fail("attribute '" + attr + "' (at byte " + std::to_string(i) + ") declares " + std::to_string(size) + " bytes, and the file holds " +
+           std::to_string(b.size() - (at + 4)) + " after it (of " + std::to_string(b.size()) + "): it is cut short");
     if (attr == "dataWindow" && type == "box2i" && size == 16) {
       const auto i32 = [&](std::size_t k) { return std::int64_t(std::int32_t(u32(at + 4 + 4 * k))); };
       const std::int64_t w = i32(2) - i32(0) + 1, h = i32(3) - i32(1) + 1;
@@ -228,6 +230,8 @@ template <class T> Raster<T> decode(const FileBytes& file, const ImageLimits& li
                      extension_of_format(format));
   if (format == "png") return from_png<T>(decode_png(file, limits));
   if (format == "pnm") check_pnm_header(file.bytes, name);
+  if (format == "tiff")
+    if (const std::string why = tiff_deflate_problem(file.bytes); !why.empty()) throw ImageError(name + ": cannot read image: TIFF " + why);
   constexpr bool eight_bit = std::is_same_v<T, std::uint8_t>;
   Raster<T> r;
   // At most the limit's values (pixels of 4 channels) and the channels' names.

@@ -36,6 +36,12 @@ struct ImageError : FileError {
 struct ImageMemoryError : ImageError {
   using ImageError::ImageError;
 };
+// An image kaiten-oiio did not decode because of the program, not the file: it was killed or
+// stopped by another's signal, or answered nothing in time. A golden so unread is not
+// rewritten by an update: nothing says it is damaged.
+struct ImageProgramError : ImageError {
+  using ImageError::ImageError;
+};
 
 struct Image {
   int width = 0, height = 0;

@@ -1,6 +1,8 @@
 // OpenImageIO for the formats other than PNG (oiio_codec.h), linked only into kaiten-oiio.
 #include "oiio_codec.h"
 
+#include <cstring>
+
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
@@ -39,7 +41,7 @@ struct Problem {
 };
 
 void decode_into(const std::vector<std::uint8_t>& bytes, const std::string& extension, const std::string& format, std::uint64_t max_pixels,
-                 bool eight_bit, Decoded& out) {
+                 bool eight_bit, Decoded& out, std::uint8_t fill) {
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);  // keep straight alpha as stored, no premultiply
   OIIO::Filesystem::IOMemReader proxy(const_cast<std::uint8_t*>(bytes.data()), bytes.size());
@@ -79,7 +81,11 @@ void decode_into(const std::vector<std::uint8_t>& bytes, const std::string& exte
   const auto at = [&](std::size_t offset) -> void* {
     return eight_bit ? static_cast<void*>(out.bytes.data() + offset) : static_cast<void*>(out.floats.data() + offset);
   };
-  const auto resize = [&](std::size_t n) { eight_bit ? out.bytes.resize(n) : out.floats.resize(n); };
+  const auto resize = [&](std::size_t n) {  // every new sample's bytes `fill` (a float of 0x55 bytes is 1.5e13)
+    float f;
+    std::memset(&f, fill, sizeof f);
+    eight_bit ? out.bytes.resize(n, fill) : out.floats.resize(n, f);
+  };
   const std::size_t row = std::size_t(spec.width) * std::size_t(spec.nchannels);
   const auto fail = [&] { throw Problem{"cannot read image: " + first_line(in->geterror())}; };
   if (spec.tile_width > 0) {
@@ -130,8 +136,8 @@ template <class F> std::string said(F&& f) {
 namespace kaiten::oiio_codec {
 
 std::string decode(const std::vector<std::uint8_t>& bytes, const std::string& extension, const std::string& format, std::uint64_t max_pixels,
-                   bool eight_bit, Decoded& out) {
-  return said([&] { decode_into(bytes, extension, format, max_pixels, eight_bit, out); });
+                   bool eight_bit, Decoded& out, std::uint8_t fill) {
+  return said([&] { decode_into(bytes, extension, format, max_pixels, eight_bit, out, fill); });
 }
 
 std::string writer(const std::string& extension, std::string& format) {

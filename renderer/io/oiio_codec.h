@@ -25,9 +25,12 @@ struct Decoded {
 };
 
 // The bytes a file held, decoded as `format` (image.cpp's sniffed name: "openexr", "tiff",
-// ...); `extension` keeps the file's (OpenImageIO wants one), `max_pixels` the limit.
+// ...); `extension` keeps the file's (OpenImageIO wants one), `max_pixels` the limit. The
+// pixels are read into memory filled with `fill` first, so samples a decoder leaves unwritten
+// (libtiff stops at a strip it cannot inflate, saying nothing) hold `fill`, not zeros: two
+// decodes with two fills then differ there.
 std::string decode(const std::vector<std::uint8_t>& bytes, const std::string& extension, const std::string& format, std::uint64_t max_pixels,
-                   bool eight_bit, Decoded& out);
+                   bool eight_bit, Decoded& out, std::uint8_t fill = 0);
 // A writer for the extension (".exr", ".tif", ...): "" and its format's name, or the problem.
 std::string writer(const std::string& extension, std::string& format);
 // Float samples, interleaved, encoded in the extension's format (8-bit where it holds no floats).

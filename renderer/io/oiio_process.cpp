@@ -8,10 +8,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <mutex>
 #include <new>
+#include <thread>
 #include <vector>
 
 #include "errors.h"
@@ -46,8 +48,9 @@ class Program {
  public:
   std::mutex mutex;
 
-  // Started when not running; "" or why it cannot be (then for good: every later file is told so).
-  std::string start() {
+  // Started when not running, its hello awaited at most `hello_seconds`; "" or why it cannot
+  // be (then for good: every later file is told so).
+  std::string start(unsigned hello_seconds) {
     if (fd_ >= 0) return "";
     if (!cannot_.empty()) return cannot_;
     std::string tried;
@@ -59,7 +62,7 @@ class Program {
         if (named) tried += "KAITEN_OIIO_PROGRAM=" + place + ": no such file";
         continue;
       }
-      const std::string why = kind == PathKind::RegularFile ? spawn(place) : "is " + describe_path(place) + ", not a program";
+      const std::string why = kind == PathKind::RegularFile ? spawn(place, hello_seconds) : "is " + describe_path(place) + ", not a program";
       if (why.empty()) return "";
       tried += (tried.empty() ? "" : "; ") + place + ": " + why;
     }
@@ -72,14 +75,27 @@ class Program {
   int silent = 0;  // requests in a row that had no answer in time
   void give_up(const std::string& why) { cannot_ = why; }
 
-  // Ends it (killed when it still runs) and says how it ended, worded to follow "it ".
+  // Ends it (killed when it still runs) and says how it ended, worded to follow "it ". One
+  // that does not end within 2 s of its socket closing (a program that closed it and went on,
+  // or one stopped) is killed: the wait is bounded like every other.
   std::string end(bool kill) {
     if (fd_ < 0) return "ended";
     ::close(fd_), fd_ = -1;
     if (kill) ::kill(pid_, SIGKILL);
     int status = 0;
-    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    bool lingered = false;
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+    for (;;) {
+      const pid_t got = ::waitpid(pid_, &status, kill ? 0 : WNOHANG);
+      if (got == pid_ || (got < 0 && errno != EINTR)) break;
+      if (got == 0 && std::chrono::steady_clock::now() >= until) {
+        ::kill(pid_, SIGKILL);
+        kill = lingered = true;
+      } else if (got == 0) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      }
     }
+    if (lingered) return "did not end when its socket closed, and was ended";
     if (WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU) return "was stopped after " + std::to_string(kCpuSeconds) + " s of processor time";
     if (WIFSIGNALED(status) && !kill) {
       const int sig = WTERMSIG(status);  // its own fault, or someone else's signal
@@ -91,8 +107,8 @@ class Program {
   }
 
  private:
-  // Starts the program at `path` and waits for its hello; "" or why not.
-  std::string spawn(const std::string& path) {
+  // Starts the program at `path` and waits for its hello, at most `hello_seconds`; "" or why not.
+  std::string spawn(const std::string& path, unsigned hello_seconds) {
     int pair[2];
     if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, pair) != 0) return std::string("no socket: ") + std::strerror(errno);
     for (int& fd : pair)  // never on standard input, output or error, should one be closed
@@ -125,12 +141,16 @@ class Program {
     fd_ = pair[0], pid_ = pid;
     std::string hello;
     try {  // loading OpenImageIO and its libraries takes 0.4 s on an idle machine
-      wire::In in(fd_, 1024, wire::In::Clock::now() + std::chrono::seconds(60));
+      wire::In in(fd_, 1024, wire::In::Clock::now() + std::chrono::seconds(hello_seconds));
       hello = in.text();
     } catch (const wire::WireError& e) {
       if (std::string(e.what()) == "timeout") {
         end(true);
-        return "is not kaiten's OpenImageIO program (it said nothing in 60 s)";
+        return "said nothing in " + std::to_string(hello_seconds) + " s of starting: it is not kaiten's OpenImageIO program, or it was stopped";
+      }
+      if (std::string(e.what()) != "ended") {  // it said something, and not what kaiten's program says
+        end(true);
+        return "is not kaiten's OpenImageIO program (its first words are not kaiten-oiio's: " + std::string(e.what()) + ")";
       }
       // It ended before a word: a program that is not ours, or ours unable to start (OpenImageIO's
       // libraries start threads when they load, which a memory limit refuses).
@@ -182,7 +202,9 @@ void exchange(const std::string& name, const std::string& doing, const std::stri
   ask(size);
   unsigned wall = 0;
   if (const std::string refused = wall_seconds(size.sent(), wall); !refused.empty()) throw ImageError(name + ": " + refused);
-  if (const std::string cannot = p.start(); !cannot.empty()) throw ImageError(name + ": " + cannot);
+  unsigned hello = 0;  // the hello's bound: KAITEN_OIIO_TIMEOUT, or a minute
+  wall_seconds(0, hello);
+  if (const std::string cannot = p.start(hello); !cannot.empty()) throw ImageError(name + ": " + cannot);
   const auto deadline = wire::In::Clock::now() + std::chrono::seconds(wall);
   wire::Out out(p.fd(), deadline);
   ask(out);
@@ -216,8 +238,10 @@ void exchange(const std::string& name, const std::string& doing, const std::stri
     p.give_up(std::string("these files are read and written through OpenImageIO, by kaiten's program ") + kProgram +
               ", which stopped answering (twice it " + how + ")");
   const bool crash = how.rfind("crashed", 0) == 0;
-  throw ImageError(name + ": OpenImageIO, " + doing + " in " + kProgram + " (a process of its own), " + how + ": " +
-                   (crash ? if_crashed : otherwise));
+  const std::string message = name + ": OpenImageIO, " + doing + " in " + kProgram + " (a process of its own), " + how + ": " +
+                              (crash ? if_crashed : otherwise);
+  if (silent || how.rfind("was ended by a signal", 0) == 0 || how.rfind("did not end when", 0) == 0) throw ImageProgramError(message);
+  throw ImageError(message);
 }
 
 }  // namespace kaiten::oiio_process

@@ -93,11 +93,11 @@ void answer(char op, wire::In& in, wire::Out& out) {
     // So are the bytes past the file's end (OpenEXR reads past a short block).
     oiio_codec::Decoded d, again;
     fill_unwritten_memory(0x55, block_for(bytes.size()), nullptr);
-    std::string problem = oiio_codec::decode(followed_by(bytes, 0x55), extension, format, max_pixels, eight_bit, d);
+    std::string problem = oiio_codec::decode(followed_by(bytes, 0x55), extension, format, max_pixels, eight_bit, d, 0x55);
     if (problem.empty()) {
       std::vector<void*> held;
       fill_unwritten_memory(0xaa, block_for(std::max(bytes.size(), d.floats.size() * sizeof(float) + d.bytes.size())), &held);
-      problem = oiio_codec::decode(followed_by(bytes, 0xaa), extension, format, max_pixels, eight_bit, again);
+      problem = oiio_codec::decode(followed_by(bytes, 0xaa), extension, format, max_pixels, eight_bit, again, 0xaa);
       if (problem.empty() && (d.floats.size() != again.floats.size() || d.bytes != again.bytes ||
                               std::memcmp(d.floats.data(), again.floats.data(), d.floats.size() * sizeof(float)) != 0))
         problem = "cannot read image: OpenImageIO decodes values the file does not hold (two decodes of it differ): it is damaged or cut short";

@@ -317,6 +317,7 @@ memory_limits() {
       [[ $out != *"terminate called"* && $out != *libgcc_s* && $out != *"libpng error"* && $out != *"No IDATs"* ]] ||
         fail "$name under ulimit -v $kib printed another library's words:"$'\n'"$out"
       [[ -z $(find . -name '.kaiten-*') ]] || fail "$name under ulimit -v $kib left a temporary"
+      [[ $name != diff || $rc -ne 1 ]] || fail "diff under ulimit -v $kib exited 1, idiff's warning:"$'\n'"$out"
       if [[ $kib -eq 65536 ]]; then
         [[ $rc -ne 0 && $out == *"memory"*"ulimit -v 65536 (KiB)"* ]] || fail "$name under ulimit -v 65536 did not say it ran out of memory ($rc):"$'\n'"$out"
       elif [[ $kib -eq 1048576 && $name != diff ]]; then

@@ -293,7 +293,7 @@ image_bombs() {
   run 64 "--max-pixels: 0 is out of range" -- "$K" diff --max-pixels 0 "$D/base.png" "$D/base.png"
   # An OpenEXR header attribute declaring 2 GB in a 263-byte file (found by fuzz_image):
   # OpenEXR would allocate it before noticing; kaiten walks the header first.
-  run 4 "attribute-bomb.exr: is not an OpenEXR file kaiten reads: attribute 'channelcapDate' declares 1996488723 bytes" -- \
+  run 4 "attribute-bomb.exr: is not an OpenEXR file kaiten reads: attribute 'channelcapDate' \(at byte [0-9]*\) declares 1996488723 bytes" -- \
     "$K" diff "$H/attribute-bomb.exr" "$H/attribute-bomb.exr"
   local kb
   run 0 "" -- "$K" diff "$H/onebit.png" "$H/onebit.png"  # 624:1 at 1 bit a pixel is a real PNG, not a bomb
@@ -408,6 +408,18 @@ damaged_files() {
     "$K" diff "$DATA/damaged/e3_short.exr" "$DATA/damaged/e3_short.exr"
   run 4 "x_minmax\.exr: declares 4294967294x4294967294 = 18446744056529682436 pixels, more than the limit" -- \
     "$K" diff "$DATA/damaged/x_minmax.exr" "$DATA/damaged/x_minmax.exr"
+  # A TIFF whose zip data is zeroed: OpenImageIO decodes zeros, saying nothing; after other
+  # files in one verify it passed against a black golden. Refused, whatever comes before it.
+  mkdir -p r g
+  local w
+  for w in "$DATA"/windows/*.exr; do cp "$w" r/; cp "$w" g/; done
+  cp "$DATA/tiff/zip-zeroed16.tif" r/b.tif && cp "$DATA/tiff/black16.tif" g/b.tif
+  local out
+  out=$("$K" verify r --golden g --ignore-windows 2>&1); [[ $? -eq 2 ]] || fail "the zeroed TIFF: $out"
+  [[ $out == *"error  b.tif  the render cannot be read: r/b.tif: cannot read image: TIFF strip 1 of 2 (at byte 358): its zip data does not inflate (zlib: "* ]] ||
+    fail "the zeroed TIFF said: $out"
+  run 4 "zip-zeroed16\.tif: cannot read image: TIFF strip 1 of 2 \(at byte 358\): its zip data does not inflate" -- \
+    "$K" diff "$DATA/tiff/zip-zeroed16.tif" "$DATA/tiff/black16.tif"
 }
 
 # 16. diff --json prints JSON for every outcome, errors included.
@@ -427,7 +439,8 @@ json_for_every_outcome() {
   [[ $out == *'"exit_code": 3'* ]] || fail "no exit code in the size mismatch's JSON: $out"
   # A name with a newline still makes one line; output that cannot be written is an error.
   run 4 "new\\\\x0aline.png: no such file" -- "$K" diff "$D/base.png" $'new\nline.png'
-  "$K" diff --json "$D/base.png" "$D/base.png" >/dev/full 2>/dev/null; [[ $? -eq 1 ]] || fail "writing to /dev/full exited 0"
+  # (4, never 1: diff's 1 is idiff's warning, which a CI that lets warnings through passes)
+  "$K" diff --json "$D/base.png" "$D/base.png" >/dev/full 2>/dev/null; [[ $? -eq 4 ]] || fail "writing to /dev/full did not exit 4"
 }
 
 # 17. Sizes are whole numbers in digits; scales are finite.

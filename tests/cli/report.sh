@@ -66,7 +66,7 @@ size() {
   cp R/euler-vs-slerp_0010.png one.png && mkdir -p here && cp one.png here/
   "$K" verify here/one.png --golden R/euler-vs-slerp_0010.png --report here/one.html >/dev/null
   [[ -f here/one-images/.kaiten_report ]] || fail "the report's images folder is not marked"
-  "$K" verify here --golden here >out.txt 2>&1; [[ $(grep -c '^pass\|^fail\|^new\|^missing' out.txt) -eq 1 ]] ||
+  "$K" verify here --golden g2 --update >out.txt 2>&1; [[ $(grep -c '^pass\|^fail\|^new\|^missing' out.txt) -eq 1 && $(cd g2 && ls *.png) == one.png ]] ||
     fail "a later verify took the report's images for renders: $(cat out.txt)"
   # Never among the goldens or the renders, where the next verify would take its images for theirs.
   run 64 "--report G/rep is inside the golden folder G: its images would be taken for goldens" -- "$K" verify R --golden G --report G/rep

@@ -156,8 +156,29 @@ a_program_that_never_reads_is_ended() {
 def closed_stdout_is_said
 closed_stdout_is_said() {
   "$K" diff "$D/base.png" "$D/offset.png" -o d.exr >/dev/null
-  run 1 "^kaiten: error: cannot write to standard output" -- bash -c '"$0" diff d.exr d.exr >&-' "$K"
-  run 1 "^kaiten: error: cannot write to standard output" -- bash -c '"$0" diff "$1" "$1" >&-' "$K" "$D/base.png"
+  run 4 "^kaiten: error: cannot write to standard output" -- bash -c '"$0" diff d.exr d.exr >&-' "$K"
+  run 4 "^kaiten: error: cannot write to standard output" -- bash -c '"$0" diff "$1" "$1" >&-' "$K" "$D/base.png"
+}
+
+# A program that closes its socket and goes on running, one whose first words are not
+# kaiten-oiio's, and one that says nothing: each ends within its bound, said of the file (the
+# first two hung kaiten in its wait for the program to end, as a hostile user found).
+def a_program_that_lingers_is_ended
+a_program_that_lingers_is_ended() {
+  printf '#!/usr/bin/env bash\nprintf '"'"'\\x0d\\x00\\x00\\x00\\x00\\x00\\x00\\x00kaiten-oiio 3'"'"' >&3\nexec 3>&-\nexec sleep 600\n' >closes
+  printf '#!/usr/bin/env bash\nprintf '"'"'\\x00\\x00\\x10\\x00\\x00\\x00\\x00\\x00'"'"' >&3\nexec sleep 600\n' >boasts
+  printf '#!/usr/bin/env bash\nexec sleep 600\n' >mute
+  chmod +x closes boasts mute
+  "$K" diff "$D/base.png" "$D/offset.png" -o d.exr >/dev/null 2>&1 || true
+  printf 'P6\n2 2\n255\n123456789012' >small.ppm
+  local start=$SECONDS
+  KAITEN_OIIO_PROGRAM=$PWD/closes run 4 "^kaiten: error: small\.ppm: OpenImageIO, decoding it in kaiten-oiio \(a process of its own\), did not end when its socket closed, and was ended" -- \
+    timeout 30 "$K" diff small.ppm small.ppm
+  KAITEN_OIIO_PROGRAM=$PWD/boasts run 4 "small\.ppm: these files are read and written through OpenImageIO, .*is not kaiten's OpenImageIO program \(its first words are not kaiten-oiio's" -- \
+    timeout 30 "$K" diff small.ppm small.ppm
+  KAITEN_OIIO_TIMEOUT=2 KAITEN_OIIO_PROGRAM=$PWD/mute run 4 "small\.ppm: .*said nothing in 2 s of starting: it is not kaiten's OpenImageIO program, or it was stopped" -- \
+    timeout 30 "$K" diff small.ppm small.ppm
+  ((SECONDS - start < 25)) || fail "the three programs held kaiten $((SECONDS - start)) s"
 }
 
 run_cases "$@"

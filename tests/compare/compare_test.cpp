@@ -409,6 +409,7 @@ TEST_CASE("compare: windows far apart are refused past the pixel limit, and coor
   b.x = 1 << 30;
   CHECK_THROWS_WITH(compare_images(a, b, {}), Catch::Contains("data windows differ: 4x4+0+0 against 4x4+1073741824+0, and their union, "
                                                               "1073741828x4+0+0, holds more pixels than the limit of 67108864"));
+  CHECK_THROWS_AS(compare_images(a, b, {}), ImageError);  // a file kaiten cannot read here (diff: exit 4), not a size mismatch (3)
   CompareOptions o;
   o.ignore_windows = true;
   CHECK(compare_images(a, b, o).verdict == Verdict::Pass);

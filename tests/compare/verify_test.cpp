@@ -243,6 +243,10 @@ TEST_CASE("verify: unused goldens listed, and pruned by an update inside the gol
   grey(dir / "outside.png");
   fs::create_symlink(dir / "outside.png", dir / "golden/linked.png");
   r.update = true;
+  // Renders given as files show no golden unused: a prune is refused, nothing removed.
+  CHECK_THAT(test::error_message<CommandError>([&] { verify(r); }), Catch::Contains("the renders were given as files"));
+  CHECK(path_kind(dir / "golden/gone.png") == PathKind::RegularFile);
+  r.report_missing = true;  // as when they come from a folder
   VerifyResult pruned = verify(r);
   CHECK(pruned.counts.pruned == 3);
   CHECK(pruned.summary == "verify: 1 passed (0 with warnings), 0 failed, 0 missing golden, 0 written, 0 unreadable, 3 pruned");
