@@ -54,17 +54,36 @@ bool is_report_image_name(const std::string& name) {
   return false;
 }
 
-// The lowest run number no file in the images folder is named with ("r1-", "r2-", ...).
-std::string free_run_prefix(const fs::path& images) {
+// The run a report image's name begins with ("r3" of "r3-0000-heat.png"; "" for the names of
+// reports before run numbers).
+std::string run_of(const std::string& name) {
+  if (name.size() < 2 || name[0] != 'r' || name[1] < '1' || name[1] > '9') return "";
+  const std::size_t dash = name.find('-');
+  return dash == std::string::npos ? "" : name.substr(0, dash);
+}
+
+// The lowest run number no file in the images folder is named with, and no report began there
+// ("r1-", "r2-", ...).
+std::string free_run_prefix(const fs::path& images, const std::set<std::string>& begun) {
   std::set<long> taken;
+  for (const std::string& run : begun) taken.insert(std::stol(run.substr(1)));
   std::error_code ec;
   for (auto it = fs::directory_iterator(images, ec); !ec && it != fs::directory_iterator(); it.increment(ec)) {
     const std::string name = it->path().filename().string();
-    if (name.size() > 2 && name[0] == 'r' && is_report_image_name(name)) taken.insert(std::stol(name.substr(1)));
+    if (is_report_image_name(name) && !run_of(name).empty()) taken.insert(std::stol(name.substr(1)));
   }
   long n = 1;
   while (taken.count(n)) ++n;
   return "r" + std::to_string(n) + "-";
+}
+
+// The mark's text: what the folder is, and a line for each run a report began in it, whose
+// images (and no other files, whatever their names) a later report may remove.
+constexpr std::string_view kMarkText = "The images of a kaiten verify report: no verify takes them for renders or goldens.\n";
+std::string mark_text(const std::set<std::string>& runs) {
+  std::string text(kMarkText);
+  for (const std::string& run : runs) text += "run " + run + "\n";
+  return text;
 }
 
 bool is_png(std::span<const std::uint8_t> bytes) {
@@ -275,8 +294,18 @@ ReportWriter::ReportWriter(Outputs& outputs, const fs::path& path) : outputs_(ou
     throw FileError(images_.string() + ": is a link; the report's images are written only into a folder of its own");
   if (const PathKind kind = path_kind(images_); kind != PathKind::Missing && kind != PathKind::Folder)
     throw FileError(images_.string() + ": the report's images go there, and it is " + describe_path(images_) + ", not a folder");
-  run_ = free_run_prefix(images_);
   was_marked_ = path_kind(images_ / kReportImagesMark) == PathKind::RegularFile;
+  if (was_marked_) {  // the runs reports began here; a mark without any is an earlier version's
+    const FileBytes mark = read_file(images_ / kReportImagesMark, "report mark", 1 << 20);
+    const std::string text(mark.bytes.begin(), mark.bytes.end());
+    for (std::size_t at = 0; (at = text.find("\nrun r", at)) != std::string::npos; ++at) {
+      const std::size_t end = text.find('\n', at + 1);
+      const std::string run = text.substr(at + 5, end == std::string::npos ? std::string::npos : end - at - 5);
+      if (run.size() > 1 && run.size() <= 10 && run.find_first_not_of("0123456789", 1) == std::string::npos && run[1] != '0') begun_.insert(run);
+    }
+    unnumbered_ = begun_.empty();
+  }
+  run_ = free_run_prefix(images_, begun_);
   made_folder_ = path_kind(images_) == PathKind::Missing;
 }
 
@@ -297,7 +326,9 @@ std::string ReportWriter::write_image(const std::string& name, std::span<const s
   if (written_.empty()) {  // the mark first: a report stopped part way is still no folder of renders
     const fs::path mark = images_ / kReportImagesMark;
     outputs_.plan(mark, fs::absolute(file_).parent_path());
-    outputs_.write(mark, std::string_view("The images of a kaiten verify report: no verify takes them for renders or goldens.\n"));
+    std::set<std::string> runs = begun_;
+    runs.insert(run_.substr(0, run_.size() - 1));
+    outputs_.write(mark, mark_text(runs));
     written_.insert(kReportImagesMark);
   }
   const fs::path target = images_ / name;
@@ -376,15 +407,19 @@ void ReportWriter::finish(std::vector<ReportCase> cases, const CompareOptions& o
   html += "<dialog id=\"full\"><p></p><img alt=\"full size\"></dialog>\n<script>" + std::string(kScript) + "</script>\n</body></html>\n";
   outputs_.write(file_, html);
   finished_ = true;
-  // An earlier report's images (kaiten's names) that this one did not write, in a folder an
-  // earlier report marked.
+  // The images of the runs earlier reports began here (the mark says which; a mark of an
+  // earlier version's, the unnumbered names), that this one did not write. A user's file is
+  // never one of them, whatever its name: no report began its run.
   std::error_code ec;
   for (auto it = fs::directory_iterator(images_, ec); was_marked_ && !ec && it != fs::directory_iterator(); it.increment(ec)) {
-    const std::string name = it->path().filename().string();
+    const std::string name = it->path().filename().string(), run = run_of(name);
     std::error_code kind;
-    if (!written_.count(name) && is_report_image_name(name) && it->symlink_status(kind).type() == fs::file_type::regular)
+    const bool earlier = run.empty() ? unnumbered_ : begun_.count(run) > 0;
+    if (!written_.count(name) && earlier && is_report_image_name(name) && it->symlink_status(kind).type() == fs::file_type::regular)
       outputs_.remove(it->path(), images_);
   }
+  // The mark names this run alone now: the others' images are gone.
+  if (written_.count(kReportImagesMark) || was_marked_) outputs_.write(images_ / kReportImagesMark, mark_text({run_.substr(0, run_.size() - 1)}));
 }
 
 namespace {

@@ -15,10 +15,10 @@
 // file where it has one (else its golden's) where it lies. Each run names its images by a
 // run number of its own (rN-0000-expected.png), one no file in the folder has yet: the page an
 // earlier report wrote keeps showing its own images until this run's page replaces it, so a
-// report killed part way never shows one run's images under another's cases. Images an
-// earlier report left in that folder (kaiten's own names only, and only in a folder that
-// held the mark already: a user's folder of images is not an earlier report's) are removed
-// once the page is.
+// report killed part way never shows one run's images under another's cases. The mark lists
+// the runs reports began in the folder; once the page is written, the images of those runs
+// that this one did not write are removed, and no other file, whatever its name (a user's
+// r1-0000-heat.png in a folder a report then took is no report's).
 #pragma once
 
 #include <filesystem>
@@ -104,7 +104,9 @@ class ReportWriter {
   std::string images_rel_;          // the images folder as the page links it
   std::set<std::string> written_;   // file names written into images_
   std::string run_;                 // "r3-": the prefix of this run's image names
-  bool was_marked_ = false;         // the folder held a report's mark before: its kaiten-named images are a report's
+  bool was_marked_ = false;         // the folder held a report's mark before
+  std::set<std::string> begun_;     // the runs its mark says reports began there ("r1", "r2")
+  bool unnumbered_ = false;         // a mark of a version before run numbers: its unnumbered names are a report's
   bool made_folder_ = false;        // the images folder was not there: this run makes it
   bool finished_ = false;
   int next_ = 0;

@@ -528,6 +528,12 @@ ReportCase unmatched_case(const VerifyRequest& r, const std::string& key, const 
     c.status = "unused", c.message = alone.empty() ? "no render stands for this golden" + also
                                                    : "no golden here, only " + alone + ", and no render stands for it";
   } else if (r.update && r.prune) {
+    const bool any = path_kind(e.path) != PathKind::Missing ||
+                     std::any_of(e.alternates.begin(), e.alternates.end(), [](const auto& a) { return path_kind(a.second) != PathKind::Missing; });
+    if (!any) {  // listed, then moved or removed while kaiten ran: nothing of it is here to remove
+      c.status = "error", c.message = "the golden was gone when the prune came to it (moved or removed while kaiten ran); nothing was removed";
+      return c;
+    }
     try {
       for (const auto& [n, path] : e.alternates) outputs.remove(path, path.parent_path(), r.golden);
       if (path_kind(e.path) != PathKind::Missing) outputs.remove(e.path, e.path.parent_path(), r.golden);

@@ -388,7 +388,10 @@ std::string describe_path(const fs::path& path) {
   if (path.empty()) return "an empty name";
   switch (path_kind(path)) {
     case PathKind::Missing: return "missing";
-    case PathKind::DanglingLink: return "a link to a missing file";
+    case PathKind::DanglingLink: {
+      struct stat st {};
+      return ::stat(path.c_str(), &st) != 0 && errno == ELOOP ? "a link that loops" : "a link to a missing file";
+    }
     case PathKind::RegularFile: return "a regular file";
     case PathKind::Folder: return "a folder";
     case PathKind::CharacterDevice: return "a character device";

@@ -743,7 +743,9 @@ prune_sees_what_it_removes() {
   out=$("$K" verify R --golden G 2>&1); local rc=$?
   [[ $out != *"filesystem error"* && $out == *"pass  a.png"* && $out == *"error  loop.png  the render cannot be read: R/loop.png: "* ]] ||
     fail "the verify beside looping links: exit $rc: $out"
-  rm G/loop G/loop.png R/self R/loop.png
+  ln -s l2 l1 && ln -s l1 l2
+  run 64 "--golden 'l1' is a link that loops, not a folder of goldens or one golden image" -- "$K" verify R/a.png --golden l1
+  rm G/loop G/loop.png R/self R/loop.png l1 l2
   diff -r G G.orig >/dev/null || fail "the goldens changed: $(diff -r G G.orig)"
 }
 
@@ -756,10 +758,14 @@ report_removes_only_reports() {
   cp "$D/base.png" rep/images/r1-0004-actual.png; cp "$D/base.png" rep/images/0004-heat.png
   "$K" verify R --golden G --report rep >/dev/null; [[ $? -eq 2 ]] || fail "the report"
   [[ -f rep/images/r1-0004-actual.png && -f rep/images/0004-heat.png ]] || fail "a user's files in an unmarked folder were removed: $(ls rep/images)"
-  # The folder is a report's now: the next report cleans up the earlier report's images.
+  # The folder is a report's now: the next reports clean up the earlier reports' images, and
+  # only theirs (the mark names the runs reports began there), never the user's files.
   local before; before=$(ls rep/images | grep -c '^r[0-9]*-0000-')
   "$K" verify R --golden G --report rep >/dev/null
-  [[ $(ls rep/images | grep -c '^r[0-9]*-0000-') -eq $before ]] || fail "the earlier report's images stay: $(ls rep/images)"
+  "$K" verify R --golden G --report rep >/dev/null
+  [[ -f rep/images/r1-0004-actual.png && -f rep/images/0004-heat.png ]] || fail "a later report removed a user's files: $(ls rep/images)"
+  [[ $(ls rep/images | grep -c '^r[0-9]*-0000-') -eq $before ]] || fail "the earlier reports' images stay: $(ls rep/images)"
+  [[ $(grep -c '^run r' rep/images/.kaiten_report) -eq 1 ]] || fail "the mark names the runs: $(cat rep/images/.kaiten_report)"
 }
 
 # 28. A gallery whose page a figure's folder would take is refused before anything renders.
