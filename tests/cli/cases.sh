@@ -20,6 +20,18 @@ run() {
   [[ $err =~ $pattern ]] || fail "stderr does not match '$pattern': $*"$'\n'"$err"
   [[ -z $pattern || $(printf '%s' "$err" | grep -c '') -eq 1 ]] || fail "the error takes more than one line: $*"$'\n'"$err"
 }
+# in_mount_namespace SCRIPT ARGS...: runs `bash SCRIPT ARGS...` in a mount namespace of its own,
+# so the tmpfs it mounts (a full disk) is seen by nothing else; returns its exit status, or 77
+# where no such namespace can be made. In a chroot (a fresh root's), / is no mount point and
+# unshare cannot make it private: the namespace then keeps the propagation it has, which is
+# taken only where no mount is shared (else a mount would reach the machine's own namespace).
+in_mount_namespace() {
+  command -v unshare >/dev/null || { echo "skip: no unshare"; return 77; }
+  if unshare -m true 2>/dev/null; then unshare -m bash "$@"; return; fi
+  grep -q ' shared:' /proc/self/mountinfo 2>/dev/null && { echo "skip: cannot make a private mount namespace here"; return 77; }
+  unshare -m --propagation unchanged true 2>/dev/null || { echo "skip: cannot make a mount namespace here (not root?)"; return 77; }
+  unshare -m --propagation unchanged bash "$@"
+}
 run_cases() {
   if [[ ${1:-} == --list ]]; then printf '%s\n' "${cases[@]}"; exit 0; fi
   [[ " ${cases[*]} " == *" $CASE "* ]] || fail "no case named $CASE"

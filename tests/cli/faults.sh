@@ -342,9 +342,7 @@ memory_limits() {
 # frame about 300 KB) with 200 KB left.
 def disk_full_rerender
 disk_full_rerender() {
-  command -v unshare >/dev/null || skip "no unshare"
   mkdir disk
-  unshare -m true 2>/dev/null || skip "cannot make a mount namespace here (not root?)"
   printf '[timeline]\nframes = 61\n[canvas]\nsize = [320, 240]\nsamples = 1\n[[object]]\nname = "a"\nshape = "cube"\n' >a.toml
   cat >inside.sh <<'SCRIPT'
 set -u
@@ -365,7 +363,7 @@ rm disk/filler
 cmp -s <(grep -v '"kaiten"' whole.json) <(grep -v '"kaiten"' disk/F/manifest.json) || { echo "the resumed manifest differs from the whole render's"; exit 1; }
 SCRIPT
   local out rc
-  out=$(unshare -m bash inside.sh "$K" 2>&1); rc=$?
+  out=$(in_mount_namespace inside.sh "$K" 2>&1); rc=$?
   [[ $rc -eq 77 ]] && skip "$out"
   [[ $rc -eq 0 ]] || fail "$out"$'\n'"$(cat err.txt 2>/dev/null)"
 }
@@ -412,8 +410,6 @@ prune_folder_swapped() {
 # run's images with no page (a 600 KB tmpfs, in a mount namespace of the case's own).
 def report_disk_full
 report_disk_full() {
-  command -v unshare >/dev/null || skip "no unshare"
-  unshare -m true 2>/dev/null || skip "cannot make a mount namespace here (not root?)"
   mkdir -p tiny R G
   "$K" sheet marks -o big.png >/dev/null || fail "the sheet"
   local i
@@ -428,7 +424,7 @@ left=$(find tiny -type f | wc -l)
 [[ $left -eq 0 ]] || { echo "a failed report left $left files: $(find tiny | head)"; exit 1; }
 SCRIPT
   local out rc
-  out=$(unshare -m bash inside.sh "$K" 2>&1); rc=$?
+  out=$(in_mount_namespace inside.sh "$K" 2>&1); rc=$?
   [[ $rc -eq 77 ]] && skip "$out"
   [[ $rc -eq 0 ]] || fail "$out"
 }
