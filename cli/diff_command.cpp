@@ -74,48 +74,6 @@ void print_stats(std::ostream& out, const CompareStats& s, const Thresholds& t, 
 
 }  // namespace
 
-Json stats_json(const CompareStats& s) {
-  Json rules = Json::array();
-  for (const RuleOutcome& r : s.rules)
-    rules.push(Json::object().set("rule", r.rule).set("triggered", r.triggered).set("gives", to_string(r.level)).set("detail", r.detail));
-  Json flip = Json();
-  if (s.flip)
-    flip = Json::object()
-               .set("ppd", s.flip_ppd)
-               .set("mean", s.flip->mean)
-               .set("weighted_median", s.flip->weighted_median)
-               .set("weighted_q1", s.flip->weighted_q1)
-               .set("weighted_q3", s.flip->weighted_q3)
-               .set("max", s.flip->max);
-  return Json::object()
-      .set("width", s.width)
-      .set("height", s.height)
-      .set("channels", s.channels)
-      .set("x", double(s.x))
-      .set("y", double(s.y))
-      .set("windows", s.windows)
-      .set("mean_error", s.mean_error)
-      .set("rms_error", s.rms_error)
-      .set("psnr", std::isinf(s.psnr) ? Json("inf") : Json(s.psnr))
-      .set("max_error", s.max_error)
-      .set("max_pixel", Json::numbers(std::array{double(s.max_x), double(s.max_y)}))
-      .set("max_channel", s.max_c)
-      .set("max_values_a", Json::numbers(s.max_a))
-      .set("max_values_b", Json::numbers(s.max_b))
-      .set("pixels", s.pixels)
-      .set("warn_pixels", s.warn_pixels)
-      .set("fail_pixels", s.fail_pixels)
-      .set("antialiased_pixels", s.antialiased)
-      .set("shifted_pixels", s.shifted)
-      .set("ignored_pixels", s.ignored)
-      .set("nonfinite_pixels", s.nonfinite)
-      .set("hard_error", s.hard_error)
-      .set("statistics", s.statistics_source)
-      .set("rules", rules)
-      .set("flip", flip)
-      .set("verdict", to_string(s.verdict));
-}
-
 CompareOptions CompareFlags::options(Outputs& outputs) const {
   CompareOptions o;
   o.thresholds = thresholds;

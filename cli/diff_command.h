@@ -51,9 +51,6 @@ void add_compare_flags(CLI::App& cmd, CompareFlags& flags);
 // arguments of `kaiten diff` and `kaiten verify` so both spellings work.
 void accept_idiff_spelling(std::vector<std::string>& args);
 
-// A comparison's statistics as `--json` prints them (diff, and each case of verify).
-Json stats_json(const CompareStats& stats);
-
 void add_diff_command(CLI::App& app, int& exit_code);
 void add_verify_command(CLI::App& app, int& exit_code);
 

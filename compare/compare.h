@@ -50,6 +50,7 @@
 #include <vector>
 
 #include "../renderer/io/image.h"
+#include "../renderer/io/json.h"
 #include "flip.h"
 
 namespace kaiten {
@@ -163,5 +164,9 @@ Image heatmap(const FloatImage& expected, const FloatImage& actual, const Compar
 // Runs both at once (decoding a PNG is one thread's work: a golden and a render decode side by
 // side); each side's exception is kept, not thrown.
 std::array<std::exception_ptr, 2> both_at_once(const std::function<void()>& first, const std::function<void()>& second);
+
+// A comparison's statistics as a JSON object: what `kaiten diff --json` prints, and each case of
+// `kaiten verify --json` holds.
+Json stats_json(const CompareStats& stats);
 
 }  // namespace kaiten
