@@ -653,6 +653,7 @@ class SceneReader {
   void read_motion(Fields& f, Motion& m);
   void read_overlay(const toml::table& t);
   void read_overlay_text(Fields& f, Overlay& ov);
+  void read_overlay_key(Fields& f, Overlay& ov);
 
   Scene& s;
   const fs::path& file;
@@ -677,7 +678,7 @@ void check_overlay_keys(Fields& f, const toml::table& t, OverlayKind kind) {
       {OverlayKind::Label, {"label", {"point", "point_onto", "text", "size", "align", "offset", "halo", "on_top", "hidden", "quaternion", "t"}}},
       {OverlayKind::Text, {"text", {"text", "at", "size", "align", "halo"}}},
   };
-  static const std::set<std::string> kCommon = {"kind", "panel", "object", "color", "opacity"};
+  static const std::set<std::string> kCommon = {"kind", "panel", "object", "color", "opacity", "key"};
   const auto& [kind_name, own] = kKeys.at(kind);
   for (auto&& [k, v] : t) {
     const std::string key(k.str());
@@ -789,13 +790,16 @@ void SceneReader::read_panels() {
 void SceneReader::read_panel(const toml::table& t) {
   Fields f(t, "panel[" + std::to_string(s.panels.size()) + "]", file);
   f.expect({"name", "title", "background", "camera", "kind", "quantity", "objects", "series", "lines", "x_scale", "y_scale", "x_range",
-            "y_range", "x_ticks", "y_ticks", "range", "grid", "ticks", "axes", "x_label", "y_label", "unit_circle"});
+            "y_range", "x_ticks", "y_ticks", "range", "grid", "ticks", "axes", "x_label", "y_label", "unit_circle", "key"});
   Panel p;
   p.name = f.string(f.require("name"), "name");
   if (panel_index.count(p.name)) f.fail(*f.get("name"), "a panel named \"" + p.name + "\" exists already");
   p.title = f.text("title", "");
   if (const toml::node* n = f.get("title")) p.title_at = where(n->source(), file);
   p.kind = f.choice("kind", PanelKind::View, {{"view", PanelKind::View}, {"plot", PanelKind::Plot}, {"plane", PanelKind::Plane}});
+  p.key_corner = f.choice("key", Corner::TopLeft, {{"top-left", Corner::TopLeft}, {"top-right", Corner::TopRight}, {"bottom-left", Corner::BottomLeft}, {"bottom-right", Corner::BottomRight}});
+  if (p.kind == PanelKind::Plot && f.has("key"))
+    f.fail(*f.get("key"), f.name("key") + ": a plot's legend finds its own corner, clear of its curves; key places a view's or a plane's key");
   p.background = f.color("background", p.kind == PanelKind::Plot ? Vec3f{1, 1, 1} : p.background);  // a plot is on white
   const auto only_for = [&](PanelKind kind, std::initializer_list<const char*> keys, const char* what) {
     if (p.kind == kind) return;
@@ -1301,7 +1305,7 @@ if (const toml::node* n = f.get("track")) {
 void SceneReader::read_overlay(const toml::table& t) {
   Fields f(t, "overlay[" + std::to_string(s.overlays.size()) + "]", file);
   f.expect({"kind", "panel", "object", "point", "from", "to", "length", "radius", "convention", "color", "width", "opacity",
-            "on_top", "text", "at", "size", "align", "samples", "dash", "dot", "offset", "point_onto", "from_onto", "to_onto", "halo", "hidden", "quaternion", "marks", "spokes", "head", "t", "shift", "tail"});
+            "on_top", "text", "at", "size", "align", "samples", "dash", "dot", "offset", "point_onto", "from_onto", "to_onto", "halo", "hidden", "quaternion", "marks", "spokes", "head", "t", "shift", "tail", "key"});
   Overlay ov;
   ov.at_source = where(t.source(), file);
   ov.kind = f.choice("kind", OverlayKind::Text,
@@ -1322,6 +1326,7 @@ void SceneReader::read_overlay(const toml::table& t) {
                 " of an object");
   }
   check_overlay_keys(f, t, ov.kind);
+  read_overlay_key(f, ov);
   const bool plane = ov.panel >= 0 && s.panels[std::size_t(ov.panel)].kind == PanelKind::Plane;
   if (plane && (ov.kind == OverlayKind::Axes || ov.kind == OverlayKind::Gimbal || ov.kind == OverlayKind::Ghost))
     f.fail(*f.get("kind"), f.name("kind") + ": panel " + s.panels[std::size_t(ov.panel)].name + " is a plane" +
@@ -1417,6 +1422,20 @@ void SceneReader::read_overlay(const toml::table& t) {
   ov.samples = f.integer("samples", 0, 2, 100000);  // 0: one a frame
   f.done();
   s.overlays.push_back(std::move(ov));
+}
+
+// What a mark means, in its panel's key: a mark the reader meets without a word is a riddle.
+// Words are their own key, and a ghost is the object it shows.
+void SceneReader::read_overlay_key(Fields& f, Overlay& ov) {
+  const toml::node* n = f.get("key");
+  if (!n) return;
+  if (ov.kind == OverlayKind::Label || ov.kind == OverlayKind::Text || ov.kind == OverlayKind::Ghost)
+    f.fail(*n, f.name("key") + ": a " + std::string(ov.kind == OverlayKind::Ghost ? "ghost" : ov.kind == OverlayKind::Label ? "label" : "text") +
+                   " is not listed in a key; give it to the mark it belongs to (a trail, axes, arrow, line, point, arc or gimbal)");
+  ov.key = f.text("key", "");
+  if (ov.key.empty()) f.fail(*n, f.name("key") + " is empty: leave it out, or say what the mark means");
+  if (ov.key.size() > 200) f.fail(*n, f.name("key") + " is " + std::to_string(ov.key.size()) + " bytes; a key's line holds at most 200");
+  if (ov.key.find('\n') != std::string::npos) f.fail(*n, f.name("key") + " holds a line break; a key's entry is one line");
 }
 
 // A label's or a text's words (their placeholders checked against the scene), place, size, alignment.

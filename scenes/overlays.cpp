@@ -270,11 +270,32 @@ void FrameRenderer::Impl::draw_label(Canvas& canvas, std::size_t panel, Vec2f an
 // Marks first, then words: texts at their fixed places, then labels placed round them (their
 // halos clear the lines they cross), each group in the order the scene gives.
 void FrameRenderer::Impl::draw_overlays(Canvas& canvas, int frame, const std::vector<Mat4d>& world) {
-  for (const OverlayKind group : {OverlayKind::Trail, OverlayKind::Text, OverlayKind::Label})
+  for (const OverlayKind group : {OverlayKind::Trail, OverlayKind::Text, OverlayKind::Label}) {
     for (const Overlay& ov : scene.overlays) {
       const OverlayKind k = ov.kind == OverlayKind::Text || ov.kind == OverlayKind::Label ? ov.kind : OverlayKind::Trail;
       if (k == group) draw_overlay(canvas, ov, frame, world);
     }
+    if (group == OverlayKind::Trail) draw_keys(canvas);  // over the marks, under the words, which keep clear of it
+  }
+}
+
+void FrameRenderer::Impl::draw_keys(Canvas& canvas) {
+  for (std::size_t p = 0; p < scene.panels.size(); ++p) {
+    std::vector<KeyEntry> entries;
+    for (const Overlay& source : scene.overlays) {
+      if (source.key.empty() || source.panel != int(p)) continue;
+      const Overlay ov = scaled(source);
+      const bool dots = ov.kind == OverlayKind::Point || (ov.kind == OverlayKind::Trail && ov.dots);
+      entries.push_back({ov.key, ov.stroke, dots || ov.marks > 0 ? ov.dot : 0.0f, !dots});
+    }
+    if (entries.empty()) continue;
+    // At the corner the scene chose (panel.key), the same in every frame: a key that moved
+    // to wherever the marks of the moment left room would jump about in the video.
+    const Box& area = layout.content[p];
+    canvas.set_clip(int(std::lround(area.x)), int(std::lround(area.y)), int(std::lround(area.x + area.w)), int(std::lround(area.y + area.h)));
+    draw_key(canvas, text, entries, px(16), scene.panels[p].key_corner, area);
+    canvas.reset_clip();
+  }
 }
 
 }  // namespace kaiten::scenes

@@ -137,6 +137,7 @@ struct Panel {
   PlotAxis plot_x, plot_y;                     // Plot: scales, ranges, chosen ticks
   std::vector<DataSeries> data;                // Plot: given numbers
   std::vector<PlotLine> lines;                 // Plot: reference lines
+  Corner key_corner = Corner::TopLeft;         // View, Plane: where the key to its marks goes (overlays' `key`)
   bool plot() const { return kind == PanelKind::Plot; }
 };
 
@@ -198,6 +199,7 @@ struct Overlay {
                           // a pinned label or point: the t whose pose of its object places it
   bool pinned = false;    // Label, Point with a `t`: placed by its object at `when`, not at the frame's t
   Vec3d shift{0, 0, 0};   // Ghost: moved this far in the world, to stand beside the object rather than in it
+  std::string key;        // a mark's entry in its panel's key (empty: none), drawn with its stroke
   std::string text;       // Label, Text: with {placeholders}
   Vec2f at{0, 0};         // Text: pixels from the panel's (or canvas's) top-left
   float size = 16;

@@ -32,6 +32,7 @@ add_executable(kaiten_tests
   scenes/tracks_test.cpp
   scenes/frame_test.cpp
   scenes/figures_test.cpp
+  scenes/wording_test.cpp
   scenes/plots_test.cpp
   scenes/framing_test.cpp
   calc/rotation_spec_test.cpp

@@ -413,14 +413,12 @@ PlotGeometry geometry_of(const Typesetter& text, const Box& box, const Plot& plo
   for (const AxisTick& t : g.xt) x_lines = std::max(x_lines, t.lines.size());
   for (const AxisTick& t : g.yt)
     for (const std::string& l : t.lines) y_widest = std::max(y_widest, text.measure(l, s).width);
-  TextStyle name = s;
-  name.size = fs;
-  const TextExtent y_name = text.measure(plot.y_label, name);
-  const float y_name_room = plot.y_label.empty() ? 0 : y_name.ascent + y_name.descent + fs * 0.3f;
-  float left = std::max(fs * 4.2f, fs * 0.3f + y_name_room + y_widest + fs * 0.6f);
+  // The y axis's name stands upright above the axis, as a book sets it (and as Japanese must be
+  // set: a title on its side lays 「度」 on its back): a line of its own under the title.
+  float left = std::max(fs * 4.2f, fs * 0.3f + y_widest + fs * 0.6f);
   float right = fs * 1.2f;
   const float bottom = (plot.x_label.empty() ? fs * 2.0f : fs * 3.2f) + float(x_lines - 1) * tick_line_height(plot);
-  const float top = plot.title.empty() ? fs : fs * 2.6f;
+  const float top = (plot.title.empty() ? fs : fs * 2.6f) + (plot.y_label.empty() ? 0 : fs * 1.3f);
   // A tick label at either end of the x axis that would reach past the box: the frame makes room.
   for (int pass = 0; pass < 2; ++pass) {
     const Box area{box.x + left, box.y + top, box.w - left - right, box.h - top - bottom};
@@ -439,50 +437,15 @@ PlotGeometry geometry_of(const Typesetter& text, const Box& box, const Plot& plo
 }
 
 // The legend's rows: each labelled series, then each labelled reference line.
-struct LegendEntry {
-  const std::string& label;
-  bool markup;
-  const Stroke& stroke;
-  float dot;
-};
-
-// The legend in its corner of the frame; returns its box (empty: no legend).
 Box draw_legend(Canvas& canvas, const Typesetter& text, const Plot& plot, const Box& area) {
-  std::vector<LegendEntry> entries;
+  std::vector<KeyEntry> entries;
   for (const Series& s : plot.series)
-    if (!s.label.empty()) entries.push_back({s.label, s.label_markup, s.stroke, s.dot});
+    if (!s.label.empty()) entries.push_back({s.label, s.stroke, s.dot, true, s.label_markup});
   for (const ReferenceLine& l : plot.lines)
-    if (!l.label.empty()) entries.push_back({l.label, true, l.stroke, 0});
+    if (!l.label.empty()) entries.push_back({l.label, l.stroke});
   if (!plot.legend || entries.empty()) return {};
-  const float fs = plot.font_size;
-  TextStyle s;
-  s.size = fs * 0.9f, s.paint = {{0.15f, 0.15f, 0.17f}, 1}, s.valign = VAlign::Middle;
-  float w = 0;
-  for (const LegendEntry& e : entries) {
-    TextStyle named = s;
-    named.markup = e.markup;
-    w = std::max(w, text.measure(e.label, named).width);
-  }
-  const float row = fs * 1.5f, lw = w + fs * 3.6f, lh = row * float(entries.size()) + fs * 0.6f;
-  const Corner corner = plot.legend_corner ? *plot.legend_corner : quietest_corner(plot);
-  const bool right = corner == Corner::TopRight || corner == Corner::BottomRight || corner == Corner::MiddleRight;
-  const bool top = corner == Corner::TopRight || corner == Corner::TopLeft;
-  const bool middle = corner == Corner::MiddleRight || corner == Corner::MiddleLeft;
-  const float y = top ? area.y + 10 : middle ? area.y + (area.h - lh) / 2 : area.y + area.h - lh - 10;
-  const Box lb{right ? area.x + area.w - lw - 10 : area.x + 10, y, lw, lh};
-  canvas.fill_rect(lb.x, lb.y, lb.w, lb.h, {{1, 1, 1}, 0.88f});
-  const Vec2f lf[4] = {{lb.x, lb.y}, {lb.x + lb.w, lb.y}, {lb.x + lb.w, lb.y + lb.h}, {lb.x, lb.y + lb.h}};
-  canvas.stroke(lf, solid_stroke(1, {0.7f, 0.7f, 0.72f}), true);
-  for (std::size_t i = 0; i < entries.size(); ++i) {
-    const float y = lb.y + fs * 0.3f + row * (float(i) + 0.5f);
-    const Vec2f sample[2] = {{lb.x + fs * 0.5f, y}, {lb.x + fs * 2.5f, y}};
-    canvas.stroke(sample, entries[i].stroke);
-    if (entries[i].dot > 0) canvas.fill_circle({lb.x + fs * 1.5f, y}, std::min(entries[i].dot, row * 0.3f), entries[i].stroke.paint);
-    TextStyle named = s;
-    named.markup = entries[i].markup;
-    text.draw(canvas, {lb.x + fs * 3.0f, y}, entries[i].label, named);
-  }
-  return lb;
+  // At the plot's text size: a legend is read, not the smallest text of the figure.
+  return draw_key(canvas, text, entries, plot.font_size, plot.legend_corner ? *plot.legend_corner : quietest_corner(plot), area);
 }
 
 // A value label's number: `decimals` of them, a true minus, no "−0.00".
@@ -668,11 +631,48 @@ void draw_plot(Canvas& canvas, const Typesetter& text, const Box& box, const Plo
   }
   if (!plot.y_label.empty()) {
     TextStyle s = label;
-    s.halign = HAlign::Center, s.valign = VAlign::Top, s.angle = pi<float> / 2;  // reads upwards
-    text.draw(canvas, {box.x + fs * 0.3f, area.y + area.h / 2}, plot.y_label, s);
+    s.halign = HAlign::Left, s.valign = VAlign::Bottom;  // upright, from the panel's left margin
+    text.draw(canvas, {box.x + fs * 0.3f, area.y - fs * 0.45f}, plot.y_label, s);
   }
   const Box legend = draw_legend(canvas, text, plot, area);
   draw_values(canvas, text, plot, f, area, legend);
+}
+
+Vec2f key_size(const Typesetter& text, const std::vector<KeyEntry>& entries, float size) {
+  float w = 0;
+  for (const KeyEntry& e : entries) {
+    TextStyle s;
+    s.size = size, s.markup = e.markup;
+    w = std::max(w, text.measure(e.label, s).width);
+  }
+  return {w + size * 3.6f, size * 1.5f * float(entries.size()) + size * 0.6f};
+}
+
+Box draw_key(Canvas& canvas, const Typesetter& text, const std::vector<KeyEntry>& entries, float size, Corner corner, const Box& area) {
+  if (entries.empty()) return {};
+  const Vec2f need = key_size(text, entries, size);
+  const float row = size * 1.5f, lw = need.x, lh = need.y;
+  const bool right = corner == Corner::TopRight || corner == Corner::BottomRight || corner == Corner::MiddleRight;
+  const bool top = corner == Corner::TopRight || corner == Corner::TopLeft;
+  const bool middle = corner == Corner::MiddleRight || corner == Corner::MiddleLeft;
+  const float y = top ? area.y + 10 : middle ? area.y + (area.h - lh) / 2 : area.y + area.h - lh - 10;
+  const Box lb{right ? area.x + area.w - lw - 10 : area.x + 10, y, lw, lh};
+  canvas.fill_rect(lb.x, lb.y, lb.w, lb.h, {{1, 1, 1}, 0.88f});
+  const Vec2f lf[4] = {{lb.x, lb.y}, {lb.x + lb.w, lb.y}, {lb.x + lb.w, lb.y + lb.h}, {lb.x, lb.y + lb.h}};
+  canvas.stroke(lf, solid_stroke(1, {0.7f, 0.7f, 0.72f}), true);
+  TextStyle s;
+  s.size = size, s.paint = {{0.15f, 0.15f, 0.17f}, 1}, s.valign = VAlign::Middle;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const KeyEntry& e = entries[i];
+    const float y = lb.y + size * 0.3f + row * (float(i) + 0.5f);
+    const Vec2f sample[2] = {{lb.x + size * 0.5f, y}, {lb.x + size * 2.5f, y}};
+    if (e.line) canvas.stroke(sample, e.stroke);
+    if (e.dot > 0) canvas.fill_circle({lb.x + size * 1.5f, y}, std::min(e.dot, row * 0.3f), e.stroke.paint);
+    TextStyle named = s;
+    named.markup = e.markup;
+    text.draw(canvas, {lb.x + size * 3.0f, y}, e.label, named);
+  }
+  return lb;
 }
 
 }  // namespace kaiten

@@ -115,6 +115,21 @@ struct ReferenceLine {
 
 enum class Corner : std::uint8_t { TopRight, TopLeft, BottomRight, BottomLeft, MiddleRight, MiddleLeft };  // in order of preference
 
+// One line of a key (a plot's legend, a view's key to its marks): a short sample of the mark,
+// drawn with its own stroke (colour, width, dashes), a dot where the mark is dots, and its words.
+struct KeyEntry {
+  std::string label;
+  Stroke stroke;
+  float dot = 0;      // a dot of this radius (pixels) on the sample; 0: none
+  bool line = true;   // false: the dot alone (points, dotted trails)
+  bool markup = true; // false for names (an object's name "my_cube" is no subscript)
+};
+// The box a key's entries need with text of `size` pixels: a row each, the samples on the left.
+Vec2f key_size(const Typesetter& text, const std::vector<KeyEntry>& entries, float size);
+// The key drawn in a white box at `corner` of `area`, 10 pixels in; returns the box (empty
+// when there are no entries). Its texts are noted on the canvas like every other.
+Box draw_key(Canvas& canvas, const Typesetter& text, const std::vector<KeyEntry>& entries, float size, Corner corner, const Box& area);
+
 struct Plot {
   std::string title, x_label, y_label;
   std::vector<Series> series;

@@ -242,19 +242,26 @@ bool latin(char32_t c) {
          c == '[' || c == ']' || c == 0x27E9 || c == 0x2225;
 }
 
+// The characters of a number and its unit sign: set solid against Japanese, as the article
+// and Japanese books set numerals with their counters (1つ, 2倍, 4分の1, 90°回す).
+bool numeral(char32_t c) { return (c >= '0' && c <= '9') || c == '.' || c == 0xB0 || c == '%' || c == 0x2032; }
+
 }  // namespace
 
 // Between Japanese and Latin text a quarter em of space, as JIS X 4051 sets 和欧文間 (the
-// scene writes no space there): "4°離れた" is set "4° 離れた" with a quarter em, not a word space.
+// scene writes no space there): "q₁の" is set "q₁ の" with a quarter em, not a word space.
+// Numerals are the exception: "4°離れた" and "2倍" are set solid.
 template <class F> float Typesetter::walk(const std::vector<Run>& runs, F&& f) const {
   float pen = 0;
-  char32_t before = 0;  // the previous character, across runs
+  char32_t before = 0;        // the previous character, across runs
+  bool before_number = false;  // ... a numeral on the baseline (x^{2}'s 2 is a formula's)
   for (const Run& r : runs) {
     int prev = -1;
     const Font* prev_font = nullptr;
     for (char32_t c : r.text) {
-      if (before && ((wa(before) && latin(c)) || (latin(before) && wa(c)))) pen += 0.25f * r.size;
-      before = c;
+      const bool number = numeral(c) && r.rise == 0;
+      if (before && ((wa(before) && latin(c) && !number) || (latin(before) && !before_number && wa(c)))) pen += 0.25f * r.size;
+      before = c, before_number = number;
       const Font& font = font_for(c);
       const auto& fi = *font.impl_;
       const int g = stbtt_FindGlyphIndex(&fi.info, int(c));

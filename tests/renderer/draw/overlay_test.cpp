@@ -255,19 +255,27 @@ TEST_CASE("text: Japanese needs the CJK font, and says which package", "[text][j
   CHECK(inked);
 }
 
-TEST_CASE("text: a quarter em between Japanese and Latin, formulas' superscripts, accents and brackets included", "[text][japanese]") {
+TEST_CASE("text: a quarter em between Japanese and Latin, formulas' superscripts, accents and brackets included; numerals solid", "[text][japanese]") {
   if (japanese_font_path().empty()) {
     WARN("fonts-ipafont-gothic is not installed: Japanese spacing not checked");
     return;
   }
   const Typesetter& text = Typesetter::standard();
   const TextStyle s{20, {}, HAlign::Left, VAlign::Baseline, 0, true};  // with markup: x^{2}
-  for (const auto& [latin, japanese] : {std::pair<const char*, const char*>{"4°", "離れた"}, {"|q|²", "だから"}, {"q̄", "を"},
+  for (const auto& [latin, japanese] : {std::pair<const char*, const char*>{"X", "軸"}, {"|q|²", "だから"}, {"q̄", "を"},
                                         {"L(q)", "と"}, {"q₁", "は"}, {"x^{2}", "の"}}) {
     CAPTURE(latin, japanese);
     const float apart = text.measure(latin, s).width + text.measure(japanese, s).width;
     CHECK(text.measure(std::string(latin) + japanese, s).width == Approx(apart + 0.25f * 20).margin(0.01));
     CHECK(text.measure(std::string(japanese) + latin, s).width == Approx(apart + 0.25f * 20).margin(0.01));
+  }
+  // Numerals are set solid with their counters and units, as the article sets them (1つ, 2倍,
+  // 4分の1, 90°回す); a superscript digit is part of its formula and keeps the space.
+  for (const auto& [number, japanese] : {std::pair<const char*, const char*>{"1", "つ"}, {"2", "倍"}, {"4", "分の"}, {"90°", "回す"}, {"4°", "離れた"}}) {
+    CAPTURE(number, japanese);
+    const float apart = text.measure(number, s).width + text.measure(japanese, s).width;
+    CHECK(text.measure(std::string(number) + japanese, s).width == Approx(apart).margin(0.01));
+    CHECK(text.measure(std::string(japanese) + number, s).width == Approx(apart).margin(0.01));
   }
   // Japanese punctuation carries its own space: none is added.
   CHECK(text.measure("q、", s).width == Approx(text.measure("q", s).width + text.measure("、", s).width).margin(0.01));
