@@ -93,6 +93,7 @@ void FrameRenderer::Impl::check_text() const {
   }
   check(scene.figure.takeaway_at, "figure.takeaway", expand_placeholders(scene.figure.takeaway, scene, 0));
   for (const Overlay& ov : scene.overlays) check(ov.at_source, "overlay text", expand_placeholders(ov.text, scene, 0));
+  for (const Overlay& ov : scene.overlays) check(ov.at_source, "overlay key", expand_placeholders(ov.key, scene, 0));
 }
 
 View FrameRenderer::Impl::view_of(std::size_t panel) const {

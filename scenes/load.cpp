@@ -1436,6 +1436,11 @@ void SceneReader::read_overlay_key(Fields& f, Overlay& ov) {
   if (ov.key.empty()) f.fail(*n, f.name("key") + " is empty: leave it out, or say what the mark means");
   if (ov.key.size() > 200) f.fail(*n, f.name("key") + " is " + std::to_string(ov.key.size()) + " bytes; a key's line holds at most 200");
   if (ov.key.find('\n') != std::string::npos) f.fail(*n, f.name("key") + " holds a line break; a key's entry is one line");
+  try {
+    check_placeholders(ov.key, s);
+  } catch (const std::invalid_argument& e) {
+    f.fail(*n, f.name("key") + ": " + e.what());
+  }
 }
 
 // A label's or a text's words (their placeholders checked against the scene), place, size, alignment.

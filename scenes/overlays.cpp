@@ -275,18 +275,18 @@ void FrameRenderer::Impl::draw_overlays(Canvas& canvas, int frame, const std::ve
       const OverlayKind k = ov.kind == OverlayKind::Text || ov.kind == OverlayKind::Label ? ov.kind : OverlayKind::Trail;
       if (k == group) draw_overlay(canvas, ov, frame, world);
     }
-    if (group == OverlayKind::Trail) draw_keys(canvas);  // over the marks, under the words, which keep clear of it
+    if (group == OverlayKind::Trail) draw_keys(canvas, frame);  // over the marks, under the words, which keep clear of it
   }
 }
 
-void FrameRenderer::Impl::draw_keys(Canvas& canvas) {
+void FrameRenderer::Impl::draw_keys(Canvas& canvas, int frame) {
   for (std::size_t p = 0; p < scene.panels.size(); ++p) {
     std::vector<KeyEntry> entries;
     for (const Overlay& source : scene.overlays) {
       if (source.key.empty() || source.panel != int(p)) continue;
       const Overlay ov = scaled(source);
       const bool dots = ov.kind == OverlayKind::Point || (ov.kind == OverlayKind::Trail && ov.dots);
-      entries.push_back({ov.key, ov.stroke, dots || ov.marks > 0 ? ov.dot : 0.0f, !dots});
+      entries.push_back({expand_placeholders(ov.key, scene, frame), ov.stroke, dots || ov.marks > 0 ? ov.dot : 0.0f, !dots});
     }
     if (entries.empty()) continue;
     // At the corner the scene chose (panel.key), the same in every frame: a key that moved

@@ -90,7 +90,7 @@ Placeholder parse_placeholder(const std::string& body, const Scene& scene) {
     return p;
   }
   if (p.what == "quat" || p.what == "angle" || p.what == "axis" || p.what == "euler" || p.what == "matrix" || p.what == "metric" ||
-      p.what == "turned" || p.what == "theta" || p.what == "phi" || p.what == "angles") {
+      p.what == "turned" || p.what == "theta" || p.what == "ends_dot" || p.what == "phi" || p.what == "angles") {
     if (p.what == "euler") need(3, "{euler:OBJECT:CONVENTION} or {euler:OBJECT:CONVENTION:.1}");
     else if (p.what == "angles" && parts.size() == 3) {  // one of them, {angles:OBJECT:2}
       if (parts[2] != "1" && parts[2] != "2" && parts[2] != "3") throw std::invalid_argument("{" + body + "}: the angles are 1, 2 and 3, in their convention's order");
@@ -106,7 +106,7 @@ Placeholder parse_placeholder(const std::string& body, const Scene& scene) {
       for (std::size_t k = 2; k < parts.size(); ++k)
         if (parts[k] != "1" && parts[k] != "2" && parts[k] != "3") throw std::invalid_argument("{" + body + "}: a matrix's rows and columns are 1, 2 or 3");
       p.convention = parts[2] + (parts.size() == 4 ? parts[3] : "");
-    } else need(2, "{quat:OBJECT}, {quat:OBJECT:w}, {angles:OBJECT}, {angles:OBJECT:2}, {angle:OBJECT}, {phi:OBJECT}, {turned:OBJECT}, {theta:OBJECT}, {axis:OBJECT}, {matrix:OBJECT}, {matrix:OBJECT:ROW} or {matrix:OBJECT:ROW:COLUMN}, with :.P for the precision");
+    } else need(2, "{quat:OBJECT}, {quat:OBJECT:w}, {angles:OBJECT}, {angles:OBJECT:2}, {angle:OBJECT}, {phi:OBJECT}, {turned:OBJECT}, {theta:OBJECT}, {ends_dot:OBJECT}, {axis:OBJECT}, {matrix:OBJECT}, {matrix:OBJECT:ROW} or {matrix:OBJECT:ROW:COLUMN}, with :.P for the precision");
     p.object = parts[1];
     const auto it = std::find_if(scene.objects.begin(), scene.objects.end(), [&](const Object& o) { return o.name == p.object; });
     if (it == scene.objects.end()) throw std::invalid_argument("{" + body + "}: no object is named \"" + p.object + "\" (objects come before overlays)");
@@ -260,6 +260,10 @@ std::string expand_placeholders(const std::string& text, const Scene& scene, int
     if (p.what == "theta") {  // Fig 13b's θ: the angle between the first and the last quaternion as 4D unit vectors
       const Quatd a = world_orientation(scene, index, 0), b = world_orientation(scene, index, 1);
       return fixed(degrees(2 * std::atan2(norm(a - b), norm(a + b))), p.precision < 0 ? 0 : p.precision) + "\\circ";
+    }
+    if (p.what == "ends_dot") {  // q(0)·q(1) as 4D vectors, signed: its sign says which way slerp turns (the double cover)
+      const double d = dot(world_orientation(scene, index, 0), world_orientation(scene, index, 1));
+      return (d >= 0 ? "+" : "") + fixed(d, p.precision < 0 ? 3 : p.precision);
     }
     if (p.what == "quat") return "(" + fixed(q.w, prec) + ", " + fixed(q.x, prec) + ", " + fixed(q.y, prec) + ", " + fixed(q.z, prec) + ")";
     const auto aa = to_axis_angle(q);

@@ -90,7 +90,7 @@ struct FrameRenderer::Impl {
   void draw_overlays(Canvas& canvas, int frame, const std::vector<Mat4d>& world);
   // Each panel's key: the marks given a `key`, with samples of their strokes, in the corner
   // of the panel the scene chose, at body-text size.
-  void draw_keys(Canvas& canvas);
+  void draw_keys(Canvas& canvas, int frame);
   void draw_overlay(Canvas& canvas, const Overlay& source, int frame, const std::vector<Mat4d>& world);
   void draw_plane_overlay(Canvas& canvas, const Overlay& ov, const Overlay& source, int frame, const Mat4d& frame_of, const TextStyle& style);
   const std::vector<std::pair<double, Vec3f>>& trail_path(const Overlay& ov);

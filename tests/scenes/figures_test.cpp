@@ -124,6 +124,11 @@ TEST_CASE("figures: the double cover's 100° and 260°, and which of ±q2 each w
   CHECK(dot(end_short, k2.rotation) == Approx(1).margin(1e-9));
   CHECK(dot(end_long, k2.rotation) == Approx(-1).margin(1e-9));
   CHECK(angle_between(end_short, end_long) == Approx(0).margin(1e-9));  // q2 and −q2: the same rotation
+  // The panels say q1·q2 = +0.643 and q1·(−q2) = −0.643: cos 50° from the keys, with its sign.
+  char expected[16];
+  std::snprintf(expected, sizeof expected, "%.3f", std::cos(radians(50.0)));
+  CHECK(expand_placeholders("{ends_dot:short}", cover, 0) == "+" + std::string(expected));
+  CHECK(expand_placeholders("{ends_dot:long}", cover, 0) == "\u2212" + std::string(expected));
 }
 
 TEST_CASE("figures: 02's Euler angles wrap nowhere, yet travel ×4.3 the arc slerp takes", "[figures]") {
