@@ -102,11 +102,23 @@ std::string space_beside_japanese(const std::string& text) {
   return {};
 }
 
+// Does a text write a product with a space, "i j" or "q p q̄" (q, p, q̄, q⁻¹, q_{2}, q₁ ... side
+// by side)? The article writes products solid: ij = k, qpq⁻¹.
+bool spaced_product(const std::string& text) {
+  static const std::regex units("(^|[^A-Za-z_])[ijk] [ijk]([^A-Za-z_]|$)");
+  static const std::regex quaternions("(^|[^A-Za-z_{(])(q(_\\{[a-z0-9]+\\}|₁|₂|₃)?(\xCC\x84)?(⁻¹|\\^\\{−1\\})?|p) (q|p)([^A-Za-z(]|$)");
+  return std::regex_search(text, units) || std::regex_search(text, quaternions);
+}
+
 }  // namespace
 
 TEST_CASE("wording: the glossary is read as written", "[wording]") {
   CHECK(space_beside_japanese("(0, a)(0, b) は") == "at character 12");
   CHECK(space_beside_japanese("q = (w, x, y, z)：正規化") == "");
+  CHECK(spaced_product("so q p q̄ turns"));
+  CHECK(spaced_product("i j = k"));
+  CHECK(spaced_product("q_{2} q_{1}"));
+  CHECK_FALSE(spaced_product("qpq̄ = L(q) R(q̄) p, with p = (0, r)"));
   // A glossary that lists nothing, or a language it forgot, would pass every scene.
   for (const char* lang : kLanguages) CHECK(glossary_variants(lang).size() >= 6);
   CHECK(occurrences("球面線形補間（slerp）とslerp", "slerp", {"（slerp）"}) == 1);
@@ -132,9 +144,10 @@ TEST_CASE("wording: every tutorial scene uses one term per concept", "[wording][
           INFO(s.name << " (ja): \"" << text << "\" writes a space beside Japanese");
           CHECK(space_beside_japanese(text).empty());
         }
-        // A product of units is written solid: ij = k, never "i j".
-        INFO(s.name << " (" << lang << "): \"" << text << "\" writes a product of units with a space");
-        CHECK_FALSE(std::regex_search(text, std::regex("(^|[^A-Za-z_])[ijk] [ijk]([^A-Za-z_]|$)")));
+        // A product is written solid, as the article writes it: ij = k and qpq̄, never "i j" or
+        // "q p q̄" (q, p, q̄, q⁻¹, q_{2}, q₁ ... side by side with a space).
+        INFO(s.name << " (" << lang << "): \"" << text << "\" writes a product with a space");
+        CHECK_FALSE(spaced_product(text));
       }
       // A figure's article line is a caption's prefix, not a note about the article.
       INFO(s.name << " (" << lang << "): article = \"" << s.figure.article << "\"");
