@@ -509,3 +509,48 @@ on_top = true
   };
   CHECK(reach(2) == Approx(2 * reach(1)).epsilon(0.03));
 }
+
+TEST_CASE("frame: a mark's key is drawn in the corner its panel names, with the mark's own stroke", "[scenes][frame][key]") {
+  const auto scene = [](const char* corner, bool keyed) {
+    std::string text = std::string(R"(
+[canvas]
+size = [320, 240]
+samples = 1
+[[panel]]
+name = "p"
+kind = "plane"
+range = [-1, 1, -1, 1]
+grid = 0
+axes = false
+background = "#ffffff"
+)") + (corner ? std::string("key = \"") + corner + "\"\n" : "") + R"(
+[[overlay]]
+kind = "line"
+panel = "p"
+from = [-0.2, 0]
+to = [0.2, 0]
+width = 4
+color = [1, 0, 0]
+)" + (keyed ? "key = \"the red line\"\n" : "");
+    return parse_scene(text, "key.toml");
+  };
+  const auto red_in = [](const Image& image, int x0, int y0, int x1, int y1) {
+    int n = 0;
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) n += red(pixel(image, x, y));
+    return n;
+  };
+  const Scene s0 = scene(nullptr, false), s1 = scene(nullptr, true), s2 = scene("bottom-right", true);  // a renderer keeps its scene
+  FrameRenderer plain(s0, 1), top_left(s1, 1), bottom_right(s2, 1);
+  const Image none = plain.render(0), tl = top_left.render(0), br = bottom_right.render(0);
+  // The line itself, in the middle, is drawn in all three; the sample only where the key is.
+  CHECK(red_in(none, 140, 100, 180, 140) > 40);
+  CHECK(red_in(none, 0, 0, 160, 60) == 0);
+  CHECK(red_in(tl, 0, 0, 160, 60) > 40);       // the sample, a short stroke of the same red
+  CHECK(red_in(tl, 160, 180, 320, 240) == 0);
+  CHECK(red_in(br, 160, 180, 320, 240) > 40);
+  CHECK(red_in(br, 0, 0, 160, 60) == 0);
+  // Its words are a text like every other: check-layout sees them.
+  top_left.draw(0);
+  CHECK(top_left.text_problems().empty());
+}
