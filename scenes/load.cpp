@@ -667,11 +667,11 @@ class SceneReader {
 // Each kind of mark takes its own keys: another kind's key is an error, not silently unused.
 void check_overlay_keys(Fields& f, const toml::table& t, OverlayKind kind) {
   static const std::map<OverlayKind, std::pair<const char*, std::set<std::string>>> kKeys = {
-      {OverlayKind::Trail, {"trail", {"point", "samples", "dash", "width", "on_top", "dots", "dot", "hidden", "quaternion", "spokes", "head", "tail"}}},
+      {OverlayKind::Trail, {"trail", {"point", "samples", "dash", "width", "on_top", "dots", "dot", "hidden", "quaternion", "spokes", "head", "tail", "map"}}},
       {OverlayKind::Axes, {"axes", {"length", "width", "on_top", "hidden"}}},
       {OverlayKind::Arrow, {"arrow", {"from", "to", "from_onto", "to_onto", "dash", "width", "on_top", "hidden", "quaternion"}}},
       {OverlayKind::Line, {"line", {"from", "to", "from_onto", "to_onto", "dash", "width", "on_top", "hidden", "quaternion", "marks", "dot"}}},
-      {OverlayKind::Point, {"point", {"point", "point_onto", "dot", "on_top", "hidden", "quaternion", "t"}}},
+      {OverlayKind::Point, {"point", {"point", "point_onto", "dot", "on_top", "hidden", "quaternion", "t", "map"}}},
       {OverlayKind::Arc, {"arc", {"from", "to", "radius", "dash", "width", "on_top", "hidden"}}},
       {OverlayKind::Gimbal, {"gimbal", {"convention", "radius", "width", "hidden", "angles"}}},
       {OverlayKind::Ghost, {"ghost", {"t", "shift"}}},
@@ -1305,7 +1305,7 @@ if (const toml::node* n = f.get("track")) {
 void SceneReader::read_overlay(const toml::table& t) {
   Fields f(t, "overlay[" + std::to_string(s.overlays.size()) + "]", file);
   f.expect({"kind", "panel", "object", "point", "from", "to", "length", "radius", "convention", "color", "width", "opacity",
-            "on_top", "text", "at", "size", "align", "samples", "dash", "dot", "offset", "point_onto", "from_onto", "to_onto", "halo", "hidden", "quaternion", "marks", "spokes", "head", "t", "shift", "tail", "key"});
+            "on_top", "text", "at", "size", "align", "samples", "dash", "dot", "offset", "point_onto", "from_onto", "to_onto", "halo", "hidden", "quaternion", "marks", "spokes", "head", "t", "shift", "tail", "key", "map"});
   Overlay ov;
   ov.at_source = where(t.source(), file);
   ov.kind = f.choice("kind", OverlayKind::Text,
@@ -1342,6 +1342,12 @@ void SceneReader::read_overlay(const toml::table& t) {
     if (!plane || ov.object < 0)
       f.fail(*n, f.name("quaternion") + " draws an object's quaternion as a point of a plane: it needs a plane panel and an object");
     ov.quaternion = f.choice("quaternion", 0, {{"wx", 1}, {"wy", 2}, {"wz", 3}});
+  }
+  if (const toml::node* n = f.get("map")) {
+    if (!plane || ov.object < 0)
+      f.fail(*n, f.name("map") + " draws where an object's point is on a globe as a latitude-longitude map: it needs a plane panel and an object");
+    if (ov.quaternion) f.fail(*n, f.name("map") + " and quaternion are two readings of the object: give one");
+    ov.lonlat = f.choice("map", false, {{"lonlat", true}});
   }
   ov.marks = f.integer("marks", 0, 2, 10000);
   ov.head = f.boolean("head", false);

@@ -202,19 +202,27 @@ Frame2D FrameRenderer::Impl::plane_frame(std::size_t p) const {
 
 // An overlay in a plane: its points are turned and moved by its object (if any), and seen
 // from +Z: x right, y up, z dropped.
+// A point of the world as a latitude-longitude map places it (scene.h, Overlay::lonlat).
+static Vec2d lonlat_of(const Vec3d& w) {
+  const double lon = degrees(std::atan2(w.x, w.z)), r = length(w);
+  return {lon < 0 ? lon + 360 : lon, r > 0 ? degrees(std::asin(std::clamp(w.y / r, -1.0, 1.0))) : 0.0};
+}
+
 void FrameRenderer::Impl::draw_plane_overlay(Canvas& canvas, const Overlay& ov, const Overlay& source, int frame, const Mat4d& frame_of, const TextStyle& style) {
   const Frame2D f = plane_frame(std::size_t(ov.panel));
-  const auto at = [&](const Vec3d& p, const Vec3d& onto = {0, 0, 0}) {
-    const Vec3d w = placed(frame_of, p, onto);
-    return f.to_canvas(w.x, w.y);
+  const auto on_map = [&](const Vec3d& w) {
+    if (!ov.lonlat) return f.to_canvas(w.x, w.y);
+    const Vec2d ll = lonlat_of(w);
+    return f.to_canvas(ll.x, ll.y);
   };
+  const auto at = [&](const Vec3d& p, const Vec3d& onto = {0, 0, 0}) { return on_map(placed(frame_of, p, onto)); };
   const float head = 9 + 1.5f * ov.stroke.width;
   switch (ov.kind) {
     case OverlayKind::Trail: {
       std::vector<Vec2f> points;
       for (const auto& [ti, point] : trail_path(source)) {
         if (ti > scene.time(frame) + 1e-12) break;
-        points.push_back(f.to_canvas(point.x, point.y));
+        points.push_back(on_map({point.x, point.y, point.z}));
       }
       if (ov.dots) {  // where the samples fall: even steps of t, uneven along the path when the speed varies
         if (ov.spokes)  // each joined to the origin, thin and faint

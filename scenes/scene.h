@@ -190,6 +190,10 @@ struct Overlay {
   // [0, 1] on (-z, w). A turn about z by φ is then the point at φ/2, and slerp and nlerp of
   // quaternions are those of 2D unit vectors (the article's Fig 13). 0: the object's own frame.
   int quaternion = 0;
+  // Trail, Point in a plane, with an object: the point's place in the world drawn at its
+  // longitude and latitude in degrees (x east from 0 to 360 about +Y, from +Z towards +X;
+  // y north, +Y the pole): a route on a globe as a latitude-longitude map shows it.
+  bool lonlat = false;
   int marks = 0;          // Line: this many evenly spaced points along it, its ends included (0: none)
   bool spokes = false;    // Trail with dots: a thin line from the object's origin to each dot
   bool head = false;      // Trail: an arrowhead at its newest point, the way it moves

@@ -107,6 +107,18 @@ TEST_CASE("figures: the routes' angles come from the cities' coordinates", "[fig
   CHECK(metric("slerp", "arc_length") == Approx(great).margin(0.02));
   CHECK(metric("long", "arc_length") == Approx(360 - great).margin(0.02));
   CHECK(metric("euler", "arc_length") > great + 1);  // straight on the map is longer on the globe
+  // The map beside the globe: the Euler route's latitude and longitude move evenly with t (a
+  // straight line there), the great circle's latitude rises above both cities' (it bows north).
+  const auto lat_lon = [&](const std::string& obj, Vec3d point, double t) {
+    const Vec3d w = rotate(world_orientation(s, object(s, obj), t), point);
+    return std::pair{degrees(std::asin(w.y / length(w))), degrees(std::atan2(w.x, w.z)) + (w.x < 0 ? 360.0 : 0.0)};
+  };
+  for (double t : {0.25, 0.5, 0.75}) {
+    const auto [lat, lon] = lat_lon("euler", {0, 0, 1}, t);
+    CHECK(lat == Approx(35.7 + t * (37.8 - 35.7)).margin(1e-6));
+    CHECK(lon == Approx(139.7 + t * (237.6 - 139.7)).margin(1e-6));
+  }
+  CHECK(lat_lon("slerp", {0.53155, 0.59054, -0.62678}, 0.5).first > 45);
 }
 
 TEST_CASE("figures: the double cover's 100° and 260°, and which of ±q2 each way ends at", "[figures]") {
