@@ -81,6 +81,7 @@ Font::~Font() = default;
 bool Font::has_glyph(char32_t c) const { return stbtt_FindGlyphIndex(&impl_->info, int(c)) != 0; }
 
 std::filesystem::path default_font_path() { return "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"; }
+std::filesystem::path bold_font_path() { return "/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf"; }
 
 std::filesystem::path japanese_font_path() {
   for (const char* p : {"/usr/share/fonts/opentype/ipafont-gothic/ipag.ttf", "/usr/share/fonts/truetype/fonts-japanese-gothic.ttf"}) {
@@ -112,7 +113,8 @@ std::u32string decode_utf8(std::string_view s) {
 struct Typesetter::Run {
   std::u32string text;
   float size;
-  float rise;  // baseline offset, positive up
+  float rise;         // baseline offset, positive up
+  bool bold = false;  // a vector: \vec{v}
 };
 
 namespace {
@@ -146,8 +148,8 @@ std::string markup_symbol(std::string_view name) {
   return out;
 }
 
-Typesetter::Typesetter(std::shared_ptr<const Font> primary, std::shared_ptr<const Font> fallback)
-    : primary_(std::move(primary)), fallback_(std::move(fallback)) {
+Typesetter::Typesetter(std::shared_ptr<const Font> primary, std::shared_ptr<const Font> fallback, std::shared_ptr<const Font> bold)
+    : primary_(std::move(primary)), fallback_(std::move(fallback)), bold_(std::move(bold)) {
   if (!primary_) throw FontError("a typesetter needs a font");
 }
 
@@ -163,7 +165,14 @@ Typesetter Typesetter::standard() {
     const auto p = japanese_font_path();
     return p.empty() ? nullptr : std::make_shared<const Font>(p);
   }();
-  return Typesetter(sans, japanese);
+  static const std::shared_ptr<const Font> bold = [] {
+    const auto p = bold_font_path();
+    std::error_code ec;
+    if (!std::filesystem::exists(p, ec))
+      throw FontError(p.string() + " is missing: install DejaVu Sans (apt-get install fonts-dejavu-core)");
+    return std::make_shared<const Font>(p);
+  }();
+  return Typesetter(sans, japanese, bold);
 }
 
 std::vector<Typesetter::Run> Typesetter::layout(std::string_view utf8, const TextStyle& style) const {
@@ -192,7 +201,18 @@ std::vector<Typesetter::Run> Typesetter::layout(std::string_view utf8, const Tex
       j = k - 1;
       return it->second;
     };
-    if (c == '\\') {
+    if (c == '\\' && text.compare(i + 1, 4, U"vec{") == 0) {  // a vector, in bold: \vec{v}, \vec{e}_{x}
+      Run r{{}, style.size, 0, true};
+      std::size_t j = i + 5;
+      for (; j < text.size() && text[j] != '}'; ++j) {
+        if (text[j] == '{' || text[j] == '_' || text[j] == '^') throw FontError("\\vec{...} holds letters and symbols only: \\vec{r}_{\\perp}, not \\vec{r_{\\perp}}");
+        r.text += text[j] == '\\' ? symbol_at(j) : text[j];
+      }
+      if (j >= text.size()) throw FontError("unclosed { in text markup");
+      i = j;
+      runs.push_back(std::move(r));
+      runs.push_back({{}, style.size, 0});
+    } else if (c == '\\') {
       runs.back().text += symbol_at(i);
     } else if ((c == '_' || c == '^') && i + 1 < text.size()) {
       Run r{{}, small, c == '_' ? -0.22f * style.size : 0.38f * style.size};
@@ -216,7 +236,8 @@ std::vector<Typesetter::Run> Typesetter::layout(std::string_view utf8, const Tex
   return runs;
 }
 
-const Font& Typesetter::font_for(char32_t c) const {
+const Font& Typesetter::font_for(char32_t c, bool bold) const {
+  if (bold && bold_ && (bold_->has_glyph(c) || c <= ' ')) return *bold_;
   if (primary_->has_glyph(c) || c <= ' ') return *primary_;
   if (fallback_ && fallback_->has_glyph(c)) return *fallback_;
   if (c >= 0x3000 && !fallback_)
@@ -262,7 +283,7 @@ template <class F> float Typesetter::walk(const std::vector<Run>& runs, F&& f) c
       const bool number = numeral(c) && r.rise == 0;
       if (before && ((wa(before) && latin(c) && !number) || (latin(before) && !before_number && wa(c)))) pen += 0.25f * r.size;
       before = c, before_number = number;
-      const Font& font = font_for(c);
+      const Font& font = font_for(c, r.bold);
       const auto& fi = *font.impl_;
       const int g = stbtt_FindGlyphIndex(&fi.info, int(c));
       if (prev >= 0 && prev_font == &font) pen += float(stbtt_GetGlyphKernAdvance(&fi.info, prev, g)) * fi.scale(r.size);
@@ -476,6 +497,10 @@ std::string markup_html(const std::string& text) {
       }
       const char* tag = c == '_' ? "sub" : "sup";
       out += std::string("<") + tag + ">" + markup_html(inner) + "</" + tag + ">";
+    } else if (c == '\\' && text.compare(i + 1, 4, "vec{") == 0) {  // a vector: bold, as the typesetter sets it
+      const std::size_t end = text.find('}', i + 5);
+      out += "<b>" + markup_html(text.substr(i + 5, end == std::string::npos ? std::string::npos : end - i - 5)) + "</b>";
+      i = end == std::string::npos ? text.size() : end;
     } else if (c == '\\' && i + 1 < text.size()) {
       std::size_t k = i + 1;
       while (k < text.size() && std::isalpha(static_cast<unsigned char>(text[k]))) ++k;

@@ -50,6 +50,7 @@ class Font {
 
 // The fonts kaiten finds on a Debian machine.
 std::filesystem::path default_font_path();   // DejaVu Sans
+std::filesystem::path bold_font_path();      // DejaVu Sans Bold: vectors, \vec{v}
 std::filesystem::path japanese_font_path();  // IPA Gothic; empty when not installed
 
 enum class HAlign : std::uint8_t { Left, Center, Right };
@@ -77,8 +78,9 @@ struct TextExtent {
 // Lays out and draws text with a primary font and an optional fallback.
 class Typesetter {
  public:
-  Typesetter(std::shared_ptr<const Font> primary, std::shared_ptr<const Font> fallback = nullptr);
-  // DejaVu Sans with IPA Gothic behind it when installed. Throws FontError when DejaVu is
+  Typesetter(std::shared_ptr<const Font> primary, std::shared_ptr<const Font> fallback = nullptr, std::shared_ptr<const Font> bold = nullptr);
+  // DejaVu Sans with IPA Gothic behind it when installed, and DejaVu Sans Bold for vectors
+  // (markup \vec{v}, as the article means its v, r and n). Throws FontError when DejaVu is
   // missing (naming the package).
   static Typesetter standard();
 
@@ -98,12 +100,13 @@ class Typesetter {
   std::vector<Run> layout(std::string_view utf8, const TextStyle& style) const;
   Inked ink(std::string_view utf8, const TextStyle& style) const;
   TextExtent extent(const std::vector<Run>& runs) const;
-  // The font that draws c: the primary, else the fallback; throws FontError when neither has it.
-  const Font& font_for(char32_t c) const;
+  // The font that draws c: the primary (the bold one in a \vec{} group), else the fallback;
+  // throws FontError when neither has it.
+  const Font& font_for(char32_t c, bool bold = false) const;
   // Walk the glyphs of laid-out runs, kerned, calling f(font, glyph index, pen x, run) at
   // each glyph's origin; returns the total advance.
   template <class F> float walk(const std::vector<Run>& runs, F&& f) const;
-  std::shared_ptr<const Font> primary_, fallback_;
+  std::shared_ptr<const Font> primary_, fallback_, bold_;
 };
 
 // UTF-8 to code points; throws FontError on malformed input.
