@@ -131,14 +131,14 @@ Placeholder parse_placeholder(const std::string& body, const Scene& scene) {
   throw std::invalid_argument("{" + body + "}: unknown placeholder (frame, frames, t, quat, angle, phi, turned, theta, axis, euler, angles, matrix, metric, calc)");
 }
 
-// Placeholders in a text, and the markup groups around them: a `{` right after `_` or `^`
-// opens a group (q_{1}, x^{2}, q_{{frame}}) that the next `}` closes; inside and outside,
-// {NAME...} is a placeholder, {{ and }} are braces.
+// Placeholders in a text, and the markup groups around them: a `{` right after `_`, `^` or
+// `\vec` opens a group (q_{1}, x^{2}, q_{{frame}}, \vec{v}) that the next `}` closes; inside
+// and outside, {NAME...} is a placeholder, {{ and }} are braces.
 template <class F> std::string walk_template(const std::string& text, F&& on_placeholder) {
   std::string out;
   bool group = false;
   for (std::size_t i = 0; i < text.size(); ++i) {
-    if (text[i] == '{' && i > 0 && (text[i - 1] == '_' || text[i - 1] == '^')) {
+    if (text[i] == '{' && i > 0 && (text[i - 1] == '_' || text[i - 1] == '^' || (i >= 4 && text.compare(i - 4, 4, "\\vec") == 0))) {
       if (group) throw std::invalid_argument("markup groups do not nest: x^{2} is one, x^{a^{b}} is not");
       group = true, out += '{';
     } else if (text[i] == '}' && group) {

@@ -261,7 +261,10 @@ Quatd read_quaternion(std::string text) {
 TEST_CASE("figures: Figs 5-7's worked values agree with the article's own formulas", "[figures][fig5]") {
   const Scene s = load_scene(kTutorial / "fig05-07-arithmetic.toml");
   const Quatd q1{1, 2, 3, 4}, q2{5, 6, 7, 8};
-  const auto value = [&](const std::string& start) { return read_quaternion(text_starting(s, start).substr(text_starting(s, start).find("= ") + 2)); };
+  const auto value = [&](const std::string& start) {  // the value after "= ", up to a "≠" that compares it
+    const std::string text = text_starting(s, start), after = text.substr(text.find("= ") + 2);
+    return read_quaternion(after.substr(0, after.find("\u2260")));
+  };
   CHECK(value("q_{1} + q_{2} =") == Quatd{6, 8, 10, 12});
   CHECK(value("q_{1} − q_{2} =") == Quatd{-4, -4, -4, -4});
   CHECK(value("2q_{1} =") == Quatd{2, 4, 6, 8});
@@ -270,7 +273,7 @@ TEST_CASE("figures: Figs 5-7's worked values agree with the article's own formul
   CHECK(hamilton_5e(q1, q2) != hamilton_5e(q2, q1));
   // Fig 6b's vector form of the pure parts: (0, v1)(0, v2) = (−v1·v2, v1 × v2).
   const Vec3d v1{2, 3, 4}, v2{6, 7, 8}, c = cross(v1, v2);
-  CHECK(value("(0, v_{1})(0, v_{2}) =") == Quatd{-dot(v1, v2), c.x, c.y, c.z});
+  CHECK(value("(0, \\vec{v}_{1})(0, \\vec{v}_{2}) =") == Quatd{-dot(v1, v2), c.x, c.y, c.z});
   CHECK(text_starting(s, "|q_{1}| =") == "|q_{1}| = " + std::string("5.477"));  // √30
   CHECK(std::sqrt(30.0) == Approx(5.4772).margin(1e-4));
   const Quatd unit = value("q_{1} / |q_{1}| =");
