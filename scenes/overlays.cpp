@@ -197,6 +197,9 @@ Frame2D FrameRenderer::Impl::plane_frame(std::size_t p) const {
   Box b = layout.content[p];
   const float margin = std::min({px(28), b.w / 8, b.h / 8});
   b.x += margin, b.y += margin, b.w -= 2 * margin, b.h -= 2 * margin;
+  // The y axis kept at the left edge (0 is out of view, as on a map of longitudes 117 to 250)
+  // has its numbers left of the frame: room for three digits more.
+  if (pl.axes && pl.ticks && pl.grid > 0 && pl.x0 > 0) b.x += px(14), b.w -= px(14);
   return {b, pl.x0, pl.x1, pl.y0, pl.y1, true};
 }
 
