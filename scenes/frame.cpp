@@ -7,6 +7,7 @@
 
 #include "detail/frame_impl.h"
 #include "framing.h"
+#include "models.h"
 #include "renderer/draw/layout.h"
 #include "tracks.h"
 
@@ -40,9 +41,11 @@ FrameRenderer::Impl::Impl(const Scene& s, int threads) : scene(s) {
     fs.width = std::max(1, int(std::lround(b.w))), fs.height = std::max(1, int(std::lround(b.h)));
     fs.samples = s.samples, fs.threads = threads, fs.encoding = s.encoding;
     fs.background = s.panels[i].background;
-    // Overlays are depth-tested against the panel's depth: kept only where one is drawn.
+    // Overlays are depth-tested against the panel's depth, and so are the axis cubes' face
+    // names: kept only where one is drawn.
     fs.keep_depth = s.panels[i].kind == PanelKind::View &&
-                    std::any_of(s.overlays.begin(), s.overlays.end(), [&](const Overlay& o) { return o.kind != OverlayKind::Text && o.panel == int(i); });
+                    (std::any_of(s.overlays.begin(), s.overlays.end(), [&](const Overlay& o) { return o.kind != OverlayKind::Text && o.panel == int(i); }) ||
+                     std::any_of(s.objects.begin(), s.objects.end(), [&](const Object& o) { return o.axis_cube && o.panel == int(i); }));
     renderers.emplace_back(fs);
     // The camera as it renders (fitted where the scene asks), and what it gets wrong.
     const double aspect = double(fs.width) / double(fs.height);
@@ -93,6 +96,9 @@ void FrameRenderer::Impl::check_text() const {
   }
   check(scene.figure.takeaway_at, "figure.takeaway", expand_placeholders(scene.figure.takeaway, scene, 0));
   for (const Overlay& ov : scene.overlays) check(ov.at_source, "overlay text", expand_placeholders(ov.text, scene, 0));
+  for (const Object& o : scene.objects)
+    if (o.axis_cube)
+      for (int k = 0; k < 6; ++k) check("", "object " + o.name + ": the axis cube's face names", axis_cube_face_name(k), false);
 }
 
 View FrameRenderer::Impl::view_of(std::size_t panel) const {
@@ -172,6 +178,7 @@ Image FrameRenderer::Impl::render(int frame, bool as_image) {
     const View view = render_panel(0, world);
     Canvas canvas = Canvas::from_image(std::move(panel_images[0]), scene.encoding);
     draw_ghosts(canvas, 0, view);
+    plan_face_names(canvas, 0, view, world);
     draw_overlays(canvas, frame, world);
     last_texts = canvas.texts();
     return as_image ? canvas.release_image(scene.encoding) : Image{};
@@ -198,6 +205,7 @@ Image FrameRenderer::Impl::render(int frame, bool as_image) {
     const View view = render_panel(p, world);
     canvas.blit(panel_images[p], view.x, view.y, scene.encoding);
     draw_ghosts(canvas, p, view);
+    plan_face_names(canvas, p, view, world);
   }
   draw_overlays(canvas, frame, world);
   Box caption = layout.caption;

@@ -610,7 +610,7 @@ class SceneReader {
  public:
   SceneReader(Scene& scene, const toml::table& root, const fs::path& scene_file) : s(scene), file(scene_file), top(root, "", scene_file) {}
   void read() {
-    top.expect({"include", "figure", "canvas", "timeline", "layout", "panel", "light", "material", "object", "track", "overlay"});
+    top.expect({"include", "figure", "canvas", "timeline", "layout", "panel", "light", "material", "object", "track", "marks", "overlay"});
     if (const toml::table* t = top.table("figure")) read_figure(*t);
     if (const toml::table* t = top.table("canvas")) read_canvas(*t);
     if (const toml::table* t = top.table("timeline")) read_timeline(*t);
@@ -620,6 +620,7 @@ class SceneReader {
     read_materials();
     read_tracks();
     read_objects();
+    if (const toml::table* t = top.table("marks")) read_marks(*t);
     for (const toml::table* t : top.tables("overlay")) read_overlay(*t);
     top.done();
   }
@@ -651,6 +652,7 @@ class SceneReader {
   void check_shape_keys(Fields& f, const toml::table& t);
   void read_object_material(Fields& f, Object& o);
   void read_motion(Fields& f, Motion& m);
+  void read_marks(const toml::table& t);
   void read_overlay(const toml::table& t);
   void read_overlay_text(Fields& f, Overlay& ov);
 
@@ -667,9 +669,9 @@ class SceneReader {
 void check_overlay_keys(Fields& f, const toml::table& t, OverlayKind kind) {
   static const std::map<OverlayKind, std::pair<const char*, std::set<std::string>>> kKeys = {
       {OverlayKind::Trail, {"trail", {"point", "samples", "dash", "width", "on_top", "dots", "dot", "hidden", "quaternion", "spokes", "head", "tail"}}},
-      {OverlayKind::Axes, {"axes", {"length", "width", "on_top", "hidden"}}},
-      {OverlayKind::Arrow, {"arrow", {"from", "to", "from_onto", "to_onto", "dash", "width", "on_top", "hidden", "quaternion"}}},
-      {OverlayKind::Line, {"line", {"from", "to", "from_onto", "to_onto", "dash", "width", "on_top", "hidden", "quaternion", "marks", "dot"}}},
+      {OverlayKind::Axes, {"axes", {"length", "width", "on_top", "hidden", "inside"}}},
+      {OverlayKind::Arrow, {"arrow", {"from", "to", "from_onto", "to_onto", "dash", "width", "on_top", "hidden", "inside", "quaternion"}}},
+      {OverlayKind::Line, {"line", {"from", "to", "from_onto", "to_onto", "dash", "width", "on_top", "hidden", "inside", "quaternion", "marks", "dot"}}},
       {OverlayKind::Point, {"point", {"point", "point_onto", "dot", "on_top", "hidden", "quaternion", "t"}}},
       {OverlayKind::Arc, {"arc", {"from", "to", "radius", "dash", "width", "on_top", "hidden"}}},
       {OverlayKind::Gimbal, {"gimbal", {"convention", "radius", "width", "hidden", "angles"}}},
@@ -712,6 +714,14 @@ void read_overlay_look(Fields& f, Overlay& ov) {
     const auto v = f.numbers(*n, "offset", 2, -1e4, 1e4);
     ov.offset = {float(v[0]), float(v[1])};
   }
+}
+
+// [marks]: what the overlays do unless they say (a style's choice for every figure).
+void SceneReader::read_marks(const toml::table& t) {
+  Fields f(t, "marks", file);
+  f.expect({"inside"});
+  s.inside = f.choice("inside", s.inside, {{"as_hidden", Inside::AsHidden}, {"pierced", Inside::Pierced}});
+  f.done();
 }
 
 // [figure]: what a gallery says of the scene.
@@ -1181,14 +1191,14 @@ void SceneReader::read_object(const toml::table& t) {
                                    " is a plane, which draws no meshes; give its objects shape = \"none\" and draw them with overlays");
   } else if (n && n->is_string() && n->as_string()->get() == "axis_cube") {
     o.mesh = std::make_shared<const Mesh>(make_axis_cube(float(f.number("size", 1, 1e-6, 1e6)) / 2));
-    try {
-      o.texture = axis_cube_labels();
-    } catch (const FontError& e) {
-      f.fail(*n, f.name("shape") + ": the axis cube's labels: " + e.what());
-    }
+    o.texture = axis_cube_colors();
+    o.axis_cube = true;
   } else {
     o.mesh = mesh_of(f, s.sources, kMaxSceneTriangles - triangles);
   }
+  // The closed shapes a line cannot pass through unseen (scenes/README.md, marks.inside); a
+  // plane is open, and an OBJ file may be.
+  if (const toml::node* n = f.get("shape"); n && n->is_string()) o.solid = o.mesh && n->as_string()->get() != "plane" && n->as_string()->get() != "obj";
   if (o.mesh) triangles += o.mesh->triangle_count();
   if (triangles > kMaxSceneTriangles)
     f.fail_here("the scene's objects have " + std::to_string(triangles) + " triangles so far, more than kaiten renders (" +
@@ -1301,7 +1311,7 @@ if (const toml::node* n = f.get("track")) {
 void SceneReader::read_overlay(const toml::table& t) {
   Fields f(t, "overlay[" + std::to_string(s.overlays.size()) + "]", file);
   f.expect({"kind", "panel", "object", "point", "from", "to", "length", "radius", "convention", "color", "width", "opacity",
-            "on_top", "text", "at", "size", "align", "samples", "dash", "dot", "offset", "point_onto", "from_onto", "to_onto", "halo", "hidden", "quaternion", "marks", "spokes", "head", "t", "shift", "tail"});
+            "on_top", "text", "at", "size", "align", "samples", "dash", "dot", "offset", "point_onto", "from_onto", "to_onto", "halo", "hidden", "inside", "quaternion", "marks", "spokes", "head", "t", "shift", "tail"});
   Overlay ov;
   ov.at_source = where(t.source(), file);
   ov.kind = f.choice("kind", OverlayKind::Text,
@@ -1333,6 +1343,12 @@ void SceneReader::read_overlay(const toml::table& t) {
   if (plane && f.has("hidden"))
     f.fail(*f.get("hidden"), f.name("hidden") + ": panel " + s.panels[std::size_t(ov.panel)].name + " is a plane, where nothing hides a mark");
   ov.hidden = f.choice("hidden", Hidden::Dashed, {{"dashed", Hidden::Dashed}, {"faded", Hidden::Faded}, {"hidden", Hidden::Dropped}});
+  // The part of a line inside a solid: as the style's [marks] says, unless the overlay says.
+  if (const toml::node* n = f.get("inside")) {
+    if (plane) f.fail(*n, f.name("inside") + ": panel " + s.panels[std::size_t(ov.panel)].name + " is a plane, which has no solids to be inside");
+    if (f.boolean("on_top", false)) f.fail(*n, f.name("inside") + " is for a depth-tested line: with on_top = true it is drawn whole over the scene");
+  }
+  ov.inside = f.choice("inside", s.inside, {{"as_hidden", Inside::AsHidden}, {"pierced", Inside::Pierced}});
   if (const toml::node* n = f.get("quaternion")) {
     if (!plane || ov.object < 0)
       f.fail(*n, f.name("quaternion") + " draws an object's quaternion as a point of a plane: it needs a plane panel and an object");

@@ -3,23 +3,16 @@
 #include <mutex>
 
 #include "renderer/draw/canvas.h"
-#include "renderer/draw/text.h"
 
 namespace kaiten::scenes {
 
 namespace {
 
-constexpr int kTile = 256;  // pixels a face in the atlas
-struct FaceLabel {
-  const char* text;
-  Vec3f color, ink;  // linear RGB
-};
-constexpr Vec3f kWhite{0.97f, 0.97f, 0.97f}, kBlack{0.02f, 0.02f, 0.025f};
-// In make_cube's face order and colours; the ink that reads best on each.
-constexpr FaceLabel kFaces[6] = {
-    {"+X", {0.85f, 0.12f, 0.10f}, kWhite}, {"\u2212X", {0.10f, 0.75f, 0.80f}, kBlack}, {"+Y", {0.15f, 0.70f, 0.20f}, kBlack},
-    {"\u2212Y", {0.75f, 0.20f, 0.75f}, kWhite}, {"+Z", {0.15f, 0.30f, 0.90f}, kWhite}, {"\u2212Z", {0.90f, 0.80f, 0.15f}, kBlack},
-};
+constexpr int kTile = 256;  // pixels a face in the atlas: the edge stays sharp on a large face
+// In make_cube's face order and colours (linear RGB).
+constexpr Vec3f kColors[6] = {{0.85f, 0.12f, 0.10f}, {0.10f, 0.75f, 0.80f}, {0.15f, 0.70f, 0.20f},
+                              {0.75f, 0.20f, 0.75f}, {0.15f, 0.30f, 0.90f}, {0.90f, 0.80f, 0.15f}};
+constexpr const char* kNames[6] = {"+X", "\u2212X", "+Y", "\u2212Y", "+Z", "\u2212Z"};
 
 }  // namespace
 
@@ -39,29 +32,20 @@ Mesh make_axis_cube(float half_size) {
   return m;
 }
 
-std::shared_ptr<const Texture> axis_cube_labels() {
+const char* axis_cube_face_name(int face) { return kNames[face]; }
+
+std::shared_ptr<const Texture> axis_cube_colors() {
   static std::once_flag once;
   static std::shared_ptr<const Texture> atlas;
-  static std::exception_ptr failure;
   std::call_once(once, [] {
-    try {
-      const Typesetter text = Typesetter::standard();
-      Canvas canvas(3 * kTile, 2 * kTile);
-      for (int k = 0; k < 6; ++k) {
-        const float x = float(k % 3 * kTile), y = float(k / 3 * kTile);
-        canvas.fill_rect(x, y, kTile, kTile, {{0.12f, 0.12f, 0.14f}, 1});  // the face's edge, dark
-        canvas.fill_rect(x + 8, y + 8, kTile - 16, kTile - 16, {kFaces[k].color, 1});
-        TextStyle style;
-        style.size = 118, style.halign = HAlign::Center, style.valign = VAlign::Middle, style.markup = false;
-        style.paint = {kFaces[k].ink, 1};
-        text.draw(canvas, {x + kTile / 2.0f, y + kTile / 2.0f}, kFaces[k].text, style);
-      }
-      atlas = std::make_shared<const Texture>(canvas.to_image(Encoding::Srgb), Encoding::Srgb);
-    } catch (...) {
-      failure = std::current_exception();
+    Canvas canvas(3 * kTile, 2 * kTile);
+    for (int k = 0; k < 6; ++k) {
+      const float x = float(k % 3 * kTile), y = float(k / 3 * kTile);
+      canvas.fill_rect(x, y, kTile, kTile, {{0.12f, 0.12f, 0.14f}, 1});  // the face's edge, dark
+      canvas.fill_rect(x + 8, y + 8, kTile - 16, kTile - 16, {kColors[k], 1});
     }
+    atlas = std::make_shared<const Texture>(canvas.to_image(Encoding::Srgb), Encoding::Srgb);
   });
-  if (failure) std::rethrow_exception(failure);
   return atlas;
 }
 

@@ -9,12 +9,15 @@
 namespace kaiten::scenes {
 
 // A cube whose faces say which axis they face: "+X" on a red face, "-X" cyan, "+Y" green,
-// "-Y" magenta, "+Z" blue, "-Z" yellow (make_cube's colours; white or black letters,
-// whichever reads), each label upright as seen from outside with the face's up towards +Y (for ±Y
-// faces, towards -Z and +Z). The UVs address axis_cube_labels(), a 3 x 2 atlas.
+// "-Y" magenta, "+Z" blue, "-Z" yellow (make_cube's colours), each face with a dark edge.
+// Face k is vertices 4k..4k+3 (counter-clockwise from outside), in make_cube's order. The
+// UVs address axis_cube_colors(), a 3 x 2 atlas. The names are not in the texture: a frame
+// writes them upright on the screen over the faces that face the camera (scenes/faces.cpp),
+// where a letter turned with its face would lie sideways or shrink to a smear.
 Mesh make_axis_cube(float half_size);
-// The atlas, drawn once with kaiten's own text and shared by every axis cube. Throws
-// FontError when DejaVu Sans is missing.
-std::shared_ptr<const Texture> axis_cube_labels();
+// The atlas of the faces' colours and edges, drawn once and shared by every axis cube.
+std::shared_ptr<const Texture> axis_cube_colors();
+// Face k's name: "+X", "\u2212X" (a real minus), "+Y", ... in make_cube's face order.
+const char* axis_cube_face_name(int face);
 
 }  // namespace kaiten::scenes

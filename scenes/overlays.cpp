@@ -91,6 +91,10 @@ void FrameRenderer::Impl::draw_overlay(Canvas& canvas, const Overlay& source, in
     return;
   }
   const View view = view_of(std::size_t(ov.panel));
+  // A line kept out of solids: the panel's solids where this frame has them.
+  const bool pierced = !ov.on_top && ov.inside == Inside::Pierced && (ov.kind == OverlayKind::Axes || ov.kind == OverlayKind::Arrow || ov.kind == OverlayKind::Line);
+  const std::vector<Solid> solids = pierced ? solids_in(std::size_t(ov.panel), world) : std::vector<Solid>{};
+  mark.solids = solids, mark.pierce_dot = px(1.5f) + 0.6f * ov.stroke.width;
   switch (ov.kind) {
     case OverlayKind::Trail: {
       // The point's path from t = 0 to now: the whole path is computed from the timeline
@@ -124,7 +128,7 @@ void FrameRenderer::Impl::draw_overlay(Canvas& canvas, const Overlay& source, in
       // The object's own axes (turned with it), or the world's.
       axes_3d(canvas, view, text, to_f(transform_point(frame_of, {0, 0, 0})), float(ov.length), 0, ov.stroke.width,
               ov.on_top ? DepthMode::OnTop : DepthMode::Tested, ov.object >= 0 ? Quatf(world_orientation(scene, ov.object, t)) : Quatf{},
-              hidden_dash, ov.one_color ? std::optional<Vec3f>(ov.stroke.paint.color) : std::nullopt, px(1));
+              hidden_dash, ov.one_color ? std::optional<Vec3f>(ov.stroke.paint.color) : std::nullopt, px(1), solids);
       break;
     case OverlayKind::Arrow:
       arrow_3d(canvas, view, to_f(placed(frame_of, ov.from, ov.from_onto)), to_f(placed(frame_of, ov.to, ov.to_onto)), mark, px(12));
@@ -179,6 +183,14 @@ void FrameRenderer::Impl::draw_overlay(Canvas& canvas, const Overlay& source, in
     }
     case OverlayKind::Text: break;
   }
+}
+
+// The solids of a panel (Object::solid) where the frame's world matrices put them.
+std::vector<Solid> FrameRenderer::Impl::solids_in(std::size_t panel, const std::vector<Mat4d>& world) const {
+  std::vector<Solid> solids;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i)
+    if (const Object& o = scene.objects[i]; o.panel == int(panel) && o.solid && o.mesh) solids.push_back(solid_of(*o.mesh, to_f(world[i])));
+  return solids;
 }
 
 // An overlay's pixel sizes at the scene's scale (its points are in world or plane units).
@@ -267,14 +279,17 @@ void FrameRenderer::Impl::draw_label(Canvas& canvas, std::size_t panel, Vec2f an
   text.draw(canvas, p.at, words, placed_style);
 }
 
-// Marks first, then words: texts at their fixed places, then labels placed round them (their
-// halos clear the lines they cross), each group in the order the scene gives.
+// Marks first, then the axis cubes' face names (faces.cpp), then words: texts at their fixed
+// places, then labels placed round them (their halos clear the lines they cross), each group
+// in the order the scene gives.
 void FrameRenderer::Impl::draw_overlays(Canvas& canvas, int frame, const std::vector<Mat4d>& world) {
-  for (const OverlayKind group : {OverlayKind::Trail, OverlayKind::Text, OverlayKind::Label})
+  for (const OverlayKind group : {OverlayKind::Trail, OverlayKind::Text, OverlayKind::Label}) {
     for (const Overlay& ov : scene.overlays) {
       const OverlayKind k = ov.kind == OverlayKind::Text || ov.kind == OverlayKind::Label ? ov.kind : OverlayKind::Trail;
       if (k == group) draw_overlay(canvas, ov, frame, world);
     }
+    if (group == OverlayKind::Trail) draw_face_names(canvas);  // where the marks left room, before any word
+  }
 }
 
 }  // namespace kaiten::scenes

@@ -145,7 +145,9 @@ struct Object {
   std::string label;  // how a plot's legend names it (empty: by its name)
   int panel = 0;
   std::shared_ptr<const Mesh> mesh;        // null: shape "none", a frame that carries children and overlays
-  std::shared_ptr<const Texture> texture;  // what material.texture points at (the axis cube's labels)
+  std::shared_ptr<const Texture> texture;  // what material.texture points at (the axis cube's colours)
+  bool axis_cube = false;                  // shape "axis_cube": its faces' names written over them (scenes/faces.cpp)
+  bool solid = false;                      // a closed built-in shape, which marks.inside = "pierced" lines do not cross
   Vec3d position{0, 0, 0}, scale{1, 1, 1};
   Material material;
   Cull cull = Cull::Back;
@@ -160,6 +162,12 @@ enum class Hidden : std::uint8_t {
   Dashed,   // lines in dashes, as technical drawings draw hidden edges; points and labels faded
   Faded,    // faint
   Dropped,  // not at all
+};
+
+// What a line shows of the part of it that runs inside a solid (Object::solid) of its view.
+enum class Inside : std::uint8_t {
+  AsHidden,  // what any hidden part shows (Hidden): dashed or faded across the face in front of it
+  Pierced,   // nothing: a dot where it passes through a face in view, and the inside left out
 };
 
 struct Overlay {
@@ -183,6 +191,7 @@ struct Overlay {
   Stroke stroke = solid_stroke(3, {0.1f, 0.3f, 0.8f});
   bool on_top = false;    // drawn over the scene instead of depth-tested
   Hidden hidden = Hidden::Dashed;  // depth-tested: what shows of the part behind the scene
+  Inside inside = Inside::AsHidden;  // Axes, Arrow, Line, depth-tested: the part inside a solid (default: Scene::inside)
   // In a plane, with an object: its orientation quaternion as a point of the plane of 1 and
   // one of i, j, k (1 = the component of that axis: "wz" is 3). The object's frame there is
   // multiplication by the complex number w + (that component) i: [1, 0] lands on (w, z),
@@ -245,6 +254,7 @@ struct Scene {
   std::vector<Object> objects;
   std::vector<Track> tracks;
   std::vector<Overlay> overlays;
+  Inside inside = Inside::AsHidden;  // [marks] inside: the overlays' own unless they say
 
   // t of frame i.
   double time(int frame) const { return frames > 1 ? double(frame) / double(frames - 1) : 0.0; }

@@ -13,6 +13,8 @@
 // canvas becomes an 8-bit image only at the end, in the encoding asked for.
 #pragma once
 
+#include <algorithm>
+
 #include <span>
 #include <string>
 #include <vector>
@@ -27,6 +29,11 @@ struct Paint {
   Vec3f color{0, 0, 0};  // linear RGB
   float opacity = 1;
 };
+
+// The relative luminance of a linear RGB colour (WCAG 2.x: its sRGB decoding is our linear light).
+inline float relative_luminance(Vec3f c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
+// The WCAG 2.x contrast ratio of two luminances, 1 to 21: (lighter + 0.05) / (darker + 0.05).
+inline float contrast_ratio(float a, float b) { return (std::max(a, b) + 0.05f) / (std::min(a, b) + 0.05f); }
 
 enum class Cap : std::uint8_t { Butt, Round, Square };
 enum class Join : std::uint8_t { Round, Miter, Bevel };

@@ -200,15 +200,139 @@ void draw_line(Canvas& canvas, const View& view, std::span<const Vec3f> points, 
 
 Vec3f unit_of(Axis a) { return unit_axis<float>(a); }
 
+// Where the ray from `a` through `b` (at t = 1) passes through a solid's surface: t, and
+// +1 going in, -1 coming out.
+struct Crossing {
+  float t;
+  int step;
+};
+
+// The crossings at t > 0 of the ray with every solid, in order of t. A ray through an edge or
+// a corner that triangles of one surface share crosses it once, not at each: the same solid's
+// crossings at the same t the same way count once (a ray grazing an edge goes in and out
+// there: both stay, and cancel).
+std::vector<Crossing> crossings(std::span<const Solid> solids, const Vec3f& a, const Vec3f& b) {
+  std::vector<Crossing> all;
+  const Vec3f dir = b - a;
+  for (const Solid& solid : solids) {
+    std::vector<Crossing> own;
+    for (const auto& tri : solid.triangles) {
+      // Möller and Trumbore, "Fast, minimum storage ray/triangle intersection" (1997), both sides.
+      const Vec3f e1 = tri[1] - tri[0], e2 = tri[2] - tri[0];
+      const Vec3f p = cross(dir, e2);
+      const float det = dot(e1, p);
+      if (std::abs(det) < 1e-12f * length(dir) * length(e1) * length(e2)) continue;  // the ray runs along the triangle's plane
+      const Vec3f s = a - tri[0];
+      // A little past the triangle's edges, so that a ray through an edge or a corner (an
+      // axis through a cube's corner) meets every triangle there, not none, for rounding.
+      constexpr float kPast = 1e-5f;
+      const float u = dot(s, p) / det;
+      if (u < -kPast || u > 1 + kPast) continue;
+      const Vec3f q = cross(s, e1);
+      const float v = dot(dir, q) / det;
+      if (v < -kPast || u + v > 1 + kPast) continue;
+      const float t = dot(e2, q) / det;
+      if (t > 1e-6f) own.push_back({t, dot(dir, cross(e1, e2)) < 0 ? 1 : -1});  // against the outward normal: going in
+    }
+    std::sort(own.begin(), own.end(), [](const Crossing& x, const Crossing& y) { return x.t < y.t || (x.t == y.t && x.step < y.step); });
+    for (std::size_t i = 0; i < own.size(); ++i)
+      if (i == 0 || own[i].t - own[i - 1].t > 1e-5f * std::max(1.0f, own[i].t) || own[i].step != own[i - 1].step) all.push_back(own[i]);
+  }
+  std::sort(all.begin(), all.end(), [](const Crossing& x, const Crossing& y) { return x.t < y.t || (x.t == y.t && x.step < y.step); });
+  return all;
+}
+
+// How many solids hold `a`, from the crossings of a ray from it: each it comes out of
+// and never went into after a is one it started in.
+int holding(const std::vector<Crossing>& cs) {
+  int n = 0;
+  for (const Crossing& c : cs) n -= c.step;
+  return std::max(n, 0);
+}
+
+// A polyline with its parts inside solids taken out: the pieces outside, and the points
+// where it passes between outside and inside.
+struct Pierced {
+  std::vector<std::vector<Vec3f>> pieces;
+  std::vector<Vec3f> through;
+};
+
+Pierced pierce(std::span<const Vec3f> points, std::span<const Solid> solids) {
+  Pierced out;
+  std::vector<Vec3f> piece;
+  const auto end_piece = [&] {
+    if (piece.size() >= 2) out.pieces.push_back(std::move(piece));
+    piece.clear();
+  };
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    const Vec3f a = points[i], b = points[i + 1];
+    if (!(length(b - a) > 0)) continue;
+    const std::vector<Crossing> cs = crossings(solids, a, b);
+    int inside = holding(cs);
+    if (inside == 0 && piece.empty()) piece.push_back(a);
+    for (const Crossing& c : cs) {
+      if (c.t >= 1) break;
+      const int was = inside;
+      inside = std::max(inside + c.step, 0);
+      if ((was == 0) == (inside == 0)) continue;  // from one solid into another it overlaps
+      const Vec3f at = lerp(a, b, c.t);
+      out.through.push_back(at);
+      if (inside == 0) piece.push_back(at);  // out again: a new piece from here
+      else piece.push_back(at), end_piece();  // in: the piece ends on the face
+    }
+    if (inside == 0) piece.push_back(b);
+  }
+  end_piece();
+  return out;
+}
+
 }  // namespace
 
+Solid solid_of(const Mesh& mesh, const Mat4f& world_from_model) {
+  Solid s;
+  s.triangles.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles)
+    s.triangles.push_back({transform_point(world_from_model, mesh.positions[t[0]]), transform_point(world_from_model, mesh.positions[t[1]]),
+                           transform_point(world_from_model, mesh.positions[t[2]])});
+  return s;
+}
+
+int solids_holding(std::span<const Solid> solids, const Vec3f& point) {
+  // Any direction would do; one off the axes and diagonals rarely meets an edge.
+  return holding(crossings(solids, point, point + Vec3f{0.5731f, 0.6174f, 0.5387f}));
+}
+
 void line_3d(Canvas& canvas, const View& view, std::span<const Vec3f> points, const Mark3D& mark, bool closed) {
-  draw_line(canvas, view, points, {}, mark, closed);
+  if (mark.solids.empty() || mark.depth != DepthMode::Tested) return draw_line(canvas, view, points, {}, mark, closed);
+  std::vector<Vec3f> path(points.begin(), points.end());
+  if (closed && !path.empty()) path.push_back(path.front());
+  const Pierced p = pierce(path, mark.solids);
+  if (p.through.empty()) {  // wholly outside (drawn as it is) or wholly inside (not at all)
+    if (!p.pieces.empty()) draw_line(canvas, view, points, {}, mark, closed);
+    return;
+  }
+  // Of a line through a solid, only what is in view: its parts behind that solid are behind
+  // the faces it went through, and a dashed or faded stroke there would cross them again.
+  Mark3D seen = mark;
+  seen.hidden_dash = 0, seen.hidden_opacity = 0;
+  for (const auto& piece : p.pieces) draw_line(canvas, view, piece, {}, seen, false);
+  for (const Vec3f& at : p.through) {
+    // Only on a face in view: tested a hundredth of the way to the eye off the face, since a
+    // face seen at a slant, or the edge of two, changes depth by more than the slack within a pixel.
+    const auto off = view.project(at + (view.camera.eye - at) * 0.01f);
+    if (off && view.visible(int(std::floor(off->canvas.x)), int(std::floor(off->canvas.y)), off->depth))
+      point_3d(canvas, view, at, mark.pierce_dot, mark.stroke.paint, DepthMode::OnTop);
+  }
 }
 
 void arrow_3d(Canvas& canvas, const View& view, const Vec3f& from, const Vec3f& to, const Mark3D& mark, float head) {
   const auto a = view.project(from), b = view.project(to);
   if (!b) {  // the tip is behind the eye: the shaft alone
+    const Vec3f pts[2] = {from, to};
+    line_3d(canvas, view, pts, mark);
+    return;
+  }
+  if (mark.depth == DepthMode::Tested && !mark.solids.empty() && solids_holding(mark.solids, to) > 0) {  // the tip inside a body: the shaft to its face
     const Vec3f pts[2] = {from, to};
     line_3d(canvas, view, pts, mark);
     return;
@@ -274,7 +398,8 @@ Vec3f arc_3d(Canvas& canvas, const View& view, const Vec3f& centre, const Vec3f&
 }
 
 void axes_3d(Canvas& canvas, const View& view, const Typesetter& text, const Vec3f& origin, float length, int ticks,
-             float width, DepthMode depth, const Quatf& frame, float hidden_dash, const std::optional<Vec3f>& one_color, float pixel_scale) {
+             float width, DepthMode depth, const Quatf& frame, float hidden_dash, const std::optional<Vec3f>& one_color, float pixel_scale,
+             std::span<const Solid> solids) {
   const float px = pixel_scale;  // the sizes below are width-relative plus a constant at scale 1
   Vec3f colors[3] = {{0.80f, 0.08f, 0.06f}, {0.06f, 0.55f, 0.10f}, {0.08f, 0.22f, 0.85f}};
   if (one_color) colors[0] = colors[1] = colors[2] = *one_color;
@@ -282,6 +407,7 @@ void axes_3d(Canvas& canvas, const View& view, const Typesetter& text, const Vec
   for (int k = 0; k < 3; ++k) {
     Mark3D m = mark_3d(solid_stroke(width, colors[k]), depth, 0.25f);
     m.hidden_dash = hidden_dash;
+    m.solids = solids, m.pierce_dot = 1.5f * px + 0.6f * width;
     const Vec3f axis = rotate(frame, unit_of(Axis(k)));
     arrow_3d(canvas, view, origin, origin + axis * length, m, 4 * width + 6 * px);
     const auto o = view.project(origin), tip = view.project(origin + axis * length);

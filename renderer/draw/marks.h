@@ -7,8 +7,10 @@
 // near plane are cut there. Widths and head sizes are in pixels, whatever the depth.
 #pragma once
 
+#include <array>
 #include <deque>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "canvas.h"
@@ -39,11 +41,26 @@ struct View {
 
 enum class DepthMode : std::uint8_t { Tested, OnTop };
 
+// A closed body a line can run into: its triangles in the world, counter-clockwise as seen
+// from outside (a mesh's front faces).
+struct Solid {
+  std::vector<std::array<Vec3f, 3>> triangles;
+};
+// A closed mesh (every edge shared by two triangles; not checked) placed in the world.
+Solid solid_of(const Mesh& mesh, const Mat4f& world_from_model);
+
 struct Mark3D {
   Stroke stroke;
   DepthMode depth = DepthMode::Tested;
   float hidden_opacity = 0;  // with Tested: how strongly hidden parts still show (0 = not at all)
   float hidden_dash = 0;     // with Tested, > 0: hidden parts of lines in dashes this long (and gaps as long), pixels
+  // With Tested: the part of a line inside one of these is not drawn at all (it is inside a
+  // body, not behind a face: dashing it draws it across the faces), and a dot of `pierce_dot`
+  // pixels marks where the line passes through a face in view. Of a line that passes through
+  // one, only the parts in view are drawn (hidden_* do not apply to it); a line that passes
+  // through none is drawn as without them.
+  std::span<const Solid> solids = {};
+  float pierce_dot = 3;
 };
 inline Mark3D mark_3d(const Stroke& stroke, DepthMode depth = DepthMode::Tested, float hidden_opacity = 0) {
   Mark3D m;
@@ -75,7 +92,10 @@ inline void great_circle(Canvas& c, const View& v, const Vec3f& centre, float ra
 void axes_3d(Canvas& canvas, const View& view, const Typesetter& text, const Vec3f& origin, float length, int ticks,
              float width = 2.5f, DepthMode depth = DepthMode::OnTop, const Quatf& frame = {}, float hidden_dash = 0,
              const std::optional<Vec3f>& one_color = std::nullopt,  // all three in one colour (fixed axes beside turned ones)
-             float pixel_scale = 1);  // the scene's: the letters, heads and ticks grow with it as the width does
+             float pixel_scale = 1,  // the scene's: the letters, heads and ticks grow with it as the width does
+             std::span<const Solid> solids = {});  // not drawn inside these (Mark3D::solids), with a dot where they leave
+// How many of the solids hold a point (0: outside them all).
+int solids_holding(std::span<const Solid> solids, const Vec3f& point);
 // The edges of a mesh (each once) under a model matrix.
 void wireframe_3d(Canvas& canvas, const View& view, const Mesh& mesh, const Mat4f& world_from_model, const Mark3D& mark);
 // Three gimbal rings: the outer one turned by `outer`, the middle by outer * middle, the

@@ -4,6 +4,7 @@
 //   frame.cpp      the layout, the texts checked, a frame: panels rendered and pasted, titles, caption
 //   plots.cpp      a plot panel's curves, drawn up to the frame's t
 //   overlays.cpp   marks and texts over the panels: in 3D, depth-tested, or in a plane
+//   faces.cpp      the axis cubes' face names, upright over their faces
 //
 // Internal: not installed, included only by those files.
 #pragma once
@@ -48,6 +49,19 @@ inline Camera camera_for(const CameraSpec& c, float aspect) {
                         : Camera::perspective(to_f(c.eye), to_f(c.target), to_f(c.up), float(c.fov), aspect, float(c.near), float(c.far));
 }
 
+// An axis cube's face name waiting for the frame's marks (faces.cpp).
+struct FaceName {
+  const char* name;
+  Canvas::Clip clip;  // its panel
+  struct Spot {
+    Vec2f at;                 // the anchor
+    TextStyle style;          // size and ink
+    Canvas::Clip patch;       // the pixels its letters stand on
+    std::vector<Vec3f> face;  // those pixels before the marks
+  };
+  std::vector<Spot> spots;  // where on its face it may go, best first
+};
+
 }  // namespace detail
 
 struct FrameRenderer::Impl {
@@ -82,6 +96,10 @@ struct FrameRenderer::Impl {
   std::map<const Overlay*, Ghost> ghosts;
   const Ghost& ghost_of(const Overlay& ov, std::size_t p, const View& view);
   void draw_ghosts(Canvas& canvas, std::size_t p, const View& view);
+  // faces.cpp: the axis cubes' face names, planned before the marks and drawn after them
+  std::vector<detail::FaceName> face_names;  // the frame's, between plan_face_names and draw_face_names
+  void plan_face_names(const Canvas& canvas, std::size_t p, const View& view, const std::vector<Mat4d>& world);
+  void draw_face_names(Canvas& canvas);
   // plots.cpp
   const Plot& full_plot(std::size_t p);
   void object_curves(const Panel& panel, Plot& plot, double& top);
@@ -93,6 +111,7 @@ struct FrameRenderer::Impl {
   const std::vector<std::pair<double, Vec3f>>& trail_path(const Overlay& ov);
   Mat4d frame_at(const Overlay& ov, double t, const std::vector<Mat4d>& world) const;
   Overlay scaled(const Overlay& o) const;
+  std::vector<Solid> solids_in(std::size_t panel, const std::vector<Mat4d>& world) const;
   void draw_label(Canvas& canvas, std::size_t panel, Vec2f anchor, const std::string& words, const TextStyle& style, Vec2f offset);
   Frame2D plane_frame(std::size_t p) const;
 };
