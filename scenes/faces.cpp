@@ -7,6 +7,7 @@
 // labels placed after them keep clear of them: a label over a name hides which face it is.
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 #include "detail/frame_impl.h"
 #include "models.h"
@@ -29,10 +30,12 @@ constexpr float kFill = 0.55f;
 // The names' sizes in pixels at scale 1: under 13 the strokes of "+" and "−" are thinner than
 // a pixel and grey out; over 40 a name outweighs the figure's own labels.
 constexpr float kMinSize = 13, kMaxSize = 40;
-// The ink: the one of these with the higher contrast against the face as it is shaded there
-// (WCAG 2.x asks 4.5:1 of text; near-black and white give it for any face, with a halo of
-// the other for the rare face whose shading under the name spans both sides of the middle).
-constexpr Vec3f kDarkInk{0.004f, 0.004f, 0.005f}, kLightInk{1, 1, 1};
+// The ink: the one of these with the higher contrast against the face as it is shaded there.
+// WCAG 2.x asks 4.5:1 of text; black and white give at least 4.58:1 on any colour (they
+// change places at a luminance of 0.179), and nothing less dark than black does: near-black
+// at 0.004 leaves faces from 0.18 to 0.19 with neither. A halo of the other ink keeps the
+// rare name whose face, as shaded under it, spans that middle.
+constexpr Vec3f kDarkInk{0, 0, 0}, kLightInk{1, 1, 1};
 constexpr float kContrast = 4.6f;  // 4.5 and a margin for the 8-bit rounding of the image
 // Where on its face a name may go, first to last: its centre, then 0.4 of the way to each
 // edge's middle, then to each corner.
@@ -106,13 +109,16 @@ void ink_over(const std::vector<Vec3f>& face, TextStyle& style, float halo) {
 // A place on face f for its name: as large as the face leaves room for there (within [lo, hi]
 // pixels, whole pixels so the glyph cache stays small over an animation), inside the panel and
 // not behind another object; none where the room is under lo.
-std::optional<FaceName::Spot> spot_on(const Canvas& canvas, const Typesetter& text, const View& view, const SeenFace& f, const Vec3f& where,
-                                      const char* name, float lo, float hi) {
+std::optional<FaceName::Spot> spot_on(const Canvas& canvas, const Typesetter& text, std::span<const View> views, const SeenFace& f,
+                                      const Vec3f& where, const char* name, float lo, float hi) {
+  const View& view = views.front();
   const auto p = view.project(where);
+  if (!p) return std::nullopt;
   // Not behind another object: tested a tenth of the face's half width off it towards the eye,
   // since a face seen at a slant changes depth by pixels within a pixel.
   const auto lifted = view.project(where + f.towards * (0.1f * f.half_width));
-  if (!p || !lifted || !view.visible(int(std::floor(lifted->canvas.x)), int(std::floor(lifted->canvas.y)), lifted->depth)) return std::nullopt;
+  for (const View& v : views)
+    if (!lifted || !v.visible(int(std::floor(lifted->canvas.x)), int(std::floor(lifted->canvas.y)), lifted->depth)) return std::nullopt;
   FaceName::Spot s;
   s.style.markup = false, s.style.halign = HAlign::Center, s.style.valign = VAlign::Middle;
   s.style.size = 100;
@@ -134,26 +140,34 @@ std::optional<FaceName::Spot> spot_on(const Canvas& canvas, const Typesetter& te
 
 }  // namespace
 
-// Where each axis cube's names in panel p may go, over the faces that face the eye and are
-// not hidden, and the faces there as shaded: read before the marks.
-void FrameRenderer::Impl::plan_face_names(const Canvas& canvas, std::size_t p, const View& view, const std::vector<Mat4d>& world) {
-  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    const Object& o = scene.objects[i];
-    if (o.panel != int(p) || !o.axis_cube || !o.mesh) continue;
-    for (int k = 0; k < 6; ++k) {
-      const auto f = seen_face(view, *o.mesh, to_f(world[i]), k);
-      if (!f || f->facing < kMinFacing) continue;  // turned away, or seen too nearly edge-on
-      FaceName n;
-      n.name = axis_cube_face_name(k);
-      n.clip = {view.x, view.y, view.x + view.width, view.y + view.height};
-      std::vector<Vec3f> wheres{f->world_centre};
-      for (int e = 0; e < 4; ++e) wheres.push_back(lerp(f->world_centre, (f->world[e] + f->world[(e + 1) % 4]) * 0.5f, kSpotReach));
-      for (int e = 0; e < 4; ++e) wheres.push_back(lerp(f->world_centre, f->world[e], kSpotReach));
-      for (const Vec3f& w : wheres)
-        if (auto s = spot_on(canvas, text, view, *f, w, n.name, px(kMinSize), px(kMaxSize))) n.spots.push_back(std::move(*s));
-      if (!n.spots.empty()) face_names.push_back(std::move(n));
-    }
+// Where the names of an axis cube placed by `world_from_model` may go, over the faces that
+// face the eye and are in view in every one of `views` (the first the one it is seen
+// through), and the faces there as shaded: read before the marks. `opacity` fades them (a ghost's).
+void FrameRenderer::Impl::plan_cube_names(const Canvas& canvas, std::span<const View> views, const Mesh& cube, const Mat4f& world_from_model, float opacity) {
+  const View& view = views.front();
+  for (int k = 0; k < 6; ++k) {
+    const auto f = seen_face(view, cube, world_from_model, k);
+    if (!f || f->facing < kMinFacing) continue;  // turned away, or seen too nearly edge-on
+    FaceName n;
+    n.name = axis_cube_face_name(k);
+    n.clip = {view.x, view.y, view.x + view.width, view.y + view.height};
+    std::vector<Vec3f> wheres{f->world_centre};
+    for (int e = 0; e < 4; ++e) wheres.push_back(lerp(f->world_centre, (f->world[e] + f->world[(e + 1) % 4]) * 0.5f, kSpotReach));
+    for (int e = 0; e < 4; ++e) wheres.push_back(lerp(f->world_centre, f->world[e], kSpotReach));
+    for (const Vec3f& w : wheres)
+      if (auto s = spot_on(canvas, text, views, *f, w, n.name, px(kMinSize), px(kMaxSize))) {
+        s->style.paint.opacity = opacity;
+        if (opacity < 1) s->style.halo = 0;  // a ghost's names are as faint as it is
+        n.spots.push_back(std::move(*s));
+      }
+    if (!n.spots.empty()) face_names.push_back(std::move(n));
   }
+}
+
+// The names of panel p's axis cubes as the frame has them.
+void FrameRenderer::Impl::plan_face_names(const Canvas& canvas, std::size_t p, const View& view, const std::vector<Mat4d>& world) {
+  for (std::size_t i = 0; i < scene.objects.size(); ++i)
+    if (const Object& o = scene.objects[i]; o.panel == int(p) && o.axis_cube && o.mesh) plan_cube_names(canvas, std::span(&view, 1), *o.mesh, to_f(world[i]), 1);
 }
 
 // Each planned name at the largest of its places no mark has crossed since (the first of

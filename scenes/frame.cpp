@@ -126,6 +126,21 @@ View FrameRenderer::Impl::render_panel(std::size_t p, const std::vector<Mat4d>& 
   return view;
 }
 
+// Is an object a ghost's: its object or one under it (parents come first)?
+bool FrameRenderer::Impl::in_ghost(const Overlay& ov, std::size_t object) const {
+  for (int k = int(object); k >= 0; k = scene.objects[std::size_t(k)].parent)
+    if (k == ov.object) return true;
+  return false;
+}
+
+// The world matrices at a ghost's t, its objects moved by its shift.
+std::vector<Mat4d> FrameRenderer::Impl::ghost_world(const Overlay& ov) const {
+  std::vector<Mat4d> then = world_matrices(scene, ov.when);
+  for (std::size_t i = 0; i < then.size(); ++i)
+    if (in_ghost(ov, i)) then[i].cols[3] = then[i].cols[3] + Vec4d{ov.shift.x, ov.shift.y, ov.shift.z, 0};
+  return then;
+}
+
 // A ghost: its object (and the objects under it) at the ghost's t, moved by its shift, rendered
 // alone with the panel's camera on a transparent background, once.
 const FrameRenderer::Impl::Ghost& FrameRenderer::Impl::ghost_of(const Overlay& ov, std::size_t p, const View& view) {
@@ -133,17 +148,13 @@ const FrameRenderer::Impl::Ghost& FrameRenderer::Impl::ghost_of(const Overlay& o
   FrameSettings fs = renderers[p].settings();
   fs.transparent = true, fs.keep_depth = true;
   Renderer renderer(fs);
-  const std::vector<Mat4d> then = world_matrices(scene, ov.when);
+  const std::vector<Mat4d> then = ghost_world(ov);
   std::vector<DrawItem> items;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    bool under = false;  // the ghost's object or one of its descendants (parents come first)
-    for (int k = int(i); k >= 0 && !under; k = scene.objects[std::size_t(k)].parent) under = k == ov.object;
     const Object& o = scene.objects[i];
-    if (!under || !o.mesh) continue;
-    Mat4d moved = then[i];
-    moved.cols[3] = moved.cols[3] + Vec4d{ov.shift.x, ov.shift.y, ov.shift.z, 0};
+    if (!in_ghost(ov, i) || !o.mesh) continue;
     DrawItem item;
-    item.mesh = o.mesh.get(), item.world_from_model = to_f(moved), item.material = o.material, item.cull = o.cull;
+    item.mesh = o.mesh.get(), item.world_from_model = to_f(then[i]), item.material = o.material, item.cull = o.cull;
     items.push_back(item);
   }
   Ghost g;
@@ -166,6 +177,13 @@ void FrameRenderer::Impl::draw_ghosts(Canvas& canvas, std::size_t p, const View&
         const Vec3f c{decode_channel(px[0], scene.encoding), decode_channel(px[1], scene.encoding), decode_channel(px[2], scene.encoding)};
         canvas.blend_pixel(view.x + x, view.y + y, c, ov.stroke.paint.opacity * px[3] / 255.0f);
       }
+    // Its axis cubes' names, as faint as it, where it is in view and in front of the scene.
+    View in_ghost_view = view;
+    in_ghost_view.depth = &ghost.depth;
+    const View views[2] = {in_ghost_view, view};
+    const std::vector<Mat4d> then = ghost_world(ov);
+    for (std::size_t i = 0; i < scene.objects.size(); ++i)
+      if (const Object& o = scene.objects[i]; in_ghost(ov, i) && o.axis_cube && o.mesh) plan_cube_names(canvas, views, *o.mesh, to_f(then[i]), ov.stroke.paint.opacity);
   }
 }
 
@@ -270,6 +288,7 @@ FrameRenderer::FrameRenderer(const Scene& scene, int threads) : impl_(std::make_
 FrameRenderer::~FrameRenderer() = default;
 Image FrameRenderer::render(int frame) { return impl_->render(frame); }
 const std::vector<std::string>& FrameRenderer::warnings() const { return impl_->warnings; }
+const std::vector<TextRecord>& FrameRenderer::texts() const { return impl_->last_texts; }
 void FrameRenderer::draw(int frame) { impl_->render(frame, false); }
 
 }  // namespace kaiten::scenes

@@ -35,6 +35,9 @@ class FrameRenderer {
   // layout check needs.
   void draw(int frame);
 
+  // The texts of the frame rendered last, as its canvas noted them (their ink bounds): the
+  // axis cubes' face names among them.
+  const std::vector<TextRecord>& texts() const;
   // The texts of the frame rendered last printed over one another or cut by their panel's
   // edge (renderer/draw/layout.h), a line each naming the texts, where they are and by how
   // many pixels: "panel 'slerp': label "p_{t}" prints over "p_{2}" (6 px)". Empty: clean.

@@ -95,10 +95,13 @@ struct FrameRenderer::Impl {
   };
   std::map<const Overlay*, Ghost> ghosts;
   const Ghost& ghost_of(const Overlay& ov, std::size_t p, const View& view);
+  std::vector<Mat4d> ghost_world(const Overlay& ov) const;  // where a ghost's objects are (the others where they are at its t)
+  bool in_ghost(const Overlay& ov, std::size_t object) const;
   void draw_ghosts(Canvas& canvas, std::size_t p, const View& view);
   // faces.cpp: the axis cubes' face names, planned before the marks and drawn after them
   std::vector<detail::FaceName> face_names;  // the frame's, between plan_face_names and draw_face_names
   void plan_face_names(const Canvas& canvas, std::size_t p, const View& view, const std::vector<Mat4d>& world);
+  void plan_cube_names(const Canvas& canvas, std::span<const View> views, const Mesh& cube, const Mat4f& world_from_model, float opacity);
   void draw_face_names(Canvas& canvas);
   // plots.cpp
   const Plot& full_plot(std::size_t p);

@@ -218,7 +218,7 @@ color = [1, 0, 0]
   CHECK(r.max_x < 200);    // and never reaches the right panel (which starts past the middle)
 }
 
-TEST_CASE("frame: an axis cube shows +Z on the face towards +Z, in blue with white letters", "[scenes][frame]") {
+TEST_CASE("frame: an axis cube shows +Z on the face towards +Z, in blue with its name upright", "[scenes][frame]") {
   const Scene s = parse_scene(R"(
 [canvas]
 size = [200, 200]
@@ -235,20 +235,20 @@ size = 1.6
 )", "cube.toml");
   FrameRenderer renderer(s, 1);
   const Image image = renderer.render(0);
-  // The face, lit head-on, is a light blue; the letters white.
+  // The face, lit head-on, is a light blue; its name black or white, whichever reads (faces_test.cpp).
   const auto is_blue = [](const Vec3f& c) { return c.z > 0.9f && c.z - c.x > 0.25f && c.z - c.y > 0.2f; };
-  const auto is_white = [](const Vec3f& c) { return c.x > 0.9f && c.y > 0.9f && c.z > 0.9f; };
-  int blue_pixels = 0, white_pixels = 0;
+  const auto is_ink = [](const Vec3f& c) { return (c.x > 0.9f && c.y > 0.9f && c.z > 0.9f) || (c.x < 0.1f && c.y < 0.1f && c.z < 0.1f); };
+  int blue_pixels = 0, ink_pixels = 0;
   for (int y = 30; y < 170; ++y)
-    for (int x = 30; x < 170; ++x) blue_pixels += is_blue(pixel(image, x, y)), white_pixels += is_white(pixel(image, x, y));
+    for (int x = 30; x < 170; ++x) blue_pixels += is_blue(pixel(image, x, y)), ink_pixels += is_ink(pixel(image, x, y));
   CHECK(blue_pixels > 140 * 140 / 2);
-  CHECK(white_pixels > 500);
+  CHECK(ink_pixels > 150);
   // "+Z" as written: at mid-height the plus's bar runs across the left half, while the Z
   // has only its thin diagonal in the right half. Seen from behind, it would be the other way.
   int left = 0, right = 0;
   for (int y = 96; y < 104; ++y)
     for (int x = 30; x < 170; ++x)
-      if (is_white(pixel(image, x, y))) (x < 100 ? left : right)++;
+      if (is_ink(pixel(image, x, y))) (x < 100 ? left : right)++;
   CHECK(left > 2 * right);
 }
 
