@@ -37,6 +37,10 @@ constexpr float kMinSize = 13, kMaxSize = 40;
 // rare name whose face, as shaded under it, spans that middle.
 constexpr Vec3f kDarkInk{0, 0, 0}, kLightInk{1, 1, 1};
 constexpr float kContrast = 4.6f;  // 4.5 and a margin for the 8-bit rounding of the image
+// The most of a name's patch marks may cover for it still to be written there, cutting them:
+// a dot or a stroke's tip is a few hundredths; a line of 2 or 3 pixels across a small name a
+// sixth or more.
+constexpr float kMostCrossed = 0.06f;
 // Where on its face a name may go, first to last: its centre, then 0.4 of the way to each
 // edge's middle, then to each corner.
 constexpr float kSpotReach = 0.4f;
@@ -171,13 +175,13 @@ void FrameRenderer::Impl::plan_face_names(const Canvas& canvas, std::size_t p, c
 }
 
 // Each planned name at the largest of its places no mark has crossed since (the first of
-// equals: its centre before the others); where every place was
-// crossed, at the least crossed, with a band of its face's colour that cuts the marks round
-// its letters (as a label's halo does).
+// equals: its centre before the others). Where every place was crossed, at the least crossed
+// with a band of its face's colour that cuts the marks round its letters (as a label's halo
+// does), if that is a little (kMostCrossed); else none: a name printed over a line is not read.
 void FrameRenderer::Impl::draw_face_names(Canvas& canvas) {
   for (const FaceName& n : face_names) {
     const FaceName::Spot* best = nullptr;
-    std::size_t least = SIZE_MAX;
+    float least = 2;
     for (const FaceName::Spot& s : n.spots) {
       const std::vector<Vec3f> now = pixels_in(canvas, s.patch);
       std::size_t crossed = 0;
@@ -185,8 +189,10 @@ void FrameRenderer::Impl::draw_face_names(Canvas& canvas) {
         const Vec3f d = now[j] - s.face[j];
         crossed += std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)}) > 0.02f;
       }
-      if (crossed < least || (crossed == 0 && s.style.size > best->style.size)) best = &s, least = crossed;  // of the clear ones, the largest
+      const float part = float(crossed) / float(std::max<std::size_t>(1, now.size()));
+      if (part < least || (part == 0 && s.style.size > best->style.size)) best = &s, least = part;  // of the clear ones, the largest
     }
+    if (!best || least > kMostCrossed) continue;
     TextStyle style = best->style;
     if (least > 0 && style.halo == 0) {
       Vec3f mean{0, 0, 0};
