@@ -110,11 +110,18 @@ void ink_over(const std::vector<Vec3f>& face, TextStyle& style, float halo) {
   if (std::max(dark, light) < kContrast) style.halo = halo, style.halo_color = use_dark ? kLightInk : kDarkInk;
 }
 
+TextStyle name_style(float size) {
+  TextStyle style;
+  style.markup = false, style.halign = HAlign::Center, style.valign = VAlign::Middle, style.size = size;
+  return style;
+}
+
 // A place on face f for its name: as large as the face leaves room for there (within [lo, hi]
 // pixels, whole pixels so the glyph cache stays small over an animation), inside the panel and
-// not behind another object; none where the room is under lo.
+// not behind another object; none where the room is under lo. `unit`: the name's ink at size
+// 100 about its anchor.
 std::optional<FaceName::Spot> spot_on(const Canvas& canvas, const Typesetter& text, std::span<const View> views, const SeenFace& f,
-                                      const Vec3f& where, const char* name, float lo, float hi) {
+                                      const Vec3f& where, const char* name, const TextRecord& unit, float lo, float hi) {
   const View& view = views.front();
   const auto p = view.project(where);
   if (!p) return std::nullopt;
@@ -124,9 +131,7 @@ std::optional<FaceName::Spot> spot_on(const Canvas& canvas, const Typesetter& te
   for (const View& v : views)
     if (!lifted || !v.visible(int(std::floor(lifted->canvas.x)), int(std::floor(lifted->canvas.y)), lifted->depth)) return std::nullopt;
   FaceName::Spot s;
-  s.style.markup = false, s.style.halign = HAlign::Center, s.style.valign = VAlign::Middle;
-  s.style.size = 100;
-  const TextRecord unit = text.ink_box({0, 0}, name, s.style);  // the ink at size 100 about its anchor
+  s.style = name_style(100);
   const float w = (unit.x1 - unit.x0) / 100, h = (unit.y1 - unit.y0) / 100;
   if (!(w > 0 && h > 0)) return std::nullopt;
   s.style.size = std::min(hi, std::floor(kFill * room(f, p->canvas, w / 2, h / 2)));
@@ -158,8 +163,9 @@ void FrameRenderer::Impl::plan_cube_names(const Canvas& canvas, std::span<const 
     std::vector<Vec3f> wheres{f->world_centre};
     for (int e = 0; e < 4; ++e) wheres.push_back(lerp(f->world_centre, (f->world[e] + f->world[(e + 1) % 4]) * 0.5f, kSpotReach));
     for (int e = 0; e < 4; ++e) wheres.push_back(lerp(f->world_centre, f->world[e], kSpotReach));
+    const TextRecord unit = text.ink_box({0, 0}, n.name, name_style(100));
     for (const Vec3f& w : wheres)
-      if (auto s = spot_on(canvas, text, views, *f, w, n.name, px(kMinSize), px(kMaxSize))) {
+      if (auto s = spot_on(canvas, text, views, *f, w, n.name, unit, px(kMinSize), px(kMaxSize))) {
         s->style.paint.opacity = opacity;
         if (opacity < 1) s->style.halo = 0;  // a ghost's names are as faint as it is
         n.spots.push_back(std::move(*s));
