@@ -2,7 +2,7 @@
 // A letter turned with its face lies sideways or shrinks to a smear; upright, sized to the face
 // as it is seen, it reads at a glance. Two steps: before the marks, the places on each face a
 // name may go, with the face as shaded there (its ink is chosen against that); after them,
-// the first of those places no mark crossed (a line in front of the face crosses it, often
+// the largest of those places no mark crossed (a line in front of the face crosses it, often
 // at its centre: a cube's own axes leave it there). The names are texts of the layout, so the
 // labels placed after them keep clear of them: a label over a name hides which face it is.
 #include <algorithm>
