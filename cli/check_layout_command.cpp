@@ -43,7 +43,8 @@ void print_problems(const sequence::LayoutResult& r) {
     int last = p[i].frame;
     for (std::size_t j = i + 1; j < p.size() && p[j].frame <= last + 1; ++j)
       if (p[j].what == p[i].what && p[j].frame == last + 1) last = p[j].frame;
-    std::cout << printable(r.scene_name + " " + (last == p[i].frame ? "frame " + std::to_string(last) : "frames " + std::to_string(p[i].frame) + "-" + std::to_string(last)) +
+    const std::string where = p[i].frame < 0 ? "still" : last == p[i].frame ? "frame " + std::to_string(last) : "frames " + std::to_string(p[i].frame) + "-" + std::to_string(last);
+    std::cout << printable(r.scene_name + " " + where +
                            ": " + r.problems[i].what)
               << "\n";
   }
@@ -71,20 +72,21 @@ void add_check_layout_command(CLI::App& app) {
     r.sets = o->sets, r.lang = o->lang, r.threads = o->threads, r.frame = o->frame;
     r.scale = o->quick ? 0.5 : o->print ? 2 : o->scale;
     if (!o->frames.empty()) r.frames = parse_range(o->frames);
-    int frames = 0;
+    int frames = 0, stills = 0;
     std::size_t problems = 0;
     for (const std::string& scene : o->scenes) {
       r.scene = scene;
       try {
         const sequence::LayoutResult result = sequence::check_layout(r);
         print_problems(result);
-        frames += result.end - result.first, problems += result.problems.size();
+        frames += result.end - result.first, stills += int(result.still), problems += result.problems.size();
       } catch (const scenes::SceneError& e) {
         throw CommandError(1, e.what());
       }
     }
     if (!o->quiet)
-      std::cout << "checked " << frames << (frames == 1 ? " frame of " : " frames of ") << o->scenes.size() << (o->scenes.size() == 1 ? " scene" : " scenes") << ": "
+      std::cout << "checked " << frames << (frames == 1 ? " frame" : " frames")
+                << (stills ? " and " + std::to_string(stills) + (stills == 1 ? " composed still" : " composed stills") : "") << " of " << o->scenes.size() << (o->scenes.size() == 1 ? " scene" : " scenes") << ": "
                 << (problems ? std::to_string(problems) + (problems == 1 ? " text problem" : " text problems") : "no text overlaps or is cut") << "\n";
     if (problems) throw CommandError(1, std::to_string(problems) + (problems == 1 ? " text problem" : " text problems") + " (listed above)");
   });

@@ -190,7 +190,7 @@ void run_figures(const FiguresOptions& o) {
           sequence::RenderRequest still = r;
           still.out.clear(), still.videos.clear(), still.clean = false;
           still.still = out / (s.name + ".png");
-          still.frame = s.figure.poster_frame(s.frames);
+          still.composed = true;  // its poster frame, with the moments its [figure] still shows beside it
           sequence::render(still);
         }
       } catch (const InputError& e) {  // about a file this command chose, not an option the user gave

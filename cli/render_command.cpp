@@ -26,7 +26,7 @@ struct RenderOptions {
   int frame = -1, samples = 0, threads = 0, encoders = 0, compression = 2, filter = 16;
   double scale = 1, wait = 60;
   std::vector<std::string> sets;
-  bool quiet = false, resume = false, clean = false, watch = false;
+  bool quiet = false, resume = false, clean = false, watch = false, composed = false;
   std::optional<int> sheet_frames, sheet_size;
 };
 
@@ -64,7 +64,7 @@ sequence::RenderRequest request_of(const RenderOptions& o) {
       throw InputError("--part " + o.part + ": expected I/N, part I (from 0) of N equal parts, such as 0/4");
     r.part = std::pair{int(parse_count(o.part.substr(0, slash), "--part's I", 0, 1000000)), int(parse_count(o.part.substr(slash + 1), "--part's N", 1, 1000000))};
   }
-  r.frame = o.frame, r.out = o.out, r.still = o.still;
+  r.frame = o.frame, r.out = o.out, r.still = o.still, r.composed = o.composed;
   r.videos.assign(o.videos.begin(), o.videos.end());
   r.threads = o.threads, r.encoders = o.encoders, r.compression = o.compression, r.png_filter = o.filter, r.resume = o.resume;
   r.wait = o.wait, r.clean = o.clean, r.sheet_frames = o.sheet_frames, r.sheet_size = o.sheet_size;
@@ -114,6 +114,7 @@ void add_render_command(CLI::App& app) {
   render->add_option("--frame", o->frame, "One frame N")->check(whole_number(0, 1000000));
   render->add_option("--part", o->part, "I/N: part I (from 0) of N equal parts of the frames, a farm task's share (Slurm: $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT)");
   render->add_option("--still", o->still, "Write one frame (--frame, default 0) to this .png, no sequence");
+  render->add_flag("--composed", o->composed, "With --still: the figure's still, its [figure] poster frame with the ghosts, numbers and turns its still table asks for");
   render->add_option("--size", o->size, "WIDTHxHEIGHT, instead of the scene's canvas.size");
   render->add_option("--samples", o->samples, "1, 4 or 8, instead of the scene's canvas.samples")->check(one_of_counts({1, 4, 8}));
   render->add_option("--threads", o->threads, "Rasterizer threads; 0 = one per core")->check(whole_number(0, 256));

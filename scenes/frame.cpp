@@ -86,6 +86,7 @@ void FrameRenderer::Impl::check_text() const {
         }
   }
   check(scene.caption_at, "layout.caption", expand_placeholders(scene.caption, scene, 0));
+  check(scene.figure.still.caption_at, "figure.still.caption", expand_placeholders(scene.figure.still.caption, scene, 0));
   try {  // read before the objects it names, so its placeholders are checked here
     check_placeholders(scene.figure.takeaway, scene);
   } catch (const std::invalid_argument& e) {
@@ -120,24 +121,22 @@ View FrameRenderer::Impl::render_panel(std::size_t p, const std::vector<Mat4d>& 
   return view;
 }
 
-// A ghost: its object (and the objects under it) at the ghost's t, moved by its shift, rendered
-// alone with the panel's camera on a transparent background, once.
+// A ghost: its object (and the objects under it) at the ghost's t (or in its own rotation),
+// moved by its shift, rendered alone with the panel's camera on a transparent background, once.
 const FrameRenderer::Impl::Ghost& FrameRenderer::Impl::ghost_of(const Overlay& ov, std::size_t p, const View& view) {
   if (const auto it = ghosts.find(&ov); it != ghosts.end()) return it->second;
   FrameSettings fs = renderers[p].settings();
   fs.transparent = true, fs.keep_depth = true;
   Renderer renderer(fs);
-  const std::vector<Mat4d> then = world_matrices(scene, ov.when);
+  const std::vector<Mat4d> then = ghost_world(ov);
   std::vector<DrawItem> items;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     bool under = false;  // the ghost's object or one of its descendants (parents come first)
     for (int k = int(i); k >= 0 && !under; k = scene.objects[std::size_t(k)].parent) under = k == ov.object;
     const Object& o = scene.objects[i];
     if (!under || !o.mesh) continue;
-    Mat4d moved = then[i];
-    moved.cols[3] = moved.cols[3] + Vec4d{ov.shift.x, ov.shift.y, ov.shift.z, 0};
     DrawItem item;
-    item.mesh = o.mesh.get(), item.world_from_model = to_f(moved), item.material = o.material, item.cull = o.cull;
+    item.mesh = o.mesh.get(), item.world_from_model = to_f(then[i]), item.material = o.material, item.cull = o.cull;
     items.push_back(item);
   }
   Ghost g;
@@ -146,10 +145,16 @@ const FrameRenderer::Impl::Ghost& FrameRenderer::Impl::ghost_of(const Overlay& o
   return ghosts.emplace(&ov, std::move(g)).first->second;
 }
 
+// Does the composed still show ghosts of this object of its own?
+bool FrameRenderer::Impl::has_still_ghosts(int object) const {
+  return std::any_of(scene.overlays.begin(), scene.overlays.end(), [&](const Overlay& o) { return o.kind == OverlayKind::Ghost && o.still.only && o.object == object; });
+}
+
 // Onion skins: each ghost of the panel laid over it faded, where it is in front of the scene now.
 void FrameRenderer::Impl::draw_ghosts(Canvas& canvas, std::size_t p, const View& view) {
   for (const Overlay& ov : scene.overlays) {
     if (ov.kind != OverlayKind::Ghost || ov.panel != int(p)) continue;
+    if (ov.still.only ? !composing : composing && has_still_ghosts(ov.object)) continue;  // a still's ghosts stand in for its object's others
     const Ghost& ghost = ghost_of(ov, p, view);
     const std::vector<float>& now = renderers[p].depth();
     for (int y = 0; y < ghost.image.height; ++y)
@@ -200,6 +205,14 @@ Image FrameRenderer::Impl::render(int frame, bool as_image) {
     draw_ghosts(canvas, p, view);
   }
   draw_overlays(canvas, frame, world);
+  draw_caption_strip(canvas, frame);
+  last_texts = canvas.texts();
+  return as_image ? canvas.to_image(scene.encoding) : Image{};
+}
+
+// The strip under the panels: the takeaway on its last line, the caption above it (a composed
+// still's own caption, which names no one moment).
+void FrameRenderer::Impl::draw_caption_strip(Canvas& canvas, int frame) {
   Box caption = layout.caption;
   if (!scene.figure.takeaway.empty()) {
     // The figure's point, after the article's figure number, on the strip's last line.
@@ -212,9 +225,8 @@ Image FrameRenderer::Impl::render(int frame, bool as_image) {
     canvas.fill_rect(point.x, point.y + px(2), point.w, point.h - px(2), {{0.90f, 0.93f, 0.97f}, 1});
     draw_caption(canvas, text, point, line, px(18), {0.03f, 0.12f, 0.30f});
   }
-  if (!scene.caption.empty()) draw_caption(canvas, text, caption, expand_placeholders(scene.caption, scene, frame), px(17));
-  last_texts = canvas.texts();
-  return as_image ? canvas.to_image(scene.encoding) : Image{};
+  const std::string& words = composing ? scene.figure.still.caption : scene.caption;
+  if (!words.empty()) draw_caption(canvas, text, caption, expand_placeholders(words, scene, frame), px(17));
 }
 
 // Which part of the figure a text is in: a panel, a panel's title strip, the caption.
@@ -263,5 +275,17 @@ FrameRenderer::~FrameRenderer() = default;
 Image FrameRenderer::render(int frame) { return impl_->render(frame); }
 const std::vector<std::string>& FrameRenderer::warnings() const { return impl_->warnings; }
 void FrameRenderer::draw(int frame) { impl_->render(frame, false); }
+
+// The figure's still: its poster frame, composed when the scene asks (the flag is set only
+// while it is drawn, so the frames before and after it are the animation's own).
+Image FrameRenderer::render_still(bool as_image) {
+  struct Composing {
+    bool& on;
+    ~Composing() { on = false; }
+  } composing{impl_->composing};
+  impl_->composing = impl_->scene.figure.still.composed;
+  return impl_->render(impl_->scene.figure.poster_frame(impl_->scene.frames), as_image);
+}
+void FrameRenderer::draw_still() { render_still(false); }
 
 }  // namespace kaiten::scenes

@@ -27,6 +27,10 @@ class FrameRenderer {
   FrameRenderer& operator=(const FrameRenderer&) = delete;
 
   Image render(int frame);
+  // The figure's still ([figure] poster, or still.at): that frame, and when the scene composes
+  // its still (figure.still, an object's still), with the ghosts of other moments, their
+  // numbers and turns, and the still's own caption. The animation's frames never show them.
+  Image render_still(bool as_image = true);
 
   // What the views' cameras get wrong, a line each ("scene.toml: panel main: none of its
   // objects is in view at any frame ..."): found once, before any frame; empty when none.
@@ -34,6 +38,7 @@ class FrameRenderer {
   // The frame drawn as render() draws it, its texts noted, but not made an image: what a
   // layout check needs.
   void draw(int frame);
+  void draw_still();  // the same for the still (render_still)
 
   // The texts of the frame rendered last printed over one another or cut by their panel's
   // edge (renderer/draw/layout.h), a line each naming the texts, where they are and by how

@@ -621,6 +621,7 @@ class SceneReader {
     read_tracks();
     read_objects();
     for (const toml::table* t : top.tables("overlay")) read_overlay(*t);
+    read_stills();
     top.done();
   }
 
@@ -653,6 +654,19 @@ class SceneReader {
   void read_motion(Fields& f, Motion& m);
   void read_overlay(const toml::table& t);
   void read_overlay_text(Fields& f, Overlay& ov);
+  void read_stills();
+  void read_still(const toml::table& t, const std::string& path, int object);
+  std::vector<int> moving_roots() const;
+
+  // The composed still's tables, read once the objects they name are: [figure]'s, and each
+  // [[object]]'s with the object's index.
+  const toml::table* figure_still = nullptr;
+  struct ObjectStill {
+    const toml::table* table;
+    int object;
+    std::string path;  // "object.cube.still"
+  };
+  std::vector<ObjectStill> object_stills;
 
   Scene& s;
   const fs::path& file;
@@ -717,12 +731,15 @@ void read_overlay_look(Fields& f, Overlay& ov) {
 // [figure]: what a gallery says of the scene.
 void SceneReader::read_figure(const toml::table& t) {
   Fields f(t, "figure", file);
-  f.expect({"title", "summary", "article", "poster", "takeaway"});
+  f.expect({"title", "summary", "article", "poster", "takeaway", "still"});
   s.figure.title = f.text("title", "");
   if (s.figure.title.empty()) f.fail_here("figure.title is required: the figure's name in a gallery");
   s.figure.summary = f.text("summary", "");
   s.figure.article = f.text("article", "");
   s.figure.poster = f.number("poster", s.figure.poster, 0, 1);
+  figure_still = f.table("still");  // read with the objects it ghosts
+  if (figure_still && figure_still->contains("at") && f.has("poster"))
+    f.fail(*f.get("poster"), "figure.poster and figure.still.at both choose the still's moment: give one");
   s.figure.takeaway = f.text("takeaway", "");
   if (const toml::node* n = f.get("takeaway")) s.figure.takeaway_at = where(n->source(), file);
   f.done();
@@ -1166,7 +1183,7 @@ void SceneReader::read_object(const toml::table& t) {
   Fields f(t, "object[" + std::to_string(s.objects.size()) + "]", file);
   f.expect({"name", "shape", "file", "center", "size", "radius", "tube", "height", "segments", "length", "shaft_radius", "head_radius",
             "head_length", "cells", "panel", "position", "scale", "material", "cull", "parent", "track", "interpolation",
-            "convention", "arc", "easing", "rotation", "label"});
+            "convention", "arc", "easing", "rotation", "label", "still"});
   Object o;
   o.name = f.string(f.require("name"), "name");
   if (object_index.count(o.name)) f.fail(*f.get("name"), "an object named \"" + o.name + "\" exists already");
@@ -1216,6 +1233,7 @@ void SceneReader::read_object(const toml::table& t) {
     o.parent = it->second;
   }
   read_motion(f, o.motion);
+  if (const toml::table* still = f.table("still")) object_stills.push_back({still, int(s.objects.size()), f.name("still")});  // read with the overlays
   f.done();
   object_index[o.name] = int(s.objects.size());
   s.objects.push_back(std::move(o));
@@ -1417,6 +1435,156 @@ void SceneReader::read_overlay(const toml::table& t) {
   ov.samples = f.integer("samples", 0, 2, 100000);  // 0: one a frame
   f.done();
   s.overlays.push_back(std::move(ov));
+}
+
+// The objects a [figure] still ghosts by default: each root whose pose, or the pose of an
+// object under it, changes along the timeline (a stand that never moves has no other moment).
+std::vector<int> SceneReader::moving_roots() const {
+  std::vector<char> moves(s.objects.size(), 0);
+  for (std::size_t i = s.objects.size(); i-- > 0;) {  // children come after their parents
+    const Object& o = s.objects[i];
+    if (o.motion.track >= 0) moves[i] = 1;
+    if (o.parent >= 0 && moves[i]) moves[std::size_t(o.parent)] = 1;
+  }
+  std::vector<int> roots;
+  for (std::size_t i = 0; i < s.objects.size(); ++i)
+    if (s.objects[i].parent < 0 && moves[i]) roots.push_back(int(i));
+  return roots;
+}
+
+// The composed still: [figure]'s moments for the objects it names (or every moving root),
+// then each [[object]]'s own; the ghosts become Ghost overlays drawn on the still only.
+void SceneReader::read_stills() {
+  if (figure_still) read_still(*figure_still, "figure.still", -1);
+  for (const ObjectStill& o : object_stills) read_still(*o.table, o.path, o.object);
+  if (!s.figure.still.composed || !s.figure.still.caption.empty()) return;
+  try {
+    if (tells_the_moment(s.caption, s))
+      throw SceneError(s.caption_at + ": layout.caption prints the frame's moment ({t} or {frame}), but the still shows several at once: "
+                       "give figure.still.caption, the still's own caption");
+  } catch (const std::invalid_argument&) {  // a bad placeholder: read_scene says so where it stands
+  }
+}
+
+namespace {
+// One ghost of a still as written: a time, or a table with a time, an own rotation, a shift
+// and the colour of the turn that leads to it.
+struct GhostSpec {
+  double t = 0;
+  std::optional<Quatd> pose;
+  Vec3d shift{0, 0, 0};
+  std::optional<Vec3f> color;
+  std::string at;  // "file:line:col"
+};
+
+// A still's ghosts: [0, 0.5], or tables { t, rotation, shift, color } (rotation and color only
+// in an [[object]]'s still, color only with its turns).
+std::vector<GhostSpec> ghost_specs(Fields& f, bool figure, bool turns) {
+  std::vector<GhostSpec> ghosts;
+  const toml::node* n = f.get("ghosts");
+  if (!n) return ghosts;
+  const auto* a = n->as_array();
+  if (!a) f.fail(*n, f.name("ghosts") + " must be an array of times ([0, 0.5]) or of tables ({ t = 0.5, shift = [2, 0, 0] }), got " + type_name(*n));
+  if (a->empty()) f.fail(*n, f.name("ghosts") + " is empty: give the moments the still shows besides its own");
+  if (a->size() > 20) f.fail(*n, f.name("ghosts") + " holds " + std::to_string(a->size()) + " ghosts; a still shows at most 20");
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const toml::node& e = *a->get(i);
+    const std::string key = "ghosts[" + std::to_string(i) + "]";
+    GhostSpec g;
+    g.at = where(e.source(), f.file());
+    if (!e.is_table()) {
+      g.t = f.number(e, key, 0, 1);
+      ghosts.push_back(g);
+      continue;
+    }
+    Fields gf(*e.as_table(), f.name(key), f.file());
+    gf.expect({"t", "rotation", "shift", "color"});
+    if (!gf.has("t") && !gf.has("rotation"))
+      gf.fail_here(gf.path() + " needs t (a moment of the animation) or rotation (a pose of the object that no moment has)");
+    g.t = gf.number("t", 0, 0, 1);
+    if (const toml::table* rt = gf.table("rotation")) {
+      if (figure) gf.fail(*gf.get("rotation"), gf.name("rotation") + " poses one object: give it in that [[object]]'s still");
+      Fields rf(*rt, gf.name("rotation"), f.file());
+      rf.expect({"quat", "axis", "angle", "euler", "convention"});
+      g.pose = rotation_of(rf);
+      rf.done();
+    }
+    if (const toml::node* sn = gf.get("shift")) {
+      const auto* sa = sn->as_array();
+      const auto v = gf.numbers(*sn, "shift", sa && sa->size() == 2 ? 2 : 3, -1e6, 1e6);
+      g.shift = {v[0], v[1], v.size() == 3 ? v[2] : 0.0};
+    }
+    if (gf.has("color") && !turns) gf.fail(*gf.get("color"), gf.name("color") + " colours the arrow of the turn to this ghost: it needs turns = true");
+    if (gf.has("color")) g.color = gf.color("color", {});
+    gf.done();
+    ghosts.push_back(g);
+  }
+  return ghosts;
+}
+}  // namespace
+
+// One still table: [figure]'s (object -1: at, caption, objects) or an [[object]]'s (turns,
+// color). Both take ghosts, opacity and numbers.
+void SceneReader::read_still(const toml::table& t, const std::string& path, int object) {
+  Fields f(t, path, file);
+  const bool figure = object < 0;
+  if (figure) f.expect({"at", "ghosts", "caption", "objects", "opacity", "numbers"});
+  else f.expect({"ghosts", "opacity", "numbers", "turns", "color"});
+  if (figure) {
+    s.figure.poster = f.number("at", s.figure.poster, 0, 1);
+    s.figure.still.caption = f.text("caption", "");
+    if (const toml::node* n = f.get("caption")) {
+      s.figure.still.caption_at = where(n->source(), file);
+      try {
+        check_placeholders(s.figure.still.caption, s);
+      } catch (const std::invalid_argument& e) {
+        f.fail(*n, f.name("caption") + ": " + e.what());
+      }
+    }
+  }
+  const float opacity = float(f.number("opacity", 0.35, 0.02, 1));
+  const bool numbers = f.boolean("numbers", true);
+  const bool turns = !figure && f.boolean("turns", false);
+  const std::optional<Vec3f> final_color = !figure && f.has("color") ? std::optional(f.color("color", {})) : std::nullopt;
+  if (!figure && turns && s.panels[std::size_t(s.objects[std::size_t(object)].panel)].kind != PanelKind::View)
+    f.fail(*f.get("turns"), f.name("turns") + ": " + s.objects[std::size_t(object)].name + " is in a plane; a turn's arrow round its axis goes in a view");
+  if (final_color && !turns) f.fail(*f.get("color"), f.name("color") + " colours the turn's arrow to the final pose: it needs turns = true");
+  const std::vector<GhostSpec> ghosts = ghost_specs(f, figure, turns);
+  if (!figure && ghosts.empty()) f.fail_here(path + ".ghosts is required: the poses the still shows besides the final one");
+  // Whose ghosts: this object, or those [figure] names, or every root that moves (not those with a still of their own).
+  std::vector<int> objects;
+  if (!figure) objects = {object};
+  else if (const toml::node* n = f.get("objects")) {
+    const auto* a = n->as_array();
+    if (!a || a->empty()) f.fail(*n, f.name("objects") + " must be an array of object names, got " + (a ? "an empty array" : type_name(*n)));
+    for (const toml::node& e : *a) {
+      const std::string name = f.string(e, "objects");
+      const auto it = object_index.find(name);
+      if (it == object_index.end()) f.fail(e, f.name("objects") + ": " + no_object_named(name));
+      objects.push_back(it->second);
+    }
+  } else if (!ghosts.empty()) {
+    for (int o : moving_roots())
+      if (std::none_of(object_stills.begin(), object_stills.end(), [&](const ObjectStill& os) { return os.object == o; })) objects.push_back(o);
+    if (objects.empty()) f.fail(*f.get("ghosts"), f.name("ghosts") + ": no object moves along the timeline, so there is no other moment to show");
+  }
+  if (!ghosts.empty() && s.frames < 2) f.fail(*f.get("ghosts"), f.name("ghosts") + ": the scene is one frame, so it has no other moment to show");
+  for (int o : objects) {
+    int before = -1;
+    for (std::size_t i = 0; i < ghosts.size(); ++i) {
+      Overlay ov;
+      ov.kind = OverlayKind::Ghost, ov.object = o, ov.panel = s.objects[std::size_t(o)].panel, ov.at_source = ghosts[i].at;
+      ov.when = ghosts[i].t, ov.pose = ghosts[i].pose, ov.shift = ghosts[i].shift;
+      ov.stroke.paint.opacity = opacity;
+      ov.still = {.only = true, .number = numbers ? int(i) + 1 : 0, .turn = turns, .turn_color = ghosts[i].color, .before = before};
+      before = int(s.overlays.size());
+      s.overlays.push_back(std::move(ov));
+    }
+    if (!ghosts.empty())
+      s.figure.still.finals.push_back({o, {.number = numbers ? int(ghosts.size()) + 1 : 0, .turn = turns, .turn_color = final_color, .before = before}});
+  }
+  s.figure.still.composed = s.figure.still.composed || !ghosts.empty();
+  f.done();
 }
 
 // A label's or a text's words (their placeholders checked against the scene), place, size, alignment.

@@ -50,6 +50,9 @@ std::vector<std::filesystem::path> scene_files(const std::filesystem::path& fold
 // {euler:OBJECT:CONVENTION}, {euler:OBJECT:CONVENTION:.1}, {matrix:OBJECT}; {{ and }} are braces.
 // Throws std::invalid_argument with the reason (the loader adds where it stands).
 void check_placeholders(const std::string& text, const Scene& scene);
+// Does the text name its frame's moment ({t}, {frame})? A composed still, several moments at
+// once, must not print one of them as its own. Throws as check_placeholders.
+bool tells_the_moment(const std::string& text, const Scene& scene);
 // The text with every placeholder replaced by its value at `frame`.
 std::string expand_placeholders(const std::string& text, const Scene& scene, int frame);
 

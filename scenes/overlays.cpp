@@ -57,11 +57,11 @@ const std::vector<std::pair<double, Vec3f>>& FrameRenderer::Impl::trail_path(con
   return path;
 }
 
-void FrameRenderer::Impl::draw_overlay(Canvas& canvas, const Overlay& source, int frame, const std::vector<Mat4d>& world) {
+void FrameRenderer::Impl::draw_overlay(Canvas& canvas, const Overlay& source, int frame, const std::vector<Mat4d>& world, std::optional<double> at) {
   std::optional<Overlay> resized;  // only at another scale: at 1 the scene's own overlay is drawn, uncopied
   if (scene.pixel_scale != 1) resized = scaled(source);
   const Overlay& ov = resized ? *resized : source;
-  const double t = scene.time(frame);
+  const double t = at ? *at : scene.time(frame);
   Mark3D mark = mark_3d(ov.stroke, ov.on_top ? DepthMode::OnTop : DepthMode::Tested, ov.hidden == Hidden::Faded ? 0.2f : 0.0f);
   if (ov.hidden == Hidden::Dashed) mark.hidden_dash = px(5);
   const float hidden_dash = mark.hidden_dash;
@@ -268,13 +268,16 @@ void FrameRenderer::Impl::draw_label(Canvas& canvas, std::size_t panel, Vec2f an
 }
 
 // Marks first, then words: texts at their fixed places, then labels placed round them (their
-// halos clear the lines they cross), each group in the order the scene gives.
+// halos clear the lines they cross), each group in the order the scene gives. A composed
+// still adds its ghosts' marks and turns to the marks, and its numbers after every label.
 void FrameRenderer::Impl::draw_overlays(Canvas& canvas, int frame, const std::vector<Mat4d>& world) {
-  for (const OverlayKind group : {OverlayKind::Trail, OverlayKind::Text, OverlayKind::Label})
+  for (const OverlayKind group : {OverlayKind::Trail, OverlayKind::Text, OverlayKind::Label}) {
     for (const Overlay& ov : scene.overlays) {
       const OverlayKind k = ov.kind == OverlayKind::Text || ov.kind == OverlayKind::Label ? ov.kind : OverlayKind::Trail;
       if (k == group) draw_overlay(canvas, ov, frame, world);
     }
+    if (composing && group != OverlayKind::Text) draw_still_poses(canvas, frame, group == OverlayKind::Label);
+  }
 }
 
 }  // namespace kaiten::scenes

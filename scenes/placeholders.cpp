@@ -195,6 +195,16 @@ std::string typeset_value(const calc::Value& v, int precision) {
 
 }  // namespace
 
+bool tells_the_moment(const std::string& text, const Scene& scene) {
+  bool moment = false;
+  walk_template(text, [&](const std::string& body) {
+    const std::string what = parse_placeholder(body, scene).what;
+    moment = moment || what == "t" || what == "frame";
+    return std::string();
+  });
+  return moment;
+}
+
 void check_placeholders(const std::string& text, const Scene& scene) {
   walk_template(text, [&](const std::string& body) {
     parse_placeholder(body, scene);

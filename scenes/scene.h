@@ -162,6 +162,18 @@ enum class Hidden : std::uint8_t {
   Dropped,  // not at all
 };
 
+// What a ghost of a composed still adds (FigureInfo::still): a small circled number beside it,
+// in the order of the still's moments, and the curved arrow of the turn that led to its pose.
+struct GhostStill {
+  bool only = false;   // drawn on the composed still, never on an animation's frames
+  int number = 0;      // ① ② ③ ...: its place in the still's sequence (0: none)
+  // The turn from the pose before (the one of the ghost before, or of the object at t = 0) to
+  // this one, drawn as a short arc with a head round its axis through the object's centre.
+  bool turn = false;
+  std::optional<Vec3f> turn_color;  // none: by its axis, X red, Y green, Z blue (others violet)
+  int before = -1;     // the overlay index of the ghost before (-1: the object at t = 0)
+};
+
 struct Overlay {
   OverlayKind kind = OverlayKind::Text;
   int panel = 0;          // Text: -1 = the whole canvas
@@ -194,8 +206,11 @@ struct Overlay {
   bool head = false;      // Trail: an arrowhead at its newest point, the way it moves
   bool one_color = false; // Axes: all three in the overlay's colour (the scene gave one), not X red, Y green, Z blue
   double when = 0;        // Ghost: the t of the pose shown (its object and the objects under it,
-                          // faded by `opacity`, hidden where the scene at this t is in front);
+                          // with the arrows, lines, points and arcs bound to them, faded by
+                          // `opacity`, hidden where the scene at this t is in front);
                           // a pinned label or point: the t whose pose of its object places it
+  std::optional<Quatd> pose;  // Ghost: its object's own rotation instead of the one its motion gives at `when`
+  GhostStill still;       // Ghost: drawn on the composed still only, numbered, with its turn
   bool pinned = false;    // Label, Point with a `t`: placed by its object at `when`, not at the frame's t
   Vec3d shift{0, 0, 0};   // Ghost: moved this far in the world, to stand beside the object rather than in it
   std::string text;       // Label, Text: with {placeholders}
@@ -220,6 +235,18 @@ struct FigureInfo {
   std::string takeaway, takeaway_at;
   double poster = 1;  // an animation's still for print and the gallery: the frame nearest this t
   int poster_frame(int frames) const { return int(std::lround(poster * double(frames - 1))); }
+  // A composed still ([figure] still, an [[object]]'s still): the poster frame with ghosts of
+  // other moments (Ghost overlays with GhostStill::only), numbered in order, the final pose
+  // solid, numbered after them; its caption says no "t = ..." (it shows no one moment).
+  struct Still {
+    bool composed = false;            // some ghost is the still's: FrameRenderer::render_still draws them
+    std::string caption, caption_at;  // the still's caption, in place of layout.caption (empty: none)
+    struct Final {                    // an object's pose at the still's own t, after its ghosts
+      int object = -1;
+      GhostStill mark;                // its number and turn (`only` unused)
+    };
+    std::vector<Final> finals;
+  } still;
 };
 
 struct Scene {

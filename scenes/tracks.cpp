@@ -64,11 +64,14 @@ Quatd orientation(const Scene& scene, const Motion& m, double t) {
   return a.rotation;
 }
 
-std::vector<Mat4d> world_matrices(const Scene& scene, double t) {
+std::vector<Mat4d> world_matrices(const Scene& scene, double t) { return world_matrices(scene, t, Posed{}); }
+
+std::vector<Mat4d> world_matrices(const Scene& scene, double t, const Posed& posed) {
   std::vector<Mat4d> world(scene.objects.size());
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const Object& o = scene.objects[i];
-    const Mat4d local = Mat4d::translation(o.position) * to_mat4(orientation(scene, o.motion, t)) * Mat4d::scale(o.scale);
+    const Quatd own = int(i) == posed.object ? posed.own : orientation(scene, o.motion, t);
+    const Mat4d local = Mat4d::translation(o.position) * to_mat4(own) * Mat4d::scale(o.scale);
     world[i] = o.parent >= 0 ? world[std::size_t(o.parent)] * local : local;  // parents come first
   }
   return world;
@@ -83,11 +86,13 @@ Quatd world_orientation(const Scene& scene, int object, double t) {
   return q;
 }
 
-std::vector<Quatd> world_orientations(const Scene& scene, double t) {
+std::vector<Quatd> world_orientations(const Scene& scene, double t) { return world_orientations(scene, t, Posed{}); }
+
+std::vector<Quatd> world_orientations(const Scene& scene, double t, const Posed& posed) {
   std::vector<Quatd> world(scene.objects.size());
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const Object& o = scene.objects[i];
-    const Quatd local = orientation(scene, o.motion, t);
+    const Quatd local = int(i) == posed.object ? posed.own : orientation(scene, o.motion, t);
     world[i] = o.parent >= 0 ? normalize(world[std::size_t(o.parent)] * local) : local;  // the parent's turn comes after
   }
   return world;

@@ -30,10 +30,20 @@ std::optional<Vec3d> interpolated_angles(const Scene& scene, const Motion& motio
 // The world matrix of every object at t, parents first (Scene keeps parents earlier).
 std::vector<Mat4d> world_matrices(const Scene& scene, double t);
 
+// An object posed by hand, as a composed still's ghost given as a rotation poses it: its own
+// rotation `own` (in its parent's frame) instead of the one its motion gives.
+struct Posed {
+  int object = -1;  // -1: none, the scene as its motions leave it
+  Quatd own;
+};
+// The world matrices at t with `posed` in its pose (the objects under it follow).
+std::vector<Mat4d> world_matrices(const Scene& scene, double t, const Posed& posed);
+
 // The world orientation of an object at t (its parents' rotations composed with its own).
 Quatd world_orientation(const Scene& scene, int object, double t);
 // The same for every object at once, parents first: one pass, however deep the hierarchy.
 std::vector<Quatd> world_orientations(const Scene& scene, double t);
+std::vector<Quatd> world_orientations(const Scene& scene, double t, const Posed& posed);
 
 // The path metrics (math/metrics.h) of an object's world orientation over the whole
 // timeline, sampled at kMetricSamples evenly spaced t: radians, radians per unit t.

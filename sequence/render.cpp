@@ -149,6 +149,7 @@ void check_request(const RenderRequest& r) {
     throw InputError(std::string("--still writes one frame and no contact sheet; ") + (r.sheet_frames ? "--sheet-frames" : "--sheet-size") +
                      " belongs to a sequence");
   if (r.clean && !r.still.empty()) throw InputError("--clean empties a render folder; --still writes one file: give one");
+  if (r.composed && r.still.empty()) throw InputError("--composed is the figure's still: it needs --still FILE.png");
   if (r.clean && r.part) throw InputError("--clean with --part would remove the frames the farm's other parts rendered: clean once, before the farm");
   if (r.part && !r.still.empty()) throw InputError("--part chooses a sequence's frames; --still writes one (--frame N): give one");
 }
@@ -236,9 +237,11 @@ RenderResult render_still(const RenderRequest& r, const scenes::Scene& scene, sc
   } catch (const FileError& e) {
     throw InputError(std::string("--still ") + e.what());
   }
-  const int f = r.frame >= 0 ? r.frame : 0;
+  if (r.composed && r.frame >= 0) throw InputError("--composed writes the figure's still, at its own frame; --frame chooses another: give one");
+  const int f = r.composed ? scene.figure.poster_frame(scene.frames) : r.frame >= 0 ? r.frame : 0;
   const auto t0 = Clock::now();
-  write_png(outputs, r.still, renderer.render(f), png_options(r));  // the bytes of the same frame in a sequence
+  // The figure's still; or the bytes of the same frame in a sequence.
+  write_png(outputs, r.still, r.composed ? renderer.render_still() : renderer.render(f), png_options(r));
   RenderResult result;
   result.scene_name = scene.name, result.width = scene.width, result.height = scene.height, result.fps = scene.fps;
   result.first = f, result.end = f + 1, result.rendered = 1, result.render_s = seconds(Clock::now() - t0);
@@ -1151,13 +1154,18 @@ LayoutResult check_layout(const RenderRequest& r) {
   const auto [first, end] = frame_range(r, scene);
   check_memory(r, scene);
   scenes::FrameRenderer renderer(scene, r.threads);
-  LayoutResult result{scene.name, first, end, {}};
+  LayoutResult result{scene.name, first, end, false, {}};
   const auto start = std::chrono::steady_clock::now();
   for (int i = first; i < end; ++i) {
     if (r.cancel && r.cancel->load()) throw Cancelled("the layout check was stopped at frame " + std::to_string(i));
     renderer.draw(i);
     for (std::string& line : renderer.text_problems()) result.problems.push_back({i, std::move(line)});
     if (r.on_progress) r.on_progress({i - first + 1, end - first, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
+  }
+  if (scene.figure.still.composed && r.frame < 0 && !r.frames) {  // the still has texts of its own
+    renderer.draw_still();
+    for (std::string& line : renderer.text_problems()) result.problems.push_back({-1, std::move(line)});
+    result.still = true;
   }
   return result;
 }

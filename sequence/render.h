@@ -56,6 +56,9 @@ struct RenderRequest {
   std::filesystem::path out;                 // the folder (default out/<scene name>/)
   std::vector<std::filesystem::path> videos;  // also videos of the frames, from the one pass: .mp4, .webm, .gif
   std::filesystem::path still;               // instead of a sequence: one frame to this .png
+  // With `still` and no `frame`: the figure's still (FrameRenderer::render_still), its poster
+  // frame composed as [figure] still asks; `kaiten render --still --composed`, `kaiten figures`.
+  bool composed = false;
   int threads = 0, encoders = 0;             // rasterizer and PNG encoder threads; 0: one per core
   // Chosen by measurement (README.md, "kaiten render"): libpng's sub filter at zlib level 2.
   int compression = 2, png_filter = 16;
@@ -118,12 +121,15 @@ RenderResult render(const RenderRequest& request);
 // would, and written nowhere; for each frame, every text printed over another or cut by its
 // panel's edge (scenes::FrameRenderer::text_problems). Throws as render does.
 struct LayoutProblem {
-  int frame = 0;
+  int frame = 0;  // -1: the composed still's
   std::string what;
 };
 struct LayoutResult {
   std::string scene_name;
   int first = 0, end = 0;  // the frames checked
+  // And, when the check takes all the frames of a scene that composes its still, the still
+  // (FrameRenderer::render_still), whose ghosts' numbers and caption no frame has.
+  bool still = false;
   std::vector<LayoutProblem> problems;
 };
 LayoutResult check_layout(const RenderRequest& request);

@@ -4,6 +4,7 @@
 //   frame.cpp      the layout, the texts checked, a frame: panels rendered and pasted, titles, caption
 //   plots.cpp      a plot panel's curves, drawn up to the frame's t
 //   overlays.cpp   marks and texts over the panels: in 3D, depth-tested, or in a plane
+//   stills.cpp     the composed still: its ghosts' marks, the turns' arrows, the poses' numbers
 //
 // Internal: not installed, included only by those files.
 #pragma once
@@ -63,11 +64,14 @@ struct FrameRenderer::Impl {
   std::vector<std::optional<Plot>> plots;                                 // a plot panel's whole curves
   std::map<const Overlay*, std::vector<std::pair<double, Vec3f>>> trails;  // a trail's whole path, with t
 
+  bool composing = false;  // drawing the composed still: its ghosts, turns, numbers and caption
+
   float px(float v) const { return float(v * scene.pixel_scale); }  // a size in pixels, at the scene's scale
 
   Impl(const Scene& s, int threads);  // the layout, a rasterizer a panel, the texts checked
   // The frame; with as_image false only drawn (its texts noted), and an empty Image returned.
   Image render(int frame, bool as_image = true);
+  void draw_caption_strip(Canvas& canvas, int frame);
 
   // frame.cpp
   void check_text() const;
@@ -81,6 +85,7 @@ struct FrameRenderer::Impl {
   };
   std::map<const Overlay*, Ghost> ghosts;
   const Ghost& ghost_of(const Overlay& ov, std::size_t p, const View& view);
+  bool has_still_ghosts(int object) const;
   void draw_ghosts(Canvas& canvas, std::size_t p, const View& view);
   // plots.cpp
   const Plot& full_plot(std::size_t p);
@@ -88,13 +93,32 @@ struct FrameRenderer::Impl {
   void draw_plot_panel(Canvas& canvas, std::size_t p, double t);
   // overlays.cpp
   void draw_overlays(Canvas& canvas, int frame, const std::vector<Mat4d>& world);
-  void draw_overlay(Canvas& canvas, const Overlay& source, int frame, const std::vector<Mat4d>& world);
+  // at: the t of the pose `world` holds, when it is not the frame's (a ghost's marks)
+  void draw_overlay(Canvas& canvas, const Overlay& source, int frame, const std::vector<Mat4d>& world, std::optional<double> at = {});
   void draw_plane_overlay(Canvas& canvas, const Overlay& ov, const Overlay& source, int frame, const Mat4d& frame_of, const TextStyle& style);
   const std::vector<std::pair<double, Vec3f>>& trail_path(const Overlay& ov);
   Mat4d frame_at(const Overlay& ov, double t, const std::vector<Mat4d>& world) const;
   Overlay scaled(const Overlay& o) const;
   void draw_label(Canvas& canvas, std::size_t panel, Vec2f anchor, const std::string& words, const TextStyle& style, Vec2f offset);
   Frame2D plane_frame(std::size_t p) const;
+  // stills.cpp
+  struct StillPose {
+    int object = -1;
+    const Overlay* ghost = nullptr;  // null: the object's final pose, at the still's t
+    const GhostStill* mark = nullptr;
+  };
+  std::vector<Mat4d> ghost_world(const Overlay& ghost) const;
+  Quatd pose_orientation(int ghost, int object) const;
+  void draw_ghost_marks(Canvas& canvas, const Overlay& ghost, int frame);
+  std::vector<Vec3d> pose_points(int object, const std::vector<Mat4d>& world, bool tips) const;
+  double pose_reach(int object, const std::vector<Mat4d>& world) const;
+  Box pose_box(std::size_t panel, int object, const std::vector<Mat4d>& world) const;
+  void draw_turn(Canvas& canvas, const View& view, const Vec3d& centre, const Quatd& from, const Quatd& to, double reach,
+                 const std::optional<Vec3f>& color, const Vec3d& away);
+  void draw_number(Canvas& canvas, std::size_t panel, const Box& box, int number, Vec3f disc);
+  Vec3d pose_centre(const StillPose& pose, int frame) const;
+  void draw_still_pose(Canvas& canvas, const StillPose& pose, int frame, bool words, const std::vector<Vec3d>& others);
+  void draw_still_poses(Canvas& canvas, int frame, bool words);
 };
 
 }  // namespace kaiten::scenes

@@ -140,7 +140,7 @@ foreach(lang en ja)
       set(size_flag --${size})
     endif()
     set(cli_timeout 540)  # --print: about 60 s here
-    kaiten_cli_test("layout of every frame (${lang}, ${size})" 0 stdout "frames of [0-9]+ scenes: no text overlaps or is cut"
+    kaiten_cli_test("layout of every frame (${lang}, ${size})" 0 stdout "frames and [0-9]+ composed stills of [0-9]+ scenes: no text overlaps or is cut"
                     check-layout ${layout_scenes} --lang ${lang} ${size_flag})
     unset(cli_timeout)
     set_tests_properties("cli: layout of every frame (${lang}, ${size})" PROPERTIES TIMEOUT 600)
