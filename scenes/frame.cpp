@@ -47,6 +47,7 @@ FrameRenderer::Impl::Impl(const Scene& s, int threads) : scene(s) {
     // The camera as it renders (fitted where the scene asks), and what it gets wrong.
     const double aspect = double(fs.width) / double(fs.height);
     cameras.push_back(s.panels[i].kind == PanelKind::View ? panel_camera(s, i, aspect) : s.panels[i].camera);
+    still_cameras.push_back(s.panels[i].still_camera ? *s.panels[i].still_camera : cameras.back());
     if (s.panels[i].kind == PanelKind::View)
       for (std::string& w : view_warnings(s, i, cameras.back(), aspect)) warnings.push_back(s.file.string() + ": " + w);
   }
@@ -100,7 +101,7 @@ View FrameRenderer::Impl::view_of(std::size_t panel) const {
   const Box& b = layout.content[panel];
   const FrameSettings& fs = renderers[panel].settings();
   View v;
-  v.camera = camera_for(cameras[panel], float(fs.width) / float(fs.height));
+  v.camera = camera_for((composing ? still_cameras : cameras)[panel], float(fs.width) / float(fs.height));
   v.x = int(std::lround(b.x)), v.y = int(std::lround(b.y)), v.width = fs.width, v.height = fs.height;
   v.depth = &renderers[panel].depth();
   return v;
@@ -124,7 +125,7 @@ View FrameRenderer::Impl::render_panel(std::size_t p, const std::vector<Mat4d>& 
 // A ghost: its object (and the objects under it) at the ghost's t (or in its own rotation),
 // moved by its shift, rendered alone with the panel's camera on a transparent background, once.
 const FrameRenderer::Impl::Ghost& FrameRenderer::Impl::ghost_of(const Overlay& ov, std::size_t p, const View& view) {
-  if (const auto it = ghosts.find(&ov); it != ghosts.end()) return it->second;
+  if (const auto it = ghosts.find({&ov, composing}); it != ghosts.end()) return it->second;
   FrameSettings fs = renderers[p].settings();
   fs.transparent = true, fs.keep_depth = true;
   Renderer renderer(fs);
@@ -142,7 +143,7 @@ const FrameRenderer::Impl::Ghost& FrameRenderer::Impl::ghost_of(const Overlay& o
   Ghost g;
   renderer.render(view.camera, scene.lights, items, g.image);
   g.depth = renderer.depth();
-  return ghosts.emplace(&ov, std::move(g)).first->second;
+  return ghosts.emplace(std::pair{&ov, composing}, std::move(g)).first->second;
 }
 
 // Does the composed still show ghosts of this object of its own?
@@ -274,6 +275,7 @@ FrameRenderer::FrameRenderer(const Scene& scene, int threads) : impl_(std::make_
 FrameRenderer::~FrameRenderer() = default;
 Image FrameRenderer::render(int frame) { return impl_->render(frame); }
 const std::vector<std::string>& FrameRenderer::warnings() const { return impl_->warnings; }
+const std::vector<TextRecord>& FrameRenderer::texts() const { return impl_->last_texts; }
 void FrameRenderer::draw(int frame) { impl_->render(frame, false); }
 
 // The figure's still: its poster frame, composed when the scene asks (the flag is set only

@@ -44,6 +44,9 @@ class FrameRenderer {
   // edge (renderer/draw/layout.h), a line each naming the texts, where they are and by how
   // many pixels: "panel 'slerp': label "p_{t}" prints over "p_{2}" (6 px)". Empty: clean.
   std::vector<std::string> text_problems() const;
+  // The texts of the frame rendered last, in the order drawn, as the canvas noted them
+  // (each one's words, ink box and halo): where a still's numbers went.
+  const std::vector<TextRecord>& texts() const;
 
   // About how many bytes of memory rendering one frame of the scene takes (panel images and
   // depth, the canvas, the scene's meshes as the rasterizer holds them), for refusing a

@@ -806,7 +806,7 @@ void SceneReader::read_panels() {
 void SceneReader::read_panel(const toml::table& t) {
   Fields f(t, "panel[" + std::to_string(s.panels.size()) + "]", file);
   f.expect({"name", "title", "background", "camera", "kind", "quantity", "objects", "series", "lines", "x_scale", "y_scale", "x_range",
-            "y_range", "x_ticks", "y_ticks", "range", "grid", "ticks", "axes", "x_label", "y_label", "unit_circle"});
+            "y_range", "x_ticks", "y_ticks", "range", "grid", "ticks", "axes", "x_label", "y_label", "unit_circle", "still_camera"});
   Panel p;
   p.name = f.string(f.require("name"), "name");
   if (panel_index.count(p.name)) f.fail(*f.get("name"), "a panel named \"" + p.name + "\" exists already");
@@ -830,6 +830,16 @@ void SceneReader::read_panel(const toml::table& t) {
   if (p.kind == PanelKind::Plot) read_plot(f, p);
   if (p.kind == PanelKind::Plane) read_plane(f, p.plane);
   if (const toml::table* ct = f.table("camera")) p.camera = camera_of(*ct, f.path() + ".camera", p.camera);
+  if (const toml::table* ct = f.table("still_camera")) {
+    // The panel's camera with these keys changed, placed by hand: a fit frames the animation's
+    // sweep, which is the camera's job; the still's is to show poses the animation never has.
+    if (p.kind != PanelKind::View) f.fail(*f.get("still_camera"), f.name("still_camera") + ": only a view has a camera");
+    for (const char* k : {"fit", "margin"})
+      if (const toml::node* n = ct->get(k)) f.fail(*n, f.name("still_camera") + "." + k + ": the still's camera is placed by hand (eye or orbit, target, fov)");
+    CameraSpec still = p.camera;
+    still.fit_scene = false, still.fit.clear();
+    p.still_camera = camera_of(*ct, f.path() + ".still_camera", still);
+  }
   f.done();
   panel_index[p.name] = int(s.panels.size());
   s.panels.push_back(p);

@@ -129,6 +129,7 @@ struct Panel {
   std::string title_at;   // "file:line:col" of the title, for messages about its text
   PanelKind kind = PanelKind::View;
   CameraSpec camera;      // View
+  std::optional<CameraSpec> still_camera;  // View: the composed still's, with room for its poses (none: `camera`)
   PlaneSpec plane;        // Plane
   Vec3f background{0.93f, 0.94f, 0.96f};
   Quantity quantity = Quantity::AngularSpeed;  // Plot

@@ -31,6 +31,7 @@ add_executable(kaiten_tests
   scenes/load_test.cpp
   scenes/tracks_test.cpp
   scenes/frame_test.cpp
+  scenes/still_test.cpp
   scenes/figures_test.cpp
   scenes/plots_test.cpp
   scenes/framing_test.cpp

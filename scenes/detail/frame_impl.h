@@ -58,6 +58,7 @@ struct FrameRenderer::Impl {
   Typesetter text = Typesetter::standard();
   std::vector<Renderer> renderers;  // one a panel, sized to it
   std::vector<CameraSpec> cameras;  // one a panel, as it renders (scenes/framing.h)
+  std::vector<CameraSpec> still_cameras;  // one a panel, as the composed still renders it
   std::vector<std::string> warnings;  // what the views' cameras get wrong, a line each
   std::vector<Image> panel_images;
   std::vector<TextRecord> last_texts;  // what the frame rendered last wrote, for its layout check
@@ -83,7 +84,7 @@ struct FrameRenderer::Impl {
     Image image;
     std::vector<float> depth;
   };
-  std::map<const Overlay*, Ghost> ghosts;
+  std::map<std::pair<const Overlay*, bool>, Ghost> ghosts;  // by the ghost and whether the still's camera saw it
   const Ghost& ghost_of(const Overlay& ov, std::size_t p, const View& view);
   bool has_still_ghosts(int object) const;
   void draw_ghosts(Canvas& canvas, std::size_t p, const View& view);

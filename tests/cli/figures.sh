@@ -35,9 +35,12 @@ gallery() {
   grep -q 'nlerp.s even steps along the chord crowd at the ends (×14.9)' g/index.html || fail "the takeaway's placeholder is not its number"
   [[ -s g/fig04-multiplication-table.png ]] || fail "the typeset still is missing"
   [[ -z $(find g -name '.kaiten-*') ]] || fail "temporaries left"
-  # An animation's still is its [figure] poster frame (default the last), the very pixels of that frame.
-  "$K" diff g/intro3-euler-vs-slerp.png g/intro3-euler-vs-slerp/intro3-euler-vs-slerp_0060.png >/dev/null || fail "02's still is not its last frame"
-  "$K" diff g/intro1-fan-gimbal-lock.png g/intro1-fan-gimbal-lock/intro1-fan-gimbal-lock_0070.png >/dev/null || fail "01's still is not its poster frame (t = 0.875)"
+  # An animation's still is its [figure] poster frame (default the last), the very pixels of
+  # that frame; composed ([figure] still with ghosts), it is that frame with other moments.
+  "$K" diff g/fig10c-e-angle-doubles.png g/fig10c-e-angle-doubles/fig10c-e-angle-doubles_0030.png >/dev/null || fail "10c's still is not its poster frame (t = 0.5)"
+  "$K" diff g/fig13-slerp-circle.png g/fig13-slerp-circle/fig13-slerp-circle_0024.png >/dev/null || fail "13's still is not its still.at frame (t = 0.4)"
+  "$K" diff g/intro1-fan-gimbal-lock.png g/intro1-fan-gimbal-lock/intro1-fan-gimbal-lock_0070.png >/dev/null && fail "01's still is not composed: it is its poster frame (t = 0.875) alone"
+  "$K" diff g/intro3-euler-vs-slerp.png g/intro3-euler-vs-slerp/intro3-euler-vs-slerp_0060.png >/dev/null && fail "02's still is not composed: it is its last frame alone"
   # --quick renders at half the scene's size (1560 x 596): the frames' PNG header says 780 x 298.
   size=$(od -An -tu4 --endian=big -j16 -N8 g/intro3-euler-vs-slerp/intro3-euler-vs-slerp_0000.png | xargs)
   [[ $size == "780 298" ]] || fail "--quick did not halve the size: the frames are ${size/ / x }"
