@@ -409,9 +409,10 @@ void render_preview(const WatchRequest& r, const scenes::Scene& scene, const Lin
     record.index = i, record.file = frame_name(scene, i), record.t = scene.time(i);
     shown[i] = record;
     thumbs[i] = downscale(frame, tw, th, Encoding::Srgb);
-    if (i == still) still_image = std::move(frame);
+    if (i == still && !(r.frame < 0 && scene.figure.still.composed)) still_image = std::move(frame);
   }
-  if (still_image.rgba.empty()) still_image = renderer.render(still);
+  // The figure's still, as `kaiten figures` writes it (composed where the scene asks), unless a frame was chosen.
+  if (still_image.rgba.empty()) still_image = r.frame < 0 ? renderer.render_still() : renderer.render(still);
   a.still_png = encode_png(still_image);
   a.sheet_png = encode_png(contact_sheet(scene, shown, {}, thumbs, spec));
   char line[160];

@@ -34,7 +34,7 @@ namespace kaiten::sequence {
 struct WatchRequest {
   RenderRequest render;                    // the scene, its --set, size, samples, scale, lang, threads
   std::filesystem::path out;               // the preview's folder (default out/<scene name>-preview/)
-  int frame = -1;                          // the still (default the figure's poster frame)
+  int frame = -1;                          // the still (default the figure's still: its poster frame, composed where the scene asks)
   double settle = 0.1;                     // seconds without another change before rendering again
   // A line for each render ("rendered a: frame 30 of 61 ... in 0.41 s"), and one for each
   // error of the scene or of a file it cannot write, and each warning, which the watch

@@ -76,6 +76,14 @@ stills() {
   run 0 "" -- "$K" render "$SCENE" "${small[@]}" --still one.png --frame 5
   "$K" render "$SCENE" "${small[@]}" --frames 5:6 --out seq || fail "sequence"
   cmp -s one.png seq/euler-vs-slerp_0005.png || fail "--still differs from the same frame of a sequence"
+  # --composed: the figure's still, its poster frame with the ghosts its [figure] still asks for.
+  local fig=$SRC/scenes/tutorial/fig12b-quaternion-from-angles.toml
+  run 0 "" -- "$K" render "$fig" --scale 0.5 --still composed.png --composed
+  run 0 "" -- "$K" render "$fig" --scale 0.5 --still last.png --frame 45
+  cmp -s composed.png last.png && fail "--composed wrote the poster frame alone, no ghosts"
+  run 64 "--composed writes the figure's still, at its own frame; --frame chooses another: give one" -- "$K" render "$fig" --still c.png --composed --frame 3
+  run 64 "--composed is the figure's still: it needs --still FILE.png" -- "$K" render "$fig" --out o --composed
+  [[ ! -e c.png && ! -e o ]] || fail "a refused --composed wrote something"
 }
 
 # --resume redoes exactly what is missing or wrong, and a killed render loses nothing.
