@@ -1467,6 +1467,8 @@ std::vector<int> SceneReader::moving_roots() const {
 void SceneReader::read_stills() {
   if (figure_still) read_still(*figure_still, "figure.still", -1);
   for (const ObjectStill& o : object_stills) read_still(*o.table, o.path, o.object);
+  if (!s.figure.still.caption.empty() && s.caption.empty())  // the strip is laid out for the frames, which have none
+    throw SceneError(s.figure.still.caption_at + ": figure.still.caption takes the place of layout.caption, which the scene does not give: give both");
   if (!s.figure.still.composed || !s.figure.still.caption.empty()) return;
   try {
     if (tells_the_moment(s.caption, s))

@@ -204,6 +204,7 @@ TEST_CASE("still: a composed still's keys, and the bad ones said where and what"
       {cube_scene(kCaption, "still = { ghosts = [{ rotation = { quat = [0, 0, 0, 0] } }] }"), "object.cube.still.ghosts[0].rotation.quat is the zero quaternion"},
       {cube_scene(kCaption, "still = { ghosts = [0], objects = [\"cube\"] }"), "unknown key object.cube.still.objects (expected ghosts, opacity, numbers, turns, color)"},
       {cube_scene("still = { ghosts = [0.5], caption = \"{angle:wheel}\" }"), "figure.still.caption: {angle:wheel}: no object is named \"wheel\""},
+      {"[figure]\ntitle = \"x\"\nstill = { caption = \"poses\" }\n", "bad.toml:3:21: figure.still.caption takes the place of layout.caption, which the scene does not give: give both"},
       {"[[panel]]\nname = \"v\"\nstill_camera = { fit = true }\n", "panel[0].still_camera.fit: the still's camera is placed by hand"},
       {"[[panel]]\nname = \"v\"\nstill_camera = { fov = 400 }\n", "panel[0].still_camera.fov must be from 1 to 179, got 400"},
       {"[[panel]]\nname = \"p\"\nkind = \"plane\"\nstill_camera = { fov = 40 }\n", "panel[0].still_camera: only a view has a camera"},
