@@ -167,9 +167,9 @@ void FrameRenderer::Impl::draw_number(Canvas& canvas, std::size_t panel, const B
   req.style.size = px(16), req.style.paint = {{1, 1, 1}, 1};
   req.style.halign = HAlign::Center, req.style.valign = VAlign::Middle;
   const TextRecord ink = text.ink_box({0, 0}, req.text, req.style);
-  const float radius = std::max(ink.x1 - ink.x0, ink.y1 - ink.y0) / 2 + px(4);
-  // The halo, grown round the digit's box, covers the disc: the layout keeps the disc clear.
-  req.style.halo = radius - std::min(ink.x1 - ink.x0, ink.y1 - ink.y0) / 2, req.style.halo_color = disc;
+  const float w = ink.x1 - ink.x0, h = ink.y1 - ink.y0, radius = std::hypot(w / 2, h / 2) + px(2.5f);
+  // The room round the digit's box covers the disc: the layout keeps the whole disc clear.
+  req.style.room = radius - std::min(w, h) / 2;
   req.anchor = box.centre();
   req.offset = {box.w * 0.4f + radius, -(box.h * 0.4f + radius)};  // the author's place: by the top-right corner
   req.max_ink = 0.05f;

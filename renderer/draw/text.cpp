@@ -339,7 +339,7 @@ static TextRecord ink_record(const Typesetter::Inked& k, Vec2f at, const TextSty
   if (style.angle == 0) {
     const int ox = int(std::lround(at.x - k.bx)), oy = int(std::lround(at.y - k.by));
     r.x0 = float(ox + k.ix0), r.y0 = float(oy + k.iy0), r.x1 = float(ox + k.ix1), r.y1 = float(oy + k.iy1);
-    r.halo = style.halo;
+    r.halo = std::max(style.halo, style.room);
     return r;
   }
   const float ca = std::cos(style.angle), sa = std::sin(style.angle);

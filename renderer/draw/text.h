@@ -66,6 +66,9 @@ struct TextStyle {
   // legible where it crosses a line or a mark (0: none; upright text only).
   float halo = 0;
   Vec3f halo_color{1, 1, 1};
+  // Pixels round the ink kept clear of other texts, as a halo is, but with nothing drawn there
+  // (what the caller draws under the text: a numbered disc); the noted halo is the larger.
+  float room = 0;
 };
 
 struct TextExtent {
