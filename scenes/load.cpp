@@ -1481,6 +1481,14 @@ void SceneReader::read_stills() {
 namespace {
 // One ghost of a still as written: a time, or a table with a time, an own rotation, a shift
 // and the colour of the turn that leads to it.
+//
+// Why a rotation, besides times: a sequence of turns (Fig 12b: X 30°, then Y 90°, then Z 45°)
+// has poses between its turns that its animation never passes through when it slerps straight
+// to the end, and a scene should not need a second animation only to have them. The rotation
+// is the object's own (in its parent's frame, as its `rotation` key is), so a posed child still
+// rides on its parent at the ghost's t, and the turn arrows compare world orientations: the
+// pose before and this one, whatever made each. A list of turns to compose would say the same
+// for a root object, but not for a child, and not where the scene's poses are given whole.
 struct GhostSpec {
   double t = 0;
   std::optional<Quatd> pose;

@@ -207,8 +207,8 @@ struct Overlay {
   bool head = false;      // Trail: an arrowhead at its newest point, the way it moves
   bool one_color = false; // Axes: all three in the overlay's colour (the scene gave one), not X red, Y green, Z blue
   double when = 0;        // Ghost: the t of the pose shown (its object and the objects under it,
-                          // with the arrows, lines, points and arcs bound to them, faded by
-                          // `opacity`, hidden where the scene at this t is in front);
+                          // faded by `opacity`, hidden where the scene at this t is in front; a
+                          // still's ghost with the arrows, lines, points and arcs bound to them);
                           // a pinned label or point: the t whose pose of its object places it
   std::optional<Quatd> pose;  // Ghost: its object's own rotation instead of the one its motion gives at `when`
   GhostStill still;       // Ghost: drawn on the composed still only, numbered, with its turn
