@@ -50,6 +50,7 @@ FrameRenderer::Impl::Impl(const Scene& s, int threads) : scene(s) {
     // The camera as it renders (fitted where the scene asks), and what it gets wrong.
     const double aspect = double(fs.width) / double(fs.height);
     cameras.push_back(s.panels[i].kind == PanelKind::View ? panel_camera(s, i, aspect) : s.panels[i].camera);
+    still_cameras.push_back(s.panels[i].still_camera ? *s.panels[i].still_camera : cameras.back());
     if (s.panels[i].kind == PanelKind::View)
       for (std::string& w : view_warnings(s, i, cameras.back(), aspect)) warnings.push_back(s.file.string() + ": " + w);
   }
@@ -89,6 +90,7 @@ void FrameRenderer::Impl::check_text() const {
         }
   }
   check(scene.caption_at, "layout.caption", expand_placeholders(scene.caption, scene, 0));
+  check(scene.figure.still.caption_at, "figure.still.caption", expand_placeholders(scene.figure.still.caption, scene, 0));
   try {  // read before the objects it names, so its placeholders are checked here
     check_placeholders(scene.figure.takeaway, scene);
   } catch (const std::invalid_argument& e) {
@@ -106,7 +108,7 @@ View FrameRenderer::Impl::view_of(std::size_t panel) const {
   const Box& b = layout.content[panel];
   const FrameSettings& fs = renderers[panel].settings();
   View v;
-  v.camera = camera_for(cameras[panel], float(fs.width) / float(fs.height));
+  v.camera = camera_for((composing ? still_cameras : cameras)[panel], float(fs.width) / float(fs.height));
   v.x = int(std::lround(b.x)), v.y = int(std::lround(b.y)), v.width = fs.width, v.height = fs.height;
   v.depth = &renderers[panel].depth();
   return v;
@@ -134,18 +136,10 @@ bool FrameRenderer::Impl::in_ghost(const Overlay& ov, std::size_t object) const 
   return false;
 }
 
-// The world matrices at a ghost's t, its objects moved by its shift.
-std::vector<Mat4d> FrameRenderer::Impl::ghost_world(const Overlay& ov) const {
-  std::vector<Mat4d> then = world_matrices(scene, ov.when);
-  for (std::size_t i = 0; i < then.size(); ++i)
-    if (in_ghost(ov, i)) then[i].cols[3] = then[i].cols[3] + Vec4d{ov.shift.x, ov.shift.y, ov.shift.z, 0};
-  return then;
-}
-
-// A ghost: its object (and the objects under it) at the ghost's t, moved by its shift, rendered
-// alone with the panel's camera on a transparent background, once.
+// A ghost: its object (and the objects under it) at the ghost's t (or in its own rotation),
+// moved by its shift, rendered alone with the panel's camera on a transparent background, once.
 const FrameRenderer::Impl::Ghost& FrameRenderer::Impl::ghost_of(const Overlay& ov, std::size_t p, const View& view) {
-  if (const auto it = ghosts.find(&ov); it != ghosts.end()) return it->second;
+  if (const auto it = ghosts.find({&ov, composing}); it != ghosts.end()) return it->second;
   FrameSettings fs = renderers[p].settings();
   fs.transparent = true, fs.keep_depth = true;
   Renderer renderer(fs);
@@ -161,13 +155,19 @@ const FrameRenderer::Impl::Ghost& FrameRenderer::Impl::ghost_of(const Overlay& o
   Ghost g;
   renderer.render(view.camera, scene.lights, items, g.image);
   g.depth = renderer.depth();
-  return ghosts.emplace(&ov, std::move(g)).first->second;
+  return ghosts.emplace(std::pair{&ov, composing}, std::move(g)).first->second;
+}
+
+// Does the composed still show ghosts of this object of its own?
+bool FrameRenderer::Impl::has_still_ghosts(int object) const {
+  return std::any_of(scene.overlays.begin(), scene.overlays.end(), [&](const Overlay& o) { return o.kind == OverlayKind::Ghost && o.still.only && o.object == object; });
 }
 
 // Onion skins: each ghost of the panel laid over it faded, where it is in front of the scene now.
 void FrameRenderer::Impl::draw_ghosts(Canvas& canvas, std::size_t p, const View& view) {
   for (const Overlay& ov : scene.overlays) {
     if (ov.kind != OverlayKind::Ghost || ov.panel != int(p)) continue;
+    if (ov.still.only ? !composing : composing && has_still_ghosts(ov.object)) continue;  // a still's ghosts stand in for its object's others
     const Ghost& ghost = ghost_of(ov, p, view);
     const std::vector<float>& now = renderers[p].depth();
     for (int y = 0; y < ghost.image.height; ++y)
@@ -227,6 +227,14 @@ Image FrameRenderer::Impl::render(int frame, bool as_image) {
     plan_face_names(canvas, p, view, world);
   }
   draw_overlays(canvas, frame, world);
+  draw_caption_strip(canvas, frame);
+  last_texts = canvas.texts();
+  return as_image ? canvas.to_image(scene.encoding) : Image{};
+}
+
+// The strip under the panels: the takeaway on its last line, the caption above it (a composed
+// still's own caption, which names no one moment).
+void FrameRenderer::Impl::draw_caption_strip(Canvas& canvas, int frame) {
   Box caption = layout.caption;
   if (!scene.figure.takeaway.empty()) {
     // The figure's point, after the article's figure number, on the strip's last line.
@@ -239,9 +247,8 @@ Image FrameRenderer::Impl::render(int frame, bool as_image) {
     canvas.fill_rect(point.x, point.y + px(2), point.w, point.h - px(2), {{0.90f, 0.93f, 0.97f}, 1});
     draw_caption(canvas, text, point, line, px(18), {0.03f, 0.12f, 0.30f});
   }
-  if (!scene.caption.empty()) draw_caption(canvas, text, caption, expand_placeholders(scene.caption, scene, frame), px(17));
-  last_texts = canvas.texts();
-  return as_image ? canvas.to_image(scene.encoding) : Image{};
+  const std::string& words = composing ? scene.figure.still.caption : scene.caption;
+  if (!words.empty()) draw_caption(canvas, text, caption, expand_placeholders(words, scene, frame), px(17));
 }
 
 // Which part of the figure a text is in: a panel, a panel's title strip, the caption.
@@ -291,5 +298,17 @@ Image FrameRenderer::render(int frame) { return impl_->render(frame); }
 const std::vector<std::string>& FrameRenderer::warnings() const { return impl_->warnings; }
 const std::vector<TextRecord>& FrameRenderer::texts() const { return impl_->last_texts; }
 void FrameRenderer::draw(int frame) { impl_->render(frame, false); }
+
+// The figure's still: its poster frame, composed when the scene asks (the flag is set only
+// while it is drawn, so the frames before and after it are the animation's own).
+Image FrameRenderer::render_still(bool as_image) {
+  struct Composing {
+    bool& on;
+    ~Composing() { on = false; }
+  } composing{impl_->composing};
+  impl_->composing = impl_->scene.figure.still.composed;
+  return impl_->render(impl_->scene.figure.poster_frame(impl_->scene.frames), as_image);
+}
+void FrameRenderer::draw_still() { render_still(false); }
 
 }  // namespace kaiten::scenes

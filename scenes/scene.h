@@ -129,6 +129,7 @@ struct Panel {
   std::string title_at;   // "file:line:col" of the title, for messages about its text
   PanelKind kind = PanelKind::View;
   CameraSpec camera;      // View
+  std::optional<CameraSpec> still_camera;  // View: the composed still's, with room for its poses (none: `camera`)
   PlaneSpec plane;        // Plane
   Vec3f background{0.93f, 0.94f, 0.96f};
   Quantity quantity = Quantity::AngularSpeed;  // Plot
@@ -171,6 +172,18 @@ enum class Inside : std::uint8_t {
   Pierced,   // nothing: a dot where it passes through a face in view, and the inside left out
 };
 
+// What a ghost of a composed still adds (FigureInfo::still): a small circled number beside it,
+// in the order of the still's moments, and the curved arrow of the turn that led to its pose.
+struct GhostStill {
+  bool only = false;   // drawn on the composed still, never on an animation's frames
+  int number = 0;      // ① ② ③ ...: its place in the still's sequence (0: none)
+  // The turn from the pose before (the one of the ghost before, or of the object at t = 0) to
+  // this one, drawn as a short arc with a head round its axis through the object's centre.
+  bool turn = false;
+  std::optional<Vec3f> turn_color;  // none: by its axis, X red, Y green, Z blue (others violet)
+  int before = -1;     // the overlay index of the ghost before (-1: the object at t = 0)
+};
+
 struct Overlay {
   OverlayKind kind = OverlayKind::Text;
   int panel = 0;          // Text: -1 = the whole canvas
@@ -208,8 +221,11 @@ struct Overlay {
   bool head = false;      // Trail: an arrowhead at its newest point, the way it moves
   bool one_color = false; // Axes: all three in the overlay's colour (the scene gave one), not X red, Y green, Z blue
   double when = 0;        // Ghost: the t of the pose shown (its object and the objects under it,
-                          // faded by `opacity`, hidden where the scene at this t is in front);
+                          // faded by `opacity`, hidden where the scene at this t is in front; a
+                          // still's ghost with the arrows, lines, points and arcs bound to them);
                           // a pinned label or point: the t whose pose of its object places it
+  std::optional<Quatd> pose;  // Ghost: its object's own rotation instead of the one its motion gives at `when`
+  GhostStill still;       // Ghost: drawn on the composed still only, numbered, with its turn
   bool pinned = false;    // Label, Point with a `t`: placed by its object at `when`, not at the frame's t
   Vec3d shift{0, 0, 0};   // Ghost: moved this far in the world, to stand beside the object rather than in it
   std::string key;        // a mark's entry in its panel's key (empty: none), drawn with its stroke
@@ -235,6 +251,18 @@ struct FigureInfo {
   std::string takeaway, takeaway_at;
   double poster = 1;  // an animation's still for print and the gallery: the frame nearest this t
   int poster_frame(int frames) const { return int(std::lround(poster * double(frames - 1))); }
+  // A composed still ([figure] still, an [[object]]'s still): the poster frame with ghosts of
+  // other moments (Ghost overlays with GhostStill::only), numbered in order, the final pose
+  // solid, numbered after them; its caption says no "t = ..." (it shows no one moment).
+  struct Still {
+    bool composed = false;            // some ghost is the still's: FrameRenderer::render_still draws them
+    std::string caption, caption_at;  // the still's caption, in place of layout.caption (empty: none)
+    struct Final {                    // an object's pose at the still's own t, after its ghosts
+      int object = -1;
+      GhostStill mark;                // its number and turn (`only` unused)
+    };
+    std::vector<Final> finals;
+  } still;
 };
 
 struct Scene {
