@@ -106,7 +106,7 @@ std::string space_beside_japanese(const std::string& text) {
 // by side)? The article writes products solid: ij = k, qpq⁻¹.
 bool spaced_product(const std::string& text) {
   static const std::regex units("(^|[^A-Za-z_])[ijk] [ijk]([^A-Za-z_]|$)");
-  static const std::regex quaternions("(^|[^A-Za-z_{(])(q(_\\{[a-z0-9]+\\}|₁|₂|₃)?(\xCC\x84)?(⁻¹|\\^\\{−1\\})?|p) (q|p)([^A-Za-z(]|$)");
+  static const std::regex quaternions("(^|[^A-Za-z_{(])(q(_\\{[a-z0-9]+\\}|₁|₂|₃|[0-9])?(\xCC\x84)?(⁻¹|\\^\\{−1\\})?|p|r) (q|p|r)([^A-Za-z(]|$)");
   return std::regex_search(text, units) || std::regex_search(text, quaternions);
 }
 
@@ -118,6 +118,8 @@ TEST_CASE("wording: the glossary is read as written", "[wording]") {
   CHECK(spaced_product("so q p q̄ turns"));
   CHECK(spaced_product("i j = k"));
   CHECK(spaced_product("q_{2} q_{1}"));
+  CHECK(spaced_product("is q2 q1, then"));
+  CHECK(spaced_product("r′ = q r q̄"));
   CHECK_FALSE(spaced_product("qpq̄ = L(q) R(q̄) p, with p = (0, r)"));
   // A glossary that lists nothing, or a language it forgot, would pass every scene.
   for (const char* lang : kLanguages) CHECK(glossary_variants(lang).size() >= 6);
