@@ -199,7 +199,7 @@ Image FrameRenderer::Impl::render(int frame, bool as_image) {
     draw_ghosts(canvas, 0, view);
     plan_face_names(canvas, 0, view, world);
     draw_overlays(canvas, frame, world);
-    last_texts = canvas.texts();
+    last_texts = canvas.texts(), last_marks = canvas.marks();
     return as_image ? canvas.release_image(scene.encoding) : Image{};
   }
   Canvas canvas(scene.width, scene.height, scene.background);
@@ -228,7 +228,7 @@ Image FrameRenderer::Impl::render(int frame, bool as_image) {
   }
   draw_overlays(canvas, frame, world);
   draw_caption_strip(canvas, frame);
-  last_texts = canvas.texts();
+  last_texts = canvas.texts(), last_marks = canvas.marks();
   return as_image ? canvas.to_image(scene.encoding) : Image{};
 }
 
@@ -266,11 +266,14 @@ std::string FrameRenderer::Impl::where(const TextRecord& r) const {
 std::vector<std::string> FrameRenderer::text_problems() const {
   std::vector<std::string> lines;
   const std::vector<TextRecord>& texts = impl_->last_texts;
-  for (const TextProblem& p : kaiten::text_problems(texts)) {
+  const std::vector<MarkRecord>& marks = impl_->last_marks;
+  for (const TextProblem& p : kaiten::text_problems(texts, marks)) {
     const TextRecord& a = texts[p.first];
     char px[32];
     std::snprintf(px, sizeof px, "%.0f px", double(p.amount));
-    if (p.kind == TextProblem::Kind::Clipped)
+    if (p.kind == TextProblem::Kind::OverMark)
+      lines.push_back(impl_->where(a) + ": \"" + a.text + "\" prints over the " + marks[p.second].kind + " '" + marks[p.second].name + "' (" + px + ")");
+    else if (p.kind == TextProblem::Kind::Clipped)
       lines.push_back(impl_->where(a) + ": \"" + a.text + "\" is cut by its edge (" + px + " past it)");
     else
       lines.push_back(impl_->where(texts[p.second]) + ": \"" + texts[p.second].text + "\" prints over \"" + a.text + "\"" +

@@ -43,9 +43,11 @@ class FrameRenderer {
   // The texts of the frame rendered last, in the order drawn, as its canvas noted them (each
   // one's words, ink box and halo): the axis cubes' face names and a still's numbers among them.
   const std::vector<TextRecord>& texts() const;
-  // The texts of the frame rendered last printed over one another or cut by their panel's
-  // edge (renderer/draw/layout.h), a line each naming the texts, where they are and by how
-  // many pixels: "panel 'slerp': label "p_{t}" prints over "p_{2}" (6 px)". Empty: clean.
+  // The texts of the frame rendered last printed over one another, over an overlay's mark
+  // they do not name, or cut by their panel's edge (renderer/draw/layout.h), a line each
+  // naming the texts (and marks), where they are and by how many pixels: "panel 'slerp':
+  // label "p_{t}" prints over "p_{2}" (6 px)", "panel 'view': "n" prints over the arrow
+  // 'r' (14 px)". Empty: clean.
   std::vector<std::string> text_problems() const;
 
   // About how many bytes of memory rendering one frame of the scene takes (panel images and

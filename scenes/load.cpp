@@ -657,6 +657,7 @@ class SceneReader {
   void read_overlay(const toml::table& t);
   void read_overlay_text(Fields& f, Overlay& ov);
   void read_overlay_key(Fields& f, Overlay& ov);
+  void read_overlay_names(Fields& f, Overlay& ov);
   void read_stills();
   void read_still(const toml::table& t, const std::string& path, int object);
   std::vector<int> moving_roots() const;
@@ -691,10 +692,10 @@ void check_overlay_keys(Fields& f, const toml::table& t, OverlayKind kind) {
       {OverlayKind::Arc, {"arc", {"from", "to", "radius", "dash", "width", "on_top", "hidden"}}},
       {OverlayKind::Gimbal, {"gimbal", {"convention", "radius", "width", "hidden", "angles"}}},
       {OverlayKind::Ghost, {"ghost", {"t", "shift"}}},
-      {OverlayKind::Label, {"label", {"point", "point_onto", "text", "size", "align", "offset", "halo", "on_top", "hidden", "quaternion", "t"}}},
-      {OverlayKind::Text, {"text", {"text", "at", "size", "align", "halo"}}},
+      {OverlayKind::Label, {"label", {"point", "point_onto", "text", "size", "align", "offset", "halo", "on_top", "hidden", "quaternion", "t", "for"}}},
+      {OverlayKind::Text, {"text", {"text", "at", "size", "align", "halo", "for"}}},
   };
-  static const std::set<std::string> kCommon = {"kind", "panel", "object", "color", "opacity", "key"};
+  static const std::set<std::string> kCommon = {"kind", "name", "panel", "object", "color", "opacity", "key"};
   const auto& [kind_name, own] = kKeys.at(kind);
   for (auto&& [k, v] : t) {
     const std::string key(k.str());
@@ -1342,7 +1343,7 @@ if (const toml::node* n = f.get("track")) {
 // label) or a text on the canvas.
 void SceneReader::read_overlay(const toml::table& t) {
   Fields f(t, "overlay[" + std::to_string(s.overlays.size()) + "]", file);
-  f.expect({"kind", "panel", "object", "point", "from", "to", "length", "radius", "convention", "color", "width", "opacity",
+  f.expect({"kind", "name", "for", "panel", "object", "point", "from", "to", "length", "radius", "convention", "color", "width", "opacity",
             "on_top", "text", "at", "size", "align", "samples", "dash", "dot", "offset", "point_onto", "from_onto", "to_onto", "halo", "hidden", "inside", "quaternion", "marks", "spokes", "head", "t", "shift", "tail", "key", "map"});
   Overlay ov;
   ov.at_source = where(t.source(), file);
@@ -1365,6 +1366,7 @@ void SceneReader::read_overlay(const toml::table& t) {
   }
   check_overlay_keys(f, t, ov.kind);
   read_overlay_key(f, ov);
+  read_overlay_names(f, ov);
   const bool plane = ov.panel >= 0 && s.panels[std::size_t(ov.panel)].kind == PanelKind::Plane;
   if (plane && (ov.kind == OverlayKind::Axes || ov.kind == OverlayKind::Gimbal || ov.kind == OverlayKind::Ghost))
     f.fail(*f.get("kind"), f.name("kind") + ": panel " + s.panels[std::size_t(ov.panel)].name + " is a plane" +
@@ -1651,6 +1653,33 @@ void SceneReader::read_still(const toml::table& t, const std::string& path, int 
   }
   s.figure.still.composed = s.figure.still.composed || !ghosts.empty();
   f.done();
+}
+
+// An overlay's name (unique among them) and, for a label or a text, the overlays it names
+// with `for`: each defined above it, as every name in a scene is before its use.
+void SceneReader::read_overlay_names(Fields& f, Overlay& ov) {
+  const auto named = [&](const std::string& name) {
+    return std::find_if(s.overlays.begin(), s.overlays.end(), [&](const Overlay& o) { return o.name == name; }) != s.overlays.end();
+  };
+  if (const toml::node* n = f.get("name")) {
+    ov.name = f.string(*n, "name");
+    if (ov.name.empty()) f.fail(*n, f.name("name") + " must not be empty");
+    if (named(ov.name)) f.fail(*n, f.name("name") + ": another overlay is already named \"" + ov.name + "\"");
+  }
+  const toml::node* n = f.get("for");
+  if (!n) return;
+  std::vector<const toml::node*> names;
+  if (const auto* a = n->as_array()) {
+    for (const toml::node& e : *a) names.push_back(&e);
+    if (names.empty()) f.fail(*n, f.name("for") + " must name at least one overlay");
+  } else {
+    names.push_back(n);
+  }
+  for (const toml::node* e : names) {
+    const std::string name = f.string(*e, "for");
+    if (!named(name)) f.fail(*e, f.name("for") + ": no overlay above this one is named \"" + name + "\" (the marks a label names are defined before it)");
+    ov.for_marks.push_back(name);
+  }
 }
 
 // A label's or a text's words (their placeholders checked against the scene), place, size, alignment.

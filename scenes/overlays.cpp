@@ -34,6 +34,28 @@ template <class At> std::size_t head_start(std::size_t n, At&& at, float head) {
 }
 }  // namespace
 
+// What check-layout calls an overlay's marks: its name, or its place in the file.
+std::string FrameRenderer::Impl::mark_name(const Overlay& ov) const {
+  if (!ov.name.empty()) return ov.name;
+  return "overlay[" + std::to_string(&ov - scene.overlays.data()) + "]";
+}
+
+static std::string kind_name(OverlayKind kind) {
+  switch (kind) {
+    case OverlayKind::Trail: return "trail";
+    case OverlayKind::Axes: return "axes";
+    case OverlayKind::Arrow: return "arrow";
+    case OverlayKind::Line: return "line";
+    case OverlayKind::Point: return "point";
+    case OverlayKind::Arc: return "arc";
+    case OverlayKind::Gimbal: return "gimbal";
+    case OverlayKind::Ghost: return "ghost";
+    case OverlayKind::Label: return "label";
+    case OverlayKind::Text: return "text";
+  }
+  return "overlay";
+}
+
 Mat4d FrameRenderer::Impl::frame_at(const Overlay& ov, double t, const std::vector<Mat4d>& world) const {
   if (ov.object < 0) return Mat4d{};
   const Mat4d& own = world[std::size_t(ov.object)];
@@ -71,10 +93,13 @@ void FrameRenderer::Impl::draw_overlay(Canvas& canvas, const Overlay& source, in
   if ((ov.kind == OverlayKind::Label || ov.kind == OverlayKind::Text) && ov.panel >= 0)  // a band of the panel's background round the letters
     style.halo = px(ov.halo), style.halo_color = scene.panels[std::size_t(ov.panel)].background;
   // A panel's marks (and texts) stay in the panel; a text of the whole canvas goes anywhere.
+  // Its marks are noted under its name, and its texts may print over them (and the marks it
+  // names), nobody else's.
   struct Unclip {
     Canvas& c;
-    ~Unclip() { c.reset_clip(); }
+    ~Unclip() { c.reset_clip(), c.clear_owner(); }
   } unclip{canvas};
+  canvas.set_owner({mark_name(source), kind_name(ov.kind), ov.for_marks});
   if (ov.panel >= 0) {
     const Box& b = layout.content[std::size_t(ov.panel)];
     canvas.set_clip(int(std::lround(b.x)), int(std::lround(b.y)), int(std::lround(b.x + b.w)), int(std::lround(b.y + b.h)));
@@ -282,12 +307,12 @@ void FrameRenderer::Impl::draw_plane_overlay(Canvas& canvas, const Overlay& ov, 
 }
 
 // A label near its anchor: where the author put it unless that prints over a text already
-// drawn, leaves the panel or covers marks, else the best place round the anchor (layout.h).
+// drawn or a mark it does not name, leaves the panel or covers the view, else the best place
+// round the anchor, with a leader when that is far from it (layout.h).
 void FrameRenderer::Impl::draw_label(Canvas& canvas, std::size_t panel, Vec2f anchor, const std::string& words, const TextStyle& style, Vec2f offset) {
-  const LabelPlace p = place_label(canvas, text, {words, style, anchor, offset}, scene.panels[panel].background);
-  TextStyle placed_style = style;
-  placed_style.halign = p.halign, placed_style.valign = p.valign;
-  text.draw(canvas, p.at, words, placed_style);
+  LabelRequest request{words, style, anchor, offset};
+  request.ink_reach = 1;  // the lines near it are marks it keeps off; a view's faces only under its halo
+  draw_placed_label(canvas, text, request, place_label(canvas, text, request, scene.panels[panel].background));
 }
 
 // Marks first, then the axis cubes' face names (faces.cpp), then words: texts at their fixed

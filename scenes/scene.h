@@ -186,6 +186,12 @@ struct GhostStill {
 
 struct Overlay {
   OverlayKind kind = OverlayKind::Text;
+  // What labels name it by (`for`) and check-layout calls it; empty: "overlay[N]", its place
+  // in the file. Its marks are noted on the canvas under it (Canvas::MarkOwner).
+  std::string name;
+  // Label, Text: the overlays whose marks it may print over (it names them: r⊥ beside its
+  // arrow); it is kept off every other's, as off other texts.
+  std::vector<std::string> for_marks;
   int panel = 0;          // Text: -1 = the whole canvas
   int object = -1;        // bound to this object's frame (Trail, Axes, Arrow, Label)
   Vec3d point{1, 0, 0};   // Trail: the point in the object's model space; Label: where

@@ -340,7 +340,38 @@ void Canvas::blend_pixel(int x, int y, const Vec3f& color, float alpha) {
   p = p * (1 - a) + color * a;  // "over", in linear light
 }
 
+void Canvas::note_text(TextRecord record) {
+  record.owner = owner_.name, record.names = owner_.names;
+  texts_.push_back(std::move(record));
+}
+
+int MarkRecord::count_in(float ax, float ay, float bx, float by) const {
+  const int xa = std::max(x0, int(std::floor(ax))), ya = std::max(y0, int(std::floor(ay)));
+  const int xb = std::min(x0 + width, int(std::ceil(bx))), yb = std::min(y0 + height, int(std::ceil(by)));
+  int n = 0;
+  for (int y = ya; y < yb; ++y)
+    for (int x = xa; x < xb; ++x) n += inked[std::size_t(y - y0) * std::size_t(width) + std::size_t(x - x0)];
+  return n;
+}
+
+// The pixels of one paint, inside the clip, that show the mark clearly: its record.
+void Canvas::note_mark(const Coverage& cov, const Paint& paint) {
+  const int xa = std::max(clip_x0_, cov.x0()), ya = std::max(clip_y0_, cov.y0());
+  const int xb = std::min(clip_x1_, cov.x0() + cov.width()), yb = std::min(clip_y1_, cov.y0() + cov.height());
+  int x0 = xb, y0 = yb, x1 = xa, y1 = ya;  // the bounds of the inked pixels
+  for (int y = ya; y < yb; ++y)
+    for (int x = xa; x < xb; ++x)
+      if (cov.at(x, y) * paint.opacity >= MarkRecord::kInked) x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x + 1), y1 = std::max(y1, y + 1);
+  if (x1 <= x0 || y1 <= y0) return;
+  MarkRecord m{owner_.name, owner_.kind, x0, y0, x1 - x0, y1 - y0, {}};
+  m.inked.resize(std::size_t(m.width) * std::size_t(m.height));
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) m.inked[std::size_t(y - y0) * std::size_t(m.width) + std::size_t(x - x0)] = cov.at(x, y) * paint.opacity >= MarkRecord::kInked;
+  marks_.push_back(std::move(m));
+}
+
 void Canvas::paint(const Coverage& cov, const Paint& paint) {
+  if (!owner_.name.empty()) note_mark(cov, paint);
   const int xa = std::max(0, cov.x0()), ya = std::max(0, cov.y0());
   const int xb = std::min(w_, cov.x0() + cov.width()), yb = std::min(h_, cov.y0() + cov.height());
   for (int y = ya; y < yb; ++y)

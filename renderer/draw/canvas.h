@@ -108,7 +108,31 @@ struct TextRecord {
   float halo = 0;
   int clip_x0 = 0, clip_y0 = 0, clip_x1 = 0, clip_y1 = 0;
   std::string text;  // as written, markup included
+  // The marks it may print over: its own overlay's (a label's leader, an axis's letter) and
+  // those it names (a label's `for`); it is kept off every other (Canvas::MarkOwner).
+  std::string owner;
+  std::vector<std::string> names;
   bool empty() const { return !(x1 > x0 && y1 > y0); }
+};
+
+// A mark as drawn on a canvas, noted so labels can be kept off it and a layout checked
+// (renderer/draw/layout.h): the pixels one paint of it darkened clearly (see kInked), as a
+// mask over their bounding rectangle, and the overlay it belongs to. The pixels themselves,
+// not a stroke's outline, so what a mark really shows counts: dashes, a hidden part left
+// out, a head, a fading tail only where it is still strong.
+struct MarkRecord {
+  std::string name;  // the overlay's: what a label names with `for`
+  std::string kind;  // "line", "arrow", "arc", "trail", ...: for messages
+  int x0 = 0, y0 = 0, width = 0, height = 0;
+  std::vector<std::uint8_t> inked;  // row by row, 1 where the mark shows
+  // A pixel counts as the mark's where it paints at least this much of its colour: a faint
+  // tail (a quarter) or a faded hidden part (a fifth) is background a label can sit on.
+  static constexpr float kInked = 0.3f;
+  bool at(int x, int y) const {
+    return x >= x0 && y >= y0 && x < x0 + width && y < y0 + height && inked[std::size_t(y - y0) * std::size_t(width) + std::size_t(x - x0)];
+  }
+  // How many of its pixels lie in the rectangle [x0, x1) x [y0, y1) (rounded out to pixels).
+  int count_in(float x0, float y0, float x1, float y1) const;
 };
 
 class Canvas {
@@ -141,9 +165,23 @@ class Canvas {
   };
   Clip clip() const { return {clip_x0_, clip_y0_, clip_x1_, clip_y1_}; }
 
-  // Every text drawn on the canvas, in order (Typesetter::draw notes each).
-  void note_text(TextRecord record) { texts_.push_back(std::move(record)); }
+  // Every text drawn on the canvas, in order (Typesetter::draw notes each), with the
+  // current owner's names.
+  void note_text(TextRecord record);
   const std::vector<TextRecord>& texts() const { return texts_; }
+
+  // Whose marks are drawn: while an owner with a name is set, every paint() notes a
+  // MarkRecord of it, and every text noted takes its name and the names it gives (the
+  // marks its texts may print over). A figure's overlays set it; what is drawn without one
+  // (panels, a plane's axes and grid, a rendered view) is no mark.
+  struct MarkOwner {
+    std::string name, kind;
+    std::vector<std::string> names;
+  };
+  void set_owner(MarkOwner owner) { owner_ = std::move(owner); }
+  void clear_owner() { owner_ = {}; }
+  const MarkOwner& owner() const { return owner_; }
+  const std::vector<MarkRecord>& marks() const { return marks_; }
 
   // The 8-bit image. A canvas made from an image decodes it lazily, block by block, where
   // marks are drawn; untouched blocks are copied back as they were (in the same encoding),
@@ -165,6 +203,9 @@ class Canvas {
   Encoding source_encoding_ = Encoding::Srgb;
   bool source_opaque_ = true;
   std::vector<TextRecord> texts_;
+  MarkOwner owner_;
+  std::vector<MarkRecord> marks_;
+  void note_mark(const Coverage& coverage, const Paint& paint);
 };
 
 // The bounding box of points, grown by `pad` and cut to the canvas: the coverage a mark needs.

@@ -1,11 +1,13 @@
 // kaiten renderer: the layout of a figure's texts — labels placed where they touch no other
-// text and stay inside their panel, and a check that finds every text printed over another
-// or cut by its panel's edge.
+// text and no mark they do not name, and stay inside their panel, and a check that finds
+// every text printed over another, over a mark it does not name, or cut by its panel's edge.
 //
-// Both work from what the canvas noted as it drew (Canvas::texts): each text's ink bounds,
-// its halo and its clip. Two texts overlap when one's ink, grown by its halo (the band of
-// background it paints round its letters), meets the other's ink by a pixel or more; a text
-// is clipped when its ink reaches a pixel or more past its clip.
+// Both work from what the canvas noted as it drew (Canvas::texts, Canvas::marks): each
+// text's ink bounds, its halo, its clip and the marks it names; each mark's pixels and its
+// overlay. Two texts overlap when one's ink, grown by its halo (the band of background it
+// paints round its letters), meets the other's ink by a pixel or more; a text prints over a
+// mark when a pixel or more of the mark lies under its ink grown by its halo (the halo would
+// cut the line there); a text is clipped when its ink reaches a pixel or more past its clip.
 #pragma once
 
 #include <string>
@@ -17,14 +19,23 @@
 namespace kaiten {
 
 struct TextProblem {
-  enum class Kind : std::uint8_t { Overlap, Clipped };
+  enum class Kind : std::uint8_t { Overlap, Clipped, OverMark };
   Kind kind = Kind::Overlap;
-  std::size_t first = 0, second = 0;  // indices into Canvas::texts (second: the later text; unused for Clipped)
-  float amount = 0;                    // pixels: the overlap's smaller side, or how far past the clip
+  // Indices into Canvas::texts (second: the later text; unused for Clipped); for OverMark,
+  // first is the text and second the first of the mark's records (Canvas::marks) it meets.
+  std::size_t first = 0, second = 0;
+  float amount = 0;  // pixels: the overlap's smaller side, how far past the clip, or how many of the mark's under the text
 };
 
-// Every overlap and clip among a canvas's texts, in drawing order.
-std::vector<TextProblem> text_problems(const std::vector<TextRecord>& texts);
+// Every overlap and clip among a canvas's texts, and every text over a mark it does not name
+// (once per mark, its records' pixels added up), in drawing order.
+std::vector<TextProblem> text_problems(const std::vector<TextRecord>& texts, const std::vector<MarkRecord>& marks = {});
+
+// May a text print over a mark: is it the mark's own (an axis's letter, a label's leader)
+// or does it name it (a label's `for`)?
+bool names_mark(const TextRecord& text, const MarkRecord& mark);
+// How many of a mark's pixels lie under a text's ink grown by its halo.
+int over_mark(const TextRecord& text, const MarkRecord& mark);
 
 // Do two records' inks meet (each grown by its own halo), by at least a pixel each way?
 float overlap(const TextRecord& a, const TextRecord& b);
@@ -41,21 +52,37 @@ struct LabelRequest {
   bool movable = true;
   std::vector<TextRecord> avoid = {};  // more to keep clear of, as if texts (a legend's box)
   float max_ink = 0.2f;                // the most of its box that may lie over marks where it stands
+  // The farthest it moves (in multiples of its distance, below) for less ink alone: where
+  // its lines are marks it avoids anyway, a label stays beside what it names over a rendered
+  // face (its halo keeps it legible) rather than stand off it (1: not at all past its own
+  // distance).
+  float ink_reach = 2.4f;
 };
 
 // Where a label goes: the author's position when its ink touches no text already drawn (nor
-// anything in `avoid`), stays inside the clip and lies mostly on background (less than
-// `max_ink`, by default a fifth, of it over marks that differ clearly from `background`);
-// otherwise the best of eight positions around the anchor (to the right, above-right, above,
-// above-left, left, below-left, below, below-right), at the author's distance, then 1.6 and
-// 2.4 times as far, by fewest text overlaps and clips, then least ink under the label.
-// Returns the position and alignment to draw it with.
+// anything in `avoid`) and no mark it does not name (the canvas's owner's, Canvas::MarkOwner),
+// stays inside the clip and lies mostly on background (less than `max_ink`, by default a
+// fifth, of it over pixels that differ clearly from `background`: a rendered view's faces, a
+// plane's grid); otherwise the best of eight positions around the anchor (to the right,
+// above-right, above, above-left, left, below-left, below, below-right), at the author's
+// distance, then 1.6, 2.4, 3.4 and 4.6 times as far, by fewest text overlaps and clips, then
+// fewest pixels of marks it does not name, then fewest texts its leader crosses, then (up to
+// `ink_reach`) least ink under the label. Returns the position and alignment to draw it with, and a leader
+// when it stands off its anchor.
 struct LabelPlace {
   Vec2f at;
   HAlign halign = HAlign::Left;
   VAlign valign = VAlign::Middle;
+  // A label moved further than kLeaderAfter text sizes from its anchor gets a thin line from
+  // the anchor to it, so the reader still sees what it names.
+  static constexpr float kLeaderAfter = 1.5f;
+  bool leader = false;
+  Vec2f leader_from{}, leader_to{};  // from near the anchor to near the label's ink
 };
 LabelPlace place_label(const Canvas& canvas, const Typesetter& text, const LabelRequest& label, Vec3f background);
+// Draw a placed label: its leader (if any, a thin line in the label's colour, a mark of the
+// canvas's owner) and its text.
+void draw_placed_label(Canvas& canvas, const Typesetter& text, const LabelRequest& label, const LabelPlace& place);
 
 // The fraction of a rectangle's pixels that differ clearly from `background` (by more than
 // a quarter in some channel, linear light): how much a label placed there would cover.

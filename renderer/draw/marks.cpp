@@ -426,9 +426,8 @@ void axes_3d(Canvas& canvas, const View& view, const Typesetter& text, const Vec
     s.halign = HAlign::Center, s.valign = VAlign::Middle;
     s.halo = 2 * px + 0.5f * width, s.halo_color = {1, 1, 1};  // legible over a face of its own colour
     // Beyond the tip, or where the layout finds room when that is taken or cut (layout.h).
-    const LabelPlace place = place_label(canvas, text, {names[k], s, tip->canvas + d * (s.size * 0.9f), {0, 0}}, {1, 1, 1});
-    s.halign = place.halign, s.valign = place.valign;
-    text.draw(canvas, place.at, names[k], s);
+    const LabelRequest letter{names[k], s, tip->canvas + d * (s.size * 0.9f), {0, 0}};
+    draw_placed_label(canvas, text, letter, place_label(canvas, text, letter, {1, 1, 1}));
   }
 }
 

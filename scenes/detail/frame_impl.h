@@ -76,6 +76,7 @@ struct FrameRenderer::Impl {
   std::vector<std::string> warnings;  // what the views' cameras get wrong, a line each
   std::vector<Image> panel_images;
   std::vector<TextRecord> last_texts;  // what the frame rendered last wrote, for its layout check
+  std::vector<MarkRecord> last_marks;  // and the overlays' marks it drew
   std::vector<std::optional<Plot>> plots;                                 // a plot panel's whole curves
   std::map<const Overlay*, std::vector<std::pair<double, Vec3f>>> trails;  // a trail's whole path, with t
 
@@ -124,6 +125,7 @@ struct FrameRenderer::Impl {
   Mat4d frame_at(const Overlay& ov, double t, const std::vector<Mat4d>& world) const;
   Overlay scaled(const Overlay& o) const;
   std::vector<Solid> solids_in(std::size_t panel, const std::vector<Mat4d>& world) const;
+  std::string mark_name(const Overlay& ov) const;
   void draw_label(Canvas& canvas, std::size_t panel, Vec2f anchor, const std::string& words, const TextStyle& style, Vec2f offset);
   Frame2D plane_frame(std::size_t p) const;
   // stills.cpp
