@@ -1,5 +1,6 @@
 // `kaiten check-layout`: the texts of every frame of scenes checked for text printed over
-// text and text cut by a panel's edge, as `kaiten render` would draw them, writing nothing.
+// text, over a mark it does not name, and cut by a panel's edge, as `kaiten render` would
+// draw them, writing nothing.
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
@@ -54,7 +55,7 @@ void print_problems(const sequence::LayoutResult& r) {
 
 void add_check_layout_command(CLI::App& app) {
   auto o = std::make_shared<CheckLayoutOptions>();
-  auto* cmd = app.add_subcommand("check-layout", "Check every frame of scenes for text printed over text or cut by a panel's edge");
+  auto* cmd = app.add_subcommand("check-layout", "Check every frame of scenes for text printed over text, over a mark it does not name, or cut by a panel's edge");
   cmd->add_option("scenes", o->scenes, "Scene files (TOML)")->required();
   cmd->add_option("--lang", o->lang, "The language of the scenes' texts: en, ja, ...")->capture_default_str();
   cmd->add_option("--scale", o->scale, "Check at this scale of the canvas and every size on it (as render --scale)")->check(finite_number());
@@ -65,7 +66,7 @@ void add_check_layout_command(CLI::App& app) {
   cmd->add_option("--set", o->sets, "KEY=VALUE: override one scene value (repeatable)")->allow_extra_args(false);
   cmd->add_option("--threads", o->threads, "Rasterizer threads; 0 = one per core")->check(whole_number(0, 256));
   cmd->add_flag("--quiet", o->quiet, "Only the problems, no summary");
-  cmd->footer("Exit status 0 when no text overlaps or is cut, 1 otherwise.\nExample: kaiten check-layout scenes/tutorial/*.toml --lang ja --quick");
+  cmd->footer("Exit status 0 when no text overlaps another or a mark or is cut, 1 otherwise.\nExample: kaiten check-layout scenes/tutorial/*.toml --lang ja --quick");
   cmd->callback([o] {
     if (int(o->quick) + int(o->print) + int(o->scale != 1) > 1) throw InputError("--scale, --quick and --print each choose a size: give one");
     sequence::RenderRequest r;

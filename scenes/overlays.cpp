@@ -153,7 +153,8 @@ void FrameRenderer::Impl::draw_overlay(Canvas& canvas, const Overlay& source, in
       // The object's own axes (turned with it), or the world's.
       axes_3d(canvas, view, text, to_f(transform_point(frame_of, {0, 0, 0})), float(ov.length), 0, ov.stroke.width,
               ov.on_top ? DepthMode::OnTop : DepthMode::Tested, ov.object >= 0 ? Quatf(world_orientation(scene, ov.object, t)) : Quatf{},
-              hidden_dash, ov.one_color ? std::optional<Vec3f>(ov.stroke.paint.color) : std::nullopt, px(1), solids);
+              hidden_dash, ov.one_color ? std::optional<Vec3f>(ov.stroke.paint.color) : std::nullopt, px(1), solids,
+              &axis_letters.emplace_back(&source, std::vector<LabelRequest>{}).second);
       break;
     case OverlayKind::Arrow:
       arrow_3d(canvas, view, to_f(placed(frame_of, ov.from, ov.from_onto)), to_f(placed(frame_of, ov.to, ov.to_onto)), mark, px(12));
@@ -316,11 +317,13 @@ void FrameRenderer::Impl::draw_label(Canvas& canvas, std::size_t panel, Vec2f an
 }
 
 // Marks first, then the axis cubes' face names (faces.cpp), then words: texts at their fixed
-// places, then labels placed round them (their halos clear the lines they cross), each group
-// in the order the scene gives. A composed still adds its ghosts' marks and turns to the marks,
-// and its numbers after every label.
+// places, then the axes' letters and the labels placed round them, off every mark they do
+// not name, each group in the order the scene gives. A composed still adds its ghosts' marks
+// and turns to the marks, and its numbers after every label.
 void FrameRenderer::Impl::draw_overlays(Canvas& canvas, int frame, const std::vector<Mat4d>& world) {
+  axis_letters.clear();
   for (const OverlayKind group : {OverlayKind::Trail, OverlayKind::Text, OverlayKind::Label}) {
+    if (group == OverlayKind::Label) draw_axis_letters(canvas);
     for (const Overlay& ov : scene.overlays) {
       const OverlayKind k = ov.kind == OverlayKind::Text || ov.kind == OverlayKind::Label ? ov.kind : OverlayKind::Trail;
       if (k == group) draw_overlay(canvas, ov, frame, world);
@@ -350,6 +353,19 @@ void FrameRenderer::Impl::draw_keys(Canvas& canvas, int frame) {
     draw_key(canvas, text, entries, px(16), scene.panels[p].key_corner, area);
     canvas.reset_clip();
   }
+}
+
+// The letters X, Y and Z of each axes overlay, beside their tips where no mark drawn since
+// runs (the axes' own lines they may touch), inside the axes' panel.
+void FrameRenderer::Impl::draw_axis_letters(Canvas& canvas) {
+  for (const auto& [ov, letters] : axis_letters) {
+    const Box& b = layout.content[std::size_t(ov->panel)];
+    canvas.set_clip(int(std::lround(b.x)), int(std::lround(b.y)), int(std::lround(b.x + b.w)), int(std::lround(b.y + b.h)));
+    canvas.set_owner({mark_name(*ov), kind_name(ov->kind), {}});
+    for (const LabelRequest& letter : letters) draw_placed_label(canvas, text, letter, place_label(canvas, text, letter, {1, 1, 1}));
+    canvas.clear_owner(), canvas.reset_clip();
+  }
+  axis_letters.clear();
 }
 
 }  // namespace kaiten::scenes

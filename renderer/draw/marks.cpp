@@ -399,7 +399,7 @@ Vec3f arc_3d(Canvas& canvas, const View& view, const Vec3f& centre, const Vec3f&
 
 void axes_3d(Canvas& canvas, const View& view, const Typesetter& text, const Vec3f& origin, float length, int ticks,
              float width, DepthMode depth, const Quatf& frame, float hidden_dash, const std::optional<Vec3f>& one_color, float pixel_scale,
-             std::span<const Solid> solids) {
+             std::span<const Solid> solids, std::vector<LabelRequest>* letters) {
   const float px = pixel_scale;  // the sizes below are width-relative plus a constant at scale 1
   Vec3f colors[3] = {{0.80f, 0.08f, 0.06f}, {0.06f, 0.55f, 0.10f}, {0.08f, 0.22f, 0.85f}};
   if (one_color) colors[0] = colors[1] = colors[2] = *one_color;
@@ -427,7 +427,8 @@ void axes_3d(Canvas& canvas, const View& view, const Typesetter& text, const Vec
     s.halo = 2 * px + 0.5f * width, s.halo_color = {1, 1, 1};  // legible over a face of its own colour
     // Beyond the tip, or where the layout finds room when that is taken or cut (layout.h).
     const LabelRequest letter{names[k], s, tip->canvas + d * (s.size * 0.9f), {0, 0}};
-    draw_placed_label(canvas, text, letter, place_label(canvas, text, letter, {1, 1, 1}));
+    if (letters) letters->push_back(letter);
+    else draw_placed_label(canvas, text, letter, place_label(canvas, text, letter, {1, 1, 1}));
   }
 }
 

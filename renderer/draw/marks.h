@@ -17,6 +17,7 @@
 #include "../../math/euler.h"
 #include "../raster/mesh.h"
 #include "../raster/raster.h"
+#include "layout.h"
 #include "text.h"
 
 namespace kaiten {
@@ -93,7 +94,9 @@ void axes_3d(Canvas& canvas, const View& view, const Typesetter& text, const Vec
              float width = 2.5f, DepthMode depth = DepthMode::OnTop, const Quatf& frame = {}, float hidden_dash = 0,
              const std::optional<Vec3f>& one_color = std::nullopt,  // all three in one colour (fixed axes beside turned ones)
              float pixel_scale = 1,  // the scene's: the letters, heads and ticks grow with it as the width does
-             std::span<const Solid> solids = {});  // not drawn inside these (Mark3D::solids), with a dot where they leave
+             std::span<const Solid> solids = {},  // not drawn inside these (Mark3D::solids), with a dot where they leave
+             std::vector<LabelRequest>* letters = nullptr);  // given: the letters are added to it, not drawn, for the
+                                                             // caller to place once every mark is down (no later line through them)
 // How many of the solids hold a point (0: outside them all).
 int solids_holding(std::span<const Solid> solids, const Vec3f& point);
 // The edges of a mesh (each once) under a model matrix.

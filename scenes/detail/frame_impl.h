@@ -77,6 +77,8 @@ struct FrameRenderer::Impl {
   std::vector<Image> panel_images;
   std::vector<TextRecord> last_texts;  // what the frame rendered last wrote, for its layout check
   std::vector<MarkRecord> last_marks;  // and the overlays' marks it drew
+  // The letters of the axes overlays drawn so far in the frame, placed with the labels.
+  std::vector<std::pair<const Overlay*, std::vector<LabelRequest>>> axis_letters;
   std::vector<std::optional<Plot>> plots;                                 // a plot panel's whole curves
   std::map<const Overlay*, std::vector<std::pair<double, Vec3f>>> trails;  // a trail's whole path, with t
 
@@ -126,6 +128,7 @@ struct FrameRenderer::Impl {
   Overlay scaled(const Overlay& o) const;
   std::vector<Solid> solids_in(std::size_t panel, const std::vector<Mat4d>& world) const;
   std::string mark_name(const Overlay& ov) const;
+  void draw_axis_letters(Canvas& canvas);
   void draw_label(Canvas& canvas, std::size_t panel, Vec2f anchor, const std::string& words, const TextStyle& style, Vec2f offset);
   Frame2D plane_frame(std::size_t p) const;
   // stills.cpp

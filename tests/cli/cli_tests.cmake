@@ -160,6 +160,12 @@ kaiten_cli_test("check-layout finds text over text" 1 stdout "frame 0: panel 'p'
                 check-layout ${CMAKE_CURRENT_SOURCE_DIR}/data/layout/text-over-text.toml)
 kaiten_cli_test("a takeaway's placeholders are checked where it is written" 1 stderr "bad-takeaway.toml:4:12: figure.takeaway: .*no object is named \"nobody\""
                 check-layout ${CMAKE_CURRENT_SOURCE_DIR}/data/layout/bad-takeaway.toml)
+kaiten_cli_test("check-layout finds text over a line it does not name" 1 stdout "frame 0: panel 'p': \"over the rule\" prints over the line 'rule' \\([0-9]+ px\\)"
+                check-layout ${CMAKE_CURRENT_SOURCE_DIR}/data/layout/text-on-line.toml)
+kaiten_cli_test("check-layout lets words lie on the line they name" 0 stdout "checked 1 frame of 1 scene: no text overlaps or is cut"
+                check-layout ${CMAKE_CURRENT_SOURCE_DIR}/data/layout/text-on-own-line.toml)
+kaiten_cli_test("a label names only overlays above it" 1 stderr "for-unknown.toml:8:7: overlay\\[0\\].for: no overlay above this one is named \"nothing\""
+                check-layout ${CMAKE_CURRENT_SOURCE_DIR}/data/layout/for-unknown.toml)
 kaiten_cli_test("check-layout finds text cut by its panel" 1 stdout "panel 'p': \"a text far too long for its panel.*\" is cut by its edge"
                 check-layout ${CMAKE_CURRENT_SOURCE_DIR}/data/layout/text-cut.toml)
 kaiten_cli_test("verify scenes needs a folder" 64 stderr "--scenes .*tetra.obj is a regular file, not a folder of scene files"

@@ -149,8 +149,8 @@ color = [1, 0, 0]
 }
 
 TEST_CASE("frame: a label's halo clears the lines it crosses round its letters", "[scenes][frame]") {
-  // A red line under a black label: with the halo the red is gone near the letters, without it
-  // the red shows between them.
+  // A red line under a black label that names it (else the layout moves the label off it):
+  // with the halo the red is gone near the letters, without it the red shows between them.
   const auto red_left = [](double halo) {
     const Scene s = parse_scene(R"(
 [canvas]
@@ -164,6 +164,7 @@ grid = 0
 axes = false
 [[overlay]]
 kind = "line"
+name = "rule"
 panel = "p"
 from = [-1, 0]
 to = [1, 0]
@@ -171,6 +172,7 @@ width = 2
 color = [1, 0, 0]
 [[overlay]]
 kind = "label"
+for = "rule"
 panel = "p"
 point = [0, 0]
 align = "center"
@@ -553,4 +555,82 @@ color = [1, 0, 0]
   // Its words are a text like every other: check-layout sees them.
   top_left.draw(0);
   CHECK(top_left.text_problems().empty());
+
+TEST_CASE("frame: labels keep off the marks they do not name, the same for any thread count", "[scenes][frame][marks]") {
+  // A label asked onto a line it does not name, in a view: drawn off it, and the frame the same
+  // bytes whether the rasterizer runs on one thread or two.
+  const Scene s = parse_scene(R"(
+[canvas]
+size = [320, 240]
+[[panel]]
+name = "v"
+camera = { eye = [0, 0, 5], target = [0, 0, 0], fov = 40 }
+[[object]]
+name = "cube"
+shape = "cube"
+size = 0.6
+[[overlay]]
+kind = "line"
+name = "across"
+from = [-1.5, 0.8, 0]
+to = [1.5, 0.8, 0]
+width = 3
+on_top = true
+[[overlay]]
+kind = "arrow"
+name = "up"
+from = [0, 0, 0]
+to = [0, 0.8, 0]
+on_top = true
+[[overlay]]
+kind = "label"
+for = "up"
+point = [0, 0.8, 0]
+align = "center"
+text = "tip"
+size = 18
+[[overlay]]
+kind = "label"
+point = [0.9, 0.8, 0]
+align = "center"
+text = "on the line"
+size = 16
+)", "labels.toml");
+  FrameRenderer one(s, 1), two(s, 2);
+  const Image a = one.render(0), b = two.render(0);
+  CHECK(a.rgba == b.rgba);
+  for (const std::string& p : one.text_problems()) UNSCOPED_INFO(p);
+  CHECK(one.text_problems().empty());
+  CHECK(two.text_problems() == one.text_problems());
+}
+
+TEST_CASE("frame: a text over a mark it does not name is a layout problem naming the mark", "[scenes][frame][marks]") {
+  const std::string scene = R"(
+[canvas]
+size = [320, 200]
+[[panel]]
+name = "p"
+kind = "plane"
+axes = false
+[[overlay]]
+kind = "line"
+name = "rule"
+panel = "p"
+from = [-1, 0]
+to = [1, 0]
+width = 3
+[[overlay]]
+kind = "text"
+panel = "p"
+at = [100, 104]
+text = "over the rule"
+)";
+  const Scene over_scene = parse_scene(scene, "over.toml"), named_scene = parse_scene(scene + "for = \"rule\"\n", "named.toml");
+  FrameRenderer over(over_scene, 1);
+  over.draw(0);
+  REQUIRE(over.text_problems().size() == 1);
+  CHECK_THAT(over.text_problems()[0], Catch::Matches("panel 'p': \"over the rule\" prints over the line 'rule' \\([0-9]+ px\\)"));
+  FrameRenderer named(named_scene, 1);
+  named.draw(0);
+  CHECK(named.text_problems().empty());
 }

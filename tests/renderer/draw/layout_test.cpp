@@ -170,3 +170,125 @@ TEST_CASE("layout: a label keeps off a box it is told to avoid, and off thin lin
   const TextRecord r = text.ink_box(clear.at, label.text, s);
   CHECK((r.y1 < 135 || r.y0 > 137.5f));
 }
+
+namespace {
+
+// A horizontal line through y, drawn as the mark of an overlay named `name`.
+void rule(Canvas& c, const std::string& name, float y, float width = 2) {
+  c.set_owner({name, "line", {}});
+  const Vec2f line[2] = {{40, y}, {360, y}};
+  c.stroke(line, solid_stroke(width, {0.1f, 0.3f, 0.8f}));
+  c.clear_owner();
+}
+
+// The ink box a placed label lands on, with the canvas owner's names as draw() would note them.
+TextRecord placed_box(const Canvas& c, const Typesetter& text, const LabelRequest& label, const LabelPlace& at) {
+  TextStyle s = label.style;
+  s.halign = at.halign, s.valign = at.valign;
+  TextRecord r = text.ink_box(at.at, label.text, s);
+  r.owner = c.owner().name, r.names = c.owner().names;
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("layout: the canvas notes the marks an owner paints, and only those", "[layout][marks]") {
+  Canvas c(400, 300);
+  const Vec2f free_line[2] = {{0, 20}, {400, 20}};
+  c.stroke(free_line, solid_stroke(2, {0, 0, 0}));  // no owner: a panel's frame, no mark
+  CHECK(c.marks().empty());
+  rule(c, "r", 150);
+  REQUIRE(c.marks().size() == 1);
+  const MarkRecord& m = c.marks()[0];
+  CHECK(m.name == "r");
+  CHECK(m.kind == "line");
+  CHECK(m.at(200, 149));
+  CHECK(m.at(200, 150));
+  CHECK_FALSE(m.at(200, 146));
+  CHECK_FALSE(m.at(200, 20));
+  CHECK(m.count_in(100, 140, 110, 160) == 20);  // 10 columns, 2 rows of a 2 px line
+  // A faint mark (a fading tail) is background a label may sit on.
+  c.set_owner({"tail", "trail", {}});
+  const Vec2f faint[2] = {{40, 200}, {360, 200}};
+  c.stroke(faint, solid_stroke(2, {0, 0, 0}, 0.2f));
+  c.clear_owner();
+  CHECK(c.marks().size() == 1);
+}
+
+TEST_CASE("layout: a label asked onto a line it does not name moves off it", "[layout][labels][marks]") {
+  const Typesetter text = Typesetter::standard();
+  Canvas c(400, 300);
+  rule(c, "r", 150, 1.5f);
+  LabelRequest label{"r_{⊥}", style_of(20, 2.5f), {200, 150}, {0, 0}};
+  label.style.halign = HAlign::Center, label.style.valign = VAlign::Middle;
+  // A thin line covers less than a fifth of the label: without marks it would stay on it.
+  c.set_owner({"label", "label", {}});
+  const LabelPlace p = place_label(c, text, label, {1, 1, 1});
+  const TextRecord r = placed_box(c, text, label, p);
+  CHECK(over_mark(r, c.marks()[0]) == 0);
+  CHECK((p.at.x != 200 || p.at.y != 150));
+  CHECK(std::hypot(p.at.x - 200, p.at.y - 150) < 40);  // beside where it was asked
+  CHECK_FALSE(p.leader);
+  // Drawn there, check-layout's test finds nothing; drawn where it was asked, it finds the line.
+  Canvas drawn = c;
+  draw_placed_label(drawn, text, label, p);
+  CHECK(text_problems(drawn.texts(), drawn.marks()).empty());
+  Canvas asked = c;
+  text.draw(asked, label.anchor, label.text, label.style);
+  const auto problems = text_problems(asked.texts(), asked.marks());
+  REQUIRE(problems.size() == 1);
+  CHECK(problems[0].kind == TextProblem::Kind::OverMark);
+  CHECK(asked.marks()[problems[0].second].name == "r");
+  CHECK(problems[0].amount > 10);
+}
+
+TEST_CASE("layout: a label on the mark it names stays there", "[layout][labels][marks]") {
+  const Typesetter text = Typesetter::standard();
+  Canvas c(400, 300);
+  rule(c, "r", 150, 1.5f);
+  rule(c, "other", 100, 1.5f);
+  LabelRequest label{"r", style_of(20, 2.5f), {200, 150}, {0, 0}};
+  label.style.halign = HAlign::Center, label.style.valign = VAlign::Middle;
+  c.set_owner({"label", "label", {"r"}});  // the label's `for`
+  const LabelPlace p = place_label(c, text, label, {1, 1, 1});
+  CHECK(p.at.x == 200);
+  CHECK(p.at.y == 150);
+  draw_placed_label(c, text, label, p);
+  CHECK(text_problems(c.texts(), c.marks()).empty());
+  // Asked onto the line it does not name, it moves, and lands off that one too.
+  Canvas other(400, 300);
+  rule(other, "r", 150, 1.5f);
+  rule(other, "other", 100, 1.5f);
+  other.set_owner({"label", "label", {"r"}});
+  label.anchor = {200, 100};
+  const LabelPlace moved = place_label(other, text, label, {1, 1, 1});
+  CHECK(over_mark(placed_box(other, text, label, moved), other.marks()[1]) == 0);
+}
+
+TEST_CASE("layout: a label pushed far from its anchor gets a leader, drawn as its own mark", "[layout][labels][marks]") {
+  const Typesetter text = Typesetter::standard();
+  Canvas c(400, 300);
+  // A disc of another overlay round the anchor: only the farthest ring of places is clear.
+  c.set_owner({"blob", "point", {}});
+  c.fill_circle({200, 150}, 45, {{0.2f, 0.5f, 0.3f}, 1});
+  c.clear_owner();
+  LabelRequest label{"p", style_of(16, 2.5f), {200, 150}, {12, 0}};
+  label.style.valign = VAlign::Middle;
+  c.set_owner({"label", "label", {}});
+  const LabelPlace p = place_label(c, text, label, {1, 1, 1});
+  const TextRecord r = placed_box(c, text, label, p);
+  CHECK(over_mark(r, c.marks()[0]) == 0);
+  REQUIRE(p.leader);
+  CHECK(length(p.leader_from - label.anchor) < 8);  // it starts at the anchor
+  CHECK(p.leader_to.x >= r.x0 - r.halo - 2.5f);     // and ends at the label's ink
+  CHECK(p.leader_to.x <= r.x1 + r.halo + 2.5f);
+  draw_placed_label(c, text, label, p);
+  REQUIRE(c.marks().size() == 2);
+  CHECK(c.marks()[1].kind == "leader");
+  CHECK(c.marks()[1].name == "label");
+  CHECK(text_problems(c.texts(), c.marks()).empty());  // its own leader is no problem
+  // Not pushed: no leader.
+  Canvas clear(400, 300);
+  clear.set_owner({"label", "label", {}});
+  CHECK_FALSE(place_label(clear, text, label, {1, 1, 1}).leader);
+}
