@@ -555,6 +555,7 @@ color = [1, 0, 0]
   // Its words are a text like every other: check-layout sees them.
   top_left.draw(0);
   CHECK(top_left.text_problems().empty());
+}
 
 TEST_CASE("frame: labels keep off the marks they do not name, the same for any thread count", "[scenes][frame][marks]") {
   // A label asked onto a line it does not name, in a view: drawn off it, and the frame the same
