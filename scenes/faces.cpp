@@ -206,7 +206,11 @@ void FrameRenderer::Impl::draw_face_names(Canvas& canvas) {
       style.halo = std::max(1.0f, style.size / 12), style.halo_color = mean;
     }
     canvas.set_clip(n.clip.x0, n.clip.y0, n.clip.x1, n.clip.y1);
+    // Part of its face, as a letter printed on it: a ring or a trail in front of the cube
+    // crosses the name as it crosses the face, no mark of the layout's to keep off.
+    canvas.set_owner({"", "", {}, true});
     text.draw(canvas, best->at, n.name, style);
+    canvas.clear_owner();
   }
   canvas.reset_clip();
   face_names.clear();

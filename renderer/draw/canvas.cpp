@@ -341,7 +341,7 @@ void Canvas::blend_pixel(int x, int y, const Vec3f& color, float alpha) {
 }
 
 void Canvas::note_text(TextRecord record) {
-  record.owner = owner_.name, record.names = owner_.names;
+  record.owner = owner_.name, record.names = owner_.names, record.surface = owner_.surface;
   texts_.push_back(std::move(record));
 }
 

@@ -112,6 +112,9 @@ struct TextRecord {
   // those it names (a label's `for`); it is kept off every other (Canvas::MarkOwner).
   std::string owner;
   std::vector<std::string> names;
+  // Written on a rendered surface (an axis cube's face name): the marks in front of the
+  // surface cross it as they cross the surface, and it names them all.
+  bool surface = false;
   bool empty() const { return !(x1 > x0 && y1 > y0); }
 };
 
@@ -177,6 +180,7 @@ class Canvas {
   struct MarkOwner {
     std::string name, kind;
     std::vector<std::string> names;
+    bool surface = false;  // its texts are written on a rendered surface (TextRecord::surface)
   };
   void set_owner(MarkOwner owner) { owner_ = std::move(owner); }
   void clear_owner() { owner_ = {}; }

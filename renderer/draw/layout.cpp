@@ -26,6 +26,7 @@ float clipped_by(const TextRecord& r) {
 }
 
 bool names_mark(const TextRecord& text, const MarkRecord& mark) {
+  if (text.surface) return true;
   if (!text.owner.empty() && text.owner == mark.name) return true;
   return std::find(text.names.begin(), text.names.end(), mark.name) != text.names.end();
 }

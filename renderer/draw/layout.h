@@ -31,8 +31,9 @@ struct TextProblem {
 // (once per mark, its records' pixels added up), in drawing order.
 std::vector<TextProblem> text_problems(const std::vector<TextRecord>& texts, const std::vector<MarkRecord>& marks = {});
 
-// May a text print over a mark: is it the mark's own (an axis's letter, a label's leader)
-// or does it name it (a label's `for`)?
+// May a text print over a mark: is it the mark's own (an axis's letter, a label's leader),
+// does it name it (a label's `for`), or is it written on a rendered surface the mark passes
+// in front of (an axis cube's face name)?
 bool names_mark(const TextRecord& text, const MarkRecord& mark);
 // How many of a mark's pixels lie under a text's ink grown by its halo.
 int over_mark(const TextRecord& text, const MarkRecord& mark);

@@ -292,3 +292,16 @@ TEST_CASE("layout: a label pushed far from its anchor gets a leader, drawn as it
   clear.set_owner({"label", "label", {}});
   CHECK_FALSE(place_label(clear, text, label, {1, 1, 1}).leader);
 }
+
+TEST_CASE("layout: words written on a rendered surface may lie under the marks in front of it", "[layout][marks]") {
+  const Typesetter text = Typesetter::standard();
+  Canvas c(400, 300);
+  rule(c, "ring", 150);
+  c.set_owner({"", "", {}, true});  // an axis cube's face name
+  text.draw(c, {180, 158}, "+X", style_of(24));
+  c.clear_owner();
+  text.draw(c, {260, 158}, "+Y", style_of(24));  // the same over the line, on no surface
+  const auto problems = text_problems(c.texts(), c.marks());
+  REQUIRE(problems.size() == 1);
+  CHECK(c.texts()[problems[0].first].text == "+Y");
+}
