@@ -37,7 +37,9 @@ template <class At> std::size_t head_start(std::size_t n, At&& at, float head) {
 // What check-layout calls an overlay's marks: its name, or its place in the file.
 std::string FrameRenderer::Impl::mark_name(const Overlay& ov) const {
   if (!ov.name.empty()) return ov.name;
-  return "overlay[" + std::to_string(&ov - scene.overlays.data()) + "]";
+  const auto* first = scene.overlays.data();
+  if (&ov < first || &ov >= first + scene.overlays.size()) return "overlay";  // a copy that was not given its original's name
+  return "overlay[" + std::to_string(&ov - first) + "]";
 }
 
 static std::string kind_name(OverlayKind kind) {

@@ -64,6 +64,7 @@ void FrameRenderer::Impl::draw_ghost_marks(Canvas& canvas, const Overlay& ghost,
   for (const Overlay& m : scene.overlays) {
     if (!carried(m) || m.object < 0 || !under(scene, m.object, ghost.object)) continue;
     Overlay faded = m;
+    faded.name = mark_name(m);  // the same marks at another pose: their labels name them alike
     faded.stroke.paint.opacity *= (1 + ghost.stroke.paint.opacity) / 2;  // half as faded as a mesh: a faint line is lost
     draw_overlay(canvas, faded, frame, world, ghost.when);
   }
