@@ -34,6 +34,30 @@ template <class At> std::size_t head_start(std::size_t n, At&& at, float head) {
 }
 }  // namespace
 
+// What check-layout calls an overlay's marks: its name, or its place in the file.
+std::string FrameRenderer::Impl::mark_name(const Overlay& ov) const {
+  if (!ov.name.empty()) return ov.name;
+  const auto* first = scene.overlays.data();
+  if (&ov < first || &ov >= first + scene.overlays.size()) return "overlay";  // a copy that was not given its original's name
+  return "overlay[" + std::to_string(&ov - first) + "]";
+}
+
+static std::string kind_name(OverlayKind kind) {
+  switch (kind) {
+    case OverlayKind::Trail: return "trail";
+    case OverlayKind::Axes: return "axes";
+    case OverlayKind::Arrow: return "arrow";
+    case OverlayKind::Line: return "line";
+    case OverlayKind::Point: return "point";
+    case OverlayKind::Arc: return "arc";
+    case OverlayKind::Gimbal: return "gimbal";
+    case OverlayKind::Ghost: return "ghost";
+    case OverlayKind::Label: return "label";
+    case OverlayKind::Text: return "text";
+  }
+  return "overlay";
+}
+
 Mat4d FrameRenderer::Impl::frame_at(const Overlay& ov, double t, const std::vector<Mat4d>& world) const {
   if (ov.object < 0) return Mat4d{};
   const Mat4d& own = world[std::size_t(ov.object)];
@@ -71,10 +95,13 @@ void FrameRenderer::Impl::draw_overlay(Canvas& canvas, const Overlay& source, in
   if ((ov.kind == OverlayKind::Label || ov.kind == OverlayKind::Text) && ov.panel >= 0)  // a band of the panel's background round the letters
     style.halo = px(ov.halo), style.halo_color = scene.panels[std::size_t(ov.panel)].background;
   // A panel's marks (and texts) stay in the panel; a text of the whole canvas goes anywhere.
+  // Its marks are noted under its name, and its texts may print over them (and the marks it
+  // names), nobody else's.
   struct Unclip {
     Canvas& c;
-    ~Unclip() { c.reset_clip(); }
+    ~Unclip() { c.reset_clip(), c.clear_owner(); }
   } unclip{canvas};
+  canvas.set_owner({mark_name(source), kind_name(ov.kind), ov.for_marks});
   if (ov.panel >= 0) {
     const Box& b = layout.content[std::size_t(ov.panel)];
     canvas.set_clip(int(std::lround(b.x)), int(std::lround(b.y)), int(std::lround(b.x + b.w)), int(std::lround(b.y + b.h)));
@@ -128,7 +155,8 @@ void FrameRenderer::Impl::draw_overlay(Canvas& canvas, const Overlay& source, in
       // The object's own axes (turned with it), or the world's.
       axes_3d(canvas, view, text, to_f(transform_point(frame_of, {0, 0, 0})), float(ov.length), 0, ov.stroke.width,
               ov.on_top ? DepthMode::OnTop : DepthMode::Tested, ov.object >= 0 ? Quatf(world_orientation(scene, ov.object, t)) : Quatf{},
-              hidden_dash, ov.one_color ? std::optional<Vec3f>(ov.stroke.paint.color) : std::nullopt, px(1), solids);
+              hidden_dash, ov.one_color ? std::optional<Vec3f>(ov.stroke.paint.color) : std::nullopt, px(1), solids,
+              &axis_letters.emplace_back(&source, std::vector<LabelRequest>{}).second);
       break;
     case OverlayKind::Arrow:
       arrow_3d(canvas, view, to_f(placed(frame_of, ov.from, ov.from_onto)), to_f(placed(frame_of, ov.to, ov.to_onto)), mark, px(12));
@@ -282,20 +310,22 @@ void FrameRenderer::Impl::draw_plane_overlay(Canvas& canvas, const Overlay& ov, 
 }
 
 // A label near its anchor: where the author put it unless that prints over a text already
-// drawn, leaves the panel or covers marks, else the best place round the anchor (layout.h).
+// drawn or a mark it does not name, leaves the panel or covers the view, else the best place
+// round the anchor, with a leader when that is far from it (layout.h).
 void FrameRenderer::Impl::draw_label(Canvas& canvas, std::size_t panel, Vec2f anchor, const std::string& words, const TextStyle& style, Vec2f offset) {
-  const LabelPlace p = place_label(canvas, text, {words, style, anchor, offset}, scene.panels[panel].background);
-  TextStyle placed_style = style;
-  placed_style.halign = p.halign, placed_style.valign = p.valign;
-  text.draw(canvas, p.at, words, placed_style);
+  LabelRequest request{words, style, anchor, offset};
+  request.ink_reach = 1;  // the lines near it are marks it keeps off; a view's faces only under its halo
+  draw_placed_label(canvas, text, request, place_label(canvas, text, request, scene.panels[panel].background));
 }
 
 // Marks first, then the axis cubes' face names (faces.cpp), then words: texts at their fixed
-// places, then labels placed round them (their halos clear the lines they cross), each group
-// in the order the scene gives. A composed still adds its ghosts' marks and turns to the marks,
-// and its numbers after every label.
+// places, then the axes' letters and the labels placed round them, off every mark they do
+// not name, each group in the order the scene gives. A composed still adds its ghosts' marks
+// and turns to the marks, and its numbers after every label.
 void FrameRenderer::Impl::draw_overlays(Canvas& canvas, int frame, const std::vector<Mat4d>& world) {
+  axis_letters.clear();
   for (const OverlayKind group : {OverlayKind::Trail, OverlayKind::Text, OverlayKind::Label}) {
+    if (group == OverlayKind::Label) draw_axis_letters(canvas);
     for (const Overlay& ov : scene.overlays) {
       const OverlayKind k = ov.kind == OverlayKind::Text || ov.kind == OverlayKind::Label ? ov.kind : OverlayKind::Trail;
       if (k == group) draw_overlay(canvas, ov, frame, world);
@@ -325,6 +355,19 @@ void FrameRenderer::Impl::draw_keys(Canvas& canvas, int frame) {
     draw_key(canvas, text, entries, px(16), scene.panels[p].key_corner, area);
     canvas.reset_clip();
   }
+}
+
+// The letters X, Y and Z of each axes overlay, beside their tips where no mark drawn since
+// runs (the axes' own lines they may touch), inside the axes' panel.
+void FrameRenderer::Impl::draw_axis_letters(Canvas& canvas) {
+  for (const auto& [ov, letters] : axis_letters) {
+    const Box& b = layout.content[std::size_t(ov->panel)];
+    canvas.set_clip(int(std::lround(b.x)), int(std::lround(b.y)), int(std::lround(b.x + b.w)), int(std::lround(b.y + b.h)));
+    canvas.set_owner({mark_name(*ov), kind_name(ov->kind), {}});
+    for (const LabelRequest& letter : letters) draw_placed_label(canvas, text, letter, place_label(canvas, text, letter, {1, 1, 1}));
+    canvas.clear_owner(), canvas.reset_clip();
+  }
+  axis_letters.clear();
 }
 
 }  // namespace kaiten::scenes
