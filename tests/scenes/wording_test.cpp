@@ -186,3 +186,32 @@ TEST_CASE("wording: every symbol a figure uses is defined in the figure", "[word
     }
   CHECK(uses >= 8);  // nlerp, sinc, q̄, ... are used: a check that finds no use checks nothing
 }
+
+TEST_CASE("wording: every trail, arc, ring and dashed line of a figure is keyed or named", "[wording][figures]") {
+  // A mark a reader must name: what moves (trails), turns (arcs), the gimbal's rings, and what
+  // is drawn dashed. It is keyed (a `key`, listed in its panel's key with its own stroke), or a
+  // label or text names it (`for`), or names a mark of the same object in the same panel (the
+  // route's label names the plane flying it).
+  int marks = 0;
+  for (const char* lang : kLanguages)
+    for (const auto& file : tutorial_scenes()) {
+      const Scene s = load_scene(file, {}, lang);
+      const auto named = [&](const Overlay& mark) {
+        for (const Overlay& words : s.overlays)
+          for (const std::string& n : words.for_marks) {
+            if (n == mark.name) return true;
+            for (const Overlay& other : s.overlays)
+              if (other.name == n && mark.object >= 0 && other.object == mark.object && other.panel == mark.panel) return true;
+          }
+        return false;
+      };
+      for (const Overlay& ov : s.overlays) {
+        const bool dashed = (ov.kind == OverlayKind::Line || ov.kind == OverlayKind::Arrow) && !ov.stroke.dash.empty();
+        if (!(ov.kind == OverlayKind::Trail || ov.kind == OverlayKind::Arc || ov.kind == OverlayKind::Gimbal || dashed)) continue;
+        ++marks;
+        INFO(s.name << " (" << lang << "): the mark " << ov.name << " (" << ov.at_source << ") has no key and no label names it: give it a `key`, or name it in a label's `for`");
+        CHECK((!ov.key.empty() || named(ov)));
+      }
+    }
+  CHECK(marks >= 60);  // both languages: a check that finds no marks checks nothing
+}
