@@ -1651,7 +1651,8 @@ void SceneReader::read_still(const toml::table& t, const std::string& path, int 
     if (!ghosts.empty())
       s.figure.still.finals.push_back({o, {.number = numbers ? int(ghosts.size()) + 1 : 0, .turn = turns, .turn_color = final_color, .before = before}});
   }
-  s.figure.still.composed = s.figure.still.composed || !ghosts.empty();
+  // A still of one moment with a caption of its own is composed too: the caption is the still's.
+  s.figure.still.composed = s.figure.still.composed || !ghosts.empty() || (figure && !s.figure.still.caption.empty());
   f.done();
 }
 

@@ -162,6 +162,11 @@ TEST_CASE("figures: 02's Euler angles wrap nowhere, yet travel ×4.3 the arc sle
   CHECK(std::stod(expand_placeholders("{metric:euler-body:arc_length:.4}", s, 0)) == Approx(path).margin(0.2));
   CHECK(std::stod(expand_placeholders("{metric:slerp-body:geodesic:.4}", s, 0)) == Approx(arc).margin(0.01));
   CHECK(std::stod(expand_placeholders("{metric:euler-body:length_ratio:.4}", s, 0)) == Approx(path / arc).margin(0.01));
+  // The slerp panel says slerp ends at −q₁, the nearer of ±q₁: the keys' dot product is negative,
+  // and the slerp body's end is −q₁ itself.
+  CHECK(dot(q1, q2) < 0);
+  const int body = object(s, "slerp-body");  // its world orientation: the track's times its own
+  CHECK(dot(world_orientation(s, body, 1), q2 * conjugate(q1) * world_orientation(s, body, 0)) == Approx(-1).margin(1e-9));
   // No angle wraps round: every key angle within ±90°, each change under 180°.
   for (const Key& k : s.tracks.at(0).keys) {
     REQUIRE(k.euler);

@@ -255,7 +255,7 @@ TEST_CASE("text: Japanese needs the CJK font, and says which package", "[text][j
   CHECK(inked);
 }
 
-TEST_CASE("text: a quarter em between Japanese and Latin, formulas' superscripts, accents and brackets included; numerals solid", "[text][japanese]") {
+TEST_CASE("text: a quarter em between Japanese and Latin, formulas' superscripts, accents and brackets included, numerals solid", "[text][japanese]") {
   if (japanese_font_path().empty()) {
     WARN("fonts-ipafont-gothic is not installed: Japanese spacing not checked");
     return;

@@ -22,7 +22,7 @@ TEST_CASE("markup_html: a vector is bold", "[text][html]") {
   CHECK(markup_html("\\vec{\\theta}") == "<b>θ</b>");
 }
 
-TEST_CASE("text: \\vec{v} is set in DejaVu Sans Bold, heavier and wider than v, and its group is checked", "[text][bold]") {
+TEST_CASE("text: a vector in vec markup is set in DejaVu Sans Bold, heavier and wider than v, and its group is checked", "[text][bold]") {
   const Typesetter& text = Typesetter::standard();
   TextStyle s;
   s.size = 40;
