@@ -162,7 +162,7 @@ void FrameRenderer::Impl::draw_turn(Canvas& canvas, const View& view, const Vec3
 
 // A pose's number, ❶ ❷ ❸ ...: a white digit in a small disc of `disc`, placed by the label
 // layout beside the pose's box (round it, clear of every text and of the marks).
-void FrameRenderer::Impl::draw_number(Canvas& canvas, std::size_t panel, const Box& box, int number, Vec3f disc) {
+void FrameRenderer::Impl::draw_number(Canvas& canvas, std::size_t panel, const Box& box, int number, Vec3f disc, float side) {
   LabelRequest req;
   req.text = std::to_string(number);
   req.style.size = px(16), req.style.paint = {{1, 1, 1}, 1};
@@ -172,7 +172,9 @@ void FrameRenderer::Impl::draw_number(Canvas& canvas, std::size_t panel, const B
   // The room round the digit's box covers the disc: the layout keeps the whole disc clear.
   req.style.room = radius - std::min(w, h) / 2;
   req.anchor = box.centre();
-  req.offset = {box.w * 0.4f + radius, -(box.h * 0.4f + radius)};  // the author's place: by the top-right corner
+  // The author's place: by the top corner on the side away from the still's other poses (a
+  // ghost left of the final pose takes its top-left corner, whose top-right one the pose covers).
+  req.offset = {side * (box.w * 0.4f + radius), -(box.h * 0.4f + radius)};
   req.max_ink = 0.05f;
   const LabelPlace at = place_label(canvas, text, req, scene.panels[panel].background);
   TextStyle style = req.style;
@@ -205,7 +207,14 @@ void FrameRenderer::Impl::draw_still_pose(Canvas& canvas, const StillPose& pose,
     const Quatd now = pose.ghost ? pose_orientation(int(pose.ghost - scene.overlays.data()), pose.object) : world_orientation(scene, pose.object, scene.time(frame));
     draw_turn(canvas, view_of(panel), centre, pose_orientation(mark.before, pose.object), now, pose_reach(pose.object, world), mark.turn_color, away);
   }
-  if (words && mark.number > 0) draw_number(canvas, panel, pose_box(panel, pose.object, world), mark.number, {0.20f, 0.22f, 0.25f});  // dark, whatever the turn's colour: one sequence
+  if (words && mark.number > 0) {
+    float lean = 0;  // where the other poses stand on the screen: right of this one (> 0) or left
+    const View view = view_of(panel);
+    if (const auto c = view.project(to_f(centre)))
+      for (const Vec3d& o : others)
+        if (const auto p = view.project(to_f(o))) lean += p->canvas.x - c->canvas.x;
+    draw_number(canvas, panel, pose_box(panel, pose.object, world), mark.number, {0.20f, 0.22f, 0.25f}, lean > 0 ? -1.0f : 1.0f);  // dark, whatever the turn's colour: one sequence
+  }
   canvas.reset_clip();
 }
 

@@ -145,7 +145,7 @@ struct FrameRenderer::Impl {
   Box pose_box(std::size_t panel, int object, const std::vector<Mat4d>& world) const;
   void draw_turn(Canvas& canvas, const View& view, const Vec3d& centre, const Quatd& from, const Quatd& to, double reach,
                  const std::optional<Vec3f>& color, const Vec3d& away);
-  void draw_number(Canvas& canvas, std::size_t panel, const Box& box, int number, Vec3f disc);
+  void draw_number(Canvas& canvas, std::size_t panel, const Box& box, int number, Vec3f disc, float side);  // side: +1 right, −1 left
   Vec3d pose_centre(const StillPose& pose, int frame) const;
   void draw_still_pose(Canvas& canvas, const StillPose& pose, int frame, bool words, const std::vector<Vec3d>& others);
   void draw_still_poses(Canvas& canvas, int frame, bool words);

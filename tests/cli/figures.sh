@@ -29,7 +29,7 @@ gallery() {
   [[ $(grep -c '<section' g/index.html) -eq $n ]] || fail "the gallery shows other than the $n scenes"
   grep -q '<h2>Gimbal lock: the oscillating fan</h2>' g/index.html || fail "the gallery lacks a title"
   # Titles are kaiten's markup, written as HTML; an image's alt text is plain.
-  grep -q '<h2>Rotation about an axis: r′ = r<sub>∥</sub> + r<sub>⊥</sub> cos θ' g/index.html || fail "a title's subscripts are not HTML"
+  grep -q '<h2>Rotation about an axis: <b>r</b>′ = <b>r</b><sub>∥</sub> + <b>r</b><sub>⊥</sub> cos θ' g/index.html || fail "a title's vectors and subscripts are not HTML"
   grep -q 'alt="Rotation about an axis: r′ = r∥ + r⊥ cos θ' g/index.html || fail "an alt text holds markup"
   [[ $(grep -c '<p class="takeaway">' g/index.html) -eq $n ]] || fail "the gallery does not give every figure's takeaway"
   grep -q 'nlerp.s even steps along the chord crowd at the ends (at the middle ×14.9 their speed)' g/index.html || fail "the takeaway's placeholder is not its number"
@@ -37,7 +37,9 @@ gallery() {
   [[ -z $(find g -name '.kaiten-*') ]] || fail "temporaries left"
   # An animation's still is its [figure] poster frame (default the last), the very pixels of
   # that frame; composed ([figure] still with ghosts), it is that frame with other moments.
-  "$K" diff g/fig10c-e-angle-doubles.png g/fig10c-e-angle-doubles/fig10c-e-angle-doubles_0030.png >/dev/null || fail "10c's still is not its poster frame (t = 0.5)"
+  "$K" diff g/fig11d-rotation-matrix.png g/fig11d-rotation-matrix/fig11d-rotation-matrix_0024.png >/dev/null || fail "11d's still is not its poster frame (t = 0.4)"
+  # A still of one moment with a caption of its own: the frame at still.at, its caption replaced.
+  "$K" diff g/fig10c-e-angle-doubles.png g/fig10c-e-angle-doubles/fig10c-e-angle-doubles_0030.png >/dev/null && fail "10c's still kept its frame's t = caption"
   "$K" diff g/fig13-slerp-circle.png g/fig13-slerp-circle/fig13-slerp-circle_0024.png >/dev/null || fail "13's still is not its still.at frame (t = 0.4)"
   "$K" diff g/intro1-fan-gimbal-lock.png g/intro1-fan-gimbal-lock/intro1-fan-gimbal-lock_0070.png >/dev/null && fail "01's still is not composed: it is its poster frame (t = 0.875) alone"
   "$K" diff g/intro3-euler-vs-slerp.png g/intro3-euler-vs-slerp/intro3-euler-vs-slerp_0060.png >/dev/null && fail "02's still is not composed: it is its last frame alone"
