@@ -154,24 +154,19 @@ Typesetter::Typesetter(std::shared_ptr<const Font> primary, std::shared_ptr<cons
 }
 
 Typesetter Typesetter::standard() {
-  static const std::shared_ptr<const Font> sans = [] {
-    const auto p = default_font_path();
+  // DejaVu is a dependency (fonts-dejavu-core): missing, it is named with its package.
+  const auto dejavu = [](const std::filesystem::path& p) {
     std::error_code ec;
     if (!std::filesystem::exists(p, ec))
       throw FontError(p.string() + " is missing: install DejaVu Sans (apt-get install fonts-dejavu-core)");
     return std::make_shared<const Font>(p);
-  }();
+  };
+  static const std::shared_ptr<const Font> sans = dejavu(default_font_path());
   static const std::shared_ptr<const Font> japanese = [] {
     const auto p = japanese_font_path();
     return p.empty() ? nullptr : std::make_shared<const Font>(p);
   }();
-  static const std::shared_ptr<const Font> bold = [] {
-    const auto p = bold_font_path();
-    std::error_code ec;
-    if (!std::filesystem::exists(p, ec))
-      throw FontError(p.string() + " is missing: install DejaVu Sans (apt-get install fonts-dejavu-core)");
-    return std::make_shared<const Font>(p);
-  }();
+  static const std::shared_ptr<const Font> bold = dejavu(bold_font_path());
   return Typesetter(sans, japanese, bold);
 }
 
