@@ -358,6 +358,7 @@ int MarkRecord::count_in(float ax, float ay, float bx, float by) const {
 void Canvas::note_mark(const Coverage& cov, const Paint& paint) {
   const int xa = std::max(clip_x0_, cov.x0()), ya = std::max(clip_y0_, cov.y0());
   const int xb = std::min(clip_x1_, cov.x0() + cov.width()), yb = std::min(clip_y1_, cov.y0() + cov.height());
+  if (xa >= xb || ya >= yb) return;  // all of it outside the clip (else the bounds below come out inverted, not empty)
   int x0 = xb, y0 = yb, x1 = xa, y1 = ya;  // the bounds of the inked pixels
   for (int y = ya; y < yb; ++y)
     for (int x = xa; x < xb; ++x)

@@ -305,3 +305,16 @@ TEST_CASE("layout: words written on a rendered surface may lie under the marks i
   REQUIRE(problems.size() == 1);
   CHECK(c.texts()[problems[0].first].text == "+Y");
 }
+
+TEST_CASE("layout: a mark wholly outside the clip, past both of its corners, is no mark and reads nothing", "[layout][marks]") {
+  // A point far beyond a panel's corner (a camera looking away from its marks): its coverage
+  // lies right of and below the clip, whose bounds once came out inverted, not empty, and the
+  // noting read pixels the coverage does not hold.
+  Canvas c(400, 300);
+  c.set_clip(0, 0, 100, 100);
+  c.set_owner({"far", "point", {}, false});
+  c.fill_circle({350, 250}, 6, {{0, 0, 0}, 1});
+  CHECK(c.marks().empty());
+  c.fill_circle({50, 50}, 6, {{0, 0, 0}, 1});
+  CHECK(c.marks().size() == 1);
+}
