@@ -1,5 +1,6 @@
 #include "load.h"
 
+#include <cstring>
 #include <toml++/toml.h>
 
 #include <algorithm>
@@ -1445,6 +1446,12 @@ void SceneReader::read_overlay(const toml::table& t) {
     return Vec3d{v[0], v[1], v[2]};
   };
   ov.point = point("point", ov.point);
+  if (ov.lonlat) {  // on the globe, in the object's frame: three numbers, away from its centre
+    const toml::node* p = f.get("point");
+    const auto* pa = p ? p->as_array() : nullptr;
+    if (!pa || pa->size() != 3 || !(length(ov.point) > 0))
+      f.fail(p ? *p : *f.get("map"), f.name("point") + " of a map overlay is a point of the globe in its object's frame, three numbers away from its centre: it has a longitude and a latitude");
+  }
   ov.from = point("from", ov.from);
   ov.to = point("to", ov.to);
   ov.shift = point("shift", {0, 0, 0});
@@ -1602,6 +1609,11 @@ void SceneReader::read_still(const toml::table& t, const std::string& path, int 
     s.figure.poster = f.number("at", s.figure.poster, 0, 1);
     s.figure.still.caption = f.text("caption", "");
     if (const toml::node* n = f.get("caption")) {
+      if (s.figure.still.caption.empty()) f.fail(*n, f.name("caption") + " is empty: leave it out, or say what the still shows");
+      for (const char* moment : {"{t}", "{t:", "{frame}", "{frame:"})
+        if (s.figure.still.caption.find(moment) != std::string::npos)
+          f.fail(*n, f.name("caption") + " prints " + std::string(moment) + (moment[std::strlen(moment) - 1] == ':' ? "...}" : "") +
+                         ", a moment of the animation: a still's caption says what the still shows, which is no one moment");
       s.figure.still.caption_at = where(n->source(), file);
       try {
         check_placeholders(s.figure.still.caption, s);
@@ -1664,7 +1676,11 @@ void SceneReader::read_overlay_names(Fields& f, Overlay& ov) {
   };
   if (const toml::node* n = f.get("name")) {
     ov.name = f.string(*n, "name");
-    if (ov.name.empty()) f.fail(*n, f.name("name") + " must not be empty");
+    if (ov.name.find_first_not_of(" \t") == std::string::npos) f.fail(*n, f.name("name") + " must not be empty or blank");
+    for (const char c : ov.name)
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) f.fail(*n, f.name("name") + " holds a control character; a name is printed in check-layout's lines");
+    if (ov.name.size() > 200) f.fail(*n, f.name("name") + " is " + std::to_string(ov.name.size()) + " bytes; a name holds at most 200");
+    if (ov.name.rfind("overlay[", 0) == 0) f.fail(*n, f.name("name") + ": names of the form overlay[N] are the unnamed overlays' own; choose another");
     if (named(ov.name)) f.fail(*n, f.name("name") + ": another overlay is already named \"" + ov.name + "\"");
   }
   const toml::node* n = f.get("for");
@@ -1676,9 +1692,20 @@ void SceneReader::read_overlay_names(Fields& f, Overlay& ov) {
   } else {
     names.push_back(n);
   }
+  // An unnamed overlay above is named by its place, overlay[N], as check-layout names it.
+  const auto unnamed_above = [&](const std::string& name) {
+    if (name.rfind("overlay[", 0) != 0 || name.back() != ']') return false;
+    const std::string digits = name.substr(8, name.size() - 9);
+    if (digits.empty() || digits.size() > 6 || digits.find_first_not_of("0123456789") != std::string::npos) return false;
+    const std::size_t k = std::stoul(digits);
+    return k < s.overlays.size() && s.overlays[k].name.empty();
+  };
   for (const toml::node* e : names) {
     const std::string name = f.string(*e, "for");
-    if (!named(name)) f.fail(*e, f.name("for") + ": no overlay above this one is named \"" + name + "\" (the marks a label names are defined before it)");
+    if (name.empty()) f.fail(*e, f.name("for") + " names an overlay: an empty name names none");
+    if (!named(name) && !unnamed_above(name))
+      f.fail(*e, f.name("for") + ": no overlay above this one is named \"" + name + "\" (the marks a label names are defined before it)");
+    if (std::find(ov.for_marks.begin(), ov.for_marks.end(), name) != ov.for_marks.end()) f.fail(*e, f.name("for") + " names \"" + name + "\" twice");
     ov.for_marks.push_back(name);
   }
 }

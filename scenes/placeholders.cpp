@@ -1,6 +1,7 @@
 // kaiten scenes: the placeholders of a text ({frame}, {t}, {quat:OBJ}, {euler:OBJ:CONV}, {theta:OBJ}, the
 // path metrics of an object...), checked against the scene when it loads and expanded at
 // each frame (load.h).
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -138,7 +139,12 @@ template <class F> std::string walk_template(const std::string& text, F&& on_pla
   std::string out;
   bool group = false;
   for (std::size_t i = 0; i < text.size(); ++i) {
-    if (text[i] == '{' && i > 0 && (text[i - 1] == '_' || text[i - 1] == '^' || (i >= 4 && text.compare(i - 4, 4, "\\vec") == 0))) {
+    // After a command's name (\vec, or a misspelt \Vec), a brace opens its group, not a placeholder:
+    // the typesetter then names the command it does not know.
+    std::size_t k = i;
+    while (k > 0 && std::isalpha(static_cast<unsigned char>(text[k - 1]))) --k;
+    const bool command = k < i && k > 0 && text[k - 1] == '\\';
+    if (text[i] == '{' && i > 0 && (text[i - 1] == '_' || text[i - 1] == '^' || command)) {
       if (group) throw std::invalid_argument("markup groups do not nest: x^{2} is one, x^{a^{b}} is not");
       group = true, out += '{';
     } else if (text[i] == '}' && group) {

@@ -192,6 +192,7 @@ std::vector<Typesetter::Run> Typesetter::layout(std::string_view utf8, const Tex
       while (k < text.size() && ((text[k] >= 'a' && text[k] <= 'z') || (text[k] >= 'A' && text[k] <= 'Z'))) name += char(text[k++]);
       if (name.empty() && k < text.size()) return j = k, text[k];  // \_ \^ \\ and the like
       const auto it = symbols().find(name);
+      if (name == "vec") throw FontError("\\vec takes its letters in braces: \\vec{v}");
       if (it == symbols().end()) throw FontError("unknown symbol \\" + name + " in text");
       j = k - 1;
       return it->second;
