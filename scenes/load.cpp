@@ -1549,12 +1549,14 @@ struct GhostSpec {
   std::optional<Quatd> pose;
   Vec3d shift{0, 0, 0};
   std::optional<Vec3f> color;
+  std::string step, step_at;  // the words on the arrow of the step to it (with steps)
+  bool flat = false;  // its shift is [x, y]: only in a plane
   std::string at;  // "file:line:col"
 };
 
-// A still's ghosts: [0, 0.5], or tables { t, rotation, shift, color } (rotation and color only
-// in an [[object]]'s still, color only with its turns).
-std::vector<GhostSpec> ghost_specs(Fields& f, bool figure, bool turns) {
+// A still's ghosts: [0, 0.5], or tables { t, rotation, shift, color, step } (rotation and color
+// only in an [[object]]'s still, color only with its turns, step only with its steps).
+std::vector<GhostSpec> ghost_specs(Fields& f, bool figure, bool turns, bool steps) {
   std::vector<GhostSpec> ghosts;
   const toml::node* n = f.get("ghosts");
   if (!n) return ghosts;
@@ -1573,7 +1575,7 @@ std::vector<GhostSpec> ghost_specs(Fields& f, bool figure, bool turns) {
       continue;
     }
     Fields gf(*e.as_table(), f.name(key), f.file());
-    gf.expect({"t", "rotation", "shift", "color"});
+    gf.expect({"t", "rotation", "shift", "color", "step"});
     if (!gf.has("t") && !gf.has("rotation"))
       gf.fail_here(gf.path() + " needs t (a moment of the animation) or rotation (a pose of the object that no moment has)");
     g.t = gf.number("t", 0, 0, 1);
@@ -1588,10 +1590,21 @@ std::vector<GhostSpec> ghost_specs(Fields& f, bool figure, bool turns) {
       const auto* sa = sn->as_array();
       const auto v = gf.numbers(*sn, "shift", sa && sa->size() == 2 ? 2 : 3, -1e6, 1e6);
       g.shift = {v[0], v[1], v.size() == 3 ? v[2] : 0.0};
+      g.flat = v.size() == 2;
     }
     if (gf.has("color") && !turns) gf.fail(*gf.get("color"), gf.name("color") + " colours the arrow of the turn to this ghost: it needs turns = true");
     if (gf.has("color")) g.color = gf.color("color", {});
+    if (const toml::node* wn = gf.get("step")) {
+      if (!steps) gf.fail(*wn, gf.name("step") + " writes words on the arrow of the step to this ghost: it needs steps = true");
+      if (i == 0) gf.fail(*wn, gf.name("step") + ": the first ghost has no pose before it, so no step leads to it");
+      g.step = gf.text("step", "");
+      g.step_at = where(wn->source(), f.file());
+      if (g.step.empty()) gf.fail(*wn, gf.name("step") + " is empty: leave it out, or say what the step does");
+    }
     gf.done();
+    for (std::size_t k = 0; k < ghosts.size(); ++k)
+      if (!g.pose && !ghosts[k].pose && ghosts[k].t == g.t && length(ghosts[k].shift - g.shift) == 0)
+        f.fail(e, f.name(key) + " is ghosts[" + std::to_string(k) + "] again: the same moment in the same place, drawn twice");
     ghosts.push_back(g);
   }
   return ghosts;
@@ -1603,8 +1616,8 @@ std::vector<GhostSpec> ghost_specs(Fields& f, bool figure, bool turns) {
 void SceneReader::read_still(const toml::table& t, const std::string& path, int object) {
   Fields f(t, path, file);
   const bool figure = object < 0;
-  if (figure) f.expect({"at", "ghosts", "caption", "objects", "opacity", "numbers"});
-  else f.expect({"ghosts", "opacity", "numbers", "turns", "color"});
+  if (figure) f.expect({"at", "ghosts", "caption", "objects", "opacity", "numbers", "steps"});
+  else f.expect({"ghosts", "opacity", "numbers", "turns", "color", "steps", "step"});
   if (figure) {
     s.figure.poster = f.number("at", s.figure.poster, 0, 1);
     s.figure.still.caption = f.text("caption", "");
@@ -1629,7 +1642,27 @@ void SceneReader::read_still(const toml::table& t, const std::string& path, int 
   if (!figure && turns && s.panels[std::size_t(s.objects[std::size_t(object)].panel)].kind != PanelKind::View)
     f.fail(*f.get("turns"), f.name("turns") + ": " + s.objects[std::size_t(object)].name + " is in a plane; a turn's arrow round its axis goes in a view");
   if (final_color && !turns) f.fail(*f.get("color"), f.name("color") + " colours the turn's arrow to the final pose: it needs turns = true");
-  const std::vector<GhostSpec> ghosts = ghost_specs(f, figure, turns);
+  const bool steps = f.boolean("steps", false);
+  std::string final_step, final_step_at;  // the words on the step to the solid pose
+  if (const toml::node* wn = f.get("step")) {
+    if (!steps) f.fail(*wn, f.name("step") + " writes words on the arrow of the step to the solid pose: it needs steps = true");
+    final_step = f.text("step", "");
+    final_step_at = where(wn->source(), file);
+    if (final_step.empty()) f.fail(*wn, f.name("step") + " is empty: leave it out, or say what the step does");
+  }
+  const std::vector<GhostSpec> ghosts = ghost_specs(f, figure, turns, steps);
+  const auto check_words = [&](const std::string& words, const toml::node& at, const std::string& key) {
+    try {
+      check_placeholders(words, s);
+    } catch (const std::invalid_argument& e) {
+      f.fail(at, key + ": " + e.what());
+    }
+  };
+  if (!final_step.empty()) check_words(final_step, *f.get("step"), f.name("step"));
+  for (std::size_t i = 0; i < ghosts.size(); ++i)
+    if (!ghosts[i].step.empty())
+      check_words(ghosts[i].step, *f.get("ghosts")->as_array()->get(i)->as_table()->get("step"), f.name("ghosts[" + std::to_string(i) + "].step"));
+  if (steps && ghosts.empty()) f.fail(*f.get("steps"), f.name("steps") + ": a still without ghosts has one pose, so no step between poses");
   if (!figure && ghosts.empty()) f.fail_here(path + ".ghosts is required: the poses the still shows besides the final one");
   // Whose ghosts: this object, or those [figure] names, or every root that moves (not those with a still of their own).
   std::vector<int> objects;
@@ -1637,11 +1670,24 @@ void SceneReader::read_still(const toml::table& t, const std::string& path, int 
   else if (const toml::node* n = f.get("objects")) {
     const auto* a = n->as_array();
     if (!a || a->empty()) f.fail(*n, f.name("objects") + " must be an array of object names, got " + (a ? "an empty array" : type_name(*n)));
+    const auto under = [&](int object, int root) {  // root itself or one of its ancestors' children
+      for (int k = object; k >= 0; k = s.objects[std::size_t(k)].parent)
+        if (k == root) return true;
+      return false;
+    };
+    const auto related = [&](int a, int b) { return under(a, b) || under(b, a); };
     for (const toml::node& e : *a) {
       const std::string name = f.string(e, "objects");
       const auto it = object_index.find(name);
       if (it == object_index.end()) f.fail(e, f.name("objects") + ": " + no_object_named(name));
-      objects.push_back(it->second);
+      const int o = it->second;
+      if (std::find(objects.begin(), objects.end(), o) != objects.end()) f.fail(e, f.name("objects") + " names " + name + " twice");
+      if (std::any_of(object_stills.begin(), object_stills.end(), [&](const ObjectStill& os) { return os.object == o; }))
+        f.fail(e, f.name("objects") + ": " + name + " has a still of its own (object." + name + ".still), which gives its poses");
+      bool moves = false;
+      for (std::size_t k = 0; k < s.objects.size(); ++k) moves = moves || (s.objects[k].motion.track >= 0 && related(int(k), o));
+      if (!moves) f.fail(e, f.name("objects") + ": " + name + " does not move along the timeline, so its ghosts would be the object itself");
+      objects.push_back(o);
     }
   } else if (!ghosts.empty()) {
     for (int o : moving_roots())
@@ -1650,18 +1696,23 @@ void SceneReader::read_still(const toml::table& t, const std::string& path, int 
   }
   if (!ghosts.empty() && s.frames < 2) f.fail(*f.get("ghosts"), f.name("ghosts") + ": the scene is one frame, so it has no other moment to show");
   for (int o : objects) {
+    if (s.panels[std::size_t(s.objects[std::size_t(o)].panel)].kind == PanelKind::View)
+      for (const GhostSpec& g : ghosts)
+        if (g.flat) throw SceneError(g.at + ": " + f.name("ghosts") + ": a shift of [x, y] is for a plane; " + s.objects[std::size_t(o)].name + " is in a view: give [x, y, z]");
     int before = -1;
     for (std::size_t i = 0; i < ghosts.size(); ++i) {
       Overlay ov;
       ov.kind = OverlayKind::Ghost, ov.object = o, ov.panel = s.objects[std::size_t(o)].panel, ov.at_source = ghosts[i].at;
       ov.when = ghosts[i].t, ov.pose = ghosts[i].pose, ov.shift = ghosts[i].shift;
       ov.stroke.paint.opacity = opacity;
-      ov.still = {.only = true, .number = numbers ? int(i) + 1 : 0, .turn = turns, .turn_color = ghosts[i].color, .before = before};
+      ov.still = {.only = true, .number = numbers ? int(i) + 1 : 0, .turn = turns, .turn_color = ghosts[i].color, .before = before,
+                  .step = steps && i > 0, .step_words = ghosts[i].step, .step_at = ghosts[i].step_at};
       before = int(s.overlays.size());
       s.overlays.push_back(std::move(ov));
     }
     if (!ghosts.empty())
-      s.figure.still.finals.push_back({o, {.number = numbers ? int(ghosts.size()) + 1 : 0, .turn = turns, .turn_color = final_color, .before = before}});
+      s.figure.still.finals.push_back({o, {.number = numbers ? int(ghosts.size()) + 1 : 0, .turn = turns, .turn_color = final_color, .before = before,
+                                           .step = steps, .step_words = final_step, .step_at = final_step_at}});
   }
   // A still of one moment with a caption of its own is composed too: the caption is the still's.
   s.figure.still.composed = s.figure.still.composed || !ghosts.empty() || (figure && !s.figure.still.caption.empty());

@@ -182,6 +182,11 @@ struct GhostStill {
   bool turn = false;
   std::optional<Vec3f> turn_color;  // none: by its axis, X red, Y green, Z blue (others violet)
   int before = -1;     // the overlay index of the ghost before (-1: the object at t = 0)
+  // A storyboard's order: a straight arrow on the screen from the pose before (the ghost
+  // before; none for the first) to this one, between the two, with these words on it (empty:
+  // none), so poses that stand side by side read as one object turning, not as several moved.
+  bool step = false;
+  std::string step_words, step_at;  // step_at: "file:line:col", for messages about the words
 };
 
 struct Overlay {

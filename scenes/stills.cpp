@@ -104,15 +104,8 @@ std::vector<Vec3d> FrameRenderer::Impl::pose_points(int object, const std::vecto
   return points;
 }
 
-// Where a pose's number goes by, on the canvas: the tip of its first arrow (what tells one pose
-// from the next: the wind, the rotor's number), else the box round its meshes, else round
-// its marks' tips; in a view or a plane.
-Box FrameRenderer::Impl::pose_box(std::size_t panel, int object, const std::vector<Mat4d>& world) const {
-  const bool meshes = std::any_of(scene.objects.begin(), scene.objects.end(), [&](const Object& o) { return o.mesh && under(scene, int(&o - scene.objects.data()), object); });
-  const auto arrow = std::find_if(scene.overlays.begin(), scene.overlays.end(),
-                                  [&](const Overlay& m) { return m.kind == OverlayKind::Arrow && m.object >= 0 && under(scene, m.object, object); });
-  std::vector<Vec3d> points = arrow != scene.overlays.end() ? std::vector<Vec3d>{placed(world[std::size_t(arrow->object)], arrow->to, arrow->to_onto)}
-                                                            : pose_points(object, world, !meshes);
+// The box round world points on the canvas, in a view or a plane (empty: none in sight).
+Box FrameRenderer::Impl::screen_box(std::size_t panel, const std::vector<Vec3d>& points) const {
   float x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
   const bool plane = scene.panels[panel].kind == PanelKind::Plane;
   const View view = plane ? View{} : view_of(panel);
@@ -128,6 +121,67 @@ Box FrameRenderer::Impl::pose_box(std::size_t panel, int object, const std::vect
   return {x0, y0, x1 - x0, y1 - y0};
 }
 
+// Where a pose's number goes by, on the canvas: the tip of its first arrow (what tells one pose
+// from the next: the wind, the rotor's number), else the box round its meshes, else round
+// its marks' tips; in a view or a plane.
+Box FrameRenderer::Impl::pose_box(std::size_t panel, int object, const std::vector<Mat4d>& world) const {
+  const bool meshes = has_meshes(object);
+  const auto arrow = std::find_if(scene.overlays.begin(), scene.overlays.end(),
+                                  [&](const Overlay& m) { return m.kind == OverlayKind::Arrow && m.object >= 0 && under(scene, m.object, object); });
+  return screen_box(panel, arrow != scene.overlays.end() ? std::vector<Vec3d>{placed(world[std::size_t(arrow->object)], arrow->to, arrow->to_onto)}
+                                                         : pose_points(object, world, !meshes));
+}
+
+bool FrameRenderer::Impl::has_meshes(int object) const {
+  return std::any_of(scene.objects.begin(), scene.objects.end(), [&](const Object& o) { return o.mesh && under(scene, int(&o - scene.objects.data()), object); });
+}
+
+// The arrow of a step from the pose before to this one, on the canvas: along the line between
+// the two poses' boxes (their meshes', else their marks'), from where it leaves the one to
+// where it enters the other, a gap short of each; none where the two stand too close to fit one.
+std::optional<std::pair<Vec2f, Vec2f>> FrameRenderer::Impl::step_arrow(std::size_t panel, int object, const std::vector<Mat4d>& before,
+                                                                       const std::vector<Mat4d>& now) const {
+  const bool meshes = has_meshes(object);
+  const Box a = screen_box(panel, pose_points(object, before, !meshes)), b = screen_box(panel, pose_points(object, now, !meshes));
+  if (a.w <= 0 && a.h <= 0) return std::nullopt;
+  const Vec2f ca = a.centre(), cb = b.centre(), d = cb - ca;
+  const float span = std::hypot(d.x, d.y);
+  if (!(span > 1)) return std::nullopt;
+  const Vec2f u{d.x / span, d.y / span};
+  // How far from a box's centre the line along u leaves it.
+  const auto exit = [&](const Box& box) {
+    const float tx = std::abs(u.x) > 1e-6f ? box.w / 2 / std::abs(u.x) : INFINITY, ty = std::abs(u.y) > 1e-6f ? box.h / 2 / std::abs(u.y) : INFINITY;
+    return std::min(tx, ty);
+  };
+  const float gap = px(8), from = exit(a) + gap, to = span - exit(b) - gap;
+  if (to - from < px(30)) return std::nullopt;
+  return std::pair{ca + u * from, ca + u * to};
+}
+
+// A step of a storyboard: its arrow (in the marks' pass) or its words beside the arrow's
+// middle (in the words'), the arrow being the only mark they may print over.
+void FrameRenderer::Impl::draw_step(Canvas& canvas, const StillPose& pose, const std::vector<Mat4d>& world, int frame, bool words) {
+  const GhostStill& mark = *pose.mark;
+  const std::size_t panel = std::size_t(scene.objects[std::size_t(pose.object)].panel);
+  const auto arrow = step_arrow(panel, pose.object, ghost_world(scene.overlays[std::size_t(mark.before)]), world);
+  if (!arrow) return;
+  const Vec3f ink{0.45f, 0.48f, 0.52f};
+  if (!words) {
+    canvas.set_owner({"still steps", "arrow", {}});
+    arrow_2d(canvas, arrow->first, arrow->second, solid_stroke(px(3), ink), px(15));
+    canvas.clear_owner();
+    return;
+  }
+  if (mark.step_words.empty()) return;
+  TextStyle style;
+  style.size = px(16), style.paint = {ink * 0.75f, 1};
+  style.halign = HAlign::Center, style.valign = VAlign::Bottom;
+  style.halo = px(2.5f), style.halo_color = scene.panels[panel].background;
+  canvas.set_owner({"still steps' words", "label", {"still steps"}});
+  draw_label(canvas, panel, (arrow->first + arrow->second) * 0.5f, expand_placeholders(mark.step_words, scene, frame), style, {0, -px(6)});
+  canvas.clear_owner();
+}
+
 // The turn from one pose to the next as a curved arrow in its colour: the turn's axis through
 // the object's centre, and round it, beyond the object on the side of `away` (from the still's
 // other poses), three quarters of a circle with a head, the way the turn goes (right-handed
@@ -137,17 +191,30 @@ void FrameRenderer::Impl::draw_turn(Canvas& canvas, const View& view, const Vec3
   const AxisAngle<double> turn = to_axis_angle(normalize(to * conjugate(from)));
   if (!(turn.angle > radians(0.5))) return;  // no turn to show
   const Vec3d axis = turn.axis;  // the angle in [0, π]: the shorter way round
-  const double side = dot(axis, away) < -1e-9 ? -1 : 1;
+  // The end away from the other poses; where the axis runs across that way (a Z turn in a row
+  // along X), the end that shows beside the object on the screen rather than over its faces.
+  double side = dot(axis, away) < -1e-9 ? -1 : 1;
+  if (std::abs(dot(axis, away)) <= 0.5 * length(away)) {
+    const auto beside = [&](double s) {
+      const auto c = view.project(to_f(centre)), h = view.project(to_f(centre + axis * (s * reach * 1.2)));
+      return c && h ? std::hypot(h->canvas.x - c->canvas.x, h->canvas.y - c->canvas.y) : 0.0f;
+    };
+    side = beside(-1) > beside(1) + 1 ? -1 : 1;
+  }
   const Mark3D line = mark_3d(solid_stroke(px(2.5f), color ? *color : turn_color(axis)), DepthMode::Tested);
   Mark3D shaft = line;
   shaft.hidden_dash = px(5);  // inside the object, dashed
   const Vec3f ends[2] = {to_f(centre - axis * (side * reach * 0.8)), to_f(centre + axis * (side * reach * 1.45))};
   line_3d(canvas, view, ends, shaft);
-  // The circle's plane: perpendicular to the axis, round the axis beyond the object's reach.
+  // The circle's plane: perpendicular to the axis, round the axis beyond the object's reach;
+  // for an axis that points at the eye (within 30°), round the object itself, which a circle
+  // beyond its end would cover (a Z turn seen from the front).
   const Vec3d helper = std::abs(axis.y) < 0.9 ? Vec3d{0, 1, 0} : Vec3d{1, 0, 0};
   const Vec3d u = normalize(cross(helper, axis)), v = cross(axis, u);  // +90° about axis takes u to v
-  const Vec3d hub = centre + axis * (side * reach * 1.2);
-  const double r = reach * 0.38;
+  const Vec3d eye{view.camera.eye.x, view.camera.eye.y, view.camera.eye.z};
+  const bool facing = std::abs(dot(axis, normalize(eye - centre))) > std::cos(radians(30.0));
+  const Vec3d hub = facing ? centre : centre + axis * (side * reach * 1.2);
+  const double r = facing ? reach * 0.95 : reach * 0.38;
   std::vector<Vec3f> arc;
   const int n = 48;
   for (int i = 0; i <= n; ++i) {
@@ -207,6 +274,7 @@ void FrameRenderer::Impl::draw_still_pose(Canvas& canvas, const StillPose& pose,
     const Quatd now = pose.ghost ? pose_orientation(int(pose.ghost - scene.overlays.data()), pose.object) : world_orientation(scene, pose.object, scene.time(frame));
     draw_turn(canvas, view_of(panel), centre, pose_orientation(mark.before, pose.object), now, pose_reach(pose.object, world), mark.turn_color, away);
   }
+  if (mark.step && mark.before >= 0) draw_step(canvas, pose, world, frame, words);
   if (words && mark.number > 0) {
     float lean = 0;  // where the other poses stand on the screen: right of this one (> 0) or left
     const View view = view_of(panel);

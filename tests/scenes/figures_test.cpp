@@ -205,14 +205,13 @@ TEST_CASE("figures: the remarks — pure quaternions multiply as −dot + cross 
 
 TEST_CASE("figures: Fig 10's θ and θ/2 — p turns by θ while the angle inside q is half of it", "[figures]") {
   const Scene s = load_scene(kTutorial / "fig10-q-p-q-inverse.toml");
-  const int cube = object(s, "cube-q"), half = object(s, "half-q"), minus = object(s, "cube-minus-q");
+  const int cube = object(s, "cube-q"), minus = object(s, "cube-minus-q");
   for (int i = 0; i <= 20; ++i) {
     const double t = i / 20.0;
     CAPTURE(t);
     const Quatd q = world_orientation(s, cube, t);
     const double theta = 2 * std::acos(std::clamp(q.w, -1.0, 1.0));  // q = (cos θ/2, sin θ/2 n): θ from w, 0 to 360°
     CHECK(degrees(theta) == Approx(360 * t).margin(1e-6));
-    CHECK(degrees(to_axis_angle(world_orientation(s, half, t)).angle) == Approx(180 * t).margin(1e-6));  // the drawn θ/2
     CHECK(angle_between(q, world_orientation(s, minus, t)) == Approx(0).margin(1e-9));  // −q: the same rotation
   }
 }

@@ -161,6 +161,43 @@ TEST_CASE("still: each turn is a curved arrow in the colour of its axis, on the 
   CHECK(in_still.x < 170);  // round the first ghost (x = 97), its axis reaching out along X
 }
 
+TEST_CASE("still: steps are arrows from each pose to the next, between them, with their words", "[scenes][still]") {
+  // Three poses in a row (the ghosts at x = 97 and 240, the cube at 382), numbers off: with
+  // steps, an arrow in each gap between them, and its words above the second; without, none.
+  const std::string poses = "numbers = false, ghosts = [{ t = 0, shift = [-5, 0, 0] }, { t = 0.5, shift = [-2.5, 0, 0]";
+  const Scene plain = parse_scene(cube_scene(kCaption, "still = { " + poses + " }] }"), "still.toml");
+  const Scene stepped = parse_scene(cube_scene(kCaption, "still = { steps = true, step = \"on\", " + poses + ", step = \"half\" }] }"), "still.toml");
+  REQUIRE(stepped.figure.still.finals.size() == 1);
+  CHECK(stepped.figure.still.finals[0].mark.step);
+  CHECK(stepped.figure.still.finals[0].mark.step_words == "on");
+  CHECK_FALSE(stepped.overlays[0].still.step);  // the first ghost: no pose before it
+  CHECK(stepped.overlays[1].still.step_words == "half");
+  FrameRenderer a(plain, 1), b(stepped, 1);
+  const Image without = a.render_still(), with = b.render_still();
+  // Where the two differ: only in the gaps between the poses (a cube is 68 px wide), near the
+  // row's middle, and in each gap.
+  int left = 0, right = 0, elsewhere = 0;
+  for (int y = 0; y < 320 - 60; ++y)
+    for (int x = 0; x < with.width; ++x) {
+      if (!differs(without, with, x, y)) continue;
+      if (y > 60 && y < 140 && x > 131 && x < 206) ++left;
+      else if (y > 60 && y < 140 && x > 274 && x < 348) ++right;
+      else ++elsewhere;
+    }
+  CHECK(left > 60);
+  CHECK(right > 60);
+  CHECK(elsewhere == 0);
+  b.draw_still();
+  const TextRecord *half = text_of(b.texts(), "half"), *on = text_of(b.texts(), "on");
+  REQUIRE(half);
+  REQUIRE(on);
+  CHECK((half->x0 + half->x1) / 2 == Approx(168).margin(25));  // over the first gap
+  CHECK((on->x0 + on->x1) / 2 == Approx(311).margin(25));      // over the second
+  CHECK(b.text_problems().empty());
+  // The frames are as they were.
+  CHECK(a.render(2).rgba == b.render(2).rgba);
+}
+
 TEST_CASE("still: a composed still's keys, and the bad ones said where and what", "[scenes][load][still][errors]") {
   const Scene s = parse_scene(cube_scene("still = { at = 0.5, ghosts = [0, { t = 0.25, shift = [-2, 0, 0] }], opacity = 0.5, caption = \"two moments\" }"), "good.toml");
   CHECK(s.figure.poster == 0.5);
@@ -195,14 +232,25 @@ TEST_CASE("still: a composed still's keys, and the bad ones said where and what"
       {cube_scene("still = { ghosts = 0.5 }"), "figure.still.ghosts must be an array of times"},
       {cube_scene("still = { ghosts = [{ shift = [1, 0, 0] }] }"), "figure.still.ghosts[0] needs t (a moment of the animation) or rotation"},
       {cube_scene("still = { ghosts = [{ rotation = { axis = [1, 0, 0], angle = 30 } }] }"), "figure.still.ghosts[0].rotation poses one object"},
-      {cube_scene("still = { ghosts = [0], shift = [1, 0, 0] }"), "unknown key figure.still.shift (expected at, ghosts, caption, objects, opacity, numbers)"},
+      {cube_scene("still = { ghosts = [0], shift = [1, 0, 0] }"), "unknown key figure.still.shift (expected at, ghosts, caption, objects, opacity, numbers, steps)"},
       {cube_scene("poster = 0.5\nstill = { at = 0.5 }"), "figure.poster and figure.still.at both choose the still's moment: give one"},
       {cube_scene("still = { ghosts = [0] }"), "layout.caption prints the frame's moment ({t} or {frame}), but the still shows several at once: give figure.still.caption"},
       {cube_scene(kCaption, "still = { turns = true }"), "object.cube.still.ghosts is required"},
       {cube_scene(kCaption, "still = { ghosts = [0], color = \"#ff0000\" }"), "object.cube.still.color colours the turn's arrow to the final pose: it needs turns = true"},
       {cube_scene(kCaption, "still = { ghosts = [{ t = 0, color = \"#ff0000\" }] }"), "object.cube.still.ghosts[0].color colours the arrow of the turn to this ghost: it needs turns = true"},
       {cube_scene(kCaption, "still = { ghosts = [{ rotation = { quat = [0, 0, 0, 0] } }] }"), "object.cube.still.ghosts[0].rotation.quat is the zero quaternion"},
-      {cube_scene(kCaption, "still = { ghosts = [0], objects = [\"cube\"] }"), "unknown key object.cube.still.objects (expected ghosts, opacity, numbers, turns, color)"},
+      {cube_scene(kCaption, "still = { ghosts = [0], objects = [\"cube\"] }"), "unknown key object.cube.still.objects (expected ghosts, opacity, numbers, turns, color, steps, step)"},
+      {cube_scene(kCaption, "still = { ghosts = [0, { t = 0.5, step = \"on\" }] }"), "object.cube.still.ghosts[1].step writes words on the arrow of the step to this ghost: it needs steps = true"},
+      {cube_scene(kCaption, "still = { steps = true, ghosts = [{ t = 0, step = \"on\" }] }"), "object.cube.still.ghosts[0].step: the first ghost has no pose before it"},
+      {cube_scene(kCaption, "still = { steps = true, ghosts = [0, { t = 0.5, step = \"\" }] }"), "object.cube.still.ghosts[1].step is empty"},
+      {cube_scene(kCaption, "still = { ghosts = [0], step = \"on\" }"), "object.cube.still.step writes words on the arrow of the step to the solid pose: it needs steps = true"},
+      {cube_scene(kCaption, "still = { steps = true, ghosts = [0], step = \"{angle:wheel}\" }"), "object.cube.still.step: {angle:wheel}: no object is named \"wheel\""},
+      {cube_scene("still = { steps = true, caption = \"one pose\" }"), "figure.still.steps: a still without ghosts has one pose, so no step between poses"},
+      {cube_scene(kCaption, "still = { ghosts = [0, { t = 0.5, shift = [1, 0, 0] }, { t = 0.5, shift = [1, 0, 0] }] }"), "object.cube.still.ghosts[2] is ghosts[1] again: the same moment in the same place"},
+      {cube_scene(kCaption, "still = { ghosts = [{ t = 0, shift = [-2, 0] }] }"), "object.cube.still.ghosts: a shift of [x, y] is for a plane; cube is in a view: give [x, y, z]"},
+      {cube_scene("still = { ghosts = [0], objects = [\"cube\", \"cube\"], caption = \"x\" }"), "figure.still.objects names cube twice"},
+      {cube_scene("still = { ghosts = [0], objects = [\"cube\"], caption = \"x\" }", "still = { ghosts = [0.5] }"), "figure.still.objects: cube has a still of its own"},
+      {cube_scene("still = { ghosts = [0], objects = [\"post\"], caption = \"x\" }", "", "[[object]]\nname = \"post\"\nshape = \"cube\"\n"), "figure.still.objects: post does not move along the timeline"},
       {cube_scene("still = { ghosts = [0.5], caption = \"{angle:wheel}\" }"), "figure.still.caption: {angle:wheel}: no object is named \"wheel\""},
       {"[figure]\ntitle = \"x\"\nstill = { caption = \"poses\" }\n", "bad.toml:3:21: figure.still.caption takes the place of layout.caption, which the scene does not give: give both"},
       {"[[panel]]\nname = \"v\"\nstill_camera = { fit = true }\n", "panel[0].still_camera.fit: the still's camera is placed by hand"},
