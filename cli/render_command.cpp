@@ -76,7 +76,7 @@ sequence::RenderRequest request_of(const RenderOptions& o) {
 void print_summary(const RenderOptions& o, const sequence::RenderResult& s) {
   if (!o.still.empty()) {
     std::cout << "wrote " << printable(o.still) << " (frame " << s.first << " of " << printable(s.scene_name) << ", " << s.width << "x" << s.height
-              << ")\n";
+              << (s.uncomposed ? "; its poster frame as it is: the scene has no [figure] still or object still to compose" : "") << ")\n";
     return;
   }
   char line[160];  // the numbers; the names go whole, however long

@@ -245,6 +245,7 @@ RenderResult render_still(const RenderRequest& r, const scenes::Scene& scene, sc
   RenderResult result;
   result.scene_name = scene.name, result.width = scene.width, result.height = scene.height, result.fps = scene.fps;
   result.first = f, result.end = f + 1, result.rendered = 1, result.render_s = seconds(Clock::now() - t0);
+  result.uncomposed = r.composed && !scene.figure.still.composed;
   return result;
 }
 

@@ -94,6 +94,7 @@ struct RenderResult {
   int rendered = 0;                    // frames written by this job
   int resumed = 0;                     // frames kept, their files holding the recorded pixels
   int encoders = 0;
+  bool uncomposed = false;             // --composed, but the scene composes no still: its poster frame as it is
   struct Video {
     std::filesystem::path file;
     int frames = 0;   // it holds (a GIF above 50 frames/s: fewer, evenly spread)

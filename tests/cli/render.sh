@@ -84,6 +84,9 @@ stills() {
   run 64 "--composed writes the figure's still, at its own frame; --frame chooses another: give one" -- "$K" render "$fig" --still c.png --composed --frame 3
   run 64 "--composed is the figure's still: it needs --still FILE.png" -- "$K" render "$fig" --out o --composed
   [[ ! -e c.png && ! -e o ]] || fail "a refused --composed wrote something"
+  # A scene that composes nothing: its poster frame, and the line says so.
+  out=$("$K" render "$SCENE" --size 780x280 --samples 1 --still plain.png --composed) || fail "--composed of a scene without a still"
+  [[ $out == *"its poster frame as it is: the scene has no [figure] still"* ]] || fail "--composed without a still said nothing: $out"
 }
 
 # --resume redoes exactly what is missing or wrong, and a killed render loses nothing.
