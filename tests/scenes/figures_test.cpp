@@ -354,3 +354,33 @@ TEST_CASE("figures: Fig 11a-c's matrices, as drawn, multiply as quaternions do",
   }
   CHECK(read_quaternion(text_starting(s, "L(q_{1}) q_{2} =").substr(std::string("L(q_{1}) q_{2} = ").size())) == hamilton_5e({1, 2, 3, 4}, {5, 6, 7, 8}));
 }
+
+TEST_CASE("figures: 01's fans — level, the swing turns the wind, tilted 90° the wind stays up: swing and spin about one axis", "[figures][fan]") {
+  const Scene s = load_scene(kTutorial / "intro1-fan-gimbal-lock.toml");
+  // The still's two moments for both fans: its ghost's (①) and its own (②).
+  std::vector<double> moments;
+  for (const Overlay& ov : s.overlays)
+    if (ov.kind == OverlayKind::Ghost && ov.still.only && ov.object == object(s, "swing-level")) moments.push_back(ov.when);
+  REQUIRE(moments.size() == 1);
+  moments.push_back(s.figure.poster);
+  const Vec3d up{0, 1, 0}, blades{0, 0, 1};  // the swing's axis (the stand), the blades' own (the wind)
+  const auto axis_of = [&](const std::string& name, double t) { return rotate(world_orientation(s, object(s, name), t), blades); };
+  const auto apart = [](Vec3d a, Vec3d b) { return degrees(std::acos(std::clamp(dot(a, b), -1.0, 1.0))); };
+  // Level: the wind stays horizontal and swings 70° across, right at ① and left at ②.
+  for (double t : moments) CHECK(std::abs(dot(axis_of("hub-level", t), up)) < 1e-9);
+  CHECK(apart(axis_of("hub-level", moments[0]), axis_of("hub-level", moments[1])) == Approx(70).margin(1e-6));
+  CHECK(axis_of("hub-level", moments[0]).x > 0.5);
+  CHECK(axis_of("hub-level", moments[1]).x < -0.5);
+  // Tilted: the same swing (its pointer turns the 70°), yet the wind is straight up at both,
+  // and from the tilt's end on the blades spin about the swing's own axis.
+  CHECK(apart(axis_of("swing-tilted", moments[0]), axis_of("swing-tilted", moments[1])) == Approx(70).margin(1e-6));
+  for (double t : moments) CHECK(dot(axis_of("hub-tilted", t), up) == Approx(1).margin(1e-9));
+  for (int i = 0; i <= 70; ++i) CHECK(dot(axis_of("hub-tilted", 0.3 + i * 0.01), up) == Approx(1).margin(1e-9));
+  // The text's tilt, −90° about X (right-handed), is the article's 90° up: +Z to +Y, not to −Y.
+  const Quatd tilt = Quatd::from_axis_angle({1, 0, 0}, radians(-90.0));
+  CHECK(std::abs(dot(world_orientation(s, object(s, "tilt-tilted"), 1), world_orientation(s, object(s, "swing-tilted"), 1) * tilt)) == Approx(1).margin(1e-12));
+  CHECK(expand_placeholders("{euler:hub-tilted:intrinsic-YXZ:.0}", s, 70).find("\xe2\x88\x92" "90\\circ") != std::string::npos);
+  // The gimbal is the tilted fan's, at every frame: its rings turn by that fan's angles.
+  for (int i = 0; i <= 100; ++i)
+    CHECK(std::abs(dot(world_orientation(s, object(s, "g-hub"), i * 0.01), world_orientation(s, object(s, "hub-tilted"), i * 0.01))) == Approx(1).margin(1e-12));
+}
