@@ -375,7 +375,11 @@ TEST_CASE("figures: 01's fans — level, the swing turns the wind, tilted 90° t
   // and from the tilt's end on the blades spin about the swing's own axis.
   CHECK(apart(axis_of("swing-tilted", moments[0]), axis_of("swing-tilted", moments[1])) == Approx(70).margin(1e-6));
   for (double t : moments) CHECK(dot(axis_of("hub-tilted", t), up) == Approx(1).margin(1e-9));
-  for (int i = 0; i <= 70; ++i) CHECK(dot(axis_of("hub-tilted", 0.3 + i * 0.01), up) == Approx(1).margin(1e-9));
+  const auto tilt_track = std::find_if(s.tracks.begin(), s.tracks.end(), [](const Track& k) { return k.name == "tilt"; });
+  REQUIRE(tilt_track != s.tracks.end());
+  const double tilted = tilt_track->keys.at(1).t;  // the tilt's end
+  CHECK(tilted < moments[0]);
+  for (int i = 0; i <= 100; ++i) CHECK(dot(axis_of("hub-tilted", tilted + (1 - tilted) * i * 0.01), up) == Approx(1).margin(1e-9));
   // The text's tilt, −90° about X (right-handed), is the article's 90° up: +Z to +Y, not to −Y.
   const Quatd tilt = Quatd::from_axis_angle({1, 0, 0}, radians(-90.0));
   CHECK(std::abs(dot(world_orientation(s, object(s, "tilt-tilted"), 1), world_orientation(s, object(s, "swing-tilted"), 1) * tilt)) == Approx(1).margin(1e-12));
