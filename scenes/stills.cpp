@@ -272,7 +272,9 @@ void FrameRenderer::Impl::draw_still_pose(Canvas& canvas, const StillPose& pose,
     Vec3d away{0, 0, 0};
     for (const Vec3d& o : others) away = away + (centre - o);
     const Quatd now = pose.ghost ? pose_orientation(int(pose.ghost - scene.overlays.data()), pose.object) : world_orientation(scene, pose.object, scene.time(frame));
+    canvas.set_owner({"still turns", "arc", {}});  // a mark the still's words keep off
     draw_turn(canvas, view_of(panel), centre, pose_orientation(mark.before, pose.object), now, pose_reach(pose.object, world), mark.turn_color, away);
+    canvas.clear_owner();
   }
   if (mark.step && mark.before >= 0) draw_step(canvas, pose, world, frame, words);
   if (words && mark.number > 0) {
