@@ -690,13 +690,13 @@ void check_overlay_keys(Fields& f, const toml::table& t, OverlayKind kind) {
       {OverlayKind::Arrow, {"arrow", {"from", "to", "from_onto", "to_onto", "dash", "width", "on_top", "hidden", "inside", "quaternion"}}},
       {OverlayKind::Line, {"line", {"from", "to", "from_onto", "to_onto", "dash", "width", "on_top", "hidden", "inside", "quaternion", "marks", "dot"}}},
       {OverlayKind::Point, {"point", {"point", "point_onto", "dot", "on_top", "hidden", "quaternion", "t", "map"}}},
-      {OverlayKind::Arc, {"arc", {"from", "to", "radius", "dash", "width", "on_top", "hidden"}}},
+      {OverlayKind::Arc, {"arc", {"from", "to", "radius", "dash", "width", "on_top", "hidden", "long"}}},
       {OverlayKind::Gimbal, {"gimbal", {"convention", "radius", "width", "hidden", "angles"}}},
       {OverlayKind::Ghost, {"ghost", {"t", "shift"}}},
       {OverlayKind::Label, {"label", {"point", "point_onto", "text", "size", "align", "offset", "halo", "on_top", "hidden", "quaternion", "t", "for"}}},
       {OverlayKind::Text, {"text", {"text", "at", "size", "align", "halo", "for"}}},
   };
-  static const std::set<std::string> kCommon = {"kind", "name", "panel", "object", "color", "opacity", "key"};
+  static const std::set<std::string> kCommon = {"kind", "name", "panel", "object", "color", "opacity", "key", "show"};
   const auto& [kind_name, own] = kKeys.at(kind);
   for (auto&& [k, v] : t) {
     const std::string key(k.str());
@@ -1345,7 +1345,7 @@ if (const toml::node* n = f.get("track")) {
 void SceneReader::read_overlay(const toml::table& t) {
   Fields f(t, "overlay[" + std::to_string(s.overlays.size()) + "]", file);
   f.expect({"kind", "name", "for", "panel", "object", "point", "from", "to", "length", "radius", "convention", "color", "width", "opacity",
-            "on_top", "text", "at", "size", "align", "samples", "dash", "dot", "offset", "point_onto", "from_onto", "to_onto", "halo", "hidden", "inside", "quaternion", "marks", "spokes", "head", "t", "shift", "tail", "key", "map"});
+            "on_top", "text", "at", "size", "align", "samples", "dash", "dot", "offset", "point_onto", "from_onto", "to_onto", "halo", "hidden", "inside", "quaternion", "marks", "spokes", "head", "t", "shift", "tail", "key", "map", "show", "long"});
   Overlay ov;
   ov.at_source = where(t.source(), file);
   ov.kind = f.choice("kind", OverlayKind::Text,
@@ -1354,6 +1354,10 @@ void SceneReader::read_overlay(const toml::table& t) {
                       {"gimbal", OverlayKind::Gimbal}, {"ghost", OverlayKind::Ghost}});
   if (!f.has("kind")) f.fail_here(f.path() + ".kind is required: trail, axes, arrow, line, point, arc, gimbal, ghost, label or text");
   ov.panel = f.has("panel") ? find_panel(f) : (ov.kind == OverlayKind::Text ? -1 : 0);
+  ov.show = f.choice("show", Overlay::Show::Both, {{"both", Overlay::Show::Both}, {"still", Overlay::Show::Still}, {"frames", Overlay::Show::Frames}});
+  if (ov.kind == OverlayKind::Ghost && ov.show != Overlay::Show::Both)
+    f.fail(*f.get("show"), f.name("show") + ": a ghost overlay is the frames' own; a composed still's ghosts are given in its still table");
+  ov.long_way = f.boolean("long", false);
   if (const toml::node* n = f.get("object")) {
     const std::string name = f.string(*n, "object");
     const auto it = object_index.find(name);
@@ -1524,6 +1528,9 @@ void SceneReader::read_stills() {
   for (const ObjectStill& o : object_stills) read_still(*o.table, o.path, o.object);
   if (!s.figure.still.caption.empty() && s.caption.empty())  // the strip is laid out for the frames, which have none
     throw SceneError(s.figure.still.caption_at + ": figure.still.caption takes the place of layout.caption, which the scene does not give: give both");
+  for (std::size_t i = 0; i < s.overlays.size(); ++i)
+    if (s.overlays[i].show != Overlay::Show::Both && !s.figure.still.composed)
+      throw SceneError(s.overlays[i].at_source + ": overlay[" + std::to_string(i) + "].show: the scene composes no still ([figure] still or an object's still), so there is no still to tell from its frames");
   if (!s.figure.still.composed || !s.figure.still.caption.empty()) return;
   try {
     if (tells_the_moment(s.caption, s))

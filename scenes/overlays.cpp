@@ -81,7 +81,13 @@ const std::vector<std::pair<double, Vec3f>>& FrameRenderer::Impl::trail_path(con
   return path;
 }
 
+// Is the overlay drawn on what is being drawn now: a frame, or the composed still?
+bool FrameRenderer::Impl::shown(const Overlay& ov) const {
+  return ov.show == Overlay::Show::Both || (ov.show == Overlay::Show::Still) == composing;
+}
+
 void FrameRenderer::Impl::draw_overlay(Canvas& canvas, const Overlay& source, int frame, const std::vector<Mat4d>& world, std::optional<double> at) {
+  if (!shown(source)) return;
   std::optional<Overlay> resized;  // only at another scale: at 1 the scene's own overlay is drawn, uncopied
   if (scene.pixel_scale != 1) resized = scaled(source);
   const Overlay& ov = resized ? *resized : source;
@@ -180,8 +186,16 @@ void FrameRenderer::Impl::draw_overlay(Canvas& canvas, const Overlay& source, in
     case OverlayKind::Arc: {
       // From direction `from` to direction `to` (in the object's frame) around its origin.
       const Vec3d origin = transform_point(frame_of, {0, 0, 0});
-      arc_3d(canvas, view, to_f(origin), to_f(transform_point(frame_of, ov.from) - origin), to_f(transform_point(frame_of, ov.to) - origin),
-             float(ov.radius), mark, 12);
+      const Vec3d from = transform_point(frame_of, ov.from) - origin, to = transform_point(frame_of, ov.to) - origin;
+      if (!ov.long_way) {
+        arc_3d(canvas, view, to_f(origin), to_f(from), to_f(to), float(ov.radius), mark, 12);
+        break;
+      }
+      // The long way: the shorter arcs to the far side's middle, the opposite of the short
+      // way's, and from there on (the loader refuses directions that are opposite or the same).
+      const Vec3d middle = -(normalize(from) + normalize(to));
+      arc_3d(canvas, view, to_f(origin), to_f(from), to_f(middle), float(ov.radius), mark, 0);
+      arc_3d(canvas, view, to_f(origin), to_f(middle), to_f(to), float(ov.radius), mark, 12);
       break;
     }
     case OverlayKind::Gimbal: {
@@ -295,7 +309,8 @@ void FrameRenderer::Impl::draw_plane_overlay(Canvas& canvas, const Overlay& ov, 
       // Around the object's origin, from direction `from` to `to` the shorter way, with a head.
       const Vec2f o = at({0, 0, 0}), a = at(ov.from) - o, b = at(ov.to) - o;
       const float a0 = std::atan2(-a.y, a.x);  // canvas y is down: counter-clockwise as seen
-      const float turn = std::remainder(std::atan2(-b.y, b.x) - a0, 2 * pi<float>);
+      float turn = std::remainder(std::atan2(-b.y, b.x) - a0, 2 * pi<float>);
+      if (ov.long_way) turn -= std::copysign(2 * pi<float>, turn);  // the other way round
       arc_2d(canvas, o, float(ov.radius) * f.scale(), a0, a0 + turn, ov.stroke, head);
       break;
     }
@@ -342,7 +357,7 @@ void FrameRenderer::Impl::draw_keys(Canvas& canvas, int frame) {
   for (std::size_t p = 0; p < scene.panels.size(); ++p) {
     std::vector<KeyEntry> entries;
     for (const Overlay& source : scene.overlays) {
-      if (source.key.empty() || source.panel != int(p)) continue;
+      if (source.key.empty() || source.panel != int(p) || !shown(source)) continue;
       const Overlay ov = scaled(source);
       const bool dots = ov.kind == OverlayKind::Point || (ov.kind == OverlayKind::Trail && ov.dots);
       entries.push_back({expand_placeholders(ov.key, scene, frame), ov.stroke, dots || ov.marks > 0 ? ov.dot : 0.0f, !dots});

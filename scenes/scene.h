@@ -215,6 +215,11 @@ struct Overlay {
   bool interpolated = false;
   Stroke stroke = solid_stroke(3, {0.1f, 0.3f, 0.8f});
   bool on_top = false;    // drawn over the scene instead of depth-tested
+  // Where it is drawn: on every frame and the still (Both), on the composed still alone (Still:
+  // what only a still of several moments needs, such as the long way of Fig 10's −q), or on
+  // the animation's frames alone (Frames: what the still draws otherwise).
+  enum class Show : std::uint8_t { Both, Still, Frames } show = Show::Both;
+  bool long_way = false;  // Arc: the other way round, past 180°
   Hidden hidden = Hidden::Dashed;  // depth-tested: what shows of the part behind the scene
   Inside inside = Inside::AsHidden;  // Axes, Arrow, Line, depth-tested: the part inside a solid (default: Scene::inside)
   // In a plane, with an object: its orientation quaternion as a point of the plane of 1 and

@@ -129,6 +129,7 @@ struct FrameRenderer::Impl {
   std::vector<Solid> solids_in(std::size_t panel, const std::vector<Mat4d>& world) const;
   std::string mark_name(const Overlay& ov) const;
   void draw_axis_letters(Canvas& canvas);
+  bool shown(const Overlay& ov) const;
   void draw_label(Canvas& canvas, std::size_t panel, Vec2f anchor, const std::string& words, const TextStyle& style, Vec2f offset);
   Frame2D plane_frame(std::size_t p) const;
   // stills.cpp

@@ -198,6 +198,41 @@ TEST_CASE("still: steps are arrows from each pose to the next, between them, wit
   CHECK(a.render(2).rgba == b.render(2).rgba);
 }
 
+TEST_CASE("still: an overlay shown on the still alone, or on the frames alone", "[scenes][still]") {
+  // A red line drawn only on the still, a blue one only on the frames: each where it is asked.
+  const std::string lines = "[[overlay]]\nkind = \"line\"\nshow = \"still\"\nfrom = [-4, 1.5, 0]\nto = [-1, 1.5, 0]\nwidth = 4\ncolor = [1, 0, 0]\non_top = true\n"
+                            "[[overlay]]\nkind = \"line\"\nshow = \"frames\"\nfrom = [-4, -1.5, 0]\nto = [-1, -1.5, 0]\nwidth = 4\ncolor = [0, 0, 1]\non_top = true\n";
+  const Scene s = parse_scene(cube_scene(kCaption, "still = { numbers = false, ghosts = [{ t = 0, shift = [-3, 0, 0] }] }", lines), "still.toml");
+  FrameRenderer renderer(s, 1);
+  const auto blue = [](const Vec3f& c) { return c.z > 0.8f && c.z - c.x > 0.5f && c.z - c.y > 0.5f; };
+  const Image frame = renderer.render(s.frames - 1), still = renderer.render_still();
+  CHECK(test::find(frame, red).count == 0);
+  CHECK(test::find(still, red).count > 100);
+  CHECK(test::find(frame, blue).count > 100);
+  CHECK(test::find(still, blue).count == 0);
+}
+
+TEST_CASE("still: an arc the long way round goes past 180°, through the side the short way leaves out", "[scenes][overlays]") {
+  // From +X to +Y round the origin: the short way through (1, 1), the long way through (−1, −1).
+  const std::string arc = "[[overlay]]\nkind = \"arc\"\nfrom = [1, 0, 0]\nto = [0, 1, 0]\nradius = 1.5\nwidth = 4\ncolor = [1, 0, 0]\non_top = true\n";
+  std::string shorter = cube_scene("", "", arc), longer = cube_scene("", "", arc + "long = true\n");
+  for (std::string* t : {&shorter, &longer}) t->replace(t->find("target = [-2.5, 0, 0]"), 21, "target = [0, 0, 0]"), t->replace(t->find("eye = [-2.5, 0, 10]"), 19, "eye = [0, 0, 10]");
+  const Scene a = parse_scene(shorter, "short.toml"), b = parse_scene(longer, "long.toml");
+  FrameRenderer ra(a, 1), rb(b, 1);
+  const Image short_way = ra.render(0), long_way = rb.render(0);
+  // The panel's centre (240, 130) is the origin, 57 px a unit: (1, 1)/√2 · 1.5 at (300, 70), (−1, −1)/√2 · 1.5 at (180, 190).
+  const auto red_near = [&](const Image& im, int x, int y) {
+    int n = 0;
+    for (int dy = -6; dy <= 6; ++dy)
+      for (int dx = -6; dx <= 6; ++dx) n += red(test::pixel(im, x + dx, y + dy));
+    return n;
+  };
+  CHECK(red_near(short_way, 300, 70) > 5);
+  CHECK(red_near(short_way, 180, 190) == 0);
+  CHECK(red_near(long_way, 300, 70) == 0);
+  CHECK(red_near(long_way, 180, 190) > 5);
+}
+
 TEST_CASE("still: a composed still's keys, and the bad ones said where and what", "[scenes][load][still][errors]") {
   const Scene s = parse_scene(cube_scene("still = { at = 0.5, ghosts = [0, { t = 0.25, shift = [-2, 0, 0] }], opacity = 0.5, caption = \"two moments\" }"), "good.toml");
   CHECK(s.figure.poster == 0.5);
@@ -247,6 +282,9 @@ TEST_CASE("still: a composed still's keys, and the bad ones said where and what"
       {cube_scene(kCaption, "still = { steps = true, ghosts = [0], step = \"{angle:wheel}\" }"), "object.cube.still.step: {angle:wheel}: no object is named \"wheel\""},
       {cube_scene("still = { steps = true, caption = \"one pose\" }"), "figure.still.steps: a still without ghosts has one pose, so no step between poses"},
       {cube_scene(kCaption, "still = { ghosts = [0, { t = 0.5, shift = [1, 0, 0] }, { t = 0.5, shift = [1, 0, 0] }] }"), "object.cube.still.ghosts[2] is ghosts[1] again: the same moment in the same place"},
+      {cube_scene("", "", "[[overlay]]\nkind = \"line\"\nshow = \"still\"\n"), "overlay[0].show: the scene composes no still"},
+      {cube_scene(kCaption, "still = { ghosts = [0] }", "[[overlay]]\nkind = \"ghost\"\nobject = \"cube\"\nshow = \"frames\"\n"), "a ghost overlay is the frames' own"},
+      {cube_scene(kCaption, "", "[[overlay]]\nkind = \"line\"\nshow = \"never\"\n"), "overlay[0].show"},
       {cube_scene(kCaption, "still = { ghosts = [{ t = 0, shift = [-2, 0] }] }"), "object.cube.still.ghosts: a shift of [x, y] is for a plane; cube is in a view: give [x, y, z]"},
       {cube_scene("still = { ghosts = [0], objects = [\"cube\", \"cube\"], caption = \"x\" }"), "figure.still.objects names cube twice"},
       {cube_scene("still = { ghosts = [0], objects = [\"cube\"], caption = \"x\" }", "still = { ghosts = [0.5] }"), "figure.still.objects: cube has a still of its own"},
