@@ -409,12 +409,20 @@ void axes_3d(Canvas& canvas, const View& view, const Typesetter& text, const Vec
     m.hidden_dash = hidden_dash;
     m.solids = solids, m.pierce_dot = 1.5f * px + 0.6f * width;
     const Vec3f axis = rotate(frame, unit_of(Axis(k)));
-    arrow_3d(canvas, view, origin, origin + axis * length, m, 4 * width + 6 * px);
     const auto o = view.project(origin), tip = view.project(origin + axis * length);
+    // An axis that points at the eye (within 25°) is a stub of an arrow on the screen, read as
+    // an arrow across it: it is drawn as the sign for "towards you", ⊙, where its tip lands.
+    const bool at_eye = o && tip && dot(axis, normalize(view.camera.eye - origin)) > 0.906f;
+    if (!at_eye) arrow_3d(canvas, view, origin, origin + axis * length, m, 4 * width + 6 * px);
     if (!o || !tip) continue;
-    const Vec2f d = normalize(tip->canvas - o->canvas), side{-d.y, d.x};
+    if (at_eye) {
+      const float r = 3 * width + 4 * px;
+      canvas.stroke(circle_polygon(tip->canvas, r), solid_stroke(std::max(1.5f * px, width * 0.8f), colors[k]), true);
+      canvas.fill_circle(tip->canvas, 0.3f * r, {colors[k], 1});
+    }
+    const Vec2f d = at_eye ? Vec2f{0.7071f, 0.7071f} : normalize(tip->canvas - o->canvas), side{-d.y, d.x};
     const Stroke tick = solid_stroke(std::max(1.0f, width * 0.6f), colors[k], 1, Cap::Butt);
-    for (int i = 1; i < ticks; ++i) {  // ticks across the axis, in screen space
+    for (int i = 1; i < ticks && !at_eye; ++i) {  // ticks across the axis, in screen space
       const auto p = view.project(origin + axis * (length * float(i) / float(ticks)));
       if (!p) continue;
       const Vec2f seg[2] = {p->canvas - side * (width + 2 * px), p->canvas + side * (width + 2 * px)};
@@ -426,7 +434,7 @@ void axes_3d(Canvas& canvas, const View& view, const Typesetter& text, const Vec
     s.halign = HAlign::Center, s.valign = VAlign::Middle;
     s.halo = 2 * px + 0.5f * width, s.halo_color = {1, 1, 1};  // legible over a face of its own colour
     // Beyond the tip, or where the layout finds room when that is taken or cut (layout.h).
-    const LabelRequest letter{names[k], s, tip->canvas + d * (s.size * 0.9f), {0, 0}};
+    const LabelRequest letter{names[k], s, tip->canvas + d * (s.size * 0.9f + (at_eye ? 3 * width + 4 * px : 0)), {0, 0}};
     if (letters) letters->push_back(letter);
     else draw_placed_label(canvas, text, letter, place_label(canvas, text, letter, {1, 1, 1}));
   }

@@ -512,6 +512,44 @@ on_top = true
   CHECK(reach(2) == Approx(2 * reach(1)).epsilon(0.03));
 }
 
+TEST_CASE("frame: an axis pointing at the eye is drawn as ⊙ where its tip lands, not as a stub of an arrow", "[scenes][frame]") {
+  // The camera on +Z looks down the Z axis (the default camera sits off it): Z towards the eye.
+  const auto render = [](const std::string& eye) {
+    const Scene s = parse_scene(R"(
+[canvas]
+size = [200, 200]
+samples = 4
+[[panel]]
+name = "v"
+camera = { eye = )" + eye + R"(, target = [0, 0, 0], fov = 40 }
+background = [1, 1, 1]
+[[object]]
+name = "o"
+shape = "none"
+[[overlay]]
+kind = "axes"
+object = "o"
+length = 1.2
+width = 3
+on_top = true
+)", "axes.toml");
+    return FrameRenderer(s, 1).render(0);
+  };
+  const auto blue = [](const Vec3f& c) { return c.z > 0.6f && c.z - c.x > 0.35f && c.z - c.y > 0.25f; };
+  // Head on, the tip lands on the panel's centre (100, 100): a ring 13 px in radius (3 x 3 + 4)
+  // round a dot, with background between.
+  const Image head_on = render("[0, 0, 6]");
+  CHECK(blue(test::pixel(head_on, 100, 100)));
+  for (const auto& [dx, dy] : {std::pair{13, 0}, {-13, 0}, {0, 13}, {0, -13}}) {
+    CAPTURE(dx, dy);
+    CHECK(blue(test::pixel(head_on, 100 + dx, 100 + dy)));
+    CHECK_FALSE(blue(test::pixel(head_on, 100 + dx / 2, 100 + dy / 2)));
+  }
+  // Seen from aside, an arrow again: a line of blue from the centre, longer than any ring.
+  const Blob aside = find(render("[3, 2, 5]"), blue);
+  CHECK(aside.max_x - aside.min_x > 30);
+}
+
 TEST_CASE("frame: a mark's key is drawn in the corner its panel names, with the mark's own stroke", "[scenes][frame][key]") {
   const auto scene = [](const char* corner, bool keyed) {
     std::string text = std::string(R"(
