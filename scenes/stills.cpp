@@ -202,10 +202,6 @@ void FrameRenderer::Impl::draw_turn(Canvas& canvas, const View& view, const Vec3
     side = beside(-1) > beside(1) + 1 ? -1 : 1;
   }
   const Mark3D line = mark_3d(solid_stroke(px(2.5f), color ? *color : turn_color(axis)), DepthMode::Tested);
-  Mark3D shaft = line;
-  shaft.hidden_dash = px(5);  // inside the object, dashed
-  const Vec3f ends[2] = {to_f(centre - axis * (side * reach * 0.8)), to_f(centre + axis * (side * reach * 1.45))};
-  line_3d(canvas, view, ends, shaft);
   // The circle's plane: perpendicular to the axis, round the axis beyond the object's reach;
   // for an axis that points at the eye (within 30°), round the object itself, which a circle
   // beyond its end would cover (a Z turn seen from the front).
@@ -213,6 +209,10 @@ void FrameRenderer::Impl::draw_turn(Canvas& canvas, const View& view, const Vec3
   const Vec3d u = normalize(cross(helper, axis)), v = cross(axis, u);  // +90° about axis takes u to v
   const Vec3d eye{view.camera.eye.x, view.camera.eye.y, view.camera.eye.z};
   const bool facing = std::abs(dot(axis, normalize(eye - centre))) > std::cos(radians(30.0));
+  Mark3D shaft = line;
+  shaft.hidden_dash = px(5);  // inside the object, dashed
+  const Vec3f ends[2] = {to_f(centre - axis * (side * reach * 0.8)), to_f(centre + axis * (side * reach * 1.45))};
+  if (!facing) line_3d(canvas, view, ends, shaft);  // facing, the axis is a dot: the ring says it
   const Vec3d hub = facing ? centre : centre + axis * (side * reach * 1.2);
   const double r = facing ? reach * 0.95 : reach * 0.38;
   std::vector<Vec3f> arc;
