@@ -140,9 +140,18 @@ bool FrameRenderer::Impl::has_meshes(int object) const {
 // the two poses' boxes (their meshes', else their marks'), from where it leaves the one to
 // where it enters the other, a gap short of each; none where the two stand too close to fit one.
 std::optional<std::pair<Vec2f, Vec2f>> FrameRenderer::Impl::step_arrow(std::size_t panel, int object, const std::vector<Mat4d>& before,
-                                                                       const std::vector<Mat4d>& now) const {
+                                                                       const std::vector<Mat4d>& now, std::span<const Vec2f> before_turn,
+                                                                       std::span<const Vec2f> now_turn) const {
   const bool meshes = has_meshes(object);
-  const Box a = screen_box(panel, pose_points(object, before, !meshes)), b = screen_box(panel, pose_points(object, now, !meshes));
+  const auto grown = [](Box box, std::span<const Vec2f> turn) {  // the box round a pose and the arrow of its turn
+    for (const Vec2f& p : turn) {
+      const float x1 = std::max(box.x + box.w, p.x), y1 = std::max(box.y + box.h, p.y);
+      box.x = std::min(box.x, p.x), box.y = std::min(box.y, p.y), box.w = x1 - box.x, box.h = y1 - box.y;
+    }
+    return box;
+  };
+  const Box a = grown(screen_box(panel, pose_points(object, before, !meshes)), before_turn),
+            b = grown(screen_box(panel, pose_points(object, now, !meshes)), now_turn);
   if (a.w <= 0 && a.h <= 0) return std::nullopt;
   const Vec2f ca = a.centre(), cb = b.centre(), d = cb - ca;
   const float span = std::hypot(d.x, d.y);
@@ -163,7 +172,12 @@ std::optional<std::pair<Vec2f, Vec2f>> FrameRenderer::Impl::step_arrow(std::size
 void FrameRenderer::Impl::draw_step(Canvas& canvas, const StillPose& pose, const std::vector<Mat4d>& world, int frame, bool words) {
   const GhostStill& mark = *pose.mark;
   const std::size_t panel = std::size_t(scene.objects[std::size_t(pose.object)].panel);
-  const auto arrow = step_arrow(panel, pose.object, ghost_world(scene.overlays[std::size_t(mark.before)]), world);
+  const Overlay& before = scene.overlays[std::size_t(mark.before)];
+  const auto turn_of = [&](const GhostStill* m) {
+    const auto it = turn_outlines.find(m);
+    return it == turn_outlines.end() ? std::span<const Vec2f>{} : std::span<const Vec2f>(it->second);
+  };
+  const auto arrow = step_arrow(panel, pose.object, ghost_world(before), world, turn_of(&before.still), turn_of(&mark));
   if (!arrow) return;
   const Vec3f ink{0.45f, 0.48f, 0.52f};
   if (!words) {
@@ -186,10 +200,10 @@ void FrameRenderer::Impl::draw_step(Canvas& canvas, const StillPose& pose, const
 // the object's centre, and round it, beyond the object on the side of `away` (from the still's
 // other poses), three quarters of a circle with a head, the way the turn goes (right-handed
 // about the axis, whichever end the circle is at).
-void FrameRenderer::Impl::draw_turn(Canvas& canvas, const View& view, const Vec3d& centre, const Quatd& from, const Quatd& to, double reach,
-                                    const std::optional<Vec3f>& color, const Vec3d& away) {
+std::vector<Vec2f> FrameRenderer::Impl::draw_turn(Canvas& canvas, const View& view, const Vec3d& centre, const Quatd& from, const Quatd& to,
+                                                  double reach, const std::optional<Vec3f>& color, const Vec3d& away) {
   const AxisAngle<double> turn = to_axis_angle(normalize(to * conjugate(from)));
-  if (!(turn.angle > radians(0.5))) return;  // no turn to show
+  if (!(turn.angle > radians(0.5))) return {};  // no turn to show
   const Vec3d axis = turn.axis;  // the angle in [0, π]: the shorter way round
   // The end away from the other poses; where the axis runs across that way (a Z turn in a row
   // along X), the end that shows beside the object on the screen rather than over its faces.
@@ -225,6 +239,14 @@ void FrameRenderer::Impl::draw_turn(Canvas& canvas, const View& view, const Vec3
   over.depth = DepthMode::OnTop;  // beyond the object: never hidden by it
   line_3d(canvas, view, std::span<const Vec3f>(arc.data(), arc.size() - 6), over);
   arrow_3d(canvas, view, arc[arc.size() - 9], arc.back(), over, px(13));
+  // Where it went on the screen: a step's arrow keeps clear of it (step_arrow).
+  std::vector<Vec2f> outline;
+  for (const Vec3f& p : arc)
+    if (const auto q = view.project(p)) outline.push_back(q->canvas);
+  if (!facing)
+    for (const Vec3f& p : ends)
+      if (const auto q = view.project(p)) outline.push_back(q->canvas);
+  return outline;
 }
 
 // A pose's number, ❶ ❷ ❸ ...: a white digit in a small disc of `disc`, placed by the label
@@ -273,7 +295,8 @@ void FrameRenderer::Impl::draw_still_pose(Canvas& canvas, const StillPose& pose,
     for (const Vec3d& o : others) away = away + (centre - o);
     const Quatd now = pose.ghost ? pose_orientation(int(pose.ghost - scene.overlays.data()), pose.object) : world_orientation(scene, pose.object, scene.time(frame));
     canvas.set_owner({"still turns", "arc", {}});  // a mark the still's words keep off
-    draw_turn(canvas, view_of(panel), centre, pose_orientation(mark.before, pose.object), now, pose_reach(pose.object, world), mark.turn_color, away);
+    turn_outlines[&mark] = draw_turn(canvas, view_of(panel), centre, pose_orientation(mark.before, pose.object), now, pose_reach(pose.object, world),
+                                     mark.turn_color, away);
     canvas.clear_owner();
   }
   if (mark.step && mark.before >= 0) draw_step(canvas, pose, world, frame, words);
@@ -291,6 +314,7 @@ void FrameRenderer::Impl::draw_still_pose(Canvas& canvas, const StillPose& pose,
 // Every pose of the composed still: the ghosts' marks and turns, then the final poses' turns
 // (words false); or their numbers, in order (words true).
 void FrameRenderer::Impl::draw_still_poses(Canvas& canvas, int frame, bool words) {
+  if (!words) turn_outlines.clear();  // the marks' pass draws them anew
   std::vector<StillPose> poses;
   for (const Overlay& ov : scene.overlays)
     if (ov.kind == OverlayKind::Ghost && ov.still.only) poses.push_back({ov.object, &ov, &ov.still});

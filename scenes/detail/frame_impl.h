@@ -146,9 +146,11 @@ struct FrameRenderer::Impl {
   Box pose_box(std::size_t panel, int object, const std::vector<Mat4d>& world) const;
   Box screen_box(std::size_t panel, const std::vector<Vec3d>& points) const;
   bool has_meshes(int object) const;
-  std::optional<std::pair<Vec2f, Vec2f>> step_arrow(std::size_t panel, int object, const std::vector<Mat4d>& before, const std::vector<Mat4d>& now) const;
+  std::optional<std::pair<Vec2f, Vec2f>> step_arrow(std::size_t panel, int object, const std::vector<Mat4d>& before, const std::vector<Mat4d>& now,
+                                                    std::span<const Vec2f> before_turn, std::span<const Vec2f> now_turn) const;
+  std::map<const GhostStill*, std::vector<Vec2f>> turn_outlines;  // the composed still's turn arrows on the screen, by pose
   void draw_step(Canvas& canvas, const StillPose& pose, const std::vector<Mat4d>& world, int frame, bool words);
-  void draw_turn(Canvas& canvas, const View& view, const Vec3d& centre, const Quatd& from, const Quatd& to, double reach,
+  std::vector<Vec2f> draw_turn(Canvas& canvas, const View& view, const Vec3d& centre, const Quatd& from, const Quatd& to, double reach,
                  const std::optional<Vec3f>& color, const Vec3d& away);
   void draw_number(Canvas& canvas, std::size_t panel, const Box& box, int number, Vec3f disc, float side);  // side: +1 right, −1 left
   Vec3d pose_centre(const StillPose& pose, int frame) const;
