@@ -54,14 +54,15 @@ TEST_CASE("figures: Fig 13 draws the article's vectors, slerp and nlerp of p1 an
   CHECK(expected == Approx(14.93).margin(0.01));
   CHECK(stated(s, "{metric:slerp:speed_ratio:.4}") == Approx(1).margin(1e-3));
   CHECK(expand_placeholders("{theta:slerp}", s, 0) == "150\\circ");
-  // 4° apart: 1/cos²(2°), and θ is 4°.
-  CHECK(stated(s, "{metric:nlerp-small:speed_ratio:.6}") == Approx(1 / std::pow(std::cos(radians(2.0)), 2)).epsilon(1e-4));
-  CHECK(expand_placeholders("{theta:slerp-small}", s, 0) == "4\\circ");
+  // Its edge cases, a figure of their own. 4° apart: 1/cos²(2°), and θ is 4°.
+  const Scene e = load_scene(kTutorial / "fig13-slerp-edge-cases.toml");
+  CHECK(stated(e, "{metric:nlerp-small:speed_ratio:.6}") == Approx(1 / std::pow(std::cos(radians(2.0)), 2)).epsilon(1e-4));
+  CHECK(expand_placeholders("{theta:slerp-small}", e, 0) == "4\\circ");
   // 180° apart: sin θ = 0 and sinc π = 0, so the weights have no value, and kaiten's half is
   // the counter-clockwise one (through +90°, the point (0, 1)).
-  CHECK(expand_placeholders("{theta:slerp-half}", s, 0) == "180\\circ");
+  CHECK(expand_placeholders("{theta:slerp-half}", e, 0) == "180\\circ");
   CHECK(std::abs(sinc(pi<double>)) < 1e-15);
-  const Vec2d middle = wz(s, object(s, "slerp-half"), 0.5);
+  const Vec2d middle = wz(e, object(e, "slerp-half"), 0.5);
   CHECK(middle.x == Approx(0).margin(1e-9));
   CHECK(middle.y == Approx(1).margin(1e-9));
 }
