@@ -37,7 +37,10 @@ gallery() {
   [[ -z $(find g -name '.kaiten-*') ]] || fail "temporaries left"
   # An animation's still is its [figure] poster frame (default the last), the very pixels of
   # that frame; composed ([figure] still with ghosts), it is that frame with other moments.
-  "$K" diff g/fig11d-rotation-matrix.png g/fig11d-rotation-matrix/fig11d-rotation-matrix_0024.png >/dev/null || fail "11d's still is not its poster frame (t = 0.4)"
+  local last; last=$(ls g/intro2-flight-routes/intro2-flight-routes_*.png | tail -1)
+  "$K" diff g/intro2-flight-routes.png "$last" >/dev/null || fail "intro2's still is not its poster frame (the last)"
+  # Composed, fig11d's still is its poster frame (t = 0.4) with the cube before its turn beside it.
+  "$K" diff g/fig11d-rotation-matrix.png g/fig11d-rotation-matrix/fig11d-rotation-matrix_0024.png >/dev/null && fail "11d's still shows no other moment"
   # A still of one moment with a caption of its own: the frame at still.at, its caption replaced.
   "$K" diff g/fig10c-e-angle-doubles.png g/fig10c-e-angle-doubles/fig10c-e-angle-doubles_0030.png >/dev/null && fail "10c's still kept its frame's t = caption"
   "$K" diff g/fig13-slerp-circle.png g/fig13-slerp-circle/fig13-slerp-circle_0024.png >/dev/null || fail "13's still is not its still.at frame (t = 0.4)"
