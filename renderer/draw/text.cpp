@@ -205,6 +205,7 @@ std::vector<Typesetter::Run> Typesetter::layout(std::string_view utf8, const Tex
         r.text += text[j] == '\\' ? symbol_at(j) : text[j];
       }
       if (j >= text.size()) throw FontError("unclosed { in text markup");
+      if (r.text.empty()) throw FontError("\\vec{} holds no letter: \\vec{v}");
       i = j;
       runs.push_back(std::move(r));
       runs.push_back({{}, style.size, 0});

@@ -41,4 +41,5 @@ TEST_CASE("text: a vector in vec markup is set in DejaVu Sans Bold, heavier and 
   CHECK_THROWS_WITH(text.measure("\\vec{r_{x}}", s), Catch::Contains("\\vec{...} holds letters and symbols only"));
   CHECK_THROWS_WITH(text.measure("\\vec{v", s), Catch::Contains("unclosed {"));
   CHECK_THROWS_WITH(text.measure("\\vec{\\nothing}", s), Catch::Contains("unknown symbol \\nothing"));
+  CHECK_THROWS_WITH(text.measure("a \\vec{} b", s), Catch::Contains("\\vec{} holds no letter"));
 }
