@@ -231,7 +231,7 @@ void add_figures_command(CLI::App& app) {
   figures->add_option("--scenes", o->scenes, "The folder of scene files")->capture_default_str();
   figures->add_option("--out", o->out, "The output folder")->capture_default_str();
   figures->add_option("--lang", o->lang, "The language of titles, labels and captions: en or ja")->capture_default_str();
-  figures->add_option("--only", o->only, "Only these figures (scene names, repeatable)")->allow_extra_args(false);
+  figures->add_option("--only", o->only, "Only these figures, by scene name: --only A B, or --only A --only B")->type_name("NAME");
   figures->add_flag("--quick", o->quick, "A preview: everything at half size");
   figures->add_flag("--print", o->print, "For print: everything at twice the size, text and lines included");
   figures->add_flag("--no-video", o->no_video, "No videos, even with ffmpeg installed");

@@ -59,6 +59,9 @@ japanese() {
   grep -q '<html lang="ja">' ja/index.html || fail "the page is not Japanese"
   grep -q '<h2>複素平面</h2>' ja/index.html || fail "the title is not Japanese"
   [[ $(grep -c '<section' ja/index.html) -eq 1 ]] || fail "--only rendered more than one"
+  # Several names after one --only, as its help says.
+  "$K" figures --scenes "$TUTORIAL" --out two --quick --no-video --quiet --only fig04-multiplication-table fig05-07-arithmetic || fail "--only A B"
+  [[ $(grep -c '<section' two/index.html) -eq 2 ]] || fail "--only A B did not render the two"
 }
 
 # The README's example of a new figure works as written, in both languages.
