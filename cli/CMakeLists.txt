@@ -1,6 +1,6 @@
 # cli/: the `kaiten` command: options in, a library call, lines out. The verbs live in a
 # library so the tests can call them.
-add_library(kaiten_cli STATIC arguments.cpp command_words.cpp quat_command.cpp bench_command.cpp diff_command.cpp verify_command.cpp sheet_command.cpp
+add_library(kaiten_cli STATIC arguments.cpp command_words.cpp compare_flags.cpp quat_command.cpp bench_command.cpp diff_command.cpp verify_command.cpp sheet_command.cpp
             render_command.cpp check_layout_command.cpp figures_command.cpp print.cpp)
 add_library(kaiten::cli ALIAS kaiten_cli)
 target_link_libraries(kaiten_cli PUBLIC kaiten::math kaiten::calc kaiten::renderer kaiten::compare kaiten::scenes kaiten::sequence CLI11::CLI11)
