@@ -152,17 +152,17 @@ std::optional<std::pair<Vec2f, Vec2f>> FrameRenderer::Impl::step_arrow(std::size
   };
   const Box a = grown(screen_box(panel, pose_points(object, before, !meshes)), before_turn),
             b = grown(screen_box(panel, pose_points(object, now, !meshes)), now_turn);
-  if (a.w <= 0 && a.h <= 0) return std::nullopt;
+  if ((a.w <= 0 && a.h <= 0) || (b.w <= 0 && b.h <= 0)) return std::nullopt;  // a pose out of sight
   const Vec2f ca = a.centre(), cb = b.centre(), d = cb - ca;
   const float span = std::hypot(d.x, d.y);
   if (!(span > 1)) return std::nullopt;
   const Vec2f u{d.x / span, d.y / span};
   // How far from a box's centre the line along u leaves it.
-  const auto exit = [&](const Box& box) {
+  const auto leave = [&](const Box& box) {
     const float tx = std::abs(u.x) > 1e-6f ? box.w / 2 / std::abs(u.x) : INFINITY, ty = std::abs(u.y) > 1e-6f ? box.h / 2 / std::abs(u.y) : INFINITY;
     return std::min(tx, ty);
   };
-  const float gap = px(8), from = exit(a) + gap, to = span - exit(b) - gap;
+  const float gap = px(8), from = leave(a) + gap, to = span - leave(b) - gap;
   if (to - from < px(30)) return std::nullopt;
   return std::pair{ca + u * from, ca + u * to};
 }
