@@ -145,6 +145,9 @@ TEST_CASE("wording: every tutorial scene uses one term per concept", "[wording][
         if (std::string(lang) == "ja") {
           INFO(s.name << " (ja): \"" << text << "\" writes a space beside Japanese");
           CHECK(space_beside_japanese(text).empty());
+          // One mark for a list: 、 throughout, never the full-width comma beside it.
+          INFO(s.name << " (ja): \"" << text << "\" lists with ， where the figures use 、");
+          CHECK(text.find("\uFF0C") == std::string::npos);
         }
         // A product is written solid, as the article writes it: ij = k and qpq̄, never "i j" or
         // "q p q̄" (q, p, q̄, q⁻¹, q_{2}, q₁ ... side by side with a space).
