@@ -99,6 +99,10 @@ void FrameRenderer::Impl::check_text() const {
   check(scene.figure.takeaway_at, "figure.takeaway", expand_placeholders(scene.figure.takeaway, scene, 0));
   for (const Overlay& ov : scene.overlays) check(ov.at_source, "overlay text", expand_placeholders(ov.text, scene, 0));
   for (const Overlay& ov : scene.overlays) check(ov.at_source, "overlay key", expand_placeholders(ov.key, scene, 0));
+  for (const Overlay& ov : scene.overlays)  // a composed still's step words, where they were written
+    if (!ov.still.step_words.empty()) check(ov.still.step_at, "a still's step", expand_placeholders(ov.still.step_words, scene, 0));
+  for (const FigureInfo::Still::Final& f : scene.figure.still.finals)
+    if (!f.mark.step_words.empty()) check(f.mark.step_at, "a still's step", expand_placeholders(f.mark.step_words, scene, 0));
   for (const Object& o : scene.objects)
     if (o.axis_cube)
       for (int k = 0; k < 6; ++k) check("", "object " + o.name + ": the axis cube's face names", axis_cube_face_name(k), false);

@@ -1475,7 +1475,7 @@ void SceneReader::read_overlay(const toml::table& t) {
     const double turn = angle_between(normalize(ov.from), normalize(ov.to));
     if (turn < 1e-6 || turn > pi<double> - 1e-6)
       f.fail_here(f.path() + ": from and to are " + (turn < 1e-6 ? "the same direction" : "opposite directions") +
-                  ", so the arc between them " + (turn < 1e-6 ? "is empty" : "has no one shorter way"));
+                  ", so the arc between them " + (turn < 1e-6 ? "is empty" : ov.long_way ? "is 180° both ways, neither the longer" : "has no one shorter way"));
   }
   if ((ov.kind == OverlayKind::Arrow || ov.kind == OverlayKind::Line) && ov.from == ov.to && ov.from_onto == ov.to_onto)
     f.fail_here(f.path() + ": from and to are the same point, so there is nothing to draw");

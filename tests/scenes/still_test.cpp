@@ -187,6 +187,11 @@ TEST_CASE("still: steps are arrows from each pose to the next, between them, wit
   CHECK(left > 60);
   CHECK(right > 60);
   CHECK(elsewhere == 0);
+  // Words a typesetter cannot set are an error of the scene where they were written, before
+  // anything is drawn.
+  const Scene bad = parse_scene(cube_scene(kCaption, "still = { steps = true, " + poses + ", step = \"ha\\u0007lf\" }] }"), "bad.toml");
+  CHECK_THAT(test::error_message<SceneError>([&] { FrameRenderer(bad, 1); }),
+             Catch::Contains("bad.toml:") && Catch::Contains("a still's step: text holds the control character U+0007"));
   b.draw_still();
   const TextRecord *half = text_of(b.texts(), "half"), *on = text_of(b.texts(), "on");
   REQUIRE(half);
@@ -285,6 +290,7 @@ TEST_CASE("still: a composed still's keys, and the bad ones said where and what"
       {cube_scene("", "", "[[overlay]]\nkind = \"line\"\nshow = \"still\"\n"), "overlay[0].show: the scene composes no still"},
       {cube_scene(kCaption, "still = { ghosts = [0] }", "[[overlay]]\nkind = \"ghost\"\nobject = \"cube\"\nshow = \"frames\"\n"), "a ghost overlay is the frames' own"},
       {cube_scene(kCaption, "", "[[overlay]]\nkind = \"line\"\nshow = \"never\"\n"), "overlay[0].show"},
+      {cube_scene(kCaption, "", "[[overlay]]\nkind = \"arc\"\nlong = true\nfrom = [1, 0, 0]\nto = [-1, 0, 0]\n"), "overlay[0]: from and to are opposite directions, so the arc between them is 180° both ways"},
       {cube_scene(kCaption, "still = { ghosts = [{ t = 0, shift = [-2, 0] }] }"), "object.cube.still.ghosts: a shift of [x, y] is for a plane; cube is in a view: give [x, y, z]"},
       {cube_scene("still = { ghosts = [0], objects = [\"cube\", \"cube\"], caption = \"x\" }"), "figure.still.objects names cube twice"},
       {cube_scene("still = { ghosts = [0], objects = [\"cube\"], caption = \"x\" }", "still = { ghosts = [0.5] }"), "figure.still.objects: cube has a still of its own"},
