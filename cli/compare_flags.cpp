@@ -9,18 +9,13 @@
 #include <limits>
 
 #include "arguments.h"
+#include "print.h"
 #include "diff_command.h"
 #include "renderer/io/errors.h"
 
 namespace kaiten::cli {
 
 namespace {
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
 
 Rect parse_rect(const std::string& text) {
   std::vector<std::string> parts;
@@ -56,7 +51,7 @@ CompareOptions CompareFlags::options(Outputs& outputs) const {
   const std::pair<const char*, double> flip_limits[] = {{"--flip-mean", flip.mean}, {"--flip-median", flip.median}, {"--flip-max", flip.max}};
   for (const auto& [name, v] : flip_limits)
     if (!(v >= 0 && v <= 1) && v != std::numeric_limits<double>::infinity())
-      throw InputError(std::string(name) + " " + num(v) + ": a FLIP error from 0 to 1");
+      throw InputError(std::string(name) + " " + short_number(v) + ": a FLIP error from 0 to 1");
   if (o.metric == Metric::Pixels && (ppd || !viewing.empty() || flip.any()))
     throw InputError(std::string(ppd || !viewing.empty() ? "--ppd and --viewing" : "--flip-mean, --flip-median and --flip-max") +
                      " belong to the FLIP metric: give --metric flip too");
@@ -66,7 +61,7 @@ CompareOptions CompareFlags::options(Outputs& outputs) const {
     throw InputError(pixel_flag + " is a threshold of the pixel metric; --metric flip judges by --flip-mean, --flip-median and --flip-max");
   if (ppd && !viewing.empty()) throw InputError("--ppd and --viewing both give the viewing distance: give one");
   if (ppd) {
-    if (!(*ppd >= 1 && *ppd <= 10000)) throw InputError("--ppd " + num(*ppd) + ": pixels per degree from 1 to 10000");
+    if (!(*ppd >= 1 && *ppd <= 10000)) throw InputError("--ppd " + short_number(*ppd) + ": pixels per degree from 1 to 10000");
     o.ppd = *ppd;
   }
   if (!viewing.empty()) {
@@ -87,7 +82,7 @@ CompareOptions CompareFlags::options(Outputs& outputs) const {
       start = comma + 1;
     }
     o.ppd = pixels_per_degree(v[0], v[1], v[2]);
-    if (o.ppd < 1 || o.ppd > 10000) throw InputError("--viewing '" + viewing + "' gives " + num(o.ppd) + " pixels per degree: from 1 to 10000");
+    if (o.ppd < 1 || o.ppd > 10000) throw InputError("--viewing '" + viewing + "' gives " + short_number(o.ppd) + " pixels per degree: from 1 to 10000");
   }
   for (const auto& r : ignore) o.ignore.push_back(parse_rect(r));
   if (!mask.empty()) {

@@ -17,11 +17,6 @@ namespace kaiten::cli {
 
 namespace {
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
 std::string percent(std::size_t n, std::size_t of) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3g", of ? 100.0 * double(n) / double(of) : 0.0);
@@ -32,28 +27,28 @@ std::string percent(std::size_t n, std::size_t of) {
 
 void print_stats(std::ostream& out, const CompareStats& s, const Thresholds& t, const std::vector<std::string>& channels) {
   if (!s.windows.empty()) out << "  " << s.windows << "\n";
-  out << "  Mean error = " << num(s.mean_error) << "\n";
-  out << "  RMS error = " << num(s.rms_error) << "\n";
-  out << "  Peak SNR = " << (std::isinf(s.psnr) ? std::string("inf") : num(s.psnr)) << "\n";
-  out << "  Max error  = " << num(s.max_error);
+  out << "  Mean error = " << short_number(s.mean_error) << "\n";
+  out << "  RMS error = " << short_number(s.rms_error) << "\n";
+  out << "  Peak SNR = " << (std::isinf(s.psnr) ? std::string("inf") : short_number(s.psnr)) << "\n";
+  out << "  Max error  = " << short_number(s.max_error);
   if (s.max_error > 0) {
     const std::string ch = s.max_c < int(channels.size()) ? channels[std::size_t(s.max_c)] : std::to_string(s.max_c);
     out << " @ (" << s.max_x << ", " << s.max_y << ", " << printable(ch) << ")  values are ";
-    for (std::size_t c = 0; c < s.max_a.size(); ++c) out << (c ? ", " : "") << num(s.max_a[c]);
+    for (std::size_t c = 0; c < s.max_a.size(); ++c) out << (c ? ", " : "") << short_number(s.max_a[c]);
     out << " vs ";
-    for (std::size_t c = 0; c < s.max_b.size(); ++c) out << (c ? ", " : "") << num(s.max_b[c]);
+    for (std::size_t c = 0; c < s.max_b.size(); ++c) out << (c ? ", " : "") << short_number(s.max_b[c]);
   }
   out << "\n";
-  out << "  " << s.warn_pixels << " pixels (" << percent(s.warn_pixels, s.pixels) << "%) over " << num(t.warn) << "\n";
-  out << "  " << s.fail_pixels << " pixels (" << percent(s.fail_pixels, s.pixels) << "%) over " << num(t.fail) << "\n";
+  out << "  " << s.warn_pixels << " pixels (" << percent(s.warn_pixels, s.pixels) << "%) over " << short_number(t.warn) << "\n";
+  out << "  " << s.fail_pixels << " pixels (" << percent(s.fail_pixels, s.pixels) << "%) over " << short_number(t.fail) << "\n";
   if (s.antialiased) out << "  " << s.antialiased << " anti-aliased edge pixels excused (--aa)\n";
   if (s.shifted) out << "  " << s.shifted << " pixels matched within the shift radius (--shift)\n";
   if (s.ignored) out << "  " << s.ignored << " pixels ignored (--ignore, --mask)\n";
   if (s.nonfinite) out << "  " << s.nonfinite << " pixels hold NaN or infinity where the other image does not\n";
   if (s.flip)
-    out << "  FLIP at " << num(s.flip_ppd) << " pixels per degree: mean " << num(s.flip->mean) << ", weighted median "
-        << num(s.flip->weighted_median) << " (quartiles " << num(s.flip->weighted_q1) << ", " << num(s.flip->weighted_q3) << "), max "
-        << num(s.flip->max) << "\n";
+    out << "  FLIP at " << short_number(s.flip_ppd) << " pixels per degree: mean " << short_number(s.flip->mean) << ", weighted median "
+        << short_number(s.flip->weighted_median) << " (quartiles " << short_number(s.flip->weighted_q1) << ", " << short_number(s.flip->weighted_q3) << "), max "
+        << short_number(s.flip->max) << "\n";
   for (const RuleOutcome& r : s.rules)
     if (r.triggered) out << "  " << to_string(r.level) << " by " << printable(r.rule + ": " + r.detail) << "\n";
 }

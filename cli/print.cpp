@@ -42,4 +42,10 @@ std::string printable(std::string_view text) {
   return out;
 }
 
+std::string short_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 }  // namespace kaiten::cli

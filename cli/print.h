@@ -15,4 +15,7 @@ namespace kaiten::cli {
 // 8-bit terminal reads 0x9b as the start of an escape sequence). Other UTF-8 is kept.
 std::string printable(std::string_view text);
 
+// A number as %g writes it (0.01, 1e-06, 255): the thresholds and errors diff and verify print.
+std::string short_number(double v);
+
 }  // namespace kaiten::cli
