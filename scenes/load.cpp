@@ -685,15 +685,15 @@ class SceneReader {
 // Each kind of mark takes its own keys: another kind's key is an error, not silently unused.
 void check_overlay_keys(Fields& f, const toml::table& t, OverlayKind kind) {
   static const std::map<OverlayKind, std::pair<const char*, std::set<std::string>>> kKeys = {
-      {OverlayKind::Trail, {"trail", {"point", "samples", "dash", "width", "on_top", "dots", "dot", "hidden", "quaternion", "spokes", "head", "tail", "map"}}},
+      {OverlayKind::Trail, {"trail", {"point", "samples", "dash", "width", "on_top", "dots", "dot", "hidden", "quaternion", "spokes", "head", "tail", "map", "shift"}}},
       {OverlayKind::Axes, {"axes", {"length", "width", "on_top", "hidden", "inside"}}},
-      {OverlayKind::Arrow, {"arrow", {"from", "to", "from_onto", "to_onto", "dash", "width", "on_top", "hidden", "inside", "quaternion"}}},
-      {OverlayKind::Line, {"line", {"from", "to", "from_onto", "to_onto", "dash", "width", "on_top", "hidden", "inside", "quaternion", "marks", "dot"}}},
-      {OverlayKind::Point, {"point", {"point", "point_onto", "dot", "on_top", "hidden", "quaternion", "t", "map"}}},
-      {OverlayKind::Arc, {"arc", {"from", "to", "radius", "dash", "width", "on_top", "hidden", "long"}}},
+      {OverlayKind::Arrow, {"arrow", {"from", "to", "from_onto", "to_onto", "dash", "width", "on_top", "hidden", "inside", "quaternion", "shift"}}},
+      {OverlayKind::Line, {"line", {"from", "to", "from_onto", "to_onto", "dash", "width", "on_top", "hidden", "inside", "quaternion", "marks", "dot", "shift"}}},
+      {OverlayKind::Point, {"point", {"point", "point_onto", "dot", "on_top", "hidden", "quaternion", "t", "map", "shift"}}},
+      {OverlayKind::Arc, {"arc", {"from", "to", "radius", "dash", "width", "on_top", "hidden", "long", "shift"}}},
       {OverlayKind::Gimbal, {"gimbal", {"convention", "radius", "width", "hidden", "angles"}}},
       {OverlayKind::Ghost, {"ghost", {"t", "shift"}}},
-      {OverlayKind::Label, {"label", {"point", "point_onto", "text", "size", "align", "offset", "halo", "on_top", "hidden", "quaternion", "t", "for"}}},
+      {OverlayKind::Label, {"label", {"point", "point_onto", "text", "size", "align", "offset", "halo", "on_top", "hidden", "quaternion", "t", "for", "shift"}}},
       {OverlayKind::Text, {"text", {"text", "at", "size", "align", "halo", "for"}}},
   };
   static const std::set<std::string> kCommon = {"kind", "name", "panel", "object", "color", "opacity", "key", "show"};

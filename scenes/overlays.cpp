@@ -76,9 +76,33 @@ const std::vector<std::pair<double, Vec3f>>& FrameRenderer::Impl::trail_path(con
   const int samples = ov.samples > 0 ? ov.samples : std::min(scene.frames, 10000);  // one a frame, up to 10,000
   for (int i = 0; i < samples; ++i) {
     const double ti = samples > 1 ? double(i) / double(samples - 1) : 0.0;
-    path.emplace_back(ti, to_f(transform_point(frame_at(ov, ti, world_matrices(scene, ti)), ov.point)));
+    path.emplace_back(ti, to_f(transform_point(frame_at(ov, ti, world_matrices(scene, ti)), ov.point) + ov.shift));
   }
   return path;
+}
+
+// The ghost drawn now that a shifted mark stands by: one of its panel with the same shift, of
+// the mark's object (or one above it) if there is one.
+const Overlay* FrameRenderer::Impl::ghost_beside(const Overlay& ov) const {
+  if (length(ov.shift) == 0) return nullptr;
+  const Overlay* beside = nullptr;
+  for (const Overlay& g : scene.overlays) {
+    if (g.kind != OverlayKind::Ghost || g.panel != ov.panel || length(g.shift - ov.shift) > 1e-9) continue;
+    if (!(g.still.only ? composing : !(composing && has_still_ghosts(g.object)))) continue;  // not drawn now
+    if (ov.object >= 0 && in_ghost(g, std::size_t(ov.object))) return &g;
+    if (!beside) beside = &g;
+  }
+  return beside;
+}
+
+View FrameRenderer::Impl::view_beside(std::size_t panel, const Overlay* ghost) {
+  View v = view_of(panel);
+  if (!ghost || !v.depth) return v;
+  const std::vector<float>& own = ghost_of(*ghost, panel, v).depth;
+  beside_depth = *v.depth;
+  for (std::size_t i = 0; i < beside_depth.size() && i < own.size(); ++i) beside_depth[i] = std::min(beside_depth[i], own[i]);
+  v.depth = &beside_depth;
+  return v;
 }
 
 // Is the overlay drawn on what is being drawn now: a frame, or the composed still?
@@ -95,7 +119,8 @@ void FrameRenderer::Impl::draw_overlay(Canvas& canvas, const Overlay& source, in
   Mark3D mark = mark_3d(ov.stroke, ov.on_top ? DepthMode::OnTop : DepthMode::Tested, ov.hidden == Hidden::Faded ? 0.2f : 0.0f);
   if (ov.hidden == Hidden::Dashed) mark.hidden_dash = px(5);
   const float hidden_dash = mark.hidden_dash;
-  const Mat4d frame_of = ov.pinned ? frame_at(ov, ov.when, world_matrices(scene, ov.when)) : frame_at(ov, t, world);
+  Mat4d frame_of = ov.pinned ? frame_at(ov, ov.when, world_matrices(scene, ov.when)) : frame_at(ov, t, world);
+  if (ov.kind != OverlayKind::Ghost) frame_of.cols[3] = frame_of.cols[3] + Vec4d{ov.shift.x, ov.shift.y, ov.shift.z, 0};  // beside its object, by a ghost
   TextStyle style;
   style.size = ov.size, style.paint = ov.stroke.paint, style.halign = ov.halign;
   if ((ov.kind == OverlayKind::Label || ov.kind == OverlayKind::Text) && ov.panel >= 0)  // a band of the panel's background round the letters
@@ -123,7 +148,7 @@ void FrameRenderer::Impl::draw_overlay(Canvas& canvas, const Overlay& source, in
     draw_plane_overlay(canvas, ov, source, frame, frame_of, style);
     return;
   }
-  const View view = view_of(std::size_t(ov.panel));
+  const View view = view_beside(std::size_t(ov.panel), carrying ? carrying : ghost_beside(source));
   // A line kept out of solids: the panel's solids where this frame has them.
   const bool pierced = !ov.on_top && ov.inside == Inside::Pierced && (ov.kind == OverlayKind::Axes || ov.kind == OverlayKind::Arrow || ov.kind == OverlayKind::Line);
   const std::vector<Solid> solids = pierced ? solids_in(std::size_t(ov.panel), world) : std::vector<Solid>{};

@@ -25,9 +25,10 @@ bool under(const Scene& scene, int object, int root) {
 }
 
 // A mark a ghost carries with its object: a stroke or a dot, not a trail (a history, not a
-// pose), nor words (a second "wind" says nothing the first does not).
+// pose), nor words (a second "wind" says nothing the first does not), nor a mark moved by a
+// shift of its own (it stands by a ghost already).
 bool carried(const Overlay& m) {
-  return m.kind == OverlayKind::Arrow || m.kind == OverlayKind::Line || m.kind == OverlayKind::Point || m.kind == OverlayKind::Arc;
+  return (m.kind == OverlayKind::Arrow || m.kind == OverlayKind::Line || m.kind == OverlayKind::Point || m.kind == OverlayKind::Arc) && length(m.shift) == 0;
 }
 
 // The colour of a turn about `axis` (world, unit): the axes' own when it is one of them, as
@@ -61,6 +62,11 @@ Quatd FrameRenderer::Impl::pose_orientation(int ghost, int object) const {
 // The marks of a ghost's object (and of the objects under it) at its pose, faded.
 void FrameRenderer::Impl::draw_ghost_marks(Canvas& canvas, const Overlay& ghost, int frame) {
   const std::vector<Mat4d> world = ghost_world(ghost);
+  carrying = &ghost;  // hidden where the ghost hides them
+  struct Done {
+    const Overlay*& c;
+    ~Done() { c = nullptr; }
+  } done{carrying};
   for (const Overlay& m : scene.overlays) {
     if (!carried(m) || m.object < 0 || !under(scene, m.object, ghost.object)) continue;
     Overlay faded = m;

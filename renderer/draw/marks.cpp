@@ -420,7 +420,7 @@ void axes_3d(Canvas& canvas, const View& view, const Typesetter& text, const Vec
       canvas.stroke(circle_polygon(tip->canvas, r), solid_stroke(std::max(1.5f * px, width * 0.8f), colors[k]), true);
       canvas.fill_circle(tip->canvas, 0.3f * r, {colors[k], 1});
     }
-    const Vec2f d = at_eye ? Vec2f{0.7071f, 0.7071f} : normalize(tip->canvas - o->canvas), side{-d.y, d.x};
+    const Vec2f d = at_eye ? Vec2f{1, 0} : normalize(tip->canvas - o->canvas), side{-d.y, d.x};
     const Stroke tick = solid_stroke(std::max(1.0f, width * 0.6f), colors[k], 1, Cap::Butt);
     for (int i = 1; i < ticks && !at_eye; ++i) {  // ticks across the axis, in screen space
       const auto p = view.project(origin + axis * (length * float(i) / float(ticks)));
@@ -434,7 +434,11 @@ void axes_3d(Canvas& canvas, const View& view, const Typesetter& text, const Vec
     s.halign = HAlign::Center, s.valign = VAlign::Middle;
     s.halo = 2 * px + 0.5f * width, s.halo_color = {1, 1, 1};  // legible over a face of its own colour
     // Beyond the tip, or where the layout finds room when that is taken or cut (layout.h).
-    const LabelRequest letter{names[k], s, tip->canvas + d * (s.size * 0.9f + (at_eye ? 3 * width + 4 * px : 0)), {0, 0}};
+    LabelRequest letter{names[k], s, tip->canvas + d * (s.size * 0.9f), {0, 0}};
+    // ⊙'s letter stands round it, right of it if there is room, over the face it comes out of if
+    // need be (its halo keeps it legible): away from it, it reads as the name of whatever mark
+    // it lands by.
+    if (at_eye) letter.anchor = tip->canvas, letter.offset = d * (s.size * 0.9f + 3 * width + 4 * px), letter.max_ink = 2, letter.ink_reach = 1;
     if (letters) letters->push_back(letter);
     else draw_placed_label(canvas, text, letter, place_label(canvas, text, letter, {1, 1, 1}));
   }

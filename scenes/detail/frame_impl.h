@@ -106,6 +106,14 @@ struct FrameRenderer::Impl {
   bool in_ghost(const Overlay& ov, std::size_t object) const;
   bool has_still_ghosts(int object) const;
   void draw_ghosts(Canvas& canvas, std::size_t p, const View& view);
+  // The ghost a mark stands by: the one whose marks are being drawn (carrying), else one of
+  // its object's drawn now with the same shift as the mark's (none: null).
+  const Overlay* carrying = nullptr;
+  const Overlay* ghost_beside(const Overlay& ov) const;
+  // A panel's view whose depth is the scene's and, nearer, that ghost's: a mark by a ghost is
+  // hidden where the ghost hides it.
+  std::vector<float> beside_depth;
+  View view_beside(std::size_t panel, const Overlay* ghost);
   // faces.cpp: the axis cubes' face names, planned before the marks and drawn after them
   std::vector<detail::FaceName> face_names;  // the frame's, between plan_face_names and draw_face_names
   void plan_face_names(const Canvas& canvas, std::size_t p, const View& view, const std::vector<Mat4d>& world);

@@ -550,6 +550,41 @@ on_top = true
   CHECK(aside.max_x - aside.min_x > 30);
 }
 
+TEST_CASE("frame: ⊙'s letter stands right beside it, over the face the axis comes out of", "[scenes][frame]") {
+  // The axes of a grey cube 2.4 wide, head on: ⊙ on its front face, which fills the space round
+  // it. The letter is not sent off the face, where it would name whatever it landed by.
+  const Scene s = parse_scene(R"(
+[canvas]
+size = [200, 200]
+samples = 1
+[[panel]]
+name = "v"
+camera = { eye = [0, 0, 6], target = [0, 0, 0], fov = 40 }
+background = [1, 1, 1]
+[[object]]
+name = "o"
+shape = "cube"
+size = 2.4
+material = { color = [0.5, 0.5, 0.5] }
+[[overlay]]
+kind = "axes"
+object = "o"
+length = 1.4
+width = 3
+on_top = true
+)", "axes.toml");
+  FrameRenderer renderer(s, 1);
+  renderer.render(0);
+  const TextRecord* z = nullptr;
+  for (const TextRecord& r : renderer.texts())
+    if (r.text == "Z") z = &r;
+  REQUIRE(z);
+  // Right of the ring (13 px in radius round the centre, 100, 100), at its height.
+  CHECK(z->x0 > 100 + 13);
+  CHECK(z->x0 < 100 + 13 + 20);
+  CHECK(std::abs((z->y0 + z->y1) / 2 - 100) < 6);
+}
+
 TEST_CASE("frame: a mark's key is drawn in the corner its panel names, with the mark's own stroke", "[scenes][frame][key]") {
   const auto scene = [](const char* corner, bool keyed) {
     std::string text = std::string(R"(

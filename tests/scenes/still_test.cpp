@@ -1,6 +1,7 @@
 // The composed still (FrameRenderer::render_still, [figure] still and an [[object]]'s still):
 // ghosts where the scene put them and nowhere else, numbered in order clear of every text, the
 // turns' arrows, the still's own caption, and the animation's frames left as they were.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -215,6 +216,36 @@ TEST_CASE("still: an overlay shown on the still alone, or on the frames alone", 
   CHECK(test::find(still, red).count > 100);
   CHECK(test::find(frame, blue).count > 100);
   CHECK(test::find(still, blue).count == 0);
+}
+
+TEST_CASE("still: a mark moved by a ghost's shift stands by that ghost, hidden where the ghost hides it", "[scenes][still][overlays]") {
+  // A red line along the cube's Y (its turn's axis) through its centre, moved as far as the
+  // ghost at t = 0: it crosses the ghost, not the cube, and its middle, inside the ghost, is
+  // hidden by the ghost's front face. The ghost does not carry it a second time.
+  const std::string line = "[[overlay]]\nkind = \"line\"\nobject = \"cube\"\nshow = \"still\"\nshift = [-3, 0, 0]\nfrom = [0, -1.5, 0]\nto = [0, 1.5, 0]\n"
+                           "width = 4\ncolor = [1, 0, 0]\nhidden = \"hidden\"\n";
+  const std::string ghost = "still = { numbers = false, ghosts = [{ t = 0, shift = [-3, 0, 0] }] }";
+  std::string unmoved_line = line;
+  unmoved_line.erase(unmoved_line.find("shift = [-3, 0, 0]\n"), 19);
+  const Scene moved_scene = parse_scene(cube_scene(kCaption, ghost, line), "moved.toml"),
+              plain_scene = parse_scene(cube_scene(kCaption, ghost, unmoved_line), "plain.toml");
+  FrameRenderer moved_renderer(moved_scene, 1), plain_renderer(plain_scene, 1);
+  const test::Blob moved = test::find(moved_renderer.render_still(), red), plain = test::find(plain_renderer.render_still(), red);
+  REQUIRE(moved.count > 50);
+  REQUIRE(plain.count > 50);
+  // Unmoved, the line is on the cube and, carried, on the ghost: two lines 3 units (171 px,
+  // 57 a unit) apart. Moved, one line, on the ghost, where the left one of those stands.
+  CHECK(plain.max_x - plain.min_x > 160);
+  CHECK(moved.max_x - moved.min_x < 8);
+  CHECK(std::abs(moved.x - (plain.min_x + 2)) < 6);
+  // The middle hidden by the ghost: the line shows above and below it only, a gap of the
+  // cube's height (1.2 of the 3 units the line spans) between.
+  const Image still = moved_renderer.render_still();
+  int middle = 0;
+  for (int y = int(moved.y) - 15; y <= int(moved.y) + 15; ++y)
+    for (int x = moved.min_x; x <= moved.max_x; ++x) middle += red(test::pixel(still, x, y));
+  CHECK(middle == 0);
+  CHECK(moved.max_y - moved.min_y > 100);
 }
 
 TEST_CASE("still: an arc the long way round goes past 180°, through the side the short way leaves out", "[scenes][overlays]") {
