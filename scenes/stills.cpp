@@ -235,10 +235,18 @@ std::vector<Vec2f> FrameRenderer::Impl::draw_turn(Canvas& canvas, const View& vi
   if (!facing) line_3d(canvas, view, ends, shaft);  // facing, the axis is a dot: the ring says it
   const Vec3d hub = facing ? centre : centre + axis * (side * reach * 1.2);
   const double r = facing ? reach * 0.95 : reach * 0.38;
+  // Its head where the circle runs across the screen: at the point nearest the eye. (A ring
+  // seen edge-on, an X turn in a row along X, has its ends on the screen's edges of the ellipse,
+  // where it runs towards the eye: a head there is foreshortened to nothing.)
+  double end = 1.5 * pi<double>;
+  if (!facing) {
+    const Vec3d to_eye = eye - hub, across = to_eye - axis * dot(to_eye, axis);
+    if (length(across) > 1e-9) end = std::atan2(dot(across, v), dot(across, u));
+  }
   std::vector<Vec3f> arc;
   const int n = 48;
   for (int i = 0; i <= n; ++i) {
-    const double a = 1.5 * pi<double> * double(i) / double(n);
+    const double a = end - 1.5 * pi<double> * double(n - i) / double(n);
     arc.push_back(to_f(hub + (u * std::cos(a) + v * std::sin(a)) * r));
   }
   Mark3D over = line;
