@@ -438,7 +438,7 @@ void axes_3d(Canvas& canvas, const View& view, const Typesetter& text, const Vec
     // ⊙'s letter stands round it, right of it if there is room, over the face it comes out of if
     // need be (its halo keeps it legible): away from it, it reads as the name of whatever mark
     // it lands by.
-    if (at_eye) letter.anchor = tip->canvas, letter.offset = d * (s.size * 0.9f + 3 * width + 4 * px), letter.max_ink = 2, letter.ink_reach = 1;
+    if (at_eye) letter.anchor = tip->canvas, letter.offset = d * (s.size * 0.9f + 3 * width + 4 * px), letter.max_ink = 2, letter.ink_reach = 1, letter.style.halo = 1.5f * px;
     if (letters) letters->push_back(letter);
     else draw_placed_label(canvas, text, letter, place_label(canvas, text, letter, {1, 1, 1}));
   }
