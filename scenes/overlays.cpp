@@ -385,7 +385,9 @@ void FrameRenderer::Impl::draw_keys(Canvas& canvas, int frame) {
       if (source.key.empty() || source.panel != int(p) || !shown(source)) continue;
       const Overlay ov = scaled(source);
       const bool dots = ov.kind == OverlayKind::Point || (ov.kind == OverlayKind::Trail && ov.dots);
-      entries.push_back({expand_placeholders(ov.key, scene, frame), ov.stroke, dots || ov.marks > 0 ? ov.dot : 0.0f, !dots});
+      KeyEntry entry{expand_placeholders(ov.key, scene, frame), ov.stroke, dots || ov.marks > 0 ? ov.dot : 0.0f, !dots};
+      entry.head = ov.kind == OverlayKind::Arrow || ov.kind == OverlayKind::Axes;  // a path stays a line: told from an arrow of its colour
+      entries.push_back(entry);
     }
     if (entries.empty()) continue;
     // At the corner the scene chose (panel.key), the same in every frame: a key that moved

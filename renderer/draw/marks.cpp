@@ -356,7 +356,9 @@ void arrow_3d(Canvas& canvas, const View& view, const Vec3f& from, const Vec3f& 
   if (mark.depth == DepthMode::Tested && view.depth)
     for (int y = cov.y0(); y < cov.y0() + cov.height(); ++y)
       for (int x = cov.x0(); x < cov.x0() + cov.width(); ++x)
-        if (!view.visible(x, y, b->depth)) cov.at(x, y) *= mark.hidden_dash > 0 ? 0.0f : mark.hidden_opacity;
+        // Hidden, the head of a dashed mark is drawn faint (a dashed head is no shape): which way
+        // the hidden part runs still shows.
+        if (!view.visible(x, y, b->depth)) cov.at(x, y) *= mark.hidden_dash > 0 ? 0.4f : mark.hidden_opacity;
   canvas.paint(cov, mark.stroke.paint);
 }
 
@@ -389,8 +391,17 @@ Vec3f arc_3d(Canvas& canvas, const View& view, const Vec3f& centre, const Vec3f&
   constexpr int kSteps = 64;
   for (int i = 0; i <= kSteps; ++i) pts.push_back(centre + slerp(a, b, float(i) / kSteps) * radius);
   if (head > 0 && pts.size() >= 3) {
-    line_3d(canvas, view, std::span(pts).first(pts.size() - 2), mark);
-    arrow_3d(canvas, view, pts[pts.size() - 3], pts.back(), mark, head);
+    // The head's base as far back along the arc as its length on the screen: an arc running
+    // away from the eye at its end would shrink the last step's head to nothing.
+    std::size_t base = pts.size() - 3;
+    if (const auto tip = view.project(pts.back()))
+      while (base > pts.size() / 2) {
+        const auto p = view.project(pts[base]);
+        if (p && length(p->canvas - tip->canvas) >= head) break;
+        --base;
+      }
+    line_3d(canvas, view, std::span(pts).first(base + 1), mark);
+    arrow_3d(canvas, view, pts[base], pts.back(), mark, head);
   } else {
     line_3d(canvas, view, pts, mark);
   }

@@ -630,6 +630,55 @@ color = [1, 0, 0]
   CHECK(top_left.text_problems().empty());
 }
 
+TEST_CASE("frame: an arrow's key sample has its head, a line's none, so the two are told apart", "[scenes][frame][key]") {
+  // A red line and a red arrow, both keyed, far down the plane: the key's two samples, one
+  // above the other in its top-left corner. The arrow's sample widens to a head at its right end.
+  const Scene s = parse_scene(R"(
+[canvas]
+size = [320, 240]
+samples = 1
+[[panel]]
+name = "p"
+kind = "plane"
+range = [-1, 1, -1, 1]
+grid = 0
+axes = false
+background = "#ffffff"
+[[overlay]]
+kind = "line"
+panel = "p"
+from = [-0.2, -0.8]
+to = [0.2, -0.8]
+width = 3
+color = [1, 0, 0]
+key = "a line"
+[[overlay]]
+kind = "arrow"
+panel = "p"
+from = [-0.2, -0.9]
+to = [0.2, -0.9]
+width = 3
+color = [1, 0, 0]
+key = "an arrow"
+)", "key.toml");
+  FrameRenderer renderer(s, 1);
+  const Image image = renderer.render(0);
+  // The tallest run of red in a column of each sample's row (rows 24 px apart from the top).
+  const auto tallest = [&](int y0, int y1) {
+    int most = 0;
+    for (int x = 0; x < 80; ++x) {
+      int n = 0;
+      for (int y = y0; y < y1; ++y) n += red(pixel(image, x, y));
+      most = std::max(most, n);
+    }
+    return most;
+  };
+  const int line = tallest(10, 34), arrow = tallest(34, 58);
+  CHECK(line > 0);
+  CHECK(line <= 4);
+  CHECK(arrow >= line + 3);
+}
+
 TEST_CASE("frame: labels keep off the marks they do not name, the same for any thread count", "[scenes][frame][marks]") {
   // A label asked onto a line it does not name, in a view: drawn off it, and the frame the same
   // bytes whether the rasterizer runs on one thread or two.
