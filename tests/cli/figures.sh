@@ -43,7 +43,7 @@ gallery() {
   "$K" diff g/fig11d-rotation-matrix.png g/fig11d-rotation-matrix/fig11d-rotation-matrix_0024.png >/dev/null && fail "11d's still shows no other moment"
   # A still of one moment with a caption of its own: the frame at still.at, its caption replaced.
   "$K" diff g/fig10c-e-angle-doubles.png g/fig10c-e-angle-doubles/fig10c-e-angle-doubles_0030.png >/dev/null && fail "10c's still kept its frame's t = caption"
-  "$K" diff g/fig13-slerp-circle.png g/fig13-slerp-circle/fig13-slerp-circle_0024.png >/dev/null || fail "13's still is not its still.at frame (t = 0.4)"
+  "$K" diff g/fig13-slerp-circle.png g/fig13-slerp-circle/fig13-slerp-circle_0054.png >/dev/null || fail "13's still is not its still.at frame (t = 0.9)"
   "$K" diff g/intro1-fan-gimbal-lock.png g/intro1-fan-gimbal-lock/intro1-fan-gimbal-lock_0070.png >/dev/null && fail "01's still is not composed: it is its poster frame (t = 0.875) alone"
   "$K" diff g/intro3-euler-vs-slerp.png g/intro3-euler-vs-slerp/intro3-euler-vs-slerp_0060.png >/dev/null && fail "02's still is not composed: it is its last frame alone"
   # --quick renders at half the scene's size (1560 x 596): the frames' PNG header says 780 x 298.
