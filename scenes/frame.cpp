@@ -98,7 +98,7 @@ void FrameRenderer::Impl::check_text() const {
   }
   check(scene.figure.takeaway_at, "figure.takeaway", expand_placeholders(scene.figure.takeaway, scene, 0));
   for (const Overlay& ov : scene.overlays) check(ov.at_source, "overlay text", expand_placeholders(ov.text, scene, 0));
-  for (const Overlay& ov : scene.overlays) check(ov.at_source, "overlay key", expand_placeholders(ov.key, scene, 0));
+  for (const Overlay& ov : scene.overlays) check(ov.key_at.empty() ? ov.at_source : ov.key_at, "overlay key", expand_placeholders(ov.key, scene, 0));
   for (const Overlay& ov : scene.overlays)  // a composed still's step words, where they were written
     if (!ov.still.step_words.empty()) check(ov.still.step_at, "a still's step", expand_placeholders(ov.still.step_words, scene, 0));
   for (const FigureInfo::Still::Final& f : scene.figure.still.finals)

@@ -623,6 +623,7 @@ class SceneReader {
     read_objects();
     if (const toml::table* t = top.table("marks")) read_marks(*t);
     for (const toml::table* t : top.tables("overlay")) read_overlay(*t);
+    check_keys();
     read_stills();
     top.done();
   }
@@ -660,6 +661,7 @@ class SceneReader {
   void read_overlay_key(Fields& f, Overlay& ov);
   void read_overlay_names(Fields& f, Overlay& ov);
   void read_stills();
+  void check_keys() const;
   void read_still(const toml::table& t, const std::string& path, int object);
   std::vector<int> moving_roots() const;
 
@@ -1496,6 +1498,7 @@ void SceneReader::read_overlay_key(Fields& f, Overlay& ov) {
     f.fail(*n, f.name("key") + ": a " + std::string(ov.kind == OverlayKind::Ghost ? "ghost" : ov.kind == OverlayKind::Label ? "label" : "text") +
                    " is not listed in a key; give it to the mark it belongs to (a trail, axes, arrow, line, point, arc or gimbal)");
   ov.key = f.text("key", "");
+  ov.key_at = where(n->source(), file);
   if (ov.key.empty()) f.fail(*n, f.name("key") + " is empty: leave it out, or say what the mark means");
   if (ov.key.size() > 200) f.fail(*n, f.name("key") + " is " + std::to_string(ov.key.size()) + " bytes; a key's line holds at most 200");
   if (ov.key.find('\n') != std::string::npos) f.fail(*n, f.name("key") + " holds a line break; a key's entry is one line");
@@ -1519,6 +1522,17 @@ std::vector<int> SceneReader::moving_roots() const {
   for (std::size_t i = 0; i < s.objects.size(); ++i)
     if (s.objects[i].parent < 0 && moves[i]) roots.push_back(int(i));
   return roots;
+}
+
+// A panel's key lists at most kMaxKeyEntries marks: rows past what any panel holds would run
+// out of it, and a reader does not take in more.
+constexpr std::size_t kMaxKeyEntries = 16;
+void SceneReader::check_keys() const {
+  std::map<int, std::size_t> listed;
+  for (const Overlay& ov : s.overlays)
+    if (!ov.key.empty() && ++listed[ov.panel] > kMaxKeyEntries)
+      throw SceneError(ov.key_at + ": panel " + s.panels[std::size_t(ov.panel)].name + " lists more than " + std::to_string(kMaxKeyEntries) +
+                       " marks in its key; give a key to the marks a reader must tell apart, and name the rest with labels");
 }
 
 // The composed still: [figure]'s moments for the objects it names (or every moving root),

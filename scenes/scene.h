@@ -245,6 +245,7 @@ struct Overlay {
   bool pinned = false;    // Label, Point with a `t`: placed by its object at `when`, not at the frame's t
   Vec3d shift{0, 0, 0};   // Ghost: moved this far in the world, to stand beside the object rather than in it
   std::string key;        // a mark's entry in its panel's key (empty: none), drawn with its stroke
+  std::string key_at;     // "file:line:col" of the key, for messages about its words
   std::string text;       // Label, Text: with {placeholders}
   Vec2f at{0, 0};         // Text: pixels from the panel's (or canvas's) top-left
   float size = 16;

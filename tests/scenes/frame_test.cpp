@@ -263,6 +263,10 @@ TEST_CASE("frame: bad text is an error of the scene where it was written", "[sce
   const Scene u = parse_scene("[[panel]]\nname = \"p\"\nkind = \"plane\"\ntitle = \"plane\"\nx_label = \"a\\tb\"\n", "label.toml");
   CHECK_THAT(test::error_message<SceneError>([&] { FrameRenderer r(u, 1); }),
              Catch::Contains("label.toml:4:9: panel p: x_label: text holds the control character U+0009; a text is one line"));
+  // A mark's key: where the key was written, not the overlay's header two lines above it.
+  const Scene k = parse_scene("[[overlay]]\nkind = \"line\"\nwidth = 2\nkey = \"a\\u0007b\"\n", "key.toml");
+  CHECK_THAT(test::error_message<SceneError>([&] { FrameRenderer r(k, 1); }),
+             Catch::Contains("key.toml:4:7: overlay key: text holds the control character U+0007"));
 }
 
 TEST_CASE("frame: a dotted trail puts a dot at each sample, and nothing between", "[scenes][frame]") {
@@ -677,6 +681,19 @@ key = "an arrow"
   CHECK(line > 0);
   CHECK(line <= 4);
   CHECK(arrow >= line + 3);
+}
+
+TEST_CASE("frame: a panel's key lists at most 16 marks; the 17th is refused where its key was written", "[scenes][load][key][errors]") {
+  const auto marks = [](int n) {
+    std::string text = "[[panel]]\nname = \"p\"\n";
+    for (int i = 0; i < n; ++i) text += "[[overlay]]\nkind = \"line\"\nkey = \"line " + std::to_string(i) + "\"\n";
+    return text;
+  };
+  CHECK_NOTHROW(parse_scene(marks(16), "keys.toml"));
+  // The 17th overlay's key is on line 3 + 16 * 3 + 2 = 53.
+  CHECK_THAT(test::error_message<SceneError>([&] { parse_scene(marks(17), "keys.toml"); }),
+             Catch::StartsWith("keys.toml:53:7: panel p lists more than 16 marks in its key"));
+  CHECK_THAT(test::error_message<SceneError>([&] { parse_scene(marks(3000), "keys.toml"); }), Catch::Contains("lists more than 16 marks"));
 }
 
 TEST_CASE("frame: labels keep off the marks they do not name, the same for any thread count", "[scenes][frame][marks]") {
