@@ -54,6 +54,14 @@ FrameRenderer::Impl::Impl(const Scene& s, int threads) : scene(s) {
     if (s.panels[i].kind == PanelKind::View)
       for (std::string& w : view_warnings(s, i, cameras.back(), aspect)) warnings.push_back(s.file.string() + ": " + w);
   }
+  // A still_camera is checked at the still's poses: the poster moment and each of its ghosts.
+  for (std::size_t i = 0; i < s.panels.size(); ++i) {
+    if (s.panels[i].kind != PanelKind::View || !s.panels[i].still_camera || !s.figure.still.composed) continue;
+    std::vector<std::vector<Mat4d>> poses{world_matrices(s, s.time(s.figure.poster_frame(s.frames)))};
+    for (const Overlay& g : s.overlays)
+      if (g.kind == OverlayKind::Ghost && g.still.only && g.panel == int(i)) poses.push_back(ghost_world(g));
+    if (auto w = still_view_warning(s, i, still_cameras[i], poses)) warnings.push_back(s.file.string() + ": " + *w);
+  }
   panel_images.resize(s.panels.size());
   plots.resize(s.panels.size());
   check_text();

@@ -190,29 +190,44 @@ std::vector<std::string> view_warnings(const Scene& scene, std::size_t panel, co
                                                        : "; camera = { fit = true } frames them"));
     return out;
   }
-  // Inside a model: the eye within a mesh's box, in the mesh's own frame (so the box turns
-  // with it), at any sampled frame. A model round the camera fills the view with the backs
-  // or insides of its faces, or shows nothing where they are culled.
-  std::vector<std::pair<Vec3d, Vec3d>> boxes;
-  for (int o : drawn) boxes.push_back(box_of(*scene.objects[std::size_t(o)].mesh));
+  // Inside a model: the eye within a mesh's box at any sampled frame. A model round the
+  // camera fills the view with the backs or insides of its faces, or shows nothing where they
+  // are culled.
   for (int frame : sampled_frames(scene, 1024)) {
-    const std::vector<Mat4d> world = world_matrices(scene, scene.time(frame));
-    for (std::size_t k = 0; k < drawn.size(); ++k) {
-      const std::optional<Mat4d> to_local = inverse(world[std::size_t(drawn[k])]);
-      if (!to_local) continue;
-      const Vec3d e = point_through(*to_local, camera.eye);
-      const auto& [lo, hi] = boxes[k];
-      if (e.x <= lo.x || e.y <= lo.y || e.z <= lo.z || e.x >= hi.x || e.y >= hi.y || e.z >= hi.z) continue;
-      const Object& o = scene.objects[std::size_t(drawn[k])];
+    if (const std::optional<int> o = eye_inside(scene, panel, camera.eye, world_matrices(scene, scene.time(frame)))) {
       char t[32];
       std::snprintf(t, sizeof t, "%.3f", scene.time(frame));
-      out.push_back(panel_named(scene, panel) + ": the camera (at " + shown(camera.eye) + ") is inside object " + o.name +
-                    " at frame " + std::to_string(frame) + " (t = " + t + "), within its box " + shown(lo) + " to " + shown(hi) +
-                    " (its own units): it shows the model from within, or nothing; camera = { fit = \"" + o.name + "\" } frames it");
+      const auto [lo, hi] = box_of(*scene.objects[std::size_t(*o)].mesh);
+      const std::string& name = scene.objects[std::size_t(*o)].name;
+      out.push_back(panel_named(scene, panel) + ": the camera (at " + shown(camera.eye) + ") is inside object " + name + " at frame " +
+                    std::to_string(frame) + " (t = " + t + "), within its box " + shown(lo) + " to " + shown(hi) +
+                    " (its own units): it shows the model from within, or nothing; camera = { fit = \"" + name + "\" } frames it");
       return out;
     }
   }
   return out;
+}
+
+std::optional<int> eye_inside(const Scene& scene, std::size_t panel, const Vec3d& eye, const std::vector<Mat4d>& world) {
+  // In each mesh's own frame, so the box turns with it.
+  for (int o : meshes_of(scene, panel_objects(scene, panel))) {
+    const std::optional<Mat4d> to_local = inverse(world[std::size_t(o)]);
+    if (!to_local) continue;
+    const Vec3d e = point_through(*to_local, eye);
+    const auto [lo, hi] = box_of(*scene.objects[std::size_t(o)].mesh);
+    if (e.x > lo.x && e.y > lo.y && e.z > lo.z && e.x < hi.x && e.y < hi.y && e.z < hi.z) return o;
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> still_view_warning(const Scene& scene, std::size_t panel, const CameraSpec& camera, const std::vector<std::vector<Mat4d>>& poses) {
+  for (const std::vector<Mat4d>& world : poses)
+    if (const std::optional<int> o = eye_inside(scene, panel, camera.eye, world)) {
+      const auto [lo, hi] = box_of(*scene.objects[std::size_t(*o)].mesh);
+      return panel_named(scene, panel) + ": the still_camera (at " + shown(camera.eye) + ") is inside object " + scene.objects[std::size_t(*o)].name +
+             " as the composed still poses it, within its box " + shown(lo) + " to " + shown(hi) + " (its own units): the still shows it from within; move the still_camera's eye out";
+    }
+  return std::nullopt;
 }
 
 }  // namespace kaiten::scenes

@@ -248,6 +248,21 @@ TEST_CASE("still: a mark moved by a ghost's shift stands by that ghost, hidden w
   CHECK(moved.max_y - moved.min_y > 100);
 }
 
+TEST_CASE("still: a still_camera inside one of the still's poses is warned of, naming the object", "[scenes][still][framing]") {
+  // The ghost at t = 0 stands 3 units left; an eye at its centre sees it from within. The same
+  // eye beside it is clear.
+  const auto scene = [](const char* eye) {
+    std::string text = cube_scene(kCaption, "still = { numbers = false, ghosts = [{ t = 0, shift = [-3, 0, 0] }] }");
+    text.replace(text.find("background = [1, 1, 1]"), 22, std::string("background = [1, 1, 1]\nstill_camera = { eye = ") + eye + ", target = [-3, 0, -5] }");
+    return parse_scene(text, "still.toml");
+  };
+  const Scene inside = scene("[-3, 0, 0.2]"), beside = scene("[-3, 0, 4]");
+  FrameRenderer in_it(inside, 1), by_it(beside, 1);
+  REQUIRE(in_it.warnings().size() == 1);
+  CHECK_THAT(in_it.warnings()[0], Catch::Contains("panel v: the still_camera (at [-3, 0, 0.2]) is inside object cube as the composed still poses it"));
+  CHECK(by_it.warnings().empty());
+}
+
 TEST_CASE("still: an arc the long way round goes past 180°, through the side the short way leaves out", "[scenes][overlays]") {
   // From +X to +Y round the origin: the short way through (1, 1), the long way through (−1, −1).
   const std::string arc = "[[overlay]]\nkind = \"arc\"\nfrom = [1, 0, 0]\nto = [0, 1, 0]\nradius = 1.5\nwidth = 4\ncolor = [1, 0, 0]\non_top = true\n";
