@@ -683,7 +683,7 @@ key = "an arrow"
   CHECK(arrow >= line + 3);
 }
 
-TEST_CASE("frame: a panel's key lists at most 16 marks; the 17th is refused where its key was written", "[scenes][load][key][errors]") {
+TEST_CASE("frame: a panel's key lists at most 16 marks, and the 17th is refused where its key was written", "[scenes][load][key][errors]") {
   const auto marks = [](int n) {
     std::string text = "[[panel]]\nname = \"p\"\n";
     for (int i = 0; i < n; ++i) text += "[[overlay]]\nkind = \"line\"\nkey = \"line " + std::to_string(i) + "\"\n";
