@@ -166,7 +166,7 @@ void draw_axes_2d(Canvas& canvas, const Typesetter& text, const Frame2D& f, cons
   // Tick numbers on every grid line, or every 2nd, 5th, 10th, 20th, ... (round multiples of
   // the grid), whichever first leaves room between neighbours; none at the crossing.
   TextStyle n = t;
-  n.size = axes.font_size * 0.82f, n.paint = {{0.35f, 0.35f, 0.38f}, 1};
+  n.size = axes.font_size * 0.82f, n.paint = {{0.13f, 0.13f, 0.145f}, 1};  // about 5.5:1 on a panel: tick numbers read on a projector
   const float tick = 4;
   const auto decimals = [](double step) {  // the fewest that write every multiple of step exactly
     int d = 0;
