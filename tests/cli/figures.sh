@@ -32,7 +32,7 @@ gallery() {
   grep -q '<h2>Rotation about an axis: <b>r</b>′ = <b>r</b><sub>∥</sub> + <b>r</b><sub>⊥</sub> cos θ' g/index.html || fail "a title's vectors and subscripts are not HTML"
   grep -q 'alt="Rotation about an axis: r′ = r∥ + r⊥ cos θ' g/index.html || fail "an alt text holds markup"
   [[ $(grep -c '<p class="takeaway">' g/index.html) -eq $n ]] || fail "the gallery does not give every figure's takeaway"
-  grep -q 'nlerp.s even steps along the chord crowd at the ends (at the middle ×14.9 their speed)' g/index.html || fail "the takeaway's placeholder is not its number"
+  grep -q 'nlerp.s even steps along the chord crowd at the ends (mid-way ×14.9 as fast as at the ends)' g/index.html || fail "the takeaway's placeholder is not its number"
   [[ -s g/fig04-multiplication-table.png ]] || fail "the typeset still is missing"
   [[ -z $(find g -name '.kaiten-*') ]] || fail "temporaries left"
   # An animation's still is its [figure] poster frame (default the last), the very pixels of
