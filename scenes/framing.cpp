@@ -193,8 +193,9 @@ std::vector<std::string> view_warnings(const Scene& scene, std::size_t panel, co
   // Inside a model: the eye within a mesh's box at any sampled frame. A model round the
   // camera fills the view with the backs or insides of its faces, or shows nothing where they
   // are culled.
+  const std::vector<MeshBox> boxes = mesh_boxes(scene, panel);  // once: a model's box is its own, whatever the frame
   for (int frame : sampled_frames(scene, 1024)) {
-    if (const std::optional<int> o = eye_inside(scene, panel, camera.eye, world_matrices(scene, scene.time(frame)))) {
+    if (const std::optional<int> o = eye_inside(boxes, camera.eye, world_matrices(scene, scene.time(frame)))) {
       char t[32];
       std::snprintf(t, sizeof t, "%.3f", scene.time(frame));
       const auto [lo, hi] = box_of(*scene.objects[std::size_t(*o)].mesh);
@@ -208,21 +209,30 @@ std::vector<std::string> view_warnings(const Scene& scene, std::size_t panel, co
   return out;
 }
 
-std::optional<int> eye_inside(const Scene& scene, std::size_t panel, const Vec3d& eye, const std::vector<Mat4d>& world) {
-  // In each mesh's own frame, so the box turns with it.
+std::vector<MeshBox> mesh_boxes(const Scene& scene, std::size_t panel) {
+  std::vector<MeshBox> boxes;
   for (int o : meshes_of(scene, panel_objects(scene, panel))) {
-    const std::optional<Mat4d> to_local = inverse(world[std::size_t(o)]);
+    const auto [lo, hi] = box_of(*scene.objects[std::size_t(o)].mesh);
+    boxes.push_back({o, lo, hi});
+  }
+  return boxes;
+}
+
+std::optional<int> eye_inside(std::span<const MeshBox> boxes, const Vec3d& eye, const std::vector<Mat4d>& world) {
+  // In each mesh's own frame, so the box turns with it.
+  for (const MeshBox& b : boxes) {
+    const std::optional<Mat4d> to_local = inverse(world[std::size_t(b.object)]);
     if (!to_local) continue;
     const Vec3d e = point_through(*to_local, eye);
-    const auto [lo, hi] = box_of(*scene.objects[std::size_t(o)].mesh);
-    if (e.x > lo.x && e.y > lo.y && e.z > lo.z && e.x < hi.x && e.y < hi.y && e.z < hi.z) return o;
+    if (e.x > b.lo.x && e.y > b.lo.y && e.z > b.lo.z && e.x < b.hi.x && e.y < b.hi.y && e.z < b.hi.z) return b.object;
   }
   return std::nullopt;
 }
 
 std::optional<std::string> still_view_warning(const Scene& scene, std::size_t panel, const CameraSpec& camera, const std::vector<std::vector<Mat4d>>& poses) {
+  const std::vector<MeshBox> boxes = mesh_boxes(scene, panel);
   for (const std::vector<Mat4d>& world : poses)
-    if (const std::optional<int> o = eye_inside(scene, panel, camera.eye, world)) {
+    if (const std::optional<int> o = eye_inside(boxes, camera.eye, world)) {
       const auto [lo, hi] = box_of(*scene.objects[std::size_t(*o)].mesh);
       return panel_named(scene, panel) + ": the still_camera (at " + shown(camera.eye) + ") is inside object " + scene.objects[std::size_t(*o)].name +
              " as the composed still poses it, within its box " + shown(lo) + " to " + shown(hi) + " (its own units): the still shows it from within; move the still_camera's eye out";

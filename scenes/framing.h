@@ -4,6 +4,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -38,9 +39,15 @@ CameraSpec panel_camera(const Scene& scene, std::size_t panel, double aspect);
 // panel's meshes in view at any frame, or the eye inside a mesh's box (in the mesh's own
 // frame) at some frame, where it shows the model from within or nothing.
 std::vector<std::string> view_warnings(const Scene& scene, std::size_t panel, const CameraSpec& camera, double aspect);
-// The object of a panel whose mesh's box (in its own frame) holds `eye` where `world` places
-// the objects; none: the eye is clear of them all.
-std::optional<int> eye_inside(const Scene& scene, std::size_t panel, const Vec3d& eye, const std::vector<Mat4d>& world);
+// The box of each mesh of a panel in its own units, found once (a model's vertices are many).
+struct MeshBox {
+  int object = -1;
+  Vec3d lo, hi;
+};
+std::vector<MeshBox> mesh_boxes(const Scene& scene, std::size_t panel);
+// The object whose box (in its own frame) holds `eye` where `world` places the objects; none:
+// the eye is clear of them all.
+std::optional<int> eye_inside(std::span<const MeshBox> boxes, const Vec3d& eye, const std::vector<Mat4d>& world);
 // A view's still_camera inside an object at one of the composed still's poses (each the
 // objects' world matrices): the warning that says so; none when it is clear.
 std::optional<std::string> still_view_warning(const Scene& scene, std::size_t panel, const CameraSpec& camera, const std::vector<std::vector<Mat4d>>& poses);
