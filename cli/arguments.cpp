@@ -1,11 +1,12 @@
 #include "arguments.h"
 
+#include <algorithm>
+#include <charconv>
 #include <set>
 
-#include <algorithm>
-
 #include <CLI/CLI.hpp>
-#include <charconv>
+
+#include "renderer/io/image.h"
 
 namespace kaiten::cli {
 
@@ -54,16 +55,10 @@ std::pair<int, int> parse_size(std::string_view text, std::string_view what, int
 }
 
 double parse_length_mm(std::string_view text, std::string_view what) {
-  const std::string t(text);
-  const auto unit = t.find_first_not_of("0123456789.");
-  const std::string number = t.substr(0, unit), suffix = unit == std::string::npos ? "" : t.substr(unit);
-  const double per = suffix == "mm" ? 1 : suffix == "cm" ? 10 : suffix == "in" ? 25.4 : 0;
-  char* end = nullptr;
-  const double v = number.empty() ? 0 : std::strtod(number.c_str(), &end);
-  if (!per || number.empty() || end != number.c_str() + number.size() || !(v > 0))
-    throw InputError(std::string(what) + ": " + quoted(text) + " is not a width with its unit, e.g. 80mm, 8cm or 3.15in");
-  if (v * per > 1000) throw InputError(std::string(what) + ": " + quoted(text) + " is wider than a metre");
-  return v * per;
+  const std::optional<double> mm = length_mm(text);
+  if (!mm) throw InputError(std::string(what) + ": " + quoted(text) + " is not a width with its unit, e.g. 80mm, 8cm or 3.15in");
+  if (*mm > kMaxPrintMm) throw InputError(std::string(what) + ": " + quoted(text) + " is wider than a metre");
+  return *mm;
 }
 
 CLI::Validator whole_number(std::uint64_t lo, std::uint64_t hi) {

@@ -26,7 +26,7 @@ struct RenderOptions {
   int frame = -1, samples = 0, threads = 0, encoders = 0, compression = 2, filter = 16;
   double scale = 1, wait = 60, dpi = 0;
   std::vector<std::string> sets;
-  bool quiet = false, resume = false, clean = false, watch = false, composed = false, gltf_every_frame = false;
+  bool quiet = false, resume = false, clean = false, watch = false, composed = false, gltf_every_frame = false, transparent = false;
   std::optional<int> sheet_frames, sheet_size;
 };
 
@@ -67,7 +67,7 @@ sequence::RenderRequest request_of(const RenderOptions& o) {
   r.frame = o.frame, r.out = o.out, r.still = o.still, r.composed = o.composed;
   r.videos.assign(o.videos.begin(), o.videos.end());
   r.gltf = o.gltf, r.gltf_every_frame = o.gltf_every_frame;
-  r.dpi = o.dpi;
+  r.dpi = o.dpi, r.transparent = o.transparent;
   if (!o.print_size.empty()) r.print_width_mm = parse_length_mm(o.print_size, "--print-size");
   r.threads = o.threads, r.encoders = o.encoders, r.compression = o.compression, r.png_filter = o.filter, r.resume = o.resume;
   r.wait = o.wait, r.clean = o.clean, r.sheet_frames = o.sheet_frames, r.sheet_size = o.sheet_size;
@@ -127,6 +127,7 @@ void add_render_command(CLI::App& app) {
   render->add_option("--png-filter", o->filter, "libpng filter set: 8 none, 16 sub, 32 up, 64 average, 128 Paeth, their sum to let libpng choose, 0 its default")->check(whole_number(0, 248))->capture_default_str();
   render->add_option("--set", o->sets, "KEY=VALUE: override one scene value, checked like the file (repeatable)")->allow_extra_args(false);  // one a --set: it never takes the scene's name
   render->add_option("--print-size", o->print_size, "WIDTH with its unit (80mm, 8cm, 3.15in): the canvas scaled, text and lines with it, to that width at --dpi (default 300)");
+  render->add_flag("--transparent", o->transparent, "RGBA frames: the views' and the canvas's backgrounds clear (canvas.background = \"transparent\")");
   render->add_option("--dpi", o->dpi, "The resolution the PNGs say they are printed at (a pHYs chunk), 10 to 10000")->check(CLI::Range(10.0, 10000.0));
   render->add_option("--scale", o->scale, "Multiply the canvas and every size on it in pixels (text, lines, margins): 2 for print")
       ->check(finite_number())->capture_default_str();

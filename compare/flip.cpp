@@ -296,7 +296,12 @@ void prepare(const FloatImage& img, const Filters& f, Scratch& s, Prepared& out,
         const std::size_t i = std::size_t(yy) * std::size_t(w) + std::size_t(x);
         const float* p = img.data.data() + i * std::size_t(ch);
         const float r = p[0], g = ch >= 3 ? p[1] : p[0], b = ch >= 3 ? p[2] : p[0];
-        const Vec3 o = xyz_to_ycxcz(rgb_to_xyz({to_linear(r), to_linear(g), to_linear(b)}));
+        Vec3 linear{to_linear(r), to_linear(g), to_linear(b)};
+        if (ch == 2 || ch == 4) {  // alpha: the image as it lies over white, composited in linear light
+          const float a = std::isfinite(p[ch - 1]) ? std::clamp(p[ch - 1], 0.0f, 1.0f) : 0.0f;
+          if (a < 1) linear = {linear.x * a + (1 - a), linear.y * a + (1 - a), linear.z * a + (1 - a)};
+        }
+        const Vec3 o = xyz_to_ycxcz(rgb_to_xyz(linear));
         s.y[i] = o.x, s.cx[i] = o.y, s.cz[i] = o.z;
         s.lum[i] = (o.x + 16) / 116;  // the achromatic channel on [0, 1]: the features' input
       }

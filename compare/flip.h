@@ -13,7 +13,10 @@
 // differ do not hide the ones that do) and the maximum.
 //
 // Inputs are sRGB-encoded values on [0, 1] (a grey image is its value on all three channels;
-// alpha is left out; a value outside [0, 1] is clamped, one that is not finite taken as 0).
+// a value outside [0, 1] is clamped, one that is not finite taken as 0). An image with alpha
+// (grey and alpha, or RGBA) is compared as it lies over white, composited in linear light, as
+// pixelmatch sees one: a difference of alpha alone counts as far as it shows there (the pixel
+// metrics compare alpha as a channel of its own).
 // Borders are extended by their edge pixels. Deterministic: the same bytes
 // for any thread count.
 #pragma once

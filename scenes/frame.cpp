@@ -41,6 +41,7 @@ FrameRenderer::Impl::Impl(const Scene& s, int threads) : scene(s) {
     fs.width = std::max(1, int(std::lround(b.w))), fs.height = std::max(1, int(std::lround(b.h)));
     fs.samples = s.samples, fs.threads = threads, fs.encoding = s.encoding;
     fs.background = s.panels[i].background;
+    fs.transparent = s.transparent && s.panels[i].kind == PanelKind::View;  // a plot keeps its paper
     // Overlays are depth-tested against the panel's depth, and so are the axis cubes' face
     // names: kept only where one is drawn.
     fs.keep_depth = s.panels[i].kind == PanelKind::View &&
@@ -208,14 +209,14 @@ Image FrameRenderer::Impl::render(int frame, bool as_image) {
     // One panel filling the canvas: the rendered frame is the canvas, decoded only where
     // overlays draw (a frame with none is never decoded and encoded again).
     const View view = render_panel(0, world);
-    Canvas canvas = Canvas::from_image(std::move(panel_images[0]), scene.encoding);
+    Canvas canvas = Canvas::from_image(std::move(panel_images[0]), scene.encoding, scene.transparent, scene.panels[0].background);
     draw_ghosts(canvas, 0, view);
     plan_face_names(canvas, 0, view, world);
     draw_overlays(canvas, frame, world);
     last_texts = canvas.texts(), last_marks = canvas.marks();
     return as_image ? canvas.release_image(scene.encoding) : Image{};
   }
-  Canvas canvas(scene.width, scene.height, scene.background);
+  Canvas canvas = scene.transparent ? Canvas::transparent(scene.width, scene.height, scene.background) : Canvas(scene.width, scene.height, scene.background);
   for (std::size_t p = 0; p < scene.panels.size(); ++p) {
     PanelStyle panel_style;
     panel_style.title_size *= px(1), panel_style.border_width *= px(1);
@@ -235,7 +236,8 @@ Image FrameRenderer::Impl::render(int frame, bool as_image) {
       continue;
     }
     const View view = render_panel(p, world);
-    canvas.blit(panel_images[p], view.x, view.y, scene.encoding);
+    if (scene.transparent) canvas.put(panel_images[p], view.x, view.y, scene.encoding);  // clear where an opaque one covers
+    else canvas.blit(panel_images[p], view.x, view.y, scene.encoding);
     draw_ghosts(canvas, p, view);
     plan_face_names(canvas, p, view, world);
   }

@@ -40,8 +40,8 @@ std::vector<TableSpec> make_tables() {
       {"object.still",
        {any("ghosts"), num("opacity", 0.02, 1), flag("numbers"), flag("turns"), color("color"), flag("steps"), text("step")}},
       {"still.ghost", {num("t", 0, 1), table("rotation", "rotation"), nums("shift", 3), color("color"), text("step")}},
-      {"canvas", {nums("size", 2, 1, 16384), color("background"), whole("samples", 1, 8), choice("encoding", {"srgb", "raw"}),
-                  choice("look", {"technical", "studio", "flat"})}},
+      {"canvas", {nums("size", 2, 1, 16384), {"background", KeyKind::Color, -1e300, 1e300, {"transparent"}}, whole("samples", 1, 8),
+                  choice("encoding", {"srgb", "raw"}), choice("look", {"technical", "studio", "flat"}), str("print"), num("dpi", 10, 10000)}},
       {"timeline", {whole("frames", 1, 1000000), num("fps", 1e-3, 1000), num("duration", 1e-6, 1e6)}},
       {"layout", {whole("rows", 1, 16), whole("cols", 1, 16), text("caption")}},
       {"marks", {choice("inside", {"as_hidden", "pierced"})}},
@@ -110,15 +110,22 @@ void add_value(Json& j, const KeySpec& k) {
                                                     .set("propertyNames", Json::object().set("pattern", "^[a-z][a-z]$"))
                                                     .set("additionalProperties", Json::object().set("type", "string"))));
       break;
-    case KeyKind::Color:
-      j = Json::object().set("anyOf", Json::array()
-                                          .push(Json::object().set("type", "string").set("pattern", "^#[0-9a-fA-F]{6}$"))
-                                          .push(Json::object()
-                                                    .set("type", "array")
-                                                    .set("items", Json::object().set("type", "number").set("minimum", 0).set("maximum", 1))
-                                                    .set("minItems", 3)
-                                                    .set("maxItems", 3)));
+    case KeyKind::Color: {  // a colour, or one of the words it also takes (canvas.background's "transparent")
+      Json forms = Json::array();
+      forms.push(Json::object().set("type", "string").set("pattern", "^#[0-9a-fA-F]{6}$"))
+          .push(Json::object()
+                    .set("type", "array")
+                    .set("items", Json::object().set("type", "number").set("minimum", 0).set("maximum", 1))
+                    .set("minItems", 3)
+                    .set("maxItems", 3));
+      if (!k.words.empty()) {
+        Json words = Json::array();
+        for (std::string_view w : k.words) words.push(std::string(w));
+        forms.push(Json::object().set("enum", std::move(words)));
+      }
+      j = Json::object().set("anyOf", std::move(forms));
       break;
+    }
     case KeyKind::Choice: {
       Json words = Json::array();
       for (std::string_view w : k.words) words.push(std::string(w));

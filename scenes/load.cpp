@@ -245,6 +245,13 @@ class Fields {
     return {v[0] / big, v[1] / big, v[2] / big};
   }
   // "#rrggbb" (sRGB, as colour pickers give) or [r, g, b] in linear light on [0, 1].
+  // The words a colour key also takes, as the messages list them: `, "transparent"`.
+  std::string also_words(std::string_view key) const {
+    std::string out;
+    if (const KeySpec* k = spec_of(key))
+      for (std::string_view w : k->words) out += ", \"" + std::string(w) + "\"";
+    return out;
+  }
   Vec3f color(std::string_view key, Vec3f fallback) {
     read_as(key, KeyKind::Color);
     const toml::node* n = get(key);
@@ -252,11 +259,11 @@ class Fields {
     if (const auto* s = n->as_string()) {
       const std::string& h = s->get();
       const bool hex = h.size() == 7 && h[0] == '#' && h.find_first_not_of("0123456789abcdefABCDEF", 1) == std::string::npos;
-      if (!hex) fail(*n, name(key) + " must be \"#rrggbb\" or [r, g, b], got \"" + h + "\"");
+      if (!hex) fail(*n, name(key) + " must be \"#rrggbb\"" + also_words(key) + " or [r, g, b], got \"" + h + "\"");
       const auto channel = [&](int i) { return srgb_to_linear(float(std::stoi(h.substr(std::size_t(1 + 2 * i), 2), nullptr, 16)) / 255.0f); };
       return {channel(0), channel(1), channel(2)};
     }
-    if (!n->is_array()) fail(*n, name(key) + " must be \"#rrggbb\" or [r, g, b], got " + type_name(*n));
+    if (!n->is_array()) fail(*n, name(key) + " must be \"#rrggbb\"" + also_words(key) + " or [r, g, b], got " + type_name(*n));
     const auto v = numbers(*n, key, 3, 0, 1);
     return {float(v[0]), float(v[1]), float(v[2])};
   }
@@ -902,7 +909,23 @@ void SceneReader::read_canvas(const toml::table& t) {
     s.size_at = where(n->source(), file);
     s.width = int(v[0]), s.height = int(v[1]);
   }
-  s.background = f.color("background", s.background);
+  if (const toml::node* n = f.get("background"); n && n->value<std::string>() == "transparent") {
+    s.transparent = true;
+    f.read_as("background", KeyKind::Color);
+  } else {
+    s.background = f.color("background", s.background);
+  }
+  if (const toml::node* n = f.get("print")) {
+    const auto* w = n->as_string();
+    if (!w) f.fail(*n, "canvas.print must be a width with its unit, e.g. \"80mm\", \"8cm\" or \"3.15in\", got " + type_name(*n));
+    f.read_as("print", KeyKind::String);
+    const std::optional<double> mm = length_mm(w->get());
+    if (!mm) f.fail(*n, "canvas.print: \"" + w->get() + "\" is not a width with its unit, e.g. \"80mm\", \"8cm\" or \"3.15in\"");
+    if (*mm > kMaxPrintMm) f.fail(*n, "canvas.print: \"" + w->get() + "\" is wider than a metre");
+    s.print_width_mm = *mm;
+  }
+  s.print_dpi = f.number("dpi", 0, 10, 10000);
+  if (s.print_dpi > 0 && s.print_width_mm == 0) f.fail(*f.get("dpi"), "canvas.dpi is the resolution canvas.print is printed at: give canvas.print too");
   if (const toml::node* n = f.get("samples")) {
     const auto* i = n->as_integer();
     if (!i) f.fail(*n, "canvas.samples must be a whole number, got " + type_name(*n));

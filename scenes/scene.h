@@ -309,6 +309,13 @@ struct Scene {
   // camera; Flat, unlit colour for diagrams.
   enum class Look : std::uint8_t { Technical, Studio, Flat } look = Look::Technical;
   Vec3f background{1, 1, 1};
+  // canvas.background = "transparent": the views' backgrounds, and the canvas's, are alpha 0;
+  // the frames are RGBA (straight alpha), for a slide or an edit to lay them over. `background`
+  // stays the colour the figure is taken to lie on: its labels' halos and their contrast.
+  bool transparent = false;
+  // canvas.print: the width it is printed at (millimetres) and its resolution (canvas.dpi,
+  // 300 unless said); 0, none. The command line's --print-size, --scale or --size go first.
+  double print_width_mm = 0, print_dpi = 0;
   int frames = 1;
   double fps = 30;
   int rows = 1, cols = 1;

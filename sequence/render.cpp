@@ -169,16 +169,21 @@ scenes::Scene load(const RenderRequest& r, std::vector<fs::path>* tried = nullpt
     overrides.push_back({"canvas.size", "[" + w + ", " + h + "]", "--size " + w + "x" + h});
   }
   if (r.samples) overrides.push_back({"canvas.samples", std::to_string(r.samples), "--samples " + std::to_string(r.samples)});
+  if (r.transparent) overrides.push_back({"canvas.background", "\"transparent\"", "--transparent"});
   scenes::Scene scene = scenes::load_scene(r.scene, overrides, r.lang, tried);
   double scale = r.scale;
-  if (r.print_width_mm > 0) {  // the width in pixels that size is at that resolution, text and lines with it
-    if (r.scale != 1 || r.size) throw InputError(std::string("--print-size sizes the canvas, and so does ") + (r.size ? "--size" : "--scale") + ": give one");
-    const double dpi = r.dpi > 0 ? r.dpi : 300, pixels = r.print_width_mm / 25.4 * dpi;
+  if (r.print_width_mm > 0 && (r.scale != 1 || r.size))
+    throw InputError(std::string("--print-size sizes the canvas, and so does ") + (r.size ? "--size" : "--scale") + ": give one");
+  // The print size: the command line's, or the scene's where the command line sizes nothing.
+  const bool scene_print = scene.print_width_mm > 0 && r.print_width_mm == 0 && r.scale == 1 && !r.size;
+  if (r.print_width_mm > 0 || scene_print) {  // the width in pixels that size is at that resolution, text and lines with it
+    const double mm = scene_print ? scene.print_width_mm : r.print_width_mm;
+    const double dpi = r.dpi > 0 ? r.dpi : scene_print && scene.print_dpi > 0 ? scene.print_dpi : 300, pixels = mm / 25.4 * dpi;
     scale = pixels / scene.width;
     if (!(scale >= 0.125 && scale <= 8)) {
-      char given[160];
-      std::snprintf(given, sizeof given, "--print-size %gmm at %g dpi is %.0f pixels wide, %.3g times the scene's %d: kaiten scales a canvas 0.125 to 8 times",
-                    r.print_width_mm, dpi, pixels, scale, scene.width);
+      char given[200];
+      std::snprintf(given, sizeof given, "%s %gmm at %g dpi is %.0f pixels wide, %.3g times the scene's %d: kaiten scales a canvas 0.125 to 8 times",
+                    scene_print ? (r.scene.string() + ": canvas.print").c_str() : "--print-size", mm, dpi, pixels, scale, scene.width);
       throw InputError(given);
     }
   }
@@ -234,8 +239,12 @@ void check_memory(const RenderRequest& r, const scenes::Scene& scene) {
                               " free; render smaller (--size) or with fewer --encoders; nothing was written");
 }
 
-PngOptions png_options(const RenderRequest& r) {
-  const double dpi = r.dpi > 0 ? r.dpi : r.print_width_mm > 0 ? 300 : 0;  // a print size is at 300 dpi unless said
+// The resolution the PNGs say: --dpi, else the scene's canvas.dpi where it is printed at its
+// own size, else 300 for a print size, else none.
+PngOptions png_options(const RenderRequest& r, const scenes::Scene& scene) {
+  const bool scene_print = scene.print_width_mm > 0 && r.print_width_mm == 0 && r.scale == 1 && !r.size;
+  const double print_dpi = r.print_width_mm > 0 ? 300 : scene_print ? (scene.print_dpi > 0 ? scene.print_dpi : 300) : 0;
+  const double dpi = r.dpi > 0 ? r.dpi : print_dpi;
   return {.compression = r.compression, .filter = r.png_filter, .pixels_per_metre = std::uint32_t(std::lround(dpi / 0.0254))};
 }
 SheetSpec sheet_spec(const RenderRequest& r) {
@@ -257,7 +266,7 @@ RenderResult render_still(const RenderRequest& r, const scenes::Scene& scene, sc
   const int f = r.composed ? scene.figure.poster_frame(scene.frames) : r.frame >= 0 ? r.frame : 0;
   const auto t0 = Clock::now();
   // The figure's still; or the bytes of the same frame in a sequence.
-  write_png(outputs, r.still, r.composed ? renderer.render_still() : renderer.render(f), png_options(r));
+  write_png(outputs, r.still, r.composed ? renderer.render_still() : renderer.render(f), png_options(r, scene));
   RenderResult result;
   result.scene_name = scene.name, result.width = scene.width, result.height = scene.height, result.fps = scene.fps;
   result.first = f, result.end = f + 1, result.rendered = 1, result.render_s = seconds(Clock::now() - t0);
@@ -288,6 +297,7 @@ Identity identity(const RenderRequest& r, const scenes::Scene& scene) {
   // the size and samples they set are recorded below as the scene has them.
   std::vector<scenes::Override> overrides;
   for (const std::string& s : r.sets) overrides.push_back(scenes::parse_override(s));
+  if (r.transparent) overrides.push_back({"canvas.background", "\"transparent\"", "--transparent"});  // as its --set would
   Json sets = Json::array();
   for (const std::string& s : scenes::canonical_overrides(overrides, {"canvas.size", "canvas.samples"})) sets.push(s);
   id.options = Json::object()
@@ -296,7 +306,7 @@ Identity identity(const RenderRequest& r, const scenes::Scene& scene) {
                    .set("lang", scene.lang)
                    .set("scale", scene.pixel_scale)
                    .set("set", sets);
-  if (const PngOptions png = png_options(r); png.pixels_per_metre)  // the frames' bytes say it: a resume at another keeps none
+  if (const PngOptions png = png_options(r, scene); png.pixels_per_metre)  // the frames' bytes say it: a resume at another keeps none
     id.options.set("pixels_per_metre", double(png.pixels_per_metre));
   id.options_key = id.options.dump();
   return id;
@@ -420,7 +430,8 @@ std::string options_difference(const Json& here, const Json& there) {
   for (const char* key : {"size", "samples", "scale", "lang", "set", "pixels_per_metre"}) {
     const Json *a = here.get(key), *b = there.get(key);
     if ((a ? a->dump() : "") == (b ? b->dump() : "")) continue;
-    const std::string name = key == std::string("set") ? "--set" : key == std::string("pixels_per_metre") ? "the print resolution (pixels a metre)" : key;
+    const std::string k = key;
+    const std::string name = k == "set" ? "--set" : k == "pixels_per_metre" ? "the print resolution (pixels a metre)" : k;
     out += (out.empty() ? "" : ", ") + name + " " + shown(key, a) + " (the folder's: " + shown(key, b) + ")";
   }
   return out.empty() ? "options it does not record" : out;
@@ -1049,7 +1060,7 @@ class Pipeline {
   void encode(int index, const Image& image) {
     const auto t0 = Clock::now();
     FrameRecord record = record_of(scene_, index, image);
-    outputs_.write(plan_.folder / record.file, encode_png(image, png_options(r_)));
+    outputs_.write(plan_.folder / record.file, encode_png(image, png_options(r_, scene_)));
     recorder_.frame_done(record, image);  // recorded only once the file is in place
     encode_ns_ += std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0).count();
     std::lock_guard lock(progress_mutex_);
@@ -1112,7 +1123,7 @@ RenderResult render(const RenderRequest& r) {
     if (!r.still.empty()) throw InputError("--still writes one PNG; --video encodes a sequence: give one");
     std::set<fs::path> named;
     for (const fs::path& video : r.videos) {
-      video_format(video);  // throws for a name that asks for no format kaiten writes
+      video_format(video, scene.transparent);  // throws for a name that asks for no format kaiten writes, or no alpha where it is needed
       if (!named.insert(fs::absolute(video).lexically_normal()).second)
         throw InputError("--video " + video.string() + " is given twice: each --video names another file");
     }
@@ -1154,7 +1165,7 @@ RenderResult render(const RenderRequest& r) {
   recorder.write(false);  // now, before any frame: a manifest that cannot be replaced stops the run before its frames
   Videos videos;
   for (const fs::path& file : r.videos) {
-    videos.push_back(std::make_unique<VideoWriter>(*ffmpeg, outputs, file, scene.width, scene.height, scene.fps, range.second - range.first));
+    videos.push_back(std::make_unique<VideoWriter>(*ffmpeg, outputs, file, scene.width, scene.height, scene.fps, range.second - range.first, scene.transparent));
     const VideoWriter& v = *videos.back();
     if (v.planned() < range.second - range.first && r.on_notice)
       r.on_notice(file.string() + " plays at " + number_text(v.rate()) + " frames/s, not " + number_text(scene.fps) +

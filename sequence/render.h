@@ -51,6 +51,7 @@ struct RenderRequest {
   // scaled, text and lines with it, to that width at that resolution (instead of `scale`).
   double dpi = 0;
   double print_width_mm = 0;
+  bool transparent = false;                  // canvas.background = "transparent": RGBA frames
   std::string lang = "en";                   // the language of the scene's texts
   std::optional<FrameRange> frames;          // a sequence of these frames (default all)
   // Or part I of N equal parts of the whole (a farm's task: Slurm's array index and count),

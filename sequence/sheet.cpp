@@ -47,6 +47,17 @@ struct Layout {
   }
 };
 
+// A frame with alpha lies on a checkerboard in its cell, as image editors show what is clear.
+void draw_checker_under(Canvas& canvas, const Image& thumb, int x, int y) {
+  bool clear = false;
+  for (std::size_t i = 3; i < thumb.rgba.size() && !clear; i += 4) clear = thumb.rgba[i] != 255;
+  if (!clear) return;
+  constexpr int kSquare = 8;
+  for (int cy = 0; cy < thumb.height; cy += kSquare)
+    for (int cx = (cy / kSquare % 2) * kSquare; cx < thumb.width; cx += 2 * kSquare)
+      canvas.fill_rect(float(x + cx), float(y + cy), float(std::min(kSquare, thumb.width - cx)), float(std::min(kSquare, thumb.height - cy)), {{0.6f, 0.6f, 0.6f}, 1});
+}
+
 }  // namespace
 
 bool could_be_sheet(const scenes::Scene& s, int width, int height, const SheetSpec& spec) {
@@ -81,6 +92,7 @@ Image contact_sheet(const scenes::Scene& s, const std::map<int, FrameRecord>& fr
         continue;  // a frame another process has not written yet: its cell stays empty
       }
     }
+    draw_checker_under(canvas, thumb, x, y);
     canvas.blit(thumb, x, y, Encoding::Srgb);
     char caption[64];
     std::snprintf(caption, sizeof caption, "%d   t = %.3f", chosen[k]->index, chosen[k]->t);

@@ -62,12 +62,18 @@ std::string last_words(int fd) {
 
 }  // namespace
 
-VideoFormat video_format(const fs::path& name) {
+VideoFormat video_format(const fs::path& name, bool alpha) {
   const std::string ext = lower(name.extension().string());
-  if (ext == ".mp4") return VideoFormat::Mp4;
+  const auto without_alpha = [&](const char* format) {
+    if (alpha)
+      throw InputError("--video " + name.string() + ": " + format + " holds no alpha, and the scene's background is transparent: write .webm (VP9 with alpha), .mov (ProRes 4444) or .apng");
+  };
+  if (ext == ".mp4") return without_alpha("H.264 in MP4"), VideoFormat::Mp4;
   if (ext == ".webm") return VideoFormat::Webm;
-  if (ext == ".gif") return VideoFormat::Gif;
-  throw InputError("--video " + name.string() + ": kaiten writes .mp4 (H.264), .webm (VP9) or .gif; the name's extension chooses");
+  if (ext == ".mov") return VideoFormat::Mov;
+  if (ext == ".apng") return VideoFormat::Apng;
+  if (ext == ".gif") return without_alpha("a GIF (one colour of its palette clear, no partial cover)"), VideoFormat::Gif;
+  throw InputError("--video " + name.string() + ": kaiten writes .mp4 (H.264), .webm (VP9), .mov (ProRes 4444), .apng (animated PNG) or .gif; the name's extension chooses");
 }
 
 fs::path find_ffmpeg() {
@@ -88,7 +94,7 @@ fs::path find_ffmpeg() {
 }
 
 VideoWriter::VideoWriter(const fs::path& ffmpeg, Outputs& outputs, const fs::path& target, int width, int height, double fps,
-                         int frames)
+                         int frames, bool alpha)
     : target_(target), total_(frames), kept_(frames), rate_(fps), staged_(outputs.stage(target)) {
   if (video_format(target) == VideoFormat::Gif && fps > kGifMaxRate) {  // thinned evenly: as long, at a rate it plays
     rate_ = kGifMaxRate;
@@ -100,7 +106,7 @@ VideoWriter::VideoWriter(const fs::path& ffmpeg, Outputs& outputs, const fs::pat
                                    "-f", "rawvideo", "-pix_fmt", "rgba", "-s", std::to_string(width) + "x" + std::to_string(height),
                                    "-framerate", rate, "-i", "pipe:0"};
   // Rec. 709 for both videos, converted and tagged, so players do not guess BT.601.
-  const std::string to_yuv = "scale=out_color_matrix=bt709:out_range=tv,format=yuv420p";
+  const std::string to_yuv = std::string("scale=out_color_matrix=bt709:out_range=tv,format=") + (alpha ? "yuva420p" : "yuv420p");
   const std::vector<std::string> bt709 = {"-colorspace", "bt709", "-color_primaries", "bt709", "-color_trc", "bt709"};
   switch (video_format(target)) {
     case VideoFormat::Mp4: {
@@ -120,6 +126,18 @@ VideoWriter::VideoWriter(const fs::path& ffmpeg, Outputs& outputs, const fs::pat
       args.insert(args.end(), {"-vf", to_yuv, "-c:v", "libvpx-vp9", "-crf", "30", "-b:v", "0", "-row-mt", "1"});
       args.insert(args.end(), bt709.begin(), bt709.end());
       args.insert(args.end(), {"-f", "webm"});
+      break;
+    case VideoFormat::Mov:
+      // ProRes 4444 (profile 4): 10-bit 4:4:4 and, for a transparent scene, 16-bit alpha;
+      // the vendor tag Final Cut and Premiere look for.
+      args.insert(args.end(), {"-vf", std::string("scale=out_color_matrix=bt709:out_range=tv,format=") + (alpha ? "yuva444p10le" : "yuv444p10le"),
+                               "-c:v", "prores_ks", "-profile:v", "4444", "-vendor", "apl0"});
+      if (alpha) args.insert(args.end(), {"-alpha_bits", "16"});
+      args.insert(args.end(), bt709.begin(), bt709.end());
+      args.insert(args.end(), {"-f", "mov"});
+      break;
+    case VideoFormat::Apng:  // the frames as they are, RGBA (RGB for an opaque scene), looping
+      args.insert(args.end(), {"-c:v", "apng", "-pix_fmt", alpha ? "rgba" : "rgb24", "-plays", "0", "-f", "apng"});
       break;
     case VideoFormat::Gif:
       // One palette from every frame (no colour shifts from frame to frame); only the

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
 
 #include "math/scalar.h"
@@ -298,8 +299,15 @@ Canvas::Canvas(int width, int height, Vec3f background) : w_(width), h_(height),
   background_ = background;
 }
 
-Canvas Canvas::from_image(Image image, Encoding encoding) {
-  Canvas c(1, 1);
+Canvas Canvas::transparent(int width, int height, Vec3f background) {
+  Canvas c(width, height, background);
+  c.transparent_ = true;
+  c.alphas_.resize(c.blocks_.size());
+  return c;
+}
+
+Canvas Canvas::from_image(Image image, Encoding encoding, bool keep_alpha, Vec3f background) {
+  Canvas c(1, 1, background);
   c.w_ = image.width, c.h_ = image.height;
   if (c.w_ < 1 || c.h_ < 1) throw std::invalid_argument("a canvas needs an image with pixels");
   c.reset_clip();
@@ -308,24 +316,34 @@ Canvas Canvas::from_image(Image image, Encoding encoding) {
   for (std::size_t i = 3; i < image.rgba.size() && c.source_opaque_; i += 4) c.source_opaque_ = image.rgba[i] == 255;
   c.source_ = std::move(image);
   c.source_encoding_ = encoding;
+  if (keep_alpha && !c.source_opaque_) c.transparent_ = true, c.alphas_.resize(c.blocks_.size());
   return c;
 }
 
 std::vector<Vec3f>& Canvas::block(int bx, int by) const {
   std::vector<Vec3f>& b = blocks_[std::size_t(by) * std::size_t(blocks_x_) + std::size_t(bx)];
   if (!b.empty()) return b;
-  if (source_.width == 0) {  // a canvas of one colour until drawn on
-    b.assign(std::size_t(kBlock) * kBlock, background_);
+  const std::size_t n = std::size_t(kBlock) * kBlock;
+  std::vector<float>* alpha = transparent_ ? &alphas_[std::size_t(by) * std::size_t(blocks_x_) + std::size_t(bx)] : nullptr;
+  if (source_.width == 0) {  // a canvas of one colour until drawn on (a transparent one: of none)
+    b.assign(n, transparent_ ? Vec3f{} : background_);
+    if (alpha) alpha->assign(n, 0.0f);
     return b;
   }
-  b.resize(std::size_t(kBlock) * kBlock);
+  b.resize(n);
+  if (alpha) alpha->resize(n);
   const float* lut = decode_table(source_encoding_);
   for (int y = by * kBlock; y < std::min(h_, (by + 1) * kBlock); ++y)
     for (int x = bx * kBlock; x < std::min(w_, (bx + 1) * kBlock); ++x) {
       const std::uint8_t* p = source_.pixel(x, y);
       const Vec3f v{lut[p[0]], lut[p[1]], lut[p[2]]};
-      const float a = p[3] / 255.0f;  // an image with alpha lies over white
-      b[std::size_t(y - by * kBlock) * kBlock + std::size_t(x - bx * kBlock)] = p[3] == 255 ? v : Vec3f{1, 1, 1} * (1 - a) + v * a;
+      const float a = p[3] / 255.0f;
+      const std::size_t i = std::size_t(y - by * kBlock) * kBlock + std::size_t(x - bx * kBlock);
+      if (alpha) {  // kept, the colour premultiplied
+        b[i] = v * a, (*alpha)[i] = a;
+        continue;
+      }
+      b[i] = p[3] == 255 ? v : Vec3f{1, 1, 1} * (1 - a) + v * a;  // an image with alpha lies over white
     }
   return b;
 }
@@ -334,8 +352,17 @@ Vec3f& Canvas::at(int x, int y) {
   return block(x / kBlock, y / kBlock)[std::size_t(y % kBlock) * kBlock + std::size_t(x % kBlock)];
 }
 
+float& Canvas::alpha_at(int x, int y) {
+  block(x / kBlock, y / kBlock);
+  return alphas_[std::size_t(y / kBlock) * std::size_t(blocks_x_) + std::size_t(x / kBlock)][std::size_t(y % kBlock) * kBlock + std::size_t(x % kBlock)];
+}
+
 Vec3f Canvas::pixel(int x, int y) const {
-  return block(x / kBlock, y / kBlock)[std::size_t(y % kBlock) * kBlock + std::size_t(x % kBlock)];
+  const std::size_t i = std::size_t(y % kBlock) * kBlock + std::size_t(x % kBlock);
+  const Vec3f c = block(x / kBlock, y / kBlock)[i];
+  if (!transparent_) return c;
+  const float a = alphas_[std::size_t(y / kBlock) * std::size_t(blocks_x_) + std::size_t(x / kBlock)][i];
+  return c + background_ * (1 - a);  // premultiplied, over the background
 }
 
 void Canvas::set_clip(int x0, int y0, int x1, int y1) {
@@ -347,7 +374,11 @@ void Canvas::blend_pixel(int x, int y, const Vec3f& color, float alpha) {
   if (x < clip_x0_ || y < clip_y0_ || x >= clip_x1_ || y >= clip_y1_ || !(alpha > 0)) return;
   Vec3f& p = at(x, y);
   const float a = std::min(alpha, 1.0f);
-  p = p * (1 - a) + color * a;  // "over", in linear light
+  p = p * (1 - a) + color * a;  // "over", in linear light (premultiplied on a transparent canvas)
+  if (transparent_) {
+    float& under = alpha_at(x, y);
+    under = under * (1 - a) + a;
+  }
 }
 
 void Canvas::note_text(TextRecord record) {
@@ -448,6 +479,17 @@ void Canvas::blit(const Image& image, int x0, int y0, Encoding encoding) {
     }
 }
 
+void Canvas::put(const Image& image, int x0, int y0, Encoding encoding) {
+  const float* lut = decode_table(encoding);
+  for (int y = std::max(0, -y0); y < image.height && y0 + y < h_; ++y)
+    for (int x = std::max(0, -x0); x < image.width && x0 + x < w_; ++x) {
+      const std::uint8_t* p = image.pixel(x, y);
+      const float a = p[3] / 255.0f;
+      at(x0 + x, y0 + y) = Vec3f{lut[p[0]], lut[p[1]], lut[p[2]]} * (transparent_ ? a : 1.0f);
+      if (transparent_) alpha_at(x0 + x, y0 + y) = a;
+    }
+}
+
 void Canvas::encode_into(Image& out, Encoding encoding, bool keep_untouched) const {
   const std::uint8_t plain[3] = {encode_channel(background_.x, encoding), encode_channel(background_.y, encoding), encode_channel(background_.z, encoding)};
   for (int by = 0; by * kBlock < h_; ++by)
@@ -455,18 +497,47 @@ void Canvas::encode_into(Image& out, Encoding encoding, bool keep_untouched) con
       const bool untouched = blocks_[std::size_t(by) * std::size_t(blocks_x_) + std::size_t(bx)].empty();
       // Untouched blocks of an opaque source keep its bytes, when the encoding is the same.
       if (keep_untouched && untouched) continue;
-      if (untouched && source_.width == 0) {  // the background, encoded once
+      if (untouched && source_.width == 0) {  // the background, encoded once (nothing, on a transparent canvas)
         for (int y = by * kBlock; y < std::min(h_, (by + 1) * kBlock); ++y)
           for (int x = bx * kBlock; x < std::min(w_, (bx + 1) * kBlock); ++x) {
             std::uint8_t* p = out.pixel(x, y);
-            p[0] = plain[0], p[1] = plain[1], p[2] = plain[2], p[3] = 255;
+            if (transparent_) p[0] = p[1] = p[2] = p[3] = 0;
+            else p[0] = plain[0], p[1] = plain[1], p[2] = plain[2], p[3] = 255;
           }
+        continue;
+      }
+      if (untouched && transparent_ && encoding == source_encoding_) {  // the source's bytes, as they were
+        for (int y = by * kBlock; y < std::min(h_, (by + 1) * kBlock); ++y)
+          std::memcpy(out.pixel(bx * kBlock, y), source_.pixel(bx * kBlock, y), std::size_t(std::min(w_, (bx + 1) * kBlock) - bx * kBlock) * 4);
         continue;
       }
       const std::vector<Vec3f>& b = block(bx, by);
       const int x0 = bx * kBlock, x1 = std::min(w_, (bx + 1) * kBlock);
+      if (transparent_) {
+        encode_straight(b, alphas_[std::size_t(by) * std::size_t(blocks_x_) + std::size_t(bx)], bx, by, out, encoding);
+        continue;
+      }
       for (int y = by * kBlock; y < std::min(h_, (by + 1) * kBlock); ++y)
         encode_pixels(b.data() + std::size_t(y - by * kBlock) * kBlock, out.pixel(x0, y), std::size_t(x1 - x0), encoding);
+    }
+}
+
+// A transparent block: alpha to 8 bits, and the colour divided by it (straight, as PNG keeps
+// it), so where a pixel is partly covered its colour is the cover's, not darkened by nothing.
+void Canvas::encode_straight(const std::vector<Vec3f>& b, const std::vector<float>& alpha, int bx, int by, Image& out, Encoding encoding) const {
+  for (int y = by * kBlock; y < std::min(h_, (by + 1) * kBlock); ++y)
+    for (int x = bx * kBlock; x < std::min(w_, (bx + 1) * kBlock); ++x) {
+      const std::size_t i = std::size_t(y - by * kBlock) * kBlock + std::size_t(x - bx * kBlock);
+      std::uint8_t* p = out.pixel(x, y);
+      const float a = std::clamp(alpha[i], 0.0f, 1.0f);
+      const std::uint8_t a8 = std::uint8_t(std::lround(a * 255.0f));
+      if (a8 == 0) {
+        p[0] = p[1] = p[2] = p[3] = 0;
+        continue;
+      }
+      const Vec3f c = b[i] * (1.0f / a);
+      encode_pixels(&c, p, 1, encoding);
+      p[3] = a8;
     }
 }
 

@@ -10,7 +10,10 @@
 // so where they overlap the rectangles nothing darkens twice.
 //
 // Colours are linear RGB with an opacity; compositing is "over" in linear light. The
-// canvas becomes an 8-bit image only at the end, in the encoding asked for.
+// canvas becomes an 8-bit image only at the end, in the encoding asked for. A transparent
+// canvas (Canvas::transparent) keeps an alpha a pixel too: its colours are premultiplied
+// while it is drawn on, so "over" is the same sum, and are divided out again when it becomes
+// an image, whose alpha is straight as PNG's is.
 #pragma once
 
 #include <algorithm>
@@ -144,11 +147,18 @@ struct MarkRecord {
 class Canvas {
  public:
   Canvas(int width, int height, Vec3f background = {1, 1, 1});
-  // The decoded pixels of an 8-bit image (e.g. a rendered scene) as a canvas.
-  static Canvas from_image(Image image, Encoding encoding);
+  // A canvas with nothing on it: alpha 0 everywhere. `background` is the colour it is taken
+  // to lie over where a colour is asked of it (pixel(): a label's contrast, its halo).
+  static Canvas transparent(int width, int height, Vec3f background);
+  // The decoded pixels of an 8-bit image (e.g. a rendered scene) as a canvas. An image with
+  // alpha lies over white, unless `keep_alpha`: then the canvas is transparent and keeps it
+  // (lying over `background` where a colour is asked of it).
+  static Canvas from_image(Image image, Encoding encoding, bool keep_alpha = false, Vec3f background = {1, 1, 1});
 
   int width() const { return w_; }
   int height() const { return h_; }
+  bool is_transparent() const { return transparent_; }
+  // The colour a pixel shows: on a transparent canvas, as it lies over its background colour.
   Vec3f pixel(int x, int y) const;
 
   // Paint a coverage mask: each pixel moves towards the colour by coverage x opacity.
@@ -160,6 +170,9 @@ class Canvas {
   void stroke(std::span<const Vec2f> polyline, const Stroke& stroke, bool closed = false);
   // Paste an 8-bit image (a rendered panel), decoded from `encoding`; alpha blends.
   void blit(const Image& image, int x, int y, Encoding encoding);
+  // Put an 8-bit image in place of what is under it, alpha and all (a transparent canvas's
+  // rendered panel, whose clear background is to stay clear as an opaque one covers).
+  void put(const Image& image, int x, int y, Encoding encoding);
   // Composite a linear RGB image with a coverage in [0, 1] per pixel (glyphs, ghosts).
   void blend_pixel(int x, int y, const Vec3f& color, float alpha);
   // Marks land only inside [x0, x1) x [y0, y1) (cut to the canvas) until the clip is reset:
@@ -201,7 +214,9 @@ class Canvas {
   static constexpr int kBlock = 32;
   Vec3f& at(int x, int y);  // decodes the pixel's block first if need be
   std::vector<Vec3f>& block(int bx, int by) const;
+  float& alpha_at(int x, int y);  // a transparent canvas's; the pixel's block decoded first
   void encode_into(Image& out, Encoding encoding, bool keep_untouched) const;
+  void encode_straight(const std::vector<Vec3f>& block, const std::vector<float>& alpha, int bx, int by, Image& out, Encoding encoding) const;
   int w_, h_, blocks_x_ = 0;
   int clip_x0_ = 0, clip_y0_ = 0, clip_x1_, clip_y1_;  // the whole canvas unless set
   mutable std::vector<std::vector<Vec3f>> blocks_;  // kBlock x kBlock each; empty until decoded
@@ -209,6 +224,8 @@ class Canvas {
   Vec3f background_{1, 1, 1};                       // without one: the colour of untouched blocks
   Encoding source_encoding_ = Encoding::Srgb;
   bool source_opaque_ = true;
+  bool transparent_ = false;
+  mutable std::vector<std::vector<float>> alphas_;  // a transparent canvas's, block by block as blocks_
   std::vector<TextRecord> texts_;
   MarkOwner owner_;
   std::vector<MarkRecord> marks_;

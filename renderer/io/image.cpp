@@ -349,6 +349,17 @@ FloatImage to_float_image(const Image& rgba8) {
   return img;
 }
 
+std::optional<double> length_mm(std::string_view text) {
+  const std::string t(text);
+  const auto unit = t.find_first_not_of("0123456789.");
+  const std::string number = t.substr(0, unit), suffix = unit == std::string::npos ? "" : t.substr(unit);
+  const double per = suffix == "mm" ? 1 : suffix == "cm" ? 10 : suffix == "in" ? 25.4 : 0;
+  char* end = nullptr;
+  const double v = number.empty() ? 0 : std::strtod(number.c_str(), &end);
+  if (!per || number.empty() || end != number.c_str() + number.size() || !(v > 0) || !std::isfinite(v)) return std::nullopt;
+  return v * per;
+}
+
 std::vector<std::uint8_t> encode_png(const Image& image, const PngOptions& options) {
   if (image.width <= 0 || image.height <= 0 || image.rgba.size() != std::size_t(image.width) * std::size_t(image.height) * 4)
     throw ImageError("cannot write an image of " + std::to_string(image.width) + "x" + std::to_string(image.height) +
@@ -369,16 +380,19 @@ Image downscale(const Image& image, int width, int height, Encoding encoding) {
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {
       const int x0 = int(x * sx), x1 = std::max(x0 + 1, int((x + 1) * sx)), y0 = int(y * sy), y1 = std::max(y0 + 1, int((y + 1) * sy));
-      double sum[4] = {0, 0, 0, 0};
+      // With alpha, the colours are weighted by it (averaged premultiplied): what is not
+      // there lends the average none of its colour.
+      double sum[4] = {0, 0, 0, 0}, covered[3] = {0, 0, 0};
       for (int v = y0; v < std::min(y1, image.height); ++v)
         for (int u = x0; u < std::min(x1, image.width); ++u) {
           const std::uint8_t* p = image.pixel(u, v);
-          for (int c = 0; c < 3; ++c) sum[c] += decode[p[c]];
+          for (int c = 0; c < 3; ++c) sum[c] += decode[p[c]], covered[c] += double(decode[p[c]]) * p[3];
           sum[3] += p[3];
         }
       const double n = double((std::min(y1, image.height) - y0) * (std::min(x1, image.width) - x0));
+      const bool opaque = sum[3] == 255 * n;
       std::uint8_t* d = out.pixel(x, y);
-      for (int c = 0; c < 3; ++c) d[c] = encode_channel(float(sum[c] / n), encoding);
+      for (int c = 0; c < 3; ++c) d[c] = encode_channel(float(opaque ? sum[c] / n : sum[3] > 0 ? covered[c] / sum[3] : 0), encoding);
       d[3] = std::uint8_t(std::lround(sum[3] / n));
     }
   return out;

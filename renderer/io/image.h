@@ -21,6 +21,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "color.h"
@@ -112,6 +113,10 @@ struct PngOptions {
   // 11,811 for 300 dpi.
   std::uint32_t pixels_per_metre = 0;
 };
+// A print width as it is written, "80mm", "8cm" or "3.15in", in millimetres: none unless it
+// is a positive number with one of those units. kMaxPrintMm is the widest kaiten takes.
+std::optional<double> length_mm(std::string_view text);
+constexpr double kMaxPrintMm = 1000;
 
 // A smaller copy (thumbnails of a contact sheet): each pixel the average, in linear
 // light, of the source pixels its area covers.

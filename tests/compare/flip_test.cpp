@@ -124,3 +124,24 @@ TEST_CASE("flip: a NaN both images hold at one pixel does not hide the differenc
   o.metric = Metric::Flip;
   CHECK(compare_images(dark, light, o).verdict == Verdict::Fail);
 }
+
+TEST_CASE("flip: an image with alpha is compared as it lies over white, composited in linear light", "[compare][flip]") {
+  const int w = 64, h = 48;
+  const auto image = [&](int channels, std::array<float, 4> value) {
+    FloatImage img;
+    img.width = w, img.height = h, img.channels = channels;
+    img.data.resize(std::size_t(w) * std::size_t(h) * std::size_t(channels));
+    for (std::size_t i = 0; i < img.data.size(); ++i) img.data[i] = value[i % std::size_t(channels)];
+    return img;
+  };
+  // Clear is white, whatever colour the clear pixels keep; black at half cover is linear 0.5.
+  const FloatImage white = image(3, {1, 1, 1, 0}), clear_red = image(4, {1, 0, 0, 0});
+  CHECK(flip(white, clear_red).pooled.max == 0);
+  const float half_grey = 0.735357f;  // linear 0.5, sRGB-encoded
+  const FlipResult half = flip(image(3, {half_grey, half_grey, half_grey, 0}), image(4, {0, 0, 0, 0.5f}));
+  CHECK(half.pooled.max < 1e-3);
+  // A change of alpha alone is seen: black at full cover is not black at a tenth.
+  CHECK(flip(image(4, {0, 0, 0, 1}), image(4, {0, 0, 0, 0.1f})).pooled.mean > 0.3);
+  // Grey and alpha likewise.
+  CHECK(flip(white, image(2, {0, 0, 0, 0})).pooled.max == 0);
+}

@@ -332,3 +332,36 @@ TEST_CASE("golden: the label sheet", "[golden][text]") {
   }
   CHECK_THAT(label_sheet(), test::MatchesGolden("labels.png"));
 }
+
+TEST_CASE("canvas: a transparent canvas keeps alpha, straight in its image, and an edge keeps its colour", "[marks][alpha]") {
+  Canvas c = Canvas::transparent(8, 4, {0.5f, 0.5f, 0.5f});
+  const Image clear = c.to_image(Encoding::Srgb);
+  CHECK(std::all_of(clear.rgba.begin(), clear.rgba.end(), [](std::uint8_t v) { return v == 0; }));
+  // Half of pixel (2, 1) covered in red: alpha 128, and its colour red, not red darkened by nothing.
+  c.fill_rect(1, 1, 1.5f, 1, {{1, 0, 0}, 1});
+  const Image img = c.to_image(Encoding::Srgb);
+  const std::uint8_t* full = img.pixel(1, 1);
+  const std::uint8_t* half = img.pixel(2, 1);
+  CHECK((full[0] == 255 && full[1] == 0 && full[3] == 255));
+  CHECK((half[0] == 255 && half[1] == 0 && half[2] == 0 && int(half[3]) == 128));
+  CHECK(img.pixel(4, 1)[3] == 0);
+  // Its colour, asked for a label's contrast, is as it lies over its background.
+  CHECK(std::abs(c.pixel(2, 1).x - 0.75f) < 1e-6f);
+  CHECK(std::abs(c.pixel(2, 1).y - 0.25f) < 1e-6f);
+  // Blue at half opacity over the red: premultiplied "over", alpha 1 - (1 - 0.5)(1 - 1).
+  c.fill_rect(1, 1, 1, 1, {{0, 0, 1}, 0.5f});
+  const std::uint8_t* mixed = c.to_image(Encoding::Raw).pixel(1, 1);
+  CHECK((int(mixed[0]) == 128 && int(mixed[2]) == 128 && mixed[3] == 255));
+  // An image put on it replaces what was there, alpha and all; one blitted lies over it.
+  Image square(2, 2);
+  for (std::size_t i = 0; i < square.rgba.size(); i += 4) square.rgba[i + 1] = 255, square.rgba[i + 3] = i == 0 ? 255 : 0;
+  c.put(square, 1, 1, Encoding::Srgb);
+  const Image put = c.to_image(Encoding::Srgb);
+  CHECK((put.pixel(1, 1)[1] == 255 && put.pixel(1, 1)[3] == 255));
+  CHECK(put.pixel(2, 1)[3] == 0);
+  // A transparent image made a canvas keeps its bytes where nothing is drawn.
+  Canvas kept = Canvas::from_image(put, Encoding::Srgb, true);
+  CHECK(kept.is_transparent());
+  CHECK(kept.to_image(Encoding::Srgb) == put);
+  CHECK(!Canvas::from_image(put, Encoding::Srgb).is_transparent());  // unless asked, it lies over white
+}

@@ -127,3 +127,15 @@ TEST_CASE("read_float_image: an OpenEXR's data and display windows are kept", "[
   CHECK(to_string(ImageWindow{-4, 3, 8, 6}) == "8x6-4+3");
   CHECK(to_float_image(Image(3, 2)).display_window() == ImageWindow{0, 0, 3, 2});  // no window of its own
 }
+
+TEST_CASE("image: a smaller copy weights colours by alpha, so clear pixels lend it none of theirs", "[renderer][image][alpha]") {
+  Image img(2, 1);
+  const std::uint8_t red[4] = {255, 0, 0, 255}, clear_black[4] = {0, 0, 0, 0};
+  std::copy(red, red + 4, img.pixel(0, 0)), std::copy(clear_black, clear_black + 4, img.pixel(1, 0));
+  const Image one = downscale(img, 1, 1, Encoding::Srgb);
+  CHECK((one.pixel(0, 0)[0] == 255 && one.pixel(0, 0)[1] == 0 && int(one.pixel(0, 0)[3]) == 128));
+  // Opaque: the linear-light average, as it was.
+  img.pixel(1, 0)[3] = 255;
+  const Image grey = downscale(img, 1, 1, Encoding::Srgb);
+  CHECK((int(grey.pixel(0, 0)[0]) == int(encode_channel(0.5f, Encoding::Srgb)) && grey.pixel(0, 0)[3] == 255));
+}
