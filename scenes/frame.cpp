@@ -122,7 +122,9 @@ View FrameRenderer::Impl::view_of(std::size_t panel) const {
   const Box& b = layout.content[panel];
   const FrameSettings& fs = renderers[panel].settings();
   View v;
-  v.camera = camera_for((composing ? still_cameras : cameras)[panel], float(fs.width) / float(fs.height));
+  // A still_camera stands still; the panel's own camera is where its move has it now.
+  const bool still = composing && scene.panels[panel].still_camera;
+  v.camera = camera_for(still ? still_cameras[panel] : camera_at(scene, cameras[panel], now), float(fs.width) / float(fs.height));
   v.x = int(std::lround(b.x)), v.y = int(std::lround(b.y)), v.width = fs.width, v.height = fs.height;
   v.depth = &renderers[panel].depth();
   return v;
@@ -153,7 +155,11 @@ bool FrameRenderer::Impl::in_ghost(const Overlay& ov, std::size_t object) const 
 // A ghost: its object (and the objects under it) at the ghost's t (or in its own rotation),
 // moved by its shift, rendered alone with the panel's camera on a transparent background, once.
 const FrameRenderer::Impl::Ghost& FrameRenderer::Impl::ghost_of(const Overlay& ov, std::size_t p, const View& view) {
-  if (const auto it = ghosts.find({&ov, composing}); it != ghosts.end()) return it->second;
+  const bool moved = cameras[p].moves() && !(composing && scene.panels[p].still_camera);
+  if (const auto it = ghosts.find({&ov, composing}); it != ghosts.end()) {
+    if (!moved) return it->second;
+    ghosts.erase(it);  // seen from where the camera is now
+  }
   FrameSettings fs = renderers[p].settings();
   fs.transparent = true, fs.keep_depth = true;
   Renderer renderer(fs);
@@ -204,6 +210,7 @@ void FrameRenderer::Impl::draw_ghosts(Canvas& canvas, std::size_t p, const View&
 
 Image FrameRenderer::Impl::render(int frame, bool as_image) {
   const double t = scene.time(frame);
+  now = t;
   const std::vector<Mat4d> world = world_matrices(scene, t);
   if (bare) {
     // One panel filling the canvas: the rendered frame is the canvas, decoded only where

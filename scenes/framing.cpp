@@ -161,7 +161,22 @@ CameraSpec panel_camera(const Scene& scene, std::size_t panel, double aspect) {
   const CameraSpec& spec = scene.panels[panel].camera;
   if (!spec.fit_scene && spec.fit.empty()) return spec;
   const std::optional<Sphere> sphere = swept_sphere(scene, spec.fit_scene ? panel_objects(scene, panel) : spec.fit);
-  return sphere ? fit_camera(spec, *sphere, aspect) : spec;  // nothing to fit: view_warnings says so
+  if (!sphere) return spec;  // nothing to fit: view_warnings says so
+  // Fitted at the dolly's nearest: a camera turning about the target sees the sphere the same
+  // from every side, so the whole move keeps it in view.
+  CameraSpec fitted = fit_camera(spec, *sphere, aspect);
+  const double nearest = std::min(spec.dolly_from, spec.dolly_to);
+  if (nearest != 1) {
+    if (fitted.orthographic) {
+      fitted.half_height /= nearest;
+    } else {
+      const Vec3d offset = fitted.eye - fitted.target;
+      const double moved = length(offset) * (1 / nearest - 1);
+      fitted.eye = fitted.target + offset * (1 / nearest);
+      if (!spec.depth_given) fitted.near = std::max(fitted.near + moved, fitted.near * 0.01), fitted.far += moved;
+    }
+  }
+  return fitted;
 }
 
 std::vector<std::string> view_warnings(const Scene& scene, std::size_t panel, const CameraSpec& camera, double aspect) {
@@ -173,13 +188,14 @@ std::vector<std::string> view_warnings(const Scene& scene, std::size_t panel, co
   if (drawn.empty()) return out;  // marks only: nothing a mesh could hide or miss
   std::vector<Sphere> local;
   for (int o : drawn) local.push_back(bounding_sphere(*scene.objects[std::size_t(o)].mesh));
-  const ViewFrame view(camera);
   bool seen = false;
   for (int frame : sampled_frames(scene, 1024)) {
     const std::vector<Mat4d> world = world_matrices(scene, scene.time(frame));
+    const CameraSpec now = camera_at(scene, camera, scene.time(frame));  // a moving camera where it is then
+    const ViewFrame view(now);
     for (std::size_t k = 0; k < drawn.size() && !seen; ++k) {
       const Mat4d& m = world[std::size_t(drawn[k])];
-      seen = reaches_view(camera, aspect, view, {point_through(m, local[k].center), local[k].radius * stretch(m)});
+      seen = reaches_view(now, aspect, view, {point_through(m, local[k].center), local[k].radius * stretch(m)});
     }
     if (seen) break;
   }
@@ -195,12 +211,13 @@ std::vector<std::string> view_warnings(const Scene& scene, std::size_t panel, co
   // are culled.
   const std::vector<MeshBox> boxes = mesh_boxes(scene, panel);  // once: a model's box is its own, whatever the frame
   for (int frame : sampled_frames(scene, 1024)) {
-    if (const std::optional<int> o = eye_inside(boxes, camera.eye, world_matrices(scene, scene.time(frame)))) {
+    const Vec3d eye = camera_at(scene, camera, scene.time(frame)).eye;
+    if (const std::optional<int> o = eye_inside(boxes, eye, world_matrices(scene, scene.time(frame)))) {
       char t[32];
       std::snprintf(t, sizeof t, "%.3f", scene.time(frame));
       const auto [lo, hi] = box_of(*scene.objects[std::size_t(*o)].mesh);
       const std::string& name = scene.objects[std::size_t(*o)].name;
-      out.push_back(panel_named(scene, panel) + ": the camera (at " + shown(camera.eye) + ") is inside object " + name + " at frame " +
+      out.push_back(panel_named(scene, panel) + ": the camera (at " + shown(eye) + ") is inside object " + name + " at frame " +
                     std::to_string(frame) + " (t = " + t + "), within its box " + shown(lo) + " to " + shown(hi) +
                     " (its own units): it shows the model from within, or nothing; camera = { fit = \"" + name + "\" } frames it");
       return out;

@@ -341,7 +341,9 @@ GltfOut scene_gltf(const Scene& s, const FrameRenderer& frames, bool binary, con
       (h >= 0 ? b.model.nodes[std::size_t(h)].children : scene.nodes).push_back(int(i));
     }
   for (const std::size_t p : views) {  // a camera a 3D panel
-    const CameraSpec& cam = frames.camera(p);
+    const CameraSpec cam = camera_at(s, frames.camera(p), 0);
+    if (frames.camera(p).moves())
+      result.notes.push_back("the camera of panel " + s.panels[p].name + " is written where it stands at t = 0: its move (camera.track, turn, dolly) is not");
     tinygltf::Camera c;
     c.name = s.panels[p].name;
     if (cam.orthographic) {

@@ -760,6 +760,7 @@ class SceneReader {
     read_lights();
     read_materials();
     read_tracks();
+    read_camera_motions();
     read_objects();
     if (const toml::table* t = top.table("marks")) read_marks(*t);
     for (const toml::table* t : top.tables("overlay")) read_overlay(*t);
@@ -796,6 +797,15 @@ class SceneReader {
   void check_shape_keys(Fields& f, const toml::table& t);
   void read_object_material(Fields& f, Object& o);
   void read_motion(Fields& f, Motion& m);
+  void read_track_motion(Fields& f, Motion& m);
+  void read_camera_motions();
+  // A panel camera's table, read again for its track once the tracks are read.
+  struct CameraMotion {
+    int panel;
+    const toml::table* table;
+    std::string path;
+  };
+  std::vector<CameraMotion> camera_motions;
   void read_marks(const toml::table& t);
   void read_overlay(const toml::table& t);
   void read_overlay_text(Fields& f, Overlay& ov);
@@ -1011,8 +1021,11 @@ void SceneReader::read_panel(const toml::table& t) {
     if (p.kind != PanelKind::View) f.fail(*f.get("still_camera"), f.name("still_camera") + ": only a view has a camera");
     for (const char* k : {"fit", "margin"})
       if (const toml::node* n = ct->get(k)) f.fail(*n, f.name("still_camera") + "." + k + ": the still's camera is placed by hand (eye or orbit, target, fov)");
+    for (const char* k : {"track", "turn", "dolly", "interpolation", "convention", "arc", "easing"})
+      if (const toml::node* n = ct->get(k)) f.fail(*n, f.name("still_camera") + "." + k + ": the still's camera stands where it is placed for its one moment; it does not move");
     CameraSpec still = p.camera;
     still.fit_scene = false, still.fit.clear();
+    still.motion = {}, still.turn_angle = 0, still.dolly_from = still.dolly_to = 1;
     p.still_camera = camera_of(*ct, f.path() + ".still_camera", still);
   }
   f.done();
@@ -1282,6 +1295,31 @@ CameraSpec SceneReader::camera_of(const toml::table& t, const std::string& path,
     if (!cam.fit_scene && (!c.has("fit") || c.get("fit")->is_boolean()))
       c.fail(*n, c.name("margin") + " is the room camera.fit leaves round what it frames: it needs fit");
     cam.margin = c.number("margin", cam.margin, 0, 10);
+  }
+  // The camera's move: its track is read once the tracks are (read_camera_motions).
+  if (c.has("track")) {
+    camera_motions.push_back({int(s.panels.size()), &t, path});
+    for (const char* k : {"track", "interpolation", "convention", "arc", "easing"}) c.get(k);
+  } else {
+    for (const char* k : {"interpolation", "convention", "arc"})
+      if (const toml::node* n = c.get(k)) c.fail(*n, c.name(k) + " needs a track to act on (camera.track)");
+    if (const toml::node* n = c.get("easing"); n && !c.has("turn") && !c.has("dolly"))
+      c.fail(*n, c.name("easing") + " eases a camera's move: it needs camera.track, turn or dolly");
+    cam.motion.easing = c.choice("easing", Easing::Linear, {{"linear", Easing::Linear}, {"in", Easing::EaseIn}, {"out", Easing::EaseOut}, {"in-out", Easing::EaseInOut}});
+  }
+  if (const toml::table* tt = c.table("turn")) {
+    Fields tf(*tt, c.path() + ".turn", file);
+    tf.expect("camera.turn");
+    const toml::node& an = tf.require("axis");
+    const Vec3d axis = tf.direction("axis", {0, 1, 0});
+    if (!(length(axis) > 0)) tf.fail(an, tf.name("axis") + " must not be zero");
+    cam.turn_axis = normalize(axis);
+    cam.turn_angle = radians(tf.number(tf.require("angle"), "angle", -1e6, 1e6));
+    tf.done();
+  }
+  if (const toml::node* n = c.get("dolly")) {  // [at t = 0, at t = 1]: the distance to the target, times these
+    const auto v = c.numbers(*n, "dolly", 2, 1e-3, 1e3);
+    cam.dolly_from = v[0], cam.dolly_to = v[1];
   }
   if (cam.far <= cam.near) c.fail_here(c.path() + ".far must be beyond near");
   // The camera is built in float: nearer than 1e-6, the direction rounds to nothing.
@@ -1572,6 +1610,18 @@ if (const toml::node* n = f.get("material")) {
 }
 
 // How an object turns: a fixed rotation, or a track with its interpolation, arc and easing.
+// The cameras' tracks, by name, once the tracks are read.
+void SceneReader::read_camera_motions() {
+  for (const CameraMotion& cm : camera_motions) {
+    Fields f(*cm.table, cm.path, file);
+    f.expect("camera");
+    Panel& p = s.panels[std::size_t(cm.panel)];
+    read_track_motion(f, p.camera.motion);
+    if (p.camera.motion.interpolation == Interpolation::File)
+      f.fail(*f.get("track"), f.name("track") + ": a glTF animation's track moves an object; a camera follows a track of keys");
+  }
+}
+
 void SceneReader::read_motion(Fields& f, Motion& m) {
 if (const toml::table* rt = f.table("rotation")) {
   if (f.has("track")) f.fail_here(f.path() + " takes a track or a fixed rotation, not both");
@@ -1580,6 +1630,12 @@ if (const toml::table* rt = f.table("rotation")) {
   m.fixed = rotation_of(rf);
   rf.done();
 }
+read_track_motion(f, m);
+}
+
+// A motion's track and how it is followed (interpolation, convention, arc, easing): an
+// object's, or a camera's.
+void SceneReader::read_track_motion(Fields& f, Motion& m) {
 if (const toml::node* n = f.get("track")) {
   const std::string name = f.string(*n, "track");
   const auto it = track_index.find(name);

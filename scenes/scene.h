@@ -78,6 +78,15 @@ struct CameraSpec {
   bool fit_scene = false;
   double margin = 0.1;       // fit: room round the fitted sphere, a fraction of its radius
   bool depth_given = false;  // near or far given: fit keeps them
+  // The camera's move over the timeline, as a rig about the target: its eye and up turned
+  // by the track's orientation at t (camera.track, with the object's interpolations), then by
+  // camera.turn's angle times the eased t about its axis, and its distance to the target
+  // scaled from dolly[0] at t = 0 to dolly[1] at t = 1 (scenes/tracks.h, camera_at).
+  Motion motion;                   // track -1: none
+  Vec3d turn_axis{0, 1, 0};
+  double turn_angle = 0;           // radians over the whole timeline
+  double dolly_from = 1, dolly_to = 1;
+  bool moves() const { return motion.track >= 0 || turn_angle != 0 || dolly_from != 1 || dolly_to != 1; }
 };
 
 // What a plot panel shows along the timeline, for each of its objects (degrees).

@@ -44,6 +44,26 @@ std::optional<Vec3d> interpolated_angles(const Scene& scene, const Motion& m, do
   return lerp_euler(key_angles(keys[i], m.convention), key_angles(keys[i + 1], m.convention), u);
 }
 
+CameraSpec camera_at(const Scene& scene, const CameraSpec& camera, double t) {
+  if (!camera.moves()) return camera;
+  CameraSpec c = camera;
+  const double u = ease(camera.motion.easing, t);
+  const Quatd q = Quatd::from_axis_angle(camera.turn_axis, camera.turn_angle * u) * (camera.motion.track >= 0 ? orientation(scene, camera.motion, t) : Quatd{});
+  const double dolly = camera.dolly_from + (camera.dolly_to - camera.dolly_from) * u;
+  const Vec3d offset = rotate(q, camera.eye - camera.target);
+  c.up = rotate(q, camera.up);
+  if (camera.orthographic) {  // a dolly of an orthographic view is a zoom: distance changes nothing
+    c.eye = camera.target + offset, c.half_height = camera.half_height * dolly;
+    return c;
+  }
+  c.eye = camera.target + offset * dolly;
+  if (camera.fit_scene || !camera.fit.empty()) {  // the planes fit placed round the sphere, moved with the eye
+    const double moved = length(offset) * (dolly - 1);
+    c.near = std::max(camera.near + moved, camera.near * 0.01), c.far = camera.far + moved;
+  }
+  return c;
+}
+
 Quatd orientation(const Scene& scene, const Motion& m, double t) {
   if (m.track < 0) return m.fixed;
   if (m.interpolation == Interpolation::File) {  // the file's own sampler, on the file's clock: t = 1 at its last key

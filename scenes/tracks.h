@@ -27,6 +27,11 @@ Quatd orientation(const Scene& scene, const Motion& motion, double t);
 // other interpolation and for a fixed orientation.
 std::optional<Vec3d> interpolated_angles(const Scene& scene, const Motion& motion, double t);
 
+// A view's camera at t: the rig about its target turned by its track's orientation, then by
+// its turn, its distance scaled by its dolly (CameraSpec::moves); as given when it does not
+// move. A fitted camera's near and far move with the distance, so what it framed stays in.
+CameraSpec camera_at(const Scene& scene, const CameraSpec& camera, double t);
+
 // The world matrix of every object at t, parents first (Scene keeps parents earlier).
 std::vector<Mat4d> world_matrices(const Scene& scene, double t);
 

@@ -83,6 +83,7 @@ struct FrameRenderer::Impl {
   std::map<const Overlay*, std::vector<std::pair<double, Vec3f>>> trails;  // a trail's whole path, with t
 
   bool composing = false;  // drawing the composed still: its ghosts, turns, numbers and caption
+  double now = 0;          // the t of the frame being drawn: where a moving camera is
 
   float px(float v) const { return float(v * scene.pixel_scale); }  // a size in pixels, at the scene's scale
 
@@ -96,7 +97,8 @@ struct FrameRenderer::Impl {
   std::string where(const TextRecord& r) const;
   View view_of(std::size_t panel) const;
   View render_panel(std::size_t p, const std::vector<Mat4d>& world);
-  // A ghost's pose is fixed and so is its panel's camera: rendered once, with its depth.
+  // A ghost's pose is fixed, and so is its panel's camera unless it moves: rendered once
+  // (each frame, under a moving camera), with its depth.
   struct Ghost {
     Image image;
     std::vector<float> depth;

@@ -8,6 +8,7 @@
 #include "renderer/io/image.h"
 #include "scenes/frame.h"
 #include "scenes/load.h"
+#include "scenes/tracks.h"
 #include "test_support.h"
 
 using namespace kaiten;
@@ -223,4 +224,66 @@ material = { specular = 0 }
   CHECK(world < 110);           // the ambient term only (0.15, sRGB-encoded)
   CHECK(follows > world + 100);  // lit head on
   CHECK_THROWS_WITH(centre("[[light]]\nfollow = \"eye\"\n"), Catch::Contains("light[0].follow must be one of"));
+}
+
+TEST_CASE("framing: a camera's move turns its rig about the target, and a fitted one keeps the model in view over the whole move", "[scenes][framing][camera]") {
+  // The engine, turning, seen by a camera turning 300° round it and dollying in to
+  // half its distance: fitted at the nearest, nothing is cut off at any frame.
+  const Scene s = load_scene(kExamples / "engine.toml", {parse_override("canvas.size=[320, 180]"), parse_override("canvas.samples=1"),
+                                                         parse_override("panel.view.camera={ orbit = [1, 30, 20], fit = true, turn = { axis = [0, 1, 0], angle = 300 }, dolly = [1, 0.5] }")});
+  FrameRenderer renderer(s, 1);
+  CHECK(renderer.warnings().empty());
+  const CameraSpec& base = renderer.camera(0);
+  REQUIRE(base.moves());
+  const Image first = renderer.render(0);
+  const std::uint8_t background[3] = {at(first, 0, 0)[0], at(first, 0, 0)[1], at(first, 0, 0)[2]};
+  int largest = 0, smallest = 1 << 30;
+  for (int frame = 0; frame < s.frames; frame += 6) {
+    INFO("frame " << frame);
+    const Framed f = framed(frame ? renderer.render(frame) : first, background);
+    CHECK_FALSE(f.touches_edge);
+    largest = std::max(largest, f.pixels), smallest = std::min(smallest, f.pixels);
+  }
+  CHECK(largest > 2 * smallest);  // the dolly brings it nearer
+  // The rig: the eye's distance scaled by the dolly, its direction turned about the axis.
+  const CameraSpec half = camera_at(s, base, 0.5), end = camera_at(s, base, 1);
+  CHECK(std::abs(length(half.eye - half.target) - 0.75 * length(base.eye - base.target)) < 1e-9);
+  CHECK(std::abs(length(end.eye - end.target) - 0.5 * length(base.eye - base.target)) < 1e-9);
+  const Vec3d a = normalize(base.eye - base.target), b = normalize(end.eye - end.target);
+  const double turned = std::atan2(a.z * b.x - a.x * b.z, a.x * b.x + a.z * b.z);  // about +Y, in the XZ plane
+  CHECK(std::abs(degrees(turned) - (300.0 - 360.0)) < 1e-6);
+  CHECK(std::abs(end.eye.y - end.target.y - 0.5 * (base.eye.y - base.target.y)) < 1e-9);  // the height scaled, not turned
+}
+
+TEST_CASE("framing: a camera follows a track by its interpolation, the same bytes for any thread count", "[scenes][framing][camera]") {
+  const Scene s = small(kExamples / "camera-orbit.toml");
+  REQUIRE(s.panels[0].camera.motion.track >= 0);
+  CHECK(s.panels[0].camera.motion.interpolation == Interpolation::Squad);
+  FrameRenderer one(s, 1), two(s, 2);
+  CHECK(one.render(17) == two.render(17));
+  CHECK(one.render(0) != one.render(30));  // the camera moved; the gimbal did not
+  // At the track's middle key the rig is turned by that key's rotation exactly.
+  const CameraSpec mid = camera_at(s, one.camera(0), 0.5);
+  const Quatd key = Quatd::from_axis_angle({1, 0, 0}, radians(-60.0));
+  const Vec3d want = rotate(key, one.camera(0).eye - one.camera(0).target);
+  CHECK(length(normalize(mid.eye - mid.target) - normalize(want)) < 1e-9);
+}
+
+TEST_CASE("framing: a camera's move is checked where it is written", "[scenes][framing][camera]") {
+  const auto fails = [](const std::string& camera, const std::string& message) {
+    const std::string text = "[[panel]]\nname = \"v\"\ncamera = " + camera + "\n[[track]]\nname = \"t\"\nkeys = [{ t = 0, angle = 0, axis = [0, 1, 0] }]\n"
+                             "[[object]]\nname = \"c\"\nshape = \"cube\"\n";
+    INFO(camera);
+    CHECK_THAT(test::error_message<SceneError>([&] { parse_scene(text, "bad.toml"); }), Catch::Contains(message));
+  };
+  fails("{ track = \"none\" }", "bad.toml:3:20: panel.v.camera.track: no track is named \"none\"");
+  fails("{ interpolation = \"squad\" }", "panel.v.camera.interpolation needs a track to act on (camera.track)");
+  fails("{ easing = \"in\" }", "panel.v.camera.easing eases a camera's move: it needs camera.track, turn or dolly");
+  fails("{ dolly = [1, 0] }", "panel.v.camera.dolly");
+  fails("{ turn = { angle = 90 } }", "panel.v.camera.turn.axis is required");
+  fails("{ turn = { axis = [0, 0, 0], angle = 90 } }", "panel.v.camera.turn.axis");
+  fails("{ track = \"t\", interpolation = \"euler\" }", "panel.v.camera.convention is required with interpolation = \"euler\"");
+  const std::string still = "[[panel]]\nname = \"v\"\ncamera = { turn = { axis = [0, 1, 0], angle = 90 } }\nstill_camera = { dolly = [1, 2] }\n";
+  CHECK_THAT(test::error_message<SceneError>([&] { parse_scene(still, "bad.toml"); }),
+             Catch::Contains("panel.v.still_camera.dolly: the still's camera stands where it is placed for its one moment; it does not move"));
 }
