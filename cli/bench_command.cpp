@@ -27,6 +27,7 @@ struct BenchOptions {
   int samples = 1, frames = 60, threads = 0;
   bool no_encode = false;
   bool overlay = false;
+  bool shadows = false, ground = false;
   bool targets = false;
   bool stages = false;
 };
@@ -89,22 +90,20 @@ void run_bench(const BenchOptions& o) {
   const auto segments = parse_size(o.torus.empty() ? "96x48" : o.torus, "--torus", 4096);
   const Mesh mesh = o.mesh.empty() ? make_torus(1.0f, 0.4f, segments.first, segments.second) : load_obj(o.mesh);
   if (!o.write_obj.empty()) {  // the same mesh for the llvmpipe peer
-    std::string text = "# kaiten bench: " + std::to_string(mesh.triangle_count()) + " triangles\n";
-    char line[128];
-    for (const Vec3f& p : mesh.positions) text.append(line, std::size_t(std::snprintf(line, sizeof line, "v %.9g %.9g %.9g\n", p.x, p.y, p.z)));
-    for (const Vec3f& n : mesh.normals) text.append(line, std::size_t(std::snprintf(line, sizeof line, "vn %.9g %.9g %.9g\n", n.x, n.y, n.z)));
-    for (const auto& t : mesh.triangles)
-      text.append(line, std::size_t(std::snprintf(line, sizeof line, "f %u//%u %u//%u %u//%u\n", t[0] + 1, t[0] + 1, t[1] + 1, t[1] + 1, t[2] + 1, t[2] + 1)));
-    outputs.write(o.write_obj, text);
+    outputs.write(o.write_obj, obj_text(mesh));
     std::cout << "wrote " << printable(o.write_obj) << " (" << mesh.triangle_count() << " triangles)\n";
     return;
   }
-  const std::string mesh_name = o.mesh.empty() ? "torus:" + std::to_string(segments.first) + "x" + std::to_string(segments.second) : o.mesh;
+  const std::string mesh_name = (o.mesh.empty() ? "torus:" + std::to_string(segments.first) + "x" + std::to_string(segments.second) : o.mesh) + (o.shadows ? "+shadows" : o.ground ? "+ground" : "");
 
   // The workload: eye (0, 0, 4) looking at the origin, 45° vertical field of view.
   const Camera camera = Camera::perspective({0, 0, 4}, {0, 0, 0}, {0, 1, 0}, radians(45.0f),
                                             float(width) / float(height), 0.1f, 100.0f);
-  const Light light{Light::Kind::Directional, normalize(Vec3f{0.4f, 0.8f, 0.6f}), {1, 1, 1}};
+  Light light{Light::Kind::Directional, normalize(Vec3f{0.4f, 0.8f, 0.6f}), {1, 1, 1}};
+  light.shadow = o.shadows;  // --shadows: the light's shadow map and, on a ground under the torus, the contact shadow
+  const Mesh ground_mesh = make_grid(12, 1);
+  DrawItem ground{.mesh = &ground_mesh, .world_from_model = Mat4f::translation({0, -1.45f, 0}), .material = {}, .cull = Cull::None, .ground = o.shadows};
+  ground.material.specular = 0;
   DrawItem item;
   item.mesh = &mesh;
   Material& m = item.material;  // colour = base (0.15 + 0.85 N·L) + 0.4 (N·H)^32
@@ -119,7 +118,8 @@ void run_bench(const BenchOptions& o) {
   const auto frame = [&](int i) {
     const float t = o.frames > 1 ? float(i) / float(o.frames - 1) : 0.0f;
     item.world_from_model = model_matrix(slerp(q0, q1, t));  // the rotation matrix of the slerped quaternion
-    renderer.render(camera, std::span(&light, 1), std::span(&item, 1), image);
+    const std::array<DrawItem, 2> items{item, ground};
+    renderer.render(camera, std::span(&light, 1), std::span(items.data(), o.shadows || o.ground ? 2 : 1), image);
   };
   // --overlay: the marks of a figure on every frame, a trail of 1,000 points (a point on
   // the torus, over the slerp path) and 20 labels, composited in linear light.
@@ -228,6 +228,8 @@ void add_bench_command(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
   auto* bench = app.add_subcommand("bench", "Render the standard benchmark workload and report timings");
   bench->add_option("--mesh", o->mesh, "An OBJ mesh instead of the built-in torus");
+  bench->add_flag("--shadows", o->shadows, "The light casts shadows (a 1024-texel shadow map, PCF), onto the torus and a ground under it with a contact shadow");
+  bench->add_flag("--ground", o->ground, "The same ground under the torus, unshadowed: what --shadows costs is its time over this one's");
   bench->add_option("--torus", o->torus, "The built-in torus, UxV segments (default 96x48: 9,216 triangles; 512x256: 262,144)");
   bench->add_option("--write-obj", o->write_obj, "Write the mesh as an OBJ for the llvmpipe peer and stop");
   bench->add_option("--size", o->size, "WIDTHxHEIGHT")->capture_default_str();

@@ -20,7 +20,7 @@ add_dependencies(kaiten_io kaiten_oiio)
 target_compile_definitions(kaiten_io PRIVATE KAITEN_LIBDIR="${CMAKE_INSTALL_LIBDIR}" KAITEN_OIIO_PROGRAM_BUILT="$<TARGET_FILE:kaiten_oiio>"
                            KAITEN_OIIO_PROGRAM_INSTALLED="${CMAKE_INSTALL_FULL_LIBDIR}/kaiten/$<TARGET_FILE_NAME:kaiten_oiio>")
 
-add_library(kaiten_raster STATIC raster/mesh.cpp raster/texture.cpp raster/raster.cpp raster/transform.cpp raster/setup.cpp
+add_library(kaiten_raster STATIC raster/mesh.cpp raster/texture.cpp raster/raster.cpp raster/transform.cpp raster/setup.cpp raster/shadow.cpp
             raster/simd.cpp raster/simd_scalar.cpp raster/simd_sse2.cpp)
 add_library(kaiten::raster ALIAS kaiten_raster)
 # The tile stages and setup's triangle groups once per SIMD target (raster/simd_<target>.cpp

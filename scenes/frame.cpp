@@ -138,6 +138,7 @@ View FrameRenderer::Impl::render_panel(std::size_t p, const std::vector<Mat4d>& 
     if (o.panel != int(p) || !o.mesh) continue;
     DrawItem item;
     item.mesh = o.mesh.get(), item.world_from_model = to_f(world[i]), item.material = o.material, item.cull = o.cull;
+    item.ground = o.ground;
     items.push_back(item);
   }
   const View view = view_of(p);

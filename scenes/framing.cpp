@@ -40,17 +40,11 @@ std::vector<int> meshes_of(const Scene& scene, const std::vector<int>& objects) 
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {  // parents come first
     const Object& o = scene.objects[i];
     if (o.parent >= 0 && in[std::size_t(o.parent)]) in[i] = true;
-    if (in[i] && o.mesh) out.push_back(int(i));
+    if (in[i] && o.mesh && !o.ground) out.push_back(int(i));
   }
   return out;
 }
 
-std::vector<int> panel_objects(const Scene& scene, std::size_t panel) {
-  std::vector<int> out;
-  for (std::size_t i = 0; i < scene.objects.size(); ++i)
-    if (scene.objects[i].panel == int(panel)) out.push_back(int(i));
-  return out;
-}
 
 std::string panel_named(const Scene& scene, std::size_t panel) {
   const std::string& name = scene.panels[panel].name;
@@ -96,6 +90,13 @@ std::pair<Vec3d, Vec3d> box_of(const Mesh& mesh) {
 
 }  // namespace
 
+std::vector<int> panel_objects(const Scene& scene, std::size_t panel) {
+  std::vector<int> out;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i)
+    if (scene.objects[i].panel == int(panel)) out.push_back(int(i));
+  return out;
+}
+
 Sphere bounding_sphere(const Mesh& mesh) {
   if (mesh.positions.empty()) return {};
   Vec3d lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
@@ -107,6 +108,19 @@ Sphere bounding_sphere(const Mesh& mesh) {
   s.center = (lo + hi) * 0.5;
   for (const Vec3f& p : mesh.positions) s.radius = std::max(s.radius, length(Vec3d{p.x, p.y, p.z} - s.center));
   return s;
+}
+
+double lowest_point(const Scene& scene, const std::vector<int>& objects) {
+  const std::vector<int> drawn = meshes_of(scene, objects);
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int frame : sampled_frames(scene, 64)) {
+    const std::vector<Mat4d> world = world_matrices(scene, scene.time(frame));
+    for (int o : drawn) {
+      const Mat4d& m = world[std::size_t(o)];
+      for (const Vec3f& p : scene.objects[std::size_t(o)].mesh->positions) lowest = std::min(lowest, m(1, 0) * p.x + m(1, 1) * p.y + m(1, 2) * p.z + m(1, 3));
+    }
+  }
+  return std::isfinite(lowest) ? lowest : 0.0;
 }
 
 std::optional<Sphere> swept_sphere(const Scene& scene, const std::vector<int>& objects) {

@@ -26,6 +26,12 @@ Sphere bounding_sphere(const Mesh& mesh);
 constexpr int kFitSamples = 4096;
 std::optional<Sphere> swept_sphere(const Scene& scene, const std::vector<int>& objects);
 
+// The lowest world y any vertex of these objects' meshes (and those under them) reaches at the
+// t of every frame (at most 64 of them, evenly spread): where a ground goes.
+double lowest_point(const Scene& scene, const std::vector<int>& objects);
+// The objects of a panel (its ground left out: nothing frames or warns about it).
+std::vector<int> panel_objects(const Scene& scene, std::size_t panel);
+
 // `spec` moved so that `sphere` fits a view of this aspect (width / height), with the spec's
 // margin round it: the same direction of view and up, the target at the sphere's centre, the
 // distance (perspective) or the half height (orthographic) that fits it both across and up,

@@ -14,6 +14,7 @@
 #include "renderer/io/files.h"
 #include "renderer/draw/text.h"
 #include "assimp_model.h"
+#include "framing.h"
 #include "gltf.h"
 #include "keys.h"
 #include "models.h"
@@ -762,6 +763,7 @@ class SceneReader {
     read_tracks();
     read_camera_motions();
     read_objects();
+    add_grounds();
     if (const toml::table* t = top.table("marks")) read_marks(*t);
     for (const toml::table* t : top.tables("overlay")) read_overlay(*t);
     check_keys();
@@ -799,6 +801,8 @@ class SceneReader {
   void read_motion(Fields& f, Motion& m);
   void read_track_motion(Fields& f, Motion& m);
   void read_camera_motions();
+  void add_grounds();
+  std::string unused_object_name(const std::string& base) const;
   // A panel camera's table, read again for its track once the tracks are read.
   struct CameraMotion {
     int panel;
@@ -935,6 +939,7 @@ void SceneReader::read_canvas(const toml::table& t) {
     s.print_width_mm = *mm;
   }
   s.print_dpi = f.number("dpi", 0, 10, 10000);
+  s.shadows = f.boolean("shadows", false);
   if (s.print_dpi > 0 && s.print_width_mm == 0) f.fail(*f.get("dpi"), "canvas.dpi is the resolution canvas.print is printed at: give canvas.print too");
   if (const toml::node* n = f.get("samples")) {
     const auto* i = n->as_integer();
@@ -1015,6 +1020,21 @@ void SceneReader::read_panel(const toml::table& t) {
   if (p.kind == PanelKind::Plot) read_plot(f, p);
   if (p.kind == PanelKind::Plane) read_plane(f, p.plane);
   if (const toml::table* ct = f.table("camera")) p.camera = camera_of(*ct, f.path() + ".camera", p.camera);
+  if (const toml::node* gn = f.get("ground")) {  // true, or { color, y }
+    if (p.kind != PanelKind::View) f.fail(*gn, f.name("ground") + ": only a view has a ground");
+    if (const auto* b = gn->as_boolean()) {
+      p.ground = b->get();
+    } else if (const auto* gt = gn->as_table()) {
+      Fields g(*gt, f.path() + ".ground", file);
+      g.expect("panel.ground");
+      p.ground = true;
+      p.ground_color = g.color("color", p.ground_color);
+      if (g.has("y")) p.ground_y = g.number("y", 0, -1e9, 1e9);
+      g.done();
+    } else {
+      f.fail(*gn, f.name("ground") + " must be true or a table { color, y }, got " + type_name(*gn));
+    }
+  }
   if (const toml::table* ct = f.table("still_camera")) {
     // The panel's camera with these keys changed, placed by hand: a fit frames the animation's
     // sweep, which is the camera's job; the still's is to show poses the animation never has.
@@ -1357,6 +1377,7 @@ void SceneReader::read_lights() {
     const Vec3d v = directional ? normalize(f.direction("direction", {0.4, 0.8, 0.6})) : f.vec3("position", {2, 3, 4});
     l.vector = {float(v.x), float(v.y), float(v.z)};
     l.color = f.color("color", l.color);
+    l.shadow = f.boolean("shadow", s.shadows);
     f.done();
     s.lights.push_back(l);
   }
@@ -1371,8 +1392,12 @@ void SceneReader::read_lights() {
     };
     s.lights = {light({-0.55f, 0.7f, 0.55f}, 0.85f, {1.0f, 0.97f, 0.92f}), light({0.75f, 0.1f, 0.65f}, 0.35f, {0.9f, 0.95f, 1.0f}),
                 light({0.15f, 0.5f, -0.85f}, 0.45f, {1, 1, 1})};
+    s.lights[0].shadow = s.shadows;  // the key casts them; a fill's and a rim's would muddy them
   }
-  if (s.lights.empty()) s.lights.push_back({});
+  if (s.lights.empty()) {
+    s.lights.push_back({});
+    s.lights.back().shadow = s.shadows;
+  }
 
 }
 
@@ -1610,6 +1635,33 @@ if (const toml::node* n = f.get("material")) {
 }
 
 // How an object turns: a fixed rotation, or a track with its interpolation, arc and easing.
+// A name no object has: `base`, else "base 2", "base 3", ...
+std::string SceneReader::unused_object_name(const std::string& base) const {
+  std::string name = base;
+  for (int k = 2; object_index.count(name); ++k) name = base + " " + std::to_string(k);
+  return name;
+}
+
+// Each panel's ground: a square twelve times as wide as the sphere its objects sweep, centred
+// under it, at their lowest point over the timeline (or at the y given), facing up.
+void SceneReader::add_grounds() {
+  for (std::size_t p = 0; p < s.panels.size(); ++p) {
+    if (!s.panels[p].ground) continue;
+    const std::optional<Sphere> sphere = swept_sphere(s, panel_objects(s, p));
+    const Sphere where = sphere ? *sphere : Sphere{{0, 0, 0}, 1};
+    Object g;
+    g.name = unused_object_name("ground" + (s.panels[p].name.empty() ? std::string() : " " + s.panels[p].name));
+    g.panel = int(p), g.ground = true;
+    g.mesh = std::make_shared<Mesh>(make_grid(float(12 * where.radius), 1));
+    g.position = {where.center.x, s.panels[p].ground_y ? *s.panels[p].ground_y : sphere ? lowest_point(s, panel_objects(s, p)) : 0.0, where.center.z};
+    g.material.base_color = s.panels[p].ground_color, g.material.shading = Shading::Phong;
+    g.material.specular = 0, g.material.ambient = 0.35f, g.material.diffuse = 0.65f;
+    g.cull = Cull::None;
+    object_index[g.name] = int(s.objects.size());
+    s.objects.push_back(std::move(g));
+  }
+}
+
 // The cameras' tracks, by name, once the tracks are read.
 void SceneReader::read_camera_motions() {
   for (const CameraMotion& cm : camera_motions) {

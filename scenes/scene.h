@@ -155,6 +155,11 @@ struct Panel {
   std::vector<DataSeries> data;                // Plot: given numbers
   std::vector<PlotLine> lines;                 // Plot: reference lines
   Corner key_corner = Corner::TopLeft;         // View, Plane: where the key to its marks goes (overlays' `key`)
+  // View: a ground under its objects (panel.ground), at their lowest point over the timeline
+  // or at ground_y, with a contact shadow; its object is Object::ground.
+  bool ground = false;
+  std::optional<double> ground_y;
+  Vec3f ground_color{0.80f, 0.81f, 0.83f};
   bool plot() const { return kind == PanelKind::Plot; }
 };
 
@@ -166,6 +171,7 @@ struct Object {
   std::shared_ptr<const Texture> texture;  // what material.texture points at (the axis cube's colours)
   bool axis_cube = false;                  // shape "axis_cube": its faces' names written over them (scenes/faces.cpp)
   bool solid = false;                      // a closed built-in shape, which marks.inside = "pierced" lines do not cross
+  bool ground = false;                     // a panel's ground (Panel::ground): no fit frames it, it casts no shadow
   Vec3d position{0, 0, 0}, scale{1, 1, 1};
   Material material;
   Cull cull = Cull::Back;
@@ -322,6 +328,9 @@ struct Scene {
   // the frames are RGBA (straight alpha), for a slide or an edit to lay them over. `background`
   // stays the colour the figure is taken to lie on: its labels' halos and their contrast.
   bool transparent = false;
+  // canvas.shadows: every light casts shadows unless it says `shadow = false` (the studio look:
+  // its key light).
+  bool shadows = false;
   // canvas.print: the width it is printed at (millimetres) and its resolution (canvas.dpi,
   // 300 unless said); 0, none. The command line's --print-size, --scale or --size go first.
   double print_width_mm = 0, print_dpi = 0;

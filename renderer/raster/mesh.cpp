@@ -564,3 +564,17 @@ Mesh parse_obj(std::string_view text, const std::string& name, std::size_t max_t
 }
 
 }  // namespace kaiten
+
+namespace kaiten {
+
+std::string obj_text(const Mesh& mesh) {
+  std::string text = "# kaiten bench: " + std::to_string(mesh.triangle_count()) + " triangles\n";
+  char line[128];
+  for (const Vec3f& p : mesh.positions) text.append(line, std::size_t(std::snprintf(line, sizeof line, "v %.9g %.9g %.9g\n", p.x, p.y, p.z)));
+  for (const Vec3f& n : mesh.normals) text.append(line, std::size_t(std::snprintf(line, sizeof line, "vn %.9g %.9g %.9g\n", n.x, n.y, n.z)));
+  for (const auto& t : mesh.triangles)
+    text.append(line, std::size_t(std::snprintf(line, sizeof line, "f %u//%u %u//%u %u//%u\n", t[0] + 1, t[0] + 1, t[1] + 1, t[1] + 1, t[2] + 1, t[2] + 1)));
+  return text;
+}
+
+}  // namespace kaiten

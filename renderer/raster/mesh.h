@@ -70,6 +70,8 @@ struct ObjNotes {
   std::vector<std::filesystem::path> read;  // the OBJ and the material libraries it named
 };
 Mesh load_obj(const std::filesystem::path& path, std::size_t max_triangles = SIZE_MAX, ObjNotes* notes = nullptr);
+// The mesh as OBJ text (positions, normals, faces; 9 significant digits): what load_obj reads back.
+std::string obj_text(const Mesh& mesh);
 // The same from text in memory; `name` stands for the file in messages; `materials` is the
 // text of its material libraries, one after another.
 Mesh parse_obj(std::string_view text, const std::string& name, std::size_t max_triangles = SIZE_MAX, std::string_view materials = {});

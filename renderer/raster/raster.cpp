@@ -40,6 +40,10 @@ void FrameSettings::validate() const {
     throw std::invalid_argument("samples " + std::to_string(samples) + ": must be 1, 4 or 8");
   if (threads < 0 || threads > 256) throw std::invalid_argument("threads " + std::to_string(threads) + ": must be 0 (all cores) to 256");
   if (!is_finite(background)) throw std::invalid_argument("background colour is not finite");
+  if (shadow_map < 16 || shadow_map > kMaxShadowMap)
+    throw std::invalid_argument("shadow map " + std::to_string(shadow_map) + ": from 16 to " + std::to_string(kMaxShadowMap) + " texels a side");
+  if (shadow_softness < 0 || shadow_softness > 16) throw std::invalid_argument("shadow softness " + std::to_string(shadow_softness) + ": from 0 to 16 texels");
+  if (!(contact_reach >= 0) || !std::isfinite(contact_reach)) throw std::invalid_argument("contact reach must be 0 or more");
 }
 
 RenderStats& RenderStats::operator+=(const RenderStats& o) {
@@ -79,6 +83,7 @@ void Renderer::render(const Camera& camera, std::span<const Light> lights, std::
   Impl& r = *impl_;
   r.begin_frame(out);
   r.set_lights(lights, camera);
+  r.make_shadows(lights, items);              // the shadow maps and the contact shadow, each a render of its own
   r.transform(camera, items);                 // vertices to world and clip space
   r.setup_all(true);                          // clip, snap, cull, bin
   r.parallel(std::int64_t(r.tiles_x) * r.tiles_y, [&](std::int64_t tile) { r.render_tile(int(tile), out); });
@@ -87,6 +92,7 @@ void Renderer::render(const Camera& camera, std::span<const Light> lights, std::
 std::vector<std::uint16_t> Renderer::coverage_counts(const Camera& camera, std::span<const DrawItem> items) {
   Impl& r = *impl_;
   r.set_lights({}, camera);
+  r.shadows.clear(), r.contact.reset();
   r.transform(camera, items);
   r.setup_all(false);
   const int ns = int(r.samples.size());

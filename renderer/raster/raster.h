@@ -71,6 +71,10 @@ struct Light {
   // The vector in the camera's frame (x right, y up, z back towards the viewer), not the
   // world's: a headlight, which lights what the camera faces from wherever it looks.
   bool follows_camera = false;
+  // Casts shadows: a shadow map of the items seen from the light (orthographic round them for
+  // a directional light, a perspective view of them for a point light outside them), filtered
+  // by percentage-closer filtering (FrameSettings::shadow_map, shadow_softness).
+  bool shadow = false;
 };
 
 struct DrawItem {
@@ -78,6 +82,11 @@ struct DrawItem {
   Mat4f world_from_model;
   Material material;
   Cull cull = Cull::Back;
+  // The ground the others stand on: it casts no shadow, and under what stands on it or near
+  // above it it is darkened by a soft contact shadow (ambient occlusion seen from above,
+  // deeper the nearer the occluder: FrameSettings::contact_reach). Its plane is the world's
+  // horizontal plane through its world position (a grid facing +Y).
+  bool ground = false;
 };
 
 struct FrameSettings {
@@ -88,8 +97,16 @@ struct FrameSettings {
   Encoding encoding = Encoding::Srgb;
   bool transparent = false;               // background alpha 0, coverage in alpha (for ghosts)
   bool keep_depth = false;                // keep the per-pixel depth for depth-tested marks
+  // Shadows (Light::shadow, DrawItem::ground): the shadow map's side in texels, the filter's
+  // radius in texels (the penumbra is about twice it), and how far above the ground an
+  // occluder still darkens it, in world units (0: a quarter of the items' bounding radius).
+  // Received by flat and Phong materials (Gouraud ones are lit at their vertices).
+  int shadow_map = 1024;
+  int shadow_softness = 2;
+  float contact_reach = 0;
 
   static constexpr int kMaxSize = 16384;
+  static constexpr int kMaxShadowMap = 8192;
   // Throws std::invalid_argument naming the bad setting.
   void validate() const;
 };

@@ -81,7 +81,7 @@ odd_sizes() {
 def refused_names
 refused_names() {
   mkdir empty-bin
-  run 64 "--video v.avi: kaiten writes .mp4 \\(H.264\\), .webm \\(VP9\\) or .gif; the name's extension chooses" -- "$K" render "$SCENE" "${small[@]}" --out o1 --video v.avi
+  run 64 "--video v.avi: kaiten writes .mp4 \\(H.264\\), .webm \\(VP9\\), .mov \\(ProRes 4444\\), .apng \\(animated PNG\\) or .gif; the name's extension chooses" -- "$K" render "$SCENE" "${small[@]}" --out o1 --video v.avi
   run 64 "--video v: kaiten writes .mp4" -- "$K" render "$SCENE" "${small[@]}" --out o1 --video v
   run 64 "--video v.mp4.png: kaiten writes .mp4" -- "$K" render "$SCENE" "${small[@]}" --out o1 --video v.mp4.png
   run 64 "--still writes one PNG; --video encodes a sequence: give one" -- "$K" render "$SCENE" "${small[@]}" --still s.png --video v.mp4

@@ -287,3 +287,42 @@ TEST_CASE("framing: a camera's move is checked where it is written", "[scenes][f
   CHECK_THAT(test::error_message<SceneError>([&] { parse_scene(still, "bad.toml"); }),
              Catch::Contains("panel.v.still_camera.dolly: the still's camera stands where it is placed for its one moment; it does not move"));
 }
+
+TEST_CASE("framing: a view's ground lies at its objects' lowest point over the timeline, no fit frames it, and the lights cast shadows on it", "[scenes][framing][shadows]") {
+  const Scene s = small(kExamples / "ground.toml");
+  REQUIRE(s.shadows);
+  REQUIRE(s.lights.size() == 3);
+  CHECK(s.lights[0].shadow);  // the studio key light casts them; the fill and the rim do not
+  CHECK_FALSE(s.lights[1].shadow);
+  CHECK_FALSE(s.lights[2].shadow);
+  const auto g = std::find_if(s.objects.begin(), s.objects.end(), [](const Object& o) { return o.ground; });
+  REQUIRE(g != s.objects.end());
+  CHECK(g->name == "ground view");
+  // Its height is the lowest the Wuson's vertices reach while it turns: its feet.
+  const std::vector<int> wuson{0};
+  CHECK(g->position.y == lowest_point(s, wuson));
+  CHECK(g->position.y < 0);
+  // The fit frames the Wuson, not the ground twelve times as wide.
+  CHECK(panel_objects(s, 0).size() == 2);
+  const std::optional<Sphere> framed = swept_sphere(s, panel_objects(s, 0)), alone = swept_sphere(s, wuson);
+  REQUIRE((framed && alone));
+  CHECK(framed->radius == alone->radius);
+  // The same bytes on one thread and on two; a shadow darkens the ground.
+  FrameRenderer one(s, 1), two(s, 2);
+  const Image a = one.render(30);
+  CHECK(two.render(30) == a);
+  const Scene plain = load_scene(kExamples / "ground.toml", {parse_override("canvas.size=[320, 180]"), parse_override("canvas.samples=1"), parse_override("canvas.shadows=false")});
+  CHECK(FrameRenderer(plain, 1).render(30) != a);
+}
+
+TEST_CASE("framing: ground and shadow keys are checked where they are written", "[scenes][framing][shadows]") {
+  const auto fails = [](const std::string& text, const std::string& message) {
+    INFO(text);
+    CHECK_THAT(test::error_message<SceneError>([&] { parse_scene(text, "bad.toml"); }), Catch::Contains(message));
+  };
+  fails("[[panel]]\nname = \"v\"\nground = \"yes\"\n", "bad.toml:3:10: panel.v.ground must be true or a table { color, y }, got a string");
+  fails("[[panel]]\nname = \"v\"\nground = { colour = \"#ffffff\" }\n", "unknown key panel.v.ground.colour (expected color, y)");
+  fails("[[panel]]\nname = \"p\"\nkind = \"plane\"\nground = true\n", "panel.p.ground: only a view has a ground");
+  fails("[canvas]\nshadows = \"on\"\n", "canvas.shadows must be");
+  fails("[[light]]\nshadow = 1\n", "light[0].shadow must be");
+}

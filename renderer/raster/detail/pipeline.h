@@ -24,6 +24,7 @@
 #include <cmath>
 #include <cstdint>
 #include <deque>
+#include <memory>
 #include <span>
 #include <thread>
 #include <vector>
@@ -119,10 +120,42 @@ struct Chunk {
   RenderStats stats;
 };
 
+// A depth map of the items seen from a light (or, for the contact shadow, from above):
+// window depth a texel, row 0 at the top, as the renderer's depth buffer keeps it.
+struct ShadowMap {
+  int size = 0;
+  std::vector<float> depth;
+  Mat4f clip_from_world;
+  bool perspective = false;
+  float offset = 0;  // how far a receiver is moved along its normal first (about two texels, in world units)
+  int radius = 0;    // the filter's, in texels
+  // The nearest and farthest depth of each kSpan x kSpan block: where a filter's texels all lie
+  // in blocks wholly in front of a receiver, or wholly behind it, they all compare alike.
+  static constexpr int kSpan = 8;
+  int blocks = 0;
+  std::vector<float> nearest, farthest;
+  void summarize();
+
+  // How much of the light reaches a world point with this normal: 1 lit, 0 in shadow, the
+  // fraction of the tent-filtered texels round it that do not hide it. The same operations on
+  // every SIMD target (called lane by lane).
+  float visibility(float x, float y, float z, float nx, float ny, float nz) const;
+};
+
+// The contact shadow: a depth map of what stands on the ground seen from straight above.
+struct ContactShadow {
+  ShadowMap map;
+  float ground_y = 0, reach = 1;
+  float top = 0, depth_range = 1;  // the map's top in world y, and the world height its depths span
+  // How dark the ground is at (x, z), 0 to 1: the filtered nearness of what is above it.
+  float darkness(float x, float z) const;
+};
+
 struct FrameLight {
   bool point;
   Vec3f vector;  // unit direction towards the light, or position
   Vec3f color;
+  const ShadowMap* shadow = nullptr;
 };
 
 inline std::int64_t floor_div(std::int64_t a, std::int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
@@ -198,6 +231,9 @@ struct Renderer::Impl {
   std::vector<std::size_t> item_vertex_base, item_triangle_base;
   std::vector<Chunk> chunks;
   std::vector<FrameLight> lights;
+  std::deque<pipeline::ShadowMap> shadows;                  // the lights' (FrameLight::shadow points into it)
+  std::unique_ptr<pipeline::ContactShadow> contact;         // when an item is the ground
+  std::unique_ptr<Renderer> shadow_renderer;      // renders them, kept from frame to frame
   mutable std::vector<float> pixel_depth;  // resolved: the nearest sample of each pixel (each tile writes its own)
   Vec3f eye;
   std::span<const DrawItem> items;
@@ -242,6 +278,7 @@ struct Renderer::Impl {
   // The stages, in the order a frame runs them, after the image is sized.
   void begin_frame(Image& out);                                            // raster.cpp
   void set_lights(std::span<const Light> in, const Camera& camera);                              // transform.cpp
+  void make_shadows(std::span<const Light> in, std::span<const DrawItem> draw);                  // shadow.cpp
   void transform(const Camera& camera, std::span<const DrawItem> draw);    // transform.cpp
   void setup_all(bool honour_culling);                                     // setup.cpp
   // Triangles [first, first + n) of an item (n <= 8), decided together on the SIMD target

@@ -247,12 +247,23 @@ template <int NS> static void shade_fragments(const Renderer::Impl& r, Fragments
         spec[i] = ndh > 0.0f ? ndh : 0.0f;
       }
       power_in_place(spec, n, m.shininess);
+      if (l.shadow) {  // what of the light reaches each fragment (lane by lane: the map's lookups are not vector code)
+        alignas(64) float vis[N];
+        for (int i = 0; i < n; ++i)  // (a fragment the light does not reach is not looked up)
+          vis[i] = diff[i] > 0.0f || spec[i] > 0.0f ? l.shadow->visibility(px[i], py[i], pz[i], nx[i], ny[i], nz[i]) : 1.0f;
+        KAITEN_LANES(i) diff[i] *= vis[i], spec[i] *= vis[i];
+      }
       KAITEN_LANES(i) {
         const float d = m.diffuse * diff[i], s = m.specular * spec[i];
         ar[i] += l.color.x * (red[i] * d + s);
         ag[i] += l.color.y * (green[i] * d + s);
         ab[i] += l.color.z * (blue[i] * d + s);
       }
+    }
+    if (r.contact && r.items[f.item].ground) {  // the ground darkened under what stands on it
+      alignas(64) float keep[N];
+      for (int i = 0; i < n; ++i) keep[i] = 1.0f - r.contact->darkness(px[i], pz[i]);
+      KAITEN_LANES(i) ar[i] *= keep[i], ag[i] *= keep[i], ab[i] *= keep[i];
     }
     KAITEN_LANES(i) red[i] = ar[i], green[i] = ag[i], blue[i] = ab[i];
   }

@@ -103,3 +103,62 @@ TEST_CASE("shading: vertex colours, checker, texture, sRGB output", "[renderer][
   CHECK(textured.pixel(33, 48)[0] == 255);  // left half of the face: the red texel
   CHECK(textured.pixel(62, 48)[1] == 255);  // right half: the green one
 }
+
+namespace {
+// A cube resting on a ground, lit from straight above by a light that casts shadows (or a
+// point light above it), seen from the front and above.
+Image shadowed(bool shadow, bool ground_flag, int threads, Light::Kind kind = Light::Kind::Directional) {
+  const Mesh cube = make_cube(1.0f), ground_mesh = make_grid(8, 1);
+  DrawItem box, ground;
+  box.mesh = &cube, box.world_from_model = Mat4f::translation({0, 0.5f, 0});
+  ground.mesh = &ground_mesh, ground.cull = Cull::None, ground.ground = ground_flag;
+  ground.material.specular = 0;
+  const std::array<DrawItem, 2> items{box, ground};
+  Light light{kind, kind == Light::Kind::Point ? Vec3f{0.3f, 4, 0.2f} : normalize(Vec3f{0.3f, 1, 0.2f}), {1, 1, 1}};
+  light.shadow = shadow;
+  FrameSettings s = test::settings(160, 120, 4, threads);
+  Renderer r(s);
+  Image out;
+  r.render(Camera::perspective({0, 3, 5}, {0, 0.3f, 0}, {0, 1, 0}, radians(45.0f), 160.0f / 120.0f, 0.1f, 50.0f), std::span(&light, 1), items, out);
+  return out;
+}
+int luma(const Image& img, int x, int y) { return img.pixel(x, y)[0] + img.pixel(x, y)[1] + img.pixel(x, y)[2]; }
+}  // namespace
+
+TEST_CASE("shadows: a light's shadow falls on the ground behind the cube, the contact shadow darkens under it, the same bytes for any thread count", "[renderer][shading][shadows]") {
+  const Image plain = shadowed(false, false, 1), shadow = shadowed(true, false, 1), both = shadowed(true, true, 1);
+  // Nothing casts without Light::shadow and DrawItem::ground: the plain frame is the old one.
+  // The light leans towards +X and +Z: the shadow lies on the ground towards -X and -Z of the
+  // cube, seen above and left of it in the frame; the lit ground far to the right keeps its colour.
+  int darker = 0, changed_far = 0;
+  for (int y = 0; y < 120; ++y)
+    for (int x = 0; x < 160; ++x) {
+      const int d = luma(plain, x, y) - luma(shadow, x, y);
+      CHECK(d >= 0);  // a shadow only ever takes light away
+      darker += d > 60;
+      if (x > 140) changed_far += d != 0;
+    }
+  CHECK(darker > 200);
+  CHECK(changed_far == 0);
+  // The contact shadow: the ground right beside the cube's foot is darker with it than without.
+  int contact = 0;
+  for (int y = 0; y < 120; ++y)
+    for (int x = 0; x < 160; ++x) contact += luma(shadow, x, y) - luma(both, x, y) > 20;
+  CHECK(contact > 50);
+  CHECK(shadowed(true, true, 2) == both);
+  CHECK(shadowed(true, true, 3) == both);
+  // A point light above casts one too, as deterministically.
+  const Image point = shadowed(true, true, 1, Light::Kind::Point);
+  CHECK(point != shadowed(false, false, 1, Light::Kind::Point));
+  CHECK(shadowed(true, true, 2, Light::Kind::Point) == point);
+}
+
+TEST_CASE("shadows: shadow settings are checked", "[renderer][shadows]") {
+  FrameSettings s;
+  s.shadow_map = 8;
+  CHECK_THROWS_WITH(Renderer(s), Catch::Contains("shadow map 8: from 16 to 8192 texels a side"));
+  s.shadow_map = 1024, s.shadow_softness = 17;
+  CHECK_THROWS_WITH(Renderer(s), Catch::Contains("shadow softness 17"));
+  s.shadow_softness = 2, s.contact_reach = std::numeric_limits<float>::quiet_NaN();
+  CHECK_THROWS_WITH(Renderer(s), Catch::Contains("contact reach"));
+}
