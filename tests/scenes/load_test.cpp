@@ -110,7 +110,7 @@ TEST_CASE("scene: malformed scenes say where and what", "[scenes][load][errors]"
       {"[canvas]\nbackground = \"red\"\n", "canvas.background must be \"#rrggbb\", \"transparent\" or [r, g, b], got \"red\""},
       {"[canvas]\nbackground = [1, nan, 0]\n", "canvas.background must be a finite number, got nan"},
       {"[canvas]\nbackground = [1, inf, 0]\n", "canvas.background must be a finite number, got inf"},
-      {"[canvas]\nsamples = 4\ncolour = 1\n", "bad.toml:3:1: unknown key canvas.colour (expected size, background, samples, encoding, look, print, dpi)"},
+      {"[canvas]\nsamples = 4\ncolour = 1\n", "bad.toml:3:1: unknown key canvas.colour (expected size, background, samples, encoding, look, print, dpi, shadows)"},
       {"[camvas]\n", "bad.toml:1:2: unknown key camvas"},
       {"[timeline]\nframes = 0\n", "timeline.frames must be from 1 to 1000000, got 0"},
       {"[timeline]\nframes = 10\nduration = 1\n", "timeline takes frames or duration, not both"},

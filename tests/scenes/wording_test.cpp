@@ -125,7 +125,7 @@ TEST_CASE("wording: the glossary is read as written", "[wording]") {
   for (const char* lang : kLanguages) CHECK(glossary_variants(lang).size() >= 6);
   CHECK(occurrences("球面線形補間（slerp）とslerp", "slerp", {"（slerp）"}) == 1);
   CHECK(occurrences("slerp slerp", "slerp", {}) == 2);
-  CHECK(tutorial_scenes().size() == 18);
+  CHECK(tutorial_scenes().size() == 19);
 }
 
 TEST_CASE("wording: every tutorial scene uses one term per concept", "[wording][figures]") {
