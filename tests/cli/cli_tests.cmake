@@ -130,6 +130,7 @@ kaiten_case_script(schema schema.sh ${PROJECT_SOURCE_DIR})  # the scene schema, 
 kaiten_case_script(gltf gltf.sh ${PROJECT_SOURCE_DIR})  # glTF animations against three.js (skipped without Node.js)
 kaiten_case_script(print print.sh ${PROJECT_SOURCE_DIR})  # print sizes and the pHYs ImageMagick reads back
 kaiten_case_script(alpha alpha.sh ${PROJECT_SOURCE_DIR})  # transparent frames, alpha video, a scene's print size
+kaiten_case_script(shadows shadows.sh ${PROJECT_SOURCE_DIR})  # shadowed frames: the same bytes for any thread count and split
 # The command reference is the program's own option tables (kaiten help), and so are the man pages.
 add_test(NAME "cli: docs/reference/commands.md is kaiten help --markdown"
          COMMAND ${CMAKE_COMMAND} -DKAITEN=$<TARGET_FILE:kaiten> -DPAGE=${PROJECT_SOURCE_DIR}/docs/reference/commands.md -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/help_page.cmake)
