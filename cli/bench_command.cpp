@@ -86,6 +86,7 @@ void run_bench(const BenchOptions& o) {
     throw InputError(std::string(o.write_obj.empty() ? "--output " : "") + e.what());
   }
   if (!o.mesh.empty() && !o.torus.empty()) throw InputError("--mesh and --torus both give the mesh: name one");
+  if (o.shadows && o.ground) throw InputError("--shadows draws the ground and shadows it; --ground draws it unshadowed, to time against: give one");
   // The workload's torus: major radius 1, tube 0.4, U segments around and V around the tube.
   const auto segments = parse_size(o.torus.empty() ? "96x48" : o.torus, "--torus", 4096);
   const Mesh mesh = o.mesh.empty() ? make_torus(1.0f, 0.4f, segments.first, segments.second) : load_obj(o.mesh);

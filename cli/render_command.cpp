@@ -128,7 +128,7 @@ void add_render_command(CLI::App& app) {
   render->add_option("--set", o->sets, "KEY=VALUE: override one scene value, checked like the file (repeatable)")->allow_extra_args(false);  // one a --set: it never takes the scene's name
   render->add_option("--print-size", o->print_size, "WIDTH with its unit (80mm, 8cm, 3.15in): the canvas scaled, text and lines with it, to that width at --dpi (default 300)");
   render->add_flag("--transparent", o->transparent, "RGBA frames: the views' and the canvas's backgrounds clear (canvas.background = \"transparent\")");
-  render->add_option("--dpi", o->dpi, "The resolution the PNGs say they are printed at (a pHYs chunk), 10 to 10000")->check(CLI::Range(10.0, 10000.0));
+  render->add_option("--dpi", o->dpi, "The resolution the PNGs say they are printed at (a pHYs chunk), 10 to 10000")->check(finite_number())->check(CLI::Range(10.0, 10000.0));
   render->add_option("--scale", o->scale, "Multiply the canvas and every size on it in pixels (text, lines, margins): 2 for print")
       ->check(finite_number())->capture_default_str();
   render->add_option("--lang", o->lang, "The language of the scene's texts written per language: en, ja, ...")->capture_default_str();

@@ -312,6 +312,11 @@ std::uint64_t FrameRenderer::bytes_per_frame(const Scene& s) {
   // The canvas of linear-light pixels (12 bytes), unless one bare view is the frame itself.
   const bool bare = s.panels.size() == 1 && s.panels[0].title.empty() && s.caption.empty() && s.figure.takeaway.empty() && s.panels[0].kind == PanelKind::View;
   if (!bare || !s.overlays.empty()) bytes += pixels * 12;
+  // Shadows: a view's shadow maps (colour, depth and the kept depth of a 1024-texel render,
+  // 12 bytes a texel, with the map's copy) and its contact shadow's.
+  const bool shadows = std::any_of(s.lights.begin(), s.lights.end(), [](const Light& l) { return l.shadow; }) ||
+                       std::any_of(s.objects.begin(), s.objects.end(), [](const Object& o) { return o.ground; });
+  if (shadows) bytes += std::uint64_t(s.panels.size()) * (std::uint64_t(FrameSettings{}.shadow_map) * FrameSettings{}.shadow_map * 16 * s.lights.size() + (1u << 20));
   // Vertices transformed and binned: about 64 bytes a triangle.
   for (const Object& o : s.objects)
     if (o.mesh) bytes += std::uint64_t(o.mesh->triangle_count()) * 64;

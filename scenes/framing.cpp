@@ -56,6 +56,11 @@ std::string shown(const Vec3d& v) {
   std::snprintf(buf, sizeof buf, "[%.3g, %.3g, %.3g]", v.x, v.y, v.z);
   return buf;
 }
+std::string shown(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
 
 // The view's frame: right, up and forward (towards the target) unit vectors, from the eye.
 struct ViewFrame {
@@ -165,8 +170,9 @@ CameraSpec fit_camera(const CameraSpec& spec, const Sphere& sphere, double aspec
   c.target = sphere.center;
   c.eye = sphere.center + back * distance;
   if (!spec.depth_given) {
-    c.near = std::max({distance - 1.02 * r, 1e-3 * distance, 1e-6});
-    c.far = distance + 1.02 * r;
+    c.fit_reach = 1.02 * r;
+    c.near = std::max({distance - c.fit_reach, 1e-3 * distance, 1e-6});
+    c.far = distance + c.fit_reach;
   }
   return c;
 }
@@ -180,15 +186,9 @@ CameraSpec panel_camera(const Scene& scene, std::size_t panel, double aspect) {
   // from every side, so the whole move keeps it in view.
   CameraSpec fitted = fit_camera(spec, *sphere, aspect);
   const double nearest = std::min(spec.dolly_from, spec.dolly_to);
-  if (nearest != 1) {
-    if (fitted.orthographic) {
-      fitted.half_height /= nearest;
-    } else {
-      const Vec3d offset = fitted.eye - fitted.target;
-      const double moved = length(offset) * (1 / nearest - 1);
-      fitted.eye = fitted.target + offset * (1 / nearest);
-      if (!spec.depth_given) fitted.near = std::max(fitted.near + moved, fitted.near * 0.01), fitted.far += moved;
-    }
+  if (nearest != 1) {  // the rig's own distance (or height) is the fitted one over the nearest dolly; camera_at sets the planes
+    if (fitted.orthographic) fitted.half_height /= nearest;
+    else fitted.eye = fitted.target + (fitted.eye - fitted.target) * (1 / nearest);
   }
   return fitted;
 }
@@ -199,6 +199,23 @@ std::vector<std::string> view_warnings(const Scene& scene, std::size_t panel, co
   if ((spec.fit_scene || !spec.fit.empty()) && meshes_of(scene, spec.fit_scene ? panel_objects(scene, panel) : spec.fit).empty())
     out.push_back(panel_named(scene, panel) + ": camera.fit has no mesh to frame (its objects draw nothing); the camera stays where it was placed");
   const std::vector<int> drawn = meshes_of(scene, panel_objects(scene, panel));
+  for (const Object& g : scene.objects) {  // its ground: under something, below it, and seen from above
+    if (!g.ground || g.panel != int(panel)) continue;
+    if (drawn.empty()) {
+      out.push_back(panel_named(scene, panel) + ": its ground has no object with a mesh to stand under; it lies at y = 0");
+      break;
+    }
+    const double lowest = lowest_point(scene, panel_objects(scene, panel));
+    if (g.position.y > lowest + 1e-9 * std::max(1.0, std::abs(lowest)))
+      out.push_back(panel_named(scene, panel) + ": its ground, at y = " + shown(g.position.y) + ", is above its objects' lowest point (y = " + shown(lowest) +
+                    "): they stand in it; ground = true places it there");
+    for (int frame : sampled_frames(scene, 1024))
+      if (const Vec3d eye = camera_at(scene, camera, scene.time(frame)).eye; eye.y < g.position.y) {
+        out.push_back(panel_named(scene, panel) + ": the camera (at " + shown(eye) + ") is below its ground (y = " + shown(g.position.y) + ") at frame " +
+                      std::to_string(frame) + ": it sees the ground's underside");
+        break;
+      }
+  }
   if (drawn.empty()) return out;  // marks only: nothing a mesh could hide or miss
   std::vector<Sphere> local;
   for (int o : drawn) local.push_back(bounding_sphere(*scene.objects[std::size_t(o)].mesh));

@@ -930,6 +930,7 @@ void SceneReader::read_canvas(const toml::table& t) {
     s.background = f.color("background", s.background);
   }
   if (const toml::node* n = f.get("print")) {
+    s.print_at = where(n->source(), file);
     const auto* w = n->as_string();
     if (!w) f.fail(*n, "canvas.print must be a width with its unit, e.g. \"80mm\", \"8cm\" or \"3.15in\", got " + type_name(*n));
     f.read_as("print", KeyKind::String);
@@ -1257,7 +1258,7 @@ CameraSpec SceneReader::camera_of(const toml::table& t, const std::string& path,
   Fields c(t, path, file);
   c.expect("camera");
   if (const toml::node* gn = c.get("gltf")) {  // a camera a glTF file's node carries, placed by it
-    for (const char* k : {"projection", "eye", "orbit", "target", "up", "fit", "margin"})
+    for (const char* k : {"projection", "eye", "orbit", "target", "up", "fit", "margin", "track", "turn", "dolly", "interpolation", "convention", "arc", "easing"})
       if (const toml::node* kn = c.get(k)) c.fail(*kn, c.name(k) + ": the glTF camera is placed by its file; give fov, near or far to change it");
     const fs::path model = c.path_named(*gn, "gltf");
     s.sources.push_back(model);
@@ -1668,9 +1669,9 @@ void SceneReader::read_camera_motions() {
     Fields f(*cm.table, cm.path, file);
     f.expect("camera");
     Panel& p = s.panels[std::size_t(cm.panel)];
-    read_track_motion(f, p.camera.motion);
-    if (p.camera.motion.interpolation == Interpolation::File)
-      f.fail(*f.get("track"), f.name("track") + ": a glTF animation's track moves an object; a camera follows a track of keys");
+    read_track_motion(f, p.camera.motion);  // a glTF animation's track: its rotation turns the rig (a rig is not moved or sized)
+    if (const toml::node* n = f.get("convention"); n && p.camera.motion.interpolation != Interpolation::Euler)
+      f.fail(*n, f.name("convention") + " names the Euler angles interpolation = \"euler\" runs through; this camera's track is interpolated otherwise");
   }
 }
 

@@ -86,6 +86,9 @@ struct CameraSpec {
   Vec3d turn_axis{0, 1, 0};
   double turn_angle = 0;           // radians over the whole timeline
   double dolly_from = 1, dolly_to = 1;
+  // A fitted camera's planes, as fit set them round the sphere it framed: that sphere's radius
+  // with the room they leave (0: the planes are as given, and a move keeps them).
+  double fit_reach = 0;
   bool moves() const { return motion.track >= 0 || turn_angle != 0 || dolly_from != 1 || dolly_to != 1; }
 };
 
@@ -334,6 +337,7 @@ struct Scene {
   // canvas.print: the width it is printed at (millimetres) and its resolution (canvas.dpi,
   // 300 unless said); 0, none. The command line's --print-size, --scale or --size go first.
   double print_width_mm = 0, print_dpi = 0;
+  std::string print_at;  // where canvas.print was written, for messages
   int frames = 1;
   double fps = 30;
   int rows = 1, cols = 1;

@@ -45,7 +45,7 @@ std::optional<Vec3d> interpolated_angles(const Scene& scene, const Motion& m, do
 }
 
 CameraSpec camera_at(const Scene& scene, const CameraSpec& camera, double t) {
-  if (!camera.moves()) return camera;
+  if (!camera.moves()) return camera;  // (a fitted camera's planes are then fit's own, for its one distance)
   CameraSpec c = camera;
   const double u = ease(camera.motion.easing, t);
   const Quatd q = Quatd::from_axis_angle(camera.turn_axis, camera.turn_angle * u) * (camera.motion.track >= 0 ? orientation(scene, camera.motion, t) : Quatd{});
@@ -57,9 +57,9 @@ CameraSpec camera_at(const Scene& scene, const CameraSpec& camera, double t) {
     return c;
   }
   c.eye = camera.target + offset * dolly;
-  if (camera.fit_scene || !camera.fit.empty()) {  // the planes fit placed round the sphere, moved with the eye
-    const double moved = length(offset) * (dolly - 1);
-    c.near = std::max(camera.near + moved, camera.near * 0.01), c.far = camera.far + moved;
+  if (camera.fit_reach > 0) {  // the planes fit placed round the sphere, as fit places them at this distance
+    const double distance = length(offset) * dolly;
+    c.near = std::max({distance - camera.fit_reach, 1e-3 * distance, 1e-6}), c.far = distance + camera.fit_reach;
   }
   return c;
 }

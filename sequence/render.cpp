@@ -183,7 +183,7 @@ scenes::Scene load(const RenderRequest& r, std::vector<fs::path>* tried = nullpt
     if (!(scale >= 0.125 && scale <= 8)) {
       char given[200];
       std::snprintf(given, sizeof given, "%s %gmm at %g dpi is %.0f pixels wide, %.3g times the scene's %d: kaiten scales a canvas 0.125 to 8 times",
-                    scene_print ? (r.scene.string() + ": canvas.print").c_str() : "--print-size", mm, dpi, pixels, scale, scene.width);
+                    scene_print ? (scene.print_at + ": canvas.print").c_str() : "--print-size", mm, dpi, pixels, scale, scene.width);
       throw InputError(given);
     }
   }

@@ -171,16 +171,25 @@ void Renderer::Impl::make_shadows(std::span<const Light> in, std::span<const Dra
     const FrameLight& l = lights[k];
     Camera cam;
     float texel = 0;
-    if (!l.point) {  // orthographic along the light, round the casters' sphere
-      const Vec3f eye = centre + l.vector * (2 * radius);
-      cam = Camera::orthographic(eye, centre, up_for(l.vector), radius, 1, 0.5f * radius, 3.5f * radius);
+    // A point light far off (beyond 64 radii, where a perspective map's depths would no longer
+    // tell the casters apart in floats) casts as a directional light from where it is.
+    const Vec3f to = l.point ? centre - l.vector : Vec3f{};
+    const float d = length(to);
+    const bool parallel = !l.point || d > 64 * radius;
+    if (parallel) {  // orthographic along the light, round the casters' sphere
+      const Vec3f towards = l.point ? to * (-1 / d) : l.vector;
+      const Vec3f eye = centre + towards * (2 * radius);
+      cam = Camera::orthographic(eye, centre, up_for(towards), radius, 1, 0.5f * radius, 3.5f * radius);
       texel = 2 * radius / float(m.size);
-    } else {  // a perspective view from the light of the casters' sphere (at most 150° wide)
-      const Vec3f to = centre - l.vector;
-      const float d = std::max(length(to), 1e-6f);
-      const float half = std::min(std::asin(std::min(radius / d, 0.99f)) * 1.05f, radians(75.0f));
-      cam = Camera::perspective(l.vector, centre, up_for(to * (1 / d)), 2 * half, 1, std::max(d - radius, d * 0.01f), d + radius);
-      texel = 2 * d * std::tan(half) / float(m.size);
+    } else {
+      // A perspective view from the light of the casters' sphere, at most 150° wide; a light
+      // inside them looks down (towards the ground, where their shadows fall), or towards their
+      // centre when it is not at it.
+      const Vec3f dir = d > 1e-3f * radius ? to * (1 / d) : Vec3f{0, -1, 0};
+      const float half = d > radius ? std::min(std::asin(std::min(radius / d, 0.99f)) * 1.05f, radians(75.0f)) : radians(75.0f);
+      const float near = d > radius ? std::max(d - radius, d * 0.01f) : 1e-3f * radius, far = d + radius;
+      cam = Camera::perspective(l.vector, l.vector + dir, up_for(dir), 2 * half, 1, near, far);
+      texel = 2 * std::max(d, radius) * std::tan(half) / float(m.size);
       m.perspective = true;
     }
     m.clip_from_world = cam.clip_from_world();
@@ -192,41 +201,49 @@ void Renderer::Impl::make_shadows(std::span<const Light> in, std::span<const Dra
   }
   const auto ground = std::find_if(draw.begin(), draw.end(), [](const DrawItem& i) { return i.ground; });
   if (ground == draw.end()) return;
-  // The contact shadow: the casters from straight above, each texel's occluder turned into a
-  // darkness (1 resting on the ground, 0 at `reach` above it or higher), then blurred.
+  // The contact shadow: the casters seen from just below the ground, looking up, so each texel
+  // holds the lowest surface above it (a foot, a cube's base); that surface's height above the
+  // ground made a darkness (1 resting on it, 0 at `reach` above it or higher), then blurred.
   auto c = std::make_unique<ContactShadow>();
   c->ground_y = ground->world_from_model(1, 3);
   c->reach = settings.contact_reach > 0 ? settings.contact_reach : 0.25f * radius;
   const float half = radius + c->reach;
+  const float bottom = c->ground_y - 0.01f * radius;  // the eye, just under the ground
   c->top = std::max(b.hi.y, c->ground_y) + 0.01f * radius;
-  c->depth_range = c->top - c->ground_y + 0.01f * radius;
-  const Camera above = Camera::orthographic({centre.x, c->top, centre.z}, {centre.x, c->ground_y, centre.z}, {0, 0, -1}, half, 1, 0, c->depth_range);
+  c->depth_range = c->top - bottom;
+  const Camera below = Camera::orthographic({centre.x, bottom, centre.z}, {centre.x, c->top, centre.z}, {0, 0, 1}, half, 1, 0, c->depth_range);
   ShadowMap& m = c->map;
-  m.size = kContactMap, m.clip_from_world = above.clip_from_world();
-  const std::vector<float> d = depth_map(above, m.size);
+  m.size = kContactMap, m.clip_from_world = below.clip_from_world();
+  const std::vector<float> d = depth_map(below, m.size);
   std::vector<float> dark(d.size());
   for (std::size_t i = 0; i < d.size(); ++i) {
-    const float height = d[i] < 1 ? c->top - d[i] * c->depth_range - c->ground_y : 1e30f;
+    const float height = d[i] < 1 ? bottom + d[i] * c->depth_range - c->ground_y : 1e30f;
     dark[i] = std::clamp(1 - std::max(height, 0.0f) / c->reach, 0.0f, 1.0f);
   }
-  // Blurred twice by a box of the reach's width (a tent), rows then columns, in double sums:
-  // a soft shadow that spreads as far from the object as it is near the ground.
-  const int r = std::max(1, int(std::lround(c->reach / (2 * half / float(m.size)))));
+  // Blurred twice by a box (a tent), rows then columns, in double sums: once as wide as the
+  // reach, a soft shadow that spreads as far from the object as it is near the ground, and
+  // once an eighth as wide, which keeps a foot's or an edge's own dark close under it; the
+  // darker of the two.
   const int n = m.size;
-  std::vector<float> tmp(dark.size());
-  const auto box = [&](const std::vector<float>& from, std::vector<float>& to, bool rows) {
-    for (int line = 0; line < n; ++line) {
-      const auto at = [&](int k) -> float { k = std::clamp(k, 0, n - 1); return rows ? from[std::size_t(line) * std::size_t(n) + std::size_t(k)] : from[std::size_t(k) * std::size_t(n) + std::size_t(line)]; };
-      double sum = 0;
-      for (int k = -r; k <= r; ++k) sum += at(k);
-      for (int k = 0; k < n; ++k) {
-        (rows ? to[std::size_t(line) * std::size_t(n) + std::size_t(k)] : to[std::size_t(k) * std::size_t(n) + std::size_t(line)]) = float(sum / double(2 * r + 1));
-        sum += double(at(k + r + 1)) - double(at(k - r));
+  const auto blurred = [&](std::vector<float> v, int r) {
+    std::vector<float> tmp(v.size());
+    const auto box = [&](const std::vector<float>& from, std::vector<float>& to, bool rows) {
+      for (int line = 0; line < n; ++line) {
+        const auto at = [&](int k) -> float { k = std::clamp(k, 0, n - 1); return rows ? from[std::size_t(line) * std::size_t(n) + std::size_t(k)] : from[std::size_t(k) * std::size_t(n) + std::size_t(line)]; };
+        double sum = 0;
+        for (int k = -r; k <= r; ++k) sum += at(k);
+        for (int k = 0; k < n; ++k) {
+          (rows ? to[std::size_t(line) * std::size_t(n) + std::size_t(k)] : to[std::size_t(k) * std::size_t(n) + std::size_t(line)]) = float(sum / double(2 * r + 1));
+          sum += double(at(k + r + 1)) - double(at(k - r));
+        }
       }
-    }
+    };
+    for (int pass = 0; pass < 2; ++pass) box(v, tmp, true), box(tmp, v, false);
+    return v;
   };
-  for (int pass = 0; pass < 2; ++pass) box(dark, tmp, true), box(tmp, dark, false);
-  for (float& v : dark) v *= kContactStrength;
+  const int r = std::max(1, int(std::lround(c->reach / (2 * half / float(n)))));
+  const std::vector<float> wide = blurred(dark, r), near = blurred(dark, std::max(1, r / 8));
+  for (std::size_t i = 0; i < dark.size(); ++i) dark[i] = kContactStrength * std::max(wide[i], near[i]);
   m.depth = std::move(dark);
   contact = std::move(c);
 }

@@ -37,6 +37,7 @@ bad_print_sizes_are_refused() {
   run 64 "--print-size sizes the canvas, and so does --size: give one" -- "$K" render "$SCENE" --still x.png --print-size 80mm --size 640x360
   run 64 "--print-size 1mm at 300 dpi is 12 pixels wide" -- "$K" render "$SCENE" --still x.png --print-size 1mm
   run 64 "--dpi" -- "$K" render "$SCENE" --still x.png --dpi 0
+  run 64 "--dpi: 'nan' is not a finite number" -- "$K" render "$SCENE" --still x.png --dpi nan
   [[ ! -e x.png ]] || fail "a refused render wrote its PNG"
 }
 

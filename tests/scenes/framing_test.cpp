@@ -253,6 +253,18 @@ TEST_CASE("framing: a camera's move turns its rig about the target, and a fitted
   const double turned = std::atan2(a.z * b.x - a.x * b.z, a.x * b.x + a.z * b.z);  // about +Y, in the XZ plane
   CHECK(std::abs(degrees(turned) - (300.0 - 360.0)) < 1e-6);
   CHECK(std::abs(end.eye.y - end.target.y - 0.5 * (base.eye.y - base.target.y)) < 1e-9);  // the height scaled, not turned
+  // A dolly from a hundredth: fitted at the nearest, the planes round the model at each distance.
+  const Scene close = load_scene(kExamples / "engine.toml", {parse_override("canvas.size=[320, 180]"), parse_override("canvas.samples=1"),
+                                                             parse_override("panel.view.camera={ orbit = [1, 30, 20], fit = true, dolly = [0.01, 1] }")});
+  FrameRenderer near_renderer(close, 1);
+  CHECK(near_renderer.warnings().empty());
+  for (int frame : {0, 1, 30, 60}) {  // framed at the start, then a hundred times as far: a speck
+    INFO("dolly [0.01, 1], frame " << frame);
+    const Image img = near_renderer.render(frame);
+    const Framed f = framed(img, at(img, 0, 0));
+    if (frame == 0) CHECK(f.pixels > 5000);
+    CHECK_FALSE(f.touches_edge);
+  }
 }
 
 TEST_CASE("framing: a camera follows a track by its interpolation, the same bytes for any thread count", "[scenes][framing][camera]") {
@@ -283,6 +295,7 @@ TEST_CASE("framing: a camera's move is checked where it is written", "[scenes][f
   fails("{ turn = { angle = 90 } }", "panel.v.camera.turn.axis is required");
   fails("{ turn = { axis = [0, 0, 0], angle = 90 } }", "panel.v.camera.turn.axis");
   fails("{ track = \"t\", interpolation = \"euler\" }", "panel.v.camera.convention is required with interpolation = \"euler\"");
+  fails("{ track = \"t\", convention = \"intrinsic-XYZ\" }", "panel.v.camera.convention names the Euler angles interpolation = \"euler\" runs through");
   const std::string still = "[[panel]]\nname = \"v\"\ncamera = { turn = { axis = [0, 1, 0], angle = 90 } }\nstill_camera = { dolly = [1, 2] }\n";
   CHECK_THAT(test::error_message<SceneError>([&] { parse_scene(still, "bad.toml"); }),
              Catch::Contains("panel.v.still_camera.dolly: the still's camera stands where it is placed for its one moment; it does not move"));
@@ -325,4 +338,14 @@ TEST_CASE("framing: ground and shadow keys are checked where they are written", 
   fails("[[panel]]\nname = \"p\"\nkind = \"plane\"\nground = true\n", "panel.p.ground: only a view has a ground");
   fails("[canvas]\nshadows = \"on\"\n", "canvas.shadows must be");
   fails("[[light]]\nshadow = 1\n", "light[0].shadow must be");
+  // A ground that cannot do its work is said: above what stands on it, under nothing, seen from below.
+  const auto warnings = [](const std::vector<std::string>& sets) {
+    std::vector<Override> o{parse_override("canvas.size=[160, 90]"), parse_override("canvas.samples=1")};
+    for (const std::string& x : sets) o.push_back(parse_override(x));
+    const Scene s = load_scene(kExamples / "ground.toml", o);
+    return FrameRenderer(s, 1).warnings();
+  };
+  CHECK(warnings({}).empty());
+  CHECK_THAT(warnings({"panel.view.ground={ y = 5 }"}).at(0), Catch::Contains("panel view: its ground, at y = 5, is above its objects' lowest point"));
+  CHECK_THAT(warnings({"panel.view.camera={ orbit = [6, 30, -60] }"}).at(0), Catch::Contains("is below its ground"));
 }

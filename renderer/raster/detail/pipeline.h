@@ -142,11 +142,12 @@ struct ShadowMap {
   float visibility(float x, float y, float z, float nx, float ny, float nz) const;
 };
 
-// The contact shadow: a depth map of what stands on the ground seen from straight above.
+// The contact shadow: a depth map of what stands on the ground, seen from just below it
+// looking up (the lowest surface above each point), made darknesses and blurred.
 struct ContactShadow {
   ShadowMap map;
   float ground_y = 0, reach = 1;
-  float top = 0, depth_range = 1;  // the map's top in world y, and the world height its depths span
+  float top = 0, depth_range = 1;  // the casters' top in world y, and the world height the map's depths span
   // How dark the ground is at (x, z), 0 to 1: the filtered nearness of what is above it.
   float darkness(float x, float z) const;
 };

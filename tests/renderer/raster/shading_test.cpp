@@ -107,14 +107,14 @@ TEST_CASE("shading: vertex colours, checker, texture, sRGB output", "[renderer][
 namespace {
 // A cube resting on a ground, lit from straight above by a light that casts shadows (or a
 // point light above it), seen from the front and above.
-Image shadowed(bool shadow, bool ground_flag, int threads, Light::Kind kind = Light::Kind::Directional) {
+Image shadowed(bool shadow, bool ground_flag, int threads, Light::Kind kind = Light::Kind::Directional, Vec3f where = {0.3f, 4, 0.2f}) {
   const Mesh cube = make_cube(1.0f), ground_mesh = make_grid(8, 1);
   DrawItem box, ground;
   box.mesh = &cube, box.world_from_model = Mat4f::translation({0, 0.5f, 0});
   ground.mesh = &ground_mesh, ground.cull = Cull::None, ground.ground = ground_flag;
   ground.material.specular = 0;
   const std::array<DrawItem, 2> items{box, ground};
-  Light light{kind, kind == Light::Kind::Point ? Vec3f{0.3f, 4, 0.2f} : normalize(Vec3f{0.3f, 1, 0.2f}), {1, 1, 1}};
+  Light light{kind, kind == Light::Kind::Point ? where : normalize(Vec3f{0.3f, 1, 0.2f}), {1, 1, 1}};
   light.shadow = shadow;
   FrameSettings s = test::settings(160, 120, 4, threads);
   Renderer r(s);
@@ -151,6 +151,21 @@ TEST_CASE("shadows: a light's shadow falls on the ground behind the cube, the co
   const Image point = shadowed(true, true, 1, Light::Kind::Point);
   CHECK(point != shadowed(false, false, 1, Light::Kind::Point));
   CHECK(shadowed(true, true, 2, Light::Kind::Point) == point);
+  // A point light far off casts as the sun does: its shadow where the directional light's is,
+  // and the lit ground lit, not the whole scene put in shadow (its map's depths would not tell
+  // the casters apart in floats).
+  const Vec3f far = normalize(Vec3f{0.3f, 1, 0.2f}) * 1e8f;
+  const Image distant = shadowed(true, false, 1, Light::Kind::Point, far), unshadowed = shadowed(false, false, 1, Light::Kind::Point, far);
+  int differ = 0, darkened_far = 0;
+  for (int y = 0; y < 120; ++y)
+    for (int x = 0; x < 160; ++x) {
+      differ += luma(unshadowed, x, y) - luma(distant, x, y) > 60;
+      if (x > 140) darkened_far += luma(distant, x, y) != luma(unshadowed, x, y);
+    }
+  CHECK(differ > 200);
+  CHECK(darkened_far == 0);
+  // A point light inside the cube's box, at its very centre, still casts (looking down).
+  CHECK(shadowed(true, false, 1, Light::Kind::Point, {0, 0.5f, 0}) != shadowed(false, false, 1, Light::Kind::Point, {0, 0.5f, 0}));
 }
 
 TEST_CASE("shadows: shadow settings are checked", "[renderer][shadows]") {
