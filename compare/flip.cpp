@@ -1,9 +1,12 @@
 #include "flip.h"
 
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <initializer_list>
 #include <memory>
@@ -132,10 +135,27 @@ float hyab(Vec3 a, Vec3 b) { return std::abs(a.x - b.x) + std::sqrt((a.y - b.y) 
 
 // A plane of floats (not set to anything when made: every one is written whole before it is
 // read), and the separable filters run on it in bands of rows.
+// Planes of 2 MiB or more are asked for in huge pages where the system gives them (Linux's
+// transparent huge pages, madvise mode): a 1560 x 596 pair's dozen planes fault in 2 MiB at a
+// time rather than 4 KiB, which was a fifth of ꟻLIP's time.
+struct FreePlane {
+  void operator()(float* p) const { std::free(p); }
+};
+float* plane_memory(std::size_t n) {
+  constexpr std::size_t kHuge = std::size_t(2) << 20;
+  const bool huge = n * sizeof(float) >= kHuge;
+  const std::size_t align = huge ? kHuge : 64, bytes = (std::max<std::size_t>(n, 1) * sizeof(float) + align - 1) / align * align;
+  void* p = std::aligned_alloc(align, bytes);
+  if (!p) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+  if (huge) ::madvise(p, bytes, MADV_HUGEPAGE);
+#endif
+  return static_cast<float*>(p);
+}
 struct Plane {
   int width = 0, height = 0;
-  std::unique_ptr<float[]> data;
-  Plane(int w, int h) : width(w), height(h), data(new float[std::size_t(w) * std::size_t(h)]) {}
+  std::unique_ptr<float[], FreePlane> data;
+  Plane(int w, int h) : width(w), height(h), data(plane_memory(std::size_t(w) * std::size_t(h))) {}
   std::size_t size() const { return std::size_t(width) * std::size_t(height); }
   float& operator[](std::size_t i) { return data[i]; }
   float operator[](std::size_t i) const { return data[i]; }
