@@ -17,6 +17,18 @@
 #include "compare.h"
 #include "magma.h"
 #include "renderer/io/parallel.h"
+#include "renderer/raster/raster.h"
+
+#ifdef KAITEN_FLIP_WIDE
+namespace kaiten::pipeline {
+namespace avx2::flip {
+void taps(const float* w, std::size_t n, const float* const* src, float* dst, int width);
+}
+namespace avx512::flip {
+void taps(const float* w, std::size_t n, const float* const* src, float* dst, int width);
+}
+}  // namespace kaiten::pipeline
+#endif
 
 namespace kaiten {
 
@@ -185,14 +197,29 @@ struct Pass {
 };
 
 // out[x] = sum_k w[k] src[x + k], tap by tap across the row (each pixel's sum in tap order, as
-// one pixel at a time would add it): the loop over x is the one the compiler makes SIMD.
-void taps(const std::vector<float>& w, const float* const* src, float* dst, int width) {
+// one pixel at a time would add it): the loop over x is the one the compiler makes SIMD, on
+// the baseline here and on the wide targets in flip_kernel.h, the same sums on each.
+void baseline_taps(const float* w, std::size_t n, const float* const* src, float* dst, int width) {
   for (int x = 0; x < width; ++x) dst[x] = w[0] * src[0][x];
-  for (std::size_t k = 1; k < w.size(); ++k) {
+  for (std::size_t k = 1; k < n; ++k) {
     const float wk = w[k];
     const float* s = src[k];
     for (int x = 0; x < width; ++x) dst[x] += wk * s[x];
   }
+}
+using Taps = void (*)(const float*, std::size_t, const float* const*, float*, int);
+// The rasterizer's choice of target (simd_target(): the CPU's widest, or KAITEN_SIMD's).
+Taps chosen_taps() {
+#ifdef KAITEN_FLIP_WIDE
+  const std::string_view t = simd_target();
+  if (t == "avx512") return pipeline::avx512::flip::taps;
+  if (t == "avx2") return pipeline::avx2::flip::taps;
+#endif
+  return baseline_taps;
+}
+void taps(const std::vector<float>& w, const float* const* src, float* dst, int width) {
+  static const Taps chosen = chosen_taps();
+  chosen(w.data(), w.size(), src, dst, width);
 }
 
 // Along rows: out(x, y) = sum_k w[k] in(x + k - r, y), the border pixel repeated past the edge.

@@ -23,7 +23,7 @@ if [[ $target == --isolation ]]; then
       op = $2
       avx = (op ~ /^v[a-z]/ || $0 ~ /%[yz]mm/)
       sse4 = (op ~ /^(pblendvb|blendvp[sd]|blendp[sd]|ptest|pmov[sz]x[a-z]*|pmins[bd]|pmaxs[bd]|pminu[wd]|pmaxu[wd]|pmulld|pcmpeqq|pcmpgtq|round[ps][sd]|insertps|pextr[bdq]|pinsr[bdq]|extractps|dpp[sd]|packusdw|popcnt|crc32[a-z]*)$/)
-      if (avx) { if (fn ~ /pipeline::(avx2|avx512)::/) seen_avx = 1; else bad[fn] = op }
+      if (avx) { if (fn ~ /pipeline::(avx2|avx512)::/) seen_avx = 1; else bad[fn] = op }  # the rasterizer'"'"'s kernels and FLIP'"'"'s (pipeline::<target>::flip)
       else if (sse4) { if (fn ~ /pipeline::(sse4|avx2|avx512)::/) seen_sse4 = 1; else bad[fn] = op }
     }
     END {
@@ -60,10 +60,18 @@ for args in "--samples 1" "--samples 4" "--samples 8" "--torus 512x256 --size 19
   grep -q "simd=$target " "$work/$target.log" || fail "KAITEN_SIMD=$target: bench reports $(grep -o 'simd=[a-z0-9]*' "$work/$target.log")"
   cmp -s "$work/scalar-$n.png" "$work/$target-$n.png" || fail "bench $args: $target's frame differs from the scalar reference's"
 done
+# ꟻLIP's filters on this target (pipeline::<target>::flip): the same values and error map as
+# the scalar reference's, for a pair that differs visibly.
+for who in scalar "$target"; do
+  KAITEN_SIMD=$who "$kaiten" diff tests/data/flip/a4.png tests/data/flip/a1.png --metric flip -o "$work/flip-$who.png" >"$work/flip-$who.txt" 2>&1 || true
+  [[ -s $work/flip-$who.png ]] || fail "KAITEN_SIMD=$who: kaiten diff --metric flip wrote no error map: $(cat "$work/flip-$who.txt")"
+done
+cmp -s "$work/flip-scalar.txt" "$work/flip-$target.txt" && cmp -s "$work/flip-scalar.png" "$work/flip-$target.png" ||
+  fail "$target: ꟻLIP's values or error map differ from the scalar reference's"
 check() {
   KAITEN_SIMD=$target "$kaiten" verify "$@" --fail 0 --hardfail 0 >"$work/verify.log" 2>&1 ||
     { grep -v '^pass' "$work/verify.log" >&2; fail "$target: verify $*"; }
 }
 check --scenes scenes/examples --golden tests/golden/scenes
 for lang in en ja; do check --scenes scenes/tutorial --golden "tests/golden/tutorial/$lang" --lang "$lang"; done
-echo "simd: $target renders the benchmark's $n frames as the scalar reference does, and every golden exactly"
+echo "simd: $target renders the benchmark's $n frames as the scalar reference does, every golden exactly, and ꟻLIP's values and map alike"
