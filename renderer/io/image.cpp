@@ -206,11 +206,14 @@ template <class T> Raster<T> from_png(PngPixels p) {
       for (std::size_t i = 0; i < p.data16.size(); ++i) r.data[i] = std::uint8_t((std::uint32_t(p.data16[i]) * 255 + 32767) / 65535);
     }
   } else {
-    r.data.resize(p.bits == 8 ? p.data8.size() : p.data16.size());
-    if (p.bits == 8)
-      for (std::size_t i = 0; i < p.data8.size(); ++i) r.data[i] = float(p.data8[i]) * (1.0f / 255.0f);
-    else
-      for (std::size_t i = 0; i < p.data16.size(); ++i) r.data[i] = float(p.data16[i]) * (1.0f / 65535.0f);
+    // Made from the samples (not zeroed first, then filled: one pass over the memory, not two).
+    if (p.bits == 8) {
+      r.data.assign(p.data8.begin(), p.data8.end());
+      for (float& v : r.data) v *= 1.0f / 255.0f;
+    } else {
+      r.data.assign(p.data16.begin(), p.data16.end());
+      for (float& v : r.data) v *= 1.0f / 65535.0f;
+    }
   }
   return r;
 }
