@@ -16,8 +16,8 @@
 
 #include "compare.h"
 #include "magma.h"
+#include "renderer/io/cpu.h"
 #include "renderer/io/parallel.h"
-#include "renderer/raster/raster.h"
 
 #ifdef KAITEN_FLIP_WIDE
 namespace kaiten::pipeline {
@@ -208,12 +208,14 @@ void baseline_taps(const float* w, std::size_t n, const float* const* src, float
   }
 }
 using Taps = void (*)(const float*, std::size_t, const float* const*, float*, int);
-// The rasterizer's choice of target (simd_target(): the CPU's widest, or KAITEN_SIMD's).
+// The rasterizer's choice of target: KAITEN_SIMD's where it names a wide one this CPU runs,
+// else the widest it has (scalar, sse2, sse4 and a name the rasterizer refuses: the baseline;
+// every choice gives the same values).
 Taps chosen_taps() {
 #ifdef KAITEN_FLIP_WIDE
-  const std::string_view t = simd_target();
-  if (t == "avx512") return pipeline::avx512::flip::taps;
-  if (t == "avx2") return pipeline::avx2::flip::taps;
+  const std::string_view asked = simd_request();
+  if ((asked.empty() || asked == "avx512") && cpu_has_avx512()) return pipeline::avx512::flip::taps;
+  if ((asked.empty() || asked == "avx512" || asked == "avx2") && cpu_has_avx2()) return pipeline::avx2::flip::taps;
 #endif
   return baseline_taps;
 }

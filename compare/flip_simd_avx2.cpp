@@ -8,7 +8,7 @@
 #pragma GCC target("avx2")
 #endif
 #define KAITEN_FLIP_TARGET avx2
-#include "flip_kernel.h"
+#include "detail/flip_kernel.h"
 #if defined(__clang__)
 #pragma clang attribute pop
 #else

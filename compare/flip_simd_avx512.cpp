@@ -8,7 +8,7 @@
 #pragma GCC target("avx512f,avx512bw,avx512dq,avx512vl")
 #endif
 #define KAITEN_FLIP_TARGET avx512
-#include "flip_kernel.h"
+#include "detail/flip_kernel.h"
 #if defined(__clang__)
 #pragma clang attribute pop
 #else

@@ -3,7 +3,7 @@
 #   raster/  3D: meshes, textures and the rasterizer (transform, clip, bin, cover, shade, resolve)
 #   draw/    2D: the canvas, text, marks projected from 3D, figures (panels, diagrams, plots)
 # kaiten::renderer is all three.
-add_library(kaiten_io STATIC io/files.cpp io/color.cpp io/image.cpp io/png.cpp io/json.cpp io/html.cpp io/parallel.cpp
+add_library(kaiten_io STATIC io/files.cpp io/color.cpp io/image.cpp io/png.cpp io/json.cpp io/html.cpp io/parallel.cpp io/cpu.cpp
             io/memory.cpp io/helper_program.cpp io/oiio_process.cpp io/tiff_check.cpp)
 add_library(kaiten::io ALIAS kaiten_io)
 target_link_libraries(kaiten_io PUBLIC kaiten::math PRIVATE PkgConfig::PNG PkgConfig::ZLIB)

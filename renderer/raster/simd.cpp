@@ -1,6 +1,7 @@
 // kaiten rasterizer: which SIMD target sets up the triangles and renders the tiles
 // (raster.h, simd_targets), chosen once per process from the CPU or KAITEN_SIMD.
 #include "detail/simd.h"
+#include "../io/cpu.h"
 
 #include <algorithm>
 #include <chrono>
@@ -22,31 +23,18 @@ struct Target {
 };
 
 bool always() { return true; }
-void init_cpu_features() {
-#if defined(__x86_64__)
-  __builtin_cpu_init();
-#endif
-}
 #define KAITEN_TARGET(name, supported) {#name, name::render_tile, name::profile_tile, name::setup_group, supported}
 #if defined(__x86_64__)
-// __builtin_cpu_supports also asks the operating system whether it saves the wide registers.
-bool has_sse4() { return __builtin_cpu_supports("sse4.2") && __builtin_cpu_supports("popcnt"); }
-bool has_avx2() { return has_sse4() && __builtin_cpu_supports("avx2"); }
-bool has_avx512() {
-  return has_avx2() && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
-         __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
-}
-constexpr Target kTargets[] = {KAITEN_TARGET(scalar, always), KAITEN_TARGET(sse2, always), KAITEN_TARGET(sse4, has_sse4),
-                               KAITEN_TARGET(avx2, has_avx2), KAITEN_TARGET(avx512, has_avx512)};
+constexpr Target kTargets[] = {KAITEN_TARGET(scalar, always), KAITEN_TARGET(sse2, always), KAITEN_TARGET(sse4, cpu_has_sse4),
+                               KAITEN_TARGET(avx2, cpu_has_avx2), KAITEN_TARGET(avx512, cpu_has_avx512)};
 #else
 constexpr Target kTargets[] = {KAITEN_TARGET(scalar, always), KAITEN_TARGET(vector, always)};
 #endif
 #undef KAITEN_TARGET
 
 const Target& choose() {
-  init_cpu_features();
-  const char* forced = std::getenv("KAITEN_SIMD");
-  if (!forced || !*forced) {
+  const std::string forced(simd_request());
+  if (forced.empty()) {
     const Target* best = &kTargets[0];
     for (const Target& t : kTargets)
       if (t.supported()) best = &t;
@@ -75,7 +63,6 @@ std::string simd_target_list() {
 
 std::span<const SimdTarget> simd_targets() {
   static const std::vector<SimdTarget> targets = [] {
-    init_cpu_features();
     std::vector<SimdTarget> out;
     for (const Target& t : kTargets) out.push_back({t.name, t.supported()});
     return out;

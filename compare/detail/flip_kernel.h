@@ -1,12 +1,14 @@
 // ꟻLIP's inner loop, the spatial filters' taps, compiled once per SIMD target as the
 // rasterizer's tile stages are (compare/flip_simd_<target>.cpp include this after their
-// headers and turn the target's instructions on for it alone), in namespace
+// headers; internal, not installed and turn the target's instructions on for it alone), in namespace
 // kaiten::pipeline::<target>::flip. The same bytes on every target: each pixel's sum is taken
 // tap by tap in the same order, the same IEEE operations on every lane, no contraction into
 // FMA (-ffp-contract=off).
 #ifndef KAITEN_FLIP_TARGET
 #error "compare/flip_kernel.h is included by a compare/flip_simd_<target>.cpp, which names its target"
 #endif
+
+#include <cstddef>
 
 namespace kaiten::pipeline::KAITEN_FLIP_TARGET::flip {
 
