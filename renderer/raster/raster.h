@@ -83,8 +83,8 @@ struct DrawItem {
   Material material;
   Cull cull = Cull::Back;
   // The ground the others stand on: it casts no shadow, and under what stands on it or near
-  // above it it is darkened by a soft contact shadow (ambient occlusion seen from above,
-  // deeper the nearer the occluder: FrameSettings::contact_reach). Its plane is the world's
+  // above it it is darkened by a soft contact shadow (ambient occlusion from the lowest
+  // surface above each point, deeper the nearer it is: FrameSettings::contact_reach). Its plane is the world's
   // horizontal plane through its world position (a grid facing +Y).
   bool ground = false;
 };

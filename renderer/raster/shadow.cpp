@@ -1,6 +1,6 @@
 // kaiten rasterizer, shadows: before a frame's own stages, a depth map of the items seen from
-// each light that casts shadows, and, when an item is the ground, one seen from straight above
-// for its contact shadow. Each map is a render of its own by a second Renderer (one sample,
+// each light that casts shadows, and, when an item is the ground, one seen from just under the
+// ground looking up for its contact shadow. Each map is a render of its own by a second Renderer (one sample,
 // unlit, nothing culled), so it is as deterministic as every frame: the same bytes for any
 // thread count. Shading (tile_kernel.h) looks them up, lane by lane, through the functions
 // here, compiled once: every SIMD target gets the same values.
