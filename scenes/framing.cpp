@@ -171,8 +171,7 @@ CameraSpec fit_camera(const CameraSpec& spec, const Sphere& sphere, double aspec
   c.eye = sphere.center + back * distance;
   if (!spec.depth_given) {
     c.fit_reach = 1.02 * r;
-    c.near = std::max({distance - c.fit_reach, 1e-3 * distance, 1e-6});
-    c.far = distance + c.fit_reach;
+    c.place_fitted_planes(distance);
   }
   return c;
 }

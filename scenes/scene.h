@@ -10,6 +10,8 @@
 // its stand and a gimbal's inner ring with the outer ones.
 #pragma once
 
+#include <algorithm>
+
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -89,6 +91,9 @@ struct CameraSpec {
   // A fitted camera's planes, as fit set them round the sphere it framed: that sphere's radius
   // with the room they leave (0: the planes are as given, and a move keeps them).
   double fit_reach = 0;
+  // The planes fit places round that sphere, seen from `distance`: fit_camera's, and a moving
+  // fitted camera's at each distance of its move.
+  void place_fitted_planes(double distance) { near = std::max({distance - fit_reach, 1e-3 * distance, 1e-6}), far = distance + fit_reach; }
   bool moves() const { return motion.track >= 0 || turn_angle != 0 || dolly_from != 1 || dolly_to != 1; }
 };
 

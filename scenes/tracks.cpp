@@ -57,10 +57,7 @@ CameraSpec camera_at(const Scene& scene, const CameraSpec& camera, double t) {
     return c;
   }
   c.eye = camera.target + offset * dolly;
-  if (camera.fit_reach > 0) {  // the planes fit placed round the sphere, as fit places them at this distance
-    const double distance = length(offset) * dolly;
-    c.near = std::max({distance - camera.fit_reach, 1e-3 * distance, 1e-6}), c.far = distance + camera.fit_reach;
-  }
+  if (camera.fit_reach > 0) c.place_fitted_planes(length(offset) * dolly);  // round the sphere fit framed, at this distance
   return c;
 }
 
