@@ -1,18 +1,17 @@
 #include "flip.h"
 
-#include <sys/mman.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
-#include <initializer_list>
+#include <functional>
 #include <memory>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "compare.h"
 #include "magma.h"
@@ -145,56 +144,18 @@ Vec3 hunt_lab(Vec3 linear_rgb) {
 }
 float hyab(Vec3 a, Vec3 b) { return std::abs(a.x - b.x) + std::sqrt((a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z)); }
 
-// A plane of floats (not set to anything when made: every one is written whole before it is
-// read), and the separable filters run on it in bands of rows.
-// Planes of 2 MiB or more are asked for in huge pages where the system gives them (Linux's
-// transparent huge pages, madvise mode): a 1560 x 596 pair's dozen planes fault in 2 MiB at a
-// time rather than 4 KiB, which was a fifth of ꟻLIP's time.
-struct FreePlane {
+
+// Floats, 64-byte aligned, for one image's rows (not set to anything when made: every value is
+// written before it is read).
+struct FreeFloats {
   void operator()(float* p) const { std::free(p); }
 };
-float* plane_memory(std::size_t n) {
-  constexpr std::size_t kHuge = std::size_t(2) << 20;
-  const bool huge = n * sizeof(float) >= kHuge;
-  const std::size_t align = huge ? kHuge : 64, bytes = (std::max<std::size_t>(n, 1) * sizeof(float) + align - 1) / align * align;
-  void* p = std::aligned_alloc(align, bytes);
+using Floats = std::unique_ptr<float[], FreeFloats>;
+Floats floats(std::size_t n) {
+  void* p = std::aligned_alloc(64, (std::max<std::size_t>(n, 1) * sizeof(float) + 63) / 64 * 64);
   if (!p) throw std::bad_alloc();
-#ifdef MADV_HUGEPAGE
-  if (huge) ::madvise(p, bytes, MADV_HUGEPAGE);
-#endif
-  return static_cast<float*>(p);
+  return Floats(static_cast<float*>(p));
 }
-struct Plane {
-  int width = 0, height = 0;
-  std::unique_ptr<float[], FreePlane> data;
-  Plane(int w, int h) : width(w), height(h), data(plane_memory(std::size_t(w) * std::size_t(h))) {}
-  std::size_t size() const { return std::size_t(width) * std::size_t(height); }
-  float& operator[](std::size_t i) { return data[i]; }
-  float operator[](std::size_t i) const { return data[i]; }
-  float* row(int y) { return data.get() + std::size_t(y) * std::size_t(width); }
-  const float* row(int y) const { return data.get() + std::size_t(y) * std::size_t(width); }
-};
-
-constexpr int kBand = 16;
-void bands(int height, int threads, const std::function<void(int, int)>& f) {
-  const int n = (height + kBand - 1) / kBand;
-  parallel_for(n, threads, [&](std::int64_t i) { f(int(i) * kBand, std::min(height, int(i + 1) * kBand)); });
-}
-
-// f(i) for every pixel index, in bands of rows.
-template <class F>
-void each_pixel(int width, int height, int threads, const F& f) {
-  bands(height, threads, [&](int y0, int y1) {
-    for (std::size_t i = std::size_t(y0) * std::size_t(width), end = std::size_t(y1) * std::size_t(width); i < end; ++i) f(i);
-  });
-}
-
-// A filter and the plane it writes: filter_rows and filter_columns run several over one input
-// in one pass (their kernels the same length), reading each row of it once.
-struct Pass {
-  const std::vector<float>& w;
-  Plane& out;
-};
 
 // out[x] = sum_k w[k] src[x + k], tap by tap across the row (each pixel's sum in tap order, as
 // one pixel at a time would add it): the loop over x is the one the compiler makes SIMD, on
@@ -224,35 +185,6 @@ void taps(const std::vector<float>& w, const float* const* src, float* dst, int 
   chosen(w.data(), w.size(), src, dst, width);
 }
 
-// Along rows: out(x, y) = sum_k w[k] in(x + k - r, y), the border pixel repeated past the edge.
-void filter_rows(const Plane& in, std::initializer_list<Pass> passes, int threads) {
-  const std::size_t n = passes.begin()->w.size();
-  const int r = int(n / 2), width = in.width;
-  bands(in.height, threads, [&](int y0, int y1) {
-    std::vector<float> padded(std::size_t(width + 2 * r));
-    std::vector<const float*> src(n);
-    for (std::size_t k = 0; k < n; ++k) src[k] = padded.data() + k;
-    for (int y = y0; y < y1; ++y) {
-      const float* row = in.row(y);
-      for (int x = 0; x < width + 2 * r; ++x) padded[std::size_t(x)] = row[std::clamp(x - r, 0, width - 1)];
-      for (const Pass& p : passes) taps(p.w, src.data(), p.out.row(y), width);
-    }
-  });
-}
-
-// Along columns, likewise.
-void filter_columns(const Plane& in, std::initializer_list<Pass> passes, int threads) {
-  const std::size_t n = passes.begin()->w.size();
-  const int r = int(n / 2), width = in.width, height = in.height;
-  bands(height, threads, [&](int y0, int y1) {
-    std::vector<const float*> src(n);
-    for (int y = y0; y < y1; ++y) {
-      for (std::size_t k = 0; k < n; ++k) src[k] = in.row(std::clamp(y + int(k) - r, 0, height - 1));
-      for (const Pass& p : passes) taps(p.w, src.data(), p.out.row(y), width);
-    }
-  });
-}
-
 // The one-dimensional factor of a channel's spatial filter, exp(-pi^2 x^2 / b), x in degrees.
 std::vector<float> csf_factor(double b, double ppd, int radius) {
   std::vector<float> w(std::size_t(2 * radius + 1));
@@ -271,13 +203,6 @@ std::vector<float> scaled(std::vector<float> w, double by) {
   for (float& v : w) v = float(v * by);
   return w;
 }
-
-// The image's planes: YCxCz filtered by the contrast sensitivity, and the normalized
-// luminance's edges and points (magnitudes of the first and second derivative detectors).
-struct Prepared {
-  Plane y, cx, cz, edges, points;
-  Prepared(int w, int h) : y(w, h), cx(w, h), cz(w, h), edges(w, h), points(w, h) {}
-};
 
 struct Filters {
   int csf_radius = 0;
@@ -331,55 +256,127 @@ Filters make_filters(double ppd) {
 }
 
 // The planes one image's preparation works in, made once for both images.
-struct Scratch {
-  Plane y, cx, cz, lum, a, b, c;
-  Scratch(int w, int h) : y(w, h), cx(w, h), cz(w, h), lum(w, h), a(w, h), b(w, h), c(w, h) {}
-};
 
-void prepare(const FloatImage& img, const Filters& f, Scratch& s, Prepared& out, int threads) {
-  const int w = img.width, h = img.height;
-  const int ch = img.channels;
-  bands(h, threads, [&](int y0, int y1) {
-    for (int yy = y0; yy < y1; ++yy)
-      for (int x = 0; x < w; ++x) {
-        const std::size_t i = std::size_t(yy) * std::size_t(w) + std::size_t(x);
-        const float* p = img.data.data() + i * std::size_t(ch);
-        const float r = p[0], g = ch >= 3 ? p[1] : p[0], b = ch >= 3 ? p[2] : p[0];
-        Vec3 linear{to_linear(r), to_linear(g), to_linear(b)};
-        if (ch == 2 || ch == 4) {  // alpha: the image as it lies over white, composited in linear light
-          const float a = std::isfinite(p[ch - 1]) ? std::clamp(p[ch - 1], 0.0f, 1.0f) : 0.0f;
-          if (a < 1) linear = {linear.x * a + (1 - a), linear.y * a + (1 - a), linear.z * a + (1 - a)};
-        }
-        const Vec3 o = xyz_to_ycxcz(rgb_to_xyz(linear));
-        s.y[i] = o.x, s.cx[i] = o.y, s.cz[i] = o.z;
-        s.lum[i] = (o.x + 16) / 116;  // the achromatic channel on [0, 1]: the features' input
-      }
-  });
-  filter_rows(s.y, {{f.achromatic, s.a}}, threads), filter_columns(s.a, {{f.achromatic, out.y}}, threads);
-  filter_rows(s.cx, {{f.red_green, s.a}}, threads), filter_columns(s.a, {{f.red_green, out.cx}}, threads);
-  filter_rows(s.cz, {{f.blue_yellow_1, s.a}, {f.blue_yellow_2, s.b}}, threads);
-  filter_columns(s.a, {{f.blue_yellow_1, out.cz}}, threads), filter_columns(s.b, {{f.blue_yellow_2, s.c}}, threads);
-  each_pixel(w, h, threads, [&](std::size_t i) { out.cz[i] += s.c[i]; });
-  // Edges: (edge x gauss) and (gauss x edge); points likewise; then their magnitudes. The
-  // planes y, cx and cz are free again here.
-  Plane &rows_g = s.y, &rows_e = s.a, &rows_p = s.b;
-  filter_rows(s.lum, {{f.gauss, rows_g}, {f.edge, rows_e}, {f.point, rows_p}}, threads);
-  Plane &ex = s.c, &ey = s.cx, &px = s.lum, &py = s.cz;
-  filter_columns(rows_e, {{f.gauss, ex}}, threads), filter_columns(rows_p, {{f.gauss, px}}, threads);
-  filter_columns(rows_g, {{f.edge, ey}, {f.point, py}}, threads);
-  each_pixel(w, h, threads, [&](std::size_t i) {
-    out.edges[i] = std::sqrt(ex[i] * ex[i] + ey[i] * ey[i]);
-    out.points[i] = std::sqrt(px[i] * px[i] + py[i] * py[i]);
-  });
-}
-
-// The filtered colour as the colour pipeline compares it: to linear RGB, clamped to the
+// Filtered colour as the colour pipeline compares it: to linear RGB, clamped to the
 // displayable, then Hunt-adjusted L*a*b*.
-Vec3 compared_colour(const Prepared& p, std::size_t i) {
-  Vec3 rgb = xyz_to_rgb(ycxcz_to_xyz({p.y[i], p.cx[i], p.cz[i]}));
+Vec3 compared_colour(Vec3 ycxcz) {
+  Vec3 rgb = xyz_to_rgb(ycxcz_to_xyz(ycxcz));
   rgb = {std::clamp(rgb.x, 0.0f, 1.0f), std::clamp(rgb.y, 0.0f, 1.0f), std::clamp(rgb.z, 0.0f, 1.0f)};
   return hunt_lab(rgb);
 }
+
+// One image as the comparison sees it, made a row at a time. Each row of the input becomes
+// YCxCz and the luminance on [0, 1], and is filtered along the row into rings that keep the
+// last rows the column filters reach (row y at y mod their size); each row of the output is
+// then filtered down the columns from them, and becomes its compared colour and its edge and
+// point magnitudes. Borders are extended by their edge pixels.
+// So an image costs a few dozen rows of memory, not a dozen planes of its size (a 1560 x 596
+// pair's planes were 95 MB, and faulting them in was a third of ꟻLIP's time). A band of
+// output rows starts `reach` rows above its first; every value is the same sums in the same
+// order wherever a band starts, so the result does not depend on the bands or the threads.
+class SeenRows {
+ public:
+  SeenRows(const FloatImage& img, const Filters& f)
+      : img_(img), f_(f), width_(img.width), height_(img.height), csf_(f.csf_radius), feature_(int(f.gauss.size() / 2)),
+        reach_(std::max(csf_, feature_)), ring_rows_(2 * reach_ + 1) {
+    const std::size_t w = std::size_t(width_), ring = std::size_t(ring_rows_) * w;
+    const std::size_t csf_pad = w + 2 * std::size_t(csf_), feature_pad = w + 2 * std::size_t(feature_);
+    memory_ = floats(3 * csf_pad + feature_pad + kRings * ring + kRows * w);
+    float* p = memory_.get();
+    const auto take = [&](std::size_t n) { return std::exchange(p, p + n); };
+    for (float*& pad : {std::ref(pad_y_), std::ref(pad_cx_), std::ref(pad_cz_)}) pad = take(csf_pad);
+    pad_lum_ = take(feature_pad);
+    for (float*& r : rings_) r = take(ring);
+    for (float*& r : rows_) r = take(w);
+    src_.resize(std::max(f.achromatic.size(), f.gauss.size()));
+  }
+
+  // Begins a band whose first output row is y0.
+  void start(int y0) { next_ = std::max(0, y0 - reach_); }
+
+  // Output row y (rows ascending from start's y0): its compared colour and features.
+  void make(int y) {
+    for (const int last = std::min(height_ - 1, y + reach_); next_ <= last; ++next_) add(next_);
+    column(f_.achromatic, kAchromatic, y, rows_[kY]);
+    column(f_.red_green, kRedGreen, y, rows_[kCx]);
+    column(f_.blue_yellow_1, kBlueYellow1, y, rows_[kCz]);
+    column(f_.blue_yellow_2, kBlueYellow2, y, rows_[kCz2]);
+    column(f_.gauss, kEdgeRows, y, rows_[kEx]);
+    column(f_.gauss, kPointRows, y, rows_[kPx]);
+    column(f_.edge, kGaussRows, y, rows_[kEy]);
+    column(f_.point, kGaussRows, y, rows_[kPy]);
+    for (int x = 0; x < width_; ++x) {
+      const Vec3 lab = compared_colour({rows_[kY][x], rows_[kCx][x], rows_[kCz][x] + rows_[kCz2][x]});
+      rows_[kL][x] = lab.x, rows_[kA][x] = lab.y, rows_[kB][x] = lab.z;
+      const float ex = rows_[kEx][x], ey = rows_[kEy][x], px = rows_[kPx][x], py = rows_[kPy][x];
+      rows_[kEdges][x] = std::sqrt(ex * ex + ey * ey);
+      rows_[kPoints][x] = std::sqrt(px * px + py * py);
+    }
+  }
+
+  Vec3 lab(int x) const { return {rows_[kL][x], rows_[kA][x], rows_[kB][x]}; }
+  float edges(int x) const { return rows_[kEdges][x]; }
+  float points(int x) const { return rows_[kPoints][x]; }
+
+ private:
+  // The rings: filtered along the rows, by the achromatic, red-green and the two blue-yellow
+  // factors, and by the feature detectors' Gaussian, edge and point factors.
+  enum Ring { kAchromatic, kRedGreen, kBlueYellow1, kBlueYellow2, kGaussRows, kEdgeRows, kPointRows, kRings };
+  // One output row's planes.
+  enum Row { kY, kCx, kCz, kCz2, kEx, kEy, kPx, kPy, kL, kA, kB, kEdges, kPoints, kRows };
+
+  float* ring_row(Ring r, int y) { return rings_[r] + std::size_t(y % ring_rows_) * std::size_t(width_); }
+
+  // Input row y: converted, its borders extended, filtered along into the rings.
+  void add(int y) {
+    const int w = width_, ch = img_.channels;
+    const float* p = img_.data.data() + std::size_t(y) * std::size_t(w) * std::size_t(ch);
+    for (int x = 0; x < w; ++x, p += ch) {
+      const float r = p[0], g = ch >= 3 ? p[1] : p[0], b = ch >= 3 ? p[2] : p[0];
+      Vec3 linear{to_linear(r), to_linear(g), to_linear(b)};
+      if (ch == 2 || ch == 4) {  // alpha: the image as it lies over white, composited in linear light
+        const float a = std::isfinite(p[ch - 1]) ? std::clamp(p[ch - 1], 0.0f, 1.0f) : 0.0f;
+        if (a < 1) linear = {linear.x * a + (1 - a), linear.y * a + (1 - a), linear.z * a + (1 - a)};
+      }
+      const Vec3 o = xyz_to_ycxcz(rgb_to_xyz(linear));
+      pad_y_[csf_ + x] = o.x, pad_cx_[csf_ + x] = o.y, pad_cz_[csf_ + x] = o.z;
+      pad_lum_[feature_ + x] = (o.x + 16) / 116;  // the achromatic channel on [0, 1]: the features' input
+    }
+    for (float* pad : {pad_y_, pad_cx_, pad_cz_}) extend(pad, csf_);
+    extend(pad_lum_, feature_);
+    along(f_.achromatic, pad_y_, ring_row(kAchromatic, y));
+    along(f_.red_green, pad_cx_, ring_row(kRedGreen, y));
+    along(f_.blue_yellow_1, pad_cz_, ring_row(kBlueYellow1, y));
+    along(f_.blue_yellow_2, pad_cz_, ring_row(kBlueYellow2, y));
+    along(f_.gauss, pad_lum_, ring_row(kGaussRows, y));
+    along(f_.edge, pad_lum_, ring_row(kEdgeRows, y));
+    along(f_.point, pad_lum_, ring_row(kPointRows, y));
+  }
+  // A padded row's `r` values each side, the edge pixel repeated.
+  void extend(float* pad, int r) const {
+    for (int i = 0; i < r; ++i) pad[i] = pad[r], pad[r + width_ + i] = pad[r + width_ - 1];
+  }
+  // out(x) = sum_k w[k] in(x + k - r), from a row padded by r each side.
+  void along(const std::vector<float>& w, const float* padded, float* out) {
+    for (std::size_t k = 0; k < w.size(); ++k) src_[k] = padded + k;
+    taps(w, src_.data(), out, width_);
+  }
+  // out(x) = sum_k w[k] ring(x, y + k - r), the border row repeated past the edge.
+  void column(const std::vector<float>& w, Ring ring, int y, float* out) {
+    const int r = int(w.size() / 2);
+    for (std::size_t k = 0; k < w.size(); ++k) src_[k] = ring_row(ring, std::clamp(y + int(k) - r, 0, height_ - 1));
+    taps(w, src_.data(), out, width_);
+  }
+
+  const FloatImage& img_;
+  const Filters& f_;
+  int width_, height_, csf_, feature_, reach_, ring_rows_, next_ = 0;
+  Floats memory_;
+  float *pad_y_ = nullptr, *pad_cx_ = nullptr, *pad_cz_ = nullptr, *pad_lum_ = nullptr;
+  std::array<float*, kRings> rings_{};
+  std::array<float*, kRows> rows_{};
+  std::vector<const float*> src_;
+};
 
 // The weighted percentile: the error at which the errors up to it (each weighted by itself)
 // reach `fraction` of their sum.
@@ -409,29 +406,30 @@ FlipResult flip(const FloatImage& reference, const FloatImage& test, double ppd,
     throw SizeMismatch("the images differ in size: " + std::to_string(reference.width) + "x" + std::to_string(reference.height) + " and " +
                        std::to_string(test.width) + "x" + std::to_string(test.height));
   const Filters filters = make_filters(ppd);
-  Prepared a(reference.width, reference.height), b(test.width, test.height);
-  {
-    Scratch scratch(reference.width, reference.height);
-    prepare(reference, filters, scratch, a, threads);
-    prepare(test, filters, scratch, b, threads);
-  }
   const float cmax = float(std::pow(hyab(hunt_lab({0, 1, 0}), hunt_lab({0, 0, 1})), kQc));
   const float pccmax = float(kPc) * cmax;
   FlipResult r;
   r.width = reference.width, r.height = reference.height;
   r.error.resize(std::size_t(r.width) * std::size_t(r.height));
-  const int w = r.width;
-  bands(r.height, threads, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y)
+  const int w = r.width, h = r.height;
+  // A band of rows a thread, each at least 32 rows (a band's first rows filtered along again
+  // for the rows above it cost a few per cent at that height).
+  const int n = std::max(1, std::min(thread_count(threads), h / 32));
+  parallel_for(n, threads, [&](std::int64_t band) {
+    const int y0 = int(std::int64_t(h) * band / n), y1 = int(std::int64_t(h) * (band + 1) / n);
+    SeenRows a(reference, filters), b(test, filters);
+    a.start(y0), b.start(y0);
+    for (int y = y0; y < y1; ++y) {
+      a.make(y), b.make(y);
+      float* out = r.error.data() + std::size_t(y) * std::size_t(w);
       for (int x = 0; x < w; ++x) {
-        const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
-        const float de = std::pow(hyab(compared_colour(a, i), compared_colour(b, i)), float(kQc));
+        const float de = std::pow(hyab(a.lab(x), b.lab(x)), float(kQc));
         const float dec = de < pccmax ? float(kPt) / pccmax * de : float(kPt) + (de - pccmax) / (cmax - pccmax) * (1 - float(kPt));
-        const float feature = std::max(std::abs(a.edges[i] - b.edges[i]), std::abs(a.points[i] - b.points[i]));
+        const float feature = std::max(std::abs(a.edges(x) - b.edges(x)), std::abs(a.points(x) - b.points(x)));
         const float def = std::pow(feature / std::numbers::sqrt2_v<float>, float(kQf));
-        const float e = std::clamp(std::pow(dec, 1 - def), 0.0f, 1.0f);
-        r.error[i] = e;
+        out[x] = std::clamp(std::pow(dec, 1 - def), 0.0f, 1.0f);
       }
+    }
   });
   // Pooled as the reference tool pools, so that the values agree with its to the last digits
   // it prints: summed in single precision, pixel after pixel in row order (a sum of 230,400
