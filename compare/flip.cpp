@@ -14,20 +14,24 @@
 #include <utility>
 
 #include "compare.h"
+#include "detail/flip_rows.h"
 #include "magma.h"
 #include "renderer/io/cpu.h"
 #include "renderer/io/parallel.h"
 
-#ifdef KAITEN_FLIP_WIDE
 namespace kaiten::pipeline {
+namespace baseline::flip {
+extern const flip_rows::Kernels kernels;
+}
+#ifdef KAITEN_FLIP_WIDE
 namespace avx2::flip {
-void taps(const float* w, std::size_t n, const float* const* src, float* dst, int width);
+extern const flip_rows::Kernels kernels;
 }
 namespace avx512::flip {
-void taps(const float* w, std::size_t n, const float* const* src, float* dst, int width);
+extern const flip_rows::Kernels kernels;
 }
-}  // namespace kaiten::pipeline
 #endif
+}  // namespace kaiten::pipeline
 
 namespace kaiten {
 
@@ -85,15 +89,52 @@ Matrix3 srgb_to_xyz_matrix() {
   return p;
 }
 const Matrix3 kRgbToXyz = srgb_to_xyz_matrix(), kXyzToRgb = inverse(kRgbToXyz);
-Vec3 rgb_to_xyz(Vec3 c) { return kRgbToXyz(c); }
-Vec3 xyz_to_rgb(Vec3 c) { return kXyzToRgb(c); }
-const Vec3 kWhite = rgb_to_xyz({1, 1, 1});
 
-float srgb_to_linear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
-// An 8-bit value (k / 255, as PNG decodes) from a table of the same function; others computed.
-const std::array<float, 256> kLinear8 = [] {
-  std::array<float, 256> t{};
-  for (int k = 0; k < 256; ++k) t[std::size_t(k)] = srgb_to_linear(float(k) / 255.0f);
+// The row functions for this CPU: the rasterizer's choice of target, KAITEN_SIMD's where it
+// names a wide one this CPU runs, else the widest it has (scalar, sse2, sse4 and a name the
+// rasterizer refuses: the baseline; every choice gives the same values).
+const flip_rows::Kernels& chosen_kernels() {
+#ifdef KAITEN_FLIP_WIDE
+  const std::string_view asked = simd_request();
+  if ((asked.empty() || asked == "avx512") && cpu_has_avx512()) return pipeline::avx512::flip::kernels;
+  if ((asked.empty() || asked == "avx512" || asked == "avx2") && cpu_has_avx2()) return pipeline::avx2::flip::kernels;
+#endif
+  return pipeline::baseline::flip::kernels;
+}
+const flip_rows::Kernels& kernels() {
+  static const flip_rows::Kernels& chosen = chosen_kernels();
+  return chosen;
+}
+
+// The colour constants: the matrices, D65's white (R = G = B = 1) in XYZ, and the largest
+// difference the colour pipeline sees, green against blue.
+flip_rows::Colour make_colour() {
+  flip_rows::Colour c{};
+  std::memcpy(c.to_xyz, kRgbToXyz.m, sizeof c.to_xyz), std::memcpy(c.to_rgb, kXyzToRgb.m, sizeof c.to_rgb);
+  const Vec3 white = kRgbToXyz({1, 1, 1});
+  c.white[0] = white.x, c.white[1] = white.y, c.white[2] = white.z;
+  const float r[2] = {0, 0}, g[2] = {1, 0}, b[2] = {0, 1};
+  float l[2], a[2], bb[2];
+  kernels().hunt(c, r, g, b, 2, l, a, bb);
+  const float hyab = std::abs(l[0] - l[1]) + std::sqrt((a[0] - a[1]) * (a[0] - a[1]) + (bb[0] - bb[1]) * (bb[0] - bb[1]));
+  c.cmax = float(std::pow(hyab, kQc)), c.pccmax = float(kPc) * c.cmax;
+  return c;
+}
+const flip_rows::Colour kColour = make_colour();
+
+float srgb_to_linear(float c) { return c <= 0.04045f ? c / 12.92f : kernels().power((c + 0.055f) / 1.055f, 2.4f); }
+// An 8-bit value from a table of the same function, in either of its float spellings (k / 255,
+// and k x (1 / 255) as kaiten's PNG reader makes it, which differ by a unit in the last place
+// for some k); others computed.
+struct Linear8 {
+  std::array<float, 256> divided, multiplied;
+};
+const Linear8 kLinear8 = [] {
+  Linear8 t{};
+  for (int k = 0; k < 256; ++k) {
+    t.divided[std::size_t(k)] = srgb_to_linear(float(k) / 255.0f);
+    t.multiplied[std::size_t(k)] = srgb_to_linear(float(k) * (1.0f / 255.0f));
+  }
   return t;
 }();
 // A value outside [0, 1] is clamped (LDR-ꟻLIP sees what a display shows), and a value that is
@@ -102,48 +143,9 @@ const std::array<float, 256> kLinear8 = [] {
 float to_linear(float c) {
   c = std::isfinite(c) ? std::clamp(c, 0.0f, 1.0f) : 0.0f;
   const int k = int(c * 255.0f + 0.5f);
-  return float(k) / 255.0f == c ? kLinear8[std::size_t(k)] : srgb_to_linear(c);
+  if (float(k) * (1.0f / 255.0f) == c) return kLinear8.multiplied[std::size_t(k)];
+  return float(k) / 255.0f == c ? kLinear8.divided[std::size_t(k)] : srgb_to_linear(c);
 }
-
-Vec3 xyz_to_ycxcz(Vec3 c) {
-  const float x = c.x / kWhite.x, y = c.y / kWhite.y, z = c.z / kWhite.z;
-  return {116 * y - 16, 500 * (x - y), 200 * (y - z)};
-}
-Vec3 ycxcz_to_xyz(Vec3 c) {
-  const float y = (c.x + 16) / 116;
-  return {kWhite.x * (c.y / 500 + y), kWhite.y * y, kWhite.z * (y - c.z / 200)};
-}
-// The cube root of t > 0, to float precision: a first guess from the exponent's bits, then two
-// of Halley's steps in double (each triples the digits: 5 %, 1e-4, 1e-12). The same on every C
-// library, where cbrtf is each one's own, and four times as fast as glibc's.
-float cube_root(float t) {
-  std::uint32_t bits;
-  std::memcpy(&bits, &t, sizeof bits);
-  bits = bits / 3 + 709921077u;
-  float guess;
-  std::memcpy(&guess, &bits, sizeof guess);
-  const double x = t;
-  double r = guess;
-  for (int i = 0; i < 2; ++i) {
-    const double r3 = r * r * r;
-    r *= (r3 + 2 * x) / (2 * r3 + x);
-  }
-  return float(r);
-}
-
-Vec3 xyz_to_lab(Vec3 c) {
-  constexpr float d = 6.0f / 29.0f;
-  const auto f = [&](float t) { return t > d * d * d ? cube_root(t) : t / (3 * d * d) + 4.0f / 29.0f; };
-  const float fx = f(c.x / kWhite.x), fy = f(c.y / kWhite.y), fz = f(c.z / kWhite.z);
-  return {116 * fy - 16, 500 * (fx - fy), 200 * (fy - fz)};
-}
-// L*a*b* with the Hunt effect's loss of colourfulness in the dark: a and b scaled by L / 100.
-Vec3 hunt_lab(Vec3 linear_rgb) {
-  const Vec3 lab = xyz_to_lab(rgb_to_xyz(linear_rgb));
-  return {lab.x, 0.01f * lab.x * lab.y, 0.01f * lab.x * lab.z};
-}
-float hyab(Vec3 a, Vec3 b) { return std::abs(a.x - b.x) + std::sqrt((a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z)); }
-
 
 // Floats, 64-byte aligned, for one image's rows (not set to anything when made: every value is
 // written before it is read).
@@ -157,32 +159,8 @@ Floats floats(std::size_t n) {
   return Floats(static_cast<float*>(p));
 }
 
-// out[x] = sum_k w[k] src[x + k], tap by tap across the row (each pixel's sum in tap order, as
-// one pixel at a time would add it): the loop over x is the one the compiler makes SIMD, on
-// the baseline here and on the wide targets in flip_kernel.h, the same sums on each.
-void baseline_taps(const float* w, std::size_t n, const float* const* src, float* dst, int width) {
-  for (int x = 0; x < width; ++x) dst[x] = w[0] * src[0][x];
-  for (std::size_t k = 1; k < n; ++k) {
-    const float wk = w[k];
-    const float* s = src[k];
-    for (int x = 0; x < width; ++x) dst[x] += wk * s[x];
-  }
-}
-using Taps = void (*)(const float*, std::size_t, const float* const*, float*, int);
-// The rasterizer's choice of target: KAITEN_SIMD's where it names a wide one this CPU runs,
-// else the widest it has (scalar, sse2, sse4 and a name the rasterizer refuses: the baseline;
-// every choice gives the same values).
-Taps chosen_taps() {
-#ifdef KAITEN_FLIP_WIDE
-  const std::string_view asked = simd_request();
-  if ((asked.empty() || asked == "avx512") && cpu_has_avx512()) return pipeline::avx512::flip::taps;
-  if ((asked.empty() || asked == "avx512" || asked == "avx2") && cpu_has_avx2()) return pipeline::avx2::flip::taps;
-#endif
-  return baseline_taps;
-}
 void taps(const std::vector<float>& w, const float* const* src, float* dst, int width) {
-  static const Taps chosen = chosen_taps();
-  chosen(w.data(), w.size(), src, dst, width);
+  kernels().taps(w.data(), w.size(), src, dst, width);
 }
 
 // The one-dimensional factor of a channel's spatial filter, exp(-pi^2 x^2 / b), x in degrees.
@@ -257,14 +235,6 @@ Filters make_filters(double ppd) {
 
 // The planes one image's preparation works in, made once for both images.
 
-// Filtered colour as the colour pipeline compares it: to linear RGB, clamped to the
-// displayable, then Hunt-adjusted L*a*b*.
-Vec3 compared_colour(Vec3 ycxcz) {
-  Vec3 rgb = xyz_to_rgb(ycxcz_to_xyz(ycxcz));
-  rgb = {std::clamp(rgb.x, 0.0f, 1.0f), std::clamp(rgb.y, 0.0f, 1.0f), std::clamp(rgb.z, 0.0f, 1.0f)};
-  return hunt_lab(rgb);
-}
-
 // One image as the comparison sees it, made a row at a time. Each row of the input becomes
 // YCxCz and the luminance on [0, 1], and is filtered along the row into rings that keep the
 // last rows the column filters reach (row y at y mod their size); each row of the output is
@@ -305,25 +275,26 @@ class SeenRows {
     column(f_.gauss, kPointRows, y, rows_[kPx]);
     column(f_.edge, kGaussRows, y, rows_[kEy]);
     column(f_.point, kGaussRows, y, rows_[kPy]);
+    const flip_rows::Kernels& k = kernels();
+    k.compared(kColour, rows_[kY], rows_[kCx], rows_[kCz], rows_[kCz2], width_, rows_[kLabL], rows_[kLabA], rows_[kLabB]);
     for (int x = 0; x < width_; ++x) {
-      const Vec3 lab = compared_colour({rows_[kY][x], rows_[kCx][x], rows_[kCz][x] + rows_[kCz2][x]});
-      rows_[kL][x] = lab.x, rows_[kA][x] = lab.y, rows_[kB][x] = lab.z;
       const float ex = rows_[kEx][x], ey = rows_[kEy][x], px = rows_[kPx][x], py = rows_[kPy][x];
       rows_[kEdges][x] = std::sqrt(ex * ex + ey * ey);
       rows_[kPoints][x] = std::sqrt(px * px + py * py);
     }
   }
 
-  Vec3 lab(int x) const { return {rows_[kL][x], rows_[kA][x], rows_[kB][x]}; }
-  float edges(int x) const { return rows_[kEdges][x]; }
-  float points(int x) const { return rows_[kPoints][x]; }
+  // The row make() made last.
+  flip_rows::Seen seen() const { return {rows_[kLabL], rows_[kLabA], rows_[kLabB], rows_[kEdges], rows_[kPoints]}; }
 
  private:
   // The rings: filtered along the rows, by the achromatic, red-green and the two blue-yellow
   // factors, and by the feature detectors' Gaussian, edge and point factors.
   enum Ring { kAchromatic, kRedGreen, kBlueYellow1, kBlueYellow2, kGaussRows, kEdgeRows, kPointRows, kRings };
   // One output row's planes.
-  enum Row { kY, kCx, kCz, kCz2, kEx, kEy, kPx, kPy, kL, kA, kB, kEdges, kPoints, kRows };
+  enum Row { kY, kCx, kCz, kCz2, kEx, kEy, kPx, kPy, kLabL, kLabA, kLabB, kEdges, kPoints, kRows };
+  // The input row's linear RGB, in rows the output has done with by then.
+  static constexpr Row kRed = kY, kGreen = kCx, kBlue = kCz;
 
   float* ring_row(Ring r, int y) { return rings_[r] + std::size_t(y % ring_rows_) * std::size_t(width_); }
 
@@ -333,15 +304,14 @@ class SeenRows {
     const float* p = img_.data.data() + std::size_t(y) * std::size_t(w) * std::size_t(ch);
     for (int x = 0; x < w; ++x, p += ch) {
       const float r = p[0], g = ch >= 3 ? p[1] : p[0], b = ch >= 3 ? p[2] : p[0];
-      Vec3 linear{to_linear(r), to_linear(g), to_linear(b)};
+      float lr = to_linear(r), lg = to_linear(g), lb = to_linear(b);
       if (ch == 2 || ch == 4) {  // alpha: the image as it lies over white, composited in linear light
         const float a = std::isfinite(p[ch - 1]) ? std::clamp(p[ch - 1], 0.0f, 1.0f) : 0.0f;
-        if (a < 1) linear = {linear.x * a + (1 - a), linear.y * a + (1 - a), linear.z * a + (1 - a)};
+        if (a < 1) lr = lr * a + (1 - a), lg = lg * a + (1 - a), lb = lb * a + (1 - a);
       }
-      const Vec3 o = xyz_to_ycxcz(rgb_to_xyz(linear));
-      pad_y_[csf_ + x] = o.x, pad_cx_[csf_ + x] = o.y, pad_cz_[csf_ + x] = o.z;
-      pad_lum_[feature_ + x] = (o.x + 16) / 116;  // the achromatic channel on [0, 1]: the features' input
+      rows_[kRed][x] = lr, rows_[kGreen][x] = lg, rows_[kBlue][x] = lb;
     }
+    kernels().opponent(kColour, rows_[kRed], rows_[kGreen], rows_[kBlue], w, pad_y_ + csf_, pad_cx_ + csf_, pad_cz_ + csf_, pad_lum_ + feature_);
     for (float* pad : {pad_y_, pad_cx_, pad_cz_}) extend(pad, csf_);
     extend(pad_lum_, feature_);
     along(f_.achromatic, pad_y_, ring_row(kAchromatic, y));
@@ -406,8 +376,6 @@ FlipResult flip(const FloatImage& reference, const FloatImage& test, double ppd,
     throw SizeMismatch("the images differ in size: " + std::to_string(reference.width) + "x" + std::to_string(reference.height) + " and " +
                        std::to_string(test.width) + "x" + std::to_string(test.height));
   const Filters filters = make_filters(ppd);
-  const float cmax = float(std::pow(hyab(hunt_lab({0, 1, 0}), hunt_lab({0, 0, 1})), kQc));
-  const float pccmax = float(kPc) * cmax;
   FlipResult r;
   r.width = reference.width, r.height = reference.height;
   r.error.resize(std::size_t(r.width) * std::size_t(r.height));
@@ -421,14 +389,7 @@ FlipResult flip(const FloatImage& reference, const FloatImage& test, double ppd,
     a.start(y0), b.start(y0);
     for (int y = y0; y < y1; ++y) {
       a.make(y), b.make(y);
-      float* out = r.error.data() + std::size_t(y) * std::size_t(w);
-      for (int x = 0; x < w; ++x) {
-        const float de = std::pow(hyab(a.lab(x), b.lab(x)), float(kQc));
-        const float dec = de < pccmax ? float(kPt) / pccmax * de : float(kPt) + (de - pccmax) / (cmax - pccmax) * (1 - float(kPt));
-        const float feature = std::max(std::abs(a.edges(x) - b.edges(x)), std::abs(a.points(x) - b.points(x)));
-        const float def = std::pow(feature / std::numbers::sqrt2_v<float>, float(kQf));
-        out[x] = std::clamp(std::pow(dec, 1 - def), 0.0f, 1.0f);
-      }
+      kernels().errors(kColour, a.seen(), b.seen(), w, r.error.data() + std::size_t(y) * std::size_t(w));
     }
   });
   // Pooled as the reference tool pools, so that the values agree with its to the last digits

@@ -1,4 +1,4 @@
-// ꟻLIP's filter taps (flip_kernel.h) for AVX512 (no FMA: -ffp-contract=off).
+// ꟻLIP's row functions (detail/flip_kernel.h) for AVX512 (no FMA: -ffp-contract=off).
 #include <cstddef>
 
 #if defined(__clang__)
