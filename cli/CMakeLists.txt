@@ -6,7 +6,7 @@ add_library(kaiten::cli ALIAS kaiten_cli)
 target_link_libraries(kaiten_cli PUBLIC kaiten::math kaiten::calc kaiten::renderer kaiten::compare kaiten::scenes kaiten::sequence CLI11::CLI11)
 target_compile_definitions(kaiten_cli PRIVATE KAITEN_VERSION="${PROJECT_VERSION}")
 
-add_executable(kaiten main.cpp)
+add_executable(kaiten main.cpp large_pages.cpp)
 target_compile_definitions(kaiten PRIVATE KAITEN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(kaiten PRIVATE kaiten::cli)
 set_target_properties(kaiten PROPERTIES EXPORT_NAME kaiten)

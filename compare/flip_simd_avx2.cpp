@@ -8,6 +8,7 @@
 #pragma GCC target("avx2")
 #endif
 #define KAITEN_FLIP_TARGET avx2
+#define KAITEN_FLIP_VECTOR_BYTES 32
 #include "detail/flip_kernel.h"
 #if defined(__clang__)
 #pragma clang attribute pop

@@ -8,6 +8,7 @@
 #pragma GCC target("avx512f,avx512bw,avx512dq,avx512vl")
 #endif
 #define KAITEN_FLIP_TARGET avx512
+#define KAITEN_FLIP_VECTOR_BYTES 64
 #include "detail/flip_kernel.h"
 #if defined(__clang__)
 #pragma clang attribute pop

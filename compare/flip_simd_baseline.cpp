@@ -3,4 +3,5 @@
 #include <cstddef>
 
 #define KAITEN_FLIP_TARGET baseline
+#define KAITEN_FLIP_VECTOR_BYTES 16
 #include "detail/flip_kernel.h"

@@ -6,6 +6,9 @@
 #ifndef KAITEN_FLIP_TARGET
 #error "compare/flip_kernel.h is included by a compare/flip_simd_<target>.cpp, which names its target"
 #endif
+#ifndef KAITEN_FLIP_VECTOR_BYTES
+#error "compare/flip_simd_<target>.cpp names the width of its vectors"
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -86,13 +89,39 @@ inline float power_of(float x, float y) {
 
 }  // namespace
 
+// A vector of the target's floats (GCC's and Clang's vector extension: each operation on it is
+// the same IEEE operation on every lane), read and written at any alignment.
+typedef float Lanes __attribute__((vector_size(KAITEN_FLIP_VECTOR_BYTES)));
+constexpr int kLanes = int(sizeof(Lanes) / sizeof(float));
+inline Lanes load(const float* p) {
+  Lanes v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store(float* p, Lanes v) { std::memcpy(p, &v, sizeof v); }
+
+// dst[x] = sum_k w[k] src[k][x]: each pixel's sum taken tap by tap in tap order. A block of
+// four vectors of pixels is summed in registers over all the taps before it is stored, so a
+// tap costs one load a lane, not a load and a store of the sum as well; the pixels past the
+// last whole block are summed the same way, one at a time.
 void taps(const float* w, std::size_t n, const float* const* src, float* dst, int width) {
-  for (int x = 0; x < width; ++x) dst[x] = w[0] * src[0][x];
-  for (std::size_t k = 1; k < n; ++k) {
-    const float wk = w[k];
-    const float* __restrict s = src[k];
-    float* __restrict d = dst;
-    for (int x = 0; x < width; ++x) d[x] += wk * s[x];
+  constexpr int kBlock = 4 * kLanes;
+  int x = 0;
+  for (; x + kBlock <= width; x += kBlock) {
+    const Lanes w0 = Lanes{} + w[0];
+    const float* s0 = src[0] + x;
+    Lanes a = w0 * load(s0), b = w0 * load(s0 + kLanes), c = w0 * load(s0 + 2 * kLanes), d = w0 * load(s0 + 3 * kLanes);
+    for (std::size_t k = 1; k < n; ++k) {
+      const Lanes wk = Lanes{} + w[k];
+      const float* s = src[k] + x;
+      a += wk * load(s), b += wk * load(s + kLanes), c += wk * load(s + 2 * kLanes), d += wk * load(s + 3 * kLanes);
+    }
+    store(dst + x, a), store(dst + x + kLanes, b), store(dst + x + 2 * kLanes, c), store(dst + x + 3 * kLanes, d);
+  }
+  for (; x < width; ++x) {
+    float sum = w[0] * src[0][x];
+    for (std::size_t k = 1; k < n; ++k) sum += w[k] * src[k][x];
+    dst[x] = sum;
   }
 }
 
