@@ -50,6 +50,8 @@ constexpr Csf kAchromatic{1, 0.0047, 0, 1e-5}, kRedGreen{1, 0.0053, 0, 1e-5}, kB
 // The colour pipeline's exponent and remapping; the feature pipeline's exponent and the width
 // of its detectors, in degrees.
 constexpr double kQc = 0.7, kPc = 0.4, kPt = 0.95, kQf = 0.5, kFeatureWidth = 0.082;
+// The widest span of columns one image's rows are made over (see SeenRows).
+constexpr int kSpan = 512;
 
 // sRGB (IEC 61966-2-1): linear RGB to CIE XYZ from its primaries' and D65's chromaticities
 // (x, y), R (0.64, 0.33), G (0.30, 0.60), B (0.15, 0.06), W (0.3127, 0.3290), white Y = 1;
@@ -235,27 +237,28 @@ Filters make_filters(double ppd) {
 
 // The planes one image's preparation works in, made once for both images.
 
-// One image as the comparison sees it, made a row at a time. Each row of the input becomes
-// YCxCz and the luminance on [0, 1], and is filtered along the row into rings that keep the
-// last rows the column filters reach (row y at y mod their size); each row of the output is
-// then filtered down the columns from them, and becomes its compared colour and its edge and
-// point magnitudes. Borders are extended by their edge pixels.
-// So an image costs a few dozen rows of memory, not a dozen planes of its size (a 1560 x 596
-// pair's planes were 95 MB, and faulting them in was a third of ꟻLIP's time). A band of
-// output rows starts `reach` rows above its first; every value is the same sums in the same
-// order wherever a band starts, so the result does not depend on the bands or the threads.
+// One image as the comparison sees it, made a row at a time over a span of columns. Each row
+// of the input becomes YCxCz and the luminance on [0, 1], and is filtered along the row into
+// rings that keep the last rows the column filters reach (row y at y mod their size); each
+// row of the output is then filtered down the columns from them, and becomes its compared
+// colour and its edge and point magnitudes. Borders are extended by their edge pixels.
+// So an image costs a few dozen rows of its span, not a dozen planes of its size (a 1560 x
+// 596 pair's planes were 95 MB, and faulting them in was a third of ꟻLIP's time); a span of
+// at most kSpan columns keeps the rings of both images in a core's level-2 cache as the
+// column filters read them. A span reads `reach` columns each side of itself, and a band of
+// rows starts `reach` rows above its first: every value is the same sums in the same order
+// wherever a span or band begins, so the result depends on neither, nor on the threads.
 class SeenRows {
  public:
-  SeenRows(const FloatImage& img, const Filters& f)
-      : img_(img), f_(f), width_(img.width), height_(img.height), csf_(f.csf_radius), feature_(int(f.gauss.size() / 2)),
-        reach_(std::max(csf_, feature_)), ring_rows_(2 * reach_ + 1) {
-    const std::size_t w = std::size_t(width_), ring = std::size_t(ring_rows_) * w;
-    const std::size_t csf_pad = w + 2 * std::size_t(csf_), feature_pad = w + 2 * std::size_t(feature_);
-    memory_ = floats(3 * csf_pad + feature_pad + kRings * ring + kRows * w);
+  SeenRows(const FloatImage& img, const Filters& f, int x0, int x1)
+      : img_(img), f_(f), x0_(x0), width_(x1 - x0), height_(img.height), csf_(f.csf_radius), feature_(int(f.gauss.size() / 2)),
+        reach_(std::max(csf_, feature_)), ring_rows_(2 * reach_ + 1), wide_(width_ + 2 * reach_) {
+    const std::size_t w = std::size_t(width_), ring = std::size_t(ring_rows_) * w, wide = std::size_t(wide_);
+    memory_ = floats(wide * std::size_t(img.channels) + kWide * wide + kRings * ring + kRows * w);
     float* p = memory_.get();
     const auto take = [&](std::size_t n) { return std::exchange(p, p + n); };
-    for (float*& pad : {std::ref(pad_y_), std::ref(pad_cx_), std::ref(pad_cz_)}) pad = take(csf_pad);
-    pad_lum_ = take(feature_pad);
+    linear_ = take(wide * std::size_t(img.channels));
+    for (float*& r : wide_rows_) r = take(wide);
     for (float*& r : rings_) r = take(ring);
     for (float*& r : rows_) r = take(w);
     src_.resize(std::max(f.achromatic.size(), f.gauss.size()));
@@ -291,45 +294,56 @@ class SeenRows {
   // The rings: filtered along the rows, by the achromatic, red-green and the two blue-yellow
   // factors, and by the feature detectors' Gaussian, edge and point factors.
   enum Ring { kAchromatic, kRedGreen, kBlueYellow1, kBlueYellow2, kGaussRows, kEdgeRows, kPointRows, kRings };
-  // One output row's planes.
+  // One output row's planes, over the span.
   enum Row { kY, kCx, kCz, kCz2, kEx, kEy, kPx, kPy, kLabL, kLabA, kLabB, kEdges, kPoints, kRows };
-  // The input row's linear RGB, in rows the output has done with by then.
-  static constexpr Row kRed = kY, kGreen = kCx, kBlue = kCz;
+  // One input row's, over the span and `reach` columns each side.
+  enum Wide { kRed, kGreen, kBlue, kOpponentY, kOpponentCx, kOpponentCz, kLum, kWide };
 
   float* ring_row(Ring r, int y) { return rings_[r] + std::size_t(y % ring_rows_) * std::size_t(width_); }
 
-  // Input row y: converted, its borders extended, filtered along into the rings.
+  // Input row y: converted over the span and its reach (the columns past the image's edges
+  // copies of its edge pixels), filtered along into the rings.
   void add(int y) {
-    const int w = width_, ch = img_.channels;
-    const float* p = img_.data.data() + std::size_t(y) * std::size_t(w) * std::size_t(ch);
-    for (int x = 0; x < w; ++x, p += ch) {
-      const float r = p[0], g = ch >= 3 ? p[1] : p[0], b = ch >= 3 ? p[2] : p[0];
-      float lr = to_linear(r), lg = to_linear(g), lb = to_linear(b);
+    const int w = img_.width, ch = img_.channels;
+    const int lo = std::max(0, x0_ - reach_), hi = std::min(w, x0_ + width_ + reach_);  // the image's columns the row reads
+    const int left = lo - (x0_ - reach_), n = hi - lo;
+    const float* p = img_.data.data() + (std::size_t(y) * std::size_t(w) + std::size_t(lo)) * std::size_t(ch);
+    const std::size_t samples = std::size_t(n) * std::size_t(ch);
+    const flip_rows::Kernels& k = kernels();
+    if (!k.linear8(p, samples, kLinear8.multiplied.data(), kLinear8.divided.data(), linear_))
+      for (std::size_t i = 0; i < samples; ++i) linear_[i] = to_linear(p[i]);
+    float *r = wide_rows_[kRed] + left, *g = wide_rows_[kGreen] + left, *b = wide_rows_[kBlue] + left;
+    const std::size_t c = std::size_t(ch);
+    for (int x = 0; x < n; ++x) {
+      const float* l = linear_ + std::size_t(x) * c;
+      float lr = l[0], lg = ch >= 3 ? l[1] : l[0], lb = ch >= 3 ? l[2] : l[0];
       if (ch == 2 || ch == 4) {  // alpha: the image as it lies over white, composited in linear light
-        const float a = std::isfinite(p[ch - 1]) ? std::clamp(p[ch - 1], 0.0f, 1.0f) : 0.0f;
+        const float raw = p[std::size_t(x) * c + c - 1];
+        const float a = std::isfinite(raw) ? std::clamp(raw, 0.0f, 1.0f) : 0.0f;
         if (a < 1) lr = lr * a + (1 - a), lg = lg * a + (1 - a), lb = lb * a + (1 - a);
       }
-      rows_[kRed][x] = lr, rows_[kGreen][x] = lg, rows_[kBlue][x] = lb;
+      r[x] = lr, g[x] = lg, b[x] = lb;
     }
-    kernels().opponent(kColour, rows_[kRed], rows_[kGreen], rows_[kBlue], w, pad_y_ + csf_, pad_cx_ + csf_, pad_cz_ + csf_, pad_lum_ + feature_);
-    for (float* pad : {pad_y_, pad_cx_, pad_cz_}) extend(pad, csf_);
-    extend(pad_lum_, feature_);
-    along(f_.achromatic, pad_y_, ring_row(kAchromatic, y));
-    along(f_.red_green, pad_cx_, ring_row(kRedGreen, y));
-    along(f_.blue_yellow_1, pad_cz_, ring_row(kBlueYellow1, y));
-    along(f_.blue_yellow_2, pad_cz_, ring_row(kBlueYellow2, y));
-    along(f_.gauss, pad_lum_, ring_row(kGaussRows, y));
-    along(f_.edge, pad_lum_, ring_row(kEdgeRows, y));
-    along(f_.point, pad_lum_, ring_row(kPointRows, y));
-  }
-  // A padded row's `r` values each side, the edge pixel repeated.
-  void extend(float* pad, int r) const {
-    for (int i = 0; i < r; ++i) pad[i] = pad[r], pad[r + width_ + i] = pad[r + width_ - 1];
-  }
-  // out(x) = sum_k w[k] in(x + k - r), from a row padded by r each side.
-  void along(const std::vector<float>& w, const float* padded, float* out) {
-    for (std::size_t k = 0; k < w.size(); ++k) src_[k] = padded + k;
-    taps(w, src_.data(), out, width_);
+    k.opponent(kColour, r, g, b, n, wide_rows_[kOpponentY] + left, wide_rows_[kOpponentCx] + left, wide_rows_[kOpponentCz] + left,
+               wide_rows_[kLum] + left);
+    for (const Wide plane : {kOpponentY, kOpponentCx, kOpponentCz, kLum}) {  // past the image's edges: its edge pixels
+      float* row = wide_rows_[plane];
+      std::fill(row, row + left, row[left]);
+      std::fill(row + left + n, row + wide_, row[left + n - 1]);
+    }
+    // The filters along the row read `radius` columns each side of the span.
+    const auto along = [&](const std::vector<float>& weights, Wide plane, Ring ring) {
+      const float* from = wide_rows_[plane] + (reach_ - int(weights.size() / 2));
+      for (std::size_t t = 0; t < weights.size(); ++t) src_[t] = from + t;
+      taps(weights, src_.data(), ring_row(ring, y), width_);
+    };
+    along(f_.achromatic, kOpponentY, kAchromatic);
+    along(f_.red_green, kOpponentCx, kRedGreen);
+    along(f_.blue_yellow_1, kOpponentCz, kBlueYellow1);
+    along(f_.blue_yellow_2, kOpponentCz, kBlueYellow2);
+    along(f_.gauss, kLum, kGaussRows);
+    along(f_.edge, kLum, kEdgeRows);
+    along(f_.point, kLum, kPointRows);
   }
   // out(x) = sum_k w[k] ring(x, y + k - r), the border row repeated past the edge.
   void column(const std::vector<float>& w, Ring ring, int y, float* out) {
@@ -340,13 +354,29 @@ class SeenRows {
 
   const FloatImage& img_;
   const Filters& f_;
-  int width_, height_, csf_, feature_, reach_, ring_rows_, next_ = 0;
+  int x0_, width_, height_, csf_, feature_, reach_, ring_rows_, wide_, next_ = 0;
   Floats memory_;
-  float *pad_y_ = nullptr, *pad_cx_ = nullptr, *pad_cz_ = nullptr, *pad_lum_ = nullptr;
+  float* linear_ = nullptr;  // the input row's samples in linear light (alpha too, unused)
+  std::array<float*, kWide> wide_rows_{};
   std::array<float*, kRings> rings_{};
   std::array<float*, kRows> rows_{};
   std::vector<const float*> src_;
 };
+
+// Positive floats in increasing order: by their bits, which order them as their values do,
+// in three passes of a radix sort (11, 11 and 10 bits).
+void sort_positive(std::vector<float>& v) {
+  std::vector<std::uint32_t> keys(v.size()), other(v.size());
+  std::memcpy(keys.data(), v.data(), v.size() * sizeof(float));
+  for (const int shift : {0, 11, 22}) {
+    std::array<std::size_t, 2049> count{};
+    for (const std::uint32_t k : keys) ++count[((k >> shift) & 2047u) + 1];
+    for (std::size_t i = 1; i < count.size(); ++i) count[i] += count[i - 1];
+    for (const std::uint32_t k : keys) other[count[(k >> shift) & 2047u]++] = k;
+    keys.swap(other);
+  }
+  std::memcpy(v.data(), keys.data(), v.size() * sizeof(float));
+}
 
 // The weighted percentile: the error at which the errors up to it (each weighted by itself)
 // reach `fraction` of their sum.
@@ -380,16 +410,25 @@ FlipResult flip(const FloatImage& reference, const FloatImage& test, double ppd,
   r.width = reference.width, r.height = reference.height;
   r.error.resize(std::size_t(r.width) * std::size_t(r.height));
   const int w = r.width, h = r.height;
-  // A band of rows a thread, each at least 32 rows (a band's first rows filtered along again
-  // for the rows above it cost a few per cent at that height).
-  const int n = std::max(1, std::min(thread_count(threads), h / 32));
-  parallel_for(n, threads, [&](std::int64_t band) {
-    const int y0 = int(std::int64_t(h) * band / n), y1 = int(std::int64_t(h) * (band + 1) / n);
-    SeenRows a(reference, filters), b(test, filters);
+  // Spans of at most kSpan columns (a 1560-wide image in four of 390), and bands of rows where
+  // there are fewer spans than threads (each at least 32 rows: a band's first rows filtered
+  // along again for the rows above it cost a few per cent at that height).
+  const int spans = (w + kSpan - 1) / kSpan, threads_used = thread_count(threads);
+  const int bands = std::clamp((threads_used + spans - 1) / spans, 1, std::max(1, h / 32));
+  std::vector<std::vector<float>> nonzero(std::size_t(spans) * std::size_t(bands));
+  parallel_for(std::int64_t(spans) * bands, threads, [&](std::int64_t task) {
+    const int span = int(task % spans), band = int(task / spans);
+    const int x0 = int(std::int64_t(w) * span / spans), x1 = int(std::int64_t(w) * (span + 1) / spans);
+    const int y0 = int(std::int64_t(h) * band / bands), y1 = int(std::int64_t(h) * (band + 1) / bands);
+    SeenRows a(reference, filters, x0, x1), b(test, filters, x0, x1);
     a.start(y0), b.start(y0);
+    std::vector<float>& found = nonzero[std::size_t(task)];
     for (int y = y0; y < y1; ++y) {
       a.make(y), b.make(y);
-      kernels().errors(kColour, a.seen(), b.seen(), w, r.error.data() + std::size_t(y) * std::size_t(w));
+      float* out = r.error.data() + std::size_t(y) * std::size_t(w) + std::size_t(x0);
+      kernels().errors(kColour, a.seen(), b.seen(), x1 - x0, out);
+      for (int x = 0; x < x1 - x0; ++x)
+        if (out[x] != 0) found.push_back(out[x]);
     }
   });
   // Pooled as the reference tool pools, so that the values agree with its to the last digits
@@ -399,12 +438,13 @@ FlipResult flip(const FloatImage& reference, const FloatImage& test, double ppd,
   // single precision up to the fraction of that sum.
   // Only the errors that are not 0 are sorted: a 0 adds nothing to a sum, in any precision.
   float total = 0;
+  for (const float e : r.error) total += e;
+  std::size_t count = 0;
+  for (const auto& found : nonzero) count += found.size();
   std::vector<float> sorted;
-  for (float e : r.error) {
-    total += e;
-    if (e != 0) sorted.push_back(e);
-  }
-  std::sort(sorted.begin(), sorted.end());
+  sorted.reserve(count);
+  for (const auto& found : nonzero) sorted.insert(sorted.end(), found.begin(), found.end());
+  sort_positive(sorted);
   r.pooled.mean = r.error.empty() ? 0 : double(total) / double(r.error.size());
   r.pooled.max = sorted.empty() ? 0 : sorted.back();
   r.pooled.weighted_q1 = weighted_percentile(sorted, total, 0.25f);

@@ -136,6 +136,21 @@ struct Local {
   float z(float r, float g, float b) const { return float(m20 * r + m21 * g + m22 * b); }
 };
 
+bool linear8(const float* in, std::size_t n, const float* multiplied, const float* divided, float* __restrict out) {
+  int misses = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const float v = in[i];
+    // Not finite: 0 (the pixel rule "non-finite values" judges those); clamped to [0, 1].
+    const float c = std::abs(v) <= 3.40282347e38f ? std::clamp(v, 0.0f, 1.0f) : 0.0f;
+    const int k = int(c * 255.0f + 0.5f);
+    const float kf = float(k);
+    const bool by_multiplying = kf * (1.0f / 255.0f) == c, by_dividing = kf / 255.0f == c;
+    out[i] = by_multiplying ? multiplied[k] : divided[k];
+    misses += !(by_multiplying || by_dividing);
+  }
+  return misses == 0;
+}
+
 void opponent(const flip_rows::Colour& c, const float* r, const float* g, const float* b, int width, float* __restrict y, float* __restrict cx,
               float* __restrict cz, float* __restrict lum) {
   const Local m(c.to_xyz);
@@ -201,6 +216,6 @@ void errors(const flip_rows::Colour& c, const flip_rows::Seen& p, const flip_row
 
 float power(float x, float y) { return power_of(x, y); }
 
-extern const flip_rows::Kernels kernels{taps, opponent, hunt, compared, errors, power};
+extern const flip_rows::Kernels kernels{taps, linear8, opponent, hunt, compared, errors, power};
 
 }  // namespace kaiten::pipeline::KAITEN_FLIP_TARGET::flip

@@ -27,6 +27,10 @@ struct Seen {
 struct Kernels {
   // dst[x] = sum_k w[k] src[k][x] over the n taps, for x in [0, width).
   void (*taps)(const float* w, std::size_t n, const float* const* src, float* dst, int width);
+  // n sRGB-encoded samples to linear light, where each is an 8-bit value k / 255 (in either
+  // float spelling: k x (1 / 255), and k / 255), from the two tables of those; false if any
+  // is not (then out is not all written, and the caller converts them itself).
+  bool (*linear8)(const float* in, std::size_t n, const float* multiplied, const float* divided, float* out);
   // Linear RGB to YCxCz, and the luminance on [0, 1] (the features' input).
   void (*opponent)(const Colour& c, const float* r, const float* g, const float* b, int width, float* y, float* cx, float* cz, float* lum);
   // Linear RGB in [0, 1] to Hunt-adjusted L*a*b*.

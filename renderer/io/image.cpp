@@ -193,12 +193,17 @@ void check_exr_header(const std::vector<std::uint8_t>& b, const std::string& nam
   }
 }
 
-// PNG's samples as T: floats on [0, 1] (v / 255 or v / 65535, as OpenImageIO converts), or
-// 8 bits (16-bit samples rounded to the nearest of 255 steps).
-template <class T> Raster<T> from_png(PngPixels p) {
+// PNG's samples as T: 8 bits (16-bit samples rounded to the nearest of 255 steps), or floats
+// on [0, 1] (v / 255 or v / 65535, as OpenImageIO converts), made strip by strip as libpng
+// decodes them, so that the samples are never held twice.
+template <class T> Raster<T> from_png(const FileBytes& file, const ImageLimits& limits) {
   Raster<T> r;
-  r.width = p.width, r.height = p.height, r.channels = p.channels, r.channel_names = std::move(p.channel_names);
+  const auto take_shape = [&](PngPixels& p) {
+    r.width = p.width, r.height = p.height, r.channels = p.channels, r.channel_names = std::move(p.channel_names);
+  };
   if constexpr (std::is_same_v<T, std::uint8_t>) {
+    PngPixels p = decode_png(file, limits);
+    take_shape(p);
     if (p.bits == 8) {
       r.data = std::move(p.data8);
     } else {
@@ -206,14 +211,29 @@ template <class T> Raster<T> from_png(PngPixels p) {
       for (std::size_t i = 0; i < p.data16.size(); ++i) r.data[i] = std::uint8_t((std::uint32_t(p.data16[i]) * 255 + 32767) / 65535);
     }
   } else {
-    // Made from the samples (not zeroed first, then filled: one pass over the memory, not two).
-    if (p.bits == 8) {
-      r.data.assign(p.data8.begin(), p.data8.end());
-      for (float& v : r.data) v *= 1.0f / 255.0f;
-    } else {
-      r.data.assign(p.data16.begin(), p.data16.end());
-      for (float& v : r.data) v *= 1.0f / 65535.0f;
-    }
+    const auto strip = [&](const PngPixels& shape, std::size_t, std::size_t count, const void* samples) {
+      const std::size_t n = count * std::size_t(shape.width) * std::size_t(shape.channels);
+      if (r.data.empty()) {
+        // The whole image's room at once where memory allows (no copy as it grows); else it
+        // grows as the strips come, as far as the file really holds.
+        try {
+          r.data.reserve(std::size_t(shape.height) * std::size_t(shape.width) * std::size_t(shape.channels));
+        } catch (const std::bad_alloc&) {
+        }
+      }
+      const std::size_t at = r.data.size();
+      if (shape.bits == 8) {
+        const auto* s = static_cast<const std::uint8_t*>(samples);
+        r.data.insert(r.data.end(), s, s + n);
+        for (std::size_t i = at; i < at + n; ++i) r.data[i] *= 1.0f / 255.0f;
+      } else {
+        const auto* s = static_cast<const std::uint16_t*>(samples);
+        r.data.insert(r.data.end(), s, s + n);
+        for (std::size_t i = at; i < at + n; ++i) r.data[i] *= 1.0f / 65535.0f;
+      }
+    };
+    PngPixels p = decode_png(file, limits, strip);
+    take_shape(p);
   }
   return r;
 }
@@ -231,7 +251,7 @@ template <class T> Raster<T> decode(const FileBytes& file, const ImageLimits& li
   if (const std::string said = format_of_extension(extension); !said.empty() && said != format)
     throw ImageError(name + ": its name says " + format_title(said) + ", but it holds " + format_title(format) + " data; name it " +
                      extension_of_format(format));
-  if (format == "png") return from_png<T>(decode_png(file, limits));
+  if (format == "png") return from_png<T>(file, limits);
   if (format == "pnm") check_pnm_header(file.bytes, name);
   if (format == "tiff")
     if (const std::string why = tiff_deflate_problem(file.bytes); !why.empty()) throw ImageError(name + ": cannot read image: TIFF " + why);

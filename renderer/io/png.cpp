@@ -129,7 +129,14 @@ std::string mebibytes(std::uint64_t bytes) {
   return buf;
 }
 
-constexpr std::uint64_t kDeflateRatio = 1032;  // deflate (RFC 1951) expands at most 1032:1
+constexpr std::uint64_t kDeflateRatio = 1032;
+
+// The image's size, channels and depth, without its samples.
+PngPixels shape_of(const PngPixels& p) {
+  PngPixels shape;
+  shape.width = p.width, shape.height = p.height, shape.channels = p.channels, shape.bits = p.bits, shape.channel_names = p.channel_names;
+  return shape;
+}  // deflate (RFC 1951) expands at most 1032:1
 
 // --- writing ---
 
@@ -192,7 +199,7 @@ void check_chunks(const std::vector<std::uint8_t>& bytes, const std::string& nam
   }
 }
 
-PngPixels decode_png(const FileBytes& file, const ImageLimits& limits) {
+PngPixels decode_png(const FileBytes& file, const ImageLimits& limits, const PngStrips& strips) {
   const std::string name = file.path.string();
   if (is_png(file.bytes)) check_chunks(file.bytes, name);
   Errors errors;
@@ -232,23 +239,33 @@ PngPixels decode_png(const FileBytes& file, const ImageLimits& limits) {
     else p.data8.resize(rows * samples_per_row);
   };
   std::vector<png_bytep> rows;
+  const bool whole = h.passes > 1 || h.color == PNG_COLOR_TYPE_PALETTE;
   if (h.passes > 1) {  // interlaced: every pass touches every row, so the image is read whole
     grow_to(h.height);
     for (std::size_t y = 0; y < h.height; ++y) rows.push_back(row_at(y));
     if (!read_image(s.png, rows.data())) fail();
   } else {
-    // In strips of about 4 MiB, so memory grows only with what the file really holds.
+    // In strips of about 4 MiB, so memory grows only with what the file really holds: given
+    // to `strips` one by one in a buffer of one strip, or kept.
     const std::size_t strip = std::clamp<std::size_t>((std::size_t(4) << 20) / std::max<std::size_t>(row_bytes, 1), 1, 64);
+    const bool stream = strips && !whole;
+    if (stream) grow_to(std::min<std::size_t>(strip, h.height));
     for (std::size_t y = 0; y < h.height; y += strip) {
-      const std::size_t count = std::min<std::size_t>(strip, h.height - y);
-      grow_to(y + count);
+      const std::size_t count = std::min<std::size_t>(strip, h.height - y), first = stream ? 0 : y;
+      if (!stream) grow_to(y + count);
       rows.clear();
-      for (std::size_t k = 0; k < count; ++k) rows.push_back(row_at(y + k));
+      for (std::size_t k = 0; k < count; ++k) rows.push_back(row_at(first + k));
       if (!read_rows(s.png, rows.data(), png_uint_32(count))) fail();
+      if (stream) strips(shape_of(p), y, count, row_at(0));
     }
+    if (stream) p.data8 = {}, p.data16 = {};
   }
   if (!read_end(s.png)) fail();
   if (h.color == PNG_COLOR_TYPE_PALETTE) expand_palette(s.png, s.info, name, p);
+  if (strips && whole) {
+    strips(shape_of(p), 0, h.height, p.bits == 16 ? static_cast<const void*>(p.data16.data()) : p.data8.data());
+    p.data8 = {}, p.data16 = {};
+  }
   return p;
 }
 

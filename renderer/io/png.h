@@ -11,7 +11,9 @@
 // "NAME: cannot read image: WHAT".
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -32,8 +34,16 @@ struct PngPixels {
 
 bool is_png(const std::vector<std::uint8_t>& bytes);
 
-// Throws ImageError naming the file.
-PngPixels decode_png(const FileBytes& file, const ImageLimits& limits);
+// Where decode_png can put the rows as they are decoded: each strip of `count` rows from row
+// `y`, its samples as PngPixels would hold them (8-bit, or 16-bit in the machine's order);
+// `shape` has the image's size, channels and depth, and no samples. A caller that converts
+// the samples as they come (to floats, for comparison) so never holds the whole image twice.
+// Palette and interlaced images are decoded whole first and given as one strip.
+using PngStrips = std::function<void(const PngPixels& shape, std::size_t y, std::size_t count, const void* samples)>;
+
+// Throws ImageError naming the file. With `strips`, the rows go to it, and the answer's data8
+// and data16 are empty.
+PngPixels decode_png(const FileBytes& file, const ImageLimits& limits, const PngStrips& strips = {});
 
 // 8-bit samples as PNG bytes at the options' zlib level and libpng filter set: `channels`
 // 1 (grey), 2 (grey, alpha), 3 (RGB) or 4 (RGBA) a pixel, rows top to bottom; with
