@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <functional>
 #include <queue>
@@ -206,8 +207,10 @@ struct Band {
 };
 
 // Every pixel of a and b (aligned), whose corner is (ox, oy) in the images' coordinates.
+// `finite`: neither image holds NaN or infinity, so that a pixel whose values are the same
+// bits in both differs by 0 in each channel (which is all the loop would find for it).
 std::vector<PixelClass> classify(const FloatImage& a, const FloatImage& b, std::int64_t ox, std::int64_t oy, const CompareOptions& o,
-                                 std::vector<Band>& bands, int threads, std::size_t keep) {
+                                 std::vector<Band>& bands, int threads, std::size_t keep, bool finite) {
   constexpr int kRows = 16;
   const int nbands = (a.height + kRows - 1) / kRows;
   bands.assign(std::size_t(nbands), Band{});
@@ -226,9 +229,27 @@ std::vector<PixelClass> classify(const FloatImage& a, const FloatImage& b, std::
         std::push_heap(r.largest.begin(), r.largest.end(), std::greater<>{});
       }
     };
-    for (int y = int(band) * kRows; y < std::min(a.height, (int(band) + 1) * kRows); ++y)
+    // A pixel the same in both, with nothing masked or ignored: counted, and its error of 0
+    // the largest so far only if it is the band's first (as the loop below would find).
+    const bool quick = finite && !o.mask && o.ignore.empty();
+    const std::size_t pixel_bytes = std::size_t(a.channels) * sizeof(float);
+    const auto same = [&](int x, int y) {
+      r.pixels += 1;
+      if (r.max_error < 0) r.max_error = 0, r.max_x = x, r.max_y = y, r.max_c = 0;
+    };
+    for (int y = int(band) * kRows; y < std::min(a.height, (int(band) + 1) * kRows); ++y) {
+      const std::size_t row = std::size_t(y) * std::size_t(a.width) * std::size_t(a.channels);
+      if (quick && std::memcmp(a.data.data() + row, b.data.data() + row, std::size_t(a.width) * pixel_bytes) == 0) {
+        same(0, y), r.pixels += std::size_t(a.width) - 1;
+        continue;
+      }
       for (int x = 0; x < a.width; ++x) {
         PixelClass& cls = classes[std::size_t(y) * std::size_t(a.width) + std::size_t(x)];
+        const std::size_t at = row + std::size_t(x) * std::size_t(a.channels);
+        if (quick && std::memcmp(a.data.data() + at, b.data.data() + at, pixel_bytes) == 0) {
+          same(x, y);
+          continue;
+        }
         bool ignored = o.mask && o.mask->at(x, y, 0) >= 0.5f;
         for (const Rect& rect : o.ignore) ignored = ignored || rect.contains(x + ox, y + oy);
         if (ignored) {
@@ -270,6 +291,7 @@ std::vector<PixelClass> classify(const FloatImage& a, const FloatImage& b, std::
         r.warn += warn, r.fail += fail;
         push_error(e);
       }
+    }
   });  // a band is a task
   return classes;
 }
@@ -297,7 +319,7 @@ CompareStats compare_images(const FloatImage& image_a, const FloatImage& image_b
   // depend on the thread count; the counts follow idiff's definitions (compare.h).
   const bool finite = !any_non_finite(a) && !any_non_finite(b);
   std::vector<Band> bands;
-  classify(a, b, aligned.x, aligned.y, o, bands, threads, t.allow_failures + 1);
+  classify(a, b, aligned.x, aligned.y, o, bands, threads, t.allow_failures + 1, finite);
   Band total;
   std::vector<double> largest;
   for (const Band& r : bands) {
@@ -388,7 +410,7 @@ Image heatmap(const FloatImage& image_expected, const FloatImage& image_actual, 
   const FloatImage &expected = aligned.a(), &actual = aligned.b();
   if (options.metric == Metric::Flip) return flip_heatmap(flip(expected, actual, options.ppd));
   std::vector<Band> bands;
-  const auto classes = classify(expected, actual, aligned.x, aligned.y, options, bands, 0, 0);
+  const auto classes = classify(expected, actual, aligned.x, aligned.y, options, bands, 0, 0, !any_non_finite(expected) && !any_non_finite(actual));
   Image out(expected.width, expected.height);
   for (int y = 0; y < expected.height; ++y)
     for (int x = 0; x < expected.width; ++x) {

@@ -200,7 +200,7 @@ void compared(const flip_rows::Colour& c, const float* yy, const float* cx, cons
 }
 
 void errors(const flip_rows::Colour& c, const flip_rows::Seen& p, const flip_rows::Seen& q, int width, float* __restrict out) {
-  constexpr float kQc = 0.7f, kPt = 0.95f, kQf = 0.5f;
+  constexpr float kQc = 0.7f, kPt = 0.95f;
   const float cmax = c.cmax, pccmax = c.pccmax;
   for (int x = 0; x < width; ++x) {
     const float dl = p.l[x] - q.l[x], da = p.a[x] - q.a[x], db = p.b[x] - q.b[x];
@@ -209,7 +209,7 @@ void errors(const flip_rows::Colour& c, const flip_rows::Seen& p, const flip_row
     const float low = kPt / pccmax * de, high = kPt + (de - pccmax) / (cmax - pccmax) * (1 - kPt);
     const float dec = de < pccmax ? low : high;
     const float feature = std::max(std::abs(p.edges[x] - q.edges[x]), std::abs(p.points[x] - q.points[x]));
-    const float def = power_of(feature / std::numbers::sqrt2_v<float>, kQf);
+    const float def = std::sqrt(feature / std::numbers::sqrt2_v<float>);  // to the power kQf = 1/2
     out[x] = std::clamp(power_of(dec, 1 - def), 0.0f, 1.0f);
   }
 }
