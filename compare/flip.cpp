@@ -1,5 +1,7 @@
 #include "flip.h"
 
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -149,15 +151,23 @@ float to_linear(float c) {
   return float(k) / 255.0f == c ? kLinear8.divided[std::size_t(k)] : srgb_to_linear(c);
 }
 
-// Floats, 64-byte aligned, for one image's rows (not set to anything when made: every value is
-// written before it is read).
+// Floats for the rows every band of the comparison makes, in one block (not set to anything
+// when made: every value is written before it is read). A block of 2 MiB or more is asked for
+// in huge pages where the system gives them (Linux's transparent huge pages, madvise mode),
+// so that it is faulted in 2 MiB at a time rather than 4 KiB.
 struct FreeFloats {
   void operator()(float* p) const { std::free(p); }
 };
 using Floats = std::unique_ptr<float[], FreeFloats>;
 Floats floats(std::size_t n) {
-  void* p = std::aligned_alloc(64, (std::max<std::size_t>(n, 1) * sizeof(float) + 63) / 64 * 64);
+  constexpr std::size_t kHuge = std::size_t(2) << 20;
+  const bool huge = n * sizeof(float) >= kHuge;
+  const std::size_t align = huge ? kHuge : 64, bytes = (std::max<std::size_t>(n, 1) * sizeof(float) + align - 1) / align * align;
+  void* p = std::aligned_alloc(align, bytes);
   if (!p) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+  if (huge) ::madvise(p, bytes, MADV_HUGEPAGE);
+#endif
   return Floats(static_cast<float*>(p));
 }
 
@@ -250,12 +260,19 @@ Filters make_filters(double ppd) {
 // wherever a span or band begins, so the result depends on neither, nor on the threads.
 class SeenRows {
  public:
-  SeenRows(const FloatImage& img, const Filters& f, int x0, int x1)
+  // The floats one image's rows over a span of `width` columns take.
+  static std::size_t floats_for(const FloatImage& img, const Filters& f, int width) {
+    const std::size_t reach = std::size_t(std::max(f.csf_radius, int(f.gauss.size() / 2))), w = std::size_t(width);
+    const std::size_t wide = w + 2 * reach, ring = (2 * reach + 1) * w;
+    return wide * std::size_t(img.channels) + kWide * wide + kRings * ring + kRows * w;
+  }
+
+  // Over columns [x0, x1), in `memory` of floats_for(img, f, x1 - x0) floats.
+  SeenRows(const FloatImage& img, const Filters& f, int x0, int x1, float* memory)
       : img_(img), f_(f), x0_(x0), width_(x1 - x0), height_(img.height), csf_(f.csf_radius), feature_(int(f.gauss.size() / 2)),
         reach_(std::max(csf_, feature_)), ring_rows_(2 * reach_ + 1), wide_(width_ + 2 * reach_) {
     const std::size_t w = std::size_t(width_), ring = std::size_t(ring_rows_) * w, wide = std::size_t(wide_);
-    memory_ = floats(wide * std::size_t(img.channels) + kWide * wide + kRings * ring + kRows * w);
-    float* p = memory_.get();
+    float* p = memory;
     const auto take = [&](std::size_t n) { return std::exchange(p, p + n); };
     linear_ = take(wide * std::size_t(img.channels));
     for (float*& r : wide_rows_) r = take(wide);
@@ -355,7 +372,6 @@ class SeenRows {
   const FloatImage& img_;
   const Filters& f_;
   int x0_, width_, height_, csf_, feature_, reach_, ring_rows_, wide_, next_ = 0;
-  Floats memory_;
   float* linear_ = nullptr;  // the input row's samples in linear light (alpha too, unused)
   std::array<float*, kWide> wide_rows_{};
   std::array<float*, kRings> rings_{};
@@ -363,11 +379,10 @@ class SeenRows {
   std::vector<const float*> src_;
 };
 
-// Positive floats in increasing order: by their bits, which order them as their values do,
-// in three passes of a radix sort (11, 11 and 10 bits).
-void sort_positive(std::vector<float>& v) {
-  std::vector<std::uint32_t> keys(v.size()), other(v.size());
-  std::memcpy(keys.data(), v.data(), v.size() * sizeof(float));
+// Positive floats, given by their bits, in increasing order (their bits order them as their
+// values do): three passes of a radix sort, of 11, 11 and 10 bits.
+void sort_positive(std::vector<std::uint32_t>& keys) {
+  std::vector<std::uint32_t> other(keys.size());
   for (const int shift : {0, 11, 22}) {
     std::array<std::size_t, 2049> count{};
     for (const std::uint32_t k : keys) ++count[((k >> shift) & 2047u) + 1];
@@ -375,20 +390,20 @@ void sort_positive(std::vector<float>& v) {
     for (const std::uint32_t k : keys) other[count[(k >> shift) & 2047u]++] = k;
     keys.swap(other);
   }
-  std::memcpy(v.data(), keys.data(), v.size() * sizeof(float));
 }
 
-// The weighted percentile: the error at which the errors up to it (each weighted by itself)
-// reach `fraction` of their sum.
-double weighted_percentile(const std::vector<float>& sorted, float total, float fraction) {
+// The weighted percentile: the error at which the errors up to it (each weighted by itself,
+// and given by their bits in increasing order) reach `fraction` of their sum.
+double weighted_percentile(const std::vector<std::uint32_t>& sorted, float total, float fraction) {
   if (sorted.empty() || !(total > 0)) return 0;
   const float target = fraction * total;
-  float sum = 0;
-  for (float v : sorted) {
+  float sum = 0, v = 0;
+  for (const std::uint32_t bits : sorted) {
+    std::memcpy(&v, &bits, sizeof v);
     sum += v;
     if (sum >= target) return v;
   }
-  return sorted.back();
+  return v;
 }
 
 }  // namespace
@@ -415,20 +430,19 @@ FlipResult flip(const FloatImage& reference, const FloatImage& test, double ppd,
   // along again for the rows above it cost a few per cent at that height).
   const int spans = (w + kSpan - 1) / kSpan, threads_used = thread_count(threads);
   const int bands = std::clamp((threads_used + spans - 1) / spans, 1, std::max(1, h / 32));
-  std::vector<std::vector<float>> nonzero(std::size_t(spans) * std::size_t(bands));
+  const int widest = (w + spans - 1) / spans;
+  const std::size_t per_span = std::max(SeenRows::floats_for(reference, filters, widest), SeenRows::floats_for(test, filters, widest));
+  const Floats memory = floats(std::size_t(spans) * std::size_t(bands) * 2 * per_span);
   parallel_for(std::int64_t(spans) * bands, threads, [&](std::int64_t task) {
     const int span = int(task % spans), band = int(task / spans);
     const int x0 = int(std::int64_t(w) * span / spans), x1 = int(std::int64_t(w) * (span + 1) / spans);
     const int y0 = int(std::int64_t(h) * band / bands), y1 = int(std::int64_t(h) * (band + 1) / bands);
-    SeenRows a(reference, filters, x0, x1), b(test, filters, x0, x1);
+    float* mine = memory.get() + std::size_t(task) * 2 * per_span;
+    SeenRows a(reference, filters, x0, x1, mine), b(test, filters, x0, x1, mine + per_span);
     a.start(y0), b.start(y0);
-    std::vector<float>& found = nonzero[std::size_t(task)];
     for (int y = y0; y < y1; ++y) {
       a.make(y), b.make(y);
-      float* out = r.error.data() + std::size_t(y) * std::size_t(w) + std::size_t(x0);
-      kernels().errors(kColour, a.seen(), b.seen(), x1 - x0, out);
-      for (int x = 0; x < x1 - x0; ++x)
-        if (out[x] != 0) found.push_back(out[x]);
+      kernels().errors(kColour, a.seen(), b.seen(), x1 - x0, r.error.data() + std::size_t(y) * std::size_t(w) + std::size_t(x0));
     }
   });
   // Pooled as the reference tool pools, so that the values agree with its to the last digits
@@ -438,15 +452,21 @@ FlipResult flip(const FloatImage& reference, const FloatImage& test, double ppd,
   // single precision up to the fraction of that sum.
   // Only the errors that are not 0 are sorted: a 0 adds nothing to a sum, in any precision.
   float total = 0;
-  for (const float e : r.error) total += e;
   std::size_t count = 0;
-  for (const auto& found : nonzero) count += found.size();
-  std::vector<float> sorted;
+  for (const float e : r.error) total += e, count += e != 0;
+  std::vector<std::uint32_t> sorted;
   sorted.reserve(count);
-  for (const auto& found : nonzero) sorted.insert(sorted.end(), found.begin(), found.end());
+  for (const float e : r.error)
+    if (e != 0) {
+      std::uint32_t bits;
+      std::memcpy(&bits, &e, sizeof bits);
+      sorted.push_back(bits);
+    }
   sort_positive(sorted);
+  float max = 0;
   r.pooled.mean = r.error.empty() ? 0 : double(total) / double(r.error.size());
-  r.pooled.max = sorted.empty() ? 0 : sorted.back();
+  if (!sorted.empty()) std::memcpy(&max, &sorted.back(), sizeof max);
+  r.pooled.max = max;
   r.pooled.weighted_q1 = weighted_percentile(sorted, total, 0.25f);
   r.pooled.weighted_median = weighted_percentile(sorted, total, 0.5f);
   r.pooled.weighted_q3 = weighted_percentile(sorted, total, 0.75f);

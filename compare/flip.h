@@ -21,6 +21,10 @@
 // for any thread count.
 #pragma once
 
+#include <memory>
+#include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "../renderer/io/image.h"
@@ -40,9 +44,22 @@ struct FlipPooled {
   double mean = 0, weighted_median = 0, weighted_q1 = 0, weighted_q3 = 0, max = 0;
 };
 
+// An allocator that leaves a vector's new elements unset as it grows (default-initialized:
+// for a float, no value), for a plane whose every element is written before it is read, so
+// that making it does not first fill it with zeros on one thread.
+template <class T> struct UnsetAllocator : std::allocator<T> {
+  template <class U> struct rebind {
+    using other = UnsetAllocator<U>;
+  };
+  UnsetAllocator() = default;
+  template <class U> UnsetAllocator(const UnsetAllocator<U>&) noexcept {}
+  template <class U> void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) { ::new (static_cast<void*>(p)) U; }
+  template <class U, class... A> void construct(U* p, A&&... a) { ::new (static_cast<void*>(p)) U(std::forward<A>(a)...); }
+};
+
 struct FlipResult {
   int width = 0, height = 0;
-  std::vector<float> error;  // row by row, each in [0, 1]
+  std::vector<float, UnsetAllocator<float>> error;  // row by row, each in [0, 1]
   FlipPooled pooled;
 };
 
