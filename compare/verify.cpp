@@ -213,9 +213,47 @@ void compare_case(ReportCase& c, const FloatImage& expected, const FloatImage& a
 
 bool passed(const ReportCase& c) { return c.status == "pass" || c.status == "warn"; }
 
+// One input's render and golden, each file read once (compared, written and shown by the
+// report from these bytes) and decoded: what judge() needs before it compares.
+struct Loaded {
+  bool golden_exists = false;
+  FileBytes render, golden_file;
+  FloatImage actual, expected;
+  std::string render_error, golden_error;
+  bool golden_unjudged = false;  // the golden went unread through kaiten-oiio's fault, not its own
+};
+
+Loaded load(const VerifyRequest& r, const VerifyInput& in) {
+  Loaded l;
+  const fs::path golden = r.golden / in.rel;
+  l.golden_exists = path_kind(golden) != PathKind::Missing;
+  const auto errors = both_at_once(
+      [&] {
+        l.render = in.render ? in.render() : read_file(in.path, "image", r.limits.max_file_bytes());
+        l.actual = decode_float_image(l.render, r.limits);
+      },
+      [&] {
+        if (!l.golden_exists) return;
+        l.golden_file = read_file(golden, "image", r.limits.max_file_bytes());
+        l.expected = decode_float_image(l.golden_file, r.limits);
+      });
+  for (std::size_t i = 0; i < 2; ++i) {
+    try {
+      if (errors[i]) std::rethrow_exception(errors[i]);
+    } catch (const ImageProgramError& e) {
+      (i == 0 ? l.render_error : l.golden_error) = e.what();
+      l.golden_unjudged = l.golden_unjudged || i == 1;
+    } catch (const FileError& e) {
+      (i == 0 ? l.render_error : l.golden_error) = e.what();
+    }
+  }
+  return l;
+}
+
 // One input judged against its golden and its alternates (and, with an update, the golden
-// or a new alternate written). The report's images are written by `report` when there is one.
-ReportCase judge(const VerifyRequest& r, const VerifyInput& in, const Goldens& goldens, const CompareOptions& options,
+// or a new alternate written), from what load() read. The report's images are written by
+// `report` when there is one.
+ReportCase judge(const VerifyRequest& r, const VerifyInput& in, Loaded loaded, const Goldens& goldens, const CompareOptions& options,
                  Outputs& outputs, ReportWriter* report, const std::function<void()>& before_golden) {
   ReportCase c;
   c.name = in.rel;
@@ -224,31 +262,10 @@ ReportCase judge(const VerifyRequest& r, const VerifyInput& in, const Goldens& g
   const std::vector<std::pair<int, fs::path>> no_alternates;
   const auto& alternates = entry ? entry->alternates : no_alternates;
   c.alternates = int(alternates.size());
-  const bool golden_exists = path_kind(golden) != PathKind::Missing;
-  FileBytes render, golden_file;  // each file read once: compared, written, and shown by the report from these bytes
-  FloatImage actual, expected;
-  std::string render_error, golden_error;
-  const auto errors = both_at_once(
-      [&] {
-        render = in.render ? in.render() : read_file(in.path, "image", r.limits.max_file_bytes());
-        actual = decode_float_image(render, r.limits);
-      },
-      [&] {
-        if (!golden_exists) return;
-        golden_file = read_file(golden, "image", r.limits.max_file_bytes());
-        expected = decode_float_image(golden_file, r.limits);
-      });
-  bool golden_unjudged = false;  // the golden went unread through kaiten-oiio's fault, not its own
-  for (std::size_t i = 0; i < 2; ++i) {
-    try {
-      if (errors[i]) std::rethrow_exception(errors[i]);
-    } catch (const ImageProgramError& e) {
-      (i == 0 ? render_error : golden_error) = e.what();
-      golden_unjudged = golden_unjudged || i == 1;
-    } catch (const FileError& e) {
-      (i == 0 ? render_error : golden_error) = e.what();
-    }
-  }
+  const bool golden_exists = loaded.golden_exists, golden_unjudged = loaded.golden_unjudged;
+  FileBytes &render = loaded.render, &golden_file = loaded.golden_file;
+  FloatImage &actual = loaded.actual, &expected = loaded.expected;
+  const std::string &render_error = loaded.render_error, &golden_error = loaded.golden_error;
   fs::path shown = golden_exists ? golden : fs::path();  // the golden the report shows
   Image flip_heat;                                         // with --metric flip: the error map of that comparison
   bool write_golden = false;
@@ -699,7 +716,23 @@ VerifyResult verify_in(const VerifyRequest& r, std::chrono::steady_clock::time_p
   };
   std::size_t judged = 0;
   try {
-    for (const VerifyInput& in : r.inputs) add(judge(r, in, goldens, options, outputs, report ? &*report : nullptr, before_golden)), ++judged;
+    // Each input is judged while the next is read and decoded (or rendered, for a scene's
+    // frames): the two take turns on the threads, and the judging stays in order.
+    std::optional<Loaded> next;
+    if (!r.inputs.empty()) next = load(r, r.inputs.front());
+    for (std::size_t i = 0; i < r.inputs.size(); ++i) {
+      Loaded current = std::move(*next);
+      next.reset();
+      ReportCase judged_case;
+      const auto errors = both_at_once(
+          [&] { judged_case = judge(r, r.inputs[i], std::move(current), goldens, options, outputs, report ? &*report : nullptr, before_golden); },
+          [&] {
+            if (i + 1 < r.inputs.size()) next = load(r, r.inputs[i + 1]);
+          });
+      if (errors[0]) std::rethrow_exception(errors[0]);
+      add(std::move(judged_case)), ++judged;
+      if (errors[1]) std::rethrow_exception(errors[1]);  // as if the next were read after this one was added
+    }
     if (r.report_missing || prune)
       for (const std::string& key : unmatched_keys) {
         ReportCase c = unmatched_case(r, key, goldens.by_key.at(key), outputs);
