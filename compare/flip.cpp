@@ -17,6 +17,7 @@
 
 #include "compare.h"
 #include "detail/flip_rows.h"
+#include "detail/flip_spans.h"
 #include "magma.h"
 #include "renderer/io/cpu.h"
 #include "renderer/io/parallel.h"
@@ -52,8 +53,6 @@ constexpr Csf kAchromatic{1, 0.0047, 0, 1e-5}, kRedGreen{1, 0.0053, 0, 1e-5}, kB
 // The colour pipeline's exponent and remapping; the feature pipeline's exponent and the width
 // of its detectors, in degrees.
 constexpr double kQc = 0.7, kPc = 0.4, kPt = 0.95, kQf = 0.5, kFeatureWidth = 0.082;
-// The widest span of columns one image's rows are made over (see SeenRows).
-constexpr int kSpan = 512;
 
 // sRGB (IEC 61966-2-1): linear RGB to CIE XYZ from its primaries' and D65's chromaticities
 // (x, y), R (0.64, 0.33), G (0.30, 0.60), B (0.15, 0.06), W (0.3127, 0.3290), white Y = 1;
@@ -254,7 +253,7 @@ Filters make_filters(double ppd) {
 // colour and its edge and point magnitudes. Borders are extended by their edge pixels.
 // So an image costs a few dozen rows of its span, not a dozen planes of its size (a 1560 x
 // 596 pair's planes were 95 MB, and faulting them in was a third of ꟻLIP's time); a span of
-// at most kSpan columns keeps the rings of both images in a core's level-2 cache as the
+// at most kFlipSpan columns (detail/flip_spans.h) keeps the rings of both images in a core's level-2 cache as the
 // column filters read them. A span reads `reach` columns each side of itself, and a band of
 // rows starts `reach` rows above its first: every value is the same sums in the same order
 // wherever a span or band begins, so the result depends on neither, nor on the threads.
@@ -415,6 +414,11 @@ double pixels_per_degree(double distance_m, double width_m, double pixels) {
 }
 
 FlipResult flip(const FloatImage& reference, const FloatImage& test, double ppd, int threads) {
+  return flip_rows::flip_in_spans(reference, test, ppd, threads, flip_rows::kFlipSpan);
+}
+
+FlipResult flip_rows::flip_in_spans(const FloatImage& reference, const FloatImage& test, double ppd, int threads, int span) {
+  if (span < 1) throw std::invalid_argument("a span of " + std::to_string(span) + " columns: at least 1");
   if (!(ppd >= 1) || !std::isfinite(ppd) || ppd > 10000)
     throw std::invalid_argument("--ppd " + std::to_string(ppd) + ": pixels per degree from 1 to 10000");
   if (reference.width != test.width || reference.height != test.height)
@@ -425,10 +429,10 @@ FlipResult flip(const FloatImage& reference, const FloatImage& test, double ppd,
   r.width = reference.width, r.height = reference.height;
   r.error.resize(std::size_t(r.width) * std::size_t(r.height));
   const int w = r.width, h = r.height;
-  // Spans of at most kSpan columns (a 1560-wide image in four of 390), and bands of rows where
+  // Spans of at most `span` columns (a 1560-wide image in four of 390 at 512), and bands of rows where
   // there are fewer spans than threads (each at least 32 rows: a band's first rows filtered
   // along again for the rows above it cost a few per cent at that height).
-  const int spans = (w + kSpan - 1) / kSpan, threads_used = thread_count(threads);
+  const int spans = std::max(1, (w + span - 1) / span), threads_used = thread_count(threads);
   const int bands = std::clamp((threads_used + spans - 1) / spans, 1, std::max(1, h / 32));
   const int widest = (w + spans - 1) / spans;
   const std::size_t per_span = std::max(SeenRows::floats_for(reference, filters, widest), SeenRows::floats_for(test, filters, widest));

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "compare/compare.h"
+#include "compare/detail/flip_spans.h"
 #include "compare/flip.h"
 #include "test_support.h"
 
@@ -74,6 +75,33 @@ TEST_CASE("flip: identical images have no error, the same bytes on any thread co
   CHECK(dot.error[std::size_t(y) * std::size_t(c.width) + std::size_t(x + 40)] == 0);
   // Seen from further away (more pixels per degree), a one-pixel dot is harder to see.
   CHECK(flip(a, c, 4 * kFlipDefaultPpd).pooled.max < dot.pooled.max);
+}
+
+TEST_CASE("flip: the error map is the same bits however the images are cut into spans of columns and bands of rows", "[compare][flip]") {
+  // a4 is 780 wide: one span at 1000 columns, two at the default 512, and spans narrower than
+  // the filters' reach (10 columns at 67 ppd) at 7; with one, two and three threads (bands of
+  // rows where there are fewer spans than threads). An image with alpha against one without.
+  const FloatImage a = read_float_image(flip_data("a4.png")), b = read_float_image(flip_data("a1.png"));
+  const FlipResult whole = flip_rows::flip_in_spans(a, b, kFlipDefaultPpd, 1, 1000);
+  REQUIRE(whole.pooled.mean > 0);
+  for (const int span : {512, 390, 61, 7})
+    for (const int threads : {1, 2, 3}) {
+      INFO("span " << span << ", threads " << threads);
+      const FlipResult cut = flip_rows::flip_in_spans(a, b, kFlipDefaultPpd, threads, span);
+      CHECK(cut.error == whole.error);
+      CHECK(cut.pooled.mean == whole.pooled.mean);
+      CHECK(cut.pooled.weighted_median == whole.pooled.weighted_median);
+      CHECK(cut.pooled.max == whole.pooled.max);
+    }
+  CHECK(flip(a, b).error == whole.error);
+  FloatImage with_alpha;
+  with_alpha.width = b.width, with_alpha.height = b.height, with_alpha.channels = 4;
+  for (std::size_t i = 0; i < std::size_t(b.width) * std::size_t(b.height); ++i) {
+    for (int c = 0; c < 3; ++c) with_alpha.data.push_back(b.data[i * 3 + std::size_t(c)]);
+    with_alpha.data.push_back(i % 7 == 0 ? 0.5f : 1.0f);
+  }
+  CHECK(flip_rows::flip_in_spans(a, with_alpha, kFlipDefaultPpd, 2, 61).error == flip_rows::flip_in_spans(a, with_alpha, kFlipDefaultPpd, 1, 1000).error);
+  CHECK_THROWS_AS(flip_rows::flip_in_spans(a, b, kFlipDefaultPpd, 1, 0), std::invalid_argument);
 }
 
 TEST_CASE("flip: pixels per degree from a viewing distance, and what is refused", "[compare][flip]") {
