@@ -25,6 +25,11 @@
 #pragma GCC diagnostic ignored "-Wpsabi"
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 
+#if defined(__SSE2__) && !defined(KAITEN_TILE_SCALAR)
+#include <emmintrin.h>  // the streaming stores of stream_row
+#endif
+#include <cstdint>
+
 namespace kaiten::pipeline::KAITEN_TILE_TARGET {
 
 // Coverage works on KAITEN_TILE_LANES pixels of a row at once (8 unless the target file
@@ -586,6 +591,30 @@ static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int 
 
 #endif
 
+// n pixels copied into the image, the same bytes as a copy; on x86 with streaming stores
+// (written to memory without first reading the lines they fill, and not kept in the cache:
+// the image is read next by the encoder, after every tile), and finish_streams() orders them
+// before the tile is counted done. The scalar reference copies.
+inline void stream_row(std::uint32_t* dst, const std::uint32_t* src, int n) {
+#if defined(__SSE2__) && !defined(KAITEN_TILE_SCALAR)
+  int i = 0;
+  for (; i < n && (reinterpret_cast<std::uintptr_t>(dst + i) & 15) != 0; ++i) dst[i] = src[i];
+  for (; i + 4 <= n; i += 4) {
+    __m128i v;
+    std::memcpy(&v, src + i, sizeof v);
+    _mm_stream_si128(reinterpret_cast<__m128i*>(dst + i), v);
+  }
+  for (; i < n; ++i) dst[i] = src[i];
+#else
+  std::memcpy(dst, src, std::size_t(n) * sizeof *dst);
+#endif
+}
+inline void finish_streams() {
+#if defined(__SSE2__) && !defined(KAITEN_TILE_SCALAR)
+  _mm_sfence();
+#endif
+}
+
 using Clock = std::chrono::steady_clock;
 inline double ms_between(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
 
@@ -614,18 +643,13 @@ template <int NS, bool Shade> static void render_tile_n(const Renderer::Impl& r,
   thread_local Batch batch;
   thread_local Fragments frags;
   frags.n = 0;
-  // One sample: the samples are the image's pixels, written in place (no buffer to clear
-  // and resolve); several: the tile's buffer, one plane per sample, resolved below.
-  std::uint32_t* samples;
-  if constexpr (ns == 1) {
-    for (int y = ty0; y <= ty1; ++y) std::fill_n(reinterpret_cast<std::uint32_t*>(out.pixel(tx0, y)), tx1 - tx0 + 1, clear);
-    samples = reinterpret_cast<std::uint32_t*>(out.pixel(tx0, ty0));
-    frags.stride = std::size_t(settings.width);
-  } else {
-    color.assign(std::size_t(kTile) * kTile * std::size_t(ns), clear);
-    samples = color.data();
-    frags.stride = kTile;
-  }
+  // The tile's samples in a buffer of its own, one plane per sample, that stays in the cache:
+  // resolved into the image below, or at one sample copied into it with streaming stores.
+  // (Drawn in the image in place, a 720p frame of 1k triangles spent a tenth of its time
+  // clearing image rows that had to be read from memory before they were written.)
+  color.assign(std::size_t(kTile) * kTile * std::size_t(ns), clear);
+  std::uint32_t* samples = color.data();
+  frags.stride = kTile;
   depth.assign(kPlane * std::size_t(ns), 1.0f);
   for (const Chunk& chunk : r.chunks) {
     for (std::uint32_t index : chunk.bins[std::size_t(tile)]) {
@@ -636,7 +660,10 @@ template <int NS, bool Shade> static void render_tile_n(const Renderer::Impl& r,
   }
   if (Shade && frags.n) shade_fragments<NS>(r, frags, samples);
   const Clock::time_point covered = clock ? Clock::now() : Clock::time_point{};
-  if constexpr (ns > 1) resolve<NS>(r, color.data(), tx0, ty0, tx1, ty1, out);
+  if constexpr (ns > 1)
+    resolve<NS>(r, color.data(), tx0, ty0, tx1, ty1, out);
+  else
+    for (int y = ty0; y <= ty1; ++y) stream_row(reinterpret_cast<std::uint32_t*>(out.pixel(tx0, y)), color.data() + std::size_t(y - ty0) * kTile, tx1 - tx0 + 1);
   if (settings.keep_depth) {
     for (int y = ty0; y <= ty1; ++y)  // the nearest sample of each pixel, for depth-tested marks
       for (int x = tx0; x <= tx1; ++x) {
@@ -646,6 +673,7 @@ template <int NS, bool Shade> static void render_tile_n(const Renderer::Impl& r,
         r.pixel_depth[std::size_t(y) * std::size_t(settings.width) + std::size_t(x)] = m;
       }
   }
+  finish_streams();
   if (clock) {
     const Clock::time_point end = Clock::now();
     clock->work_ms += ms_between(start, covered), clock->resolve_ms += ms_between(covered, end);
