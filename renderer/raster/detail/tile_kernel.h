@@ -609,6 +609,18 @@ inline void stream_row(std::uint32_t* dst, const std::uint32_t* src, int n) {
   std::memcpy(dst, src, std::size_t(n) * sizeof *dst);
 #endif
 }
+// n pixels of one value, likewise.
+inline void stream_fill(std::uint32_t* dst, std::uint32_t value, int n) {
+#if defined(__SSE2__) && !defined(KAITEN_TILE_SCALAR)
+  int i = 0;
+  for (; i < n && (reinterpret_cast<std::uintptr_t>(dst + i) & 15) != 0; ++i) dst[i] = value;
+  const __m128i v = _mm_set1_epi32(int(value));
+  for (; i + 4 <= n; i += 4) _mm_stream_si128(reinterpret_cast<__m128i*>(dst + i), v);
+  for (; i < n; ++i) dst[i] = value;
+#else
+  std::fill_n(dst, n, value);
+#endif
+}
 inline void finish_streams() {
 #if defined(__SSE2__) && !defined(KAITEN_TILE_SCALAR)
   _mm_sfence();
@@ -631,10 +643,11 @@ template <int NS, bool Shade> static void render_tile_n(const Renderer::Impl& r,
   const Clock::time_point start = clock ? Clock::now() : Clock::time_point{};
   if (empty) {  // nothing here: the background, with no buffers to clear or resolve
     for (int y = ty0; y <= ty1; ++y) {
-      std::fill_n(reinterpret_cast<std::uint32_t*>(out.pixel(tx0, y)), tx1 - tx0 + 1, clear);
+      stream_fill(reinterpret_cast<std::uint32_t*>(out.pixel(tx0, y)), clear, tx1 - tx0 + 1);
       if (settings.keep_depth)
         std::fill_n(r.pixel_depth.data() + std::size_t(y) * std::size_t(settings.width) + std::size_t(tx0), tx1 - tx0 + 1, 1.0f);
     }
+    finish_streams();
     if (clock) clock->resolve_ms += ms_between(start, Clock::now());
     return;
   }
