@@ -15,13 +15,16 @@ namespace kaiten {
 
 namespace {
 
-// One call's indexes: taken by `next`, finished counted by `done`.
+// One call's indexes: taken by `next`, finished counted by `done`. The two counters are each
+// on a cache line of their own: every index taken is an atomic addition that the threads'
+// cores pass the line between for (a 720p frame of 1k triangles spent 8 % of its time there
+// when they shared one with each other).
 struct Job {
   std::int64_t n = 0;
   const std::function<void(std::int64_t)>* f = nullptr;
   int helpers = 0;                 // pool threads that may join, besides the caller
-  std::atomic<std::int64_t> next{0};
-  std::atomic<std::int64_t> done{0};
+  alignas(64) std::atomic<std::int64_t> next{0};
+  alignas(64) std::atomic<std::int64_t> done{0};  // added once by each thread as it leaves the job
   int joined = 0;                  // helpers that took it up, under the mutex
   std::exception_ptr error;        // the first, under the mutex
   std::atomic<bool> failed{false};  // an index has thrown: the rest are not run
@@ -51,12 +54,20 @@ class Pool {
   }
 
  private:
-  // Take indexes of a job until none is left; count each as done. After an index has thrown,
-  // the rest are counted without being run.
+  // Take indexes of a job until none is left; count them as done when leaving it. After an
+  // index has thrown, the rest are counted without being run.
   void work_on(Job& job) {
-    for (;;) {
-      const std::int64_t i = job.next.fetch_add(1, std::memory_order_relaxed);
-      if (i >= job.n) return;
+    std::int64_t finished = 0;
+    // Indexes are taken a few at a time: an eighth of a thread's share, so that a call of a few
+    // hundred small indexes (a frame's tiles) takes its counter a few dozen times, not once an
+    // index, and the last grabs still even out what is left.
+    const std::int64_t grab = std::max<std::int64_t>(1, job.n / (8 * std::int64_t(job.helpers + 1)));
+    for (std::int64_t i = 0, end = 0;; ++i, ++finished) {
+      if (i == end) {
+        i = job.next.fetch_add(grab, std::memory_order_relaxed);
+        if (i >= job.n) break;
+        end = std::min(job.n, i + grab);
+      }
       std::exception_ptr error;
       if (!job.failed.load(std::memory_order_relaxed)) {
         try {
@@ -70,10 +81,10 @@ class Pool {
         std::lock_guard lock(mutex_);
         if (!job.error) job.error = error;
       }
-      if (job.done.fetch_add(1, std::memory_order_acq_rel) + 1 == job.n) {
-        std::lock_guard lock(mutex_);  // so the caller, checking under the lock, cannot miss it
-        finished_.notify_all();
-      }
+    }
+    if (finished > 0 && job.done.fetch_add(finished, std::memory_order_acq_rel) + finished == job.n) {
+      std::lock_guard lock(mutex_);  // so the caller, checking under the lock, cannot miss it
+      finished_.notify_all();
     }
   }
 
