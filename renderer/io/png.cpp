@@ -129,14 +129,14 @@ std::string mebibytes(std::uint64_t bytes) {
   return buf;
 }
 
-constexpr std::uint64_t kDeflateRatio = 1032;
+constexpr std::uint64_t kDeflateRatio = 1032;  // deflate (RFC 1951) expands at most 1032:1
 
 // The image's size, channels and depth, without its samples.
 PngPixels shape_of(const PngPixels& p) {
   PngPixels shape;
   shape.width = p.width, shape.height = p.height, shape.channels = p.channels, shape.bits = p.bits, shape.channel_names = p.channel_names;
   return shape;
-}  // deflate (RFC 1951) expands at most 1032:1
+}
 
 // --- writing ---
 
