@@ -243,8 +243,6 @@ Filters make_filters(double ppd) {
   return f;
 }
 
-// The planes one image's preparation works in, made once for both images.
-
 // One image as the comparison sees it, made a row at a time over a span of columns. Each row
 // of the input becomes YCxCz and the luminance on [0, 1], and is filtered along the row into
 // rings that keep the last rows the column filters reach (row y at y mod their size); each
@@ -252,23 +250,26 @@ Filters make_filters(double ppd) {
 // colour and its edge and point magnitudes. Borders are extended by their edge pixels.
 // So an image costs a few dozen rows of its span, not a dozen planes of its size (a 1560 x
 // 596 pair's planes were 95 MB, and faulting them in was a third of ꟻLIP's time); a span of
-// at most kFlipSpan columns (detail/flip_spans.h) keeps the rings of both images in a core's level-2 cache as the
-// column filters read them. A span reads `reach` columns each side of itself, and a band of
+// at most kFlipSpan columns (detail/flip_spans.h) keeps the rings of both images in a core's
+// level-2 cache as the column filters read them. A span reads `reach` columns each side of itself, and a band of
 // rows starts `reach` rows above its first: every value is the same sums in the same order
 // wherever a span or band begins, so the result depends on neither, nor on the threads.
 class SeenRows {
  public:
+  // The rows above and below, and the columns each side, that the widest filter reaches.
+  static int reach_of(const Filters& f) { return std::max(f.csf_radius, int(f.gauss.size() / 2)); }
+
   // The floats one image's rows over a span of `width` columns take.
   static std::size_t floats_for(const FloatImage& img, const Filters& f, int width) {
-    const std::size_t reach = std::size_t(std::max(f.csf_radius, int(f.gauss.size() / 2))), w = std::size_t(width);
+    const std::size_t reach = std::size_t(reach_of(f)), w = std::size_t(width);
     const std::size_t wide = w + 2 * reach, ring = (2 * reach + 1) * w;
     return wide * std::size_t(img.channels) + kWide * wide + kRings * ring + kRows * w;
   }
 
   // Over columns [x0, x1), in `memory` of floats_for(img, f, x1 - x0) floats.
   SeenRows(const FloatImage& img, const Filters& f, int x0, int x1, float* memory)
-      : img_(img), f_(f), x0_(x0), width_(x1 - x0), height_(img.height), csf_(f.csf_radius), feature_(int(f.gauss.size() / 2)),
-        reach_(std::max(csf_, feature_)), ring_rows_(2 * reach_ + 1), wide_(width_ + 2 * reach_) {
+      : img_(img), f_(f), x0_(x0), width_(x1 - x0), height_(img.height), reach_(reach_of(f)), ring_rows_(2 * reach_ + 1),
+        wide_(width_ + 2 * reach_) {
     const std::size_t w = std::size_t(width_), ring = std::size_t(ring_rows_) * w, wide = std::size_t(wide_);
     float* p = memory;
     const auto take = [&](std::size_t n) { return std::exchange(p, p + n); };
@@ -369,7 +370,7 @@ class SeenRows {
 
   const FloatImage& img_;
   const Filters& f_;
-  int x0_, width_, height_, csf_, feature_, reach_, ring_rows_, wide_, next_ = 0;
+  int x0_, width_, height_, reach_, ring_rows_, wide_, next_ = 0;
   float* linear_ = nullptr;  // the input row's samples in linear light (alpha too, unused)
   std::array<float*, kWide> wide_rows_{};
   std::array<float*, kRings> rings_{};
@@ -428,17 +429,17 @@ FlipResult flip_rows::flip_in_spans(const FloatImage& reference, const FloatImag
   r.width = reference.width, r.height = reference.height;
   r.error.resize(std::size_t(r.width) * std::size_t(r.height));
   const int w = r.width, h = r.height;
-  // Spans of at most `span` columns (a 1560-wide image in four of 390 at 512), and bands of rows where
-  // there are fewer spans than threads (each at least 32 rows: a band's first rows filtered
-  // along again for the rows above it cost a few per cent at that height).
+  // Spans of at most `span` columns (a 1560-wide image in four of 390 at 512), and bands of
+  // rows where there are fewer spans than threads (each at least 32 rows: a band's first rows
+  // filtered along again for the rows above it cost a few per cent at that height).
   const int spans = std::max(1, (w + span - 1) / span), threads_used = thread_count(threads);
   const int bands = std::clamp((threads_used + spans - 1) / spans, 1, std::max(1, h / 32));
   const int widest = (w + spans - 1) / spans;
   const std::size_t per_span = std::max(SeenRows::floats_for(reference, filters, widest), SeenRows::floats_for(test, filters, widest));
   const Floats memory = floats(std::size_t(spans) * std::size_t(bands) * 2 * per_span);
   parallel_for(std::int64_t(spans) * bands, threads, [&](std::int64_t task) {
-    const int span = int(task % spans), band = int(task / spans);
-    const int x0 = int(std::int64_t(w) * span / spans), x1 = int(std::int64_t(w) * (span + 1) / spans);
+    const int column = int(task % spans), band = int(task / spans);
+    const int x0 = int(std::int64_t(w) * column / spans), x1 = int(std::int64_t(w) * (column + 1) / spans);
     const int y0 = int(std::int64_t(h) * band / bands), y1 = int(std::int64_t(h) * (band + 1) / bands);
     float* mine = memory.get() + std::size_t(task) * 2 * per_span;
     SeenRows a(reference, filters, x0, x1, mine), b(test, filters, x0, x1, mine + per_span);

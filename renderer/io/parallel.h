@@ -5,8 +5,8 @@
 //                                 (0: one per core), the calling thread among them
 //
 // The workers live for the process and are started when first needed, up to the most any
-// call has asked for. Each index is one task, taken in increasing order by whichever thread
-// is free, so the work a call does may not depend on which thread runs an index (kaiten's
+// call has asked for. Indexes are taken in increasing order, a few at a time (an eighth of a
+// thread's share), by whichever thread is free, so the work a call does may not depend on which thread runs an index (kaiten's
 // stages write each index's result to its own place, and merge in index order). A call made
 // from inside another (a stage inside a frame worker) is safe: the caller works on its own
 // indexes until none is left, so it never waits on a thread that waits on it. The first

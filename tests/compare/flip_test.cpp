@@ -100,7 +100,9 @@ TEST_CASE("flip: the error map is the same bits however the images are cut into 
     for (int c = 0; c < 3; ++c) with_alpha.data.push_back(b.data[i * 3 + std::size_t(c)]);
     with_alpha.data.push_back(i % 7 == 0 ? 0.5f : 1.0f);
   }
-  CHECK(flip_rows::flip_in_spans(a, with_alpha, kFlipDefaultPpd, 2, 61).error == flip_rows::flip_in_spans(a, with_alpha, kFlipDefaultPpd, 1, 1000).error);
+  const FlipResult alpha_whole = flip_rows::flip_in_spans(a, with_alpha, kFlipDefaultPpd, 1, 1000);
+  REQUIRE(alpha_whole.pooled.mean > 0);
+  CHECK(flip_rows::flip_in_spans(a, with_alpha, kFlipDefaultPpd, 2, 61).error == alpha_whole.error);
   CHECK_THROWS_AS(flip_rows::flip_in_spans(a, b, kFlipDefaultPpd, 1, 0), std::invalid_argument);
 }
 

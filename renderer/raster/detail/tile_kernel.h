@@ -676,7 +676,8 @@ template <int NS, bool Shade> static void render_tile_n(const Renderer::Impl& r,
   if constexpr (ns > 1)
     resolve<NS>(r, color.data(), tx0, ty0, tx1, ty1, out);
   else
-    for (int y = ty0; y <= ty1; ++y) stream_row(reinterpret_cast<std::uint32_t*>(out.pixel(tx0, y)), color.data() + std::size_t(y - ty0) * kTile, tx1 - tx0 + 1);
+    for (int y = ty0; y <= ty1; ++y)
+      stream_row(reinterpret_cast<std::uint32_t*>(out.pixel(tx0, y)), color.data() + std::size_t(y - ty0) * kTile, tx1 - tx0 + 1);
   if (settings.keep_depth) {
     for (int y = ty0; y <= ty1; ++y)  // the nearest sample of each pixel, for depth-tested marks
       for (int x = tx0; x <= tx1; ++x) {
