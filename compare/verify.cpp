@@ -54,13 +54,19 @@ struct Fingerprint {
 Fingerprint read_fingerprint(const fs::path& file) {
   Fingerprint f;
   if (file.empty()) return f;
-  const FileBytes b = read_file(file, "FINGERPRINT file", 4096);
+  const FileBytes b = read_file(file, "FINGERPRINT", 4096);
   for (std::uint8_t c : b.bytes)
     if (c != '\r') f.record += char(c);  // CRLF line ends, or none at the end, are the same record
   if (!f.record.empty() && f.record.back() != '\n') f.record += '\n';
   if (const auto at = f.record.find(kUnfinished); at != std::string::npos) f.record.erase(at, kUnfinished.size()), f.unfinished = true;
   return f;
 }
+
+}  // namespace
+
+bool first_update_unfinished(const fs::path& golden_root) { return read_fingerprint(find_fingerprint(golden_root)).unfinished; }
+
+namespace {
 
 // The tolerance decided, and the thresholds it sets where the caller set none.
 CompareOptions tolerance_options(const VerifyRequest& r, const fs::path& fingerprint_file) {

@@ -129,6 +129,10 @@ struct VerifyResult {
   std::string summary;
 };
 
+// Whether the golden folder's FINGERPRINT says a first `verify --update` of it was stopped
+// before it finished (some of its goldens may be missing).
+bool first_update_unfinished(const std::filesystem::path& golden_root);
+
 // The inputs of image files (keyed by their name) and folders (every image under them,
 // keyed by its path relative to the folder; links never resolved into a key). Throws
 // InputError for a path that is neither, a folder that is a verify report's images (its

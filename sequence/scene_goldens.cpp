@@ -47,12 +47,16 @@ std::vector<VerifyInput> scene_inputs(const fs::path& folder, const fs::path& go
     throw InputError("verify: --scenes " + folder.string() + " is " + describe_path(folder) + ", not a folder of scene files (or one .toml)");
   const std::vector<fs::path> files = one ? std::vector<fs::path>{folder} : scenes::scene_files(folder);
   if (files.empty()) throw InputError("verify: --scenes " + folder.string() + " holds no .toml scene files");
+  const bool unfinished = first_update_unfinished(golden_root);
   std::vector<VerifyInput> inputs;
   for (const fs::path& file : files) {
     auto scene = std::make_shared<scenes::Scene>(scenes::load_scene(file, {}, lang));
     const auto renderer = std::make_shared<std::unique_ptr<scenes::FrameRenderer>>();  // made at the first frame judged
     std::set<int> frames = golden_frames(*scene, file, golden_root / scene->name, past_end ? *past_end : unused_past_end);
-    if (frames.empty()) frames = {0, (scene->frames - 1) / 2, scene->frames - 1};
+    // A scene with no goldens stands for its first, middle and last frames; so does one whose
+    // goldens a stopped first update left part-written (a kill -9 between its frames), which
+    // otherwise would be finished with only the frames it had.
+    if (frames.empty() || unfinished) frames.insert({0, (scene->frames - 1) / 2, scene->frames - 1});
     for (int f : frames) {
       char name[32];
       std::snprintf(name, sizeof name, "_%04d.png", f);

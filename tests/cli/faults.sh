@@ -99,6 +99,30 @@ killed_first_update() {
   run 2 "g2/FINGERPRINT: another build began the first --update of these goldens and did not finish it" -- "$K" verify r --golden g2 --update
 }
 
+# A first `verify --scenes --update` killed between a scene's frames: the update that finishes
+# it writes every frame that scene stands for (first, middle and last), not only the ones the
+# killed run had written, which would otherwise become the scene's golden frames for good.
+# The killed run's folder is made as a kill -9 leaves it (the goldens are written back to back,
+# the next frame rendered while one is judged, too close together to stop a run between them
+# reliably): FINGERPRINT marked unfinished, and the scene's first frame alone.
+def killed_first_scene_update
+killed_first_scene_update() {
+  mkdir -p scenes
+  printf '[timeline]\nframes = 61\n[canvas]\nsize = [160, 120]\nsamples = 1\n[[object]]\nname = "a"\nshape = "cube"\n' >scenes/s.toml
+  "$K" verify --scenes scenes --golden g --update >/dev/null || fail "the first update"
+  rm g/s/s_0030.png g/s/s_0060.png
+  printf 'unfinished: a first kaiten verify --update is writing these goldens\n' >>g/FINGERPRINT
+  out=$("$K" verify --scenes scenes --golden g --update 2>&1) || fail "the update that finishes:"$'\n'"$out"
+  for f in 0000 0030 0060; do [[ -e g/s/s_$f.png ]] || fail "the finished update left out frame $f:"$'\n'"$out"; done
+  ! grep -q '^unfinished' g/FINGERPRINT || fail "the finished update left its mark"
+  out=$("$K" verify --scenes scenes --golden g --tolerance auto 2>&1) || fail "verify after the finished update:"$'\n'"$out"
+  [[ $out == *"3 passed"* ]] || fail "not the scene's three frames:"$'\n'"$out"
+  # A finished folder keeps the frames its goldens name: one removed is not put back.
+  rm g/s/s_0030.png
+  out=$("$K" verify --scenes scenes --golden g --update 2>&1) || fail "an update of the finished folder:"$'\n'"$out"
+  [[ ! -e g/s/s_0030.png ]] || fail "a frame the goldens no longer name was written again:"$'\n'"$out"
+}
+
 # locked DIR: until another process holds DIR's lock (flock).
 locked() { until ! flock -n "$1" true; do sleep 0.01; done; }
 # hold DIR: a process that takes DIR's lock itself and keeps it, with no child to inherit it
