@@ -14,7 +14,8 @@
 #endif
 #define KAITEN_TILE_TARGET avx512
 #define KAITEN_TILE_SHADE_BLOCK 16  // floats in a register
-#define KAITEN_TILE_PERMUTE  // VPERMD: the passing lanes packed by a table
+#define KAITEN_TILE_LANES 16  // pixels of a row at once
+#define KAITEN_TILE_AVX512  // VPCOMPRESSD packs the passing lanes, VPSCATTERDD writes the shaded ones
 #include "detail/tile_kernel.h"
 #include "detail/setup_kernel.h"
 #if defined(__clang__)

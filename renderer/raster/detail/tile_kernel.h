@@ -25,15 +25,13 @@
 #pragma GCC diagnostic ignored "-Wpsabi"
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 
-#if defined(__SSE2__) && !defined(KAITEN_TILE_SCALAR)
-#include <emmintrin.h>  // the streaming stores of stream_row
-#endif
 #include <cstdint>
 
 namespace kaiten::pipeline::KAITEN_TILE_TARGET {
 
 // Coverage works on KAITEN_TILE_LANES pixels of a row at once (8 unless the target file
-// says 4: SSE has 16 registers, too few for eight 64-bit edge values of three edges).
+// says 4: SSE has 16 registers, too few for eight 64-bit edge values of three edges; or 16:
+// an AVX-512 register of 32-bit ones, 7% faster on a 720p frame of 1k triangles).
 // The lane count changes no result: every lane does the same operations.
 #ifndef KAITEN_TILE_LANES
 #define KAITEN_TILE_LANES 8
@@ -183,9 +181,18 @@ template <int NS> static void shade_fragments(const Renderer::Impl& r, Fragments
   const Material& m = r.items[f.item].material;
   // The loops run on local arrays (aligned, and not aliased: GCC vectorizes them as it
   // does not the same loops on f's members), copied from f with their padding cleared.
+  // (By whole blocks, not by calls to memcpy and memset: 6% of a 1k-triangle frame.)
+  typedef float Block __attribute__((vector_size(4 * kBlock)));
+  typedef std::int32_t BlockLanes __attribute__((vector_size(4 * kBlock)));
+  BlockLanes lane{};
+  for (int i = 0; i < kBlock; ++i) lane[i] = i;
   const auto local = [&](float* to, const float* from) {
-    std::memcpy(to, from, sizeof(float) * std::size_t(count));
-    std::fill(to + count, to + n, 0.0f);  // harmless lanes, never written
+    for (int i = 0; i < n; i += kBlock) {
+      Block b;
+      std::memcpy(&b, from + i, sizeof b);
+      b = lane + i < count ? b : Block{};  // harmless lanes, never written
+      std::memcpy(to + i, &b, sizeof b);
+    }
   };
   alignas(64) float red[N], green[N], blue[N];
   if (m.vertex_colors)
@@ -299,6 +306,19 @@ template <int NS> static void shade_fragments(const Renderer::Impl& r, Fragments
     encode_planes(red, green, blue, rgba, std::size_t(count), Encoding::Srgb);
   }
   if constexpr (NS == 1) {  // a fragment that passed is its pixel's one sample
+#if defined(KAITEN_TILE_AVX512)
+    // Scattered a register at a time: where two fragments are one pixel's, the later lane's
+    // write is the one that stays (VPSCATTERDD writes lanes in order), as in the loop below.
+    const __m512i low = _mm512_set1_epi32(0xff), stride = _mm512_set1_epi32(int(f.stride));
+    for (int i = 0; i < count; i += 16) {
+      const __mmask16 live = count - i >= 16 ? __mmask16(0xffff) : __mmask16((1u << (count - i)) - 1);
+      const __m512i w = _mm512_loadu_si512(f.where + i);
+      const __m512i row = _mm512_and_si512(_mm512_srli_epi32(w, 8), low);
+      const __m512i index = _mm512_add_epi32(_mm512_mullo_epi32(row, stride), _mm512_and_si512(w, low));
+      _mm512_mask_i32scatter_epi32(color, live, index, _mm512_load_si512(rgba + i), 4);
+    }
+    return;
+#endif
     for (int i = 0; i < count; ++i) {
       const std::uint32_t where = f.where[i];
       color[std::size_t((where >> 8) & 0xff) * f.stride + (where & 0xff)] = rgba[i];
@@ -426,8 +446,9 @@ template <class V> [[gnu::always_inline]] inline V lane_index() {
   return v;
 }
 
-// The lanes that passed, queued in order: packed to the front of each vector with a
-// permutation looked up by their mask (AVX2 and wider), else one by one without branches.
+// The lanes that passed, queued in order: packed to the front of each vector by their mask
+// (with a permutation looked up in a table on AVX2, by VPCOMPRESSD on AVX-512), else one by
+// one without branches.
 // The batch has room for a whole vector past its count (flush keeps it so).
 #if defined(KAITEN_TILE_PERMUTE) && KAITEN_TILE_LANES == 8
 // For each mask of 8 lanes: the indices of its set lanes in order, 3 bits each, low first.
@@ -452,6 +473,16 @@ constexpr std::array<std::uint32_t, 256> kPackedLanes = [] {
   _mm256_storeu_ps(batch.l1 + n, _mm256_permutevar8x32_ps(a, index));
   _mm256_storeu_ps(batch.l2 + n, _mm256_permutevar8x32_ps(b, index));
   batch.n = n + __builtin_popcount(bits);
+#elif defined(KAITEN_TILE_AVX512) && KAITEN_TILE_LANES == 16
+  __m512i w, p;
+  __m512 a, b;
+  std::memcpy(&w, &where, sizeof w), std::memcpy(&p, &passed, sizeof p);
+  std::memcpy(&a, &l1, sizeof a), std::memcpy(&b, &l2, sizeof b);
+  const __mmask16 bits = _mm512_test_epi32_mask(p, p);
+  _mm512_storeu_si512(batch.where + n, _mm512_maskz_compress_epi32(bits, w));
+  _mm512_storeu_ps(batch.l1 + n, _mm512_maskz_compress_ps(bits, a));
+  _mm512_storeu_ps(batch.l2 + n, _mm512_maskz_compress_ps(bits, b));
+  batch.n = n + __builtin_popcount(unsigned(bits));
 #else
   alignas(32) std::int32_t where_lanes[kLanes], passed_lanes[kLanes];
   alignas(32) float l1_lanes[kLanes], l2_lanes[kLanes];
@@ -591,42 +622,6 @@ static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int 
 
 #endif
 
-// n pixels copied into the image, the same bytes as a copy; on x86 with streaming stores
-// (written to memory without first reading the lines they fill, and not kept in the cache:
-// the image is read next by the encoder, after every tile), and finish_streams() orders them
-// before the tile is counted done. The scalar reference copies.
-inline void stream_row(std::uint32_t* dst, const std::uint32_t* src, int n) {
-#if defined(__SSE2__) && !defined(KAITEN_TILE_SCALAR)
-  int i = 0;
-  for (; i < n && (reinterpret_cast<std::uintptr_t>(dst + i) & 15) != 0; ++i) dst[i] = src[i];
-  for (; i + 4 <= n; i += 4) {
-    __m128i v;
-    std::memcpy(&v, src + i, sizeof v);
-    _mm_stream_si128(reinterpret_cast<__m128i*>(dst + i), v);
-  }
-  for (; i < n; ++i) dst[i] = src[i];
-#else
-  std::memcpy(dst, src, std::size_t(n) * sizeof *dst);
-#endif
-}
-// n pixels of one value, likewise.
-inline void stream_fill(std::uint32_t* dst, std::uint32_t value, int n) {
-#if defined(__SSE2__) && !defined(KAITEN_TILE_SCALAR)
-  int i = 0;
-  for (; i < n && (reinterpret_cast<std::uintptr_t>(dst + i) & 15) != 0; ++i) dst[i] = value;
-  const __m128i v = _mm_set1_epi32(int(value));
-  for (; i + 4 <= n; i += 4) _mm_stream_si128(reinterpret_cast<__m128i*>(dst + i), v);
-  for (; i < n; ++i) dst[i] = value;
-#else
-  std::fill_n(dst, n, value);
-#endif
-}
-inline void finish_streams() {
-#if defined(__SSE2__) && !defined(KAITEN_TILE_SCALAR)
-  _mm_sfence();
-#endif
-}
-
 using Clock = std::chrono::steady_clock;
 inline double ms_between(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
 
@@ -643,11 +638,10 @@ template <int NS, bool Shade> static void render_tile_n(const Renderer::Impl& r,
   const Clock::time_point start = clock ? Clock::now() : Clock::time_point{};
   if (empty) {  // nothing here: the background, with no buffers to clear or resolve
     for (int y = ty0; y <= ty1; ++y) {
-      stream_fill(reinterpret_cast<std::uint32_t*>(out.pixel(tx0, y)), clear, tx1 - tx0 + 1);
+      std::fill_n(reinterpret_cast<std::uint32_t*>(out.pixel(tx0, y)), tx1 - tx0 + 1, clear);
       if (settings.keep_depth)
         std::fill_n(r.pixel_depth.data() + std::size_t(y) * std::size_t(settings.width) + std::size_t(tx0), tx1 - tx0 + 1, 1.0f);
     }
-    finish_streams();
     if (clock) clock->resolve_ms += ms_between(start, Clock::now());
     return;
   }
@@ -657,9 +651,10 @@ template <int NS, bool Shade> static void render_tile_n(const Renderer::Impl& r,
   thread_local Fragments frags;
   frags.n = 0;
   // The tile's samples in a buffer of its own, one plane per sample, that stays in the cache:
-  // resolved into the image below, or at one sample copied into it with streaming stores.
-  // (Drawn in the image in place, a 720p frame of 1k triangles spent a tenth of its time
-  // clearing image rows that had to be read from memory before they were written.)
+  // resolved into the image below, or at one sample copied into it. (Drawn in the image in
+  // place, a 720p frame of 1k triangles spent a tenth of its time clearing image rows that
+  // had to be read from memory before they were written. Streaming stores into the image,
+  // which bypass the cache, measured 3% slower at 720p and 7% at 4K than ordinary copies.)
   color.assign(std::size_t(kTile) * kTile * std::size_t(ns), clear);
   std::uint32_t* samples = color.data();
   frags.stride = kTile;
@@ -677,7 +672,7 @@ template <int NS, bool Shade> static void render_tile_n(const Renderer::Impl& r,
     resolve<NS>(r, color.data(), tx0, ty0, tx1, ty1, out);
   else
     for (int y = ty0; y <= ty1; ++y)
-      stream_row(reinterpret_cast<std::uint32_t*>(out.pixel(tx0, y)), color.data() + std::size_t(y - ty0) * kTile, tx1 - tx0 + 1);
+      std::memcpy(out.pixel(tx0, y), color.data() + std::size_t(y - ty0) * kTile, sizeof(std::uint32_t) * std::size_t(tx1 - tx0 + 1));
   if (settings.keep_depth) {
     for (int y = ty0; y <= ty1; ++y)  // the nearest sample of each pixel, for depth-tested marks
       for (int x = tx0; x <= tx1; ++x) {
@@ -687,7 +682,6 @@ template <int NS, bool Shade> static void render_tile_n(const Renderer::Impl& r,
         r.pixel_depth[std::size_t(y) * std::size_t(settings.width) + std::size_t(x)] = m;
       }
   }
-  finish_streams();
   if (clock) {
     const Clock::time_point end = Clock::now();
     clock->work_ms += ms_between(start, covered), clock->resolve_ms += ms_between(covered, end);
@@ -712,5 +706,6 @@ void profile_tile(const Renderer::Impl& r, int tile, Image& out, TileClock& cloc
 #undef KAITEN_LANES
 #undef KAITEN_TILE_LANES
 #undef KAITEN_TILE_PERMUTE
+#undef KAITEN_TILE_AVX512
 #undef KAITEN_TILE_SHADE_BLOCK
 #pragma GCC diagnostic pop
