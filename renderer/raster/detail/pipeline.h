@@ -199,7 +199,7 @@ struct Batch {
   static constexpr int kSize = 256;
   int n = 0;
   alignas(32) float l1[kSize], l2[kSize];  // screen-space barycentrics of vertices 1, 2
-  std::uint32_t where[kSize];              // x | y << 8 in the tile | the samples that passed the depth test << 16
+  std::uint32_t where[kSize];              // y * kTile + x in the tile | the samples that passed the depth test << 16
 };
 
 }  // namespace pipeline

@@ -106,7 +106,6 @@ struct Fragments {
   static constexpr int kShadeAt = 64;
   int n = 0;
   std::uint32_t item = 0;
-  std::size_t stride = 0;      // pixels from one row of the samples' buffer to the next
   std::uint32_t where[kSize];  // as Batch::where
   alignas(64) float red[kSize], green[kSize], blue[kSize];  // the surface colour
   alignas(64) float u[kSize], v[kSize];                      // texture coordinates
@@ -309,26 +308,24 @@ template <int NS> static void shade_fragments(const Renderer::Impl& r, Fragments
 #if defined(KAITEN_TILE_AVX512)
     // Scattered a register at a time: where two fragments are one pixel's, the later lane's
     // write is the one that stays (VPSCATTERDD writes lanes in order), as in the loop below.
-    const __m512i low = _mm512_set1_epi32(0xff), stride = _mm512_set1_epi32(int(f.stride));
+    const __m512i pixel = _mm512_set1_epi32(0xffff);
     for (int i = 0; i < count; i += 16) {
       const __mmask16 live = count - i >= 16 ? __mmask16(0xffff) : __mmask16((1u << (count - i)) - 1);
       const __m512i w = _mm512_loadu_si512(f.where + i);
-      const __m512i row = _mm512_and_si512(_mm512_srli_epi32(w, 8), low);
-      const __m512i index = _mm512_add_epi32(_mm512_mullo_epi32(row, stride), _mm512_and_si512(w, low));
-      _mm512_mask_i32scatter_epi32(color, live, index, _mm512_load_si512(rgba + i), 4);
+      _mm512_mask_i32scatter_epi32(color, live, _mm512_and_si512(w, pixel), _mm512_load_si512(rgba + i), 4);
     }
     return;
 #endif
     for (int i = 0; i < count; ++i) {
       const std::uint32_t where = f.where[i];
-      color[std::size_t((where >> 8) & 0xff) * f.stride + (where & 0xff)] = rgba[i];
+      color[where & 0xffff] = rgba[i];
     }
     return;
   }
   constexpr unsigned all = (1u << NS) - 1;
   for (int i = 0; i < count; ++i) {  // write the samples that passed, in order: inside a surface, all of them
     const std::uint32_t where = f.where[i];
-    std::uint32_t* px = color + (std::size_t((where >> 8) & 0xff) * f.stride + (where & 0xff)) * std::size_t(NS);
+    std::uint32_t* px = color + std::size_t(where & 0xffff) * std::size_t(NS);
     const unsigned mask = where >> 16;
     if (mask == all) {
       for (int sidx = 0; sidx < NS; ++sidx) px[sidx] = rgba[i];
@@ -391,7 +388,7 @@ static void resolve(const Renderer::Impl& r, const std::uint32_t* color, int tx0
 [[gnu::always_inline]] inline void queue(Batch& batch, int lx, int ly, unsigned pass, std::int64_t e1, std::int64_t e2,
                                          float inv_area) {
   const int i = batch.n++;
-  batch.where[i] = std::uint32_t(lx) | std::uint32_t(ly) << 8 | pass << 16;
+  batch.where[i] = std::uint32_t(ly * kTile + lx) | pass << 16;
   batch.l1[i] = float(e1) * inv_area, batch.l2[i] = float(e2) * inv_area;
 }
 
@@ -609,7 +606,7 @@ static void cover(const Renderer::Impl& r, const SetupTriangle& t, int tx0, int 
         }
         const EV E1b = E1 + E(bias1), E2b = E2 + E(bias2);
         const F32xL l1 = __builtin_convertvector(E1b, F32xL) * t.inv_area, l2 = __builtin_convertvector(E2b, F32xL) * t.inv_area;
-        queue_lanes(batch, (lx + lane32) | (ly << 8) | (pass << 16), pass != 0, l1, l2);
+        queue_lanes(batch, (lx + ly * kTile + lane32) | (pass << 16), pass != 0, l1, l2);  // (a lane past the tile is not queued)
         if (batch.n > Batch::kSize - kLanes) flush<NS, Shade>(r, t, batch, frags, color);
       }
     }
@@ -657,7 +654,6 @@ template <int NS, bool Shade> static void render_tile_n(const Renderer::Impl& r,
   // which bypass the cache, measured 3% slower at 720p and 7% at 4K than ordinary copies.)
   color.assign(std::size_t(kTile) * kTile * std::size_t(ns), clear);
   std::uint32_t* samples = color.data();
-  frags.stride = kTile;
   depth.assign(kPlane * std::size_t(ns), 1.0f);
   for (const Chunk& chunk : r.chunks) {
     for (std::uint32_t index : chunk.bins[std::size_t(tile)]) {
