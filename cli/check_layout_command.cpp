@@ -8,6 +8,7 @@
 #include "arguments.h"
 #include "print.h"
 #include "render_command.h"
+#include "renderer/draw/layout.h"
 #include "renderer/io/errors.h"
 #include "scenes/scene.h"
 
@@ -19,7 +20,7 @@ struct CheckLayoutOptions {
   std::vector<std::string> scenes, sets;
   std::string lang = "en", frames;
   double scale = 1;
-  bool quick = false, print = false, quiet = false;
+  bool quick = false, print = false, quiet = false, contrast = false;
   int frame = -1, threads = 0;
 };
 
@@ -65,8 +66,9 @@ void add_check_layout_command(CLI::App& app) {
   cmd->add_option("--frame", o->frame, "Only frame N")->check(whole_number(0, 1000000));
   cmd->add_option("--set", o->sets, "KEY=VALUE: override one scene value (repeatable)")->allow_extra_args(false);
   cmd->add_option("--threads", o->threads, "Rasterizer threads; 0 = one per core")->check(whole_number(0, 256));
+  cmd->add_flag("--contrast", o->contrast, "Also report text under WCAG 2's 4.5:1 contrast against what it is drawn on (its halo, or the pixels under it)");
   cmd->add_flag("--quiet", o->quiet, "Only the problems, no summary");
-  cmd->footer("Exit status 0 when no text overlaps another or a mark or is cut, 1 otherwise.\nExample: kaiten check-layout scenes/tutorial/*.toml --lang ja --quick");
+  cmd->footer("Exit status 0 when no text overlaps another or a mark or is cut (or, with --contrast, is faint), 1 otherwise.\nExample: kaiten check-layout scenes/tutorial/*.toml --lang ja --quick");
   cmd->callback([o] {
     if (int(o->quick) + int(o->print) + int(o->scale != 1) > 1) throw InputError("--scale, --quick and --print each choose a size: give one");
     sequence::RenderRequest r;
@@ -78,7 +80,7 @@ void add_check_layout_command(CLI::App& app) {
     for (const std::string& scene : o->scenes) {
       r.scene = scene;
       try {
-        const sequence::LayoutResult result = sequence::check_layout(r);
+        const sequence::LayoutResult result = sequence::check_layout(r, o->contrast ? kLeastContrast : 0);
         print_problems(result);
         frames += result.end - result.first, stills += int(result.still), problems += result.problems.size();
       } catch (const scenes::SceneError& e) {
@@ -88,7 +90,8 @@ void add_check_layout_command(CLI::App& app) {
     if (!o->quiet)
       std::cout << "checked " << frames << (frames == 1 ? " frame" : " frames")
                 << (stills ? " and " + std::to_string(stills) + (stills == 1 ? " composed still" : " composed stills") : "") << " of " << o->scenes.size() << (o->scenes.size() == 1 ? " scene" : " scenes") << ": "
-                << (problems ? std::to_string(problems) + (problems == 1 ? " text problem" : " text problems") : "no text overlaps or is cut") << "\n";
+                << (problems ? std::to_string(problems) + (problems == 1 ? " text problem" : " text problems")
+                    : o->contrast ? "no text overlaps, is cut or is faint" : "no text overlaps or is cut") << "\n";
     if (problems) throw CommandError(1, std::to_string(problems) + (problems == 1 ? " text problem" : " text problems") + " (listed above)");
   });
 }

@@ -286,17 +286,21 @@ std::string FrameRenderer::Impl::where(const TextRecord& r) const {
   return "the canvas";
 }
 
-std::vector<std::string> FrameRenderer::text_problems() const {
+std::vector<std::string> FrameRenderer::text_problems(float least_contrast) const {
   std::vector<std::string> lines;
   const std::vector<TextRecord>& texts = impl_->last_texts;
   const std::vector<MarkRecord>& marks = impl_->last_marks;
-  for (const TextProblem& p : kaiten::text_problems(texts, marks)) {
+  for (const TextProblem& p : kaiten::text_problems(texts, marks, least_contrast)) {
     const TextRecord& a = texts[p.first];
     char px[32];
     std::snprintf(px, sizeof px, "%.0f px", double(p.amount));
     if (p.kind == TextProblem::Kind::OverMark)
       lines.push_back(impl_->where(a) + ": \"" + a.text + "\" prints over the " + marks[p.second].kind + " '" + marks[p.second].name + "' (" + px + ")");
-    else if (p.kind == TextProblem::Kind::Clipped)
+    else if (p.kind == TextProblem::Kind::Faint) {
+      char ratio[48];
+      std::snprintf(ratio, sizeof ratio, "%.1f:1, under %.1f:1", double(p.amount), double(least_contrast));
+      lines.push_back(impl_->where(a) + ": \"" + a.text + "\" is too faint against what it is on (" + ratio + ")");
+    } else if (p.kind == TextProblem::Kind::Clipped)
       lines.push_back(impl_->where(a) + ": \"" + a.text + "\" is cut by its edge (" + px + " past it)");
     else
       lines.push_back(impl_->where(texts[p.second]) + ": \"" + texts[p.second].text + "\" prints over \"" + a.text + "\"" +

@@ -48,7 +48,7 @@ class FrameRenderer {
   // naming the texts (and marks), where they are and by how many pixels: "panel 'slerp':
   // label "p_{t}" prints over "p_{2}" (6 px)", "panel 'view': "n" prints over the arrow
   // 'r' (14 px)". Empty: clean.
-  std::vector<std::string> text_problems() const;
+  std::vector<std::string> text_problems(float least_contrast = 0) const;
 
   // The camera panel `panel` renders with (fitted where the scene asks) and the width over the
   // height of its picture: what a glTF of the scene carries (gltf_out.h).

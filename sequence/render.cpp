@@ -1206,7 +1206,7 @@ RenderResult render(const RenderRequest& r) {
   return result;
 }
 
-LayoutResult check_layout(const RenderRequest& r) {
+LayoutResult check_layout(const RenderRequest& r, float least_contrast) {
   check_request(r);
   if (!r.out.empty() || !r.videos.empty() || !r.still.empty() || r.resume)
     throw InputError("a layout check writes nothing: --out, --video, --still and --resume belong to a render");
@@ -1219,12 +1219,12 @@ LayoutResult check_layout(const RenderRequest& r) {
   for (int i = first; i < end; ++i) {
     if (r.cancel && r.cancel->load()) throw Cancelled("the layout check was stopped at frame " + std::to_string(i));
     renderer.draw(i);
-    for (std::string& line : renderer.text_problems()) result.problems.push_back({i, std::move(line)});
+    for (std::string& line : renderer.text_problems(least_contrast)) result.problems.push_back({i, std::move(line)});
     if (r.on_progress) r.on_progress({i - first + 1, end - first, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
   }
   if (scene.figure.still.composed && r.frame < 0 && !r.frames) {  // the still has texts of its own
     renderer.draw_still();
-    for (std::string& line : renderer.text_problems()) result.problems.push_back({-1, std::move(line)});
+    for (std::string& line : renderer.text_problems(least_contrast)) result.problems.push_back({-1, std::move(line)});
     result.still = true;
   }
   return result;

@@ -141,6 +141,8 @@ struct LayoutResult {
   bool still = false;
   std::vector<LayoutProblem> problems;
 };
-LayoutResult check_layout(const RenderRequest& request);
+// With least_contrast above 0, a text drawn at a lower contrast against what it is on is a
+// problem too (kLeastContrast: WCAG 2's AA ratio).
+LayoutResult check_layout(const RenderRequest& request, float least_contrast = 0);
 
 }  // namespace kaiten::sequence

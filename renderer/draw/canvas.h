@@ -121,6 +121,9 @@ struct TextRecord {
   // Written on a rendered surface (an axis cube's face name): the marks in front of the
   // surface cross it as they cross the surface, and it names them all.
   bool surface = false;
+  // WCAG 2's contrast ratio of its ink against what it was drawn on (Typesetter::draw): its
+  // halo's colour where it has one, else the canvas under it just before (0: not drawn).
+  float contrast = 0;
   bool empty() const { return !(x1 > x0 && y1 > y0); }
 };
 

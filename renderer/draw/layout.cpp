@@ -55,13 +55,15 @@ std::vector<std::pair<std::size_t, int>> foreign_marks_under(const TextRecord& t
 
 }  // namespace
 
-std::vector<TextProblem> text_problems(const std::vector<TextRecord>& texts, const std::vector<MarkRecord>& marks) {
+std::vector<TextProblem> text_problems(const std::vector<TextRecord>& texts, const std::vector<MarkRecord>& marks,
+                                       float least_contrast) {
   std::vector<TextProblem> out;
   for (std::size_t j = 0; j < texts.size(); ++j) {
     if (const float c = clipped_by(texts[j]); c > 0) out.push_back({TextProblem::Kind::Clipped, j, j, c});
     for (std::size_t i = 0; i < j; ++i)
       if (const float o = overlap(texts[i], texts[j]); o > 0) out.push_back({TextProblem::Kind::Overlap, i, j, o});
     for (const auto& [m, n] : foreign_marks_under(texts[j], marks)) out.push_back({TextProblem::Kind::OverMark, j, m, float(n)});
+    if (texts[j].contrast > 0 && texts[j].contrast < least_contrast) out.push_back({TextProblem::Kind::Faint, j, j, texts[j].contrast});
   }
   return out;
 }

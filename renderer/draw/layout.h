@@ -19,17 +19,23 @@
 namespace kaiten {
 
 struct TextProblem {
-  enum class Kind : std::uint8_t { Overlap, Clipped, OverMark };
+  enum class Kind : std::uint8_t { Overlap, Clipped, OverMark, Faint };
   Kind kind = Kind::Overlap;
   // Indices into Canvas::texts (second: the later text; unused for Clipped); for OverMark,
   // first is the text and second the first of the mark's records (Canvas::marks) it meets.
   std::size_t first = 0, second = 0;
-  float amount = 0;  // pixels: the overlap's smaller side, how far past the clip, or how many of the mark's under the text
+  float amount = 0;  // pixels: the overlap's smaller side, how far past the clip, or how many of the mark's under the text; Faint: the contrast
 };
 
-// Every overlap and clip among a canvas's texts, and every text over a mark it does not name
-// (once per mark, its records' pixels added up), in drawing order.
-std::vector<TextProblem> text_problems(const std::vector<TextRecord>& texts, const std::vector<MarkRecord>& marks = {});
+// The least contrast a text may have against what it is drawn on: WCAG 2's AA ratio for body
+// text, which keeps a light-grey note legible on a projector and in print.
+constexpr float kLeastContrast = 4.5f;
+
+// Every overlap and clip among a canvas's texts, every text over a mark it does not name
+// (once per mark, its records' pixels added up) and, when least_contrast is above 0, every
+// text drawn at a contrast below it (Faint), in drawing order.
+std::vector<TextProblem> text_problems(const std::vector<TextRecord>& texts, const std::vector<MarkRecord>& marks = {},
+                                       float least_contrast = 0);
 
 // May a text print over a mark: is it the mark's own (an axis's letter, a label's leader),
 // does it name it (a label's `for`), or is it written on a rendered surface the mark passes

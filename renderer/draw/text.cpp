@@ -384,11 +384,35 @@ TextRecord Typesetter::ink_box(Vec2f at, std::string_view utf8, const TextStyle&
   return r;
 }
 
+// The contrast of a text's ink against what it is drawn on (WCAG 2's ratio): its halo's
+// colour where it has one, else the canvas under its ink box before it is drawn, taken as
+// the median luminance of those pixels (a thin line through the box is not its background).
+// An ink of opacity below 1 is first blended over that background, as it is drawn.
+static float ink_contrast(const Canvas& canvas, const TextRecord& r, const TextStyle& style) {
+  float under = 0;
+  if (style.halo > 0 && style.angle == 0) {
+    under = relative_luminance(style.halo_color);
+  } else {
+    const int xa = std::max(0, int(std::floor(r.x0))), ya = std::max(0, int(std::floor(r.y0)));
+    const int xb = std::min(canvas.width(), int(std::ceil(r.x1))), yb = std::min(canvas.height(), int(std::ceil(r.y1)));
+    std::vector<float> luminance;
+    for (int y = ya; y < yb; ++y)
+      for (int x = xa; x < xb; ++x) luminance.push_back(relative_luminance(canvas.pixel(x, y)));
+    if (luminance.empty()) return 0;
+    const auto middle = luminance.begin() + std::ptrdiff_t(luminance.size() / 2);
+    std::nth_element(luminance.begin(), middle, luminance.end());
+    under = *middle;
+  }
+  const float a = std::clamp(style.paint.opacity, 0.0f, 1.0f);
+  return contrast_ratio(relative_luminance(style.paint.color) * a + under * (1 - a), under);
+}
+
 void Typesetter::draw(Canvas& canvas, Vec2f at, std::string_view utf8, const TextStyle& style) const {
   const Inked k = ink(utf8, style);
   if (k.cov.empty()) return;
   {
     TextRecord record = ink_record(k, at, style);
+    record.contrast = ink_contrast(canvas, record, style);
     const Canvas::Clip c = canvas.clip();
     record.clip_x0 = c.x0, record.clip_y0 = c.y0, record.clip_x1 = c.x1, record.clip_y1 = c.y1;
     record.text = std::string(utf8);

@@ -188,6 +188,10 @@ kaiten_cli_test("check-layout lets words lie on the line they name" 0 stdout "ch
                 check-layout ${CMAKE_CURRENT_SOURCE_DIR}/data/layout/text-on-own-line.toml)
 kaiten_cli_test("a label names only overlays above it" 1 stderr "for-unknown.toml:8:7: overlay\\[0\\].for: no overlay above this one is named \"nothing\""
                 check-layout ${CMAKE_CURRENT_SOURCE_DIR}/data/layout/for-unknown.toml)
+kaiten_cli_test("check-layout --contrast finds a faint text" 1 stdout "frame 0: panel 'p': \"a light-grey note\" is too faint against what it is on \\(2\\.[0-9]:1, under 4\\.5:1\\)\nchecked 1 frame of 1 scene: 1 text problem\n"
+                check-layout ${CMAKE_CURRENT_SOURCE_DIR}/data/layout/text-faint.toml --contrast)
+kaiten_cli_test("check-layout judges contrast only when asked" 0 stdout "checked 1 frame of 1 scene: no text overlaps or is cut"
+                check-layout ${CMAKE_CURRENT_SOURCE_DIR}/data/layout/text-faint.toml)
 kaiten_cli_test("check-layout finds text cut by its panel" 1 stdout "panel 'p': \"a text far too long for its panel.*\" is cut by its edge"
                 check-layout ${CMAKE_CURRENT_SOURCE_DIR}/data/layout/text-cut.toml)
 kaiten_cli_test("verify scenes needs a folder" 64 stderr "--scenes .*tetra.obj is a regular file, not a folder of scene files"

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "renderer/draw/layout.h"
+#include "renderer/io/color.h"
 
 using namespace kaiten;
 
@@ -337,4 +338,48 @@ TEST_CASE("layout: a mark wholly outside the clip, past both of its corners, is 
   CHECK(c.marks().empty());
   c.fill_circle({50, 50}, 6, {{0, 0, 0}, 1});
   CHECK(c.marks().size() == 1);
+}
+
+namespace {
+
+Vec3f srgb(int r, int g, int b) { return {srgb_to_linear(float(r) / 255), srgb_to_linear(float(g) / 255), srgb_to_linear(float(b) / 255)}; }
+
+}  // namespace
+
+TEST_CASE("layout: a text too faint against what it is drawn on is found", "[layout][text]") {
+  const Typesetter text = Typesetter::standard();
+  Canvas c(400, 300);
+  TextStyle ink = style_of(20), grey = style_of(20), faded = style_of(20), on_dark = style_of(20), haloed = style_of(20, 4);
+  ink.paint.color = srgb(0x34, 0x3a, 0x40);      // the tutorial's ink: 11.5:1 on white
+  grey.paint.color = srgb(0xad, 0xb5, 0xbd);     // light grey: 2.1:1 on white
+  faded.paint = {srgb(0x34, 0x3a, 0x40), 0.3f};  // the ink at 30 % opacity
+  on_dark.paint.color = srgb(0x34, 0x3a, 0x40);  // the ink again, on a dark panel
+  haloed.paint.color = srgb(0x34, 0x3a, 0x40);   // and on that panel with a white halo
+  text.draw(c, {20, 40}, "ink", ink);
+  text.draw(c, {20, 90}, "grey", grey);
+  text.draw(c, {20, 140}, "faded", faded);
+  c.fill_rect(200, 0, 200, 300, Paint{srgb(0x21, 0x25, 0x29), 1});
+  text.draw(c, {220, 40}, "dark on dark", on_dark);
+  text.draw(c, {220, 140}, "haloed", haloed);
+  // A line through a text is not its background: the median of the pixels under it is white.
+  c.fill_rect(0, 200, 200, 3, Paint{srgb(0, 0, 0), 1});
+  text.draw(c, {20, 210}, "crossed", ink);
+  const std::vector<TextRecord>& t = c.texts();
+  REQUIRE(t.size() == 6);
+  CHECK(t[0].contrast == Approx(11.5).margin(0.2));
+  CHECK(t[1].contrast == Approx(2.07).margin(0.1));
+  CHECK(t[2].contrast < 2.5f);
+  CHECK(t[3].contrast < 1.5f);
+  CHECK(t[4].contrast == Approx(11.5).margin(0.2));
+  CHECK(t[5].contrast == Approx(11.5).margin(0.2));
+  CHECK(text_problems(t).empty());  // unless asked for
+  const auto problems = text_problems(t, {}, kLeastContrast);
+  REQUIRE(problems.size() == 3);
+  for (const TextProblem& p : problems) CHECK(p.kind == TextProblem::Kind::Faint);
+  CHECK(problems[0].first == 1);
+  CHECK(problems[0].amount == Approx(t[1].contrast));
+  CHECK(problems[1].first == 2);
+  CHECK(problems[2].first == 3);
+  // A record that was not drawn (ink_box) has no contrast to judge.
+  CHECK(text.ink_box({20, 40}, "ink", grey).contrast == 0);
 }
