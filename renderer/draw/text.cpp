@@ -386,7 +386,8 @@ TextRecord Typesetter::ink_box(Vec2f at, std::string_view utf8, const TextStyle&
 
 // The contrast of a text's ink against what it is drawn on (WCAG 2's ratio): its halo's
 // colour where it has one, else the canvas under its ink box before it is drawn, taken as
-// the median luminance of those pixels (a thin line through the box is not its background).
+// the median luminance of those pixels (a thin line through the box is not its background),
+// read on a grid of at most about 256 of them, so that every text drawn costs little.
 // An ink of opacity below 1 is first blended over that background, as it is drawn.
 static float ink_contrast(const Canvas& canvas, const TextRecord& r, const TextStyle& style) {
   float under = 0;
@@ -395,10 +396,11 @@ static float ink_contrast(const Canvas& canvas, const TextRecord& r, const TextS
   } else {
     const int xa = std::max(0, int(std::floor(r.x0))), ya = std::max(0, int(std::floor(r.y0)));
     const int xb = std::min(canvas.width(), int(std::ceil(r.x1))), yb = std::min(canvas.height(), int(std::ceil(r.y1)));
+    if (xb <= xa || yb <= ya) return 0;
+    const int step = std::max(1, int(std::sqrt(double(xb - xa) * double(yb - ya) / 256)));
     std::vector<float> luminance;
-    for (int y = ya; y < yb; ++y)
-      for (int x = xa; x < xb; ++x) luminance.push_back(relative_luminance(canvas.pixel(x, y)));
-    if (luminance.empty()) return 0;
+    for (int y = ya; y < yb; y += step)
+      for (int x = xa; x < xb; x += step) luminance.push_back(relative_luminance(canvas.pixel(x, y)));
     const auto middle = luminance.begin() + std::ptrdiff_t(luminance.size() / 2);
     std::nth_element(luminance.begin(), middle, luminance.end());
     under = *middle;
