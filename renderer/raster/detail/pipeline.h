@@ -197,6 +197,7 @@ inline bool before(const Vec4f& p, const Vec4f& q) {
 // width).
 struct Batch {
   static constexpr int kSize = 256;
+  static_assert(kTile * kTile <= 0x10000, "a pixel's place in the tile fits where's low 16 bits");
   int n = 0;
   alignas(32) float l1[kSize], l2[kSize];  // screen-space barycentrics of vertices 1, 2
   std::uint32_t where[kSize];              // y * kTile + x in the tile | the samples that passed the depth test << 16

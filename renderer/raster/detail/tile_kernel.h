@@ -180,7 +180,7 @@ template <int NS> static void shade_fragments(const Renderer::Impl& r, Fragments
   const Material& m = r.items[f.item].material;
   // The loops run on local arrays (aligned, and not aliased: GCC vectorizes them as it
   // does not the same loops on f's members), copied from f with their padding cleared.
-  // (By whole blocks, not by calls to memcpy and memset: 6% of a 1k-triangle frame.)
+  // (By whole blocks, not by calls to memcpy and memset: 2% of a 1k-triangle frame.)
   typedef float Block __attribute__((vector_size(4 * kBlock)));
   typedef std::int32_t BlockLanes __attribute__((vector_size(4 * kBlock)));
   BlockLanes lane{};
